@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.16)
+project(tether VERSION 0.1.0 LANGUAGES C)
+
+# tether: design optimisation of tailored composite tethers for airborne wind
+# energy systems.  The library (src/) holds every model; the CLI (src/cli/)
+# is a thin layer over it.
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TETHER_WERROR "Treat warnings as errors" OFF)
+
+# Link-time optimisation lets the models inline across their modules.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT TETHER_IPO OUTPUT TETHER_IPO_WHY LANGUAGES C)
+if(TETHER_IPO AND NOT TETHER_SANITIZE)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
+
+find_package(NLopt CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+
+# Warnings and sanitizers are interface targets, not global flags.
+add_library(tether_warnings INTERFACE)
+target_compile_options(tether_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  -Wmissing-prototypes -Wstrict-prototypes -Wdouble-promotion -Wformat=2
+  -Wundef -Wcast-qual -Wvla)
+# Math functions need not set errno (the code never reads it); this is not
+# -ffast-math: IEEE semantics are kept.
+target_compile_options(tether_warnings INTERFACE -fno-math-errno)
+if(TETHER_WERROR)
+  target_compile_options(tether_warnings INTERFACE -Werror)
+endif()
+
+add_library(tether_sanitizers INTERFACE)
+if(TETHER_SANITIZE)
+  target_compile_options(tether_sanitizers INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(tether_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+
+configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
+
+add_library(tethercore STATIC
+  src/status.c
+  src/numfmt.c
+  src/rng.c
+  src/chain.c
+  src/strength.c
+  src/problem.c
+  src/problem_load.c
+  src/exact.c
+  src/history.c
+  src/atomic_file.c
+  src/yaml_out.c
+  src/versions.c)
+target_include_directories(tethercore PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(tethercore
+  PUBLIC PkgConfig::YAML NLopt::nlopt m
+  PRIVATE tether_warnings tether_sanitizers)
+target_link_libraries(tethercore INTERFACE tether_sanitizers)
+
+add_executable(tether
+  src/cli/main.c
+  src/cli/cli_common.c
+  src/cli/cmd_check.c
+  src/cli/cmd_capacity.c
+  src/cli/cmd_simulate.c
+  src/cli/cmd_critical.c
+  src/cli/cmd_bench.c)
+target_link_libraries(tether PRIVATE tethercore tether_warnings tether_sanitizers)
+set_target_properties(tether PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,100 @@
+/* atomic_file.c: write to a temporary file, then rename into place. */
+#define _POSIX_C_SOURCE 200809L
+#include "atomic_file.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static void release(tt_atomic_file *file) {
+  free(file->final_path);
+  free(file->temp_path);
+  file->final_path = NULL;
+  file->temp_path = NULL;
+  file->stream = NULL;
+}
+
+tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *diag) {
+  file->stream = NULL;
+  file->final_path = strdup(path);
+  const size_t size = strlen(path) + sizeof ".tmp.XXXXXX";
+  file->temp_path = malloc(size);
+  if (file->final_path == NULL || file->temp_path == NULL) {
+    release(file);
+    return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  }
+  snprintf(file->temp_path, size, "%s.tmp.XXXXXX", path);
+  int fd = mkstemp(file->temp_path);
+  if (fd < 0) {
+    int err = errno;
+    release(file);
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s",
+                       strerror(err));
+  }
+  (void)fchmod(fd, 0644);
+  file->stream = fdopen(fd, "w");
+  if (file->stream == NULL) {
+    int err = errno;
+    close(fd);
+    unlink(file->temp_path);
+    release(file);
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s",
+                       strerror(err));
+  }
+  return TT_OK;
+}
+
+tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag) {
+  if (file->stream == NULL) {
+    release(file);
+    return tt_diag_set(diag, TT_ERR_IO, NULL, 0, 0, "output file was not open");
+  }
+  int failed = fflush(file->stream) != 0 || ferror(file->stream);
+  int err = errno;
+  if (fclose(file->stream) != 0 && !failed) {
+    failed = 1;
+    err = errno;
+  }
+  file->stream = NULL;
+  if (!failed && rename(file->temp_path, file->final_path) != 0) {
+    failed = 1;
+    err = errno;
+  }
+  tt_status status = TT_OK;
+  if (failed) {
+    unlink(file->temp_path);
+    status = tt_diag_set(diag, TT_ERR_IO, file->final_path, 0, 0,
+                         "error writing this file: %s", strerror(err));
+  }
+  release(file);
+  return status;
+}
+
+void tt_atomic_file_abort(tt_atomic_file *file) {
+  if (file->stream != NULL) fclose(file->stream);
+  if (file->temp_path != NULL) unlink(file->temp_path);
+  release(file);
+}
+
+tt_status tt_make_directories(const char *path, tt_diag *diag) {
+  char *copy = strdup(path);
+  if (copy == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  tt_status status = TT_OK;
+  for (char *p = copy + 1;; ++p) {
+    if (*p == '/' || *p == '\0') {
+      const char saved = *p;
+      *p = '\0';
+      if (mkdir(copy, 0755) != 0 && errno != EEXIST) {
+        status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot create folder %s: %s",
+                             copy, strerror(errno));
+        break;
+      }
+      *p = saved;
+      if (saved == '\0') break;
+    }
+  }
+  free(copy);
+  return status;
+}

@@ -1,0 +1,38 @@
+/* atomic_file.h: output files that appear whole or not at all.
+ *
+ * Every result is written to a temporary file in the destination's folder
+ * and renamed over the destination only when all of it was written and
+ * closed without error, so an interrupted or failed run never leaves a
+ * half-written file and never clobbers an earlier good one. */
+#ifndef TT_ATOMIC_FILE_H
+#define TT_ATOMIC_FILE_H
+
+#include <stdio.h>
+
+#include "status.h"
+
+typedef struct {
+  FILE *stream;       /* write here between open and commit/abort */
+  char *final_path;
+  char *temp_path;
+} tt_atomic_file;
+
+/* Creates the temporary file for `path`.  Returns TT_OK, TT_ERR_IO (the
+ * folder is missing or not writable: `diag` says which path and why) or
+ * TT_ERR_NOMEM.  On error `file` holds nothing to release. */
+tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *diag);
+
+/* Flushes, checks, closes and renames into place.  Returns TT_OK or
+ * TT_ERR_IO; on error the temporary file is removed and the destination is
+ * untouched.  Either way `file` is released. */
+tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag);
+
+/* Closes and removes the temporary file; the destination is untouched.
+ * Safe on a file that was never opened successfully. */
+void tt_atomic_file_abort(tt_atomic_file *file);
+
+/* Creates `path` and any missing parent folders (like mkdir -p).  Returns
+ * TT_OK or TT_ERR_IO with the reason in `diag`. */
+tt_status tt_make_directories(const char *path, tt_diag *diag);
+
+#endif

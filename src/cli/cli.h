@@ -1,0 +1,83 @@
+/* cli.h: the command-line layer: one function per command, shared helpers.
+ *
+ * Only this layer prints to stderr and chooses exit codes:
+ * TT_EXIT_OK (0) success, TT_EXIT_FAILED (1) a run that failed (for
+ * example an unwritable output), TT_EXIT_INPUT (2) bad input or usage. */
+#ifndef TT_CLI_H
+#define TT_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "problem.h"
+#include "status.h"
+
+enum { TT_EXIT_OK = 0, TT_EXIT_FAILED = 1, TT_EXIT_INPUT = 2 };
+
+int tt_cmd_check(int argc, char **argv);
+int tt_cmd_capacity(int argc, char **argv);
+int tt_cmd_simulate(int argc, char **argv);
+int tt_cmd_critical(int argc, char **argv);
+int tt_cmd_bench(int argc, char **argv);
+
+/* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
+int cli_usage_error(const char *command, const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Prints a diagnostic as "file:line:column: error: message" (or shorter
+ * forms when the place is unknown). */
+void cli_print_diag(const tt_diag *diag);
+
+/* Exit code for a library status: TT_EXIT_INPUT for input errors,
+ * TT_EXIT_FAILED otherwise. */
+int cli_exit_code(tt_status status);
+
+/* Option matching: if argv[*i] is `--name VALUE` or `--name=VALUE`, sets
+ * *value, advances *i past it and returns 1; returns -1 when the option is
+ * given without a value (error printed); 0 when argv[*i] is not it. */
+int cli_option(const char *command, int argc, char **argv, int *i, const char *name,
+               const char **value);
+
+/* Strict number parsing: the whole text must be a finite decimal.
+ * Return 0 on success, -1 otherwise (nothing printed). */
+int cli_parse_double(const char *text, double *out);
+int cli_parse_size(const char *text, size_t *out);
+
+/* True when `argv[i]` asks for help. */
+int cli_is_help(const char *arg);
+
+/* Loads a problem file, printing any error.  Returns TT_EXIT_OK and the
+ * problem, or the exit code to return. */
+int cli_load_problem(const char *path, tt_problem **problem);
+
+/* Finishes stdout: returns TT_EXIT_OK, or TT_EXIT_FAILED with a message
+ * when it could not be written. */
+int cli_finish_stdout(void);
+
+/* Picks the model from a --model value: "exact" is all this build has. */
+int cli_parse_model(const char *command, const char *value, const char **model);
+
+#endif
+
+/* A loaded problem with its strength realisation, ready for the models. */
+typedef struct {
+  tt_problem *problem;
+  tt_strengths *strengths;  /* NULL: identical cells */
+} cli_case;
+
+/* Loads FILE and draws its strengths, printing any error.  Returns
+ * TT_EXIT_OK or the exit code to return (nothing to release then). */
+int cli_case_load(const char *path, cli_case *c);
+void cli_case_release(cli_case *c);
+
+/* The snap velocity to use: --velocity's text when given (must be a finite
+ * number > 0), else system.snap_velocity (an error pointing at the system
+ * section when the file has none).  Returns TT_EXIT_OK or an exit code. */
+int cli_snap_velocity(const char *command, const cli_case *c, const char *override_text,
+                      double *velocity);
+
+/* Seconds on a monotonic clock. */
+double cli_now_s(void);

@@ -1,0 +1,172 @@
+/* cli_common.c: option parsing, diagnostics and loading for the commands. */
+#define _POSIX_C_SOURCE 200809L
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+int cli_usage_error(const char *command, const char *format, ...) {
+  va_list args;
+  fprintf(stderr, "tether%s%s: error: ", command ? " " : "", command ? command : "");
+  va_start(args, format);
+  vfprintf(stderr, format, args);
+  va_end(args);
+  fprintf(stderr, "\n(run 'tether %s--help' for usage)\n", command ? command : "");
+  return TT_EXIT_INPUT;
+}
+
+void cli_print_diag(const tt_diag *diag) {
+  if (diag->file[0] != '\0' && diag->line > 0) {
+    fprintf(stderr, "%s:%zu:%zu: error: %s\n", diag->file, diag->line, diag->column,
+            diag->message);
+  } else if (diag->file[0] != '\0') {
+    fprintf(stderr, "%s: error: %s\n", diag->file, diag->message);
+  } else {
+    fprintf(stderr, "tether: error: %s\n", diag->message);
+  }
+}
+
+int cli_exit_code(tt_status status) {
+  switch (status) {
+    case TT_ERR_SYNTAX:
+    case TT_ERR_SCHEMA:
+    case TT_ERR_RANGE:
+    case TT_ERR_TAILORING:
+    case TT_ERR_USAGE:
+    case TT_ERR_INVALID:
+      return TT_EXIT_INPUT;
+    default:
+      return TT_EXIT_FAILED;
+  }
+}
+
+int cli_option(const char *command, int argc, char **argv, int *i, const char *name,
+               const char **value) {
+  const char *arg = argv[*i];
+  const size_t length = strlen(name);
+  if (strncmp(arg, name, length) != 0) return 0;
+  if (arg[length] == '=') {
+    *value = arg + length + 1;
+    *i += 1;
+    return 1;
+  }
+  if (arg[length] != '\0') return 0;
+  if (*i + 1 >= argc) {
+    cli_usage_error(command, "option %s needs a value", name);
+    return -1;
+  }
+  *value = argv[*i + 1];
+  *i += 2;
+  return 1;
+}
+
+int cli_parse_double(const char *text, double *out) {
+  char *end = NULL;
+  errno = 0;
+  if (text[0] == '\0' || strchr(" \t\n", text[0]) != NULL) return -1;
+  for (const char *p = text; *p; ++p) {
+    if (strchr("0123456789+-.eE", *p) == NULL) return -1;
+  }
+  double value = strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !isfinite(value)) return -1;
+  *out = value;
+  return 0;
+}
+
+int cli_parse_size(const char *text, size_t *out) {
+  if (text[0] < '0' || text[0] > '9') return -1;
+  for (const char *p = text; *p; ++p) {
+    if (*p < '0' || *p > '9') return -1;
+  }
+  errno = 0;
+  unsigned long long value = strtoull(text, NULL, 10);
+  if (errno == ERANGE || value > (unsigned long long)SIZE_MAX) return -1;
+  *out = (size_t)value;
+  return 0;
+}
+
+int cli_is_help(const char *arg) {
+  return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
+}
+
+int cli_load_problem(const char *path, tt_problem **problem) {
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_problem_load(path, problem, &diag);
+  if (status != TT_OK) {
+    cli_print_diag(&diag);
+    return status == TT_ERR_IO || status == TT_ERR_NOMEM ? TT_EXIT_INPUT : cli_exit_code(status);
+  }
+  return TT_EXIT_OK;
+}
+
+int cli_finish_stdout(void) {
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "tether: error: cannot write to standard output: %s\n", strerror(errno));
+    return TT_EXIT_FAILED;
+  }
+  return TT_EXIT_OK;
+}
+
+int cli_parse_model(const char *command, const char *value, const char **model) {
+  if (strcmp(value, "exact") == 0) {
+    *model = "exact";
+    return 0;
+  }
+  cli_usage_error(command, "unknown model '%s'; this build has: exact", value);
+  return -1;
+}
+
+int cli_case_load(const char *path, cli_case *c) {
+  c->problem = NULL;
+  c->strengths = NULL;
+  int code = cli_load_problem(path, &c->problem);
+  if (code != TT_EXIT_OK) return code;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  if (tt_problem_strengths(c->problem, &c->strengths, &diag) != TT_OK) {
+    cli_print_diag(&diag);
+    tt_problem_destroy(c->problem);
+    c->problem = NULL;
+    return cli_exit_code(diag.code);
+  }
+  return TT_EXIT_OK;
+}
+
+void cli_case_release(cli_case *c) {
+  tt_strengths_destroy(c->strengths);
+  tt_problem_destroy(c->problem);
+  c->strengths = NULL;
+  c->problem = NULL;
+}
+
+int cli_snap_velocity(const char *command, const cli_case *c, const char *override_text,
+                      double *velocity) {
+  if (override_text != NULL) {
+    if (cli_parse_double(override_text, velocity) != 0 || !(*velocity > 0)) {
+      return cli_usage_error(command, "--velocity '%s': must be a finite number > 0 [m/s]",
+                             override_text);
+    }
+    return TT_EXIT_OK;
+  }
+  const tt_problem *p = c->problem;
+  if (!p->system.has_snap_velocity) {
+    fprintf(stderr,
+            "%s:%zu:%zu: error: 'system.snap_velocity' is not given: add it [m/s, > 0] or "
+            "pass --velocity V\n",
+            p->path, p->system_mark.line, p->system_mark.column);
+    return TT_EXIT_INPUT;
+  }
+  *velocity = p->system.snap_velocity_mps;
+  return TT_EXIT_OK;
+}
+
+double cli_now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}

@@ -1,0 +1,118 @@
+/* cmd_bench.c: `tether bench FILE`: timing of repeated summary evaluations. */
+#include <stdio.h>
+
+#include "cli.h"
+#include "exact.h"
+#include "yaml_out.h"
+
+static const char *bench_help =
+    "usage: tether bench FILE [--model exact] [--repeat K] [--cells N] [--velocity V]\n"
+    "\n"
+    "Times K summary evaluations of the snap response in-process and prints YAML:\n"
+    "model, cells, velocity [m/s], outcome, evaluations, seconds_per_evaluation.\n"
+    "\n"
+    "  --repeat K     evaluations to time (default: as many as fit in about 0.5 s)\n"
+    "  --cells N      replace tether.cells by N (strength scatter is redrawn)\n"
+    "  --velocity V   snap velocity [m/s]; default 1.05 x the critical velocity,\n"
+    "                 a failing snap that walks every stage (the worst case)\n";
+
+int tt_cmd_bench(int argc, char **argv) {
+  const char *file = NULL, *velocity_text = NULL, *model = "exact";
+  size_t repeat = 0, cells = 0;
+  for (int i = 1; i < argc;) {
+    const char *value;
+    int r;
+    if (cli_is_help(argv[i])) {
+      fputs(bench_help, stdout);
+      return cli_finish_stdout();
+    }
+    if ((r = cli_option("bench", argc, argv, &i, "--model", &value)) != 0) {
+      if (r < 0 || cli_parse_model("bench", value, &model) != 0) return TT_EXIT_INPUT;
+      continue;
+    }
+    if ((r = cli_option("bench", argc, argv, &i, "--repeat", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      if (cli_parse_size(value, &repeat) != 0 || repeat < 1) {
+        return cli_usage_error("bench", "--repeat '%s': must be a whole number >= 1", value);
+      }
+      continue;
+    }
+    if ((r = cli_option("bench", argc, argv, &i, "--cells", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      if (cli_parse_size(value, &cells) != 0 || cells < 1 || cells > 10000000) {
+        return cli_usage_error("bench", "--cells '%s': must be a whole number from 1 to 1e7",
+                               value);
+      }
+      continue;
+    }
+    if ((r = cli_option("bench", argc, argv, &i, "--velocity", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      velocity_text = value;
+      continue;
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("bench", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("bench", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("bench", "no problem file given");
+  cli_case c;
+  int code = cli_case_load(file, &c);
+  if (code != TT_EXIT_OK) return code;
+  if (cells > 0) {
+    c.problem->chain.cells = cells;
+    tt_strengths_destroy(c.strengths);
+    c.strengths = NULL;
+    tt_diag diag;
+    tt_diag_init(&diag);
+    if (tt_problem_strengths(c.problem, &c.strengths, &diag) != TT_OK) {
+      cli_print_diag(&diag);
+      cli_case_release(&c);
+      return cli_exit_code(diag.code);
+    }
+  }
+  const tt_system *system = &c.problem->system;
+  const tt_chain *chain = &c.problem->chain;
+  double velocity = 0;
+  if (velocity_text != NULL) {
+    code = cli_snap_velocity("bench", &c, velocity_text, &velocity);
+  } else {
+    double critical = 0;
+    tt_exact_critical_velocity(chain, c.strengths, tt_system_reduced_mass(system),
+                               tt_system_effective_force(system), &critical);
+    velocity = critical > 0 ? 1.05 * critical : 1.0;
+  }
+  if (code == TT_EXIT_OK) {
+    tt_snap_setup setup;
+    tt_snap_summary summary;
+    tt_snap_setup_init(&setup, chain, c.strengths, system, velocity, NULL);
+    double start = cli_now_s();
+    tt_exact_summary(&setup, &summary);
+    double once = cli_now_s() - start;
+    if (repeat == 0) {
+      double target = 0.5 / (once > 1e-9 ? once : 1e-9);
+      repeat = target < 1 ? 1 : target > 1e8 ? 100000000 : (size_t)target;
+    }
+    volatile double sink = 0;
+    start = cli_now_s();
+    for (size_t k = 0; k < repeat; ++k) {
+      tt_exact_summary(&setup, &summary);
+      sink += summary.end_time_s;
+    }
+    const double elapsed = cli_now_s() - start;
+    (void)sink;
+    tt_yaml_out y;
+    tt_yaml_out_start(&y, stdout);
+    tt_yaml_out_string(&y, "model", model);
+    tt_yaml_out_uint(&y, "cells", chain->cells);
+    tt_yaml_out_double(&y, "velocity", velocity);
+    tt_yaml_out_string(&y, "outcome", tt_outcome_str(summary.outcome));
+    tt_yaml_out_uint(&y, "evaluations", repeat);
+    tt_yaml_out_double(&y, "seconds_per_evaluation", elapsed / (double)repeat);
+    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
+    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+  }
+  cli_case_release(&c);
+  return code;
+}

@@ -1,0 +1,75 @@
+/* cmd_check.c: `tether check FILE`: validate and print derived quantities. */
+#include <stdio.h>
+#include <string.h>
+
+#include "chain.h"
+#include "cli.h"
+#include "yaml_out.h"
+
+static const char *check_help =
+    "usage: tether check FILE\n"
+    "\n"
+    "Validates a problem file and prints, as YAML, the derived quantities of\n"
+    "its tether: cells, unstretched length [m], mass [kg], the stage stiffness\n"
+    "range [N/m], the slack D [m], the primary's elongation at break [m] and the\n"
+    "tailoring margin (D minus that elongation) [m].  Exit code 2, with\n"
+    "file:line:column, on any invalid input.\n";
+
+int tt_cmd_check(int argc, char **argv) {
+  const char *file = NULL;
+  for (int i = 1; i < argc;) {
+    if (cli_is_help(argv[i])) {
+      fputs(check_help, stdout);
+      return cli_finish_stdout();
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("check", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("check", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("check", "no problem file given");
+  tt_problem *problem = NULL;
+  int code = cli_load_problem(file, &problem);
+  if (code != TT_EXIT_OK) return code;
+
+  tt_strengths *strengths = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  if (tt_problem_strengths(problem, &strengths, &diag) != TT_OK) {
+    cli_print_diag(&diag);
+    tt_problem_destroy(problem);
+    return cli_exit_code(diag.code);
+  }
+  const tt_chain *chain = &problem->chain;
+  const double stretch = chain->primary.breaking_load_N * chain->primary.length_m /
+                         chain->primary.axial_rigidity_N;
+  tt_yaml_out out;
+  tt_yaml_out_start(&out, stdout);
+  tt_yaml_out_string(&out, "name", problem->name);
+  tt_yaml_out_string(&out, "status", "valid");
+  tt_yaml_out_uint(&out, "cells", chain->cells);
+  tt_yaml_out_double(&out, "length", tt_chain_length(chain));
+  tt_yaml_out_double(&out, "mass", tt_chain_mass(chain));
+  tt_yaml_out_double(&out, "stiffness_first_stage", 1.0 / tt_chain_compliance(chain, 0));
+  tt_yaml_out_double(&out, "stiffness_last_stage",
+                     1.0 / tt_chain_compliance(chain, chain->cells));
+  tt_yaml_out_double(&out, "slack", tt_chain_slack(chain));
+  tt_yaml_out_double(&out, "primary_elongation_at_break", stretch);
+  tt_yaml_out_double(&out, "tailoring_margin",
+                     tt_chain_tailoring_margin(chain, chain->primary.breaking_load_N));
+  tt_yaml_out_double(&out, "tailoring_margin_ratio", tt_chain_slack(chain) / stretch - 1.0);
+  tt_yaml_out_double(&out, "strength_ratio",
+                     chain->secondary.breaking_load_N / chain->primary.breaking_load_N);
+  if (strengths != NULL) {
+    tt_yaml_out_double(&out, "weakest_primary", strengths->primary_N[0]);
+    tt_yaml_out_double(&out, "strongest_primary", strengths->primary_N[chain->cells - 1]);
+    tt_yaml_out_double(&out, "tailoring_margin_strongest",
+                       tt_chain_tailoring_margin(chain, strengths->primary_N[chain->cells - 1]));
+  }
+  tt_status status = tt_yaml_out_finish(&out);
+  tt_strengths_destroy(strengths);
+  tt_problem_destroy(problem);
+  if (status != TT_OK) return TT_EXIT_FAILED;
+  return cli_finish_stdout();
+}

@@ -1,0 +1,150 @@
+/* cmd_simulate.c: `tether simulate FILE`: the snap response. */
+#include <stdio.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "cli.h"
+#include "exact.h"
+#include "history.h"
+#include "yaml_out.h"
+
+static const char *simulate_help =
+    "usage: tether simulate FILE [--model exact] [--velocity V] [--history PATH]\n"
+    "                            [--events PATH] [--samples N]\n"
+    "\n"
+    "Snap response of the two-mass system (MODEL.md section 4): at t = 0 the\n"
+    "tether has just become taut at the snap velocity.  Prints YAML: model,\n"
+    "snap_velocity [m/s], outcome (arrested or failed), broken_primaries,\n"
+    "peak_force [N], max_elongation [m], end_time [s], dissipated_energy [J],\n"
+    "release_velocity [m/s] (0 when arrested).\n"
+    "\n"
+    "  --model exact     the closed-form event-driven model (default)\n"
+    "  --velocity V      snap velocity [m/s], overrides system.snap_velocity\n"
+    "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
+    "                    every event instant, a uniform grid, and each stage's curve\n"
+    "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
+    "                    one row per event (taut, break, failure, arrest)\n"
+    "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
+
+static int write_files(const tt_snap_setup *setup, double end_time_s, const char *history,
+                       const char *events, size_t samples) {
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_atomic_file hfile = {0}, efile = {0};
+  if (history != NULL && tt_atomic_file_open(&hfile, history, &diag) != TT_OK) {
+    cli_print_diag(&diag);
+    return TT_EXIT_FAILED;
+  }
+  if (events != NULL && tt_atomic_file_open(&efile, events, &diag) != TT_OK) {
+    cli_print_diag(&diag);
+    if (history != NULL) tt_atomic_file_abort(&hfile);
+    return TT_EXIT_FAILED;
+  }
+  tt_history_writer writer;
+  double step = end_time_s / (double)(samples - 1);
+  if (!(step > 0)) step = 1.0;
+  if (history != NULL) tt_history_begin(&writer, hfile.stream, setup, step);
+  if (events != NULL) tt_events_begin(efile.stream);
+  tt_exact_sim sim;
+  tt_phase phase;
+  tt_exact_start(&sim, setup);
+  while (tt_exact_next(&sim, &phase)) {
+    if (history != NULL) tt_history_phase(&writer, &phase);
+    if (events != NULL) tt_events_phase(efile.stream, &phase);
+  }
+  int code = TT_EXIT_OK;
+  if (history != NULL && tt_atomic_file_commit(&hfile, &diag) != TT_OK) code = TT_EXIT_FAILED;
+  if (events != NULL && tt_atomic_file_commit(&efile, &diag) != TT_OK) code = TT_EXIT_FAILED;
+  if (code != TT_EXIT_OK) cli_print_diag(&diag);
+  return code;
+}
+
+void cli_print_summary(tt_yaml_out *y, const tt_snap_summary *s);
+void cli_print_summary(tt_yaml_out *y, const tt_snap_summary *s) {
+  tt_yaml_out_string(y, "outcome", tt_outcome_str(s->outcome));
+  tt_yaml_out_uint(y, "broken_primaries", s->broken_primaries);
+  tt_yaml_out_double(y, "peak_force", s->peak_force_N);
+  tt_yaml_out_double(y, "max_elongation", s->max_elongation_m);
+  tt_yaml_out_double(y, "end_time", s->end_time_s);
+  tt_yaml_out_double(y, "dissipated_energy", s->dissipated_energy_J);
+  tt_yaml_out_double(y, "release_velocity", s->release_velocity_mps);
+}
+
+int tt_cmd_simulate(int argc, char **argv) {
+  const char *file = NULL, *history = NULL, *events = NULL, *velocity_text = NULL;
+  const char *model = "exact";
+  size_t samples = 2000;
+  for (int i = 1; i < argc;) {
+    const char *value;
+    int r;
+    if (cli_is_help(argv[i])) {
+      fputs(simulate_help, stdout);
+      return cli_finish_stdout();
+    }
+    if ((r = cli_option("simulate", argc, argv, &i, "--model", &value)) != 0) {
+      if (r < 0 || cli_parse_model("simulate", value, &model) != 0) return TT_EXIT_INPUT;
+      continue;
+    }
+    if ((r = cli_option("simulate", argc, argv, &i, "--velocity", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      velocity_text = value;
+      continue;
+    }
+    if ((r = cli_option("simulate", argc, argv, &i, "--history", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      history = value;
+      continue;
+    }
+    if ((r = cli_option("simulate", argc, argv, &i, "--events", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      events = value;
+      continue;
+    }
+    if ((r = cli_option("simulate", argc, argv, &i, "--samples", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      if (cli_parse_size(value, &samples) != 0 || samples < 2 || samples > 100000000) {
+        return cli_usage_error("simulate", "--samples '%s': must be a whole number from 2 to 1e8",
+                               value);
+      }
+      continue;
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("simulate", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("simulate", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("simulate", "no problem file given");
+  if (history != NULL && events != NULL && strcmp(history, events) == 0) {
+    return cli_usage_error("simulate", "--history and --events name the same file");
+  }
+  cli_case c;
+  int code = cli_case_load(file, &c);
+  if (code != TT_EXIT_OK) return code;
+  double velocity = 0;
+  code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
+  tt_snap_setup setup;
+  tt_snap_summary summary;
+  if (code == TT_EXIT_OK) {
+    tt_snap_setup_init(&setup, &c.problem->chain, c.strengths, &c.problem->system, velocity,
+                       NULL);
+    if (tt_exact_summary(&setup, &summary) != TT_OK) {
+      fprintf(stderr, "%s: error: the response is not finite for this design\n", file);
+      code = TT_EXIT_FAILED;
+    }
+  }
+  if (code == TT_EXIT_OK && (history != NULL || events != NULL)) {
+    code = write_files(&setup, summary.end_time_s, history, events, samples);
+  }
+  if (code == TT_EXIT_OK) {
+    tt_yaml_out y;
+    tt_yaml_out_start(&y, stdout);
+    tt_yaml_out_string(&y, "model", model);
+    tt_yaml_out_double(&y, "snap_velocity", velocity);
+    cli_print_summary(&y, &summary);
+    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
+    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+  }
+  cli_case_release(&c);
+  return code;
+}

@@ -1,0 +1,159 @@
+/* exact.h: the exact snap response of the two-mass system on a tailored
+ * tether, event by event in closed form (MODEL.md section 4).
+ *
+ * The relative elongation d obeys mu d'' = Feff - P(d), with P the stage
+ * law of chain.h.  Every phase has a closed form: taut phases are harmonic
+ * about b D + Feff / K_b with angular frequency sqrt(K_b / mu), slack
+ * phases are parabolas with acceleration Feff / mu.  Phases end at events:
+ * a primary break, complete failure, arrest (d' = 0) and the slack/taut
+ * edge.  Event times come from the closed forms (one atan2 per taut
+ * phase), never from time stepping, so the whole response costs O(n).
+ *
+ * Because the tether is massless, the response follows the quasi-static
+ * path (tt_path) for as long as d' > 0; the dynamics decide only how fast
+ * it is traversed and whether it stops first.  From arrest on the motion
+ * repeats itself without exceeding its peak, so the response ends there.
+ *
+ * Use: fill a tt_snap_setup with tt_snap_setup_init(), then either
+ * tt_exact_summary() for the summary alone, or iterate the phases with
+ * tt_exact_start() / tt_exact_next() for time histories.  Nothing here
+ * allocates; inputs are const and outputs are caller-owned. */
+#ifndef TT_EXACT_H
+#define TT_EXACT_H
+
+#include <stddef.h>
+
+#include "chain.h"
+#include "path.h"
+#include "problem.h"
+#include "status.h"
+
+/* Everything a snap response depends on, derived once. */
+typedef struct {
+  const tt_chain *chain;
+  const tt_strengths *strengths;  /* NULL: identical cells */
+  double reduced_mass_kg;         /* mu */
+  double inverse_reduced_mass;    /* 1 / mu [1/kg] */
+  double effective_force_N;       /* Feff */
+  double snap_velocity_mps;       /* u0 = d'(0) > 0 */
+  /* absolute motion: x = xc + (1 - share) (d + L), X = xc - share (d + L) */
+  double airborne_share;          /* m / (m + M), 0 for a fixed anchor */
+  double length_m;                /* L */
+  double centre_position_m;       /* xc(0), with X(0) = 0 and x(0) = L */
+  double centre_velocity_mps;     /* xc'(0) */
+  double centre_acceleration_mps2;/* (F1 - F2) / (m + M), 0 for a fixed anchor */
+} tt_snap_setup;
+
+/* Prepares a response of `chain` (with `strengths`, may be NULL) under
+ * `system` at snap velocity `snap_velocity_mps`.  Returns TT_OK, or
+ * TT_ERR_RANGE when the velocity is not finite and > 0 (`diag` says so).
+ * The chain and strengths must outlive the setup. */
+tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
+                             const tt_strengths *strengths, const tt_system *system,
+                             double snap_velocity_mps, tt_diag *diag);
+
+typedef enum { TT_PHASE_SLACK = 0, TT_PHASE_TAUT = 1, TT_PHASE_YIELD = 2 } tt_phase_kind;
+
+typedef enum {
+  TT_EVENT_TAUT = 0,    /* slack ends: the chain becomes taut again */
+  TT_EVENT_BREAK = 1,   /* a primary breaks, the chain carries on */
+  TT_EVENT_FAILURE = 2, /* complete failure */
+  TT_EVENT_ARREST = 3,  /* d' = 0 */
+  TT_EVENT_YIELD = 4    /* approximate model: the yield line starts or ends */
+} tt_event_kind;
+
+/* Text of an event kind, as written in event files ("taut", "break",
+ * "failure", "arrest", "yield"). */
+const char *tt_event_kind_str(tt_event_kind kind);
+
+/* One phase of a response, with its closed form.  With tau = t - start_s:
+ *   slack: d = d0 + v0 tau + a tau^2 / 2, P = 0
+ *   taut:  d = c + (d0 - c) cos(w tau) + (v0 / w) sin(w tau),
+ *          P = K (d - offset)
+ *   yield: d = c + (d0 - c) cosh(g tau) + (v0 / g) sinh(g tau) when the
+ *          line's stiffness K is negative (g = sqrt(-K / mu)), the taut
+ *          form when positive, and P = P0 + K (d - d0) on the line. */
+typedef struct {
+  tt_phase_kind kind;
+  size_t stage;              /* b: primaries broken during the phase */
+  double start_s, end_s;     /* time interval */
+  double start_elongation_m, start_velocity_mps;
+  double end_elongation_m, end_velocity_mps;
+  double stiffness_Npm;      /* K of the force law in this phase */
+  double force_offset_m;     /* taut and slack: the slack offset b D */
+  double line_force_N;       /* yield: force at start_elongation_m */
+  double centre_m;           /* equilibrium elongation c (taut, yield) */
+  double omega_rps;          /* w or g (taut, yield) */
+  double acceleration_mps2;  /* slack: Feff / mu */
+  double start_force_N, end_force_N;
+  double dissipated_before_J;/* energy dissipated before the phase began */
+  double dissipated_at_end_J;/* released by the event that ends it */
+  tt_event_kind ends_with;
+} tt_phase;
+
+/* State of the two masses at one instant. */
+typedef struct {
+  double time_s;
+  double airborne_position_m, station_position_m;   /* x, X */
+  double airborne_velocity_mps, station_velocity_mps; /* v, V */
+  double elongation_m;                               /* d */
+  double elongation_rate_mps;                        /* d' */
+  double force_N;                                    /* P */
+  size_t stage;                                      /* b */
+} tt_snap_state;
+
+/* Evaluates `phase` of a response prepared by `setup` at time t in
+ * [phase->start_s, phase->end_s] (clamped). */
+void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double time_s,
+                    tt_snap_state *state);
+
+typedef enum { TT_OUTCOME_ARRESTED = 0, TT_OUTCOME_FAILED = 1 } tt_outcome;
+
+/* "arrested" or "failed". */
+const char *tt_outcome_str(tt_outcome outcome);
+
+/* Summary outputs with the meanings of MODEL.md section 4. */
+typedef struct {
+  tt_outcome outcome;
+  size_t broken_primaries;
+  double peak_force_N;
+  double max_elongation_m;
+  double end_time_s;
+  double dissipated_energy_J;
+  double release_velocity_mps; /* 0 when arrested */
+  size_t phases;
+} tt_snap_summary;
+
+/* Iterator over the phases of an exact response. */
+typedef struct {
+  const tt_snap_setup *setup;
+  tt_path path;
+  tt_path_segment segment;
+  int have_segment;      /* segment is loaded and its taut part pending */
+  int done;
+  double time_s, elongation_m, velocity_mps, dissipated_J;
+  double velocity_squared;  /* d'^2, carried exactly from the energy balance */
+} tt_exact_sim;
+
+void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup);
+
+/* Writes the next phase and returns 1, or returns 0 after the phase that
+ * ends with arrest or complete failure. */
+int tt_exact_next(tt_exact_sim *sim, tt_phase *phase);
+
+/* The summary of the exact response: O(n), no allocation.  Returns TT_OK,
+ * or TT_ERR_NONFINITE if a result is not finite (out holds what was
+ * computed). */
+tt_status tt_exact_summary(const tt_snap_setup *setup, tt_snap_summary *out);
+
+/* Critical snap velocity [m/s]: the infimum of the snap velocities at which
+ * the tether fails completely (every larger one fails, every smaller one is
+ * arrested).  From the energy balance along the quasi-static path: the
+ * kinetic energy mu u0^2 / 2 must exceed max_k (W_k - Feff d_k) over the
+ * break points k.  0 when the effective force alone breaks the chain.
+ * `reduced_mass_kg` > 0.  Returns TT_OK or TT_ERR_NONFINITE. */
+tt_status tt_exact_critical_velocity(const tt_chain *chain, const tt_strengths *strengths,
+                                     double reduced_mass_kg, double effective_force_N,
+                                     double *critical_mps);
+
+#endif

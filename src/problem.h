@@ -1,0 +1,99 @@
+/* problem.h: a problem as loaded from its YAML file: plain structs, no YAML.
+ *
+ * A tt_problem owns its strings and arrays; create it with
+ * tt_problem_load() (problem_load.c) and free it with tt_problem_destroy().
+ * Every value keeps the position of the node it came from (tt_mark), so
+ * that semantic errors found after loading still point into the file.
+ * Units are SI. */
+#ifndef TT_PROBLEM_H
+#define TT_PROBLEM_H
+
+#include <stddef.h>
+
+#include "chain.h"
+#include "status.h"
+#include "strength.h"
+
+/* A position in the input file, 1-based; line 0 when not from a file. */
+typedef struct {
+  size_t line;
+  size_t column;
+} tt_mark;
+
+typedef struct {
+  char *name;
+  double modulus_Pa;
+  double strength_Pa;
+  double density_kgpm3;
+  tt_mark mark;
+} tt_material;
+
+/* How an element was specified, kept so results can be written back in the
+ * user's own terms. */
+typedef struct {
+  int present;             /* the element appears in the file */
+  int material_index;      /* index into materials, or -1: given directly */
+  double area_m2;          /* with a material */
+  tt_mark mark;            /* the element's mapping */
+  tt_mark length_mark;
+} tt_element_spec;
+
+typedef struct {
+  double airborne_mass_kg;     /* m > 0 */
+  double station_mass_kg;      /* M > 0, may be +inf: a fixed anchor */
+  double airborne_force_N;     /* F1 >= 0 */
+  double station_force_N;      /* F2 >= 0 */
+  double snap_velocity_mps;    /* u0 > 0, valid when has_snap_velocity */
+  int has_snap_velocity;
+  double station_velocity_mps; /* V0 */
+} tt_system;
+
+typedef struct {
+  char *path;            /* the file it was read from */
+  char *name;            /* [A-Za-z0-9._-]+, names results/<name>/ */
+  char *description;     /* may be NULL */
+  tt_material *materials;
+  size_t material_count;
+  tt_system system;
+  tt_chain chain;        /* the derived chain, ready for every model */
+  tt_element_spec primary_spec, secondary_spec, connector_spec;
+  tt_scatter scatter;    /* tether.scatter */
+  tt_mark scatter_mark;
+  tt_mark system_mark, tether_mark, cells_mark;
+} tt_problem;
+
+/* Frees a problem; NULL is a no-op. */
+void tt_problem_destroy(tt_problem *problem);
+
+/* Reads and validates a problem file, all or nothing.  On success returns
+ * TT_OK and a new problem in *out (owned by the caller).  On failure *out
+ * is NULL and `diag` holds the first error with the file, line and column:
+ * TT_ERR_IO (unreadable), TT_ERR_SYNTAX (malformed YAML), TT_ERR_SCHEMA
+ * (unknown, duplicate or missing keys, wrong node kinds, unknown
+ * material), TT_ERR_RANGE (non-numeric, non-finite or out-of-range
+ * numbers), TT_ERR_TAILORING (the design is not a tailored tether),
+ * TT_ERR_NOMEM. */
+tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag);
+
+/* The material of an element, or NULL when it was given directly. */
+const tt_material *tt_problem_element_material(const tt_problem *problem,
+                                               const tt_element_spec *spec);
+
+/* Draws the problem's strength realisation: *out is NULL (identical cells)
+ * when the problem has no tether.scatter, else a new realisation owned by
+ * the caller.  Errors (TT_ERR_TAILORING when a drawn primary is too strong
+ * for its slack, TT_ERR_NOMEM) point at the scatter section in `diag`. */
+tt_status tt_problem_strengths(const tt_problem *problem, tt_strengths **out,
+                               tt_diag *diag);
+
+/* Reduced mass mu = m M / (m + M) [kg] (= m for a fixed anchor). */
+double tt_system_reduced_mass(const tt_system *system);
+
+/* Effective force Feff = (M F1 + m F2) / (m + M) [N] (= F1 for a fixed
+ * anchor). */
+double tt_system_effective_force(const tt_system *system);
+
+/* Share of the airborne mass m / (m + M) (0 for a fixed anchor). */
+double tt_system_airborne_fraction(const tt_system *system);
+
+#endif

@@ -1,0 +1,103 @@
+/* strength.c: Weibull strength realisations in break order. */
+#include "strength.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "rng.h"
+
+double tt_weibull_unit_mean(double u, double weibull_modulus) {
+  const double shape_inv = 1.0 / weibull_modulus;
+  return pow(-log(u), shape_inv) / tgamma(1.0 + shape_inv);
+}
+
+void tt_strengths_destroy(tt_strengths *strengths) {
+  if (strengths == NULL) return;
+  free(strengths->primary_N);
+  free(strengths->secondary_N);
+  free(strengths->secondary_min_N);
+  free(strengths->cell);
+  free(strengths);
+}
+
+typedef struct {
+  double primary_N;
+  double secondary_N;
+  size_t cell;
+} cell_draw;
+
+static int compare_draws(const void *a, const void *b) {
+  const cell_draw *x = a, *y = b;
+  if (x->primary_N < y->primary_N) return -1;
+  if (x->primary_N > y->primary_N) return 1;
+  return (x->cell > y->cell) - (x->cell < y->cell);
+}
+
+tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
+                              tt_strengths **out, tt_diag *diag) {
+  *out = NULL;
+  if (!scatter->enabled || !isfinite(scatter->weibull_modulus) ||
+      !(scatter->weibull_modulus > 0)) {
+    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
+                       "weibull_modulus must be a finite number > 0");
+  }
+  const size_t n = chain->cells;
+  tt_strengths *s = calloc(1, sizeof *s);
+  cell_draw *draws = malloc(n * sizeof *draws);
+  if (s != NULL) {
+    s->cells = n;
+    s->primary_N = malloc(n * sizeof *s->primary_N);
+    s->secondary_N = malloc(n * sizeof *s->secondary_N);
+    s->secondary_min_N = malloc(n * sizeof *s->secondary_min_N);
+    s->cell = malloc(n * sizeof *s->cell);
+  }
+  if (s == NULL || draws == NULL || s->primary_N == NULL ||
+      s->secondary_N == NULL || s->secondary_min_N == NULL || s->cell == NULL) {
+    free(draws);
+    tt_strengths_destroy(s);
+    return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0,
+                       "out of memory drawing %zu cell strengths", n);
+  }
+
+  tt_rng rng;
+  tt_rng_seed(&rng, scatter->seed);
+  for (size_t i = 0; i < n; ++i) {
+    const double up = tt_rng_uniform_open(&rng);
+    const double us = tt_rng_uniform_open(&rng);
+    draws[i].primary_N = chain->primary.breaking_load_N *
+                         tt_weibull_unit_mean(up, scatter->weibull_modulus);
+    draws[i].secondary_N = chain->secondary.breaking_load_N *
+                           tt_weibull_unit_mean(us, scatter->weibull_modulus);
+    draws[i].cell = i;
+  }
+  qsort(draws, n, sizeof *draws, compare_draws);
+
+  double running_min = INFINITY;
+  for (size_t k = 0; k < n; ++k) {
+    s->primary_N[k] = draws[k].primary_N;
+    s->secondary_N[k] = draws[k].secondary_N;
+    s->cell[k] = draws[k].cell;
+    if (draws[k].secondary_N < running_min) running_min = draws[k].secondary_N;
+    s->secondary_min_N[k] = running_min;
+  }
+  free(draws);
+
+  const double strongest = s->primary_N[n - 1];
+  const double margin = tt_chain_tailoring_margin(chain, strongest);
+  if (!(margin > 0) || !isfinite(strongest)) {
+    const size_t cell = s->cell[n - 1];
+    tt_strengths_destroy(s);
+    return tt_diag_set(
+        diag, TT_ERR_TAILORING, NULL, 0, 0,
+        "with strength scatter the strongest primary (cell %zu, breaking "
+        "load %.6g N) stretches %.6g m before it breaks, more than the "
+        "slack D = %.6g m: its secondary would take load first (short by "
+        "%.6g m); lengthen the secondary, raise weibull_modulus, or change "
+        "the seed",
+        cell, strongest,
+        strongest * chain->primary.length_m / chain->primary.axial_rigidity_N,
+        tt_chain_slack(chain), -margin);
+  }
+  *out = s;
+  return TT_OK;
+}

@@ -1,0 +1,51 @@
+/* strength.h: element strength scatter, one realisation per seed.
+ *
+ * With scatter, each primary and each secondary gets its own breaking load:
+ * the nominal value times an independent Weibull factor of shape m and
+ * mean 1, F = (-ln U)^(1/m) / Gamma(1 + 1/m), U uniform on (0, 1).  Draws
+ * come from tt_rng seeded with the problem's seed, cell by cell (cell 0's
+ * primary, cell 0's secondary, cell 1's primary, ...), so a realisation is
+ * reproducible on every platform.
+ *
+ * The realisation is stored in break order: primaries sorted ascending (a
+ * tie goes to the lower cell index), each with the secondary of its cell,
+ * and the running minimum of the secondaries that are loaded once the
+ * first b primaries have broken.  Connectors do not scatter. */
+#ifndef TT_STRENGTH_H
+#define TT_STRENGTH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "chain.h"
+#include "status.h"
+
+typedef struct {
+  int enabled;             /* 0: identical cells, the rest is ignored */
+  double weibull_modulus;  /* Weibull shape m, finite, > 0 */
+  uint64_t seed;
+} tt_scatter;
+
+struct tt_strengths {
+  size_t cells;
+  double *primary_N;        /* [k]: k-th weakest primary, k = 0..n-1 */
+  double *secondary_N;      /* [k]: secondary of the cell of primary_N[k] */
+  double *secondary_min_N;  /* [b-1]: min of secondary_N[0..b-1], b >= 1 */
+  size_t *cell;             /* [k]: cell index of the k-th break */
+};
+
+/* Draws a realisation for `chain` and `scatter` (which must be enabled)
+ * into a new tt_strengths, owned by the caller.  Returns TT_OK,
+ * TT_ERR_RANGE (bad modulus), TT_ERR_NOMEM, or TT_ERR_TAILORING when the
+ * strongest drawn primary would load its own secondary before breaking
+ * (D <= P_p,max / k_p); on error *out is NULL and `diag` says why. */
+tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
+                              tt_strengths **out, tt_diag *diag);
+
+/* Frees a realisation; NULL is a no-op. */
+void tt_strengths_destroy(tt_strengths *strengths);
+
+/* The Weibull factor of shape m and mean 1 for a uniform draw u in (0,1). */
+double tt_weibull_unit_mean(double u, double weibull_modulus);
+
+#endif

@@ -1,0 +1,114 @@
+/* yaml_out.c: block-mapping writer over yaml_emitter_t. */
+#include "yaml_out.h"
+
+#include <inttypes.h>
+#include <string.h>
+
+#include "numfmt.h"
+
+static void emit(tt_yaml_out *out, yaml_event_t *event) {
+  if (out->failed) {
+    yaml_event_delete(event);
+    return;
+  }
+  if (!yaml_emitter_emit(&out->emitter, event)) out->failed = 1;
+}
+
+static void scalar(tt_yaml_out *out, const char *text, int plain) {
+  yaml_event_t event;
+  if (out->failed) return;
+  if (!yaml_scalar_event_initialize(&event, NULL, NULL, (yaml_char_t *)(uintptr_t)text,
+                                    (int)strlen(text), 1, 1,
+                                    plain ? YAML_PLAIN_SCALAR_STYLE : YAML_ANY_SCALAR_STYLE)) {
+    out->failed = 1;
+    return;
+  }
+  emit(out, &event);
+}
+
+tt_status tt_yaml_out_start(tt_yaml_out *out, FILE *stream) {
+  out->failed = 0;
+  out->started = 0;
+  if (!yaml_emitter_initialize(&out->emitter)) return TT_ERR_NOMEM;
+  out->started = 1;
+  yaml_emitter_set_output_file(&out->emitter, stream);
+  yaml_emitter_set_unicode(&out->emitter, 1);
+  yaml_emitter_set_width(&out->emitter, -1);
+  yaml_event_t event;
+  yaml_stream_start_event_initialize(&event, YAML_UTF8_ENCODING);
+  emit(out, &event);
+  yaml_document_start_event_initialize(&event, NULL, NULL, NULL, 1);
+  emit(out, &event);
+  yaml_mapping_start_event_initialize(&event, NULL, NULL, 1, YAML_BLOCK_MAPPING_STYLE);
+  emit(out, &event);
+  return TT_OK;
+}
+
+void tt_yaml_out_double(tt_yaml_out *out, const char *key, double value) {
+  char text[TT_NUMFMT_SIZE];
+  scalar(out, key, 1);
+  scalar(out, tt_numfmt_double(text, value), 1);
+}
+
+void tt_yaml_out_uint(tt_yaml_out *out, const char *key, uint64_t value) {
+  char text[32];
+  snprintf(text, sizeof text, "%" PRIu64, value);
+  scalar(out, key, 1);
+  scalar(out, text, 1);
+}
+
+void tt_yaml_out_string(tt_yaml_out *out, const char *key, const char *value) {
+  scalar(out, key, 1);
+  scalar(out, value, 0);
+}
+
+void tt_yaml_out_bool(tt_yaml_out *out, const char *key, int value) {
+  scalar(out, key, 1);
+  scalar(out, value ? "true" : "false", 1);
+}
+
+void tt_yaml_out_begin_map(tt_yaml_out *out, const char *key) {
+  yaml_event_t event;
+  scalar(out, key, 1);
+  yaml_mapping_start_event_initialize(&event, NULL, NULL, 1, YAML_BLOCK_MAPPING_STYLE);
+  emit(out, &event);
+}
+
+void tt_yaml_out_end_map(tt_yaml_out *out) {
+  yaml_event_t event;
+  yaml_mapping_end_event_initialize(&event);
+  emit(out, &event);
+}
+
+void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key) {
+  yaml_event_t event;
+  scalar(out, key, 1);
+  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1, YAML_FLOW_SEQUENCE_STYLE);
+  emit(out, &event);
+}
+
+void tt_yaml_out_list_double(tt_yaml_out *out, double value) {
+  char text[TT_NUMFMT_SIZE];
+  scalar(out, tt_numfmt_double(text, value), 1);
+}
+
+void tt_yaml_out_end_list(tt_yaml_out *out) {
+  yaml_event_t event;
+  yaml_sequence_end_event_initialize(&event);
+  emit(out, &event);
+}
+
+tt_status tt_yaml_out_finish(tt_yaml_out *out) {
+  if (!out->started) return TT_ERR_IO;
+  yaml_event_t event;
+  yaml_mapping_end_event_initialize(&event);
+  emit(out, &event);
+  yaml_document_end_event_initialize(&event, 1);
+  emit(out, &event);
+  yaml_stream_end_event_initialize(&event);
+  emit(out, &event);
+  if (!out->failed && !yaml_emitter_flush(&out->emitter)) out->failed = 1;
+  yaml_emitter_delete(&out->emitter);
+  out->started = 0;
+  return out->failed ? TT_ERR_IO : TT_OK;
+}

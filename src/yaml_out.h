@@ -1,0 +1,46 @@
+/* yaml_out.h: YAML output through libyaml's emitter.
+ *
+ * A thin writer for the block mappings the tool prints and saves: one
+ * "key: value" a line, nested mappings for grouped results, numbers in
+ * shortest round-trip form (numfmt.h).  Errors are sticky: after the first
+ * failure every call does nothing and tt_yaml_out_finish() reports it. */
+#ifndef TT_YAML_OUT_H
+#define TT_YAML_OUT_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <yaml.h>
+
+#include "status.h"
+
+typedef struct {
+  yaml_emitter_t emitter;
+  int failed;
+  int started;
+} tt_yaml_out;
+
+/* Starts a document whose root is a block mapping, written to `stream`
+ * (not closed by the writer).  Returns TT_OK or TT_ERR_NOMEM. */
+tt_status tt_yaml_out_start(tt_yaml_out *out, FILE *stream);
+
+void tt_yaml_out_double(tt_yaml_out *out, const char *key, double value);
+void tt_yaml_out_uint(tt_yaml_out *out, const char *key, uint64_t value);
+void tt_yaml_out_string(tt_yaml_out *out, const char *key, const char *value);
+void tt_yaml_out_bool(tt_yaml_out *out, const char *key, int value);
+
+/* Opens a nested block mapping under `key`; close it with
+ * tt_yaml_out_end_map(). */
+void tt_yaml_out_begin_map(tt_yaml_out *out, const char *key);
+void tt_yaml_out_end_map(tt_yaml_out *out);
+
+/* Opens a flow sequence of numbers under `key`. */
+void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key);
+void tt_yaml_out_list_double(tt_yaml_out *out, double value);
+void tt_yaml_out_end_list(tt_yaml_out *out);
+
+/* Closes the root mapping and the document, flushes, and releases the
+ * emitter.  Returns TT_OK, or TT_ERR_IO if anything failed. */
+tt_status tt_yaml_out_finish(tt_yaml_out *out);
+
+#endif

@@ -1,0 +1,1 @@
+# Tests: one program per module, plus CLI checks of every error path.
