@@ -1,1 +1,18 @@
-# Tests: one program per module, plus CLI checks of every error path.
+# Tests: one program per module (tests/test_<module>.c), the CLI's error
+# paths (tests/cli_errors.sh), and regression checks of the bundled
+# problems.  GSL is a test-only dependency: it supplies the independent
+# numerical checks (quadrature, root finding, ODE integration).
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+
+function(tether_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE tethercore PkgConfig::GSL tether_warnings tether_sanitizers)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+tether_test(test_chain)
+tether_test(test_loader)
+
+add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# cli_errors.sh TETHER: the command line's contract on bad input and usage.
+# Every bad problem file: exit code 2, "file:line:column: error:" on
+# stderr, nothing on stdout, no output file left behind.  Usage errors:
+# exit 2.  Unwritable outputs: exit 1 and no partial file.  Run from tests/.
+set -u
+tether=$1
+passed=0
+failed=0
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+
+pass() { passed=$((passed + 1)); echo "ok   $*"; }
+fail() { failed=$((failed + 1)); echo "FAIL $*"; }
+
+# expect CODE PATTERN -- command...: exit code and a stderr pattern (grep -E)
+expect() {
+  local code=$1 pattern=$2
+  shift 3
+  local out err status
+  out=$("$@" 2>"$scratch/stderr")
+  status=$?
+  err=$(cat "$scratch/stderr")
+  if [ "$status" -ne "$code" ]; then
+    fail "$* -> exit $status, expected $code (stderr: $err)"
+  elif [ -n "$pattern" ] && ! grep -Eq -- "$pattern" <<<"$err"; then
+    fail "$* -> stderr '$err' does not match '$pattern'"
+  elif [ "$code" -eq 2 ] && [ -n "$out" ]; then
+    fail "$* -> printed on stdout although the input was bad: $out"
+  else
+    pass "$* -> exit $status"
+  fi
+}
+
+no_file() {
+  if ls "$scratch"/out* >/dev/null 2>&1; then
+    fail "$1: left an output file: $(ls "$scratch"/out*)"
+    rm -f "$scratch"/out*
+  else
+    pass "$1: no output file"
+  fi
+}
+
+for file in data/bad/*.yaml; do
+  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" check "$file"
+  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" capacity "$file" --curve "$scratch/out.csv"
+  no_file "capacity $file"
+  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" simulate "$file" --velocity 10 \
+    --history "$scratch/out-h.csv" --events "$scratch/out-e.csv"
+  no_file "simulate $file"
+  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" critical "$file"
+done
+
+good=data/good/material.yaml
+expect 2 "cannot open the problem file" -- "$tether" check data/bad/no_such_file.yaml
+expect 2 "unknown command 'frobnicate'" -- "$tether" frobnicate "$good"
+expect 2 "" -- "$tether"
+expect 2 "unknown option '--frob'" -- "$tether" capacity "$good" --frob
+expect 2 "no problem file given" -- "$tether" capacity
+expect 2 "more than one problem file" -- "$tether" check "$good" "$good"
+expect 2 "option --curve needs a value" -- "$tether" capacity "$good" --curve
+expect 2 "--velocity '-3': must be a finite number > 0" -- "$tether" simulate "$good" --velocity -3
+expect 2 "--velocity '0': must be a finite number > 0" -- "$tether" simulate "$good" --velocity 0
+expect 2 "--velocity 'nan'" -- "$tether" simulate "$good" --velocity nan
+expect 2 "--velocity 'inf'" -- "$tether" simulate "$good" --velocity inf
+expect 2 "--velocity '1e999'" -- "$tether" simulate "$good" --velocity 1e999
+expect 2 "--samples '1'" -- "$tether" simulate "$good" --samples 1
+expect 2 "unknown model 'quantum'" -- "$tether" simulate "$good" --model quantum
+expect 2 "^data/good/direct.yaml:4:3: error: 'system.snap_velocity' is not given" -- \
+  "$tether" simulate data/good/direct.yaml --history "$scratch/out.csv"
+no_file "simulate without snap_velocity"
+expect 2 "--repeat '0'" -- "$tether" bench "$good" --repeat 0
+expect 2 "--cells 'x'" -- "$tether" bench "$good" --cells x
+expect 2 "name the same file" -- "$tether" simulate "$good" --history "$scratch/out.csv" --events "$scratch/out.csv"
+
+# Unwritable outputs fail the run (exit 1) and leave nothing behind.
+expect 1 "cannot write this file" -- "$tether" capacity "$good" --curve "$scratch/missing/out.csv"
+expect 1 "cannot write this file" -- "$tether" simulate "$good" --history "$scratch/out.csv" \
+  --events "$scratch/missing/out.csv"
+no_file "simulate with one unwritable output"
+
+# Help and version succeed.
+for command in check capacity simulate critical bench; do
+  expect 0 "" -- "$tether" "$command" --help
+done
+expect 0 "" -- "$tether" --help
+expect 0 "" -- "$tether" --version
+
+# A good run writes its file whole.
+expect 0 "" -- "$tether" capacity "$good" --curve "$scratch/curve.csv"
+if [ "$(head -n 1 "$scratch/curve.csv")" = "elongation_m,force_N,stage" ]; then
+  pass "curve header"
+else
+  fail "curve header: $(head -n 1 "$scratch/curve.csv")"
+fi
+if ls "$scratch"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,6 @@
+name: bad
+system:
+  airborne_mass: 60
+  station_mass: 100
+  airborne_mass: 61
+tether: {}

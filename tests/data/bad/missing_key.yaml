@@ -1,0 +1,4 @@
+name: bad
+system:
+  station_mass: 100
+tether: {}

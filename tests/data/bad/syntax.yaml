@@ -1,0 +1,3 @@
+name: bad
+system: {airborne_mass: 60, station_mass: 100
+tether: {}

@@ -1,0 +1,2 @@
+name: bad
+systems: {airborne_mass: 60, station_mass: 100}

@@ -1,0 +1,3 @@
+name: bad
+system: 5
+tether: {}

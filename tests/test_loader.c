@@ -1,0 +1,144 @@
+/* test_loader.c: the problem-file loader, on good files of every form and
+ * on one bad file per error class, each with its expected status,
+ * file:line:column and message. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "problem.h"
+
+static void test_good_material(void) {
+  tt_problem *p = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_problem_load("data/good/material.yaml", &p, &diag);
+  if (!check_true(status == TT_OK, "material.yaml loads (%s)", diag.message)) return;
+  check_true(strcmp(p->name, "good-material") == 0, "name");
+  check_true(p->description && strcmp(p->description, "all three element kinds from materials") == 0,
+             "description");
+  check_true(p->material_count == 2 && strcmp(p->materials[1].name, "aramid") == 0, "materials");
+  check_close("aramid strength", p->materials[1].strength_Pa, 2.385e9, 0, 0);
+  check_close("airborne_mass", p->system.airborne_mass_kg, 60.5, 0, 0);
+  check_close("station_mass", p->system.station_mass_kg, 20000, 0, 0);
+  check_close("airborne_force", p->system.airborne_force_N, 1200, 0, 0);
+  check_close("station_force", p->system.station_force_N, 300, 0, 0);
+  check_close("station_velocity", p->system.station_velocity_mps, 0.25, 0, 0);
+  check_true(p->system.has_snap_velocity && p->system.snap_velocity_mps == 12.5, "snap_velocity");
+  check_true(p->chain.cells == 12 && p->chain.has_connector, "cells and connector");
+  check_close("primary EA = E A", p->chain.primary.axial_rigidity_N, 1.1e11 * 4.0e-6, 1e-15, 0);
+  check_close("primary load = su A", p->chain.primary.breaking_load_N, 3.0e9 * 4.0e-6, 1e-15, 0);
+  check_close("primary density = rho A", p->chain.primary.linear_density_kgpm, 975 * 4.0e-6, 1e-15, 0);
+  check_close("secondary EA from aramid", p->chain.secondary.axial_rigidity_N, 7.0e10 * 6.0e-6, 1e-15, 0);
+  check_close("connector length", p->chain.connector.length_m, 0.1, 0, 0);
+  check_true(p->primary_spec.material_index == 0 && p->secondary_spec.material_index == 1,
+             "element specs keep their materials");
+  check_true(!p->scatter.enabled, "no scatter");
+  check_close("reduced mass", tt_system_reduced_mass(&p->system), 60.5 * 20000 / 20060.5, 1e-15, 0);
+  check_close("effective force", tt_system_effective_force(&p->system),
+              (20000 * 1200 + 60.5 * 300) / 20060.5, 1e-15, 0);
+  tt_problem_destroy(p);
+}
+
+static void test_good_direct(void) {
+  tt_problem *p = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_problem_load("data/good/direct.yaml", &p, &diag);
+  if (!check_true(status == TT_OK, "direct.yaml loads (%s)", diag.message)) return;
+  check_true(isinf(p->system.station_mass_kg), "station_mass .inf is a fixed anchor");
+  check_true(!p->system.has_snap_velocity, "no snap_velocity");
+  check_true(p->system.airborne_force_N == 0 && p->system.station_velocity_mps == 0, "defaults 0");
+  check_true(!p->chain.has_connector, "no connector: rigid connectors");
+  check_close("secondary linear_density default", p->chain.secondary.linear_density_kgpm, 0, 0, 0);
+  check_close("primary linear_density", p->chain.primary.linear_density_kgpm, 0.45, 0, 0);
+  check_true(p->primary_spec.material_index == -1, "direct element has no material");
+  check_close("reduced mass of a fixed anchor", tt_system_reduced_mass(&p->system), 1700, 0, 0);
+  tt_problem_destroy(p);
+}
+
+static void test_good_scatter(void) {
+  tt_problem *p = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_problem_load("data/good/scatter.yaml", &p, &diag);
+  if (!check_true(status == TT_OK, "scatter.yaml loads (%s)", diag.message)) return;
+  check_true(p->scatter.enabled && p->scatter.weibull_modulus == 8.5 && p->scatter.seed == 7,
+             "scatter section");
+  check_true(p->chain.has_connector && p->chain.connector.length_m == 0, "zero-length connector");
+  tt_strengths *s = NULL;
+  check_true(tt_problem_strengths(p, &s, &diag) == TT_OK && s != NULL, "strengths drawn");
+  tt_strengths_destroy(s);
+  tt_problem_destroy(p);
+}
+
+typedef struct {
+  const char *file;
+  tt_status status;
+  size_t line, column;
+  const char *message;
+} bad_case;
+
+static const bad_case bad_cases[] = {
+    {"syntax", TT_ERR_SYNTAX, 3, 7, "malformed YAML: did not find expected ',' or '}'"},
+    {"unknown_key", TT_ERR_SCHEMA, 4, 3, "unknown key 'cels' in tether; allowed: cells, primary"},
+    {"unknown_top", TT_ERR_SCHEMA, 2, 1, "unknown key 'systems'; allowed: name, description"},
+    {"duplicate_key", TT_ERR_SCHEMA, 5, 3, "duplicate key 'system.airborne_mass' (first given at line 3)"},
+    {"wrong_kind", TT_ERR_SCHEMA, 2, 9, "'system' must be a mapping, found a scalar"},
+    {"wrong_kind_scalar", TT_ERR_SCHEMA, 3, 18, "'system.airborne_mass' must be a number, found a sequence"},
+    {"missing_key", TT_ERR_SCHEMA, 3, 3, "missing required key 'system.airborne_mass'"},
+    {"not_number", TT_ERR_RANGE, 3, 18, "'system.airborne_mass' must be a number (a finite number > 0 kg), found 'sixty'"},
+    {"quoted_number", TT_ERR_RANGE, 3, 18, "found the quoted string \"60\"; remove the quotes"},
+    {"hex_number", TT_ERR_RANGE, 3, 18, "must be a number (a finite number > 0 kg), found '0x10'"},
+    {"infinite", TT_ERR_RANGE, 3, 18, "'system.airborne_mass' is .inf: must be a finite number > 0 kg"},
+    {"nan", TT_ERR_RANGE, 4, 17, "'system.station_mass' is .nan: must be a finite number > 0 kg, or .inf"},
+    {"station_minus_inf", TT_ERR_RANGE, 2, 43, "'system.station_mass' is -.inf"},
+    {"overflow", TT_ERR_RANGE, 3, 18, "is 1e999, which a double cannot hold"},
+    {"negative", TT_ERR_RANGE, 3, 18, "'system.airborne_mass' is -2.385: must be a finite number > 0 kg"},
+    {"unknown_material", TT_ERR_SCHEMA, 7, 23, "names unknown material 'dyneema'; defined materials: uhmwpe"},
+    {"mixed_forms", TT_ERR_SCHEMA, 8, 47, "'tether.secondary' mixes the two element forms"},
+    {"incomplete_element", TT_ERR_SCHEMA, 5, 12, "'tether.primary' gives area without material"},
+    {"tailoring", TT_ERR_TAILORING, 8, 55, "not a tailored tether: the secondary's slack D = secondary.length - primary.length = 0.05 m must exceed the primary's elongation at break Pp/kp = 0.133636 m"},
+    {"cells_fraction", TT_ERR_RANGE, 4, 10, "'tether.cells' must be a whole number"},
+    {"cells_zero", TT_ERR_RANGE, 4, 10, "'tether.cells' is 0: must be a whole number >= 1"},
+    {"empty", TT_ERR_SCHEMA, 1, 1, "the file is empty"},
+    {"not_mapping", TT_ERR_SCHEMA, 1, 1, "must be a mapping of keys"},
+    {"bad_name", TT_ERR_RANGE, 1, 7, "'name' is '../etc': it names the folder results/<name>/"},
+    {"scatter_modulus", TT_ERR_RANGE, 7, 30, "'tether.scatter.weibull_modulus' is 0: must be > 0"},
+    {"two_documents", TT_ERR_SCHEMA, 8, 1, "holds one YAML document"},
+    {"connector_negative", TT_ERR_RANGE, 7, 68, "'tether.connector.length' is -0.1: must be a finite number >= 0 m"},
+};
+
+static void test_bad_files(void) {
+  for (size_t i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; ++i) {
+    const bad_case *c = &bad_cases[i];
+    char path[256];
+    snprintf(path, sizeof path, "data/bad/%s.yaml", c->file);
+    tt_problem *p = (tt_problem *)1;
+    tt_diag diag;
+    tt_diag_init(&diag);
+    tt_status status = tt_problem_load(path, &p, &diag);
+    check_true(status == c->status && diag.code == c->status && p == NULL,
+               "%s: status %s (expected %s)", c->file, tt_status_str(status),
+               tt_status_str(c->status));
+    check_true(strcmp(diag.file, path) == 0 && diag.line == c->line && diag.column == c->column,
+               "%s: at %s:%zu:%zu (expected %s:%zu:%zu)", c->file, diag.file, diag.line,
+               diag.column, path, c->line, c->column);
+    check_true(strstr(diag.message, c->message) != NULL, "%s: message \"%s\" contains \"%s\"",
+               c->file, diag.message, c->message);
+  }
+  tt_problem *p = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  check_true(tt_problem_load("data/bad/no_such_file.yaml", &p, &diag) == TT_ERR_IO &&
+                 strstr(diag.message, "cannot open") != NULL,
+             "missing file: %s", diag.message);
+}
+
+int main(void) {
+  test_good_material();
+  test_good_direct();
+  test_good_scatter();
+  test_bad_files();
+  return check_report();
+}
