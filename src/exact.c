@@ -99,10 +99,10 @@ void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double ti
   state->elongation_rate_mps = v;
   state->force_N = force;
   state->stage = phase->stage;
-  state->airborne_position_m = xc + (1.0 - share) * r;
   state->station_position_m = xc - share * r;
-  state->airborne_velocity_mps = vc + (1.0 - share) * v;
+  state->airborne_position_m = state->station_position_m + r;
   state->station_velocity_mps = vc - share * v;
+  state->airborne_velocity_mps = state->station_velocity_mps + v;
 }
 
 /* atan2(y, x) for y >= 0: the angle a taut phase sweeps.  In long chains

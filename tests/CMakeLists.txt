@@ -17,3 +17,6 @@ tether_test(test_exact)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_test(NAME cli_consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_consistency.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_consistency PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

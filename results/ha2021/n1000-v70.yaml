@@ -1,0 +1,9 @@
+model: exact
+snap_velocity: 70
+outcome: arrested
+broken_primaries: 377
+peak_force: 2000
+max_elongation: 17.766010155426528
+end_time: 0.4380561413130084
+dissipated_energy: 17042.458597497367
+release_velocity: 0

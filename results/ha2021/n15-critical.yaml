@@ -1,0 +1,4 @@
+model: exact
+critical_velocity: 13.517819859052741
+snap_velocity: 13
+velocity_margin: 1.039832296850211
