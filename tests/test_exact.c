@@ -564,8 +564,44 @@ static void test_edges(void) {
              "NaN snap velocity rejected: %s", diag.message);
 }
 
+/* The swing's top just touching the first threshold: on either side of
+ * the tangent velocity the response stays finite and continuous. */
+static void test_tangent(void) {
+  const case_spec c = {7, 1.72, 1900.25, 1, 0, 0, 1.0, 0, 0};
+  tt_chain chain;
+  tt_system system;
+  build_case(&c, &chain, &system);
+  const double k0 = 1.0 / tt_chain_compliance(&chain, 0), pp = chain.primary.breaking_load_N;
+  const double mu = system.airborne_mass_kg;
+  const double tangent = pp / sqrt(k0 * mu);  /* mu u^2 / 2 = Pp^2 / (2 K0) */
+  const double quarter = 0.5 * 3.14159265358979323846 * sqrt(mu / k0);
+  const double factors[] = {1 - 1e-13, 1.0, 1 + 1e-13};
+  for (int i = 0; i < 3; ++i) {
+    tt_snap_setup setup;
+    tt_snap_summary s;
+    tt_snap_setup_init(&setup, &chain, NULL, &system, tangent * factors[i], NULL);
+    const tt_status status = tt_exact_summary(&setup, &s);
+    check_true(status == TT_OK, "tangent %d: finite", i);
+    if (s.outcome == TT_OUTCOME_ARRESTED && s.broken_primaries == 0) {
+      check_close("tangent: arrest at the quarter period", s.end_time_s, quarter, 1e-9, 0);
+      check_close("tangent: peak force at the threshold", s.peak_force_N, pp, 1e-9, 0);
+    } else {
+      /* the first break happens at the quarter period (to sqrt(1e-13)) */
+      tt_exact_sim sim;
+      tt_phase phase;
+      tt_exact_start(&sim, &setup);
+      tt_exact_next(&sim, &phase);
+      check_true(phase.ends_with == TT_EVENT_BREAK, "tangent %d: the first primary breaks", i);
+      check_close("tangent: first break at the quarter period", phase.end_s, quarter, 1e-6, 0);
+      check_true(phase.end_velocity_mps >= 0 && phase.end_velocity_mps < 1e-5 * tangent,
+                 "tangent %d: reaches the threshold at rest (%.3g m/s)", i, phase.end_velocity_mps);
+    }
+  }
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_tangent();
   test_against_integration();
   test_critical_bisection();
   test_absolute_motion();

@@ -8,10 +8,12 @@
 static const char *bench_help =
     "usage: tether bench FILE [--model exact] [--repeat K] [--cells N] [--velocity V]\n"
     "\n"
-    "Times K summary evaluations of the snap response in-process and prints YAML:\n"
-    "model, cells, velocity [m/s], outcome, evaluations, seconds_per_evaluation.\n"
+    "Times five batches of K summary evaluations of the snap response in-process\n"
+    "and prints YAML: model, cells, velocity [m/s], outcome, evaluations (5 K),\n"
+    "seconds_per_evaluation (the fastest batch's mean) and\n"
+    "seconds_per_evaluation_median (the median batch's mean).\n"
     "\n"
-    "  --repeat K     evaluations to time (default: as many as fit in about 0.5 s)\n"
+    "  --repeat K     evaluations per batch (default: about 0.1 s worth)\n"
     "  --cells N      replace tether.cells by N (strength scatter is redrawn)\n"
     "  --velocity V   snap velocity [m/s]; default 1.05 x the critical velocity,\n"
     "                 a failing snap that walks every stage (the worst case)\n";
@@ -91,25 +93,42 @@ int tt_cmd_bench(int argc, char **argv) {
     tt_exact_summary(&setup, &summary);
     double once = cli_now_s() - start;
     if (repeat == 0) {
-      double target = 0.5 / (once > 1e-9 ? once : 1e-9);
+      double target = 0.1 / (once > 1e-9 ? once : 1e-9);
       repeat = target < 1 ? 1 : target > 1e8 ? 100000000 : (size_t)target;
     }
+    /* Five timed batches of `repeat` evaluations each: the fastest batch is
+     * the figure (least disturbed by the rest of the machine), the median
+     * shows the spread. */
+    enum { BATCHES = 5 };
+    double batch[BATCHES];
     volatile double sink = 0;
-    start = cli_now_s();
-    for (size_t k = 0; k < repeat; ++k) {
-      tt_exact_summary(&setup, &summary);
-      sink += summary.end_time_s;
+    for (int j = 0; j < BATCHES; ++j) {
+      start = cli_now_s();
+      for (size_t k = 0; k < repeat; ++k) {
+        tt_exact_summary(&setup, &summary);
+        sink += summary.end_time_s;
+      }
+      batch[j] = (cli_now_s() - start) / (double)repeat;
     }
-    const double elapsed = cli_now_s() - start;
     (void)sink;
+    for (int j = 1; j < BATCHES; ++j) { /* insertion sort of five numbers */
+      const double x = batch[j];
+      int i = j - 1;
+      while (i >= 0 && batch[i] > x) {
+        batch[i + 1] = batch[i];
+        --i;
+      }
+      batch[i + 1] = x;
+    }
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "model", model);
     tt_yaml_out_uint(&y, "cells", chain->cells);
     tt_yaml_out_double(&y, "velocity", velocity);
     tt_yaml_out_string(&y, "outcome", tt_outcome_str(summary.outcome));
-    tt_yaml_out_uint(&y, "evaluations", repeat);
-    tt_yaml_out_double(&y, "seconds_per_evaluation", elapsed / (double)repeat);
+    tt_yaml_out_uint(&y, "evaluations", (uint64_t)repeat * BATCHES);
+    tt_yaml_out_double(&y, "seconds_per_evaluation", batch[0]);
+    tt_yaml_out_double(&y, "seconds_per_evaluation_median", batch[BATCHES / 2]);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
   }
