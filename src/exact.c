@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "arc.h"
+
 const char *tt_event_kind_str(tt_event_kind kind) {
   switch (kind) {
     case TT_EVENT_TAUT: return "taut";
@@ -51,44 +53,18 @@ void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double ti
   double t = time_s;
   if (t < phase->start_s) t = phase->start_s;
   if (t > phase->end_s) t = phase->end_s;
-  const double tau = t - phase->start_s;
-  const double d0 = phase->start_elongation_m, v0 = phase->start_velocity_mps;
   double d, v, force;
-  if (tau == 0.0) {
-    d = d0;
-    v = v0;
-  } else if (t == phase->end_s) {
+  if (t == phase->end_s) {
     d = phase->end_elongation_m;
     v = phase->end_velocity_mps;
-  } else if (phase->kind == TT_PHASE_SLACK) {
-    const double a = phase->acceleration_mps2;
-    d = d0 + tau * (v0 + 0.5 * a * tau);
-    v = v0 + a * tau;
-  } else if (phase->kind == TT_PHASE_YIELD && phase->stiffness_Npm < 0) {
-    const double g = phase->omega_rps, y0 = d0 - phase->centre_m;
-    const double ch = cosh(g * tau), sh = sinh(g * tau);
-    d = phase->centre_m + y0 * ch + (v0 / g) * sh;
-    v = y0 * g * sh + v0 * ch;
-  } else if (phase->omega_rps == 0.0) {
-    d = d0 + v0 * tau;  /* zero stiffness line: uniform motion */
-    v = v0;
+    force = phase->end_force_N;
   } else {
-    const double w = phase->omega_rps, y0 = d0 - phase->centre_m;
-    const double c = cos(w * tau), s = sin(w * tau);
-    d = phase->centre_m + y0 * c + (v0 / w) * s;
-    v = -y0 * w * s + v0 * c;
+    double x;
+    tt_arc_state(t - phase->start_s, phase->start_velocity_mps, phase->start_acceleration_mps2,
+                 phase->kappa_per_s2, &x, &v);
+    d = phase->start_elongation_m + x;
+    force = phase->kind == TT_PHASE_SLACK ? 0.0 : phase->start_force_N + phase->stiffness_Npm * x;
   }
-  if (phase->kind == TT_PHASE_SLACK) {
-    force = 0.0;
-  } else if (phase->kind == TT_PHASE_YIELD) {
-    force = phase->line_force_N + phase->stiffness_Npm * (d - d0);
-  } else {
-    force = phase->stiffness_Npm * (d - phase->force_offset_m);
-    if (force < 0) force = 0;
-  }
-  if (t == phase->end_s) force = phase->end_force_N;
-  if (tau == 0.0) force = phase->start_force_N;
-
   const double share = setup->airborne_share;
   const double a = setup->centre_acceleration_mps2;
   const double xc = setup->centre_position_m + t * (setup->centre_velocity_mps + 0.5 * a * t);
@@ -105,26 +81,6 @@ void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double ti
   state->airborne_velocity_mps = state->station_velocity_mps + v;
 }
 
-/* atan2(y, x) for y >= 0: the angle a taut phase sweeps.  In long chains
- * every stage sweeps a small angle, where a short odd series is exact to
- * rounding and several times cheaper than the library's atan2: for
- * 0 <= y <= x / 16 the first neglected term, z^15 / 15 with z = y / x, is
- * below 2^-56 z, under half an ulp.  Everything else goes to atan2. */
-static double swept_angle(double y, double x) {
-  if (x > 0 && y <= 0.0625 * x) {
-    const double z = y / x, z2 = z * z;
-    const double p = 1.0 / 13.0;
-    double sum = p;
-    sum = sum * z2 - 1.0 / 11.0;
-    sum = sum * z2 + 1.0 / 9.0;
-    sum = sum * z2 - 1.0 / 7.0;
-    sum = sum * z2 + 1.0 / 5.0;
-    sum = sum * z2 - 1.0 / 3.0;
-    return z + z * z2 * sum;
-  }
-  return atan2(y, x);
-}
-
 void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup) {
   sim->setup = setup;
   tt_path_init(&sim->path, setup->chain, setup->strengths);
@@ -137,125 +93,78 @@ void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup) {
   sim->dissipated_J = 0.0;
 }
 
-static inline void begin_phase(const tt_exact_sim *sim, tt_phase *p, tt_phase_kind kind) {
+/* Follows the linear law P = P0 + K (d - d0) from the current state for at
+ * most `distance`, filling the phase's motion and advancing the state. */
+static inline int follow(tt_exact_sim *sim, tt_phase *p, tt_phase_kind kind, double force0,
+                         double stiffness, double distance) {
+  const tt_snap_setup *setup = sim->setup;
+  const double inv_mu = setup->inverse_reduced_mass;
+  tt_arc_result arc;
   p->kind = kind;
   p->stage = sim->segment.stage.broken;
   p->start_s = sim->time_s;
   p->start_elongation_m = sim->elongation_m;
   p->start_velocity_mps = sim->velocity_mps;
-  p->stiffness_Npm = sim->segment.stage.stiffness_Npm;
-  p->force_offset_m = sim->segment.stage.slack_offset_m;
-  p->line_force_N = 0.0;
-  p->centre_m = 0.0;
-  p->omega_rps = 0.0;
-  p->acceleration_mps2 = 0.0;
+  p->stiffness_Npm = stiffness;
+  p->kappa_per_s2 = stiffness * inv_mu;
+  p->start_acceleration_mps2 = (setup->effective_force_N - force0) * inv_mu;
+  p->start_force_N = force0;
   p->dissipated_before_J = sim->dissipated_J;
   p->dissipated_at_end_J = 0.0;
-}
-
-/* The slack part of a segment: a parabola up to the taut edge.  With
- * Feff >= 0 and d' > 0 the edge is always reached. */
-static inline void slack_phase(tt_exact_sim *sim, tt_phase *p) {
-  const tt_snap_setup *setup = sim->setup;
-  begin_phase(sim, p, TT_PHASE_SLACK);
-  const double a = setup->effective_force_N / setup->reduced_mass_kg;
-  const double gap = sim->segment.taut_elongation_m - sim->elongation_m;
-  const double v0 = sim->velocity_mps;
-  const double v1_squared = sim->velocity_squared + 2.0 * a * gap;
-  const double v1 = sqrt(v1_squared);
-  p->acceleration_mps2 = a;
-  p->end_s = sim->time_s + 2.0 * gap / (v0 + v1);
-  p->end_elongation_m = sim->segment.taut_elongation_m;
-  p->end_velocity_mps = v1;
-  p->start_force_N = 0.0;
-  p->end_force_N = 0.0;
-  p->ends_with = TT_EVENT_TAUT;
+  tt_arc_follow(distance, sim->velocity_mps, sim->velocity_squared, p->start_acceleration_mps2,
+                p->kappa_per_s2, &arc);
+  p->end_s = sim->time_s + arc.duration;
+  p->end_elongation_m = arc.stopped ? sim->elongation_m + arc.distance
+                                    : sim->elongation_m + distance;
+  p->end_velocity_mps = arc.end_speed;
+  p->end_force_N = force0 + stiffness * arc.distance;
   sim->time_s = p->end_s;
-  sim->elongation_m = p->end_elongation_m;
-  sim->velocity_mps = v1;
-  sim->velocity_squared = v1_squared;
-}
-
-/* The taut part of a segment: harmonic until the break or the stop. */
-static inline void taut_phase(tt_exact_sim *sim, tt_phase *p) {
-  const tt_snap_setup *setup = sim->setup;
-  const tt_path_segment *s = &sim->segment;
-  const double mu = setup->reduced_mass_kg;
-  const double k = s->stage.stiffness_Npm;
-  const double c = s->stage.compliance_mpN;
-  const double w_inv = sqrt(c * mu);  /* 1 / w without a division */
-  const double w = w_inv * k * setup->inverse_reduced_mass;
-  const double centre = s->stage.slack_offset_m + setup->effective_force_N * c;
-  const double d0 = sim->elongation_m, v0 = sim->velocity_mps;
-  const double y0 = d0 - centre;
-  begin_phase(sim, p, TT_PHASE_TAUT);
-  p->centre_m = centre;
-  p->omega_rps = w;
-  p->start_force_N = d0 > s->stage.slack_offset_m ? k * (d0 - s->stage.slack_offset_m) : 0.0;
-
-  const double d1 = s->end_elongation_m;
-  const double yb = d1 - centre;
-  /* Energy: v1^2 = v0^2 - w^2 (yb^2 - y0^2), with yb - y0 = d1 - d0. */
-  /* v^2 is carried from phase to phase, so the square root is off the
-   * chain of dependent operations from one stage to the next. */
-  const double v1_squared = sim->velocity_squared - (w * w) * (d1 - d0) * (yb + y0);
-  const int cascade = s->end_force_N > s->stage.threshold_N || d1 == d0;
-  if (cascade || v1_squared >= 0.0) {
-    /* The stage's element breaks (reaching the threshold with zero speed
-     * counts as reaching it). */
-    const double v1 = cascade ? v0 : sqrt(v1_squared);
-    double duration = 0.0;
-    if (!cascade) {
-      /* Clockwise angle in the phase plane (y, y'/w) from (y0, v0/w) to
-       * (yb, v1/w), scaled by w to avoid divisions. */
-      duration = swept_angle(w * (v0 * yb - y0 * v1), w * w * y0 * yb + v0 * v1) * w_inv;
-      if (duration < 0) duration = 0;
-    }
-    p->end_s = sim->time_s + duration;
-    p->end_elongation_m = d1;
-    p->end_velocity_mps = v1;
-    p->end_force_N = s->end_force_N;
-    p->dissipated_at_end_J = s->dissipated_J;
-    p->ends_with = s->is_final ? TT_EVENT_FAILURE : TT_EVENT_BREAK;
-    sim->dissipated_J += s->dissipated_J;
-    sim->time_s = p->end_s;
-    sim->elongation_m = d1;
-    sim->velocity_mps = v1;
-    sim->velocity_squared = cascade ? sim->velocity_squared : v1_squared;
-    sim->have_segment = 0;
-    if (s->is_final) sim->done = 1;
-    return;
-  }
-  /* Arrest: the swing's top lies below the threshold. */
-  const double amplitude = hypot(y0, v0 / w);
-  double peak = centre + amplitude;
-  if (peak < d0) peak = d0;
-  if (peak > d1) peak = d1;
-  p->end_s = sim->time_s + atan2(v0, w * y0) * w_inv;
-  p->end_elongation_m = peak;
-  p->end_velocity_mps = 0.0;
-  p->end_force_N = k * (peak - s->stage.slack_offset_m);
-  p->ends_with = TT_EVENT_ARREST;
-  sim->time_s = p->end_s;
-  sim->elongation_m = peak;
-  sim->velocity_mps = 0.0;
-  sim->velocity_squared = 0.0;
-  sim->done = 1;
+  sim->velocity_mps = arc.end_speed;
+  sim->velocity_squared = arc.end_speed_sq;
+  return arc.stopped;
 }
 
 /* One phase; inlined into the summary loop, where the phase record is a
  * local the compiler can keep in registers. */
-static inline int exact_step(tt_exact_sim *sim, tt_phase *phase) {
+static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
   if (sim->done) return 0;
   if (!sim->have_segment) {
     tt_path_next(&sim->path, &sim->segment);
     sim->have_segment = 1;
   }
-  if (sim->elongation_m < sim->segment.taut_elongation_m) {
-    slack_phase(sim, phase);
-  } else {
-    taut_phase(sim, phase);
+  const tt_path_segment *s = &sim->segment;
+  if (sim->elongation_m < s->taut_elongation_m) {
+    /* Slack: a parabola up to the taut edge, always reached since
+     * Feff >= 0 and d' > 0 here. */
+    follow(sim, p, TT_PHASE_SLACK, 0.0, 0.0, s->taut_elongation_m - sim->elongation_m);
+    p->end_elongation_m = s->taut_elongation_m;
+    p->end_force_N = 0.0;
+    p->ends_with = TT_EVENT_TAUT;
+    sim->elongation_m = s->taut_elongation_m;
+    return 1;
   }
+  const double d0 = sim->elongation_m;
+  const double start_force = s->start_force_N;
+  if (s->end_elongation_m <= d0) {
+    /* Cascade: the start force already meets the threshold. */
+    follow(sim, p, TT_PHASE_TAUT, start_force, s->stage.stiffness_Npm, 0.0);
+  } else if (follow(sim, p, TT_PHASE_TAUT, start_force, s->stage.stiffness_Npm,
+                    s->end_elongation_m - d0)) {
+    /* Arrest: the swing's top lies below the threshold. */
+    p->ends_with = TT_EVENT_ARREST;
+    sim->elongation_m = p->end_elongation_m;
+    sim->done = 1;
+    return 1;
+  }
+  /* The stage's element breaks: reaching the threshold counts. */
+  p->end_elongation_m = s->end_elongation_m;
+  p->end_force_N = s->end_force_N;
+  p->dissipated_at_end_J = s->dissipated_J;
+  p->ends_with = s->is_final ? TT_EVENT_FAILURE : TT_EVENT_BREAK;
+  sim->dissipated_J += s->dissipated_J;
+  sim->elongation_m = s->end_elongation_m;
+  sim->have_segment = 0;
+  if (s->is_final) sim->done = 1;
   return 1;
 }
 

@@ -4,10 +4,11 @@
  * The relative elongation d obeys mu d'' = Feff - P(d), with P the stage
  * law of chain.h.  Every phase has a closed form: taut phases are harmonic
  * about b D + Feff / K_b with angular frequency sqrt(K_b / mu), slack
- * phases are parabolas with acceleration Feff / mu.  Phases end at events:
- * a primary break, complete failure, arrest (d' = 0) and the slack/taut
- * edge.  Event times come from the closed forms (one atan2 per taut
- * phase), never from time stepping, so the whole response costs O(n).
+ * phases are parabolas with acceleration Feff / mu (arc.h).  Phases end at
+ * events: a primary break, complete failure, arrest (d' = 0) and the
+ * slack/taut edge.  Event times come from the closed forms (the chord rule
+ * of arc.h: one atan, or a short series, per taut phase), never from time
+ * stepping, so the whole response costs O(n).
  *
  * Because the tether is massless, the response follows the quasi-static
  * path (tt_path) for as long as d' > 0; the dynamics decide only how fast
@@ -66,25 +67,21 @@ typedef enum {
  * "failure", "arrest", "yield"). */
 const char *tt_event_kind_str(tt_event_kind kind);
 
-/* One phase of a response, with its closed form.  With tau = t - start_s:
- *   slack: d = d0 + v0 tau + a tau^2 / 2, P = 0
- *   taut:  d = c + (d0 - c) cos(w tau) + (v0 / w) sin(w tau),
- *          P = K (d - offset)
- *   yield: d = c + (d0 - c) cosh(g tau) + (v0 / g) sinh(g tau) when the
- *          line's stiffness K is negative (g = sqrt(-K / mu)), the taut
- *          form when positive, and P = P0 + K (d - d0) on the line. */
+/* One phase of a response, with its closed form.  Within a phase the
+ * force is linear in the elongation, P = P0 + K (d - d0) (K = 0 and P = 0
+ * when slack), so with tau = t - start_s the elongation follows the arc of
+ * arc.h: x'' = a0 - kappa x, x = d - d0, a0 = (Feff - P0) / mu and
+ * kappa = K / mu.  Taut phases have K = K_b > 0; the approximate model's
+ * yield phase has the yield line's K, often negative. */
 typedef struct {
   tt_phase_kind kind;
-  size_t stage;              /* b: primaries broken during the phase */
+  size_t stage;              /* exact: b, primaries broken; approximate: 0, 1, 2 for I-III */
   double start_s, end_s;     /* time interval */
   double start_elongation_m, start_velocity_mps;
   double end_elongation_m, end_velocity_mps;
   double stiffness_Npm;      /* K of the force law in this phase */
-  double force_offset_m;     /* taut and slack: the slack offset b D */
-  double line_force_N;       /* yield: force at start_elongation_m */
-  double centre_m;           /* equilibrium elongation c (taut, yield) */
-  double omega_rps;          /* w or g (taut, yield) */
-  double acceleration_mps2;  /* slack: Feff / mu */
+  double kappa_per_s2;       /* K / mu */
+  double start_acceleration_mps2; /* a0 = (Feff - P0) / mu */
   double start_force_N, end_force_N;
   double dissipated_before_J;/* energy dissipated before the phase began */
   double dissipated_at_end_J;/* released by the event that ends it */
@@ -132,7 +129,7 @@ typedef struct {
   int have_segment;      /* segment is loaded and its taut part pending */
   int done;
   double time_s, elongation_m, velocity_mps, dissipated_J;
-  double velocity_squared;  /* d'^2, carried exactly from the energy balance */
+  double velocity_squared;  /* d'^2, carried from the energy balance */
 } tt_exact_sim;
 
 void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup);

@@ -12,6 +12,7 @@ function(tether_test name)
 endfunction()
 
 tether_test(test_chain)
+tether_test(test_arc)
 tether_test(test_loader)
 tether_test(test_exact)
 
