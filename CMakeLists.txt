@@ -57,6 +57,8 @@ add_library(tethercore STATIC
   src/problem.c
   src/problem_load.c
   src/exact.c
+  src/special.c
+  src/approx.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c
@@ -70,6 +72,8 @@ target_link_libraries(tethercore INTERFACE tether_sanitizers)
 add_executable(tether
   src/cli/main.c
   src/cli/cli_common.c
+  src/cli/cli_models.c
+  src/cli/cmd_compare.c
   src/cli/cmd_check.c
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c

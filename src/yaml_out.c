@@ -67,6 +67,11 @@ void tt_yaml_out_bool(tt_yaml_out *out, const char *key, int value) {
   scalar(out, value ? "true" : "false", 1);
 }
 
+void tt_yaml_out_raw(tt_yaml_out *out, const char *key, const char *plain_text) {
+  scalar(out, key, 1);
+  scalar(out, plain_text, 1);
+}
+
 void tt_yaml_out_begin_map(tt_yaml_out *out, const char *key) {
   yaml_event_t event;
   scalar(out, key, 1);

@@ -29,6 +29,9 @@ void tt_yaml_out_uint(tt_yaml_out *out, const char *key, uint64_t value);
 void tt_yaml_out_string(tt_yaml_out *out, const char *key, const char *value);
 void tt_yaml_out_bool(tt_yaml_out *out, const char *key, int value);
 
+/* A plain scalar written as given (for example a signed integer). */
+void tt_yaml_out_raw(tt_yaml_out *out, const char *key, const char *plain_text);
+
 /* Opens a nested block mapping under `key`; close it with
  * tt_yaml_out_end_map(). */
 void tt_yaml_out_begin_map(tt_yaml_out *out, const char *key);

@@ -15,6 +15,7 @@ tether_test(test_chain)
 tether_test(test_arc)
 tether_test(test_loader)
 tether_test(test_exact)
+tether_test(test_approx)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

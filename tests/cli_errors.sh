@@ -48,7 +48,9 @@ for file in data/bad/*.yaml; do
   expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" simulate "$file" --velocity 10 \
     --history "$scratch/out-h.csv" --events "$scratch/out-e.csv"
   no_file "simulate $file"
-  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" critical "$file"
+  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" critical "$file" --model both
+  expect 2 "^${file}:[0-9]+:[0-9]+: error: " -- "$tether" compare "$file" --out "$scratch/out"
+  no_file "compare $file"
 done
 
 good=data/good/material.yaml
@@ -65,7 +67,16 @@ expect 2 "--velocity 'nan'" -- "$tether" simulate "$good" --velocity nan
 expect 2 "--velocity 'inf'" -- "$tether" simulate "$good" --velocity inf
 expect 2 "--velocity '1e999'" -- "$tether" simulate "$good" --velocity 1e999
 expect 2 "--samples '1'" -- "$tether" simulate "$good" --samples 1
-expect 2 "unknown model 'quantum'" -- "$tether" simulate "$good" --model quantum
+expect 2 "unknown model 'quantum'; allowed: exact, approx, both" -- "$tether" simulate "$good" --model quantum
+expect 2 "unknown model 'both'; allowed: exact, approx$" -- "$tether" bench "$good" --model both
+expect 2 "write one model" -- "$tether" simulate "$good" --model both --history "$scratch/out.csv"
+no_file "simulate --model both --history"
+expect 2 "--velocities '1,,2'" -- "$tether" compare "$good" --velocities 1,,2
+expect 2 "--velocities '1,-2'" -- "$tether" compare "$good" --velocities 1,-2
+expect 2 "--velocities '3,'" -- "$tether" compare "$good" --velocities 3,
+expect 2 "--cells '2.5'" -- "$tether" compare "$good" --cells 2.5
+expect 2 "--cells '0'" -- "$tether" compare "$good" --cells 0
+expect 1 "cannot write this file" -- "$tether" compare "$good" --out "$scratch/missing/out"
 expect 2 "^data/good/direct.yaml:4:3: error: 'system.snap_velocity' is not given" -- \
   "$tether" simulate data/good/direct.yaml --history "$scratch/out.csv"
 no_file "simulate without snap_velocity"
@@ -80,7 +91,7 @@ expect 1 "cannot write this file" -- "$tether" simulate "$good" --history "$scra
 no_file "simulate with one unwritable output"
 
 # Help and version succeed.
-for command in check capacity simulate critical bench; do
+for command in check capacity simulate critical compare bench; do
   expect 0 "" -- "$tether" "$command" --help
 done
 expect 0 "" -- "$tether" --help
@@ -92,6 +103,12 @@ if [ "$(head -n 1 "$scratch/curve.csv")" = "elongation_m,force_N,stage" ]; then
   pass "curve header"
 else
   fail "curve header: $(head -n 1 "$scratch/curve.csv")"
+fi
+expect 0 "" -- "$tether" compare "$good" --cells 3,12 --velocities 5,9 --out "$scratch/cmp.csv"
+if [ "$(wc -l <"$scratch/cmp.csv")" -eq 5 ] && grep -q '^| 12 | 9 |' "$scratch/cmp.md"; then
+  pass "compare writes both tables, one row per combination"
+else
+  fail "compare tables: $(wc -l <"$scratch/cmp.csv") CSV lines"
 fi
 if ls "$scratch"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
 

@@ -9,8 +9,11 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "approx.h"
+#include "exact.h"
 #include "problem.h"
 #include "status.h"
+#include "yaml_out.h"
 
 enum { TT_EXIT_OK = 0, TT_EXIT_FAILED = 1, TT_EXIT_INPUT = 2 };
 
@@ -19,6 +22,7 @@ int tt_cmd_capacity(int argc, char **argv);
 int tt_cmd_simulate(int argc, char **argv);
 int tt_cmd_critical(int argc, char **argv);
 int tt_cmd_bench(int argc, char **argv);
+int tt_cmd_compare(int argc, char **argv);
 
 /* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
 int cli_usage_error(const char *command, const char *format, ...)
@@ -57,8 +61,15 @@ int cli_load_problem(const char *path, tt_problem **problem);
  * when it could not be written. */
 int cli_finish_stdout(void);
 
-/* Picks the model from a --model value: "exact" is all this build has. */
-int cli_parse_model(const char *command, const char *value, const char **model);
+/* The models a command can run. */
+typedef enum { CLI_MODEL_EXACT = 1, CLI_MODEL_APPROX = 2, CLI_MODEL_BOTH = 3 } cli_model;
+
+/* Parses a --model value: "exact", "approx", and when `allow_both`
+ * "both".  Returns 0, or -1 after printing a usage error. */
+int cli_parse_model(const char *command, const char *value, int allow_both, cli_model *model);
+
+/* "exact", "approx" or "both". */
+const char *cli_model_name(cli_model model);
 
 #endif
 
@@ -78,6 +89,29 @@ void cli_case_release(cli_case *c);
  * section when the file has none).  Returns TT_EXIT_OK or an exit code. */
 int cli_snap_velocity(const char *command, const cli_case *c, const char *override_text,
                       double *velocity);
+
+/* The approximate model's law for the case: in closed form for identical
+ * cells (as the optimizer uses it), from the exact path with scatter. */
+tt_status cli_case_law(const cli_case *c, tt_approx_law *law);
+
+/* Summary of one model (exact or approx) at `velocity`; TT_OK or
+ * TT_ERR_NONFINITE. */
+tt_status cli_case_summary(const cli_case *c, cli_model model, double velocity,
+                           tt_snap_summary *out);
+
+/* Critical velocity of one model. */
+tt_status cli_case_critical(const cli_case *c, cli_model model, double *critical);
+
+/* Writes the summary keys of MODEL.md section 4 into the current mapping. */
+void cli_write_summary(tt_yaml_out *y, const tt_snap_summary *s);
+
+/* Writes the differences approx - exact: outcome_match, broken_primaries
+ * (signed count) and relative differences of the numeric keys. */
+void cli_write_difference(tt_yaml_out *y, const tt_snap_summary *approx,
+                          const tt_snap_summary *exact);
+
+/* (a - b) / |b|; 0 when both are 0, +-inf when only b is. */
+double cli_relative_difference(double a, double b);
 
 /* Seconds on a monotonic clock. */
 double cli_now_s(void);

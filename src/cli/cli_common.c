@@ -112,13 +112,28 @@ int cli_finish_stdout(void) {
   return TT_EXIT_OK;
 }
 
-int cli_parse_model(const char *command, const char *value, const char **model) {
+int cli_parse_model(const char *command, const char *value, int allow_both, cli_model *model) {
   if (strcmp(value, "exact") == 0) {
-    *model = "exact";
-    return 0;
+    *model = CLI_MODEL_EXACT;
+  } else if (strcmp(value, "approx") == 0) {
+    *model = CLI_MODEL_APPROX;
+  } else if (allow_both && strcmp(value, "both") == 0) {
+    *model = CLI_MODEL_BOTH;
+  } else {
+    cli_usage_error(command, "unknown model '%s'; allowed: exact, approx%s", value,
+                    allow_both ? ", both" : "");
+    return -1;
   }
-  cli_usage_error(command, "unknown model '%s'; this build has: exact", value);
-  return -1;
+  return 0;
+}
+
+const char *cli_model_name(cli_model model) {
+  switch (model) {
+    case CLI_MODEL_EXACT: return "exact";
+    case CLI_MODEL_APPROX: return "approx";
+    case CLI_MODEL_BOTH: return "both";
+  }
+  return "unknown";
 }
 
 int cli_case_load(const char *path, cli_case *c) {

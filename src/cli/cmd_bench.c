@@ -6,20 +6,37 @@
 #include "yaml_out.h"
 
 static const char *bench_help =
-    "usage: tether bench FILE [--model exact] [--repeat K] [--cells N] [--velocity V]\n"
+    "usage: tether bench FILE [--model exact|approx] [--repeat K] [--cells N] [--velocity V]\n"
     "\n"
     "Times five batches of K summary evaluations of the snap response in-process\n"
     "and prints YAML: model, cells, velocity [m/s], outcome, evaluations (5 K),\n"
     "seconds_per_evaluation (the fastest batch's mean) and\n"
     "seconds_per_evaluation_median (the median batch's mean).\n"
     "\n"
+    "  --model M      exact (default), or approx: one evaluation is then the\n"
+    "                 closed-form law plus the three-stage response, as the\n"
+    "                 optimizer's objective does it\n"
     "  --repeat K     evaluations per batch (default: about 0.1 s worth)\n"
     "  --cells N      replace tether.cells by N (strength scatter is redrawn)\n"
     "  --velocity V   snap velocity [m/s]; default 1.05 x the critical velocity,\n"
     "                 a failing snap that walks every stage (the worst case)\n";
 
+/* One timed evaluation: the exact summary, or the approximate law and
+ * summary together (the law is the part that would be O(n) if done by a
+ * path walk; with identical cells it is closed-form). */
+static void evaluate(int approx, const cli_case *c, const tt_snap_setup *setup, tt_approx_law *law,
+                     tt_snap_summary *summary) {
+  if (approx) {
+    cli_case_law(c, law);
+    tt_approx_summary(setup, law, summary);
+  } else {
+    tt_exact_summary(setup, summary);
+  }
+}
+
 int tt_cmd_bench(int argc, char **argv) {
-  const char *file = NULL, *velocity_text = NULL, *model = "exact";
+  const char *file = NULL, *velocity_text = NULL;
+  cli_model model = CLI_MODEL_EXACT;
   size_t repeat = 0, cells = 0;
   for (int i = 1; i < argc;) {
     const char *value;
@@ -29,7 +46,7 @@ int tt_cmd_bench(int argc, char **argv) {
       return cli_finish_stdout();
     }
     if ((r = cli_option("bench", argc, argv, &i, "--model", &value)) != 0) {
-      if (r < 0 || cli_parse_model("bench", value, &model) != 0) return TT_EXIT_INPUT;
+      if (r < 0 || cli_parse_model("bench", value, 0, &model) != 0) return TT_EXIT_INPUT;
       continue;
     }
     if ((r = cli_option("bench", argc, argv, &i, "--repeat", &value)) != 0) {
@@ -81,16 +98,17 @@ int tt_cmd_bench(int argc, char **argv) {
     code = cli_snap_velocity("bench", &c, velocity_text, &velocity);
   } else {
     double critical = 0;
-    tt_exact_critical_velocity(chain, c.strengths, tt_system_reduced_mass(system),
-                               tt_system_effective_force(system), &critical);
+    cli_case_critical(&c, CLI_MODEL_EXACT, &critical);
     velocity = critical > 0 ? 1.05 * critical : 1.0;
   }
   if (code == TT_EXIT_OK) {
     tt_snap_setup setup;
     tt_snap_summary summary;
+    tt_approx_law law;
     tt_snap_setup_init(&setup, chain, c.strengths, system, velocity, NULL);
+    const int approx = model == CLI_MODEL_APPROX;
     double start = cli_now_s();
-    tt_exact_summary(&setup, &summary);
+    evaluate(approx, &c, &setup, &law, &summary);
     double once = cli_now_s() - start;
     if (repeat == 0) {
       double target = 0.1 / (once > 1e-9 ? once : 1e-9);
@@ -105,7 +123,7 @@ int tt_cmd_bench(int argc, char **argv) {
     for (int j = 0; j < BATCHES; ++j) {
       start = cli_now_s();
       for (size_t k = 0; k < repeat; ++k) {
-        tt_exact_summary(&setup, &summary);
+        evaluate(approx, &c, &setup, &law, &summary);
         sink += summary.end_time_s;
       }
       batch[j] = (cli_now_s() - start) / (double)repeat;
@@ -122,7 +140,7 @@ int tt_cmd_bench(int argc, char **argv) {
     }
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
-    tt_yaml_out_string(&y, "model", model);
+    tt_yaml_out_string(&y, "model", cli_model_name(model));
     tt_yaml_out_uint(&y, "cells", chain->cells);
     tt_yaml_out_double(&y, "velocity", velocity);
     tt_yaml_out_string(&y, "outcome", tt_outcome_str(summary.outcome));

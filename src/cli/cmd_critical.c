@@ -6,17 +6,18 @@
 #include "yaml_out.h"
 
 static const char *critical_help =
-    "usage: tether critical FILE [--model exact]\n"
+    "usage: tether critical FILE [--model exact|approx|both]\n"
     "\n"
     "Critical snap velocity [m/s]: the smallest snap velocity at which the\n"
     "tether fails completely (every faster snap fails, every slower one is\n"
     "arrested), from the energy balance along the quasi-static path.  Prints\n"
     "YAML: model, critical_velocity, and the snap_velocity margin when the\n"
-    "file gives one (critical / snap velocity).\n";
+    "file gives one (critical / snap velocity).  With --model both: approx:,\n"
+    "exact: and difference: (approx - exact, relative) mappings.\n";
 
 int tt_cmd_critical(int argc, char **argv) {
   const char *file = NULL;
-  const char *model = "exact";
+  cli_model model = CLI_MODEL_EXACT;
   for (int i = 1; i < argc;) {
     const char *value;
     int r;
@@ -25,7 +26,7 @@ int tt_cmd_critical(int argc, char **argv) {
       return cli_finish_stdout();
     }
     if ((r = cli_option("critical", argc, argv, &i, "--model", &value)) != 0) {
-      if (r < 0 || cli_parse_model("critical", value, &model) != 0) return TT_EXIT_INPUT;
+      if (r < 0 || cli_parse_model("critical", value, 1, &model) != 0) return TT_EXIT_INPUT;
       continue;
     }
     if (argv[i][0] == '-' && argv[i][1] != '\0') {
@@ -39,19 +40,34 @@ int tt_cmd_critical(int argc, char **argv) {
   int code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
   const tt_system *system = &c.problem->system;
-  double critical = 0;
-  if (tt_exact_critical_velocity(&c.problem->chain, c.strengths, tt_system_reduced_mass(system),
-                                 tt_system_effective_force(system), &critical) != TT_OK) {
+  double approx = 0, exact = 0;
+  tt_status status = TT_OK;
+  if (model != CLI_MODEL_EXACT) status = cli_case_critical(&c, CLI_MODEL_APPROX, &approx);
+  if (status == TT_OK && model != CLI_MODEL_APPROX) status = cli_case_critical(&c, CLI_MODEL_EXACT, &exact);
+  if (status != TT_OK) {
     fprintf(stderr, "%s: error: the critical velocity is not finite for this design\n", file);
     code = TT_EXIT_FAILED;
   } else {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
-    tt_yaml_out_string(&y, "model", model);
-    tt_yaml_out_double(&y, "critical_velocity", critical);
-    if (system->has_snap_velocity) {
-      tt_yaml_out_double(&y, "snap_velocity", system->snap_velocity_mps);
-      tt_yaml_out_double(&y, "velocity_margin", critical / system->snap_velocity_mps);
+    tt_yaml_out_string(&y, "model", cli_model_name(model));
+    if (model == CLI_MODEL_BOTH) {
+      tt_yaml_out_begin_map(&y, "approx");
+      tt_yaml_out_double(&y, "critical_velocity", approx);
+      tt_yaml_out_end_map(&y);
+      tt_yaml_out_begin_map(&y, "exact");
+      tt_yaml_out_double(&y, "critical_velocity", exact);
+      tt_yaml_out_end_map(&y);
+      tt_yaml_out_begin_map(&y, "difference");
+      tt_yaml_out_double(&y, "critical_velocity", cli_relative_difference(approx, exact));
+      tt_yaml_out_end_map(&y);
+    } else {
+      const double critical = model == CLI_MODEL_APPROX ? approx : exact;
+      tt_yaml_out_double(&y, "critical_velocity", critical);
+      if (system->has_snap_velocity) {
+        tt_yaml_out_double(&y, "snap_velocity", system->snap_velocity_mps);
+        tt_yaml_out_double(&y, "velocity_margin", critical / system->snap_velocity_mps);
+      }
     }
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();

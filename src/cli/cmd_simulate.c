@@ -9,7 +9,7 @@
 #include "yaml_out.h"
 
 static const char *simulate_help =
-    "usage: tether simulate FILE [--model exact] [--velocity V] [--history PATH]\n"
+    "usage: tether simulate FILE [--model M] [--velocity V] [--history PATH]\n"
     "                            [--events PATH] [--samples N]\n"
     "\n"
     "Snap response of the two-mass system (MODEL.md section 4): at t = 0 the\n"
@@ -18,7 +18,10 @@ static const char *simulate_help =
     "peak_force [N], max_elongation [m], end_time [s], dissipated_energy [J],\n"
     "release_velocity [m/s] (0 when arrested).\n"
     "\n"
-    "  --model exact     the closed-form event-driven model (default)\n"
+    "  --model M         exact (default): the closed-form event-driven model;\n"
+    "                    approx: the three-stage work-equivalent model; both: both,\n"
+    "                    as approx:, exact: and difference: (approx - exact,\n"
+    "                    relative) mappings\n"
     "  --velocity V      snap velocity [m/s], overrides system.snap_velocity\n"
     "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
     "                    every event instant, a uniform grid, and each stage's curve\n"
@@ -26,8 +29,8 @@ static const char *simulate_help =
     "                    one row per event (taut, break, failure, arrest)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
-static int write_files(const tt_snap_setup *setup, double end_time_s, const char *history,
-                       const char *events, size_t samples) {
+static int write_files(const tt_snap_setup *setup, const tt_approx_law *law, double end_time_s,
+                       const char *history, const char *events, size_t samples) {
   tt_diag diag;
   tt_diag_init(&diag);
   tt_atomic_file hfile = {0}, efile = {0};
@@ -46,9 +49,14 @@ static int write_files(const tt_snap_setup *setup, double end_time_s, const char
   if (history != NULL) tt_history_begin(&writer, hfile.stream, setup, step);
   if (events != NULL) tt_events_begin(efile.stream);
   tt_exact_sim sim;
+  tt_approx_sim approx;
   tt_phase phase;
-  tt_exact_start(&sim, setup);
-  while (tt_exact_next(&sim, &phase)) {
+  if (law != NULL) {
+    tt_approx_start(&approx, setup, law);
+  } else {
+    tt_exact_start(&sim, setup);
+  }
+  while (law != NULL ? tt_approx_next(&approx, &phase) : tt_exact_next(&sim, &phase)) {
     if (history != NULL) tt_history_phase(&writer, &phase);
     if (events != NULL) tt_events_phase(efile.stream, &phase);
   }
@@ -59,20 +67,9 @@ static int write_files(const tt_snap_setup *setup, double end_time_s, const char
   return code;
 }
 
-void cli_print_summary(tt_yaml_out *y, const tt_snap_summary *s);
-void cli_print_summary(tt_yaml_out *y, const tt_snap_summary *s) {
-  tt_yaml_out_string(y, "outcome", tt_outcome_str(s->outcome));
-  tt_yaml_out_uint(y, "broken_primaries", s->broken_primaries);
-  tt_yaml_out_double(y, "peak_force", s->peak_force_N);
-  tt_yaml_out_double(y, "max_elongation", s->max_elongation_m);
-  tt_yaml_out_double(y, "end_time", s->end_time_s);
-  tt_yaml_out_double(y, "dissipated_energy", s->dissipated_energy_J);
-  tt_yaml_out_double(y, "release_velocity", s->release_velocity_mps);
-}
-
 int tt_cmd_simulate(int argc, char **argv) {
   const char *file = NULL, *history = NULL, *events = NULL, *velocity_text = NULL;
-  const char *model = "exact";
+  cli_model model = CLI_MODEL_EXACT;
   size_t samples = 2000;
   for (int i = 1; i < argc;) {
     const char *value;
@@ -82,7 +79,7 @@ int tt_cmd_simulate(int argc, char **argv) {
       return cli_finish_stdout();
     }
     if ((r = cli_option("simulate", argc, argv, &i, "--model", &value)) != 0) {
-      if (r < 0 || cli_parse_model("simulate", value, &model) != 0) return TT_EXIT_INPUT;
+      if (r < 0 || cli_parse_model("simulate", value, 1, &model) != 0) return TT_EXIT_INPUT;
       continue;
     }
     if ((r = cli_option("simulate", argc, argv, &i, "--velocity", &value)) != 0) {
@@ -115,6 +112,10 @@ int tt_cmd_simulate(int argc, char **argv) {
     file = argv[i++];
   }
   if (file == NULL) return cli_usage_error("simulate", "no problem file given");
+  if (model == CLI_MODEL_BOTH && (history != NULL || events != NULL)) {
+    return cli_usage_error("simulate", "--history and --events write one model: choose "
+                                       "--model exact or --model approx");
+  }
   if (history != NULL && events != NULL && strcmp(history, events) == 0) {
     return cli_usage_error("simulate", "--history and --events name the same file");
   }
@@ -123,25 +124,46 @@ int tt_cmd_simulate(int argc, char **argv) {
   if (code != TT_EXIT_OK) return code;
   double velocity = 0;
   code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
-  tt_snap_setup setup;
-  tt_snap_summary summary;
+  tt_snap_summary summary, exact;
   if (code == TT_EXIT_OK) {
-    tt_snap_setup_init(&setup, &c.problem->chain, c.strengths, &c.problem->system, velocity,
-                       NULL);
-    if (tt_exact_summary(&setup, &summary) != TT_OK) {
+    tt_status status = TT_OK;
+    if (model != CLI_MODEL_EXACT) status = cli_case_summary(&c, CLI_MODEL_APPROX, velocity, &summary);
+    if (status == TT_OK && model != CLI_MODEL_APPROX) {
+      status = cli_case_summary(&c, CLI_MODEL_EXACT, velocity, &exact);
+      if (model == CLI_MODEL_EXACT) summary = exact;
+    }
+    if (status != TT_OK) {
       fprintf(stderr, "%s: error: the response is not finite for this design\n", file);
       code = TT_EXIT_FAILED;
     }
   }
   if (code == TT_EXIT_OK && (history != NULL || events != NULL)) {
-    code = write_files(&setup, summary.end_time_s, history, events, samples);
+    tt_snap_setup setup;
+    tt_approx_law law;
+    tt_snap_setup_init(&setup, &c.problem->chain, c.strengths, &c.problem->system, velocity,
+                       NULL);
+    if (model == CLI_MODEL_APPROX) cli_case_law(&c, &law);
+    code = write_files(&setup, model == CLI_MODEL_APPROX ? &law : NULL, summary.end_time_s,
+                       history, events, samples);
   }
   if (code == TT_EXIT_OK) {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
-    tt_yaml_out_string(&y, "model", model);
+    tt_yaml_out_string(&y, "model", cli_model_name(model));
     tt_yaml_out_double(&y, "snap_velocity", velocity);
-    cli_print_summary(&y, &summary);
+    if (model == CLI_MODEL_BOTH) {
+      tt_yaml_out_begin_map(&y, "approx");
+      cli_write_summary(&y, &summary);
+      tt_yaml_out_end_map(&y);
+      tt_yaml_out_begin_map(&y, "exact");
+      cli_write_summary(&y, &exact);
+      tt_yaml_out_end_map(&y);
+      tt_yaml_out_begin_map(&y, "difference");
+      cli_write_difference(&y, &summary, &exact);
+      tt_yaml_out_end_map(&y);
+    } else {
+      cli_write_summary(&y, &summary);
+    }
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
   }

@@ -16,6 +16,7 @@ static const command_entry commands[] = {
     {"capacity", tt_cmd_capacity, "quasi-static energy capacity and the zig-zag curve"},
     {"simulate", tt_cmd_simulate, "snap response at the snap velocity (summary, histories)"},
     {"critical", tt_cmd_critical, "critical snap velocity: the smallest that breaks the tether"},
+    {"compare", tt_cmd_compare, "approximate against exact model over cells and velocities"},
     {"bench", tt_cmd_bench, "time repeated summary evaluations of a model"},
 };
 

@@ -8,7 +8,7 @@ set -euo pipefail
 tether=${1:-build/tether}
 problem=problems/ha2021-n1000.yaml
 printf '%-8s %10s %14s %22s\n' model cells evaluations seconds_per_evaluation
-for model in exact; do
+for model in exact approx; do
   for cells in 10 1000 10000 100000 1000000; do
     "$tether" bench "$problem" --model "$model" --cells "$cells" |
       awk -v model="$model" '$1 == "cells:" { c = $2 } $1 == "evaluations:" { e = $2 }

@@ -1,0 +1,395 @@
+/* approx.c: the three-stage work-equivalent model: its law and its snap
+ * response (derivation in approx.h). */
+#include "approx.h"
+
+#include <math.h>
+
+#include "arc.h"
+#include "path.h"
+#include "special.h"
+
+/* Fixes the yield line's end (d2, F2) from the equal-work condition, once
+ * everything else of the law is set. */
+static tt_status finish_law(tt_approx_law *law) {
+  if (!law->has_yield) {
+    law->yield_end_elongation_m = law->first_break_elongation_m;
+    law->yield_end_force_N = law->first_break_force_N;
+    law->yield_stiffness_Npm = 0.0;
+  } else {
+    const double w = law->energy_to_failure_J, f1 = law->first_break_force_N;
+    const double d1 = law->first_break_elongation_m, c_f = law->final_compliance_mpN;
+    const double o = law->final_offset_m, f3 = law->failure_force_N;
+    const double y = (2.0 * w - f1 * o - f3 * f3 * c_f) / (f1 + (o - d1) / c_f);
+    double d2, f2;
+    if (y >= 0) {
+      d2 = o + y;
+      f2 = y / c_f;
+    } else {
+      d2 = (2.0 * w - f3 * f3 * c_f) / f1;
+      f2 = 0.0;
+    }
+    /* Rounding only: the exact zig-zag's area lies between these bounds. */
+    if (d2 < d1) d2 = d1;
+    if (d2 > law->failure_elongation_m) d2 = law->failure_elongation_m;
+    if (f2 > f3) f2 = f3;
+    law->yield_end_elongation_m = d2;
+    law->yield_end_force_N = f2;
+    law->yield_stiffness_Npm = d2 > d1 ? (f2 - f1) / (d2 - d1) : 0.0;
+  }
+  const double check = law->energy_to_failure_J + law->yield_end_elongation_m +
+                       law->yield_end_force_N + law->yield_stiffness_Npm +
+                       law->failure_elongation_m;
+  return isfinite(check) ? TT_OK : TT_ERR_NONFINITE;
+}
+
+tt_status tt_approx_law_from_path(const tt_chain *chain, const tt_strengths *strengths,
+                                  tt_approx_law *law) {
+  tt_path path;
+  tt_path_segment s;
+  double last_primary_break = 0.0;
+  size_t primary_breaks = 0;
+  tt_path_init(&path, chain, strengths);
+  law->cells = (double)chain->cells;
+  while (tt_path_next(&path, &s)) {
+    if (s.stage.broken == 0) {
+      law->first_compliance_mpN = s.stage.compliance_mpN;
+      law->first_break_force_N = s.end_force_N;
+      law->first_break_elongation_m = s.end_elongation_m;
+    }
+    if (!s.is_final) {
+      primary_breaks += 1;
+      last_primary_break = s.end_elongation_m;
+      continue;
+    }
+    law->has_yield = s.stage.broken > 0;
+    law->final_compliance_mpN = s.stage.compliance_mpN;
+    law->final_offset_m = s.stage.slack_offset_m;
+    law->failure_force_N = s.end_force_N;
+    law->failure_elongation_m = s.end_elongation_m;
+    law->broken_at_failure = (double)s.stage.broken;
+  }
+  law->energy_to_failure_J = path.work_J;
+  law->break_spacing_m = primary_breaks >= 2 ? (last_primary_break - law->first_break_elongation_m) /
+                                                   (double)(primary_breaks - 1)
+                                             : HUGE_VAL;
+  return finish_law(law);
+}
+
+/* Sum of the stage compliances c_b = c0 + b delta for b = 1..x. */
+static double compliance_sum(double c0, double delta, double x) {
+  return x * c0 + delta * 0.5 * x * (x + 1.0);
+}
+
+/* Work of the intermediate stages b = 1 .. x (x = n - 1 may be real), each
+ * ending with a primary break at pp. */
+static double intermediate_work(double c0, double delta, double g, double pp, double x) {
+  if (!(x > 0)) return 0.0;
+  const double h = g / pp;  /* a stage is taut when c_b > h */
+  const double slack_factor = 0.5 * pp * pp, taut_constant = g * pp, taut_factor = 0.5 * g * g;
+  if (delta == 0.0) {
+    return x * (c0 > h ? taut_constant - taut_factor / c0 : slack_factor * c0);
+  }
+  const double b_star = (h - c0) / delta;  /* c_b = h there */
+  if (delta > 0) {
+    /* slack for b <= b_star, taut above */
+    if (b_star >= x) return slack_factor * compliance_sum(c0, delta, x);
+    const double k = b_star > 0 ? floor(b_star) : 0.0;
+    const double slack = slack_factor * compliance_sum(c0, delta, k);
+    const double base = c0 / delta;
+    const double inverse_sum = tt_digamma_difference(base + k + 1.0, x - k) / delta;
+    return slack + (x - k) * taut_constant - taut_factor * inverse_sum;
+  }
+  /* delta < 0: taut for b < b_star, slack from there on */
+  double m = b_star > 1 ? ceil(b_star) - 1.0 : 0.0;
+  if (m > x) m = x;
+  const double a = c0 / -delta;  /* c_b = |delta| (a - b) */
+  const double inverse_sum = tt_digamma_difference(a - m, m) / -delta;
+  const double taut = m * taut_constant - taut_factor * inverse_sum;
+  const double slack = slack_factor * (compliance_sum(c0, delta, x) - compliance_sum(c0, delta, m));
+  return taut + slack;
+}
+
+tt_status tt_approx_law_uniform(const tt_chain *chain, double cells, tt_approx_law *law) {
+  if (!(isfinite(cells) && cells >= 1.0)) return TT_ERR_RANGE;
+  const double n = cells;
+  const double cp = chain->primary.length_m / chain->primary.axial_rigidity_N;
+  const double cs = chain->secondary.length_m / chain->secondary.axial_rigidity_N;
+  const double cc = chain->has_connector
+                        ? (n + 1.0) * chain->connector.length_m / chain->connector.axial_rigidity_N
+                        : 0.0;
+  const double pp = chain->primary.breaking_load_N, ps = chain->secondary.breaking_load_N;
+  const double pc = chain->has_connector ? chain->connector.breaking_load_N : HUGE_VAL;
+  const double slack = chain->secondary.length_m - chain->primary.length_m;
+  const double delta = cs - cp;
+  const double c0 = n * cp + cc;
+  law->cells = n;
+  law->first_compliance_mpN = c0;
+  if (pc <= pp) {
+    /* a connector breaks before any primary: stage I only */
+    law->has_yield = 0;
+    law->first_break_force_N = pc;
+    law->first_break_elongation_m = pc * c0;
+    law->final_compliance_mpN = c0;
+    law->final_offset_m = 0.0;
+    law->failure_force_N = pc;
+    law->failure_elongation_m = pc * c0;
+    law->energy_to_failure_J = 0.5 * pc * pc * c0;
+    law->broken_at_failure = 0.0;
+    law->break_spacing_m = INFINITY;
+    return finish_law(law);
+  }
+  law->has_yield = 1;
+  law->first_break_force_N = pp;
+  law->first_break_elongation_m = pp * c0;
+  const double cap = fmin(ps, pc);
+  const double first_work = 0.5 * pp * pp * c0;
+  if (cap <= pp) {
+    /* the first loaded secondary (or a connector) fails in stage 1 */
+    const double c1 = c0 + delta;
+    const double f1 = fmax(0.0, (pp * c0 - slack) / c1);
+    law->final_compliance_mpN = c1;
+    law->final_offset_m = slack;
+    law->broken_at_failure = 1.0;
+    law->break_spacing_m = INFINITY;
+    if (f1 >= cap) {
+      law->failure_force_N = f1;
+      law->failure_elongation_m = pp * c0;
+      law->energy_to_failure_J = first_work;
+    } else {
+      law->failure_force_N = cap;
+      law->failure_elongation_m = slack + cap * c1;
+      law->energy_to_failure_J = first_work + 0.5 * (cap - f1) * (cap + f1) * c1;
+    }
+    return finish_law(law);
+  }
+  /* every primary breaks, then a secondary or a connector at `cap` */
+  const double g = slack + pp * delta;
+  const double cn = c0 + n * delta;
+  const double fn = fmax(0.0, pp - g / cn);
+  law->final_compliance_mpN = cn;
+  law->final_offset_m = n * slack;
+  law->failure_force_N = cap;
+  law->failure_elongation_m = n * slack + cap * cn;
+  law->broken_at_failure = n;
+  law->break_spacing_m = g;
+  law->energy_to_failure_J = first_work + intermediate_work(c0, delta, g, pp, n - 1.0) +
+                             0.5 * (cap - fn) * (cap + fn) * cn;
+  return finish_law(law);
+}
+
+double tt_approx_force(const tt_approx_law *law, double d) {
+  const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
+  if (d <= d1 || !law->has_yield) return d / law->first_compliance_mpN;
+  if (d <= d2) return law->first_break_force_N + law->yield_stiffness_Npm * (d - d1);
+  const double stretch = d - law->final_offset_m;
+  return stretch > 0 ? stretch / law->final_compliance_mpN : 0.0;
+}
+
+double tt_approx_work(const tt_approx_law *law, double d) {
+  const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
+  if (d <= d1 || !law->has_yield) return 0.5 * d * d / law->first_compliance_mpN;
+  const double f1 = law->first_break_force_N;
+  const double first = 0.5 * f1 * d1;
+  if (d <= d2) return first + 0.5 * (f1 + tt_approx_force(law, d)) * (d - d1);
+  const double yield = 0.5 * (f1 + law->yield_end_force_N) * (d2 - d1);
+  const double c_f = law->final_compliance_mpN, f2 = law->yield_end_force_N;
+  const double f = tt_approx_force(law, d);
+  return first + yield + 0.5 * (f - f2) * (f + f2) * c_f;
+}
+
+/* Elastic energy the tether holds at a point of the law (see approx.h). */
+static double stored_energy(const tt_approx_law *law, double d, double force) {
+  const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
+  double c = law->first_compliance_mpN;
+  if (law->has_yield && d > d1) {
+    const double fraction = d2 > d1 ? fmin(1.0, (d - d1) / (d2 - d1)) : 1.0;
+    c += (law->final_compliance_mpN - law->first_compliance_mpN) * fraction;
+  }
+  return 0.5 * force * force * c;
+}
+
+void tt_approx_start(tt_approx_sim *sim, const tt_snap_setup *setup, const tt_approx_law *law) {
+  sim->setup = setup;
+  sim->law = law;
+  sim->next = 0;
+  sim->time_s = 0.0;
+  sim->elongation_m = 0.0;
+  sim->velocity_mps = setup->snap_velocity_mps;
+  sim->velocity_squared = setup->snap_velocity_mps * setup->snap_velocity_mps;
+  sim->dissipated_J = 0.0;
+}
+
+/* One arc of the linear law P = force0 + stiffness (d - d_now) for at
+ * most `distance`; returns 1 when the motion stops first. */
+static int follow(tt_approx_sim *sim, tt_phase *p, tt_phase_kind kind, size_t stage,
+                  double force0, double stiffness, double distance) {
+  const tt_snap_setup *setup = sim->setup;
+  tt_arc_result arc;
+  p->kind = kind;
+  p->stage = stage;
+  p->start_s = sim->time_s;
+  p->start_elongation_m = sim->elongation_m;
+  p->start_velocity_mps = sim->velocity_mps;
+  p->stiffness_Npm = stiffness;
+  p->kappa_per_s2 = stiffness * setup->inverse_reduced_mass;
+  p->start_acceleration_mps2 = (setup->effective_force_N - force0) * setup->inverse_reduced_mass;
+  p->start_force_N = force0;
+  p->dissipated_before_J = sim->dissipated_J;
+  p->dissipated_at_end_J = 0.0;
+  tt_arc_follow(distance, sim->velocity_mps, sim->velocity_squared, p->start_acceleration_mps2,
+                p->kappa_per_s2, &arc);
+  p->end_s = sim->time_s + arc.duration;
+  p->end_elongation_m = sim->elongation_m + arc.distance;
+  p->end_velocity_mps = arc.end_speed;
+  p->end_force_N = force0 + stiffness * arc.distance;
+  sim->time_s = p->end_s;
+  sim->elongation_m = p->end_elongation_m;
+  sim->velocity_mps = arc.end_speed;
+  sim->velocity_squared = arc.end_speed_sq;
+  return arc.stopped;
+}
+
+/* Ends the response with an arrest at the current point.  Stages I and III
+ * are elastic and release nothing; on the yield line the energy released
+ * so far is the work done less what the unloading line would give back. */
+static void arrest(tt_approx_sim *sim, tt_phase *p) {
+  double released = 0.0;
+  if (p->kind == TT_PHASE_YIELD) {
+    const double d = sim->elongation_m;
+    released = tt_approx_work(sim->law, d) - stored_energy(sim->law, d, p->end_force_N) -
+               sim->dissipated_J;
+  }
+  p->ends_with = TT_EVENT_ARREST;
+  p->dissipated_at_end_J = released > 0 ? released : 0.0;
+  sim->dissipated_J += p->dissipated_at_end_J;
+  sim->next = 3;
+}
+
+int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
+  const tt_approx_law *law = sim->law;
+  const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
+  switch (sim->next) {
+    case 0: /* stage I */
+      if (follow(sim, p, TT_PHASE_TAUT, 0, 0.0, 1.0 / law->first_compliance_mpN, d1)) {
+        arrest(sim, p);
+        return 1;
+      }
+      p->end_elongation_m = d1;
+      p->end_force_N = law->first_break_force_N;
+      sim->elongation_m = d1;
+      if (!law->has_yield) {
+        p->ends_with = TT_EVENT_FAILURE;
+        p->dissipated_at_end_J = law->energy_to_failure_J;
+        sim->dissipated_J += p->dissipated_at_end_J;
+        sim->next = 3;
+      } else {
+        p->ends_with = TT_EVENT_YIELD;
+        sim->next = 1;
+      }
+      return 1;
+    case 1: /* stage II: the yield line (zero length for a vertical drop) */
+      if (follow(sim, p, TT_PHASE_YIELD, 1, law->first_break_force_N, law->yield_stiffness_Npm,
+                 d2 - d1)) {
+        arrest(sim, p);
+        return 1;
+      }
+      p->end_elongation_m = d2;
+      p->end_force_N = law->yield_end_force_N;
+      sim->elongation_m = d2;
+      p->ends_with = TT_EVENT_YIELD;
+      /* what the yield line released: work along it less the change in
+       * stored energy from (d1, F1) to (d2, F2) */
+      p->dissipated_at_end_J = tt_approx_work(law, d2) - stored_energy(law, d2, law->yield_end_force_N) -
+                               sim->dissipated_J;
+      sim->dissipated_J += p->dissipated_at_end_J;
+      sim->next = 2;
+      return 1;
+    case 2: { /* stage III, with its slack part first when F2 = 0 */
+      const double offset = law->final_offset_m;
+      if (sim->elongation_m < offset) {
+        follow(sim, p, TT_PHASE_SLACK, 2, 0.0, 0.0, offset - sim->elongation_m);
+        p->end_elongation_m = offset;
+        p->end_force_N = 0.0;
+        p->ends_with = TT_EVENT_TAUT;
+        sim->elongation_m = offset;
+        return 1;
+      }
+      const double d3 = law->failure_elongation_m;
+      const double force0 = (sim->elongation_m - offset) / law->final_compliance_mpN;
+      if (follow(sim, p, TT_PHASE_TAUT, 2, force0, 1.0 / law->final_compliance_mpN,
+                 d3 > sim->elongation_m ? d3 - sim->elongation_m : 0.0)) {
+        arrest(sim, p);
+        return 1;
+      }
+      p->end_elongation_m = d3;
+      p->end_force_N = law->failure_force_N;
+      sim->elongation_m = d3;
+      p->ends_with = TT_EVENT_FAILURE;
+      p->dissipated_at_end_J = law->energy_to_failure_J - sim->dissipated_J;
+      sim->dissipated_J = law->energy_to_failure_J;
+      sim->next = 3;
+      return 1;
+    }
+    default:
+      return 0;
+  }
+}
+
+tt_status tt_approx_summary(const tt_snap_setup *setup, const tt_approx_law *law,
+                            tt_snap_summary *out) {
+  tt_approx_sim sim;
+  tt_phase p;
+  tt_approx_start(&sim, setup, law);
+  out->peak_force_N = 0.0;
+  out->phases = 0;
+  out->release_velocity_mps = 0.0;
+  out->outcome = TT_OUTCOME_ARRESTED;
+  out->broken_primaries = 0;
+  size_t last_stage = 0;
+  while (tt_approx_next(&sim, &p)) {
+    out->phases += 1;
+    out->peak_force_N = fmax(out->peak_force_N, fmax(p.start_force_N, p.end_force_N));
+    if (p.ends_with == TT_EVENT_FAILURE) {
+      out->outcome = TT_OUTCOME_FAILED;
+      out->release_velocity_mps = p.end_velocity_mps;
+    }
+    last_stage = p.stage;
+  }
+  const double d = sim.elongation_m, d1 = law->first_break_elongation_m;
+  if (out->outcome == TT_OUTCOME_FAILED || last_stage == 2) {
+    out->broken_primaries = (size_t)llround(law->broken_at_failure);
+  } else if (last_stage == 1) {
+    /* arrested on the yield line: breaks so far at the mean spacing */
+    const double estimate = floor((d - d1) / law->break_spacing_m) + 1.0;
+    out->broken_primaries = (size_t)fmin(estimate, floor(law->broken_at_failure));
+  }
+  out->max_elongation_m = d;
+  out->end_time_s = sim.time_s;
+  out->dissipated_energy_J = sim.dissipated_J;
+  if (!isfinite(out->peak_force_N) || !isfinite(out->max_elongation_m) ||
+      !isfinite(out->end_time_s) || !isfinite(out->dissipated_energy_J) ||
+      !isfinite(out->release_velocity_mps)) {
+    return TT_ERR_NONFINITE;
+  }
+  return TT_OK;
+}
+
+tt_status tt_approx_critical_velocity(const tt_approx_law *law, double reduced_mass_kg,
+                                      double effective_force_N, double *critical_mps) {
+  const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
+  const double d3 = law->failure_elongation_m, feff = effective_force_N;
+  double barrier = tt_approx_work(law, d1) - feff * d1;
+  if (law->has_yield) {
+    const double f1 = law->first_break_force_N, f2 = law->yield_end_force_N;
+    if (f1 > feff && f2 < feff && d2 > d1) {
+      /* a falling yield line crosses Feff: the barrier's top lies inside */
+      const double dc = d1 + (feff - f1) / law->yield_stiffness_Npm;
+      barrier = fmax(barrier, tt_approx_work(law, dc) - feff * dc);
+    }
+    barrier = fmax(barrier, tt_approx_work(law, d2) - feff * d2);
+    barrier = fmax(barrier, law->energy_to_failure_J - feff * d3);
+  }
+  if (barrier < 0) barrier = 0;
+  *critical_mps = sqrt(2.0 * barrier / reduced_mass_kg);
+  return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
+}

@@ -1,0 +1,292 @@
+/* cmd_compare.c: `tether compare FILE`: the approximate model against the
+ * exact one over cell counts and snap velocities, as CSV and Markdown. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "cli.h"
+#include "numfmt.h"
+
+static const char *compare_help =
+    "usage: tether compare FILE [--velocities V1,V2,...] [--cells N1,N2,...] [--out PATH]\n"
+    "\n"
+    "Compares the approximate three-stage model with the exact one for every\n"
+    "combination of cell count and snap velocity: outcome, broken_primaries,\n"
+    "peak_force, max_elongation, end_time, dissipated_energy and\n"
+    "critical_velocity by both models, with relative differences\n"
+    "(approx - exact) / |exact|, and the stage (I, II, III) in which the\n"
+    "approximate response ends.\n"
+    "\n"
+    "  --velocities L  snap velocities [m/s]; default: the file's snap_velocity\n"
+    "                  and 0.5, 0.8, 0.95, 1.05, 1.2 x each cell count's exact\n"
+    "                  critical velocity\n"
+    "  --cells L       cell counts; default: the file's (scatter is redrawn)\n"
+    "  --out PATH      write PATH.csv and PATH.md (a .csv or .md suffix is\n"
+    "                  dropped); without it the Markdown table goes to stdout\n";
+
+#define MAX_LIST 64
+
+/* Parses "a,b,c" into values; returns the count, or -1 on a bad item. */
+static int parse_list(const char *text, double *values, int integers) {
+  int count = 0;
+  const char *p = text;
+  while (*p != '\0') {
+    const char *comma = strchr(p, ',');
+    const size_t length = comma ? (size_t)(comma - p) : strlen(p);
+    char item[64];
+    if (length == 0 || length >= sizeof item || count >= MAX_LIST) return -1;
+    memcpy(item, p, length);
+    item[length] = '\0';
+    if (integers) {
+      size_t n;
+      if (cli_parse_size(item, &n) != 0 || n < 1 || n > 10000000) return -1;
+      values[count++] = (double)n;
+    } else {
+      double v;
+      if (cli_parse_double(item, &v) != 0 || !(v > 0)) return -1;
+      values[count++] = v;
+    }
+    p = comma ? comma + 1 : p + length;
+    if (comma && *p == '\0') return -1;
+  }
+  return count;
+}
+
+typedef struct {
+  size_t cells;
+  double velocity, critical_exact, critical_approx;
+  tt_snap_summary exact, approx;
+  int approx_stage;
+} compare_row;
+
+static const char *stage_name(int stage) {
+  return stage == 0 ? "I" : stage == 1 ? "II" : "III";
+}
+
+static void csv_number(FILE *f, double x, int last) {
+  char text[TT_NUMFMT_SIZE];
+  fprintf(f, "%s%s", tt_numfmt_double(text, x), last ? "\n" : ",");
+}
+
+static void write_csv(FILE *f, const compare_row *rows, size_t count) {
+  fprintf(f,
+          "cells,velocity_mps,velocity_ratio,outcome_exact,outcome_approx,outcome_match,"
+          "approx_stage,broken_primaries_exact,broken_primaries_approx,"
+          "peak_force_exact_N,peak_force_approx_N,peak_force_rel_diff,"
+          "max_elongation_exact_m,max_elongation_approx_m,max_elongation_rel_diff,"
+          "end_time_exact_s,end_time_approx_s,end_time_rel_diff,"
+          "dissipated_energy_exact_J,dissipated_energy_approx_J,dissipated_energy_rel_diff,"
+          "critical_velocity_exact_mps,critical_velocity_approx_mps,critical_velocity_rel_diff\n");
+  for (size_t i = 0; i < count; ++i) {
+    const compare_row *r = &rows[i];
+    fprintf(f, "%zu,", r->cells);
+    csv_number(f, r->velocity, 0);
+    csv_number(f, r->velocity / r->critical_exact, 0);
+    fprintf(f, "%s,%s,%s,%s,%zu,%zu,", tt_outcome_str(r->exact.outcome),
+            tt_outcome_str(r->approx.outcome),
+            r->exact.outcome == r->approx.outcome ? "true" : "false", stage_name(r->approx_stage),
+            r->exact.broken_primaries, r->approx.broken_primaries);
+    const double pairs[][2] = {
+        {r->exact.peak_force_N, r->approx.peak_force_N},
+        {r->exact.max_elongation_m, r->approx.max_elongation_m},
+        {r->exact.end_time_s, r->approx.end_time_s},
+        {r->exact.dissipated_energy_J, r->approx.dissipated_energy_J},
+        {r->critical_exact, r->critical_approx},
+    };
+    for (int k = 0; k < 5; ++k) {
+      csv_number(f, pairs[k][0], 0);
+      csv_number(f, pairs[k][1], 0);
+      csv_number(f, cli_relative_difference(pairs[k][1], pairs[k][0]), k == 4);
+    }
+  }
+}
+
+static void write_markdown(FILE *f, const char *name, const compare_row *rows, size_t count) {
+  fprintf(f, "# Approximate against exact model: %s\n\n", name);
+  fprintf(f,
+          "Relative differences are (approx - exact) / |exact|.  `u/u_c` is the snap\n"
+          "velocity over the exact critical velocity; `stage` is where the approximate\n"
+          "response ends (I elastic, II yield line, III last elastic stage).\n\n");
+  fprintf(f,
+          "| cells | velocity [m/s] | u/u_c | outcome exact | outcome approx | stage | broken "
+          "exact / approx | peak force [N] | diff | max elongation [m] | diff | end time [s] | "
+          "diff | dissipated [J] | diff | critical velocity exact / approx [m/s] | diff |\n");
+  fprintf(f, "|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (size_t i = 0; i < count; ++i) {
+    const compare_row *r = &rows[i];
+    fprintf(f,
+            "| %zu | %.6g | %.4f | %s | %s%s | %s | %zu / %zu | %.6g | %+.2e | %.6g | %+.2e | "
+            "%.6g | %+.2e | %.6g | %+.2e | %.6g / %.6g | %+.2e |\n",
+            r->cells, r->velocity, r->velocity / r->critical_exact,
+            tt_outcome_str(r->exact.outcome), tt_outcome_str(r->approx.outcome),
+            r->exact.outcome == r->approx.outcome ? "" : " **(differs)**",
+            stage_name(r->approx_stage), r->exact.broken_primaries, r->approx.broken_primaries,
+            r->exact.peak_force_N,
+            cli_relative_difference(r->approx.peak_force_N, r->exact.peak_force_N),
+            r->exact.max_elongation_m,
+            cli_relative_difference(r->approx.max_elongation_m, r->exact.max_elongation_m),
+            r->exact.end_time_s, cli_relative_difference(r->approx.end_time_s, r->exact.end_time_s),
+            r->exact.dissipated_energy_J,
+            cli_relative_difference(r->approx.dissipated_energy_J, r->exact.dissipated_energy_J),
+            r->critical_exact, r->critical_approx,
+            cli_relative_difference(r->critical_approx, r->critical_exact));
+  }
+}
+
+/* The stage in which the approximate response ends. */
+static int approx_end_stage(const cli_case *c, double velocity) {
+  tt_snap_setup setup;
+  tt_approx_law law;
+  tt_approx_sim sim;
+  tt_phase phase;
+  tt_snap_setup_init(&setup, &c->problem->chain, c->strengths, &c->problem->system, velocity, NULL);
+  cli_case_law(c, &law);
+  tt_approx_start(&sim, &setup, &law);
+  int stage = 0;
+  while (tt_approx_next(&sim, &phase)) stage = (int)phase.stage;
+  return stage;
+}
+
+static int write_outputs(const char *out, const char *name, const compare_row *rows, size_t count) {
+  if (out == NULL) {
+    write_markdown(stdout, name, rows, count);
+    return cli_finish_stdout();
+  }
+  size_t length = strlen(out);
+  char *stem = malloc(length + 5);
+  if (stem == NULL) return TT_EXIT_FAILED;
+  memcpy(stem, out, length + 1);
+  if (length > 4 && strcmp(stem + length - 4, ".csv") == 0) stem[length - 4] = '\0';
+  if (length > 3 && strcmp(stem + length - 3, ".md") == 0) stem[length - 3] = '\0';
+  char *csv = malloc(strlen(stem) + 5), *md = malloc(strlen(stem) + 4);
+  int code = TT_EXIT_OK;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  if (csv == NULL || md == NULL) {
+    code = TT_EXIT_FAILED;
+  } else {
+    sprintf(csv, "%s.csv", stem);
+    sprintf(md, "%s.md", stem);
+    tt_atomic_file fc = {0}, fm = {0};
+    if (tt_atomic_file_open(&fc, csv, &diag) != TT_OK) {
+      code = TT_EXIT_FAILED;
+    } else if (tt_atomic_file_open(&fm, md, &diag) != TT_OK) {
+      tt_atomic_file_abort(&fc);
+      code = TT_EXIT_FAILED;
+    } else {
+      write_csv(fc.stream, rows, count);
+      write_markdown(fm.stream, name, rows, count);
+      if (tt_atomic_file_commit(&fc, &diag) != TT_OK) code = TT_EXIT_FAILED;
+      if (tt_atomic_file_commit(&fm, &diag) != TT_OK) code = TT_EXIT_FAILED;
+    }
+    if (code != TT_EXIT_OK) cli_print_diag(&diag);
+  }
+  free(stem);
+  free(csv);
+  free(md);
+  return code;
+}
+
+int tt_cmd_compare(int argc, char **argv) {
+  const char *file = NULL, *out = NULL;
+  double velocities[MAX_LIST], cells_list[MAX_LIST];
+  int velocity_count = 0, cells_count = 0;
+  for (int i = 1; i < argc;) {
+    const char *value;
+    int r;
+    if (cli_is_help(argv[i])) {
+      fputs(compare_help, stdout);
+      return cli_finish_stdout();
+    }
+    if ((r = cli_option("compare", argc, argv, &i, "--velocities", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      velocity_count = parse_list(value, velocities, 0);
+      if (velocity_count <= 0) {
+        return cli_usage_error("compare", "--velocities '%s': give up to %d numbers > 0 [m/s], "
+                               "separated by commas", value, MAX_LIST);
+      }
+      continue;
+    }
+    if ((r = cli_option("compare", argc, argv, &i, "--cells", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      cells_count = parse_list(value, cells_list, 1);
+      if (cells_count <= 0) {
+        return cli_usage_error("compare", "--cells '%s': give up to %d whole numbers from 1 to "
+                               "1e7, separated by commas", value, MAX_LIST);
+      }
+      continue;
+    }
+    if ((r = cli_option("compare", argc, argv, &i, "--out", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      out = value;
+      continue;
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("compare", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("compare", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("compare", "no problem file given");
+  cli_case c;
+  int code = cli_case_load(file, &c);
+  if (code != TT_EXIT_OK) return code;
+  if (cells_count == 0) {
+    cells_list[0] = (double)c.problem->chain.cells;
+    cells_count = 1;
+  }
+  const size_t capacity = (size_t)cells_count * (MAX_LIST + 6);
+  compare_row *rows = calloc(capacity, sizeof *rows);
+  size_t count = 0;
+  if (rows == NULL) code = TT_EXIT_FAILED;
+  for (int ci = 0; code == TT_EXIT_OK && ci < cells_count; ++ci) {
+    c.problem->chain.cells = (size_t)cells_list[ci];
+    tt_strengths_destroy(c.strengths);
+    c.strengths = NULL;
+    tt_diag diag;
+    tt_diag_init(&diag);
+    if (tt_problem_strengths(c.problem, &c.strengths, &diag) != TT_OK) {
+      cli_print_diag(&diag);
+      code = cli_exit_code(diag.code);
+      break;
+    }
+    double critical_exact = 0, critical_approx = 0;
+    if (cli_case_critical(&c, CLI_MODEL_EXACT, &critical_exact) != TT_OK ||
+        cli_case_critical(&c, CLI_MODEL_APPROX, &critical_approx) != TT_OK) {
+      fprintf(stderr, "%s: error: a critical velocity is not finite for %zu cells\n", file,
+              c.problem->chain.cells);
+      code = TT_EXIT_FAILED;
+      break;
+    }
+    double list[MAX_LIST + 6];
+    int n = 0;
+    if (velocity_count > 0) {
+      for (int k = 0; k < velocity_count; ++k) list[n++] = velocities[k];
+    } else {
+      if (c.problem->system.has_snap_velocity) list[n++] = c.problem->system.snap_velocity_mps;
+      const double factors[] = {0.5, 0.8, 0.95, 1.05, 1.2};
+      for (int k = 0; k < 5; ++k) {
+        if (critical_exact > 0) list[n++] = factors[k] * critical_exact;
+      }
+    }
+    for (int k = 0; k < n && code == TT_EXIT_OK; ++k) {
+      compare_row *r = &rows[count++];
+      r->cells = c.problem->chain.cells;
+      r->velocity = list[k];
+      r->critical_exact = critical_exact;
+      r->critical_approx = critical_approx;
+      if (cli_case_summary(&c, CLI_MODEL_EXACT, list[k], &r->exact) != TT_OK ||
+          cli_case_summary(&c, CLI_MODEL_APPROX, list[k], &r->approx) != TT_OK) {
+        fprintf(stderr, "%s: error: a response is not finite (%zu cells, %.17g m/s)\n", file,
+                r->cells, list[k]);
+        code = TT_EXIT_FAILED;
+      }
+      r->approx_stage = approx_end_stage(&c, list[k]);
+    }
+  }
+  if (code == TT_EXIT_OK) code = write_outputs(out, c.problem->name, rows, count);
+  free(rows);
+  cli_case_release(&c);
+  return code;
+}
