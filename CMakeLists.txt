@@ -59,6 +59,8 @@ add_library(tethercore STATIC
   src/exact.c
   src/special.c
   src/approx.c
+  src/sha256.c
+  src/design.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c

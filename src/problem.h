@@ -11,6 +11,8 @@
 #include <stddef.h>
 
 #include "chain.h"
+#include "design.h"
+#include "sha256.h"
 #include "status.h"
 #include "strength.h"
 
@@ -48,8 +50,21 @@ typedef struct {
   double station_velocity_mps; /* V0 */
 } tt_system;
 
-typedef struct {
+/* What `tether run` does with a file (the `job:` key). */
+typedef enum {
+  TT_JOB_NONE = 0,
+  TT_JOB_OPTIMIZE,
+  TT_JOB_CAPACITY,
+  TT_JOB_SIMULATE,
+  TT_JOB_CRITICAL
+} tt_job;
+
+/* The key of a job ("optimize", ...; "" for none). */
+const char *tt_job_name(tt_job job);
+
+typedef struct tt_problem_s {
   char *path;            /* the file it was read from */
+  char sha256[TT_SHA256_HEX_SIZE]; /* of the file's bytes */
   char *name;            /* [A-Za-z0-9._-]+, names results/<name>/ */
   char *description;     /* may be NULL */
   tt_material *materials;
@@ -60,6 +75,10 @@ typedef struct {
   tt_scatter scatter;    /* tether.scatter */
   tt_mark scatter_mark;
   tt_mark system_mark, tether_mark, cells_mark;
+  tt_design_spec design; /* design.present: the file has a design: section */
+  tt_mark design_mark;
+  tt_job job;
+  tt_mark job_mark;
 } tt_problem;
 
 /* Frees a problem; NULL is a no-op. */

@@ -53,8 +53,10 @@ static const key_spec top_keys[] = {
     {"materials", KIND_MAPPING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
     {"system", KIND_MAPPING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
     {"tether", KIND_MAPPING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"design", KIND_MAPPING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"job", KIND_STRING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
 };
-enum { TOP_NAME, TOP_DESCRIPTION, TOP_MATERIALS, TOP_SYSTEM, TOP_TETHER };
+enum { TOP_NAME, TOP_DESCRIPTION, TOP_MATERIALS, TOP_SYSTEM, TOP_TETHER, TOP_DESIGN, TOP_JOB };
 
 static const key_spec material_keys[] = {
     {"modulus", KIND_NUMBER, 1, LOWER_POSITIVE, 0, INFINITY, 0, 0, "Pa"},
@@ -100,7 +102,48 @@ static const key_spec scatter_keys[] = {
 };
 enum { SC_MODULUS, SC_SEED };
 
-#define MAX_KEYS 8
+static const key_spec design_keys[] = {
+    {"objective", KIND_STRING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"variables", KIND_MAPPING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"constraints", KIND_MAPPING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"optimizer", KIND_MAPPING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
+};
+enum { DES_OBJECTIVE, DES_VARIABLES, DES_CONSTRAINTS, DES_OPTIMIZER };
+
+static const key_spec bound_keys[] = {
+    {"min", KIND_NUMBER, 1, LOWER_NONE, 0, INFINITY, 0, 0, ""},
+    {"max", KIND_NUMBER, 1, LOWER_NONE, 0, INFINITY, 0, 0, ""},
+    {"start", KIND_NUMBER, 0, LOWER_NONE, 0, INFINITY, 0, 0, ""},
+};
+enum { BOUND_MIN, BOUND_MAX, BOUND_START };
+
+/* In the order of tt_constraint_kind up to the built-in tailoring, then
+ * safety_factor. */
+static const key_spec constraint_keys[] = {
+    {"mass_max", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg"},
+    {"length_min", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "m"},
+    {"length_max", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "m"},
+    {"elongation_max", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "m"},
+    {"working_load", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "N"},
+    {"strength_ratio_min", KIND_NUMBER, 0, LOWER_AT_LEAST, 1, 100, 0, 1.1, ""},
+    {"peak_force_max", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "N"},
+    {"energy_min", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "J"},
+    {"critical_velocity_min", KIND_NUMBER, 0, LOWER_POSITIVE, 0, INFINITY, 0, 0, "m/s"},
+    {"safety_factor", KIND_NUMBER, 0, LOWER_AT_LEAST, 1, 100, 0, 1.0, ""},
+};
+enum { CON_SAFETY_FACTOR = TT_CON_TAILORING };
+
+static const key_spec optimizer_keys[] = {
+    {"algorithm", KIND_STRING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"local_algorithm", KIND_STRING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"max_evaluations", KIND_INTEGER, 0, LOWER_AT_LEAST, 10, 100000000, 0, 20000, ""},
+    {"relative_tolerance", KIND_NUMBER, 0, LOWER_POSITIVE, 0, 0.1, 0, 1e-6, ""},
+    {"seed", KIND_INTEGER, 0, LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 1, ""},
+    {"recheck_tolerance", KIND_NUMBER, 0, LOWER_POSITIVE, 0, 1, 0, 0.01, ""},
+};
+enum { OPT_ALGORITHM, OPT_LOCAL, OPT_MAX_EVALUATIONS, OPT_TOLERANCE, OPT_SEED, OPT_RECHECK };
+
+#define MAX_KEYS 16
 
 /* ---- walking context and errors ----------------------------------------- */
 
@@ -609,6 +652,303 @@ static tt_status load_tether(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
   return TT_OK;
 }
 
+/* ---- the design section --------------------------------------------------- */
+
+/* NLopt algorithms that take nonlinear inequality constraints without
+ * derivatives, which is what the objective offers. */
+static const char *const global_algorithms[] = {"GN_ISRES", "GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L",
+                                                "LN_COBYLA"};
+static const char *const local_algorithms[] = {"LN_COBYLA", "none"};
+
+static int in_list(const char *name, const char *const *list, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    if (strcmp(name, list[i]) == 0) return 1;
+  }
+  return 0;
+}
+
+static tt_status check_algorithm(load_ctx *ctx, const yaml_node_t *node, const char *key,
+                                 const char *const *list, size_t count, char *out, size_t size) {
+  const char *name = scalar_text(node);
+  if (!in_list(name, list, count)) {
+    char allowed[256] = "";
+    size_t used = 0;
+    for (size_t i = 0; i < count; ++i) {
+      int w = snprintf(allowed + used, sizeof allowed - used, "%s%s", i ? ", " : "", list[i]);
+      if (w > 0) used += (size_t)w;
+    }
+    const int known = strlen(name) < 64 && strchr(name, '_') != NULL &&
+                      (name[0] == 'G' || name[0] == 'L' || name[0] == 'A');
+    return fail_at(ctx, node, TT_ERR_SCHEMA,
+                   "'design.optimizer.%s' is '%s', %s; algorithms that can take this problem's "
+                   "inequality constraints without derivatives: %s",
+                   key, name,
+                   known ? "which cannot take nonlinear inequality constraints without "
+                           "derivatives (the objective gives none)"
+                         : "not an NLopt algorithm this tool offers",
+                   allowed);
+  }
+  snprintf(out, size, "%s", name);
+  return TT_OK;
+}
+
+/* The element a variable acts on, and whether it needs a material form
+ * (area) or the direct form (load, rigidity). */
+static tt_status check_variable_fits(load_ctx *ctx, const yaml_node_t *key, tt_var_kind kind,
+                                     const tt_problem *problem) {
+  const char *name = tt_var_name(kind);
+  const tt_element_spec *spec = NULL;
+  int wants_material = 0, wants_direct = 0;
+  switch (kind) {
+    case TT_VAR_PRIMARY_AREA: spec = &problem->primary_spec; wants_material = 1; break;
+    case TT_VAR_SECONDARY_AREA: spec = &problem->secondary_spec; wants_material = 1; break;
+    case TT_VAR_CONNECTOR_AREA: spec = &problem->connector_spec; wants_material = 1; break;
+    case TT_VAR_PRIMARY_LOAD:
+    case TT_VAR_PRIMARY_RIGIDITY: spec = &problem->primary_spec; wants_direct = 1; break;
+    case TT_VAR_SECONDARY_LOAD:
+    case TT_VAR_SECONDARY_RIGIDITY: spec = &problem->secondary_spec; wants_direct = 1; break;
+    case TT_VAR_CONNECTOR_LOAD:
+    case TT_VAR_CONNECTOR_RIGIDITY: spec = &problem->connector_spec; wants_direct = 1; break;
+    case TT_VAR_CONNECTOR_LENGTH: spec = &problem->connector_spec; break;
+    default: return TT_OK;
+  }
+  if (!spec->present) {
+    return fail_at(ctx, key, TT_ERR_SCHEMA,
+                   "design variable '%s' needs a tether.connector; add one or drop the variable",
+                   name);
+  }
+  if (wants_material && spec->material_index < 0) {
+    return fail_at(ctx, key, TT_ERR_SCHEMA,
+                   "design variable '%s' needs the element given by material + area; this one "
+                   "is given by axial_rigidity + breaking_load: vary those instead",
+                   name);
+  }
+  if (wants_direct && spec->material_index >= 0) {
+    return fail_at(ctx, key, TT_ERR_SCHEMA,
+                   "design variable '%s' needs the element given by axial_rigidity + "
+                   "breaking_load; this one is given by material + area: vary its area instead",
+                   name);
+  }
+  return TT_OK;
+}
+
+static tt_status load_variables(load_ctx *ctx, yaml_node_t *map, tt_problem *problem) {
+  tt_design_spec *design = &problem->design;
+  const size_t count = (size_t)(map->data.mapping.pairs.top - map->data.mapping.pairs.start);
+  if (count == 0) {
+    return fail_at(ctx, map, TT_ERR_SCHEMA, "'design.variables' is empty: free at least one "
+                   "variable (for example cells or primary.area)");
+  }
+  yaml_node_t *keys[TT_VAR_COUNT] = {0};
+  for (size_t i = 0; i < count; ++i) {
+    yaml_node_pair_t *pair = &map->data.mapping.pairs.start[i];
+    yaml_node_t *key = yaml_document_get_node(ctx->doc, pair->key);
+    yaml_node_t *value = yaml_document_get_node(ctx->doc, pair->value);
+    if (key->type != YAML_SCALAR_NODE) {
+      return fail_at(ctx, key, TT_ERR_SCHEMA, "variable names must be plain names");
+    }
+    const tt_var_kind kind = tt_var_from_name(scalar_text(key));
+    if (kind == TT_VAR_COUNT) {
+      char allowed[512] = "";
+      size_t used = 0;
+      for (int k = 0; k < TT_VAR_COUNT; ++k) {
+        int w = snprintf(allowed + used, sizeof allowed - used, "%s%s", k ? ", " : "",
+                         tt_var_name((tt_var_kind)k));
+        if (w > 0) used += (size_t)w;
+      }
+      return fail_at(ctx, key, TT_ERR_SCHEMA, "unknown design variable '%s'; allowed: %s",
+                     scalar_text(key), allowed);
+    }
+    if (keys[kind] != NULL) {
+      return fail_at(ctx, key, TT_ERR_SCHEMA,
+                     "duplicate design variable '%s' (first given at line %zu)",
+                     scalar_text(key), node_mark(keys[kind]).line);
+    }
+    keys[kind] = key;
+    if (check_variable_fits(ctx, key, kind, problem) != TT_OK) return ctx->diag->code;
+    char prefix[160];
+    snprintf(prefix, sizeof prefix, "design.variables.%s", tt_var_name(kind));
+    if (value->type != YAML_MAPPING_NODE) {
+      return fail_at(ctx, value, TT_ERR_SCHEMA, "'%s' must be a mapping {min, max, start}, found %s",
+                     prefix, kind_name(value));
+    }
+    yaml_node_t *found[MAX_KEYS];
+    if (match_keys(ctx, value, prefix, bound_keys, SPEC_COUNT(bound_keys), found, NULL) != TT_OK) {
+      return ctx->diag->code;
+    }
+    /* the variable's own lower bound */
+    key_spec bound = bound_keys[BOUND_MIN];
+    bound.lower = kind == TT_VAR_CONNECTOR_LENGTH ? LOWER_AT_LEAST : LOWER_POSITIVE;
+    bound.min = kind == TT_VAR_CELLS ? 1 : 0;
+    if (kind == TT_VAR_CELLS) bound.lower = LOWER_AT_LEAST;
+    bound.max = kind == TT_VAR_CELLS ? TT_CELLS_MAX : HUGE_VAL;
+    bound.unit = tt_var_unit(kind);
+    tt_variable *v = &design->variables[design->variable_count];
+    v->kind = kind;
+    bound.key = "min";
+    if (read_number(ctx, found[BOUND_MIN], prefix, &bound, &v->min) != TT_OK) return ctx->diag->code;
+    bound.key = "max";
+    if (read_number(ctx, found[BOUND_MAX], prefix, &bound, &v->max) != TT_OK) return ctx->diag->code;
+    if (kind == TT_VAR_CELLS && (v->min != floor(v->min) || v->max != floor(v->max))) {
+      return fail_at(ctx, v->min != floor(v->min) ? found[BOUND_MIN] : found[BOUND_MAX],
+                     TT_ERR_RANGE, "'%s' bounds must be whole numbers of cells", prefix);
+    }
+    if (v->min > v->max) {
+      return fail_at(ctx, found[BOUND_MAX], TT_ERR_RANGE,
+                     "'%s.max' is %s, below its min %s: give min <= max", prefix,
+                     scalar_text(found[BOUND_MAX]), scalar_text(found[BOUND_MIN]));
+    }
+    if (found[BOUND_START] != NULL) {
+      bound.key = "start";
+      if (read_number(ctx, found[BOUND_START], prefix, &bound, &v->start) != TT_OK) {
+        return ctx->diag->code;
+      }
+      if (v->start < v->min || v->start > v->max) {
+        return fail_at(ctx, found[BOUND_START], TT_ERR_RANGE,
+                       "'%s.start' is %s, outside its bounds [%s, %s]", prefix,
+                       scalar_text(found[BOUND_START]), scalar_text(found[BOUND_MIN]),
+                       scalar_text(found[BOUND_MAX]));
+      }
+      v->has_start = 1;
+    }
+    design->variable_count += 1;
+  }
+  if (keys[TT_VAR_SLACK_RATIO] != NULL && keys[TT_VAR_SECONDARY_LENGTH] != NULL) {
+    const yaml_node_t *later = node_mark(keys[TT_VAR_SLACK_RATIO]).line >
+                                       node_mark(keys[TT_VAR_SECONDARY_LENGTH]).line
+                                   ? keys[TT_VAR_SLACK_RATIO]
+                                   : keys[TT_VAR_SECONDARY_LENGTH];
+    return fail_at(ctx, later, TT_ERR_SCHEMA,
+                   "slack_ratio and secondary.length both set the secondary's length: free one "
+                   "of them");
+  }
+  return TT_OK;
+}
+
+static tt_status load_design(load_ctx *ctx, yaml_node_t *map, tt_problem *problem) {
+  tt_design_spec *design = &problem->design;
+  yaml_node_t *found[MAX_KEYS];
+  problem->design_mark = node_mark(map);
+  design->present = 1;
+  if (match_keys(ctx, map, "design", design_keys, SPEC_COUNT(design_keys), found, NULL) != TT_OK) {
+    return ctx->diag->code;
+  }
+  const char *objective = scalar_text(found[DES_OBJECTIVE]);
+  int matched = 0;
+  for (int k = 0; k <= TT_OBJECTIVE_MASS; ++k) {
+    if (strcmp(objective, tt_objective_name((tt_objective)k)) == 0) {
+      design->objective = (tt_objective)k;
+      matched = 1;
+    }
+  }
+  if (!matched) {
+    return fail_at(ctx, found[DES_OBJECTIVE], TT_ERR_SCHEMA,
+                   "'design.objective' is '%s'; allowed: energy_to_failure (maximise), "
+                   "critical_velocity (maximise), mass (minimise)",
+                   objective);
+  }
+  if (load_variables(ctx, found[DES_VARIABLES], problem) != TT_OK) return ctx->diag->code;
+
+  if (found[DES_CONSTRAINTS] != NULL) {
+    yaml_node_t *c[MAX_KEYS];
+    const char *prefix = "design.constraints";
+    if (match_keys(ctx, found[DES_CONSTRAINTS], prefix, constraint_keys,
+                   SPEC_COUNT(constraint_keys), c, NULL) != TT_OK) {
+      return ctx->diag->code;
+    }
+    for (int k = 0; k < TT_CON_TAILORING; ++k) {
+      if (c[k] == NULL) continue;
+      if (read_number(ctx, c[k], prefix, &constraint_keys[k], &design->limit[k]) != TT_OK) {
+        return ctx->diag->code;
+      }
+      design->enabled[k] = 1;
+    }
+    if (c[CON_SAFETY_FACTOR] != NULL) {
+      if (c[TT_CON_WORKING_LOAD] == NULL) {
+        return fail_at(ctx, c[CON_SAFETY_FACTOR], TT_ERR_SCHEMA,
+                       "'design.constraints.safety_factor' needs a working_load to apply to");
+      }
+      if (read_number(ctx, c[CON_SAFETY_FACTOR], prefix, &constraint_keys[CON_SAFETY_FACTOR],
+                      &design->safety_factor) != TT_OK) {
+        return ctx->diag->code;
+      }
+    }
+    if (design->enabled[TT_CON_WORKING_LOAD]) {
+      design->working_load_N = design->limit[TT_CON_WORKING_LOAD];
+      design->limit[TT_CON_WORKING_LOAD] = design->safety_factor * design->working_load_N;
+    }
+    if (design->enabled[TT_CON_LENGTH_MIN] && design->enabled[TT_CON_LENGTH_MAX] &&
+        design->limit[TT_CON_LENGTH_MIN] > design->limit[TT_CON_LENGTH_MAX]) {
+      return fail_at(ctx, c[TT_CON_LENGTH_MAX], TT_ERR_RANGE,
+                     "'design.constraints.length_max' is below length_min: no length can meet both");
+    }
+  }
+  const int *on = design->enabled;
+  const int bounded = design->objective == TT_OBJECTIVE_MASS
+                          ? on[TT_CON_ENERGY_MIN] || on[TT_CON_CRITICAL_VELOCITY_MIN] ||
+                                on[TT_CON_WORKING_LOAD] || on[TT_CON_LENGTH_MIN]
+                          : on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] ||
+                                on[TT_CON_LENGTH_MAX] || on[TT_CON_PEAK_FORCE_MAX];
+  if (!bounded) {
+    return fail_at(ctx, found[DES_OBJECTIVE], TT_ERR_SCHEMA,
+                   design->objective == TT_OBJECTIVE_MASS
+                       ? "no constraint bounds the objective 'mass' from below: give energy_min, "
+                         "critical_velocity_min, working_load or length_min"
+                       : "no constraint bounds the objective '%s': give mass_max, elongation_max, "
+                         "length_max or peak_force_max",
+                   objective);
+  }
+
+  if (found[DES_OPTIMIZER] != NULL) {
+    yaml_node_t *o[MAX_KEYS];
+    const char *prefix = "design.optimizer";
+    uint64_t evaluations = design->max_evaluations, seed = design->seed;
+    if (match_keys(ctx, found[DES_OPTIMIZER], prefix, optimizer_keys, SPEC_COUNT(optimizer_keys),
+                   o, NULL) != TT_OK ||
+        (o[OPT_ALGORITHM] != NULL &&
+         check_algorithm(ctx, o[OPT_ALGORITHM], "algorithm", global_algorithms,
+                         SPEC_COUNT(global_algorithms), design->algorithm,
+                         sizeof design->algorithm) != TT_OK) ||
+        (o[OPT_LOCAL] != NULL &&
+         check_algorithm(ctx, o[OPT_LOCAL], "local_algorithm", local_algorithms,
+                         SPEC_COUNT(local_algorithms), design->local_algorithm,
+                         sizeof design->local_algorithm) != TT_OK) ||
+        (o[OPT_MAX_EVALUATIONS] != NULL &&
+         parse_integer(ctx, o[OPT_MAX_EVALUATIONS], "design.optimizer.max_evaluations",
+                       &optimizer_keys[OPT_MAX_EVALUATIONS], &evaluations) != TT_OK) ||
+        (o[OPT_TOLERANCE] != NULL &&
+         read_number(ctx, o[OPT_TOLERANCE], prefix, &optimizer_keys[OPT_TOLERANCE],
+                     &design->relative_tolerance) != TT_OK) ||
+        (o[OPT_SEED] != NULL && parse_integer(ctx, o[OPT_SEED], "design.optimizer.seed",
+                                              &optimizer_keys[OPT_SEED], &seed) != TT_OK) ||
+        (o[OPT_RECHECK] != NULL &&
+         read_number(ctx, o[OPT_RECHECK], prefix, &optimizer_keys[OPT_RECHECK],
+                     &design->recheck_tolerance) != TT_OK)) {
+      return ctx->diag->code;
+    }
+    design->max_evaluations = evaluations;
+    design->seed = seed;
+  }
+  return TT_OK;
+}
+
+static tt_status load_job(load_ctx *ctx, yaml_node_t *node, tt_problem *problem) {
+  const char *text = scalar_text(node);
+  problem->job_mark = node_mark(node);
+  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_CRITICAL; ++k) {
+    if (strcmp(text, tt_job_name((tt_job)k)) == 0) problem->job = (tt_job)k;
+  }
+  if (problem->job == TT_JOB_NONE) {
+    return fail_at(ctx, node, TT_ERR_SCHEMA,
+                   "'job' is '%s'; allowed: optimize, capacity, simulate, critical", text);
+  }
+  if (problem->job == TT_JOB_OPTIMIZE && !problem->design.present) {
+    return fail_at(ctx, node, TT_ERR_SCHEMA,
+                   "'job: optimize' needs a design: section (objective, variables, constraints)");
+  }
+  return TT_OK;
+}
+
 /* ---- the document ------------------------------------------------------- */
 
 static tt_status load_document(load_ctx *ctx, tt_problem *problem) {
@@ -639,6 +979,13 @@ static tt_status load_document(load_ctx *ctx, tt_problem *problem) {
       load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
     return ctx->diag->code;
   }
+  tt_design_spec_defaults(&problem->design);
+  if (found[TOP_DESIGN] != NULL && load_design(ctx, found[TOP_DESIGN], problem) != TT_OK) {
+    return ctx->diag->code;
+  }
+  if (found[TOP_JOB] != NULL && load_job(ctx, found[TOP_JOB], problem) != TT_OK) {
+    return ctx->diag->code;
+  }
   return TT_OK;
 }
 
@@ -653,13 +1000,53 @@ static tt_status syntax_error(load_ctx *ctx, const yaml_parser_t *parser) {
                      "malformed YAML: %s", parser->problem ? parser->problem : "unknown error");
 }
 
-tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
-  *out = NULL;
+/* Reads a whole file into a new NUL-terminated buffer. */
+static tt_status read_file(const char *path, unsigned char **data, size_t *length, tt_diag *diag) {
+  *data = NULL;
+  *length = 0;
   FILE *file = fopen(path, "rb");
   if (file == NULL) {
     return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot open the problem file: %s",
                        strerror(errno));
   }
+  size_t capacity = 65536, used = 0;
+  unsigned char *buffer = malloc(capacity + 1);
+  while (buffer != NULL) {
+    used += fread(buffer + used, 1, capacity - used, file);
+    if (used < capacity) break;
+    if (capacity >= ((size_t)1 << 30)) {
+      free(buffer);
+      fclose(file);
+      return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "the problem file is larger than 1 GiB");
+    }
+    unsigned char *grown = realloc(buffer, 2 * capacity + 1);
+    if (grown == NULL) {
+      free(buffer);
+      buffer = NULL;
+      break;
+    }
+    buffer = grown;
+    capacity *= 2;
+  }
+  const int failed = ferror(file);
+  fclose(file);
+  if (buffer == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  if (failed) {
+    free(buffer);
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "error reading the problem file");
+  }
+  buffer[used] = '\0';
+  *data = buffer;
+  *length = used;
+  return TT_OK;
+}
+
+tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
+  *out = NULL;
+  unsigned char *data = NULL;
+  size_t length = 0;
+  tt_status read_status = read_file(path, &data, &length, diag);
+  if (read_status != TT_OK) return read_status;
   tt_problem *problem = calloc(1, sizeof *problem);
   tt_diag local;
   tt_diag_init(&local);
@@ -673,7 +1060,8 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
     tt_diag_set(&local, TT_ERR_NOMEM, path, 0, 0, "out of memory starting the YAML parser");
   } else {
     have_parser = 1;
-    yaml_parser_set_input_file(&parser, file);
+    tt_sha256_hex(data, length, problem->sha256);
+    yaml_parser_set_input_string(&parser, data, length);
     if (!yaml_parser_load(&parser, &doc)) {
       syntax_error(&ctx, &parser);
     } else {
@@ -702,10 +1090,7 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
   }
   if (have_doc) yaml_document_delete(&doc);
   if (have_parser) yaml_parser_delete(&parser);
-  if (ferror(file) && local.code == TT_OK) {
-    tt_diag_set(&local, TT_ERR_IO, path, 0, 0, "error reading the problem file");
-  }
-  fclose(file);
+  free(data);
   if (local.code != TT_OK) {
     tt_problem_destroy(problem);
     if (diag != NULL && diag->code == TT_OK) *diag = local;

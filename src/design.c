@@ -1,0 +1,284 @@
+/* design.c: design variables, constraints and the evaluation of a design
+ * point by either model. */
+#include "design.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "approx.h"
+#include "exact.h"
+#include "problem.h"
+#include "strength.h"
+
+static const char *const objective_names[] = {"energy_to_failure", "critical_velocity", "mass"};
+
+const char *tt_objective_name(tt_objective objective) {
+  return objective_names[objective];
+}
+
+static const struct {
+  const char *name;
+  const char *unit;
+} variable_table[TT_VAR_COUNT] = {
+    {"cells", ""},
+    {"primary.area", "m^2"},
+    {"secondary.area", "m^2"},
+    {"connector.area", "m^2"},
+    {"primary.length", "m"},
+    {"secondary.length", "m"},
+    {"connector.length", "m"},
+    {"slack_ratio", ""},
+    {"primary.breaking_load", "N"},
+    {"primary.axial_rigidity", "N"},
+    {"secondary.breaking_load", "N"},
+    {"secondary.axial_rigidity", "N"},
+    {"connector.breaking_load", "N"},
+    {"connector.axial_rigidity", "N"},
+};
+
+const char *tt_var_name(tt_var_kind kind) { return variable_table[kind].name; }
+const char *tt_var_unit(tt_var_kind kind) { return variable_table[kind].unit; }
+
+tt_var_kind tt_var_from_name(const char *name) {
+  for (int k = 0; k < TT_VAR_COUNT; ++k) {
+    if (strcmp(variable_table[k].name, name) == 0) return (tt_var_kind)k;
+  }
+  return TT_VAR_COUNT;
+}
+
+static const struct {
+  const char *name, *quantity, *unit;
+} constraint_table[TT_CON_COUNT] = {
+    {"mass_max", "mass", "kg"},
+    {"length_min", "length", "m"},
+    {"length_max", "length", "m"},
+    {"elongation_max", "elongation_at_failure", "m"},
+    {"working_load", "first_break_force", "N"},
+    {"strength_ratio_min", "strength_ratio", ""},
+    {"peak_force_max", "ultimate_force", "N"},
+    {"energy_min", "energy_to_failure", "J"},
+    {"critical_velocity_min", "critical_velocity", "m/s"},
+    {"tailoring", "tailoring_margin", "m"},
+};
+
+const char *tt_constraint_name(tt_constraint_kind kind) { return constraint_table[kind].name; }
+const char *tt_constraint_quantity(tt_constraint_kind kind) { return constraint_table[kind].quantity; }
+const char *tt_constraint_unit(tt_constraint_kind kind) { return constraint_table[kind].unit; }
+
+void tt_design_spec_defaults(tt_design_spec *spec) {
+  memset(spec, 0, sizeof *spec);
+  spec->objective = TT_OBJECTIVE_ENERGY;
+  spec->enabled[TT_CON_STRENGTH_RATIO_MIN] = 1;
+  spec->limit[TT_CON_STRENGTH_RATIO_MIN] = 1.1;
+  spec->enabled[TT_CON_TAILORING] = 1;
+  spec->limit[TT_CON_TAILORING] = 0.0;
+  spec->safety_factor = 1.0;
+  snprintf(spec->algorithm, sizeof spec->algorithm, "GN_ISRES");
+  snprintf(spec->local_algorithm, sizeof spec->local_algorithm, "LN_COBYLA");
+  spec->max_evaluations = 20000;
+  spec->relative_tolerance = 1e-6;
+  spec->seed = 1;
+  spec->recheck_tolerance = 0.01;
+}
+
+double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metrics *m) {
+  switch (kind) {
+    case TT_CON_MASS_MAX: return m->mass_kg;
+    case TT_CON_LENGTH_MIN:
+    case TT_CON_LENGTH_MAX: return m->length_m;
+    case TT_CON_ELONGATION_MAX: return m->elongation_at_failure_m;
+    case TT_CON_WORKING_LOAD: return m->first_break_force_N;
+    case TT_CON_STRENGTH_RATIO_MIN: return m->strength_ratio;
+    case TT_CON_PEAK_FORCE_MAX: return m->ultimate_force_N;
+    case TT_CON_ENERGY_MIN: return m->energy_to_failure_J;
+    case TT_CON_CRITICAL_VELOCITY_MIN: return m->critical_velocity_mps;
+    case TT_CON_TAILORING: return m->tailoring_margin_m;
+    case TT_CON_COUNT: break;
+  }
+  return NAN;
+}
+
+double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
+                            const tt_design_metrics *m) {
+  const double value = tt_design_constraint_value(kind, m);
+  const double limit = spec->limit[kind];
+  switch (kind) {
+    case TT_CON_MASS_MAX:
+    case TT_CON_LENGTH_MAX:
+    case TT_CON_ELONGATION_MAX:
+    case TT_CON_PEAK_FORCE_MAX:
+      return value / limit - 1.0;
+    case TT_CON_LENGTH_MIN:
+    case TT_CON_WORKING_LOAD:
+    case TT_CON_STRENGTH_RATIO_MIN:
+    case TT_CON_ENERGY_MIN:
+    case TT_CON_CRITICAL_VELOCITY_MIN:
+      return 1.0 - value / limit;
+    case TT_CON_TAILORING:
+      /* margin relative to the slack, with a hair of room: D > Pp / kp */
+      return 1e-9 - m->tailoring_margin_m / m->slack_m;
+    case TT_CON_COUNT: break;
+  }
+  return NAN;
+}
+
+double tt_design_objective_value(const tt_design_spec *spec, const tt_design_metrics *m) {
+  switch (spec->objective) {
+    case TT_OBJECTIVE_ENERGY: return m->energy_to_failure_J;
+    case TT_OBJECTIVE_CRITICAL_VELOCITY: return m->critical_velocity_mps;
+    case TT_OBJECTIVE_MASS: return m->mass_kg;
+  }
+  return NAN;
+}
+
+int tt_design_better(const tt_design_spec *spec, double a, double b) {
+  return spec->objective == TT_OBJECTIVE_MASS ? a < b : a > b;
+}
+
+static void set_area(const tt_material *material, double area, tt_element *e) {
+  e->axial_rigidity_N = material->modulus_Pa * area;
+  e->breaking_load_N = material->strength_Pa * area;
+  e->linear_density_kgpm = material->density_kgpm3 * area;
+}
+
+void tt_design_apply(const tt_problem *problem, const tt_design_spec *spec, const double *x,
+                     tt_chain *chain, double *cells_out) {
+  *chain = problem->chain;
+  double cells = (double)problem->chain.cells;
+  double slack_ratio = -1.0;
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    const double v = x[k];
+    switch (spec->variables[k].kind) {
+      case TT_VAR_CELLS: cells = v; break;
+      case TT_VAR_PRIMARY_AREA:
+        set_area(tt_problem_element_material(problem, &problem->primary_spec), v, &chain->primary);
+        break;
+      case TT_VAR_SECONDARY_AREA:
+        set_area(tt_problem_element_material(problem, &problem->secondary_spec), v,
+                 &chain->secondary);
+        break;
+      case TT_VAR_CONNECTOR_AREA:
+        set_area(tt_problem_element_material(problem, &problem->connector_spec), v,
+                 &chain->connector);
+        break;
+      case TT_VAR_PRIMARY_LENGTH: chain->primary.length_m = v; break;
+      case TT_VAR_SECONDARY_LENGTH: chain->secondary.length_m = v; break;
+      case TT_VAR_CONNECTOR_LENGTH: chain->connector.length_m = v; break;
+      case TT_VAR_SLACK_RATIO: slack_ratio = v; break;
+      case TT_VAR_PRIMARY_LOAD: chain->primary.breaking_load_N = v; break;
+      case TT_VAR_PRIMARY_RIGIDITY: chain->primary.axial_rigidity_N = v; break;
+      case TT_VAR_SECONDARY_LOAD: chain->secondary.breaking_load_N = v; break;
+      case TT_VAR_SECONDARY_RIGIDITY: chain->secondary.axial_rigidity_N = v; break;
+      case TT_VAR_CONNECTOR_LOAD: chain->connector.breaking_load_N = v; break;
+      case TT_VAR_CONNECTOR_RIGIDITY: chain->connector.axial_rigidity_N = v; break;
+      case TT_VAR_COUNT: break;
+    }
+  }
+  /* the slack ratio acts after the primary's length is known */
+  if (slack_ratio >= 0) chain->secondary.length_m = chain->primary.length_m * (1.0 + slack_ratio);
+  const double rounded = floor(cells + 0.5);
+  chain->cells = rounded < 1 ? 1 : (size_t)rounded;
+  *cells_out = cells;
+}
+
+static double variable_value(const tt_problem *problem, tt_var_kind kind) {
+  const tt_chain *c = &problem->chain;
+  switch (kind) {
+    case TT_VAR_CELLS: return (double)c->cells;
+    case TT_VAR_PRIMARY_AREA: return problem->primary_spec.area_m2;
+    case TT_VAR_SECONDARY_AREA: return problem->secondary_spec.area_m2;
+    case TT_VAR_CONNECTOR_AREA: return problem->connector_spec.area_m2;
+    case TT_VAR_PRIMARY_LENGTH: return c->primary.length_m;
+    case TT_VAR_SECONDARY_LENGTH: return c->secondary.length_m;
+    case TT_VAR_CONNECTOR_LENGTH: return c->connector.length_m;
+    case TT_VAR_SLACK_RATIO: return c->secondary.length_m / c->primary.length_m - 1.0;
+    case TT_VAR_PRIMARY_LOAD: return c->primary.breaking_load_N;
+    case TT_VAR_PRIMARY_RIGIDITY: return c->primary.axial_rigidity_N;
+    case TT_VAR_SECONDARY_LOAD: return c->secondary.breaking_load_N;
+    case TT_VAR_SECONDARY_RIGIDITY: return c->secondary.axial_rigidity_N;
+    case TT_VAR_CONNECTOR_LOAD: return c->connector.breaking_load_N;
+    case TT_VAR_CONNECTOR_RIGIDITY: return c->connector.axial_rigidity_N;
+    case TT_VAR_COUNT: break;
+  }
+  return NAN;
+}
+
+void tt_design_start(const tt_problem *problem, const tt_design_spec *spec, double *x) {
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    const tt_variable *v = &spec->variables[k];
+    double value = v->has_start ? v->start : variable_value(problem, v->kind);
+    if (!(value >= v->min)) value = v->min;
+    if (value > v->max) value = v->max;
+    x[k] = value;
+  }
+}
+
+static void common_metrics(const tt_chain *chain, double cells, tt_design_metrics *m) {
+  const double n = cells;
+  m->cells = n;
+  m->mass_kg = n * (chain->primary.linear_density_kgpm * chain->primary.length_m +
+                    chain->secondary.linear_density_kgpm * chain->secondary.length_m);
+  m->length_m = n * chain->primary.length_m;
+  if (chain->has_connector) {
+    m->mass_kg += (n + 1.0) * chain->connector.linear_density_kgpm * chain->connector.length_m;
+    m->length_m += (n + 1.0) * chain->connector.length_m;
+  }
+  m->strength_ratio = chain->secondary.breaking_load_N / chain->primary.breaking_load_N;
+  m->slack_m = tt_chain_slack(chain);
+  m->tailoring_margin_m = tt_chain_tailoring_margin(chain, chain->primary.breaking_load_N);
+}
+
+static tt_status check_metrics(const tt_design_metrics *m) {
+  const double sum = m->energy_to_failure_J + m->critical_velocity_mps + m->mass_kg + m->length_m +
+                     m->elongation_at_failure_m + m->first_break_force_N + m->ultimate_force_N +
+                     m->strength_ratio + m->tailoring_margin_m;
+  return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;
+}
+
+tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *chain, double cells,
+                                    tt_design_metrics *m) {
+  common_metrics(chain, cells, m);
+  tt_approx_law law;
+  tt_status status = tt_approx_law_uniform(chain, cells, &law);
+  if (status != TT_OK) return status;
+  m->energy_to_failure_J = law.energy_to_failure_J;
+  m->elongation_at_failure_m = law.failure_elongation_m;
+  m->first_break_force_N = law.first_break_force_N;
+  m->ultimate_force_N = fmax(law.first_break_force_N, law.failure_force_N);
+  const tt_system *system = &problem->system;
+  status = tt_approx_critical_velocity(&law, tt_system_reduced_mass(system),
+                                       tt_system_effective_force(system), &m->critical_velocity_mps);
+  if (status != TT_OK) return status;
+  return check_metrics(m);
+}
+
+tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *chain,
+                                   tt_design_metrics *m) {
+  common_metrics(chain, (double)chain->cells, m);
+  tt_strengths *strengths = NULL;
+  if (problem->scatter.enabled) {
+    tt_status status = tt_strengths_create(chain, &problem->scatter, &strengths, NULL);
+    if (status == TT_ERR_TAILORING) {
+      m->tailoring_margin_m = -fabs(m->tailoring_margin_m) - 1e-9 * m->slack_m;
+    }
+    if (status != TT_OK) return status;
+    m->tailoring_margin_m =
+        tt_chain_tailoring_margin(chain, strengths->primary_N[chain->cells - 1]);
+  }
+  tt_capacity cap;
+  tt_status status = tt_chain_capacity(chain, strengths, &cap);
+  if (status == TT_OK) {
+    m->energy_to_failure_J = cap.energy_to_failure_J;
+    m->elongation_at_failure_m = cap.elongation_at_failure_m;
+    m->first_break_force_N = cap.first_break_force_N;
+    m->ultimate_force_N = cap.ultimate_force_N;
+    const tt_system *system = &problem->system;
+    status = tt_exact_critical_velocity(chain, strengths, tt_system_reduced_mass(system),
+                                        tt_system_effective_force(system),
+                                        &m->critical_velocity_mps);
+  }
+  tt_strengths_destroy(strengths);
+  if (status != TT_OK) return status;
+  return check_metrics(m);
+}

@@ -1,0 +1,161 @@
+/* design.h: a design space over a problem's tether: the variables a
+ * `design:` section frees, the constraints it imposes, and the evaluation
+ * of one design point by either model.
+ *
+ * A design point is a vector of variable values in their physical units
+ * (cells possibly real during the search).  tt_design_apply() maps it onto
+ * a copy of the problem's chain; tt_design_evaluate() computes the
+ * quantities every objective and constraint is made of, by the
+ * approximate model (closed form, real n, identical cells) or by the exact
+ * one (integer n, the problem's strength scatter if any).  Constraints are
+ * reported as values g <= 0 when satisfied, scaled by their limits so that
+ * g = 0.01 means "1 % past the limit".  Pure functions of plain data. */
+#ifndef TT_DESIGN_H
+#define TT_DESIGN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "chain.h"
+#include "status.h"
+
+struct tt_problem_s;
+
+typedef enum {
+  TT_OBJECTIVE_ENERGY = 0,           /* energy_to_failure, maximised */
+  TT_OBJECTIVE_CRITICAL_VELOCITY = 1,/* critical_velocity, maximised */
+  TT_OBJECTIVE_MASS = 2              /* mass, minimised */
+} tt_objective;
+
+/* The key of an objective ("energy_to_failure", "critical_velocity",
+ * "mass"). */
+const char *tt_objective_name(tt_objective objective);
+
+typedef enum {
+  TT_VAR_CELLS,
+  TT_VAR_PRIMARY_AREA,
+  TT_VAR_SECONDARY_AREA,
+  TT_VAR_CONNECTOR_AREA,
+  TT_VAR_PRIMARY_LENGTH,
+  TT_VAR_SECONDARY_LENGTH,
+  TT_VAR_CONNECTOR_LENGTH,
+  TT_VAR_SLACK_RATIO,
+  TT_VAR_PRIMARY_LOAD,
+  TT_VAR_PRIMARY_RIGIDITY,
+  TT_VAR_SECONDARY_LOAD,
+  TT_VAR_SECONDARY_RIGIDITY,
+  TT_VAR_CONNECTOR_LOAD,
+  TT_VAR_CONNECTOR_RIGIDITY,
+  TT_VAR_COUNT
+} tt_var_kind;
+
+/* The key of a variable ("cells", "primary.area", "slack_ratio", ...) and
+ * its unit ("", "m^2", "m", "N"). */
+const char *tt_var_name(tt_var_kind kind);
+const char *tt_var_unit(tt_var_kind kind);
+
+/* The variable of a key, or TT_VAR_COUNT when there is none. */
+tt_var_kind tt_var_from_name(const char *name);
+
+typedef struct {
+  tt_var_kind kind;
+  double min, max;   /* bounds, min <= max (cells: whole numbers) */
+  double start;      /* starting value, within the bounds */
+  int has_start;     /* 0: start from the tether's own value, clamped */
+} tt_variable;
+
+typedef enum {
+  TT_CON_MASS_MAX,
+  TT_CON_LENGTH_MIN,
+  TT_CON_LENGTH_MAX,
+  TT_CON_ELONGATION_MAX,
+  TT_CON_WORKING_LOAD,        /* first_break_force >= safety_factor * working_load */
+  TT_CON_STRENGTH_RATIO_MIN,  /* secondary / primary breaking load >= limit */
+  TT_CON_PEAK_FORCE_MAX,      /* ultimate_force <= limit */
+  TT_CON_ENERGY_MIN,
+  TT_CON_CRITICAL_VELOCITY_MIN,
+  TT_CON_TAILORING,           /* always: D > Pp / kp */
+  TT_CON_COUNT
+} tt_constraint_kind;
+
+/* The constraint's key ("mass_max", ..., "tailoring" for the built-in
+ * one), the quantity it limits ("mass", ..., "tailoring_margin") and that
+ * quantity's unit. */
+const char *tt_constraint_name(tt_constraint_kind kind);
+const char *tt_constraint_quantity(tt_constraint_kind kind);
+const char *tt_constraint_unit(tt_constraint_kind kind);
+
+typedef struct {
+  int present;                    /* the file has a design: section */
+  tt_objective objective;
+  tt_variable variables[TT_VAR_COUNT];
+  size_t variable_count;
+  int enabled[TT_CON_COUNT];      /* which constraints apply */
+  double limit[TT_CON_COUNT];     /* their limits (working load: sf * load) */
+  double working_load_N, safety_factor;
+  /* optimizer settings */
+  char algorithm[32];             /* NLopt name of the global stage */
+  char local_algorithm[32];       /* NLopt name of the local polish, or "none" */
+  uint64_t max_evaluations;
+  double relative_tolerance;
+  uint64_t seed;
+  double recheck_tolerance;
+} tt_design_spec;
+
+/* Fills the defaults of an absent design section: strength_ratio_min 1.1
+ * and tailoring enabled, GN_ISRES + LN_COBYLA, 20000 evaluations,
+ * relative tolerance 1e-6, seed 1, recheck tolerance 0.01. */
+void tt_design_spec_defaults(tt_design_spec *spec);
+
+/* Quantities of one design point. */
+typedef struct {
+  double cells;
+  double energy_to_failure_J;
+  double critical_velocity_mps;
+  double mass_kg;
+  double length_m;
+  double elongation_at_failure_m;
+  double first_break_force_N;
+  double ultimate_force_N;
+  double strength_ratio;
+  double tailoring_margin_m;     /* D - Pp/kp (strongest primary with scatter) */
+  double slack_m;
+} tt_design_metrics;
+
+/* The value of a metric a constraint limits (tailoring: the margin). */
+double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metrics *m);
+
+/* Scaled constraint value g (<= 0 when satisfied) of an enabled
+ * constraint. */
+double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
+                            const tt_design_metrics *m);
+
+/* The objective's value in its own units (J, m/s or kg). */
+double tt_design_objective_value(const tt_design_spec *spec, const tt_design_metrics *m);
+
+/* 1 when `a` is a better objective value than `b`. */
+int tt_design_better(const tt_design_spec *spec, double a, double b);
+
+/* Maps variable values x[k] (in the order of spec->variables) onto a copy
+ * of `base` (the problem's chain) given the problem's element specs.
+ * *cells_out is the real cell count (x of cells, or base->cells). */
+void tt_design_apply(const struct tt_problem_s *problem, const tt_design_spec *spec,
+                     const double *x, tt_chain *chain, double *cells_out);
+
+/* The variable values of the problem's own tether, each clamped into its
+ * bounds (or the variable's start when given). */
+void tt_design_start(const struct tt_problem_s *problem, const tt_design_spec *spec, double *x);
+
+/* Evaluates a design point by the approximate model (real n, identical
+ * cells).  Returns TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */
+tt_status tt_design_evaluate_approx(const struct tt_problem_s *problem, const tt_chain *chain,
+                                    double cells, tt_design_metrics *m);
+
+/* Evaluates a design point by the exact model at integer cells =
+ * chain->cells, with the problem's strength scatter when it has one.
+ * Returns TT_OK, TT_ERR_NONFINITE, TT_ERR_NOMEM or TT_ERR_TAILORING (a
+ * drawn primary too strong for the slack: metrics hold the margin). */
+tt_status tt_design_evaluate_exact(const struct tt_problem_s *problem, const tt_chain *chain,
+                                   tt_design_metrics *m);
+
+#endif
