@@ -61,6 +61,9 @@ add_library(tethercore STATIC
   src/approx.c
   src/sha256.c
   src/design.c
+  src/optimize.c
+  src/optimize_report.c
+  src/problem_write.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c
@@ -76,6 +79,7 @@ add_executable(tether
   src/cli/cli_common.c
   src/cli/cli_models.c
   src/cli/cmd_compare.c
+  src/cli/cmd_optimize.c
   src/cli/cmd_check.c
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c

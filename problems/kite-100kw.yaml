@@ -27,3 +27,35 @@ tether:
   primary:   {material: uhmwpe, area: 1.5e-5, length: 4.9}
   secondary: {material: uhmwpe, area: 2.0e-5, length: 5.3}
   connector: {material: uhmwpe, area: 3.5e-5, length: 0.1}
+
+# The main job: the most energy-absorbing tether of at most 20 kg and
+# 480-520 m that carries the 30 kN traction with a safety factor of 1.5,
+# whose secondaries are at least 1.2 x as strong as their primaries, that
+# stretches at most 100 m before it fails (the room the kite has to be
+# arrested in), and whose ultimate force stays below the 90 kN the kite and
+# the station take.
+design:
+  objective: energy_to_failure
+  variables:
+    cells:          {min: 20, max: 400}
+    primary.length: {min: 1.0, max: 20}
+    primary.area:   {min: 5.0e-6, max: 4.0e-5}
+    secondary.area: {min: 5.0e-6, max: 6.0e-5}
+    slack_ratio:    {min: 0.01, max: 0.3}
+  constraints:
+    mass_max: 20
+    length_min: 480
+    length_max: 520
+    elongation_max: 100
+    working_load: 30000
+    safety_factor: 1.5
+    strength_ratio_min: 1.2
+    peak_force_max: 90000
+  optimizer:
+    algorithm: GN_ISRES
+    local_algorithm: LN_COBYLA
+    max_evaluations: 20000
+    relative_tolerance: 1.0e-6
+    seed: 1
+    recheck_tolerance: 0.01
+job: optimize

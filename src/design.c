@@ -182,6 +182,21 @@ void tt_design_apply(const tt_problem *problem, const tt_design_spec *spec, cons
   *cells_out = cells;
 }
 
+void tt_design_areas(const tt_problem *problem, const tt_design_spec *spec, const double *x,
+                     double areas[3]) {
+  areas[0] = problem->primary_spec.area_m2;
+  areas[1] = problem->secondary_spec.area_m2;
+  areas[2] = problem->connector_spec.area_m2;
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    switch (spec->variables[k].kind) {
+      case TT_VAR_PRIMARY_AREA: areas[0] = x[k]; break;
+      case TT_VAR_SECONDARY_AREA: areas[1] = x[k]; break;
+      case TT_VAR_CONNECTOR_AREA: areas[2] = x[k]; break;
+      default: break;
+    }
+  }
+}
+
 static double variable_value(const tt_problem *problem, tt_var_kind kind) {
   const tt_chain *c = &problem->chain;
   switch (kind) {
@@ -257,14 +272,13 @@ tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *ch
                                    tt_design_metrics *m) {
   common_metrics(chain, (double)chain->cells, m);
   tt_strengths *strengths = NULL;
+  int untailored = 0;
   if (problem->scatter.enabled) {
-    tt_status status = tt_strengths_create(chain, &problem->scatter, &strengths, NULL);
-    if (status == TT_ERR_TAILORING) {
-      m->tailoring_margin_m = -fabs(m->tailoring_margin_m) - 1e-9 * m->slack_m;
-    }
+    tt_status status = tt_strengths_draw(chain, &problem->scatter, &strengths, NULL);
     if (status != TT_OK) return status;
     m->tailoring_margin_m =
         tt_chain_tailoring_margin(chain, strengths->primary_N[chain->cells - 1]);
+    untailored = !(m->tailoring_margin_m > 0);
   }
   tt_capacity cap;
   tt_status status = tt_chain_capacity(chain, strengths, &cap);
@@ -280,5 +294,7 @@ tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *ch
   }
   tt_strengths_destroy(strengths);
   if (status != TT_OK) return status;
-  return check_metrics(m);
+  status = check_metrics(m);
+  /* the numbers are there, but the model does not hold for this chain */
+  return status == TT_OK && untailored ? TT_ERR_TAILORING : status;
 }

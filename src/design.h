@@ -142,6 +142,12 @@ int tt_design_better(const tt_design_spec *spec, double a, double b);
 void tt_design_apply(const struct tt_problem_s *problem, const tt_design_spec *spec,
                      const double *x, tt_chain *chain, double *cells_out);
 
+/* Areas [m^2] of the primary, secondary and connector at a design point:
+ * the variable's value where an area is free, the problem's own otherwise
+ * (0 for an element not given by material). */
+void tt_design_areas(const struct tt_problem_s *problem, const tt_design_spec *spec,
+                     const double *x, double areas[3]);
+
 /* The variable values of the problem's own tether, each clamped into its
  * bounds (or the variable's start when given). */
 void tt_design_start(const struct tt_problem_s *problem, const tt_design_spec *spec, double *x);
@@ -154,7 +160,9 @@ tt_status tt_design_evaluate_approx(const struct tt_problem_s *problem, const tt
 /* Evaluates a design point by the exact model at integer cells =
  * chain->cells, with the problem's strength scatter when it has one.
  * Returns TT_OK, TT_ERR_NONFINITE, TT_ERR_NOMEM or TT_ERR_TAILORING (a
- * drawn primary too strong for the slack: metrics hold the margin). */
+ * drawn primary too strong for the slack: the model does not hold, but
+ * every metric is filled, the margin negative, so a caller can still tell
+ * how far off the design is). */
 tt_status tt_design_evaluate_exact(const struct tt_problem_s *problem, const tt_chain *chain,
                                    tt_design_metrics *m);
 

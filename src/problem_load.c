@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <nlopt.h>
 #include <yaml.h>
 
 /* ---- schema tables ---------------------------------------------------- */
@@ -677,8 +678,7 @@ static tt_status check_algorithm(load_ctx *ctx, const yaml_node_t *node, const c
       int w = snprintf(allowed + used, sizeof allowed - used, "%s%s", i ? ", " : "", list[i]);
       if (w > 0) used += (size_t)w;
     }
-    const int known = strlen(name) < 64 && strchr(name, '_') != NULL &&
-                      (name[0] == 'G' || name[0] == 'L' || name[0] == 'A');
+    const int known = (int)nlopt_algorithm_from_string(name) >= 0;
     return fail_at(ctx, node, TT_ERR_SCHEMA,
                    "'design.optimizer.%s' is '%s', %s; algorithms that can take this problem's "
                    "inequality constraints without derivatives: %s",

@@ -33,8 +33,8 @@ static int compare_draws(const void *a, const void *b) {
   return (x->cell > y->cell) - (x->cell < y->cell);
 }
 
-tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
-                              tt_strengths **out, tt_diag *diag) {
+tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
+                            tt_strengths **out, tt_diag *diag) {
   *out = NULL;
   if (!scatter->enabled || !isfinite(scatter->weibull_modulus) ||
       !(scatter->weibull_modulus > 0)) {
@@ -81,12 +81,22 @@ tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
     s->secondary_min_N[k] = running_min;
   }
   free(draws);
+  *out = s;
+  return TT_OK;
+}
 
+tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
+                              tt_strengths **out, tt_diag *diag) {
+  tt_status status = tt_strengths_draw(chain, scatter, out, diag);
+  if (status != TT_OK) return status;
+  tt_strengths *s = *out;
+  const size_t n = chain->cells;
   const double strongest = s->primary_N[n - 1];
   const double margin = tt_chain_tailoring_margin(chain, strongest);
   if (!(margin > 0) || !isfinite(strongest)) {
     const size_t cell = s->cell[n - 1];
     tt_strengths_destroy(s);
+    *out = NULL;
     return tt_diag_set(
         diag, TT_ERR_TAILORING, NULL, 0, 0,
         "with strength scatter the strongest primary (cell %zu, breaking "
@@ -98,6 +108,5 @@ tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
         strongest * chain->primary.length_m / chain->primary.axial_rigidity_N,
         tt_chain_slack(chain), -margin);
   }
-  *out = s;
   return TT_OK;
 }

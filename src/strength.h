@@ -42,6 +42,12 @@ struct tt_strengths {
 tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
                               tt_strengths **out, tt_diag *diag);
 
+/* As tt_strengths_create() without the tailoring check: for callers that
+ * report the margin themselves (the optimizer's constraint).  Returns
+ * TT_OK, TT_ERR_RANGE or TT_ERR_NOMEM. */
+tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
+                            tt_strengths **out, tt_diag *diag);
+
 /* Frees a realisation; NULL is a no-op. */
 void tt_strengths_destroy(tt_strengths *strengths);
 

@@ -16,9 +16,14 @@ tether_test(test_arc)
 tether_test(test_loader)
 tether_test(test_exact)
 tether_test(test_approx)
+tether_test(test_sha256)
+tether_test(test_optimize)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_test(NAME cli_consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_consistency.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_consistency PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+add_test(NAME cli_optimize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_optimize PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -57,6 +57,30 @@ static void test_good_direct(void) {
   tt_problem_destroy(p);
 }
 
+static void test_good_design(void) {
+  tt_problem *p = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_problem_load("../problems/kite-100kw.yaml", &p, &diag);
+  if (!check_true(status == TT_OK, "kite-100kw.yaml loads with its design (%s)", diag.message)) return;
+  const tt_design_spec *d = &p->design;
+  check_true(d->present && d->objective == TT_OBJECTIVE_ENERGY && d->variable_count == 5,
+             "design: objective and five variables");
+  check_true(d->variables[0].kind == TT_VAR_CELLS && d->variables[0].min == 20 &&
+                 d->variables[0].max == 400,
+             "cells bounds");
+  check_true(d->enabled[TT_CON_MASS_MAX] && d->limit[TT_CON_MASS_MAX] == 20, "mass_max");
+  check_close("working load with its safety factor", d->limit[TT_CON_WORKING_LOAD], 45000, 1e-15, 0);
+  check_close("strength_ratio_min", d->limit[TT_CON_STRENGTH_RATIO_MIN], 1.2, 0, 0);
+  check_true(!d->enabled[TT_CON_ENERGY_MIN] && d->enabled[TT_CON_TAILORING], "tailoring always on");
+  check_true(strcmp(d->algorithm, "GN_ISRES") == 0 && strcmp(d->local_algorithm, "LN_COBYLA") == 0 &&
+                 d->max_evaluations == 20000 && d->seed == 1 && d->recheck_tolerance == 0.01,
+             "optimizer settings");
+  check_true(p->job == TT_JOB_OPTIMIZE, "job: optimize");
+  check_true(strlen(p->sha256) == 64, "input SHA-256 recorded");
+  tt_problem_destroy(p);
+}
+
 static void test_good_scatter(void) {
   tt_problem *p = NULL;
   tt_diag diag;
@@ -107,6 +131,21 @@ static const bad_case bad_cases[] = {
     {"scatter_modulus", TT_ERR_RANGE, 7, 30, "'tether.scatter.weibull_modulus' is 0: must be > 0"},
     {"two_documents", TT_ERR_SCHEMA, 8, 1, "holds one YAML document"},
     {"connector_negative", TT_ERR_RANGE, 7, 68, "'tether.connector.length' is -0.1: must be a finite number >= 0 m"},
+    {"design_unknown_variable", TT_ERR_SCHEMA, 10, 5, "unknown design variable 'cels'; allowed: cells, primary.area"},
+    {"design_min_gt_max", TT_ERR_RANGE, 10, 27, "'design.variables.cells.max' is 5, below its min 50: give min <= max"},
+    {"design_start_outside", TT_ERR_RANGE, 10, 45, "'design.variables.primary.length.start' is 7.5, outside its bounds [1, 5]"},
+    {"design_unbounded", TT_ERR_SCHEMA, 8, 14, "no constraint bounds the objective 'energy_to_failure': give mass_max"},
+    {"design_unbounded_mass", TT_ERR_SCHEMA, 8, 14, "no constraint bounds the objective 'mass' from below"},
+    {"design_bad_algorithm", TT_ERR_SCHEMA, 12, 26, "'LN_BOBYQA', which cannot take nonlinear inequality constraints without derivatives"},
+    {"design_unknown_algorithm", TT_ERR_SCHEMA, 12, 26, "'SIMULATED_ANNEALING', not an NLopt algorithm this tool offers; algorithms that can take this problem's inequality constraints without derivatives: GN_ISRES, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, LN_COBYLA"},
+    {"design_area_direct", TT_ERR_SCHEMA, 10, 5, "design variable 'primary.area' needs the element given by material + area"},
+    {"design_slack_and_length", TT_ERR_SCHEMA, 11, 5, "slack_ratio and secondary.length both set the secondary's length"},
+    {"design_cells_fraction", TT_ERR_RANGE, 10, 18, "bounds must be whole numbers of cells"},
+    {"design_safety_without_load", TT_ERR_SCHEMA, 11, 45, "safety_factor' needs a working_load"},
+    {"design_bad_objective", TT_ERR_SCHEMA, 8, 14, "'design.objective' is 'strength'; allowed: energy_to_failure"},
+    {"design_no_connector", TT_ERR_SCHEMA, 10, 5, "design variable 'connector.length' needs a tether.connector"},
+    {"job_unknown", TT_ERR_SCHEMA, 7, 6, "'job' is 'optimise'; allowed: optimize, capacity, simulate, critical"},
+    {"job_without_design", TT_ERR_SCHEMA, 7, 6, "'job: optimize' needs a design: section"},
 };
 
 static void test_bad_files(void) {
@@ -139,6 +178,7 @@ int main(void) {
   test_good_material();
   test_good_direct();
   test_good_scatter();
+  test_good_design();
   test_bad_files();
   return check_report();
 }

@@ -23,6 +23,8 @@ int tt_cmd_simulate(int argc, char **argv);
 int tt_cmd_critical(int argc, char **argv);
 int tt_cmd_bench(int argc, char **argv);
 int tt_cmd_compare(int argc, char **argv);
+int tt_cmd_optimize(int argc, char **argv);
+int tt_cmd_run(int argc, char **argv);
 
 /* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
 int cli_usage_error(const char *command, const char *format, ...)

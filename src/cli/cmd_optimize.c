@@ -1,0 +1,169 @@
+/* cmd_optimize.c: `tether optimize FILE [--out DIR]` and `tether run FILE`. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "optimize.h"
+#include "optimize_report.h"
+#include "yaml_out.h"
+
+static const char *optimize_help =
+    "usage: tether optimize FILE [--out DIR]\n"
+    "\n"
+    "Optimizes the tether of FILE over its design: section (README: Optimization):\n"
+    "a global search and a local polish with the approximate model, whole cell\n"
+    "counts settled and every optimum re-checked with the exact model.  Writes\n"
+    "DIR/optimum.yaml, DIR/optimize.yaml, DIR/history.csv and DIR/optimize.md\n"
+    "(default DIR: results/<name>/) and prints a short YAML summary.  On a\n"
+    "terminal, progress goes to stderr.  Ctrl-C stops cleanly and writes the best\n"
+    "design so far with status interrupted.  Exit code 0 when a feasible optimum\n"
+    "was found, 1 when none was (infeasible) or the run was interrupted.\n";
+
+static const char *run_help =
+    "usage: tether run FILE\n"
+    "\n"
+    "Does what the file's job: key says: optimize (as `tether optimize FILE`),\n"
+    "capacity, simulate or critical (as those commands with no options).\n";
+
+/* Set by SIGINT; the one piece of process state, read by the optimizer
+ * through tt_optimize_options.stop. */
+static volatile sig_atomic_t interrupted;
+
+static void on_interrupt(int signal_number) {
+  (void)signal_number;
+  interrupted = 1;
+}
+
+static void show_progress(const tt_optimize_progress *p, void *user) {
+  (void)user;
+  char best[32] = "none yet";
+  if (!isnan(p->best_objective)) snprintf(best, sizeof best, "%.6g", p->best_objective);
+  fprintf(stderr, "\r%-12s %8zu evaluations (%zu exact)  best feasible %s  violation %+.2e  %.1f s ",
+          p->stage, p->evaluations, p->exact_evaluations, best, p->worst_violation, p->elapsed_s);
+  fflush(stderr);
+}
+
+int cli_run_optimize(const char *file, const char *out);
+int cli_run_optimize(const char *file, const char *out) {
+  tt_problem *problem = NULL;
+  int code = cli_load_problem(file, &problem);
+  if (code != TT_EXIT_OK) return code;
+  if (!problem->design.present) {
+    fprintf(stderr, "%s:1:1: error: the file has no design: section to optimize (objective, "
+                    "variables, constraints; see README)\n", file);
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
+  char folder[1024];
+  if (out != NULL) {
+    snprintf(folder, sizeof folder, "%s", out);
+  } else {
+    snprintf(folder, sizeof folder, "results/%s", problem->name);
+  }
+  const int terminal = isatty(STDERR_FILENO);
+  tt_optimize_options options = {&interrupted, terminal ? show_progress : NULL, NULL, 0.2};
+  struct sigaction action, previous;
+  memset(&action, 0, sizeof action);
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  interrupted = 0;
+  sigaction(SIGINT, &action, &previous);
+  tt_optimize_result result;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_optimize_run(problem, &options, &result, &diag);
+  sigaction(SIGINT, &previous, NULL);
+  if (terminal) fprintf(stderr, "\n");
+  if (status == TT_OK) status = tt_optimize_write(problem, &result, folder, &diag);
+  if (status != TT_OK) {
+    cli_print_diag(&diag);
+    code = TT_EXIT_FAILED;
+  } else {
+    const tt_design_spec *spec = &problem->design;
+    tt_yaml_out y;
+    tt_yaml_out_start(&y, stdout);
+    tt_yaml_out_string(&y, "status", result.status);
+    tt_yaml_out_string(&y, "objective", tt_objective_name(spec->objective));
+    tt_yaml_out_double(&y, "exact", tt_design_objective_value(spec, &result.optimum.exact));
+    tt_yaml_out_double(&y, "approx", tt_design_objective_value(spec, &result.optimum.approx));
+    tt_yaml_out_double(&y, "gap", result.optimum.gap);
+    tt_yaml_out_uint(&y, "cells", result.optimum.chain.cells);
+    tt_yaml_out_uint(&y, "evaluations", result.evaluations);
+    tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    tt_yaml_out_string(&y, "results", folder);
+    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
+    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && strcmp(result.status, "optimized") != 0) {
+      fprintf(stderr, "%s: %s: %s\n", file, result.status,
+              strcmp(result.status, "interrupted") == 0
+                  ? "stopped by the user; the best design so far is written"
+                  : "no design meets every constraint by the exact model; the least violating "
+                    "one is written");
+      code = TT_EXIT_FAILED;
+    }
+  }
+  tt_optimize_result_release(&result);
+  tt_problem_destroy(problem);
+  return code;
+}
+
+int tt_cmd_optimize(int argc, char **argv) {
+  const char *file = NULL, *out = NULL;
+  for (int i = 1; i < argc;) {
+    const char *value;
+    int r;
+    if (cli_is_help(argv[i])) {
+      fputs(optimize_help, stdout);
+      return cli_finish_stdout();
+    }
+    if ((r = cli_option("optimize", argc, argv, &i, "--out", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      out = value;
+      continue;
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("optimize", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("optimize", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("optimize", "no problem file given");
+  return cli_run_optimize(file, out);
+}
+
+int tt_cmd_run(int argc, char **argv) {
+  const char *file = NULL;
+  for (int i = 1; i < argc;) {
+    if (cli_is_help(argv[i])) {
+      fputs(run_help, stdout);
+      return cli_finish_stdout();
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("run", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("run", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("run", "no problem file given");
+  tt_problem *problem = NULL;
+  int code = cli_load_problem(file, &problem);
+  if (code != TT_EXIT_OK) return code;
+  const tt_job job = problem->job;
+  tt_problem_destroy(problem);
+  char *args[2] = {NULL, (char *)(uintptr_t)file};
+  switch (job) {
+    case TT_JOB_OPTIMIZE: return cli_run_optimize(file, NULL);
+    case TT_JOB_CAPACITY: args[0] = "capacity"; return tt_cmd_capacity(2, args);
+    case TT_JOB_SIMULATE: args[0] = "simulate"; return tt_cmd_simulate(2, args);
+    case TT_JOB_CRITICAL: args[0] = "critical"; return tt_cmd_critical(2, args);
+    case TT_JOB_NONE: break;
+  }
+  fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, capacity, "
+                  "simulate, critical\n", file);
+  return TT_EXIT_INPUT;
+}

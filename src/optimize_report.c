@@ -1,0 +1,305 @@
+/* optimize_report.c: optimum.yaml, optimize.yaml, history.csv and
+ * optimize.md of an optimization job. */
+#include "optimize_report.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "numfmt.h"
+#include "problem_write.h"
+#include "versions.h"
+#include "yaml_out.h"
+
+static char *join_path(const char *folder, const char *file) {
+  const size_t size = strlen(folder) + strlen(file) + 2;
+  char *path = malloc(size);
+  if (path != NULL) snprintf(path, size, "%s/%s", folder, file);
+  return path;
+}
+
+typedef void (*writer_fn)(FILE *stream, const tt_problem *p, const tt_optimize_result *r);
+
+static tt_status write_one(const char *folder, const char *file, writer_fn writer,
+                           const tt_problem *problem, const tt_optimize_result *result,
+                           tt_diag *diag) {
+  char *path = join_path(folder, file);
+  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  tt_atomic_file out;
+  tt_status status = tt_atomic_file_open(&out, path, diag);
+  if (status == TT_OK) {
+    writer(out.stream, problem, result);
+    status = tt_atomic_file_commit(&out, diag);
+  }
+  free(path);
+  return status;
+}
+
+static double relative_margin(const tt_design_spec *spec, tt_constraint_kind c,
+                              const tt_design_metrics *m) {
+  return -tt_design_constraint(spec, c, m);
+}
+
+static const char *constraint_state(double margin) {
+  if (margin < 0) return "violated";
+  return margin <= TT_ACTIVE_MARGIN ? "active" : "inactive";
+}
+
+static double constraint_limit(const tt_design_spec *spec, tt_constraint_kind c) {
+  return c == TT_CON_TAILORING ? 0.0 : spec->limit[c];
+}
+
+static double conventional_energy(const tt_problem *p, double mass) {
+  const tt_material *m = tt_problem_element_material(p, &p->primary_spec);
+  return m != NULL ? tt_conventional_energy(m->modulus_Pa, m->strength_Pa, m->density_kgpm3, mass)
+                   : (double)NAN;
+}
+
+/* ---- optimum.yaml --------------------------------------------------------- */
+
+static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+  tt_tether_values values;
+  values.chain = r->optimum.chain;
+  tt_design_areas(p, &p->design, r->optimum.x, values.area_m2);
+  char line1[256], line2[160];
+  snprintf(line1, sizeof line1, "optimum of %s by tether %s (status %s, seed %llu)", p->path,
+           TT_VERSION, r->status, (unsigned long long)p->design.seed);
+  snprintf(line2, sizeof line2, "input sha256 %s", p->sha256);
+  const char *header[] = {line1, line2};
+  tt_problem_write(f, p, &values, header, 2, 1);
+}
+
+/* ---- optimize.yaml -------------------------------------------------------- */
+
+static void write_point_variables(tt_yaml_out *y, const tt_design_spec *spec,
+                                  const tt_design_point *point) {
+  tt_yaml_out_begin_map(y, "variables");
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    tt_yaml_out_double(y, tt_var_name(spec->variables[k].kind), point->x[k]);
+  }
+  tt_yaml_out_end_map(y);
+}
+
+static void write_point_objective(tt_yaml_out *y, const tt_design_spec *spec,
+                                  const tt_design_point *point) {
+  tt_yaml_out_begin_map(y, "objective");
+  tt_yaml_out_string(y, "name", tt_objective_name(spec->objective));
+  tt_yaml_out_string(y, "sense", spec->objective == TT_OBJECTIVE_MASS ? "minimize" : "maximize");
+  tt_yaml_out_double(y, "approx", tt_design_objective_value(spec, &point->approx));
+  tt_yaml_out_double(y, "exact", tt_design_objective_value(spec, &point->exact));
+  tt_yaml_out_double(y, "gap", point->gap);
+  tt_yaml_out_end_map(y);
+}
+
+static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_design_spec *spec = &p->design;
+  const tt_design_point *o = &r->optimum;
+  tt_yaml_out y;
+  tt_yaml_out_start(&y, f);
+  tt_yaml_out_string(&y, "name", p->name);
+  tt_yaml_out_string(&y, "status", r->status);
+  tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(o));
+  write_point_objective(&y, spec, o);
+  tt_yaml_out_double(&y, "recheck_tolerance", spec->recheck_tolerance);
+  tt_yaml_out_bool(&y, "recheck_passed", tt_design_point_feasible(&r->approx_optimum) &&
+                                             fabs(r->approx_optimum.gap) <= spec->recheck_tolerance);
+  write_point_variables(&y, spec, o);
+  tt_yaml_out_uint(&y, "cells", o->chain.cells);
+  tt_yaml_out_begin_map(&y, "constraints");
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (!spec->enabled[c]) continue;
+    const tt_constraint_kind kind = (tt_constraint_kind)c;
+    const double margin = relative_margin(spec, kind, &o->exact);
+    tt_yaml_out_begin_map(&y, tt_constraint_name(kind));
+    tt_yaml_out_string(&y, "quantity", tt_constraint_quantity(kind));
+    tt_yaml_out_double(&y, "value", tt_design_constraint_value(kind, &o->exact));
+    tt_yaml_out_double(&y, "approx_value", tt_design_constraint_value(kind, &o->approx));
+    tt_yaml_out_double(&y, "limit", constraint_limit(spec, kind));
+    tt_yaml_out_double(&y, "margin", margin);
+    tt_yaml_out_bool(&y, "active", margin >= 0 && margin <= TT_ACTIVE_MARGIN);
+    tt_yaml_out_string(&y, "state", constraint_state(margin));
+    tt_yaml_out_end_map(&y);
+  }
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_begin_map(&y, "design");
+  tt_yaml_out_double(&y, "energy_to_failure", o->exact.energy_to_failure_J);
+  tt_yaml_out_double(&y, "critical_velocity", o->exact.critical_velocity_mps);
+  tt_yaml_out_double(&y, "mass", o->exact.mass_kg);
+  tt_yaml_out_double(&y, "length", o->exact.length_m);
+  tt_yaml_out_double(&y, "elongation_at_failure", o->exact.elongation_at_failure_m);
+  tt_yaml_out_double(&y, "first_break_force", o->exact.first_break_force_N);
+  tt_yaml_out_double(&y, "ultimate_force", o->exact.ultimate_force_N);
+  const double conventional = conventional_energy(p, o->exact.mass_kg);
+  if (isfinite(conventional)) {
+    tt_yaml_out_double(&y, "conventional_energy", conventional);
+    tt_yaml_out_double(&y, "energy_gain", o->exact.energy_to_failure_J / conventional);
+  }
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_begin_map(&y, "start");
+  write_point_variables(&y, spec, &r->start);
+  write_point_objective(&y, spec, &r->start);
+  tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->start));
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_bool(&y, "exact_polished", r->exact_polished);
+  if (r->exact_polished) {
+    tt_yaml_out_begin_map(&y, "approx_optimum");
+    write_point_variables(&y, spec, &r->approx_optimum);
+    write_point_objective(&y, spec, &r->approx_optimum);
+    tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->approx_optimum));
+    tt_yaml_out_end_map(&y);
+  }
+  tt_yaml_out_begin_map(&y, "stop_reason");
+  tt_yaml_out_string(&y, "global", r->global_stop);
+  tt_yaml_out_string(&y, "local", r->local_stop);
+  tt_yaml_out_string(&y, "integer", r->integer_stop);
+  tt_yaml_out_string(&y, "exact_polish", r->exact_stop);
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_begin_map(&y, "evaluations");
+  tt_yaml_out_uint(&y, "total", r->evaluations);
+  tt_yaml_out_uint(&y, "approx", r->approx_evaluations);
+  tt_yaml_out_uint(&y, "exact", r->exact_evaluations);
+  tt_yaml_out_uint(&y, "failed", r->failed_evaluations);
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_double(&y, "run_time", r->run_time_s);
+  tt_yaml_out_string(&y, "algorithm", spec->algorithm);
+  tt_yaml_out_string(&y, "local_algorithm", spec->local_algorithm);
+  tt_yaml_out_uint(&y, "max_evaluations", spec->max_evaluations);
+  tt_yaml_out_double(&y, "relative_tolerance", spec->relative_tolerance);
+  tt_yaml_out_uint(&y, "seed", spec->seed);
+  int major, minor, bugfix;
+  tt_version_nlopt(&major, &minor, &bugfix);
+  char nlopt[32];
+  snprintf(nlopt, sizeof nlopt, "%d.%d.%d", major, minor, bugfix);
+  tt_yaml_out_string(&y, "tool_version", TT_VERSION);
+  tt_yaml_out_string(&y, "nlopt_version", nlopt);
+  tt_yaml_out_string(&y, "libyaml_version", tt_version_yaml());
+  tt_yaml_out_string(&y, "input", p->path);
+  tt_yaml_out_string(&y, "input_sha256", p->sha256);
+  tt_yaml_out_finish(&y);
+}
+
+/* ---- history.csv ------------------------------------------------------------ */
+
+/* Whether constraint c is the first enabled one of its quantity (length_min
+ * and length_max share one column). */
+static int first_of_quantity(const tt_design_spec *spec, int c) {
+  for (int k = 0; k < c; ++k) {
+    if (spec->enabled[k] && strcmp(tt_constraint_quantity((tt_constraint_kind)k),
+                                   tt_constraint_quantity((tt_constraint_kind)c)) == 0) {
+      return 0;
+    }
+  }
+  return 1;
+}
+
+static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_design_spec *spec = &p->design;
+  char text[TT_NUMFMT_SIZE];
+  fprintf(f, "evaluation,model");
+  for (size_t k = 0; k < spec->variable_count; ++k) fprintf(f, ",%s", tt_var_name(spec->variables[k].kind));
+  fprintf(f, ",%s", tt_objective_name(spec->objective));
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (spec->enabled[c] && first_of_quantity(spec, c)) {
+      fprintf(f, ",%s", tt_constraint_quantity((tt_constraint_kind)c));
+    }
+  }
+  fprintf(f, ",feasible\n");
+  for (size_t i = 0; i < r->history_count; ++i) {
+    const tt_evaluation_record *h = &r->history[i];
+    fprintf(f, "%zu,%s", h->evaluation, h->model == TT_MODEL_EXACT ? "exact" : "approx");
+    for (size_t k = 0; k < spec->variable_count; ++k) fprintf(f, ",%s", tt_numfmt_double(text, h->x[k]));
+    fprintf(f, ",%s", tt_numfmt_double(text, h->objective));
+    for (int c = 0; c < TT_CON_COUNT; ++c) {
+      if (spec->enabled[c] && first_of_quantity(spec, c)) {
+        fprintf(f, ",%s", tt_numfmt_double(text, h->quantity[c]));
+      }
+    }
+    fprintf(f, ",%s\n", h->feasible ? "true" : "false");
+  }
+}
+
+/* ---- optimize.md -------------------------------------------------------------- */
+
+static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_design_spec *spec = &p->design;
+  const tt_design_point *o = &r->optimum, *s = &r->start;
+  fprintf(f, "# Optimization of %s\n\n", p->name);
+  if (p->description != NULL) fprintf(f, "%s\n\n", p->description);
+  fprintf(f, "Status: **%s**; objective: %s %s.  ", r->status,
+          spec->objective == TT_OBJECTIVE_MASS ? "minimize" : "maximize",
+          tt_objective_name(spec->objective));
+  fprintf(f,
+          "Searched with the approximate model (%s, then %s), cells as a real number, then "
+          "settled on whole cells and re-checked with the exact model%s.\n\n",
+          spec->algorithm, spec->local_algorithm,
+          r->exact_polished ? "; the re-check failed, so the design was polished with the exact "
+                              "model as objective"
+                            : "");
+  fprintf(f, "| | approximate | exact | gap |\n|---|---:|---:|---:|\n");
+  fprintf(f, "| %s at the optimum | %.6g | %.6g | %+.2e |\n\n", tt_objective_name(spec->objective),
+          tt_design_objective_value(spec, &o->approx), tt_design_objective_value(spec, &o->exact),
+          o->gap);
+  fprintf(f, "## Design\n\n| variable | start | optimum | bounds | at a bound |\n|---|---:|---:|---|---|\n");
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    const tt_variable *v = &spec->variables[k];
+    const char *unit = tt_var_unit(v->kind);
+    const double span = v->max - v->min;
+    const char *bound = span > 0 && o->x[k] <= v->min + 1e-6 * span   ? "min"
+                        : span > 0 && o->x[k] >= v->max - 1e-6 * span ? "max"
+                                                                      : "";
+    fprintf(f, "| %s%s%s%s | %.6g | %.6g | [%.6g, %.6g] | %s |\n", tt_var_name(v->kind),
+            unit[0] ? " [" : "", unit, unit[0] ? "]" : "", s->x[k], o->x[k], v->min, v->max, bound);
+  }
+  fprintf(f, "\n## Constraints (exact model)\n\n| constraint | quantity | value | limit | margin | state |\n"
+             "|---|---|---:|---:|---:|---|\n");
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (!spec->enabled[c]) continue;
+    const tt_constraint_kind kind = (tt_constraint_kind)c;
+    const double margin = relative_margin(spec, kind, &o->exact);
+    const char *unit = tt_constraint_unit(kind);
+    fprintf(f, "| %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
+            tt_constraint_quantity(kind), unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
+            tt_design_constraint_value(kind, &o->exact), constraint_limit(spec, kind), margin,
+            constraint_state(margin));
+  }
+  const double conv_start = conventional_energy(p, s->exact.mass_kg);
+  const double conv_opt = conventional_energy(p, o->exact.mass_kg);
+  fprintf(f, "\n## Against the starting design and the conventional tether (exact model)\n\n"
+             "| quantity | start | optimum |\n|---|---:|---:|\n");
+  fprintf(f, "| energy to failure [J] | %.6g | %.6g |\n", s->exact.energy_to_failure_J,
+          o->exact.energy_to_failure_J);
+  fprintf(f, "| critical velocity [m/s] | %.6g | %.6g |\n", s->exact.critical_velocity_mps,
+          o->exact.critical_velocity_mps);
+  fprintf(f, "| mass [kg] | %.6g | %.6g |\n", s->exact.mass_kg, o->exact.mass_kg);
+  fprintf(f, "| length [m] | %.6g | %.6g |\n", s->exact.length_m, o->exact.length_m);
+  fprintf(f, "| elongation at failure [m] | %.6g | %.6g |\n", s->exact.elongation_at_failure_m,
+          o->exact.elongation_at_failure_m);
+  fprintf(f, "| first break force [N] | %.6g | %.6g |\n", s->exact.first_break_force_N,
+          o->exact.first_break_force_N);
+  if (isfinite(conv_opt)) {
+    fprintf(f, "| conventional equal-mass tether energy [J] | %.6g | %.6g |\n", conv_start, conv_opt);
+    fprintf(f, "| energy gain of tailoring | %.4g | %.4g |\n",
+            s->exact.energy_to_failure_J / conv_start, o->exact.energy_to_failure_J / conv_opt);
+  }
+  fprintf(f, "| feasible | %s | %s |\n", tt_design_point_feasible(s) ? "yes" : "no",
+          tt_design_point_feasible(o) ? "yes" : "no");
+  fprintf(f,
+          "\nEvaluations: %zu (approximate %zu, exact %zu, failed %zu); run time %.3g s; seed "
+          "%llu; tether %s; input SHA-256 `%s`.\n",
+          r->evaluations, r->approx_evaluations, r->exact_evaluations, r->failed_evaluations,
+          r->run_time_s, (unsigned long long)spec->seed, TT_VERSION, p->sha256);
+}
+
+tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result *result,
+                            const char *folder, tt_diag *diag) {
+  tt_status status = tt_make_directories(folder, diag);
+  if (status != TT_OK) return status;
+  if ((status = write_one(folder, "optimum.yaml", write_optimum, problem, result, diag)) != TT_OK ||
+      (status = write_one(folder, "optimize.yaml", write_summary, problem, result, diag)) != TT_OK ||
+      (status = write_one(folder, "history.csv", write_history, problem, result, diag)) != TT_OK ||
+      (status = write_one(folder, "optimize.md", write_markdown, problem, result, diag)) != TT_OK) {
+    return status;
+  }
+  return TT_OK;
+}

@@ -1,0 +1,33 @@
+/* optimize_report.h: the files an optimization job leaves in its folder.
+ *
+ *   optimum.yaml   a complete problem file whose tether is the optimum
+ *                  (with the design section, without job:), loadable by
+ *                  every command;
+ *   optimize.yaml  objective by both models and their gap, every
+ *                  constraint's value, limit, margin and whether it is
+ *                  active, the variables, stop reasons, evaluations of each
+ *                  model, run time, settings, tool and library versions,
+ *                  the input's SHA-256;
+ *   history.csv    one row per evaluation: evaluation,model, the
+ *                  variables, objective, each constrained quantity,
+ *                  feasible;
+ *   optimize.md    the same for a human: design, constraint table, the
+ *                  comparison with the starting design and with the
+ *                  conventional equal-mass tether.
+ * Each file is written whole or not at all (atomic_file.h). */
+#ifndef TT_OPTIMIZE_REPORT_H
+#define TT_OPTIMIZE_REPORT_H
+
+#include "optimize.h"
+#include "problem.h"
+
+/* A constraint is reported "active" when its relative margin is at most
+ * this (and not negative). */
+#define TT_ACTIVE_MARGIN 1e-4
+
+/* Creates `folder` if needed and writes the four files into it.  Returns
+ * TT_OK or TT_ERR_IO / TT_ERR_NOMEM with `diag` naming the file. */
+tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result *result,
+                            const char *folder, tt_diag *diag);
+
+#endif

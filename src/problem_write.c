@@ -1,0 +1,111 @@
+/* problem_write.c: a problem as a YAML problem file. */
+#include "problem_write.h"
+
+#include <math.h>
+
+#include "yaml_out.h"
+
+void tt_tether_values_of(const tt_problem *problem, tt_tether_values *values) {
+  values->chain = problem->chain;
+  values->area_m2[0] = problem->primary_spec.area_m2;
+  values->area_m2[1] = problem->secondary_spec.area_m2;
+  values->area_m2[2] = problem->connector_spec.area_m2;
+}
+
+static void write_element(tt_yaml_out *y, const char *key, const tt_problem *problem,
+                          const tt_element_spec *spec, const tt_element *e, double area) {
+  tt_yaml_out_begin_map(y, key);
+  const tt_material *m = tt_problem_element_material(problem, spec);
+  if (m != NULL) {
+    tt_yaml_out_string(y, "material", m->name);
+    tt_yaml_out_double(y, "area", area);
+  } else {
+    tt_yaml_out_double(y, "axial_rigidity", e->axial_rigidity_N);
+    tt_yaml_out_double(y, "breaking_load", e->breaking_load_N);
+    tt_yaml_out_double(y, "linear_density", e->linear_density_kgpm);
+  }
+  tt_yaml_out_double(y, "length", e->length_m);
+  tt_yaml_out_end_map(y);
+}
+
+static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
+  tt_yaml_out_begin_map(y, "design");
+  tt_yaml_out_string(y, "objective", tt_objective_name(d->objective));
+  tt_yaml_out_begin_map(y, "variables");
+  for (size_t k = 0; k < d->variable_count; ++k) {
+    const tt_variable *v = &d->variables[k];
+    tt_yaml_out_begin_map(y, tt_var_name(v->kind));
+    tt_yaml_out_double(y, "min", v->min);
+    tt_yaml_out_double(y, "max", v->max);
+    if (v->has_start) tt_yaml_out_double(y, "start", v->start);
+    tt_yaml_out_end_map(y);
+  }
+  tt_yaml_out_end_map(y);
+  tt_yaml_out_begin_map(y, "constraints");
+  for (int c = 0; c < TT_CON_TAILORING; ++c) {
+    if (!d->enabled[c]) continue;
+    const double limit = c == TT_CON_WORKING_LOAD ? d->working_load_N : d->limit[c];
+    tt_yaml_out_double(y, tt_constraint_name((tt_constraint_kind)c), limit);
+    if (c == TT_CON_WORKING_LOAD) tt_yaml_out_double(y, "safety_factor", d->safety_factor);
+  }
+  tt_yaml_out_end_map(y);
+  tt_yaml_out_begin_map(y, "optimizer");
+  tt_yaml_out_string(y, "algorithm", d->algorithm);
+  tt_yaml_out_string(y, "local_algorithm", d->local_algorithm);
+  tt_yaml_out_uint(y, "max_evaluations", d->max_evaluations);
+  tt_yaml_out_double(y, "relative_tolerance", d->relative_tolerance);
+  tt_yaml_out_uint(y, "seed", d->seed);
+  tt_yaml_out_double(y, "recheck_tolerance", d->recheck_tolerance);
+  tt_yaml_out_end_map(y);
+  tt_yaml_out_end_map(y);
+}
+
+tt_status tt_problem_write(FILE *stream, const tt_problem *problem,
+                           const tt_tether_values *tether, const char *const *header,
+                           size_t header_lines, int with_design) {
+  for (size_t i = 0; i < header_lines; ++i) fprintf(stream, "# %s\n", header[i]);
+  tt_yaml_out y;
+  if (tt_yaml_out_start(&y, stream) != TT_OK) return TT_ERR_IO;
+  tt_yaml_out_string(&y, "name", problem->name);
+  if (problem->description != NULL) tt_yaml_out_string(&y, "description", problem->description);
+  if (problem->material_count > 0) {
+    tt_yaml_out_begin_map(&y, "materials");
+    for (size_t i = 0; i < problem->material_count; ++i) {
+      const tt_material *m = &problem->materials[i];
+      tt_yaml_out_begin_map(&y, m->name);
+      tt_yaml_out_double(&y, "modulus", m->modulus_Pa);
+      tt_yaml_out_double(&y, "strength", m->strength_Pa);
+      tt_yaml_out_double(&y, "density", m->density_kgpm3);
+      tt_yaml_out_end_map(&y);
+    }
+    tt_yaml_out_end_map(&y);
+  }
+  const tt_system *s = &problem->system;
+  tt_yaml_out_begin_map(&y, "system");
+  tt_yaml_out_double(&y, "airborne_mass", s->airborne_mass_kg);
+  tt_yaml_out_double(&y, "station_mass", s->station_mass_kg);
+  tt_yaml_out_double(&y, "airborne_force", s->airborne_force_N);
+  tt_yaml_out_double(&y, "station_force", s->station_force_N);
+  if (s->has_snap_velocity) tt_yaml_out_double(&y, "snap_velocity", s->snap_velocity_mps);
+  tt_yaml_out_double(&y, "station_velocity", s->station_velocity_mps);
+  tt_yaml_out_end_map(&y);
+  const tt_chain *c = &tether->chain;
+  tt_yaml_out_begin_map(&y, "tether");
+  tt_yaml_out_uint(&y, "cells", c->cells);
+  write_element(&y, "primary", problem, &problem->primary_spec, &c->primary, tether->area_m2[0]);
+  write_element(&y, "secondary", problem, &problem->secondary_spec, &c->secondary,
+                tether->area_m2[1]);
+  if (c->has_connector) {
+    write_element(&y, "connector", problem, &problem->connector_spec, &c->connector,
+                  tether->area_m2[2]);
+  }
+  if (problem->scatter.enabled) {
+    tt_yaml_out_begin_map(&y, "scatter");
+    tt_yaml_out_double(&y, "weibull_modulus", problem->scatter.weibull_modulus);
+    tt_yaml_out_uint(&y, "seed", problem->scatter.seed);
+    tt_yaml_out_end_map(&y);
+  }
+  tt_yaml_out_end_map(&y);
+  if (with_design && problem->design.present) write_design(&y, &problem->design);
+  return tt_yaml_out_finish(&y);
+}

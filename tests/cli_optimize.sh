@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# cli_optimize.sh TETHER: the optimization job from the command line.
+#  - `tether optimize` writes optimum.yaml, optimize.yaml, history.csv and
+#    optimize.md, whole, and exits 0;
+#  - optimum.yaml loads, and `capacity`, `critical` and `simulate` on it
+#    recompute what optimize.yaml reports;
+#  - history.csv has one row per evaluation; the input's SHA-256 is right;
+#  - the same file and seed give byte-identical optimum.yaml and history.csv;
+#  - Ctrl-C (SIGINT) stops cleanly: status interrupted, files written, exit 1;
+#  - a file without design: or job:, and an unwritable folder, are errors.
+# Run from the repository root.
+set -u
+tether=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+passed=0
+failed=0
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+pass() { passed=$((passed + 1)); echo "ok   $*"; }
+fail() { failed=$((failed + 1)); echo "FAIL $*"; }
+# get FILE BLOCK KEY: the value of "  KEY:" inside the top-level "BLOCK:" (or
+# a top-level key when BLOCK is "-")
+get() {
+  awk -v block="$2" -v key="$3" '
+    /^[^ ]/ { current = $1; sub(":$", "", current) }
+    block == "-" && $1 == key ":" && /^[^ ]/ { print $2; exit }
+    block != "-" && current == block && $0 ~ "^  " key ":" { print $2; exit }' "$1"
+}
+same() { # same A B RELATIVE: numbers agree
+  awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; s = b < 0 ? -b : b;
+    exit !(a != "" && b != "" && d <= r * s) }'
+}
+
+problem=problems/kite-100kw.yaml
+out=$scratch/run1
+"$tether" optimize "$problem" --out "$out" >"$scratch/stdout" 2>"$scratch/stderr"
+code=$?
+if [ "$code" -eq 0 ] && [ ! -s "$scratch/stderr" ]; then pass "optimize exits 0, quiet on stderr when piped"; else fail "optimize exit $code: $(cat "$scratch/stderr")"; fi
+for f in optimum.yaml optimize.yaml history.csv optimize.md; do
+  if [ -s "$out/$f" ]; then pass "$f written"; else fail "$f missing"; fi
+done
+if ls "$out"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
+status=$(get "$out/optimize.yaml" - status)
+[ "$status" = optimized ] && pass "status optimized" || fail "status $status"
+
+opt=$out/optimum.yaml
+if "$tether" check "$opt" >/dev/null; then pass "optimum.yaml loads"; else fail "optimum.yaml does not load"; fi
+"$tether" capacity "$opt" >"$scratch/capacity"
+for key in energy_to_failure mass length elongation_at_failure first_break_force ultimate_force; do
+  reported=$(get "$out/optimize.yaml" design "$key")
+  recomputed=$(get "$scratch/capacity" - "$key")
+  if same "$recomputed" "$reported" 1e-12; then pass "capacity $key $recomputed = optimize.yaml"; else fail "capacity $key $recomputed != optimize.yaml $reported"; fi
+done
+reported=$(get "$out/optimize.yaml" design critical_velocity)
+recomputed=$("$tether" critical "$opt" | awk '$1 == "critical_velocity:" { print $2 }')
+if same "$recomputed" "$reported" 1e-12; then pass "critical $recomputed = optimize.yaml"; else fail "critical $recomputed != optimize.yaml $reported"; fi
+above=$(awk -v u="$recomputed" 'BEGIN { printf "%.17g", 1.001 * u }')
+"$tether" simulate "$opt" --velocity "$above" >"$scratch/simulate"
+energy=$(get "$out/optimize.yaml" design energy_to_failure)
+if [ "$(get "$scratch/simulate" - outcome)" = failed ] && same "$(get "$scratch/simulate" - dissipated_energy)" "$energy" 1e-9; then
+  pass "simulate just above the critical velocity fails, dissipating energy_to_failure"
+else
+  fail "simulate on optimum.yaml: $(tr '\n' ' ' <"$scratch/simulate")"
+fi
+objective=$(get "$out/optimize.yaml" objective exact)
+if same "$objective" "$energy" 1e-15; then pass "objective.exact = energy_to_failure"; else fail "objective.exact $objective != $energy"; fi
+
+rows=$(($(wc -l <"$out/history.csv") - 1))
+total=$(get "$out/optimize.yaml" evaluations total)
+header=$(head -n 1 "$out/history.csv")
+if [ "$rows" = "$total" ] && [ "$header" = "evaluation,model,cells,primary.length,primary.area,secondary.area,slack_ratio,energy_to_failure,mass,length,elongation_at_failure,first_break_force,strength_ratio,ultimate_force,tailoring_margin,feasible" ]; then
+  pass "history.csv: $rows rows, one per evaluation, with the contract's columns"
+else
+  fail "history.csv: $rows rows for $total evaluations; header $header"
+fi
+sha=$(sha256sum "$problem" | cut -d' ' -f1)
+[ "$(get "$out/optimize.yaml" - input_sha256)" = "$sha" ] && pass "input_sha256 matches sha256sum" || fail "input_sha256 differs from $sha"
+[ "$(get "$out/optimize.yaml" - seed)" = 1 ] && pass "seed recorded" || fail "seed not recorded"
+
+"$tether" optimize "$problem" --out "$scratch/run2" >/dev/null
+if cmp -s "$out/optimum.yaml" "$scratch/run2/optimum.yaml" && cmp -s "$out/history.csv" "$scratch/run2/history.csv"; then
+  pass "a second run gives byte-identical optimum.yaml and history.csv"
+else
+  fail "a second run differs"
+fi
+
+# Ctrl-C: a long job, interrupted
+sed 's/max_evaluations: 20000/max_evaluations: 50000000/; s/relative_tolerance: 1.0e-6/relative_tolerance: 1.0e-13/' \
+  "$problem" >"$scratch/long.yaml"
+timeout --preserve-status -s INT 1 "$tether" optimize "$scratch/long.yaml" --out "$scratch/long" >/dev/null 2>"$scratch/stderr"
+code=$?
+if [ "$code" -eq 1 ] && [ "$(get "$scratch/long/optimize.yaml" - status)" = interrupted ] &&
+  "$tether" check "$scratch/long/optimum.yaml" >/dev/null && grep -q interrupted "$scratch/stderr"; then
+  pass "SIGINT: exit 1, status interrupted, the best design so far written and loadable"
+else
+  fail "SIGINT: exit $code, status $(get "$scratch/long/optimize.yaml" - status)"
+fi
+
+expect() { # expect CODE PATTERN command...
+  local want=$1 pattern=$2
+  shift 2
+  "$@" >/dev/null 2>"$scratch/stderr"
+  local got=$?
+  if [ "$got" -eq "$want" ] && { [ -z "$pattern" ] || grep -Eq -- "$pattern" "$scratch/stderr"; }; then pass "$* -> $got"; else fail "$* -> $got: $(cat "$scratch/stderr")"; fi
+}
+expect 2 "no design: section" "$tether" optimize tests/data/good/material.yaml --out "$scratch/none"
+[ -e "$scratch/none" ] && fail "a folder was made for a bad input" || pass "no folder made for a bad input"
+expect 2 "has no 'job:' key" "$tether" run tests/data/good/material.yaml
+expect 2 "unknown option" "$tether" run "$problem" --out x
+expect 1 "cannot" "$tether" optimize tests/data/good/optimize-slack.yaml --out /proc/forbidden/out
+expect 0 "" "$tether" optimize tests/data/good/optimize-slack.yaml --out "$scratch/slack"
+# `tether run` does what job: says, into results/<name>/ below the working folder
+cp tests/data/good/optimize-slack.yaml "$scratch/"
+(cd "$scratch" && "$tether" run optimize-slack.yaml >/dev/null 2>&1)
+if [ -s "$scratch/results/optimize-slack/optimum.yaml" ]; then pass "run with job: optimize writes results/<name>/"; else fail "run wrote no results/optimize-slack/"; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
