@@ -212,41 +212,12 @@ void tt_approx_start(tt_approx_sim *sim, const tt_snap_setup *setup, const tt_ap
   sim->setup = setup;
   sim->law = law;
   sim->next = 0;
-  sim->time_s = 0.0;
-  sim->elongation_m = 0.0;
-  sim->velocity_mps = setup->snap_velocity_mps;
-  sim->velocity_squared = setup->snap_velocity_mps * setup->snap_velocity_mps;
-  sim->dissipated_J = 0.0;
+  tt_motion_start(&sim->motion, setup);
 }
 
-/* One arc of the linear law P = force0 + stiffness (d - d_now) for at
- * most `distance`; returns 1 when the motion stops first. */
 static int follow(tt_approx_sim *sim, tt_phase *p, tt_phase_kind kind, size_t stage,
                   double force0, double stiffness, double distance) {
-  const tt_snap_setup *setup = sim->setup;
-  tt_arc_result arc;
-  p->kind = kind;
-  p->stage = stage;
-  p->start_s = sim->time_s;
-  p->start_elongation_m = sim->elongation_m;
-  p->start_velocity_mps = sim->velocity_mps;
-  p->stiffness_Npm = stiffness;
-  p->kappa_per_s2 = stiffness * setup->inverse_reduced_mass;
-  p->start_acceleration_mps2 = (setup->effective_force_N - force0) * setup->inverse_reduced_mass;
-  p->start_force_N = force0;
-  p->dissipated_before_J = sim->dissipated_J;
-  p->dissipated_at_end_J = 0.0;
-  tt_arc_follow(distance, sim->velocity_mps, sim->velocity_squared, p->start_acceleration_mps2,
-                p->kappa_per_s2, &arc);
-  p->end_s = sim->time_s + arc.duration;
-  p->end_elongation_m = sim->elongation_m + arc.distance;
-  p->end_velocity_mps = arc.end_speed;
-  p->end_force_N = force0 + stiffness * arc.distance;
-  sim->time_s = p->end_s;
-  sim->elongation_m = p->end_elongation_m;
-  sim->velocity_mps = arc.end_speed;
-  sim->velocity_squared = arc.end_speed_sq;
-  return arc.stopped;
+  return tt_phase_follow(sim->setup, &sim->motion, p, kind, stage, force0, stiffness, distance);
 }
 
 /* Ends the response with an arrest at the current point.  Stages I and III
@@ -255,13 +226,13 @@ static int follow(tt_approx_sim *sim, tt_phase *p, tt_phase_kind kind, size_t st
 static void arrest(tt_approx_sim *sim, tt_phase *p) {
   double released = 0.0;
   if (p->kind == TT_PHASE_YIELD) {
-    const double d = sim->elongation_m;
+    const double d = sim->motion.elongation_m;
     released = tt_approx_work(sim->law, d) - stored_energy(sim->law, d, p->end_force_N) -
-               sim->dissipated_J;
+               sim->motion.dissipated_J;
   }
   p->ends_with = TT_EVENT_ARREST;
   p->dissipated_at_end_J = released > 0 ? released : 0.0;
-  sim->dissipated_J += p->dissipated_at_end_J;
+  sim->motion.dissipated_J += p->dissipated_at_end_J;
   sim->next = 3;
 }
 
@@ -276,11 +247,11 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
       }
       p->end_elongation_m = d1;
       p->end_force_N = law->first_break_force_N;
-      sim->elongation_m = d1;
+      sim->motion.elongation_m = d1;
       if (!law->has_yield) {
         p->ends_with = TT_EVENT_FAILURE;
         p->dissipated_at_end_J = law->energy_to_failure_J;
-        sim->dissipated_J += p->dissipated_at_end_J;
+        sim->motion.dissipated_J += p->dissipated_at_end_J;
         sim->next = 3;
       } else {
         p->ends_with = TT_EVENT_YIELD;
@@ -295,38 +266,38 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
       }
       p->end_elongation_m = d2;
       p->end_force_N = law->yield_end_force_N;
-      sim->elongation_m = d2;
+      sim->motion.elongation_m = d2;
       p->ends_with = TT_EVENT_YIELD;
       /* what the yield line released: work along it less the change in
        * stored energy from (d1, F1) to (d2, F2) */
       p->dissipated_at_end_J = tt_approx_work(law, d2) - stored_energy(law, d2, law->yield_end_force_N) -
-                               sim->dissipated_J;
-      sim->dissipated_J += p->dissipated_at_end_J;
+                               sim->motion.dissipated_J;
+      sim->motion.dissipated_J += p->dissipated_at_end_J;
       sim->next = 2;
       return 1;
     case 2: { /* stage III, with its slack part first when F2 = 0 */
       const double offset = law->final_offset_m;
-      if (sim->elongation_m < offset) {
-        follow(sim, p, TT_PHASE_SLACK, 2, 0.0, 0.0, offset - sim->elongation_m);
+      if (sim->motion.elongation_m < offset) {
+        follow(sim, p, TT_PHASE_SLACK, 2, 0.0, 0.0, offset - sim->motion.elongation_m);
         p->end_elongation_m = offset;
         p->end_force_N = 0.0;
         p->ends_with = TT_EVENT_TAUT;
-        sim->elongation_m = offset;
+        sim->motion.elongation_m = offset;
         return 1;
       }
       const double d3 = law->failure_elongation_m;
-      const double force0 = (sim->elongation_m - offset) / law->final_compliance_mpN;
+      const double force0 = (sim->motion.elongation_m - offset) / law->final_compliance_mpN;
       if (follow(sim, p, TT_PHASE_TAUT, 2, force0, 1.0 / law->final_compliance_mpN,
-                 d3 > sim->elongation_m ? d3 - sim->elongation_m : 0.0)) {
+                 d3 > sim->motion.elongation_m ? d3 - sim->motion.elongation_m : 0.0)) {
         arrest(sim, p);
         return 1;
       }
       p->end_elongation_m = d3;
       p->end_force_N = law->failure_force_N;
-      sim->elongation_m = d3;
+      sim->motion.elongation_m = d3;
       p->ends_with = TT_EVENT_FAILURE;
-      p->dissipated_at_end_J = law->energy_to_failure_J - sim->dissipated_J;
-      sim->dissipated_J = law->energy_to_failure_J;
+      p->dissipated_at_end_J = law->energy_to_failure_J - sim->motion.dissipated_J;
+      sim->motion.dissipated_J = law->energy_to_failure_J;
       sim->next = 3;
       return 1;
     }
@@ -355,7 +326,7 @@ tt_status tt_approx_summary(const tt_snap_setup *setup, const tt_approx_law *law
     }
     last_stage = p.stage;
   }
-  const double d = sim.elongation_m, d1 = law->first_break_elongation_m;
+  const double d = sim.motion.elongation_m, d1 = law->first_break_elongation_m;
   if (out->outcome == TT_OUTCOME_FAILED || last_stage == 2) {
     out->broken_primaries = (size_t)llround(law->broken_at_failure);
   } else if (last_stage == 1) {
@@ -364,14 +335,9 @@ tt_status tt_approx_summary(const tt_snap_setup *setup, const tt_approx_law *law
     out->broken_primaries = (size_t)fmin(estimate, floor(law->broken_at_failure));
   }
   out->max_elongation_m = d;
-  out->end_time_s = sim.time_s;
-  out->dissipated_energy_J = sim.dissipated_J;
-  if (!isfinite(out->peak_force_N) || !isfinite(out->max_elongation_m) ||
-      !isfinite(out->end_time_s) || !isfinite(out->dissipated_energy_J) ||
-      !isfinite(out->release_velocity_mps)) {
-    return TT_ERR_NONFINITE;
-  }
-  return TT_OK;
+  out->end_time_s = sim.motion.time_s;
+  out->dissipated_energy_J = sim.motion.dissipated_J;
+  return tt_snap_summary_check(out);
 }
 
 tt_status tt_approx_critical_velocity(const tt_approx_law *law, double reduced_mass_kg,

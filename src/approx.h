@@ -90,7 +90,7 @@ typedef struct {
   const tt_snap_setup *setup;
   const tt_approx_law *law;
   int next;   /* 0: stage I, 1: stage II, 2: stage III, 3: done */
-  double time_s, elongation_m, velocity_mps, velocity_squared, dissipated_J;
+  tt_motion motion;
 } tt_approx_sim;
 
 void tt_approx_start(tt_approx_sim *sim, const tt_snap_setup *setup, const tt_approx_law *law);

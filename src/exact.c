@@ -81,47 +81,63 @@ void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double ti
   state->airborne_velocity_mps = state->station_velocity_mps + v;
 }
 
+void tt_motion_start(tt_motion *motion, const tt_snap_setup *setup) {
+  motion->time_s = 0.0;
+  motion->elongation_m = 0.0;
+  motion->velocity_mps = setup->snap_velocity_mps;
+  motion->velocity_squared = setup->snap_velocity_mps * setup->snap_velocity_mps;
+  motion->dissipated_J = 0.0;
+}
+
 void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup) {
   sim->setup = setup;
   tt_path_init(&sim->path, setup->chain, setup->strengths);
   sim->have_segment = 0;
   sim->done = 0;
-  sim->time_s = 0.0;
-  sim->elongation_m = 0.0;
-  sim->velocity_mps = setup->snap_velocity_mps;
-  sim->velocity_squared = setup->snap_velocity_mps * setup->snap_velocity_mps;
-  sim->dissipated_J = 0.0;
+  tt_motion_start(&sim->motion, setup);
 }
 
-/* Follows the linear law P = P0 + K (d - d0) from the current state for at
- * most `distance`, filling the phase's motion and advancing the state. */
-static inline int follow(tt_exact_sim *sim, tt_phase *p, tt_phase_kind kind, double force0,
-                         double stiffness, double distance) {
-  const tt_snap_setup *setup = sim->setup;
+/* Inline here (the exact model's inner loop); exported below for the
+ * approximate model. */
+static inline int follow(const tt_snap_setup *setup, tt_motion *m, tt_phase *p,
+                         tt_phase_kind kind, size_t stage, double force0, double stiffness,
+                         double distance) {
   const double inv_mu = setup->inverse_reduced_mass;
   tt_arc_result arc;
   p->kind = kind;
-  p->stage = sim->segment.stage.broken;
-  p->start_s = sim->time_s;
-  p->start_elongation_m = sim->elongation_m;
-  p->start_velocity_mps = sim->velocity_mps;
+  p->stage = stage;
+  p->start_s = m->time_s;
+  p->start_elongation_m = m->elongation_m;
+  p->start_velocity_mps = m->velocity_mps;
   p->stiffness_Npm = stiffness;
   p->kappa_per_s2 = stiffness * inv_mu;
   p->start_acceleration_mps2 = (setup->effective_force_N - force0) * inv_mu;
   p->start_force_N = force0;
-  p->dissipated_before_J = sim->dissipated_J;
+  p->dissipated_before_J = m->dissipated_J;
   p->dissipated_at_end_J = 0.0;
-  tt_arc_follow(distance, sim->velocity_mps, sim->velocity_squared, p->start_acceleration_mps2,
+  tt_arc_follow(distance, m->velocity_mps, m->velocity_squared, p->start_acceleration_mps2,
                 p->kappa_per_s2, &arc);
-  p->end_s = sim->time_s + arc.duration;
-  p->end_elongation_m = arc.stopped ? sim->elongation_m + arc.distance
-                                    : sim->elongation_m + distance;
+  p->end_s = m->time_s + arc.duration;
+  p->end_elongation_m = m->elongation_m + arc.distance;
   p->end_velocity_mps = arc.end_speed;
   p->end_force_N = force0 + stiffness * arc.distance;
-  sim->time_s = p->end_s;
-  sim->velocity_mps = arc.end_speed;
-  sim->velocity_squared = arc.end_speed_sq;
+  m->time_s = p->end_s;
+  m->elongation_m = p->end_elongation_m;
+  m->velocity_mps = arc.end_speed;
+  m->velocity_squared = arc.end_speed_sq;
   return arc.stopped;
+}
+
+int tt_phase_follow(const tt_snap_setup *setup, tt_motion *motion, tt_phase *phase,
+                    tt_phase_kind kind, size_t stage, double force0, double stiffness,
+                    double distance) {
+  return follow(setup, motion, phase, kind, stage, force0, stiffness, distance);
+}
+
+tt_status tt_snap_summary_check(const tt_snap_summary *s) {
+  const double sum = s->peak_force_N + s->max_elongation_m + s->end_time_s +
+                     s->dissipated_energy_J + s->release_velocity_mps;
+  return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;
 }
 
 /* One phase; inlined into the summary loop, where the phase record is a
@@ -133,26 +149,28 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
     sim->have_segment = 1;
   }
   const tt_path_segment *s = &sim->segment;
-  if (sim->elongation_m < s->taut_elongation_m) {
+  tt_motion *m = &sim->motion;
+  const size_t stage = s->stage.broken;
+  if (m->elongation_m < s->taut_elongation_m) {
     /* Slack: a parabola up to the taut edge, always reached since
      * Feff >= 0 and d' > 0 here. */
-    follow(sim, p, TT_PHASE_SLACK, 0.0, 0.0, s->taut_elongation_m - sim->elongation_m);
+    follow(sim->setup, m, p, TT_PHASE_SLACK, stage, 0.0, 0.0,
+           s->taut_elongation_m - m->elongation_m);
     p->end_elongation_m = s->taut_elongation_m;
     p->end_force_N = 0.0;
     p->ends_with = TT_EVENT_TAUT;
-    sim->elongation_m = s->taut_elongation_m;
+    m->elongation_m = s->taut_elongation_m;
     return 1;
   }
-  const double d0 = sim->elongation_m;
-  const double start_force = s->start_force_N;
-  if (s->end_elongation_m <= d0) {
-    /* Cascade: the start force already meets the threshold. */
-    follow(sim, p, TT_PHASE_TAUT, start_force, s->stage.stiffness_Npm, 0.0);
-  } else if (follow(sim, p, TT_PHASE_TAUT, start_force, s->stage.stiffness_Npm,
-                    s->end_elongation_m - d0)) {
+  const double d0 = m->elongation_m;
+  /* A cascade (the start force already meets the threshold) is an arc of
+   * length zero. */
+  const double distance = s->end_elongation_m > d0 ? s->end_elongation_m - d0 : 0.0;
+  if (follow(sim->setup, m, p, TT_PHASE_TAUT, stage, s->start_force_N, s->stage.stiffness_Npm,
+             distance) &&
+      distance > 0) {
     /* Arrest: the swing's top lies below the threshold. */
     p->ends_with = TT_EVENT_ARREST;
-    sim->elongation_m = p->end_elongation_m;
     sim->done = 1;
     return 1;
   }
@@ -161,8 +179,8 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
   p->end_force_N = s->end_force_N;
   p->dissipated_at_end_J = s->dissipated_J;
   p->ends_with = s->is_final ? TT_EVENT_FAILURE : TT_EVENT_BREAK;
-  sim->dissipated_J += s->dissipated_J;
-  sim->elongation_m = s->end_elongation_m;
+  m->dissipated_J += s->dissipated_J;
+  m->elongation_m = s->end_elongation_m;
   sim->have_segment = 0;
   if (s->is_final) sim->done = 1;
   return 1;
@@ -187,15 +205,10 @@ tt_status tt_exact_summary(const tt_snap_setup *setup, tt_snap_summary *out) {
     }
     out->broken_primaries = phase.ends_with == TT_EVENT_BREAK ? phase.stage + 1 : phase.stage;
   }
-  out->max_elongation_m = sim.elongation_m;
-  out->end_time_s = sim.time_s;
-  out->dissipated_energy_J = sim.dissipated_J;
-  if (!isfinite(out->peak_force_N) || !isfinite(out->max_elongation_m) ||
-      !isfinite(out->end_time_s) || !isfinite(out->dissipated_energy_J) ||
-      !isfinite(out->release_velocity_mps)) {
-    return TT_ERR_NONFINITE;
-  }
-  return TT_OK;
+  out->max_elongation_m = sim.motion.elongation_m;
+  out->end_time_s = sim.motion.time_s;
+  out->dissipated_energy_J = sim.motion.dissipated_J;
+  return tt_snap_summary_check(out);
 }
 
 tt_status tt_exact_critical_velocity(const tt_chain *chain, const tt_strengths *strengths,

@@ -121,6 +121,28 @@ typedef struct {
   size_t phases;
 } tt_snap_summary;
 
+/* The motion carried from phase to phase by every model's iterator. */
+typedef struct {
+  double time_s, elongation_m, velocity_mps;
+  double velocity_squared;  /* d'^2, carried from the energy balance */
+  double dissipated_J;      /* released so far */
+} tt_motion;
+
+/* The motion at t = 0: d = 0, d' = the snap velocity. */
+void tt_motion_start(tt_motion *motion, const tt_snap_setup *setup);
+
+/* Fills `phase` with the arc that starts from `motion` under the linear law
+ * P = force0 + stiffness (d - d_now) and runs for at most `distance` >= 0
+ * (arc.h), and advances `motion` to its end.  The caller sets the phase's
+ * end event and, where the law ends at a known point, its end elongation
+ * and force.  Returns 1 when the motion stops (d' = 0) first. */
+int tt_phase_follow(const tt_snap_setup *setup, tt_motion *motion, tt_phase *phase,
+                    tt_phase_kind kind, size_t stage, double force0, double stiffness,
+                    double distance);
+
+/* TT_OK when every number of a summary is finite, else TT_ERR_NONFINITE. */
+tt_status tt_snap_summary_check(const tt_snap_summary *summary);
+
 /* Iterator over the phases of an exact response. */
 typedef struct {
   const tt_snap_setup *setup;
@@ -128,8 +150,7 @@ typedef struct {
   tt_path_segment segment;
   int have_segment;      /* segment is loaded and its taut part pending */
   int done;
-  double time_s, elongation_m, velocity_mps, dissipated_J;
-  double velocity_squared;  /* d'^2, carried from the energy balance */
+  tt_motion motion;
 } tt_exact_sim;
 
 void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup);

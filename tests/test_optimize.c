@@ -154,7 +154,7 @@ static void test_failed_evaluations(void) {
   tt_optimize_result r;
   tt_optimize_run(p, NULL, &r, NULL);
   size_t failed_in_history = 0;
-  for (size_t i = 0; i < r.history_count; ++i) failed_in_history += r.history[i].failed;
+  for (size_t i = 0; i < r.history_count; ++i) failed_in_history += r.history[i].failed ? 1u : 0u;
   check_true(r.exact_polished, "scatter: the exact re-check failed, so the design was polished");
   check_true(r.failed_evaluations > 0 && failed_in_history == r.failed_evaluations,
              "scatter: %zu failed evaluations counted and recorded", r.failed_evaluations);
