@@ -86,6 +86,10 @@ typedef struct {
 int cli_case_load(const char *path, cli_case *c);
 void cli_case_release(cli_case *c);
 
+/* Replaces the case's cell count and redraws its strength scatter.
+ * Returns TT_EXIT_OK, or an exit code after printing the error. */
+int cli_case_set_cells(cli_case *c, size_t cells);
+
 /* The snap velocity to use: --velocity's text when given (must be a finite
  * number > 0), else system.snap_velocity (an error pointing at the system
  * section when the file has none).  Returns TT_EXIT_OK or an exit code. */

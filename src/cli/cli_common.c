@@ -152,6 +152,19 @@ int cli_case_load(const char *path, cli_case *c) {
   return TT_EXIT_OK;
 }
 
+int cli_case_set_cells(cli_case *c, size_t cells) {
+  c->problem->chain.cells = cells;
+  tt_strengths_destroy(c->strengths);
+  c->strengths = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  if (tt_problem_strengths(c->problem, &c->strengths, &diag) != TT_OK) {
+    cli_print_diag(&diag);
+    return cli_exit_code(diag.code);
+  }
+  return TT_EXIT_OK;
+}
+
 void cli_case_release(cli_case *c) {
   tt_strengths_destroy(c->strengths);
   tt_problem_destroy(c->problem);

@@ -79,17 +79,9 @@ int tt_cmd_bench(int argc, char **argv) {
   cli_case c;
   int code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
-  if (cells > 0) {
-    c.problem->chain.cells = cells;
-    tt_strengths_destroy(c.strengths);
-    c.strengths = NULL;
-    tt_diag diag;
-    tt_diag_init(&diag);
-    if (tt_problem_strengths(c.problem, &c.strengths, &diag) != TT_OK) {
-      cli_print_diag(&diag);
-      cli_case_release(&c);
-      return cli_exit_code(diag.code);
-    }
+  if (cells > 0 && (code = cli_case_set_cells(&c, cells)) != TT_EXIT_OK) {
+    cli_case_release(&c);
+    return code;
   }
   const tt_system *system = &c.problem->system;
   const tt_chain *chain = &c.problem->chain;

@@ -241,16 +241,7 @@ int tt_cmd_compare(int argc, char **argv) {
   size_t count = 0;
   if (rows == NULL) code = TT_EXIT_FAILED;
   for (int ci = 0; code == TT_EXIT_OK && ci < cells_count; ++ci) {
-    c.problem->chain.cells = (size_t)cells_list[ci];
-    tt_strengths_destroy(c.strengths);
-    c.strengths = NULL;
-    tt_diag diag;
-    tt_diag_init(&diag);
-    if (tt_problem_strengths(c.problem, &c.strengths, &diag) != TT_OK) {
-      cli_print_diag(&diag);
-      code = cli_exit_code(diag.code);
-      break;
-    }
+    if ((code = cli_case_set_cells(&c, (size_t)cells_list[ci])) != TT_EXIT_OK) break;
     double critical_exact = 0, critical_approx = 0;
     if (cli_case_critical(&c, CLI_MODEL_EXACT, &critical_exact) != TT_OK ||
         cli_case_critical(&c, CLI_MODEL_APPROX, &critical_approx) != TT_OK) {
