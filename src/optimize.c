@@ -74,10 +74,14 @@ static double worst_of(const job *j, const double *g) {
 static int evaluate(job *j, tt_model model, const double *x, tt_design_metrics *m, double *g) {
   tt_chain chain;
   double cells;
+  const double t0 = now_s();
   tt_design_apply(j->problem, j->spec, x, &chain, &cells);
   tt_status status = model == TT_MODEL_APPROX
                          ? tt_design_evaluate_approx(j->problem, &chain, cells, m)
                          : tt_design_evaluate_exact(j->problem, &chain, m);
+  const double spent = now_s() - t0;
+  if (model == TT_MODEL_APPROX) j->result->approx_time_s += spent;
+  else j->result->exact_time_s += spent;
   const int ok = status == TT_OK;
   /* a chain the model does not hold for still has meaningful constraints */
   const int informative = ok || status == TT_ERR_TAILORING;

@@ -89,6 +89,7 @@ typedef struct {
   char global_stop[48], local_stop[48], integer_stop[48], exact_stop[48];
   size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
   double run_time_s;
+  double approx_time_s, exact_time_s; /* spent inside each model's evaluations */
   tt_evaluation_record *history;  /* every evaluation, in order (owned) */
   size_t history_count;
 } tt_optimize_result;

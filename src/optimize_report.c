@@ -162,6 +162,10 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_yaml_out_uint(&y, "failed", r->failed_evaluations);
   tt_yaml_out_end_map(&y);
   tt_yaml_out_double(&y, "run_time", r->run_time_s);
+  tt_yaml_out_begin_map(&y, "evaluations_per_second");
+  tt_yaml_out_double(&y, "approx", r->approx_time_s > 0 ? (double)r->approx_evaluations / r->approx_time_s : 0.0);
+  tt_yaml_out_double(&y, "exact", r->exact_time_s > 0 ? (double)r->exact_evaluations / r->exact_time_s : 0.0);
+  tt_yaml_out_end_map(&y);
   tt_yaml_out_string(&y, "algorithm", spec->algorithm);
   tt_yaml_out_string(&y, "local_algorithm", spec->local_algorithm);
   tt_yaml_out_uint(&y, "max_evaluations", spec->max_evaluations);

@@ -116,7 +116,10 @@ evaluations:
   approx: 11569
   exact: 2
   failed: 0
-run_time: 0.05046391699988817
+run_time: 0.050388835000376275
+evaluations_per_second:
+  approx: 6843521.118252618
+  exact: 307550.3663365838
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000
