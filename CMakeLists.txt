@@ -23,6 +23,7 @@ if(TETHER_IPO AND NOT TETHER_SANITIZE)
 endif()
 
 find_package(NLopt CONFIG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
@@ -64,13 +65,15 @@ add_library(tethercore STATIC
   src/optimize.c
   src/optimize_report.c
   src/problem_write.c
+  src/pareto.c
+  src/pareto_report.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c
   src/versions.c)
 target_include_directories(tethercore PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tethercore
-  PUBLIC PkgConfig::YAML NLopt::nlopt m
+  PUBLIC PkgConfig::YAML NLopt::nlopt OpenMP::OpenMP_C m
   PRIVATE tether_warnings tether_sanitizers)
 target_link_libraries(tethercore INTERFACE tether_sanitizers)
 
@@ -80,6 +83,7 @@ add_executable(tether
   src/cli/cli_models.c
   src/cli/cmd_compare.c
   src/cli/cmd_optimize.c
+  src/cli/cmd_pareto.c
   src/cli/cmd_check.c
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c

@@ -58,4 +58,14 @@ design:
     relative_tolerance: 1.0e-6
     seed: 1
     recheck_tolerance: 0.01
+
+# `tether pareto` on this file: what another kilogram of tether buys, from
+# 16 to 28 kg (below 16 kg no tether meets the other limits; above 27.4 kg
+# the area bounds, not the mass, limit it), every point
+# optimized as above with its mass limit swept.
+pareto:
+  minimize: mass
+  maximize: energy_to_failure
+  points: 25
+  range: [16.0, 28.0]
 job: optimize

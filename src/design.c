@@ -66,6 +66,24 @@ const char *tt_constraint_name(tt_constraint_kind kind) { return constraint_tabl
 const char *tt_constraint_quantity(tt_constraint_kind kind) { return constraint_table[kind].quantity; }
 const char *tt_constraint_unit(tt_constraint_kind kind) { return constraint_table[kind].unit; }
 
+const char *tt_sweep_name(tt_sweep_quantity quantity) {
+  switch (quantity) {
+    case TT_SWEEP_MASS: return "mass";
+    case TT_SWEEP_LENGTH: return "length";
+    case TT_SWEEP_ELONGATION: return "elongation_at_failure";
+  }
+  return "";
+}
+
+tt_constraint_kind tt_sweep_constraint(tt_sweep_quantity quantity) {
+  switch (quantity) {
+    case TT_SWEEP_MASS: return TT_CON_MASS_MAX;
+    case TT_SWEEP_LENGTH: return TT_CON_LENGTH_MAX;
+    case TT_SWEEP_ELONGATION: return TT_CON_ELONGATION_MAX;
+  }
+  return TT_CON_MASS_MAX;
+}
+
 void tt_design_spec_defaults(tt_design_spec *spec) {
   memset(spec, 0, sizeof *spec);
   spec->objective = TT_OBJECTIVE_ENERGY;
@@ -217,6 +235,22 @@ static double variable_value(const tt_problem *problem, tt_var_kind kind) {
     case TT_VAR_COUNT: break;
   }
   return NAN;
+}
+
+int tt_design_objective_bounded(const tt_design_spec *spec) {
+  const int *on = spec->enabled;
+  if (spec->objective == TT_OBJECTIVE_MASS) {
+    return on[TT_CON_ENERGY_MIN] || on[TT_CON_CRITICAL_VELOCITY_MIN] || on[TT_CON_WORKING_LOAD] ||
+           on[TT_CON_LENGTH_MIN];
+  }
+  return on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] || on[TT_CON_LENGTH_MAX] ||
+         on[TT_CON_PEAK_FORCE_MAX];
+}
+
+void tt_design_values(const tt_problem *problem, const tt_design_spec *spec, double *x) {
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    x[k] = variable_value(problem, spec->variables[k].kind);
+  }
 }
 
 void tt_design_start(const tt_problem *problem, const tt_design_spec *spec, double *x) {

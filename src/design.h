@@ -88,6 +88,7 @@ const char *tt_constraint_unit(tt_constraint_kind kind);
 typedef struct {
   int present;                    /* the file has a design: section */
   tt_objective objective;
+  tt_mark objective_mark;         /* where the file names it */
   tt_variable variables[TT_VAR_COUNT];
   size_t variable_count;
   int enabled[TT_CON_COUNT];      /* which constraints apply */
@@ -101,6 +102,39 @@ typedef struct {
   uint64_t seed;
   double recheck_tolerance;
 } tt_design_spec;
+
+/* The pareto: section: an epsilon-constraint sweep of one quantity's limit
+ * (the swept quantity is minimised across the front) while another is
+ * maximised at every point. */
+typedef enum {
+  TT_SWEEP_MASS = 0,               /* replaces mass_max */
+  TT_SWEEP_LENGTH = 1,             /* replaces length_max */
+  TT_SWEEP_ELONGATION = 2          /* replaces elongation_max */
+} tt_sweep_quantity;
+
+typedef struct {
+  int present;
+  tt_sweep_quantity minimize;
+  tt_objective maximize;           /* energy_to_failure or critical_velocity */
+  size_t points;                   /* >= 2 */
+  double range_min, range_max;     /* 0 < min < max */
+} tt_pareto_spec;
+
+/* "mass", "length", "elongation_at_failure". */
+const char *tt_sweep_name(tt_sweep_quantity quantity);
+
+/* The constraint a swept quantity's limit replaces. */
+tt_constraint_kind tt_sweep_constraint(tt_sweep_quantity quantity);
+
+/* 1 when at least one enabled constraint bounds the objective (for a
+ * maximised one: mass_max, elongation_max, length_max or peak_force_max;
+ * for mass: energy_min, critical_velocity_min, working_load or
+ * length_min). */
+int tt_design_objective_bounded(const tt_design_spec *spec);
+
+/* The variable values of a problem's own tether, unclamped (what a point
+ * file's tether says). */
+void tt_design_values(const struct tt_problem_s *problem, const tt_design_spec *spec, double *x);
 
 /* Fills the defaults of an absent design section: strength_ratio_min 1.1
  * and tailoring enabled, GN_ISRES + LN_COBYLA, 20000 evaluations,

@@ -15,6 +15,9 @@ static double now_s(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Number of slices of the multi-start polish (see tt_optimize_run). */
+#define TT_SLICES 6
+
 /* Everything the NLopt callbacks need. */
 typedef struct {
   const tt_problem *problem;
@@ -42,6 +45,12 @@ typedef struct {
   double best_feasible, best_feasible_x[TT_VAR_COUNT];
   int have_feasible;
   double least_violation, least_violation_x[TT_VAR_COUNT];
+  /* the global stage's best feasible point in each slice of one variable's
+   * range (cells when free): the starts of the multi-start polish */
+  int slicing;
+  size_t slice_variable;
+  int slice_have[TT_SLICES];
+  double slice_value[TT_SLICES], slice_x[TT_SLICES][TT_VAR_COUNT];
 } job;
 
 static void to_physical(const job *j, const double *u, double *x) {
@@ -163,6 +172,19 @@ static void evaluate_cached(job *j, const double *u) {
     j->best_feasible = value;
     memcpy(j->best_feasible_x, x, sizeof x);
     j->have_feasible = 1;
+  }
+  if (ok && violation <= 0 && j->slicing) {
+    const tt_variable *v = &j->spec->variables[j->slice_variable];
+    const double span = v->max - v->min;
+    double where = span > 0 ? (x[j->slice_variable] - v->min) / span : 0.0;
+    int slice = (int)(where * TT_SLICES);
+    if (slice >= TT_SLICES) slice = TT_SLICES - 1;
+    if (slice < 0) slice = 0;
+    if (!j->slice_have[slice] || tt_design_better(j->spec, value, j->slice_value[slice])) {
+      j->slice_have[slice] = 1;
+      j->slice_value[slice] = value;
+      memcpy(j->slice_x[slice], x, sizeof x);
+    }
   }
   if (ok && violation < j->least_violation) {
     j->least_violation = violation;
@@ -372,21 +394,50 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *
     }
   }
 
-  /* 1-2: continuous search with the approximate model */
+  /* 1-2: continuous search with the approximate model.  The global stage
+   * also keeps its best feasible point in each of TT_SLICES slices of the
+   * cells range (or of the first variable's): long chains have several
+   * valleys along the cell count, so the polish starts from each of those
+   * as well as from the overall best, and keeps the best result. */
   choose_free(&j, x, 0);
+  j.slicing = 1;
+  j.slice_variable = 0;
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    if (spec->variables[k].kind == TT_VAR_CELLS) j.slice_variable = k;
+  }
   run_stage(&j, spec->algorithm, share(total, has_local ? 0.5 : 0.7), x, result->global_stop,
             sizeof result->global_stop, "global");
+  j.slicing = 0;
   if (j.have_feasible) memcpy(x, j.best_feasible_x, sizeof x);
   else if (isfinite(j.least_violation)) memcpy(x, j.least_violation_x, sizeof x);
   if (has_local) {
-    choose_free(&j, x, 0);
-    j.have_feasible = 0;
-    j.least_violation = HUGE_VAL;
-    double before[TT_VAR_COUNT];
-    memcpy(before, x, sizeof x);
-    polish(&j, local, share(total, 0.2), x, result->local_stop, sizeof result->local_stop, "local");
-    if (j.have_feasible) memcpy(x, j.best_feasible_x, sizeof x);
-    else memcpy(x, before, sizeof x);
+    double starts[TT_SLICES + 1][TT_VAR_COUNT];
+    int count = 0;
+    memcpy(starts[count++], x, sizeof x);
+    for (int sl = 0; sl < TT_SLICES; ++sl) {
+      if (j.slice_have[sl] && memcmp(j.slice_x[sl], x, sizeof x) != 0) {
+        memcpy(starts[count++], j.slice_x[sl], sizeof x);
+      }
+    }
+    const size_t budget = share(total, 0.2) / (size_t)count;
+    int have = 0;
+    double best_value = 0, best_x[TT_VAR_COUNT];
+    memcpy(best_x, x, sizeof x);
+    for (int k = 0; k < count && !j.stopped; ++k) {
+      double xs[TT_VAR_COUNT];
+      memcpy(xs, starts[k], sizeof xs);
+      choose_free(&j, xs, 0);
+      j.have_feasible = 0;
+      j.least_violation = HUGE_VAL;
+      polish(&j, local, budget > 0 ? budget : 1, xs, result->local_stop,
+             sizeof result->local_stop, "local");
+      if (j.have_feasible && (!have || tt_design_better(spec, j.best_feasible, best_value))) {
+        have = 1;
+        best_value = j.best_feasible;
+        memcpy(best_x, j.best_feasible_x, sizeof best_x);
+      }
+    }
+    memcpy(x, best_x, sizeof x);
   } else {
     snprintf(result->local_stop, sizeof result->local_stop, "none");
   }

@@ -10,6 +10,7 @@ const char *tt_job_name(tt_job job) {
     case TT_JOB_CAPACITY: return "capacity";
     case TT_JOB_SIMULATE: return "simulate";
     case TT_JOB_CRITICAL: return "critical";
+    case TT_JOB_PARETO: return "pareto";
     case TT_JOB_NONE: break;
   }
   return "";

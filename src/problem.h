@@ -16,12 +16,6 @@
 #include "status.h"
 #include "strength.h"
 
-/* A position in the input file, 1-based; line 0 when not from a file. */
-typedef struct {
-  size_t line;
-  size_t column;
-} tt_mark;
-
 typedef struct {
   char *name;
   double modulus_Pa;
@@ -56,7 +50,8 @@ typedef enum {
   TT_JOB_OPTIMIZE,
   TT_JOB_CAPACITY,
   TT_JOB_SIMULATE,
-  TT_JOB_CRITICAL
+  TT_JOB_CRITICAL,
+  TT_JOB_PARETO
 } tt_job;
 
 /* The key of a job ("optimize", ...; "" for none). */
@@ -77,6 +72,8 @@ typedef struct tt_problem_s {
   tt_mark system_mark, tether_mark, cells_mark;
   tt_design_spec design; /* design.present: the file has a design: section */
   tt_mark design_mark;
+  tt_pareto_spec pareto; /* pareto.present: the file has a pareto: section */
+  tt_mark pareto_mark;
   tt_job job;
   tt_mark job_mark;
 } tt_problem;

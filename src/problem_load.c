@@ -22,6 +22,7 @@
 /* ---- schema tables ---------------------------------------------------- */
 
 typedef enum {
+  KIND_SEQUENCE, /* a flow or block sequence */
   KIND_NUMBER,   /* a plain decimal scalar */
   KIND_INTEGER,  /* a plain scalar of decimal digits */
   KIND_STRING,   /* any scalar */
@@ -55,9 +56,19 @@ static const key_spec top_keys[] = {
     {"system", KIND_MAPPING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
     {"tether", KIND_MAPPING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
     {"design", KIND_MAPPING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"pareto", KIND_MAPPING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
     {"job", KIND_STRING, 0, LOWER_NONE, 0, 0, 0, 0, ""},
 };
-enum { TOP_NAME, TOP_DESCRIPTION, TOP_MATERIALS, TOP_SYSTEM, TOP_TETHER, TOP_DESIGN, TOP_JOB };
+enum { TOP_NAME, TOP_DESCRIPTION, TOP_MATERIALS, TOP_SYSTEM, TOP_TETHER, TOP_DESIGN, TOP_PARETO,
+       TOP_JOB };
+
+static const key_spec pareto_keys[] = {
+    {"minimize", KIND_STRING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"maximize", KIND_STRING, 1, LOWER_NONE, 0, 0, 0, 0, ""},
+    {"points", KIND_INTEGER, 1, LOWER_AT_LEAST, 2, 1000, 0, 0, ""},
+    {"range", KIND_SEQUENCE, 1, LOWER_NONE, 0, 0, 0, 0, ""},
+};
+enum { PAR_MINIMIZE, PAR_MAXIMIZE, PAR_POINTS, PAR_RANGE };
 
 static const key_spec material_keys[] = {
     {"modulus", KIND_NUMBER, 1, LOWER_POSITIVE, 0, INFINITY, 0, 0, "Pa"},
@@ -251,7 +262,11 @@ static tt_status match_keys(load_ctx *ctx, const yaml_node_t *map, const char *p
       return fail_at(ctx, value, TT_ERR_SCHEMA, "'%s' must be a mapping, found %s",
                      where, kind_name(value));
     }
-    if (kind != KIND_MAPPING && value->type != YAML_SCALAR_NODE) {
+    if (kind == KIND_SEQUENCE && value->type != YAML_SEQUENCE_NODE) {
+      return fail_at(ctx, value, TT_ERR_SCHEMA, "'%s' must be a sequence [a, b], found %s",
+                     where, kind_name(value));
+    }
+    if (kind != KIND_MAPPING && kind != KIND_SEQUENCE && value->type != YAML_SCALAR_NODE) {
       return fail_at(ctx, value, TT_ERR_SCHEMA, "'%s' must be %s, found %s", where,
                      kind == KIND_STRING ? "a string" : "a number", kind_name(value));
     }
@@ -883,22 +898,7 @@ static tt_status load_design(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
                      "'design.constraints.length_max' is below length_min: no length can meet both");
     }
   }
-  const int *on = design->enabled;
-  const int bounded = design->objective == TT_OBJECTIVE_MASS
-                          ? on[TT_CON_ENERGY_MIN] || on[TT_CON_CRITICAL_VELOCITY_MIN] ||
-                                on[TT_CON_WORKING_LOAD] || on[TT_CON_LENGTH_MIN]
-                          : on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] ||
-                                on[TT_CON_LENGTH_MAX] || on[TT_CON_PEAK_FORCE_MAX];
-  if (!bounded) {
-    return fail_at(ctx, found[DES_OBJECTIVE], TT_ERR_SCHEMA,
-                   design->objective == TT_OBJECTIVE_MASS
-                       ? "no constraint bounds the objective 'mass' from below: give energy_min, "
-                         "critical_velocity_min, working_load or length_min"
-                       : "no constraint bounds the objective '%s': give mass_max, elongation_max, "
-                         "length_max or peak_force_max",
-                   objective);
-  }
-
+  design->objective_mark = node_mark(found[DES_OBJECTIVE]);
   if (found[DES_OPTIMIZER] != NULL) {
     yaml_node_t *o[MAX_KEYS];
     const char *prefix = "design.optimizer";
@@ -932,15 +932,87 @@ static tt_status load_design(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
   return TT_OK;
 }
 
+static tt_status load_pareto(load_ctx *ctx, yaml_node_t *map, tt_problem *problem) {
+  tt_pareto_spec *pareto = &problem->pareto;
+  yaml_node_t *found[MAX_KEYS];
+  uint64_t points = 0;
+  problem->pareto_mark = node_mark(map);
+  if (match_keys(ctx, map, "pareto", pareto_keys, SPEC_COUNT(pareto_keys), found, NULL) != TT_OK) {
+    return ctx->diag->code;
+  }
+  if (!problem->design.present) {
+    return fail_at(ctx, map, TT_ERR_SCHEMA,
+                   "a pareto: section needs a design: section (its variables, constraints and "
+                   "optimizer settings are used at every point)");
+  }
+  const char *minimize = scalar_text(found[PAR_MINIMIZE]);
+  int matched = 0;
+  for (int k = TT_SWEEP_MASS; k <= TT_SWEEP_ELONGATION; ++k) {
+    if (strcmp(minimize, tt_sweep_name((tt_sweep_quantity)k)) == 0) {
+      pareto->minimize = (tt_sweep_quantity)k;
+      matched = 1;
+    }
+  }
+  if (!matched) {
+    return fail_at(ctx, found[PAR_MINIMIZE], TT_ERR_SCHEMA,
+                   "'pareto.minimize' is '%s'; allowed: mass, length, elongation_at_failure",
+                   minimize);
+  }
+  const char *maximize = scalar_text(found[PAR_MAXIMIZE]);
+  if (strcmp(maximize, "energy_to_failure") == 0) {
+    pareto->maximize = TT_OBJECTIVE_ENERGY;
+  } else if (strcmp(maximize, "critical_velocity") == 0) {
+    pareto->maximize = TT_OBJECTIVE_CRITICAL_VELOCITY;
+  } else {
+    return fail_at(ctx, found[PAR_MAXIMIZE], TT_ERR_SCHEMA,
+                   "'pareto.maximize' is '%s'; allowed: energy_to_failure, critical_velocity",
+                   maximize);
+  }
+  if (parse_integer(ctx, found[PAR_POINTS], "pareto.points", &pareto_keys[PAR_POINTS], &points) != TT_OK) {
+    return ctx->diag->code;
+  }
+  pareto->points = (size_t)points;
+  yaml_node_t *range = found[PAR_RANGE];
+  const size_t items = (size_t)(range->data.sequence.items.top - range->data.sequence.items.start);
+  if (items != 2) {
+    return fail_at(ctx, range, TT_ERR_RANGE,
+                   "'pareto.range' has %zu items: give two, [low, high], in the unit of %s",
+                   items, minimize);
+  }
+  key_spec bound = {"range", KIND_NUMBER, 1, LOWER_POSITIVE, 0, INFINITY, 0, 0, ""};
+  double limits[2];
+  for (size_t i = 0; i < 2; ++i) {
+    yaml_node_t *item = yaml_document_get_node(ctx->doc, range->data.sequence.items.start[i]);
+    if (item->type != YAML_SCALAR_NODE) {
+      return fail_at(ctx, item, TT_ERR_SCHEMA, "'pareto.range' items must be numbers, found %s",
+                     kind_name(item));
+    }
+    if (parse_number(ctx, item, "pareto.range", &bound, &limits[i]) != TT_OK) return ctx->diag->code;
+  }
+  if (!(limits[0] < limits[1])) {
+    return fail_at(ctx, range, TT_ERR_RANGE,
+                   "'pareto.range' is [%.17g, %.17g]: it must be increasing, low < high",
+                   limits[0], limits[1]);
+  }
+  pareto->range_min = limits[0];
+  pareto->range_max = limits[1];
+  pareto->present = 1;
+  return TT_OK;
+}
+
 static tt_status load_job(load_ctx *ctx, yaml_node_t *node, tt_problem *problem) {
   const char *text = scalar_text(node);
   problem->job_mark = node_mark(node);
-  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_CRITICAL; ++k) {
+  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_PARETO; ++k) {
     if (strcmp(text, tt_job_name((tt_job)k)) == 0) problem->job = (tt_job)k;
   }
   if (problem->job == TT_JOB_NONE) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,
-                   "'job' is '%s'; allowed: optimize, capacity, simulate, critical", text);
+                   "'job' is '%s'; allowed: optimize, pareto, capacity, simulate, critical", text);
+  }
+  if (problem->job == TT_JOB_PARETO && !problem->pareto.present) {
+    return fail_at(ctx, node, TT_ERR_SCHEMA,
+                   "'job: pareto' needs a pareto: section (minimize, maximize, points, range)");
   }
   if (problem->job == TT_JOB_OPTIMIZE && !problem->design.present) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,
@@ -982,6 +1054,21 @@ static tt_status load_document(load_ctx *ctx, tt_problem *problem) {
   tt_design_spec_defaults(&problem->design);
   if (found[TOP_DESIGN] != NULL && load_design(ctx, found[TOP_DESIGN], problem) != TT_OK) {
     return ctx->diag->code;
+  }
+  if (found[TOP_PARETO] != NULL && load_pareto(ctx, found[TOP_PARETO], problem) != TT_OK) {
+    return ctx->diag->code;
+  }
+  /* A maximised objective needs a limit; the pareto sweep supplies one. */
+  tt_design_spec *design = &problem->design;
+  if (design->present && !problem->pareto.present && !tt_design_objective_bounded(design)) {
+    const tt_mark m = design->objective_mark;
+    return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,
+                       design->objective == TT_OBJECTIVE_MASS
+                           ? "no constraint bounds the objective 'mass' from below: give "
+                             "energy_min, critical_velocity_min, working_load or length_min"
+                           : "no constraint bounds the objective '%s': give mass_max, "
+                             "elongation_max, length_max or peak_force_max",
+                       tt_objective_name(design->objective));
   }
   if (found[TOP_JOB] != NULL && load_job(ctx, found[TOP_JOB], problem) != TT_OK) {
     return ctx->diag->code;

@@ -38,6 +38,12 @@ typedef enum {
  * value not in the list. */
 const char *tt_status_str(tt_status status);
 
+/* A position in an input file, 1-based; line 0 when not from a file. */
+typedef struct {
+  size_t line;
+  size_t column;
+} tt_mark;
+
 #define TT_DIAG_MESSAGE_SIZE 640
 #define TT_DIAG_FILE_SIZE 512
 

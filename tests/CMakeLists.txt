@@ -18,6 +18,7 @@ tether_test(test_exact)
 tether_test(test_approx)
 tether_test(test_sha256)
 tether_test(test_optimize)
+tether_test(test_pareto)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -27,3 +28,6 @@ set_tests_properties(cli_consistency PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE
 
 add_test(NAME cli_optimize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_optimize PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+add_test(NAME cli_pareto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_pareto.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_pareto PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -144,8 +144,16 @@ static const bad_case bad_cases[] = {
     {"design_safety_without_load", TT_ERR_SCHEMA, 11, 45, "safety_factor' needs a working_load"},
     {"design_bad_objective", TT_ERR_SCHEMA, 8, 14, "'design.objective' is 'strength'; allowed: energy_to_failure"},
     {"design_no_connector", TT_ERR_SCHEMA, 10, 5, "design variable 'connector.length' needs a tether.connector"},
-    {"job_unknown", TT_ERR_SCHEMA, 7, 6, "'job' is 'optimise'; allowed: optimize, capacity, simulate, critical"},
+    {"job_unknown", TT_ERR_SCHEMA, 7, 6, "'job' is 'optimise'; allowed: optimize, pareto, capacity, simulate, critical"},
     {"job_without_design", TT_ERR_SCHEMA, 7, 6, "'job: optimize' needs a design: section"},
+    {"pareto_one_point", TT_ERR_RANGE, 11, 63, "'pareto.points' is 1: must be a whole number >= 2"},
+    {"pareto_reversed", TT_ERR_RANGE, 11, 73, "'pareto.range' is [5, 1]: it must be increasing, low < high"},
+    {"pareto_empty_range", TT_ERR_RANGE, 11, 73, "'pareto.range' is [3, 3]: it must be increasing"},
+    {"pareto_unknown_quantity", TT_ERR_SCHEMA, 11, 20, "'pareto.minimize' is 'cost'; allowed: mass, length, elongation_at_failure"},
+    {"pareto_bad_maximize", TT_ERR_SCHEMA, 11, 36, "'pareto.maximize' is 'mass'; allowed: energy_to_failure, critical_velocity"},
+    {"pareto_range_items", TT_ERR_RANGE, 11, 73, "'pareto.range' has 3 items: give two, [low, high]"},
+    {"pareto_range_scalar", TT_ERR_SCHEMA, 11, 73, "'pareto.range' must be a sequence [a, b], found a scalar"},
+    {"job_pareto_without_section", TT_ERR_SCHEMA, 12, 6, "'job: pareto' needs a pareto: section"},
 };
 
 static void test_bad_files(void) {

@@ -112,14 +112,14 @@ stop_reason:
   integer: XTOL_REACHED
   exact_polish: not needed
 evaluations:
-  total: 11571
-  approx: 11569
+  total: 13365
+  approx: 13363
   exact: 2
   failed: 0
-run_time: 0.050388835000376275
+run_time: 0.055960830000003625
 evaluations_per_second:
-  approx: 6843521.118252618
-  exact: 307550.3663365838
+  approx: 6687294.4704140695
+  exact: 283969.9136544307
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000
@@ -129,4 +129,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw.yaml
-input_sha256: 69ff96264c44640e0124824e78090c8ef50c9e79b2f7a70451470a1d0a5a40e7
+input_sha256: 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809

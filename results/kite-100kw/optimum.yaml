@@ -1,5 +1,5 @@
 # optimum of problems/kite-100kw.yaml by tether 0.1.0 (status optimized, seed 1)
-# input sha256 69ff96264c44640e0124824e78090c8ef50c9e79b2f7a70451470a1d0a5a40e7
+# input sha256 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:

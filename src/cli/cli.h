@@ -6,6 +6,7 @@
 #ifndef TT_CLI_H
 #define TT_CLI_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -25,6 +26,7 @@ int tt_cmd_bench(int argc, char **argv);
 int tt_cmd_compare(int argc, char **argv);
 int tt_cmd_optimize(int argc, char **argv);
 int tt_cmd_run(int argc, char **argv);
+int tt_cmd_pareto(int argc, char **argv);
 
 /* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
 int cli_usage_error(const char *command, const char *format, ...)
@@ -118,6 +120,16 @@ void cli_write_difference(tt_yaml_out *y, const tt_snap_summary *approx,
 
 /* (a - b) / |b|; 0 when both are 0, +-inf when only b is. */
 double cli_relative_difference(double a, double b);
+
+/* Ctrl-C handling for long jobs: install returns the flag SIGINT sets
+ * (the one piece of process state, read by the library through its stop
+ * options); restore puts the previous handler back. */
+typedef struct {
+  struct sigaction previous;
+} cli_interrupt;
+
+const volatile sig_atomic_t *cli_interrupt_install(cli_interrupt *guard);
+void cli_interrupt_restore(cli_interrupt *guard);
 
 /* Seconds on a monotonic clock. */
 double cli_now_s(void);

@@ -193,6 +193,25 @@ int cli_snap_velocity(const char *command, const cli_case *c, const char *overri
   return TT_EXIT_OK;
 }
 
+static volatile sig_atomic_t interrupted;
+
+static void on_interrupt(int signal_number) {
+  (void)signal_number;
+  interrupted = 1;
+}
+
+const volatile sig_atomic_t *cli_interrupt_install(cli_interrupt *guard) {
+  struct sigaction action;
+  memset(&action, 0, sizeof action);
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  interrupted = 0;
+  sigaction(SIGINT, &action, &guard->previous);
+  return &interrupted;
+}
+
+void cli_interrupt_restore(cli_interrupt *guard) { sigaction(SIGINT, &guard->previous, NULL); }
+
 double cli_now_s(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);

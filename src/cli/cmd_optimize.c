@@ -28,16 +28,8 @@ static const char *run_help =
     "usage: tether run FILE\n"
     "\n"
     "Does what the file's job: key says: optimize (as `tether optimize FILE`),\n"
-    "capacity, simulate or critical (as those commands with no options).\n";
-
-/* Set by SIGINT; the one piece of process state, read by the optimizer
- * through tt_optimize_options.stop. */
-static volatile sig_atomic_t interrupted;
-
-static void on_interrupt(int signal_number) {
-  (void)signal_number;
-  interrupted = 1;
-}
+    "pareto (as `tether pareto FILE`), capacity, simulate or critical (as those\n"
+    "commands with no options).\n";
 
 static void show_progress(const tt_optimize_progress *p, void *user) {
   (void)user;
@@ -59,6 +51,14 @@ int cli_run_optimize(const char *file, const char *out) {
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
+  if (!tt_design_objective_bounded(&problem->design)) {
+    const tt_mark m = problem->design.objective_mark;
+    fprintf(stderr, "%s:%zu:%zu: error: only the pareto sweep bounds the objective '%s': run "
+                    "tether pareto, or give the design a limit such as mass_max\n",
+            file, m.line, m.column, tt_objective_name(problem->design.objective));
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
   char folder[1024];
   if (out != NULL) {
     snprintf(folder, sizeof folder, "%s", out);
@@ -66,18 +66,14 @@ int cli_run_optimize(const char *file, const char *out) {
     snprintf(folder, sizeof folder, "results/%s", problem->name);
   }
   const int terminal = isatty(STDERR_FILENO);
-  tt_optimize_options options = {&interrupted, terminal ? show_progress : NULL, NULL, 0.2};
-  struct sigaction action, previous;
-  memset(&action, 0, sizeof action);
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  interrupted = 0;
-  sigaction(SIGINT, &action, &previous);
+  cli_interrupt guard;
+  tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,
+                                 NULL, 0.2};
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
   tt_status status = tt_optimize_run(problem, &options, &result, &diag);
-  sigaction(SIGINT, &previous, NULL);
+  cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
   if (status == TT_OK) status = tt_optimize_write(problem, &result, folder, &diag);
   if (status != TT_OK) {
@@ -161,9 +157,10 @@ int tt_cmd_run(int argc, char **argv) {
     case TT_JOB_CAPACITY: args[0] = "capacity"; return tt_cmd_capacity(2, args);
     case TT_JOB_SIMULATE: args[0] = "simulate"; return tt_cmd_simulate(2, args);
     case TT_JOB_CRITICAL: args[0] = "critical"; return tt_cmd_critical(2, args);
+    case TT_JOB_PARETO: args[0] = "pareto"; return tt_cmd_pareto(2, args);
     case TT_JOB_NONE: break;
   }
-  fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, capacity, "
-                  "simulate, critical\n", file);
+  fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, pareto, "
+                  "capacity, simulate, critical\n", file);
   return TT_EXIT_INPUT;
 }

@@ -14,6 +14,7 @@ typedef struct {
 static const command_entry commands[] = {
     {"run", tt_cmd_run, "do what the file's job: says (optimize, capacity, ...)"},
     {"optimize", tt_cmd_optimize, "optimize the tether over the file's design: section"},
+    {"pareto", tt_cmd_pareto, "Pareto front: sweep a limit, optimize at every point"},
     {"check", tt_cmd_check, "validate a problem file and print its derived quantities"},
     {"capacity", tt_cmd_capacity, "quasi-static energy capacity and the zig-zag curve"},
     {"simulate", tt_cmd_simulate, "snap response at the snap velocity (summary, histories)"},

@@ -1,0 +1,64 @@
+# point 4 of the mass sweep of problems/kite-100kw.yaml: mass <= 17.5 (status optimized)
+# input sha256 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
+name: kite-100kw
+description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
+materials:
+  uhmwpe:
+    modulus: 110000000000
+    strength: 3000000000
+    density: 975
+system:
+  airborne_mass: 60
+  station_mass: 20000
+  airborne_force: 30000
+  station_force: 0
+  snap_velocity: 25
+  station_velocity: 0
+tether:
+  cells: 400
+  primary:
+    material: uhmwpe
+    area: 1.5464232514265318e-05
+    length: 1.0997500000060179
+  secondary:
+    material: uhmwpe
+    area: 1.8557079017118388e-05
+    length: 1.3125047798470175
+  connector:
+    material: uhmwpe
+    area: 3.5e-05
+    length: 0.1
+design:
+  objective: energy_to_failure
+  variables:
+    cells:
+      min: 20
+      max: 400
+    primary.length:
+      min: 1
+      max: 20
+    primary.area:
+      min: 5e-06
+      max: 4e-05
+    secondary.area:
+      min: 5e-06
+      max: 6e-05
+    slack_ratio:
+      min: 0.01
+      max: 0.3
+  constraints:
+    mass_max: 17.5
+    length_min: 480
+    length_max: 520
+    elongation_max: 100
+    working_load: 30000
+    safety_factor: 1.5
+    strength_ratio_min: 1.2
+    peak_force_max: 90000
+  optimizer:
+    algorithm: GN_ISRES
+    local_algorithm: LN_COBYLA
+    max_evaluations: 20000
+    relative_tolerance: 1e-06
+    seed: 1
+    recheck_tolerance: 0.01

@@ -1,0 +1,21 @@
+input_sha256: 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
+point: 13
+limit: 22
+status: optimized
+exact_polished: false
+stop_reason:
+  global: MAXEVAL_REACHED
+  local: XTOL_REACHED
+  integer: XTOL_REACHED
+  exact_polish: not needed
+evaluations:
+  total: 12693
+  approx: 12690
+  exact: 3
+  failed: 0
+variables:
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 1.9781566267273895e-05
+  secondary.area: 2.3737879601237404e-05
+  slack_ratio: 0.19309918616986135

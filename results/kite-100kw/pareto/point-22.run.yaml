@@ -1,0 +1,21 @@
+input_sha256: 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
+point: 22
+limit: 26.5
+status: optimized
+exact_polished: false
+stop_reason:
+  global: MAXEVAL_REACHED
+  local: XTOL_REACHED
+  integer: XTOL_REACHED
+  exact_polish: not needed
+evaluations:
+  total: 12047
+  approx: 12045
+  exact: 2
+  failed: 0
+variables:
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 2.4100428303739558e-05
+  secondary.area: 2.8920513964487483e-05
+  slack_ratio: 0.19274082931161063

@@ -1,0 +1,21 @@
+input_sha256: 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
+point: 24
+limit: 27.5
+status: optimized
+exact_polished: false
+stop_reason:
+  global: MAXEVAL_REACHED
+  local: XTOL_REACHED
+  integer: XTOL_REACHED
+  exact_polish: not needed
+evaluations:
+  total: 12404
+  approx: 12402
+  exact: 2
+  failed: 0
+variables:
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 2.4999999999999998e-05
+  secondary.area: 3e-05
+  slack_ratio: 0.19266618749405454

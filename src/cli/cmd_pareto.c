@@ -1,0 +1,128 @@
+/* cmd_pareto.c: `tether pareto FILE [--out DIR] [--resume] [--threads N]`. */
+#define _POSIX_C_SOURCE 200809L
+#include <omp.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "pareto.h"
+#include "pareto_report.h"
+#include "yaml_out.h"
+
+static const char *pareto_help =
+    "usage: tether pareto FILE [--out DIR] [--resume] [--threads N]\n"
+    "\n"
+    "Sweeps the limit of the pareto: section's minimised quantity over its range\n"
+    "and, at each of its points, optimizes the maximised quantity as `tether\n"
+    "optimize` does (approximate model, exact re-check).  Writes DIR/pareto.csv,\n"
+    "DIR/pareto.md, DIR/pareto.yaml, DIR/pareto-rejected.csv and every point as\n"
+    "DIR/pareto/point-NN.yaml (default DIR: results/<name>/).\n"
+    "\n"
+    "  --threads N   points run in parallel on N threads (default: OpenMP's\n"
+    "                default, OMP_NUM_THREADS or the processor count); the\n"
+    "                files do not depend on N\n"
+    "  --resume      reuse the points an earlier, interrupted sweep of the same\n"
+    "                file finished in DIR\n"
+    "\n"
+    "On a terminal, progress goes to stderr.  Ctrl-C keeps every finished point\n"
+    "and writes the tables of those; --resume then finishes the sweep.  Exit\n"
+    "code 0 when every point finished, 1 when interrupted.\n";
+
+static void show_progress(const tt_pareto_progress *p, void *user) {
+  (void)user;
+  fprintf(stderr, "\rpareto: %zu of %zu points finished, %.1f s ", p->points_done,
+          p->points_total, p->elapsed_s);
+  fflush(stderr);
+}
+
+int tt_cmd_pareto(int argc, char **argv) {
+  const char *file = NULL, *out = NULL;
+  int resume = 0;
+  size_t threads = 0;
+  for (int i = 1; i < argc;) {
+    const char *value;
+    int r;
+    if (cli_is_help(argv[i])) {
+      fputs(pareto_help, stdout);
+      return cli_finish_stdout();
+    }
+    if ((r = cli_option("pareto", argc, argv, &i, "--out", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      out = value;
+      continue;
+    }
+    if ((r = cli_option("pareto", argc, argv, &i, "--threads", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      if (cli_parse_size(value, &threads) != 0 || threads < 1 || threads > 1024) {
+        return cli_usage_error("pareto", "--threads '%s': must be a whole number from 1 to 1024",
+                               value);
+      }
+      continue;
+    }
+    if (strcmp(argv[i], "--resume") == 0) {
+      resume = 1;
+      ++i;
+      continue;
+    }
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      return cli_usage_error("pareto", "unknown option '%s'", argv[i]);
+    }
+    if (file != NULL) return cli_usage_error("pareto", "more than one problem file given");
+    file = argv[i++];
+  }
+  if (file == NULL) return cli_usage_error("pareto", "no problem file given");
+  tt_problem *problem = NULL;
+  int code = cli_load_problem(file, &problem);
+  if (code != TT_EXIT_OK) return code;
+  if (!problem->pareto.present) {
+    fprintf(stderr, "%s:1:1: error: the file has no pareto: section (minimize, maximize, points, "
+                    "range; see README)\n", file);
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
+  char folder[1024];
+  snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s", out != NULL ? out : problem->name);
+  if (threads == 0) threads = (size_t)omp_get_max_threads();
+  cli_interrupt guard;
+  tt_pareto_options options;
+  options.stop = cli_interrupt_install(&guard);
+  options.progress = isatty(STDERR_FILENO) ? show_progress : NULL;
+  options.progress_user = NULL;
+  options.threads = (int)threads;
+  options.resume = resume;
+  options.folder = folder;
+  tt_pareto_result result;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_pareto_run(problem, &options, &result, &diag);
+  cli_interrupt_restore(&guard);
+  if (options.progress != NULL) fprintf(stderr, "\n");
+  if (status == TT_OK) status = tt_pareto_write(problem, &result, folder, &diag);
+  if (status != TT_OK) {
+    cli_print_diag(&diag);
+    code = TT_EXIT_FAILED;
+  } else {
+    tt_yaml_out y;
+    tt_yaml_out_start(&y, stdout);
+    tt_yaml_out_string(&y, "status", result.interrupted ? "interrupted" : "complete");
+    tt_yaml_out_uint(&y, "points", result.count);
+    tt_yaml_out_uint(&y, "finished", result.finished);
+    tt_yaml_out_uint(&y, "resumed", result.resumed_count);
+    tt_yaml_out_uint(&y, "exported", result.front_count);
+    tt_yaml_out_uint(&y, "rejected", result.count - result.front_count);
+    tt_yaml_out_uint(&y, "threads", threads);
+    tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    tt_yaml_out_string(&y, "results", folder);
+    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
+    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && result.interrupted) {
+      fprintf(stderr, "%s: interrupted: %zu of %zu points finished and kept; run again with "
+                      "--resume to finish the sweep\n", file, result.finished, result.count);
+      code = TT_EXIT_FAILED;
+    }
+  }
+  tt_pareto_result_release(&result);
+  tt_problem_destroy(problem);
+  return code;
+}

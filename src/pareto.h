@@ -1,0 +1,91 @@
+/* pareto.h: Pareto sweeps: the trade-off between what a tether weighs (or
+ * how long it is, or how far it stretches) and what it can absorb.
+ *
+ * Epsilon-constraint method: the pareto: section sweeps the limit of one
+ * quantity (mass -> mass_max, length -> length_max, elongation_at_failure
+ * -> elongation_max) over `points` values evenly spaced on `range`, and at
+ * each limit runs the optimization job of optimize.h with the maximised
+ * quantity as objective and every other design: variable, constraint and
+ * optimizer setting as given.  Each point is therefore optimized and
+ * re-checked with the exact model.  Points whose exact re-check is
+ * infeasible, that another point dominates (no more of the minimised
+ * quantity and no less of the maximised one, one of them strictly, by the
+ * exact model), or that repeat an earlier point's design, are rejected
+ * with the reason, never dropped.
+ *
+ * Points run in parallel (OpenMP, `threads`); every point is computed from
+ * the same seed regardless of which thread runs it, so the results do not
+ * depend on the thread count.  Each finished point is saved at once in
+ * FOLDER/pareto/ (point-NN.yaml, a loadable problem file, and
+ * point-NN.run.yaml, its run record); with `resume` the points whose run
+ * record matches this file and limit are read back instead of recomputed.
+ * A stop request lets the running points end as "interrupted" (they are
+ * not saved) and starts no new ones. */
+#ifndef TT_PARETO_H
+#define TT_PARETO_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#include "optimize.h"
+#include "problem.h"
+#include "status.h"
+
+typedef struct {
+  size_t index;               /* 0-based position in the sweep */
+  double limit;               /* the swept limit */
+  int done;                   /* computed or resumed */
+  int resumed;                /* read back from a run record */
+  char status[16];            /* optimize status: optimized / infeasible / interrupted */
+  tt_design_point optimum;    /* both models' view of the point's optimum */
+  char global_stop[48], local_stop[48], integer_stop[48], exact_stop[48];
+  size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
+  int exact_polished;
+  /* after the sweep */
+  int exported;               /* on the front */
+  char rejection[96];         /* why not, when not */
+} tt_pareto_point;
+
+typedef struct {
+  tt_pareto_point *points;    /* points[count], in sweep order (owned) */
+  size_t count;
+  size_t *front;              /* indices of exported points, by the minimised quantity */
+  size_t front_count;
+  size_t finished, resumed_count;
+  int interrupted;
+  double run_time_s;
+} tt_pareto_result;
+
+typedef struct {
+  size_t points_done, points_total;
+  double elapsed_s;
+} tt_pareto_progress;
+
+typedef struct {
+  const volatile sig_atomic_t *stop;            /* may be NULL */
+  void (*progress)(const tt_pareto_progress *, void *user); /* may be NULL */
+  void *progress_user;
+  int threads;                                  /* >= 1 */
+  int resume;                                   /* read finished points back */
+  const char *folder;                           /* where points are saved */
+} tt_pareto_options;
+
+/* The problem a sweep point optimizes: `problem` with the swept limit set
+ * and the objective replaced (a shallow copy: it shares the problem's
+ * strings and arrays and must not outlive it). */
+void tt_pareto_point_problem(const tt_problem *problem, double limit, tt_problem *out);
+
+/* The minimised and maximised quantities of a point by the exact model. */
+double tt_pareto_minimized(const tt_problem *problem, const tt_pareto_point *point);
+double tt_pareto_maximized(const tt_problem *problem, const tt_pareto_point *point);
+
+/* Runs the sweep of `problem` (which must have design: and pareto:).
+ * Returns TT_OK with `result` filled (result->interrupted when stopped),
+ * or TT_ERR_IO / TT_ERR_NOMEM / TT_ERR_INVALID with `diag` set; release
+ * the result in every case. */
+tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *options,
+                        tt_pareto_result *result, tt_diag *diag);
+
+void tt_pareto_result_release(tt_pareto_result *result);
+
+#endif

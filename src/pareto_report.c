@@ -1,0 +1,275 @@
+/* pareto_report.c: pareto.csv, pareto.md, pareto.yaml and
+ * pareto-rejected.csv. */
+#include "pareto_report.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "numfmt.h"
+#include "versions.h"
+#include "yaml_out.h"
+
+typedef struct {
+  const tt_problem *problem;
+  const tt_pareto_result *result;
+  tt_problem point_problem;  /* the design as every point sees it (limit aside) */
+  int columns[TT_CON_COUNT]; /* constrained quantities with a column of their own */
+} report;
+
+static const char *max_name(const report *r) {
+  return tt_objective_name(r->problem->pareto.maximize);
+}
+
+static const char *min_name(const report *r) {
+  return tt_sweep_name(r->problem->pareto.minimize);
+}
+
+static void choose_columns(report *r) {
+  const tt_design_spec *d = &r->point_problem.design;
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    const char *q = tt_constraint_quantity((tt_constraint_kind)c);
+    int take = d->enabled[c] && strcmp(q, min_name(r)) != 0 && strcmp(q, max_name(r)) != 0;
+    for (int k = 0; take && k < c; ++k) {
+      if (r->columns[k] && strcmp(tt_constraint_quantity((tt_constraint_kind)k), q) == 0) take = 0;
+    }
+    r->columns[c] = take;
+  }
+}
+
+static double approx_max(const report *r, const tt_pareto_point *p) {
+  tt_design_spec spec = r->point_problem.design;
+  return tt_design_objective_value(&spec, &p->optimum.approx);
+}
+
+static double energy_gain(const report *r, const tt_pareto_point *p) {
+  const tt_problem *pr = r->problem;
+  const tt_material *m = tt_problem_element_material(pr, &pr->primary_spec);
+  if (m == NULL) return NAN;
+  return p->optimum.exact.energy_to_failure_J /
+         tt_conventional_energy(m->modulus_Pa, m->strength_Pa, m->density_kgpm3,
+                                p->optimum.exact.mass_kg);
+}
+
+static void number(FILE *f, double v) {
+  char text[TT_NUMFMT_SIZE];
+  if (isnan(v)) {
+    fputc(',', f);
+  } else {
+    fprintf(f, ",%s", tt_numfmt_double(text, v));
+  }
+}
+
+typedef void (*writer_fn)(FILE *f, const report *r);
+
+static tt_status write_one(const char *folder, const char *file, writer_fn writer, const report *r,
+                           tt_diag *diag) {
+  const size_t size = strlen(folder) + strlen(file) + 2;
+  char *path = malloc(size);
+  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  snprintf(path, size, "%s/%s", folder, file);
+  tt_atomic_file out;
+  tt_status status = tt_atomic_file_open(&out, path, diag);
+  if (status == TT_OK) {
+    writer(out.stream, r);
+    status = tt_atomic_file_commit(&out, diag);
+  }
+  free(path);
+  return status;
+}
+
+static void write_csv(FILE *f, const report *r) {
+  const tt_design_spec *d = &r->point_problem.design;
+  fprintf(f, "point,%s,%s,%s_approx,gap", min_name(r), max_name(r), max_name(r));
+  for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, ",%s", tt_var_name(d->variables[k].kind));
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (r->columns[c]) fprintf(f, ",%s", tt_constraint_quantity((tt_constraint_kind)c));
+  }
+  fprintf(f, ",energy_gain,feasible\n");
+  for (size_t i = 0; i < r->result->front_count; ++i) {
+    const tt_pareto_point *p = &r->result->points[r->result->front[i]];
+    fprintf(f, "%zu", p->index + 1);
+    number(f, tt_pareto_minimized(r->problem, p));
+    number(f, tt_pareto_maximized(r->problem, p));
+    number(f, approx_max(r, p));
+    number(f, p->optimum.gap);
+    for (size_t k = 0; k < d->variable_count; ++k) number(f, p->optimum.x[k]);
+    for (int c = 0; c < TT_CON_COUNT; ++c) {
+      if (r->columns[c]) number(f, tt_design_constraint_value((tt_constraint_kind)c, &p->optimum.exact));
+    }
+    number(f, energy_gain(r, p));
+    fprintf(f, ",%s\n", tt_design_point_feasible(&p->optimum) ? "true" : "false");
+  }
+}
+
+static void write_rejected(FILE *f, const report *r) {
+  fprintf(f, "point,sweep_limit,%s,%s,status,reason\n", min_name(r), max_name(r));
+  for (size_t i = 0; i < r->result->count; ++i) {
+    const tt_pareto_point *p = &r->result->points[i];
+    if (p->exported) continue;
+    fprintf(f, "%zu", p->index + 1);
+    number(f, p->limit);
+    number(f, p->done ? tt_pareto_minimized(r->problem, p) : (double)NAN);
+    number(f, p->done ? tt_pareto_maximized(r->problem, p) : (double)NAN);
+    fprintf(f, ",%s,\"%s\"\n", p->status, p->rejection);
+  }
+}
+
+static void write_markdown(FILE *f, const report *r) {
+  const tt_problem *pr = r->problem;
+  const tt_pareto_spec *s = &pr->pareto;
+  const tt_design_spec *d = &r->point_problem.design;
+  fprintf(f, "# Pareto front of %s: %s against %s\n\n", pr->name, max_name(r), min_name(r));
+  fprintf(f,
+          "Epsilon-constraint sweep: %zu limits on %s from %.6g to %.6g; at each, %s is "
+          "maximized over the design variables (%s then %s on the approximate model, whole "
+          "cells settled and the optimum re-checked with the exact model), every other "
+          "constraint of the design kept.  Values are the exact model's; `gap` is the "
+          "approximate model's relative difference in %s.  %zu of %zu points are on the front; "
+          "the others are in pareto-rejected.csv.\n\n",
+          s->points, min_name(r), s->range_min, s->range_max, max_name(r), d->algorithm,
+          d->local_algorithm, max_name(r), r->result->front_count, r->result->count);
+  fprintf(f, "| point | %s | %s | gap |", min_name(r), max_name(r));
+  for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %s |", tt_var_name(d->variables[k].kind));
+  fprintf(f, " energy gain |\n|---:|---:|---:|---:|");
+  for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, "---:|");
+  fprintf(f, "---:|\n");
+  for (size_t i = 0; i < r->result->front_count; ++i) {
+    const tt_pareto_point *p = &r->result->points[r->result->front[i]];
+    fprintf(f, "| %zu | %.6g | %.6g | %+.2e |", p->index + 1, tt_pareto_minimized(pr, p),
+            tt_pareto_maximized(pr, p), p->optimum.gap);
+    for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %.6g |", p->optimum.x[k]);
+    const double gain = energy_gain(r, p);
+    if (isnan(gain)) fprintf(f, " |\n"); else fprintf(f, " %.4g |\n", gain);
+  }
+  int rejected = 0;
+  for (size_t i = 0; i < r->result->count; ++i) {
+    const tt_pareto_point *p = &r->result->points[i];
+    if (p->exported) continue;
+    if (!rejected) fprintf(f, "\n## Rejected points\n\n| point | limit | reason |\n|---:|---:|---|\n");
+    rejected = 1;
+    fprintf(f, "| %zu | %.6g | %s |\n", p->index + 1, p->limit, p->rejection);
+  }
+  fprintf(f, "\nSeed %llu; tether %s; input SHA-256 `%s`.\n", (unsigned long long)d->seed,
+          TT_VERSION, pr->sha256);
+}
+
+static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_point *p) {
+  const tt_design_spec *d = &r->point_problem.design;
+  tt_yaml_out_uint(y, "point", p->index + 1);
+  tt_yaml_out_double(y, "sweep_limit", p->limit);
+  tt_yaml_out_string(y, "status", p->status);
+  if (p->done) {
+    tt_yaml_out_double(y, min_name(r), tt_pareto_minimized(r->problem, p));
+    tt_yaml_out_double(y, max_name(r), tt_pareto_maximized(r->problem, p));
+    char key[64];
+    snprintf(key, sizeof key, "%s_approx", max_name(r));
+    tt_yaml_out_double(y, key, approx_max(r, p));
+    tt_yaml_out_double(y, "gap", p->optimum.gap);
+    tt_yaml_out_bool(y, "feasible", tt_design_point_feasible(&p->optimum));
+    const double gain = energy_gain(r, p);
+    if (!isnan(gain)) tt_yaml_out_double(y, "energy_gain", gain);
+    tt_yaml_out_begin_map(y, "variables");
+    for (size_t k = 0; k < d->variable_count; ++k) {
+      tt_yaml_out_double(y, tt_var_name(d->variables[k].kind), p->optimum.x[k]);
+    }
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_begin_map(y, "constraints");
+    for (int c = 0; c < TT_CON_COUNT; ++c) {
+      if (!d->enabled[c]) continue;
+      tt_yaml_out_double(y, tt_constraint_quantity((tt_constraint_kind)c),
+                         tt_design_constraint_value((tt_constraint_kind)c, &p->optimum.exact));
+    }
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_begin_map(y, "stop_reason");
+    tt_yaml_out_string(y, "global", p->global_stop);
+    tt_yaml_out_string(y, "local", p->local_stop);
+    tt_yaml_out_string(y, "integer", p->integer_stop);
+    tt_yaml_out_string(y, "exact_polish", p->exact_stop);
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_begin_map(y, "evaluations");
+    tt_yaml_out_uint(y, "total", p->evaluations);
+    tt_yaml_out_uint(y, "approx", p->approx_evaluations);
+    tt_yaml_out_uint(y, "exact", p->exact_evaluations);
+    tt_yaml_out_uint(y, "failed", p->failed_evaluations);
+    tt_yaml_out_end_map(y);
+  }
+  if (!p->exported) tt_yaml_out_string(y, "rejected", p->rejection);
+}
+
+static void write_yaml(FILE *f, const report *r) {
+  const tt_problem *pr = r->problem;
+  const tt_pareto_spec *s = &pr->pareto;
+  tt_yaml_out y;
+  tt_yaml_out_start(&y, f);
+  tt_yaml_out_string(&y, "name", pr->name);
+  tt_yaml_out_string(&y, "status", r->result->interrupted ? "interrupted" : "complete");
+  tt_yaml_out_begin_map(&y, "sweep");
+  tt_yaml_out_string(&y, "minimize", min_name(r));
+  tt_yaml_out_string(&y, "maximize", max_name(r));
+  tt_yaml_out_uint(&y, "points", s->points);
+  tt_yaml_out_begin_list(&y, "range");
+  tt_yaml_out_list_double(&y, s->range_min);
+  tt_yaml_out_list_double(&y, s->range_max);
+  tt_yaml_out_end_list(&y);
+  tt_yaml_out_string(&y, "replaces", tt_constraint_name(tt_sweep_constraint(s->minimize)));
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_uint(&y, "finished", r->result->finished);
+  tt_yaml_out_uint(&y, "exported", r->result->front_count);
+  tt_yaml_out_begin_map(&y, "front");
+  for (size_t i = 0; i < r->result->front_count; ++i) {
+    const tt_pareto_point *p = &r->result->points[r->result->front[i]];
+    char key[32];
+    snprintf(key, sizeof key, "%zu", i + 1);
+    tt_yaml_out_begin_map(&y, key);
+    write_point_yaml(&y, r, p);
+    tt_yaml_out_end_map(&y);
+  }
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_begin_map(&y, "rejected");
+  for (size_t i = 0; i < r->result->count; ++i) {
+    const tt_pareto_point *p = &r->result->points[i];
+    if (p->exported) continue;
+    char key[32];
+    snprintf(key, sizeof key, "%zu", p->index + 1);
+    tt_yaml_out_begin_map(&y, key);
+    write_point_yaml(&y, r, p);
+    tt_yaml_out_end_map(&y);
+  }
+  tt_yaml_out_end_map(&y);
+  const tt_design_spec *d = &r->point_problem.design;
+  tt_yaml_out_string(&y, "algorithm", d->algorithm);
+  tt_yaml_out_string(&y, "local_algorithm", d->local_algorithm);
+  tt_yaml_out_uint(&y, "max_evaluations", d->max_evaluations);
+  tt_yaml_out_uint(&y, "seed", d->seed);
+  int major, minor, bugfix;
+  tt_version_nlopt(&major, &minor, &bugfix);
+  char nlopt[32];
+  snprintf(nlopt, sizeof nlopt, "%d.%d.%d", major, minor, bugfix);
+  tt_yaml_out_string(&y, "tool_version", TT_VERSION);
+  tt_yaml_out_string(&y, "nlopt_version", nlopt);
+  tt_yaml_out_string(&y, "libyaml_version", tt_version_yaml());
+  tt_yaml_out_string(&y, "input", pr->path);
+  tt_yaml_out_string(&y, "input_sha256", pr->sha256);
+  tt_yaml_out_finish(&y);
+}
+
+tt_status tt_pareto_write(const tt_problem *problem, const tt_pareto_result *result,
+                          const char *folder, tt_diag *diag) {
+  report r;
+  memset(&r, 0, sizeof r);
+  r.problem = problem;
+  r.result = result;
+  tt_pareto_point_problem(problem, problem->pareto.range_max, &r.point_problem);
+  choose_columns(&r);
+  tt_status status = tt_make_directories(folder, diag);
+  if (status != TT_OK ||
+      (status = write_one(folder, "pareto.csv", write_csv, &r, diag)) != TT_OK ||
+      (status = write_one(folder, "pareto-rejected.csv", write_rejected, &r, diag)) != TT_OK ||
+      (status = write_one(folder, "pareto.md", write_markdown, &r, diag)) != TT_OK ||
+      (status = write_one(folder, "pareto.yaml", write_yaml, &r, diag)) != TT_OK) {
+    return status;
+  }
+  return TT_OK;
+}
