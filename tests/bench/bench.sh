@@ -16,3 +16,19 @@ for model in exact approx; do
         END { printf "%-8s %10s %14s %22s\n", model, c, e, s }'
   done
 done
+
+# The bundled 25-point Pareto sweep (exact re-checks included), on one and
+# on two threads: best of three runs each.
+echo
+printf '%-10s %8s %12s\n' sweep threads seconds
+for threads in 1 2; do
+  best=
+  for run in 1 2 3; do
+    out=$(mktemp -d)
+    s=$("$tether" pareto problems/kite-100kw.yaml --out "$out" --threads "$threads" |
+      awk '$1 == "run_time:" { print $2 }')
+    rm -rf "$out"
+    best=$(awk -v a="$s" -v b="${best:-1e300}" 'BEGIN { print (a < b) ? a : b }')
+  done
+  printf '%-10s %8s %12s\n' kite-100kw "$threads" "$best"
+done
