@@ -26,6 +26,7 @@ find_package(NLopt CONFIG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 # Warnings and sanitizers are interface targets, not global flags.
 add_library(tether_warnings INTERFACE)
@@ -67,13 +68,15 @@ add_library(tethercore STATIC
   src/problem_write.c
   src/pareto.c
   src/pareto_report.c
+  src/figure.c
+  src/review.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c
   src/versions.c)
 target_include_directories(tethercore PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tethercore
-  PUBLIC PkgConfig::YAML NLopt::nlopt OpenMP::OpenMP_C m
+  PUBLIC PkgConfig::YAML PkgConfig::PLPLOT NLopt::nlopt OpenMP::OpenMP_C m
   PRIVATE tether_warnings tether_sanitizers)
 target_link_libraries(tethercore INTERFACE tether_sanitizers)
 
@@ -84,6 +87,7 @@ add_executable(tether
   src/cli/cmd_compare.c
   src/cli/cmd_optimize.c
   src/cli/cmd_pareto.c
+  src/cli/cmd_review.c
   src/cli/cmd_check.c
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c

@@ -51,7 +51,8 @@ typedef enum {
   TT_JOB_CAPACITY,
   TT_JOB_SIMULATE,
   TT_JOB_CRITICAL,
-  TT_JOB_PARETO
+  TT_JOB_PARETO,
+  TT_JOB_REVIEW
 } tt_job;
 
 /* The key of a job ("optimize", ...; "" for none). */

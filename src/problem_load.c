@@ -1003,12 +1003,12 @@ static tt_status load_pareto(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
 static tt_status load_job(load_ctx *ctx, yaml_node_t *node, tt_problem *problem) {
   const char *text = scalar_text(node);
   problem->job_mark = node_mark(node);
-  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_PARETO; ++k) {
+  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_REVIEW; ++k) {
     if (strcmp(text, tt_job_name((tt_job)k)) == 0) problem->job = (tt_job)k;
   }
   if (problem->job == TT_JOB_NONE) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,
-                   "'job' is '%s'; allowed: optimize, pareto, capacity, simulate, critical", text);
+                   "'job' is '%s'; allowed: optimize, pareto, review, capacity, simulate, critical", text);
   }
   if (problem->job == TT_JOB_PARETO && !problem->pareto.present) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,

@@ -144,7 +144,7 @@ static const bad_case bad_cases[] = {
     {"design_safety_without_load", TT_ERR_SCHEMA, 11, 45, "safety_factor' needs a working_load"},
     {"design_bad_objective", TT_ERR_SCHEMA, 8, 14, "'design.objective' is 'strength'; allowed: energy_to_failure"},
     {"design_no_connector", TT_ERR_SCHEMA, 10, 5, "design variable 'connector.length' needs a tether.connector"},
-    {"job_unknown", TT_ERR_SCHEMA, 7, 6, "'job' is 'optimise'; allowed: optimize, pareto, capacity, simulate, critical"},
+    {"job_unknown", TT_ERR_SCHEMA, 7, 6, "'job' is 'optimise'; allowed: optimize, pareto, review, capacity, simulate, critical"},
     {"job_without_design", TT_ERR_SCHEMA, 7, 6, "'job: optimize' needs a design: section"},
     {"pareto_one_point", TT_ERR_RANGE, 11, 63, "'pareto.points' is 1: must be a whole number >= 2"},
     {"pareto_reversed", TT_ERR_RANGE, 11, 73, "'pareto.range' is [5, 1]: it must be increasing, low < high"},

@@ -116,10 +116,10 @@ evaluations:
   approx: 13363
   exact: 2
   failed: 0
-run_time: 0.055960830000003625
+run_time: 0.07286657199983892
 evaluations_per_second:
-  approx: 6687294.4704140695
-  exact: 283969.9136544307
+  approx: 5702354.215569248
+  exact: 253968.25598435968
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000

@@ -27,9 +27,10 @@ static const char *optimize_help =
 static const char *run_help =
     "usage: tether run FILE\n"
     "\n"
-    "Does what the file's job: key says: optimize (as `tether optimize FILE`),\n"
-    "pareto (as `tether pareto FILE`), capacity, simulate or critical (as those\n"
-    "commands with no options).\n";
+    "Does what the file's job: key says: optimize (as `tether optimize FILE`, then\n"
+    "the review of the optimum in results/<name>/review/), pareto (as `tether\n"
+    "pareto FILE`, then the review with the front), review (as `tether review\n"
+    "FILE`), capacity, simulate or critical (as those commands with no options).\n";
 
 static void show_progress(const tt_optimize_progress *p, void *user) {
   (void)user;
@@ -150,17 +151,36 @@ int tt_cmd_run(int argc, char **argv) {
   int code = cli_load_problem(file, &problem);
   if (code != TT_EXIT_OK) return code;
   const tt_job job = problem->job;
+  char name[128];
+  snprintf(name, sizeof name, "%s", problem->name);
   tt_problem_destroy(problem);
   char *args[2] = {NULL, (char *)(uintptr_t)file};
   switch (job) {
-    case TT_JOB_OPTIMIZE: return cli_run_optimize(file, NULL);
+    case TT_JOB_OPTIMIZE: {
+      /* the optimum, then its review */
+      code = cli_run_optimize(file, NULL);
+      if (code != TT_EXIT_OK) return code;
+      char optimum[1024], review[1024];
+      snprintf(optimum, sizeof optimum, "results/%s/optimum.yaml", name);
+      snprintf(review, sizeof review, "results/%s/review", name);
+      return cli_run_review(optimum, review, NULL, NULL);
+    }
+    case TT_JOB_PARETO: {
+      args[0] = "pareto";
+      code = tt_cmd_pareto(2, args);
+      if (code != TT_EXIT_OK) return code;
+      char table[1024], review[1024];
+      snprintf(table, sizeof table, "results/%s/pareto.csv", name);
+      snprintf(review, sizeof review, "results/%s/review", name);
+      return cli_run_review(file, review, table, NULL);
+    }
+    case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL);
     case TT_JOB_CAPACITY: args[0] = "capacity"; return tt_cmd_capacity(2, args);
     case TT_JOB_SIMULATE: args[0] = "simulate"; return tt_cmd_simulate(2, args);
     case TT_JOB_CRITICAL: args[0] = "critical"; return tt_cmd_critical(2, args);
-    case TT_JOB_PARETO: args[0] = "pareto"; return tt_cmd_pareto(2, args);
     case TT_JOB_NONE: break;
   }
   fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, pareto, "
-                  "capacity, simulate, critical\n", file);
+                  "review, capacity, simulate, critical\n", file);
   return TT_EXIT_INPUT;
 }

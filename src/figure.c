@@ -1,0 +1,150 @@
+/* figure.c: SVG line figures through PLplot. */
+#define _POSIX_C_SOURCE 200809L
+#include "figure.h"
+
+#include <errno.h>
+#include <math.h>
+#include <plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* Colour map 0 entries: 0 background, then the line colours. */
+enum { COLOR_BACKGROUND = 0, COLOR_BLACK = 1, COLOR_DARK_GREY = 2, COLOR_GREY = 3 };
+
+static const struct {
+  int color, dash;  /* PLplot line style 1 = solid, 2 = short dashes, ... */
+  double width;
+} styles[TT_LINE_STYLE_COUNT] = {
+    {COLOR_BLACK, 1, 2.0},
+    {COLOR_DARK_GREY, 2, 2.0},
+    {COLOR_BLACK, 8, 1.5},
+    {COLOR_DARK_GREY, 5, 1.5},
+    {COLOR_GREY, 1, 3.0},
+};
+
+static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, double *y1) {
+  *x0 = *y0 = HUGE_VAL;
+  *x1 = *y1 = -HUGE_VAL;
+  int any = 0;
+  for (size_t s = 0; s < p->series_count; ++s) {
+    const tt_series *series = &p->series[s];
+    if (series->count < 2) continue;
+    for (size_t i = 0; i < series->count; ++i) {
+      if (!isfinite(series->x[i]) || !isfinite(series->y[i])) return -1;
+      *x0 = fmin(*x0, series->x[i]);
+      *x1 = fmax(*x1, series->x[i]);
+      *y0 = fmin(*y0, series->y[i]);
+      *y1 = fmax(*y1, series->y[i]);
+    }
+    any = 1;
+  }
+  if (!any) return 0;
+  if (*x1 <= *x0) *x1 = *x0 + 1.0;
+  if (*y1 <= *y0) *y1 = *y0 + 1.0;
+  const double dy = 0.05 * (*y1 - *y0);
+  *y1 += dy;
+  if (*y0 != 0.0) *y0 -= dy;
+  return 1;
+}
+
+/* Panel k of n, stacked top to bottom on one page. */
+static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double x1, double y0,
+                       double y1) {
+  const double top = 1.0 - (double)k / (double)n, height = 1.0 / (double)n;
+  plvpor(0.1, 0.95, top - height + 0.16 * height, top - 0.12 * height);
+  plwind(x0, x1, y0, y1);
+  plcol0(COLOR_BLACK);
+  pllsty(1);
+  plwidth(1.0);
+  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+  pllab(p->x_label, p->y_label, p->title);
+  PLINT opt[8], line_colors[8], line_styles[8], text_colors[8];
+  PLFLT line_widths[8];
+  const char *text[8];
+  PLINT count = 0;
+  for (size_t s = 0; s < p->series_count; ++s) {
+    const tt_series *series = &p->series[s];
+    if (series->count < 2) continue;
+    const int st = series->style < TT_LINE_STYLE_COUNT ? (int)series->style : 0;
+    plcol0(styles[st].color);
+    pllsty(styles[st].dash);
+    plwidth(styles[st].width);
+    plline((PLINT)series->count, series->x, series->y);
+    if (count < 8) {
+      opt[count] = PL_LEGEND_LINE;
+      line_colors[count] = styles[st].color;
+      line_styles[count] = styles[st].dash;
+      line_widths[count] = styles[st].width;
+      text_colors[count] = COLOR_BLACK;
+      text[count] = series->label != NULL ? series->label : "";
+      ++count;
+    }
+  }
+  pllsty(1);
+  plwidth(1.0);
+  PLFLT legend_width, legend_height;
+  pllegend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_BOTTOM | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.04, 0.12,
+           COLOR_BACKGROUND, COLOR_BLACK, 1, 0, 0, count, opt, 1.0, 0.8, 2.0, 0.0, text_colors,
+           text, NULL, NULL, NULL, NULL, line_colors, line_styles, line_widths, NULL, NULL, NULL,
+           NULL);
+}
+
+tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t panel_count,
+                              tt_diag *diag) {
+  if (panel_count < 1 || panel_count > 4) {
+    return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0, "a figure has 1 to 4 panels");
+  }
+  double bounds[4][4];
+  for (size_t k = 0; k < panel_count; ++k) {
+    const int ok = panel_bounds(&panels[k], &bounds[k][0], &bounds[k][1], &bounds[k][2],
+                                &bounds[k][3]);
+    if (ok <= 0) {
+      return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0,
+                         ok < 0 ? "figure data is not finite" : "a panel has nothing to draw");
+    }
+  }
+  const size_t size = strlen(path) + 16;
+  char *temp = malloc(size);
+  if (temp == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  snprintf(temp, size, "%s.tmp.%ld", path, (long)getpid());
+  /* Check the folder is writable before PLplot tries (it would abort). */
+  FILE *probe = fopen(temp, "w");
+  if (probe == NULL) {
+    const int err = errno;
+    free(temp);
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s", strerror(err));
+  }
+  fclose(probe);
+
+  PLINT previous = 0, stream = 0;
+  plgstrm(&previous);
+  plmkstrm(&stream);
+  plsdev("svg");
+  plsfnam(temp);
+  plspage(0.0, 0.0, 800, (PLINT)(320 * panel_count), 0, 0);
+  plscolbg(255, 255, 255);
+  plscol0(COLOR_BACKGROUND, 255, 255, 255);
+  plscol0(COLOR_BLACK, 0, 0, 0);
+  plscol0(COLOR_DARK_GREY, 95, 95, 95);
+  plscol0(COLOR_GREY, 160, 160, 160);
+  plinit();
+  pladv(0);
+  plschr(0.0, 0.9);
+  for (size_t k = 0; k < panel_count; ++k) {
+    draw_panel(&panels[k], k, panel_count, bounds[k][0], bounds[k][1], bounds[k][2], bounds[k][3]);
+  }
+  plend1();
+  plsstrm(previous);
+
+  tt_status status = TT_OK;
+  if (rename(temp, path) != 0) {
+    const int err = errno;
+    unlink(temp);
+    status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s", strerror(err));
+  }
+  free(temp);
+  return status;
+}

@@ -1,0 +1,51 @@
+/* figure.h: line figures as SVG files, drawn with PLplot's svg driver.
+ *
+ * A figure is one or more panels stacked vertically, each with labelled
+ * axes (units in the labels), a title and a legend, and lines drawn in
+ * black and greys with distinct dash patterns so that they stay apart when
+ * printed in grey.  The file is written to a temporary name and renamed,
+ * so it appears whole or not at all.
+ *
+ * PLplot keeps its state in the library (its "current stream"); this
+ * module makes a stream of its own for every figure and ends it before
+ * returning, so no state leaks between figures.  It is not thread-safe:
+ * call it from one thread at a time. */
+#ifndef TT_FIGURE_H
+#define TT_FIGURE_H
+
+#include <stddef.h>
+
+#include "status.h"
+
+/* Line styles, in the order a figure's series usually need them. */
+typedef enum {
+  TT_LINE_SOLID_BLACK = 0,
+  TT_LINE_DASHED_GREY = 1,
+  TT_LINE_DOTTED_BLACK = 2,
+  TT_LINE_DASH_DOT_GREY = 3,
+  TT_LINE_SOLID_GREY = 4,
+  TT_LINE_STYLE_COUNT
+} tt_line_style;
+
+typedef struct {
+  const double *x, *y;
+  size_t count;             /* >= 2 to be drawn */
+  const char *label;        /* legend text */
+  tt_line_style style;
+} tt_series;
+
+typedef struct {
+  const char *title;
+  const char *x_label, *y_label;  /* with units, e.g. "elongation [m]" */
+  const tt_series *series;
+  size_t series_count;
+} tt_panel;
+
+/* Draws `panel_count` panels (1 to 4) into an SVG file at `path`, 800
+ * pixels wide and 320 high per panel.  Axis ranges cover every series,
+ * with 5 % of room.  Returns TT_OK, TT_ERR_INVALID (no drawable series,
+ * or a non-finite value), or TT_ERR_IO with `diag` naming the file. */
+tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t panel_count,
+                              tt_diag *diag);
+
+#endif

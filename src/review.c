@@ -1,0 +1,742 @@
+/* review.c: the design review report (contents in review.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "review.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "approx.h"
+#include "atomic_file.h"
+#include "exact.h"
+#include "figure.h"
+#include "path.h"
+#include "strength.h"
+#include "versions.h"
+
+/* ---- time histories as arrays ------------------------------------------ */
+
+typedef struct {
+  double *t, *d, *p; /* time [s], elongation [m], force [kN] */
+  size_t count, capacity;
+  int failed;
+} trace;
+
+static int trace_add(trace *tr, double t, double d, double p) {
+  if (tr->count == tr->capacity) {
+    const size_t grown = tr->capacity ? 2 * tr->capacity : 256;
+    double *t2 = realloc(tr->t, grown * sizeof *t2);
+    if (t2 == NULL) return 0;
+    tr->t = t2;
+    double *d2 = realloc(tr->d, grown * sizeof *d2);
+    if (d2 == NULL) return 0;
+    tr->d = d2;
+    double *p2 = realloc(tr->p, grown * sizeof *p2);
+    if (p2 == NULL) return 0;
+    tr->p = p2;
+    tr->capacity = grown;
+  }
+  tr->t[tr->count] = t;
+  tr->d[tr->count] = d;
+  tr->p[tr->count] = p / 1000.0;
+  tr->count += 1;
+  return 1;
+}
+
+static void trace_free(trace *tr) {
+  free(tr->t);
+  free(tr->d);
+  free(tr->p);
+  memset(tr, 0, sizeof *tr);
+}
+
+/* Samples one phase: its start when the force jumped there, `interior`
+ * points inside, its end. */
+static int sample_phase(trace *tr, const tt_snap_setup *setup, const tt_phase *ph, int jumped,
+                        int interior) {
+  tt_snap_state st;
+  if (jumped) {
+    tt_phase_state(setup, ph, ph->start_s, &st);
+    if (!trace_add(tr, st.time_s, st.elongation_m, st.force_N)) return 0;
+  }
+  for (int k = 1; k <= interior; ++k) {
+    tt_phase_state(setup, ph, ph->start_s + (ph->end_s - ph->start_s) * k / (interior + 1.0), &st);
+    if (!trace_add(tr, st.time_s, st.elongation_m, st.force_N)) return 0;
+  }
+  tt_phase_state(setup, ph, ph->end_s, &st);
+  return trace_add(tr, st.time_s, st.elongation_m, st.force_N);
+}
+
+static int collect(const tt_snap_setup *setup, const tt_approx_law *law, trace *tr) {
+  tt_phase ph;
+  int jumped = 1;
+  if (law != NULL) {
+    tt_approx_sim sim;
+    tt_approx_start(&sim, setup, law);
+    while (tt_approx_next(&sim, &ph)) {
+      if (!sample_phase(tr, setup, &ph, jumped, 60)) return 0;
+      jumped = 0;
+      tr->failed |= ph.ends_with == TT_EVENT_FAILURE;
+    }
+  } else {
+    tt_exact_sim sim;
+    tt_exact_start(&sim, setup);
+    const size_t phases = 2 * setup->chain->cells + 2;
+    const int interior = phases <= 300 ? 6 : 0;
+    while (tt_exact_next(&sim, &ph)) {
+      if (!sample_phase(tr, setup, &ph, jumped, interior)) return 0;
+      jumped = ph.ends_with == TT_EVENT_BREAK;
+      tr->failed |= ph.ends_with == TT_EVENT_FAILURE;
+    }
+  }
+  /* after complete failure the tether carries nothing */
+  if (tr->failed && !trace_add(tr, tr->t[tr->count - 1], tr->d[tr->count - 1], 0.0)) return 0;
+  return 1;
+}
+
+/* ---- the data of a review ------------------------------------------------ */
+
+typedef struct {
+  const tt_problem *problem;
+  tt_strengths *strengths;
+  tt_capacity capacity;
+  tt_approx_law law;
+  double critical_exact, critical_approx;
+  double conventional;      /* NaN without a primary material */
+  double conventional_stretch_m;
+  double mu, feff;
+  int has_snap;
+  double u0, u_below, u_above;
+  tt_snap_summary at_exact, at_approx, below_exact, below_approx, above_exact, above_approx;
+  int has_design;
+  tt_design_metrics design_exact, design_approx;
+  /* pareto rows: point, min, max exact, max approx */
+  double *pareto;
+  size_t pareto_rows;
+  char pareto_min[32], pareto_max[32];
+} review_data;
+
+static tt_status summary_at(const review_data *r, double u, const tt_approx_law *law,
+                            tt_snap_summary *out) {
+  tt_snap_setup setup;
+  tt_status s = tt_snap_setup_init(&setup, &r->problem->chain, r->strengths, &r->problem->system,
+                                   u, NULL);
+  if (s != TT_OK) return s;
+  return law != NULL ? tt_approx_summary(&setup, law, out) : tt_exact_summary(&setup, out);
+}
+
+static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
+  FILE *f = fopen(path, "r");
+  if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this Pareto table");
+  char line[8192];
+  size_t capacity = 0;
+  int header = 1;
+  tt_status status = TT_OK;
+  while (fgets(line, sizeof line, f) != NULL) {
+    if (header) {
+      char *comma = strchr(line, ',');
+      char *second = comma ? strchr(comma + 1, ',') : NULL;
+      char *third = second ? strchr(second + 1, ',') : NULL;
+      if (comma == NULL || second == NULL || third == NULL) {
+        status = tt_diag_set(diag, TT_ERR_INVALID, path, 1, 1, "not a pareto.csv header");
+        break;
+      }
+      snprintf(r->pareto_min, sizeof r->pareto_min, "%.*s", (int)(second - comma - 1), comma + 1);
+      snprintf(r->pareto_max, sizeof r->pareto_max, "%.*s", (int)(third - second - 1), second + 1);
+      header = 0;
+      continue;
+    }
+    double v[4];
+    if (sscanf(line, "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]) != 4) continue;
+    if (r->pareto_rows == capacity) {
+      capacity = capacity ? 2 * capacity : 32;
+      double *grown = realloc(r->pareto, capacity * 4 * sizeof *grown);
+      if (grown == NULL) {
+        status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+        break;
+      }
+      r->pareto = grown;
+    }
+    memcpy(&r->pareto[4 * r->pareto_rows++], v, sizeof v);
+  }
+  fclose(f);
+  return status;
+}
+
+static tt_status gather(review_data *r, const tt_problem *problem, const tt_review_options *options,
+                        tt_diag *diag) {
+  memset(r, 0, sizeof *r);
+  r->problem = problem;
+  tt_status s = tt_problem_strengths(problem, &r->strengths, diag);
+  if (s != TT_OK) return s;
+  const tt_chain *chain = &problem->chain;
+  if ((s = tt_chain_capacity(chain, r->strengths, &r->capacity)) != TT_OK) return s;
+  s = r->strengths != NULL ? tt_approx_law_from_path(chain, r->strengths, &r->law)
+                           : tt_approx_law_uniform(chain, (double)chain->cells, &r->law);
+  if (s != TT_OK) return s;
+  r->mu = tt_system_reduced_mass(&problem->system);
+  r->feff = tt_system_effective_force(&problem->system);
+  if ((s = tt_exact_critical_velocity(chain, r->strengths, r->mu, r->feff, &r->critical_exact)) != TT_OK ||
+      (s = tt_approx_critical_velocity(&r->law, r->mu, r->feff, &r->critical_approx)) != TT_OK) {
+    return s;
+  }
+  const tt_material *m = tt_problem_element_material(problem, &problem->primary_spec);
+  r->conventional = NAN;
+  if (m != NULL) {
+    r->conventional = tt_conventional_energy(m->modulus_Pa, m->strength_Pa, m->density_kgpm3,
+                                             r->capacity.mass_kg);
+    r->conventional_stretch_m = m->strength_Pa / m->modulus_Pa * r->capacity.length_m;
+  }
+  const double uc = r->critical_exact > 0 ? r->critical_exact : 1.0;
+  r->u_below = 0.98 * uc;
+  r->u_above = 1.02 * uc;
+  if ((s = summary_at(r, r->u_below, NULL, &r->below_exact)) != TT_OK ||
+      (s = summary_at(r, r->u_below, &r->law, &r->below_approx)) != TT_OK ||
+      (s = summary_at(r, r->u_above, NULL, &r->above_exact)) != TT_OK ||
+      (s = summary_at(r, r->u_above, &r->law, &r->above_approx)) != TT_OK) {
+    return s;
+  }
+  r->has_snap = problem->system.has_snap_velocity;
+  if (r->has_snap) {
+    r->u0 = problem->system.snap_velocity_mps;
+    if ((s = summary_at(r, r->u0, NULL, &r->at_exact)) != TT_OK ||
+        (s = summary_at(r, r->u0, &r->law, &r->at_approx)) != TT_OK) {
+      return s;
+    }
+  }
+  if (problem->design.present) {
+    r->has_design = 1;
+    double x[TT_VAR_COUNT] = {0};
+    tt_chain c;
+    double cells;
+    tt_design_values(problem, &problem->design, x);
+    tt_design_apply(problem, &problem->design, x, &c, &cells);
+    tt_design_evaluate_approx(problem, &c, cells, &r->design_approx);
+    tt_design_evaluate_exact(problem, &c, &r->design_exact);
+  }
+  if (options->pareto_csv != NULL && (s = read_pareto(r, options->pareto_csv, diag)) != TT_OK) {
+    return s;
+  }
+  return TT_OK;
+}
+
+static void release(review_data *r) {
+  tt_strengths_destroy(r->strengths);
+  free(r->pareto);
+}
+
+/* ---- figures ---------------------------------------------------------------- */
+
+static char *join(const char *folder, const char *file) {
+  const size_t size = strlen(folder) + strlen(file) + 2;
+  char *path = malloc(size);
+  if (path != NULL) snprintf(path, size, "%s/%s", folder, file);
+  return path;
+}
+
+static tt_status figure_quasi_static(const review_data *r, const char *folder, tt_diag *diag) {
+  trace zig = {0}, approx = {0}, conv = {0};
+  tt_path path;
+  tt_path_segment s;
+  int ok = trace_add(&zig, 0, 0, 0);
+  tt_path_init(&path, &r->problem->chain, r->strengths);
+  while (ok && tt_path_next(&path, &s)) {
+    ok = trace_add(&zig, 0, s.start_elongation_m, s.start_force_N) &&
+         (s.taut_elongation_m <= s.start_elongation_m ||
+          trace_add(&zig, 0, s.taut_elongation_m, 0.0)) &&
+         trace_add(&zig, 0, s.end_elongation_m, s.end_force_N);
+    if (ok && s.is_final) ok = trace_add(&zig, 0, s.end_elongation_m, 0.0);
+  }
+  const tt_approx_law *l = &r->law;
+  ok = ok && trace_add(&approx, 0, 0, 0) &&
+       trace_add(&approx, 0, l->first_break_elongation_m, l->first_break_force_N) &&
+       trace_add(&approx, 0, l->yield_end_elongation_m, l->yield_end_force_N);
+  if (ok && l->yield_end_force_N == 0 && l->final_offset_m > l->yield_end_elongation_m) {
+    ok = trace_add(&approx, 0, l->final_offset_m, 0.0);
+  }
+  ok = ok && trace_add(&approx, 0, l->failure_elongation_m, l->failure_force_N) &&
+       trace_add(&approx, 0, l->failure_elongation_m, 0.0);
+  char label_exact[96], label_approx[96], label_conv[96];
+  snprintf(label_exact, sizeof label_exact, "exact zig-zag, W = %.4g kJ",
+           r->capacity.energy_to_failure_J / 1e3);
+  snprintf(label_approx, sizeof label_approx, "approximate, 3 stages, W = %.4g kJ",
+           l->energy_to_failure_J / 1e3);
+  tt_series series[3] = {{zig.d, zig.p, zig.count, label_exact, TT_LINE_SOLID_BLACK},
+                         {approx.d, approx.p, approx.count, label_approx, TT_LINE_DASHED_GREY},
+                         {NULL, NULL, 0, label_conv, TT_LINE_DOTTED_BLACK}};
+  size_t count = 2;
+  if (ok && isfinite(r->conventional)) {
+    const double f = 2.0 * r->conventional / r->conventional_stretch_m; /* W = F e / 2 */
+    ok = trace_add(&conv, 0, 0, 0) && trace_add(&conv, 0, r->conventional_stretch_m, f) &&
+         trace_add(&conv, 0, r->conventional_stretch_m, 0);
+    snprintf(label_conv, sizeof label_conv, "conventional, same mass, W = %.4g kJ",
+             r->conventional / 1e3);
+    series[2].x = conv.d;
+    series[2].y = conv.p;
+    series[2].count = conv.count;
+    count = 3;
+  }
+  tt_status status = ok ? TT_OK : tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  if (status == TT_OK) {
+    tt_panel panel = {"Quasi-static force against elongation", "elongation [m]", "force [kN]",
+                      series, count};
+    char *path_svg = join(folder, "quasi-static.svg");
+    status = path_svg ? tt_figure_write_svg(path_svg, &panel, 1, diag) : TT_ERR_NOMEM;
+    free(path_svg);
+  }
+  trace_free(&zig);
+  trace_free(&approx);
+  trace_free(&conv);
+  return status;
+}
+
+/* Force and elongation against time at the given velocities, both models. */
+static tt_status figure_snap(const review_data *r, const char *folder, const char *file,
+                             const char *title, const double *velocities, size_t count,
+                             tt_diag *diag) {
+  trace traces[4];
+  memset(traces, 0, sizeof traces);
+  char labels[4][96];
+  tt_series force[4], elongation[4];
+  size_t n = 0;
+  int ok = 1;
+  for (size_t v = 0; v < count && ok; ++v) {
+    tt_snap_setup setup;
+    tt_snap_setup_init(&setup, &r->problem->chain, r->strengths, &r->problem->system,
+                       velocities[v], NULL);
+    for (int model = 0; model < 2 && ok; ++model) {
+      trace *tr = &traces[n];
+      ok = collect(&setup, model ? &r->law : NULL, tr);
+      snprintf(labels[n], sizeof labels[n], "%s, %.4g m/s%s", model ? "approximate" : "exact",
+               velocities[v], tr->failed ? " (fails)" : " (arrested)");
+      const tt_line_style style = (tt_line_style)(v == 0 ? (model ? 1 : 0) : (model ? 3 : 2));
+      force[n] = (tt_series){tr->t, tr->p, tr->count, labels[n], style};
+      elongation[n] = (tt_series){tr->t, tr->d, tr->count, labels[n], style};
+      ++n;
+    }
+  }
+  tt_status status = ok ? TT_OK : tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  if (status == TT_OK) {
+    char top[160];
+    snprintf(top, sizeof top, "%s: tether force", title);
+    tt_panel panels[2] = {{top, "time [s]", "force [kN]", force, n},
+                          {"elongation", "time [s]", "elongation [m]", elongation, n}};
+    char *path = join(folder, file);
+    status = path ? tt_figure_write_svg(path, panels, 2, diag) : TT_ERR_NOMEM;
+    free(path);
+  }
+  for (size_t k = 0; k < 4; ++k) trace_free(&traces[k]);
+  return status;
+}
+
+static tt_status figure_pareto(const review_data *r, const char *folder, tt_diag *diag) {
+  const size_t n = r->pareto_rows;
+  double *x = malloc(n * sizeof *x), *ye = malloc(n * sizeof *ye), *ya = malloc(n * sizeof *ya);
+  tt_status status = TT_OK;
+  if (x == NULL || ye == NULL || ya == NULL) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = r->pareto[4 * i + 1];
+      ye[i] = r->pareto[4 * i + 2];
+      ya[i] = r->pareto[4 * i + 3];
+    }
+    tt_series series[2] = {{x, ye, n, "exact model", TT_LINE_SOLID_BLACK},
+                           {x, ya, n, "approximate model", TT_LINE_DASHED_GREY}};
+    char xl[64], yl[64];
+    snprintf(xl, sizeof xl, "%s", r->pareto_min);
+    snprintf(yl, sizeof yl, "%s", r->pareto_max);
+    tt_panel panel = {"Pareto front", xl, yl, series, 2};
+    char *path = join(folder, "pareto-front.svg");
+    status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
+    free(path);
+  }
+  free(x);
+  free(ye);
+  free(ya);
+  return status;
+}
+
+/* ---- the documents ------------------------------------------------------------ */
+
+typedef struct {
+  FILE *md, *html;
+  const char *folder;
+} doc;
+
+static void html_text(FILE *f, const char *text) {
+  for (const char *p = text; *p; ++p) {
+    switch (*p) {
+      case '&': fputs("&amp;", f); break;
+      case '<': fputs("&lt;", f); break;
+      case '>': fputs("&gt;", f); break;
+      case '"': fputs("&quot;", f); break;
+      default: fputc(*p, f);
+    }
+  }
+}
+
+static void heading(doc *d, int level, const char *id, const char *text) {
+  fprintf(d->md, "\n%.*s %s\n\n", level, "####", text);
+  fprintf(d->html, "<h%d id=\"%s\">", level, id);
+  html_text(d->html, text);
+  fprintf(d->html, "</h%d>\n", level);
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void paragraph(doc *d, const char *format, ...) {
+  char text[2048];
+  va_list args;
+  va_start(args, format);
+  vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  fprintf(d->md, "%s\n\n", text);
+  fprintf(d->html, "<p>");
+  html_text(d->html, text);
+  fprintf(d->html, "</p>\n");
+}
+
+static void table_start(doc *d, const char *id, const char *const *headers, size_t n) {
+  fprintf(d->md, "|");
+  for (size_t i = 0; i < n; ++i) fprintf(d->md, " %s |", headers[i]);
+  fprintf(d->md, "\n|");
+  for (size_t i = 0; i < n; ++i) fprintf(d->md, i == 0 ? "---|" : "---:|");
+  fprintf(d->md, "\n");
+  fprintf(d->html, "<table id=\"%s\">\n<thead><tr>", id);
+  for (size_t i = 0; i < n; ++i) {
+    fprintf(d->html, "<th>");
+    html_text(d->html, headers[i]);
+    fprintf(d->html, "</th>");
+  }
+  fprintf(d->html, "</tr></thead>\n<tbody>\n");
+}
+
+static void table_row(doc *d, const char *const *cells, size_t n) {
+  fprintf(d->md, "|");
+  for (size_t i = 0; i < n; ++i) fprintf(d->md, " %s |", cells[i]);
+  fprintf(d->md, "\n");
+  fprintf(d->html, "<tr>");
+  for (size_t i = 0; i < n; ++i) {
+    fprintf(d->html, i == 0 ? "<th>" : "<td>");
+    html_text(d->html, cells[i]);
+    fprintf(d->html, i == 0 ? "</th>" : "</td>");
+  }
+  fprintf(d->html, "</tr>\n");
+}
+
+static void table_end(doc *d) {
+  fprintf(d->md, "\n");
+  fprintf(d->html, "</tbody></table>\n");
+}
+
+/* A two-column row "label | value". */
+static void row2(doc *d, const char *label, const char *format, ...) {
+  char value[256];
+  va_list args;
+  va_start(args, format);
+  vsnprintf(value, sizeof value, format, args);
+  va_end(args);
+  const char *cells[2] = {label, value};
+  table_row(d, cells, 2);
+}
+
+static void figure(doc *d, const char *id, const char *file, const char *caption) {
+  fprintf(d->md, "![%s](%s)\n\n*%s*\n\n", caption, file, caption);
+  fprintf(d->html, "<figure id=\"%s\">\n", id);
+  char *path = join(d->folder, file);
+  FILE *svg = path ? fopen(path, "r") : NULL;
+  free(path);
+  if (svg != NULL) {
+    /* the SVG element itself: drop the XML declaration and the DOCTYPE
+     * (which may span lines), which have no place inside HTML */
+    char line[4096];
+    int in_doctype = 0, started = 0;
+    while (fgets(line, sizeof line, svg) != NULL) {
+      if (!started && strncmp(line, "<?xml", 5) == 0) continue;
+      if (!started && strncmp(line, "<!DOCTYPE", 9) == 0) in_doctype = 1;
+      if (in_doctype) {
+        if (strchr(line, '>') != NULL) in_doctype = 0;
+        continue;
+      }
+      started = 1;
+      fputs(line, d->html);
+    }
+    fclose(svg);
+  }
+  fprintf(d->html, "<figcaption>");
+  html_text(d->html, caption);
+  fprintf(d->html, "</figcaption>\n</figure>\n");
+}
+
+static double rel(double a, double e) {
+  if (a == e) return 0.0;
+  return e != 0 ? (a - e) / fabs(e) : HUGE_VAL;
+}
+
+static void compare_row(doc *d, const char *label, double exact, double approx) {
+  char e[64], a[64], g[64];
+  snprintf(e, sizeof e, "%.6g", exact);
+  snprintf(a, sizeof a, "%.6g", approx);
+  snprintf(g, sizeof g, "%+.2e", rel(approx, exact));
+  const char *cells[4] = {label, e, a, g};
+  table_row(d, cells, 4);
+}
+
+static void element_rows(doc *d, const review_data *r, const char *name,
+                         const tt_element_spec *spec, const tt_element *e) {
+  const tt_material *m = tt_problem_element_material(r->problem, spec);
+  char label[64];
+  snprintf(label, sizeof label, "%s", name);
+  char value[256];
+  if (m != NULL) {
+    snprintf(value, sizeof value, "%s, area %.6g m², length %.6g m", m->name, spec->area_m2, e->length_m);
+  } else {
+    snprintf(value, sizeof value, "given directly, length %.6g m", e->length_m);
+  }
+  row2(d, label, "%s; EA %.6g N, breaking load %.6g N, %.6g kg/m", value, e->axial_rigidity_N,
+       e->breaking_load_N, e->linear_density_kgpm);
+}
+
+static void write_documents(doc *d, const review_data *r, const tt_review_options *options) {
+  const tt_problem *p = r->problem;
+  const tt_chain *c = &p->chain;
+  const tt_system *s = &p->system;
+  char title[256];
+  snprintf(title, sizeof title, "Design review: %s", p->name);
+  fprintf(d->md, "# %s\n\n", title);
+  fprintf(d->html,
+          "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>");
+  html_text(d->html, title);
+  fprintf(d->html,
+          "</title>\n<style>\nbody { font-family: sans-serif; max-width: 860px; margin: 2em auto; "
+          "color: #111; }\ntable { border-collapse: collapse; margin: 1em 0; }\nth, td { border: "
+          "1px solid #888; padding: 0.25em 0.6em; text-align: right; }\nth:first-child { "
+          "text-align: left; }\nfigure { margin: 1.5em 0; }\nfigure svg { width: 100%%; height: "
+          "auto; }\nfigcaption { font-style: italic; }\n.verdict { border-left: 4px solid #333; "
+          "padding-left: 1em; }\n</style>\n</head>\n<body>\n<h1>");
+  html_text(d->html, title);
+  fprintf(d->html, "</h1>\n");
+  if (p->description != NULL) paragraph(d, "%s", p->description);
+  if (options->date != NULL) paragraph(d, "Date: %s", options->date);
+
+  /* verdict first: what the board reads */
+  heading(d, 2, "verdict", "Verdict");
+  fprintf(d->html, "<div class=\"verdict\">\n");
+  const double uc = r->critical_exact;
+  if (r->has_snap) {
+    const int arrests = r->at_exact.outcome == TT_OUTCOME_ARRESTED;
+    paragraph(d,
+              "At its snap velocity of %.6g m/s the tether %s (exact model): %zu of %zu primaries "
+              "break, the peak force is %.6g N and the elongation reaches %.6g m. The critical "
+              "velocity is %.6g m/s, %.3g times the snap velocity%s.",
+              r->u0, arrests ? "arrests the kite" : "does NOT arrest the kite: it fails completely",
+              r->at_exact.broken_primaries, c->cells, r->at_exact.peak_force_N,
+              r->at_exact.max_elongation_m, uc, uc / r->u0,
+              arrests ? "" : ", so the design is not safe for this snap");
+  } else {
+    paragraph(d, "The file gives no snap velocity. The critical velocity is %.6g m/s: every faster "
+                 "snap breaks the tether, every slower one is arrested.", uc);
+  }
+  const double slack_ratio = tt_chain_slack(c) / c->primary.length_m;
+  const double gap_critical = rel(r->critical_approx, uc);
+  double gap_response = 0;
+  if (r->has_snap) {
+    gap_response = fmax(fabs(rel(r->at_approx.max_elongation_m, r->at_exact.max_elongation_m)),
+                        fabs(rel(r->at_approx.end_time_s, r->at_exact.end_time_s)));
+  }
+  const int weak_regime = slack_ratio > 0.1 && r->feff > 0 && c->cells < 100;
+  char agreement[128];
+  if (fabs(gap_critical) < 1e-9) {
+    snprintf(agreement, sizeof agreement, "agrees with the exact one (both put the energy "
+                                          "barrier at complete failure)");
+  } else {
+    snprintf(agreement, sizeof agreement, "differs from the exact one by %+.2g %%",
+             100 * gap_critical);
+  }
+  paragraph(d, "The approximate model's critical velocity %s. %s", agreement,
+            weak_regime
+                ? "This is a short chain with a large slack ratio under steady traction, the "
+                  "regime where a straight yield line misplaces the energy barrier: trust the "
+                  "exact model here, not the approximate one."
+                : (fabs(gap_critical) <= 0.01 && gap_response <= 0.05
+                       ? "The approximate model can be trusted for this design: its response at "
+                         "the snap velocity is within 5 % of the exact one."
+                       : "Use the exact model's numbers for this design."));
+  if (r->has_snap) {
+    paragraph(d, "At the snap velocity the approximate model's elongation and end time are within "
+                 "%.2g %% of the exact model's.", 100 * gap_response);
+  }
+  fprintf(d->html, "</div>\n");
+
+  heading(d, 2, "design", "Design");
+  const char *h2[2] = {"item", "value"};
+  table_start(d, "design-table", h2, 2);
+  row2(d, "cells", "%zu", c->cells);
+  element_rows(d, r, "primary", &p->primary_spec, &c->primary);
+  element_rows(d, r, "secondary", &p->secondary_spec, &c->secondary);
+  if (c->has_connector) element_rows(d, r, "connector", &p->connector_spec, &c->connector);
+  else row2(d, "connector", "rigid, unbreakable, massless, zero length");
+  row2(d, "mass [kg]", "%.6g", r->capacity.mass_kg);
+  row2(d, "length [m]", "%.6g", r->capacity.length_m);
+  row2(d, "slack D [m]", "%.6g (%.3g %% of the primary's length)", tt_chain_slack(c), 100 * slack_ratio);
+  row2(d, "tailoring margin [m]", "%.6g",
+       tt_chain_tailoring_margin(c, r->strengths ? r->strengths->primary_N[c->cells - 1]
+                                                 : c->primary.breaking_load_N));
+  if (p->scatter.enabled) {
+    row2(d, "strength scatter", "Weibull modulus %.6g, seed %llu", p->scatter.weibull_modulus,
+         (unsigned long long)p->scatter.seed);
+  }
+  table_end(d);
+
+  heading(d, 2, "system", "System");
+  table_start(d, "system-table", h2, 2);
+  row2(d, "airborne mass [kg]", "%.6g", s->airborne_mass_kg);
+  row2(d, "station mass [kg]", isinf(s->station_mass_kg) ? "fixed anchor" : "%.6g", s->station_mass_kg);
+  row2(d, "airborne force [N]", "%.6g", s->airborne_force_N);
+  row2(d, "station force [N]", "%.6g", s->station_force_N);
+  if (r->has_snap) row2(d, "snap velocity [m/s]", "%.6g", s->snap_velocity_mps);
+  row2(d, "station velocity [m/s]", "%.6g", s->station_velocity_mps);
+  table_end(d);
+
+  heading(d, 2, "comparison", "Exact and approximate models");
+  const char *h4[4] = {"quantity", "exact", "approximate", "difference"};
+  table_start(d, "comparison-table", h4, 4);
+  compare_row(d, "critical velocity [m/s]", uc, r->critical_approx);
+  compare_row(d, "energy to failure [J]", r->capacity.energy_to_failure_J, r->law.energy_to_failure_J);
+  if (isfinite(r->conventional)) {
+    compare_row(d, "energy gain", r->capacity.energy_to_failure_J / r->conventional,
+                r->law.energy_to_failure_J / r->conventional);
+  }
+  compare_row(d, "elongation at failure [m]", r->capacity.elongation_at_failure_m,
+              r->law.failure_elongation_m);
+  compare_row(d, "first break force [N]", r->capacity.first_break_force_N, r->law.first_break_force_N);
+  compare_row(d, "ultimate force [N]", r->capacity.ultimate_force_N,
+              fmax(r->law.first_break_force_N, r->law.failure_force_N));
+  if (r->has_snap) {
+    compare_row(d, "peak force at the snap velocity [N]", r->at_exact.peak_force_N, r->at_approx.peak_force_N);
+    compare_row(d, "max elongation at the snap velocity [m]", r->at_exact.max_elongation_m,
+                r->at_approx.max_elongation_m);
+    compare_row(d, "end time at the snap velocity [s]", r->at_exact.end_time_s, r->at_approx.end_time_s);
+    compare_row(d, "dissipated energy at the snap velocity [J]", r->at_exact.dissipated_energy_J,
+                r->at_approx.dissipated_energy_J);
+  }
+  table_end(d);
+  if (isfinite(r->conventional)) {
+    paragraph(d, "The conventional tether is one uniform rod of the primary's material with the "
+                 "same mass and length: it absorbs %.6g J before it breaks.", r->conventional);
+  }
+
+  heading(d, 2, "figures", "Figures");
+  figure(d, "figure-quasi-static", "quasi-static.svg",
+         "Quasi-static force against elongation: the exact zig-zag, the approximate three-stage "
+         "line and the conventional equal-mass tether, with their energies to failure.");
+  if (r->has_snap) {
+    figure(d, "figure-snap-velocity", "snap-velocity.svg",
+           "Snap response at the snap velocity: tether force and elongation against time, exact "
+           "and approximate.");
+  }
+  figure(d, "figure-snap-critical", "snap-critical.svg",
+         "Snap response just below (0.98) and just above (1.02) the critical velocity, exact and "
+         "approximate.");
+
+  if (r->has_design) {
+    heading(d, 2, "constraints", "Constraints");
+    const char *h6[6] = {"constraint", "quantity", "value (exact)", "limit", "margin", "state"};
+    table_start(d, "constraints-table", h6, 6);
+    const tt_design_spec *spec = &p->design;
+    for (int k = 0; k < TT_CON_COUNT; ++k) {
+      if (!spec->enabled[k]) continue;
+      const tt_constraint_kind kind = (tt_constraint_kind)k;
+      const double margin = -tt_design_constraint(spec, kind, &r->design_exact);
+      char value[64], limit[64], mtext[64];
+      snprintf(value, sizeof value, "%.6g", tt_design_constraint_value(kind, &r->design_exact));
+      snprintf(limit, sizeof limit, "%.6g", kind == TT_CON_TAILORING ? 0.0 : spec->limit[k]);
+      snprintf(mtext, sizeof mtext, "%+.3e", margin);
+      const char *cells[6] = {tt_constraint_name(kind), tt_constraint_quantity(kind), value, limit,
+                              mtext, margin < 0 ? "violated" : margin <= 1e-4 ? "active" : "inactive"};
+      table_row(d, cells, 6);
+    }
+    table_end(d);
+  }
+
+  if (r->pareto_rows > 0) {
+    heading(d, 2, "pareto", "Pareto front");
+    figure(d, "figure-pareto", "pareto-front.svg",
+           "The Pareto front: each point optimized at its limit, by the exact and the approximate "
+           "model.");
+    const char *hp[4] = {"point", r->pareto_min, r->pareto_max, "approximate"};
+    table_start(d, "pareto-table", hp, 4);
+    for (size_t i = 0; i < r->pareto_rows; ++i) {
+      char a[32], b[64], e[64], f[64];
+      snprintf(a, sizeof a, "%.0f", r->pareto[4 * i]);
+      snprintf(b, sizeof b, "%.6g", r->pareto[4 * i + 1]);
+      snprintf(e, sizeof e, "%.6g", r->pareto[4 * i + 2]);
+      snprintf(f, sizeof f, "%.6g", r->pareto[4 * i + 3]);
+      const char *cells[4] = {a, b, e, f};
+      table_row(d, cells, 4);
+    }
+    table_end(d);
+  }
+
+  heading(d, 2, "provenance", "Provenance");
+  int major, minor, bugfix;
+  tt_version_nlopt(&major, &minor, &bugfix);
+  table_start(d, "provenance-table", h2, 2);
+  row2(d, "input", "%s", p->path);
+  row2(d, "input SHA-256", "%s", p->sha256);
+  row2(d, "tool", "tether %s", TT_VERSION);
+  row2(d, "libraries", "NLopt %d.%d.%d, libyaml %s", major, minor, bugfix, tt_version_yaml());
+  if (p->design.present) row2(d, "optimizer seed", "%llu", (unsigned long long)p->design.seed);
+  if (p->scatter.enabled) row2(d, "scatter seed", "%llu", (unsigned long long)p->scatter.seed);
+  table_end(d);
+  fprintf(d->html, "</body>\n</html>\n");
+}
+
+tt_status tt_review_write(const tt_problem *problem, const tt_review_options *options,
+                          tt_diag *diag) {
+  review_data r;
+  tt_status status = tt_make_directories(options->folder, diag);
+  if (status != TT_OK) return status;
+  status = gather(&r, problem, options, diag);
+  if (status == TT_OK) status = figure_quasi_static(&r, options->folder, diag);
+  if (status == TT_OK && r.has_snap) {
+    status = figure_snap(&r, options->folder, "snap-velocity.svg", "At the snap velocity", &r.u0, 1, diag);
+  }
+  if (status == TT_OK) {
+    const double v[2] = {r.u_below, r.u_above};
+    status = figure_snap(&r, options->folder, "snap-critical.svg", "Near the critical velocity", v, 2,
+                         diag);
+  }
+  if (status == TT_OK && r.pareto_rows > 0) status = figure_pareto(&r, options->folder, diag);
+  char *md_path = join(options->folder, "review.md");
+  char *html_path = join(options->folder, "review.html");
+  if (status == TT_OK && (md_path == NULL || html_path == NULL)) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, options->folder, 0, 0, "out of memory");
+  }
+  if (status == TT_OK) {
+    tt_atomic_file md, html;
+    if ((status = tt_atomic_file_open(&md, md_path, diag)) == TT_OK) {
+      if ((status = tt_atomic_file_open(&html, html_path, diag)) == TT_OK) {
+        doc d = {md.stream, html.stream, options->folder};
+        write_documents(&d, &r, options);
+        status = tt_atomic_file_commit(&md, diag);
+        if (status == TT_OK) status = tt_atomic_file_commit(&html, diag);
+        else tt_atomic_file_abort(&html);
+      } else {
+        tt_atomic_file_abort(&md);
+      }
+    }
+  }
+  free(md_path);
+  free(html_path);
+  release(&r);
+  if (status != TT_OK && diag != NULL && diag->code == TT_OK) {
+    tt_diag_set(diag, status, problem->path, 0, 0, "the review could not be computed (%s)",
+                tt_status_str(status));
+  }
+  return status;
+}

@@ -1,0 +1,40 @@
+/* review.h: design review reports: one self-contained HTML page and a
+ * Markdown file, with the figures and tables a review board reads.
+ *
+ * Contents: the design (cells, element lengths, areas, materials,
+ * rigidities, breaking loads, mass, length, tailoring margin), the system,
+ * provenance; the quasi-static force-elongation figure (exact zig-zag,
+ * approximate three-stage line, conventional equal-mass tether, energies in
+ * the legend); the snap response at the problem's snap velocity and just
+ * below and above the critical velocity (force and elongation against
+ * time, exact and approximate together); the table of critical velocity,
+ * energy to failure, energy gain, peak force and elongation at failure by
+ * both models with their differences; with a design: section the
+ * constraint table with margins and active constraints; beside a Pareto
+ * result the front as a figure and its table; and a plain-language
+ * verdict.
+ *
+ * Files in the output folder: review.html (figures inline, so the one file
+ * can be mailed), review.md (referencing the SVG files beside it),
+ * quasi-static.svg, snap-velocity.svg, snap-critical.svg and, with a
+ * Pareto result, pareto-front.svg.  Deterministic apart from the optional
+ * date line.  Numbers in tables have 6 significant digits. */
+#ifndef TT_REVIEW_H
+#define TT_REVIEW_H
+
+#include "problem.h"
+#include "status.h"
+
+typedef struct {
+  const char *folder;        /* created if missing */
+  const char *date;          /* a date line, or NULL for none */
+  const char *pareto_csv;    /* a pareto.csv of this problem to show, or NULL */
+} tt_review_options;
+
+/* Writes the review of `problem`.  Returns TT_OK, or TT_ERR_IO /
+ * TT_ERR_NOMEM / TT_ERR_NONFINITE / TT_ERR_INVALID with `diag` set (for
+ * example an unreadable pareto_csv). */
+tt_status tt_review_write(const tt_problem *problem, const tt_review_options *options,
+                          tt_diag *diag);
+
+#endif

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# cli_review.sh TETHER: design review reports.
+#  - review.html is well-formed (xmllint, as XML: stricter than HTML) and
+#    has every section and figure, each figure an inline SVG;
+#  - every number in review.md matches what capacity, critical and simulate
+#    print for the same file (to the report's 6 significant digits);
+#  - the report is deterministic apart from the optional date line;
+#  - headless Chromium renders the page to a non-blank screenshot (skipped,
+#    exit 77, where Chromium is not installed; CI installs it);
+#  - bad input is exit 2, an unwritable folder exit 1.
+# Run from the repository root.
+set -u
+tether=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+passed=0
+failed=0
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+pass() { passed=$((passed + 1)); echo "ok   $*"; }
+fail() { failed=$((failed + 1)); echo "FAIL $*"; }
+value() { awk -v k="$1:" '$1 == k { print $2; exit }'; }
+six() { awk -v v="$1" 'BEGIN { printf "%.6g", v }'; }
+# cell FILE LABEL COLUMN: a cell of the Markdown table row whose first cell is LABEL
+cell() {
+  awk -F'|' -v label="$2" -v col="$3" '{ gsub(/^ +| +$/, "", $2) } $2 == label {
+    v = $(col + 2); gsub(/^ +| +$/, "", v); print v; exit }' "$1"
+}
+
+problem=problems/kite-100kw.yaml
+out=$scratch/review
+# a Pareto table to show beside the design
+"$tether" pareto "$problem" --out "$scratch/front" >/dev/null
+if "$tether" review "$problem" --out "$out" --pareto "$scratch/front/pareto.csv" >/dev/null; then
+  pass "review exits 0"
+else
+  fail "review failed"
+fi
+html=$out/review.html
+md=$out/review.md
+for f in review.html review.md quasi-static.svg snap-velocity.svg snap-critical.svg pareto-front.svg; do
+  [ -s "$out/$f" ] && pass "$f written" || fail "$f missing"
+done
+if xmllint --noout "$html" 2>"$scratch/xmllint"; then pass "review.html is well-formed"; else fail "review.html: $(head -3 "$scratch/xmllint")"; fi
+for id in verdict design system comparison figures figure-quasi-static figure-snap-velocity \
+  figure-snap-critical constraints constraints-table pareto figure-pareto pareto-table provenance; do
+  n=$(xmllint --xpath "count(//*[@id='$id'])" "$html" 2>/dev/null)
+  [ "$n" = 1 ] && pass "section or figure '$id' present" || fail "'$id' found $n times"
+done
+svgs=$(xmllint --xpath "count(//*[local-name()='figure']/*[local-name()='svg'])" "$html" 2>/dev/null)
+[ "$svgs" = 4 ] && pass "four figures embedded as inline SVG" || fail "$svgs inline SVG figures"
+if grep -q 'W = ' "$out/quasi-static.svg" || grep -q '&#x57;&#x20;&#x3d;' "$out/quasi-static.svg"; then
+  pass "the quasi-static figure's legend carries the energies"
+else
+  fail "no energies in the quasi-static legend"
+fi
+
+"$tether" capacity "$problem" >"$scratch/capacity"
+"$tether" critical "$problem" >"$scratch/critical"
+"$tether" critical "$problem" --model approx >"$scratch/critical-approx"
+"$tether" simulate "$problem" >"$scratch/simulate"
+"$tether" simulate "$problem" --model approx >"$scratch/simulate-approx"
+check() { # check LABEL COLUMN EXPECTED SOURCE
+  local got expected
+  got=$(cell "$md" "$1" "$2")
+  expected=$(six "$3")
+  if [ "$got" = "$expected" ]; then pass "'$1' (column $2) = $got, as $4 prints"; else fail "'$1' (column $2): report $got, $4 $expected"; fi
+}
+check "critical velocity [m/s]" 1 "$(value critical_velocity <"$scratch/critical")" critical
+check "critical velocity [m/s]" 2 "$(value critical_velocity <"$scratch/critical-approx")" "critical --model approx"
+check "energy to failure [J]" 1 "$(value energy_to_failure <"$scratch/capacity")" capacity
+check "energy gain" 1 "$(value energy_gain <"$scratch/capacity")" capacity
+check "elongation at failure [m]" 1 "$(value elongation_at_failure <"$scratch/capacity")" capacity
+check "first break force [N]" 1 "$(value first_break_force <"$scratch/capacity")" capacity
+check "ultimate force [N]" 1 "$(value ultimate_force <"$scratch/capacity")" capacity
+check "mass [kg]" 1 "$(value mass <"$scratch/capacity")" capacity
+check "length [m]" 1 "$(value length <"$scratch/capacity")" capacity
+check "peak force at the snap velocity [N]" 1 "$(value peak_force <"$scratch/simulate")" simulate
+check "max elongation at the snap velocity [m]" 1 "$(value max_elongation <"$scratch/simulate")" simulate
+check "end time at the snap velocity [s]" 1 "$(value end_time <"$scratch/simulate")" simulate
+check "dissipated energy at the snap velocity [J]" 1 "$(value dissipated_energy <"$scratch/simulate")" simulate
+check "peak force at the snap velocity [N]" 2 "$(value peak_force <"$scratch/simulate-approx")" "simulate --model approx"
+check "max elongation at the snap velocity [m]" 2 "$(value max_elongation <"$scratch/simulate-approx")" "simulate --model approx"
+check "end time at the snap velocity [s]" 2 "$(value end_time <"$scratch/simulate-approx")" "simulate --model approx"
+broken=$(value broken_primaries <"$scratch/simulate")
+if grep -q "the tether arrests the kite (exact model): $broken of 100 primaries break" "$md"; then
+  pass "the verdict states the outcome and the $broken broken primaries simulate reports"
+else
+  fail "the verdict does not match simulate ($broken broken)"
+fi
+
+"$tether" review "$problem" --out "$scratch/again" --pareto "$scratch/front/pareto.csv" >/dev/null
+if cmp -s "$html" "$scratch/again/review.html" && cmp -s "$md" "$scratch/again/review.md"; then
+  pass "a second run gives byte-identical reports"
+else
+  fail "the report is not deterministic"
+fi
+"$tether" review "$problem" --out "$scratch/dated" --date 2026-12-13 >/dev/null
+grep -q "Date: 2026-12-13" "$scratch/dated/review.md" && pass "--date adds a date line" || fail "no date line"
+
+expect() {
+  local want=$1 pattern=$2
+  shift 2
+  "$@" >/dev/null 2>"$scratch/stderr"
+  local got=$?
+  if [ "$got" -eq "$want" ] && grep -Eq -- "$pattern" "$scratch/stderr"; then pass "$* -> $got"; else fail "$* -> $got: $(cat "$scratch/stderr")"; fi
+}
+expect 2 "^tests/data/bad/tailoring.yaml:8:55: error:" "$tether" review tests/data/bad/tailoring.yaml --out "$scratch/bad"
+[ -e "$scratch/bad" ] && fail "a folder was made for a bad input" || pass "nothing written for a bad input"
+expect 1 "cannot" "$tether" review "$problem" --out /proc/forbidden/review
+expect 2 "unknown option" "$tether" review "$problem" --colour
+
+# the page in a real browser
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "$passed passed, $failed failed (Chromium not installed: the screenshot check is skipped)"
+  [ "$failed" -eq 0 ] && exit 77
+  exit 1
+fi
+timeout 120 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+  --disable-background-networking --disable-component-update --disable-sync \
+  --user-data-dir="$scratch/chrome" --window-size=1000,3000 --screenshot="$scratch/review.png" \
+  "file://$html" >/dev/null 2>&1
+if [ -s "$scratch/review.png" ] && python3 tests/png_check.py "$scratch/review.png" >"$scratch/png"; then
+  pass "Chromium renders a non-blank page: $(cat "$scratch/png")"
+else
+  fail "no usable screenshot: $(cat "$scratch/png" 2>/dev/null)"
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
