@@ -2,8 +2,8 @@ model: exact
 snap_velocity: 34
 outcome: arrested
 broken_primaries: 100
-peak_force: 3357.8210628569336
-max_elongation: 3.404037357489851
+peak_force: 3357.821062856935
+max_elongation: 3.4040373574898513
 end_time: 0.17055652881334615
 dissipated_energy: 4470.226150503429
 release_velocity: 0

@@ -4,6 +4,6 @@ outcome: arrested
 broken_primaries: 3
 peak_force: 2000
 max_elongation: 0.20717283243873238
-end_time: 0.04957433578125316
+end_time: 0.04957433578125315
 dissipated_energy: 127.11879137438758
 release_velocity: 0

@@ -116,10 +116,10 @@ evaluations:
   approx: 13363
   exact: 2
   failed: 0
-run_time: 0.07286657199983892
+run_time: 0.05776270200021827
 evaluations_per_second:
-  approx: 5702354.215569248
-  exact: 253968.25598435968
+  approx: 6554419.587957144
+  exact: 362253.19691275904
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000
