@@ -69,6 +69,7 @@ add_library(tethercore STATIC
   src/pareto.c
   src/pareto_report.c
   src/figure.c
+  src/provenance.c
   src/review.c
   src/history.c
   src/atomic_file.c

@@ -9,6 +9,7 @@
 #include "atomic_file.h"
 #include "numfmt.h"
 #include "problem_write.h"
+#include "provenance.h"
 #include "versions.h"
 #include "yaml_out.h"
 
@@ -166,20 +167,7 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_yaml_out_double(&y, "approx", r->approx_time_s > 0 ? (double)r->approx_evaluations / r->approx_time_s : 0.0);
   tt_yaml_out_double(&y, "exact", r->exact_time_s > 0 ? (double)r->exact_evaluations / r->exact_time_s : 0.0);
   tt_yaml_out_end_map(&y);
-  tt_yaml_out_string(&y, "algorithm", spec->algorithm);
-  tt_yaml_out_string(&y, "local_algorithm", spec->local_algorithm);
-  tt_yaml_out_uint(&y, "max_evaluations", spec->max_evaluations);
-  tt_yaml_out_double(&y, "relative_tolerance", spec->relative_tolerance);
-  tt_yaml_out_uint(&y, "seed", spec->seed);
-  int major, minor, bugfix;
-  tt_version_nlopt(&major, &minor, &bugfix);
-  char nlopt[32];
-  snprintf(nlopt, sizeof nlopt, "%d.%d.%d", major, minor, bugfix);
-  tt_yaml_out_string(&y, "tool_version", TT_VERSION);
-  tt_yaml_out_string(&y, "nlopt_version", nlopt);
-  tt_yaml_out_string(&y, "libyaml_version", tt_version_yaml());
-  tt_yaml_out_string(&y, "input", p->path);
-  tt_yaml_out_string(&y, "input_sha256", p->sha256);
+  tt_provenance_write(&y, spec, p);
   tt_yaml_out_finish(&y);
 }
 

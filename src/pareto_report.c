@@ -8,6 +8,7 @@
 
 #include "atomic_file.h"
 #include "numfmt.h"
+#include "provenance.h"
 #include "versions.h"
 #include "yaml_out.h"
 
@@ -238,20 +239,7 @@ static void write_yaml(FILE *f, const report *r) {
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
-  const tt_design_spec *d = &r->point_problem.design;
-  tt_yaml_out_string(&y, "algorithm", d->algorithm);
-  tt_yaml_out_string(&y, "local_algorithm", d->local_algorithm);
-  tt_yaml_out_uint(&y, "max_evaluations", d->max_evaluations);
-  tt_yaml_out_uint(&y, "seed", d->seed);
-  int major, minor, bugfix;
-  tt_version_nlopt(&major, &minor, &bugfix);
-  char nlopt[32];
-  snprintf(nlopt, sizeof nlopt, "%d.%d.%d", major, minor, bugfix);
-  tt_yaml_out_string(&y, "tool_version", TT_VERSION);
-  tt_yaml_out_string(&y, "nlopt_version", nlopt);
-  tt_yaml_out_string(&y, "libyaml_version", tt_version_yaml());
-  tt_yaml_out_string(&y, "input", pr->path);
-  tt_yaml_out_string(&y, "input_sha256", pr->sha256);
+  tt_provenance_write(&y, &r->point_problem.design, pr);
   tt_yaml_out_finish(&y);
 }
 

@@ -9,13 +9,10 @@
 #  - a history holds at least --samples rows and every event instant.
 # Run from the repository root.
 set -u
+. "$(dirname "$0")/lib.sh"
 tether=$1
-passed=0
-failed=0
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-pass() { passed=$((passed + 1)); echo "ok   $*"; }
-fail() { failed=$((failed + 1)); echo "FAIL $*"; }
 value() { awk -v k="$1:" '$1 == k { print $2 }'; }
 
 bracket() {
@@ -64,5 +61,4 @@ for file in problems/*.yaml; do
     fail "$file: history has $rows rows, $missing event instants missing"
   fi
 done
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -4,14 +4,11 @@
 # stderr, nothing on stdout, no output file left behind.  Usage errors:
 # exit 2.  Unwritable outputs: exit 1 and no partial file.  Run from tests/.
 set -u
+. "$(dirname "$0")/lib.sh"
 tether=$1
-passed=0
-failed=0
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-pass() { passed=$((passed + 1)); echo "ok   $*"; }
-fail() { failed=$((failed + 1)); echo "FAIL $*"; }
 
 # expect CODE PATTERN -- command...: exit code and a stderr pattern (grep -E)
 expect() {
@@ -112,5 +109,4 @@ else
 fi
 if ls "$scratch"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

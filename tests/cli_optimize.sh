@@ -10,13 +10,10 @@
 #  - a file without design: or job:, and an unwritable folder, are errors.
 # Run from the repository root.
 set -u
-tether=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-passed=0
-failed=0
+. "$(dirname "$0")/lib.sh"
+tether=$(absolute "$1")
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-pass() { passed=$((passed + 1)); echo "ok   $*"; }
-fail() { failed=$((failed + 1)); echo "FAIL $*"; }
 # get FILE BLOCK KEY: the value of "  KEY:" inside the top-level "BLOCK:" (or
 # a top-level key when BLOCK is "-")
 get() {
@@ -95,13 +92,6 @@ else
   fail "SIGINT: exit $code, status $(get "$scratch/long/optimize.yaml" - status)"
 fi
 
-expect() { # expect CODE PATTERN command...
-  local want=$1 pattern=$2
-  shift 2
-  "$@" >/dev/null 2>"$scratch/stderr"
-  local got=$?
-  if [ "$got" -eq "$want" ] && { [ -z "$pattern" ] || grep -Eq -- "$pattern" "$scratch/stderr"; }; then pass "$* -> $got"; else fail "$* -> $got: $(cat "$scratch/stderr")"; fi
-}
 expect 2 "no design: section" "$tether" optimize tests/data/good/material.yaml --out "$scratch/none"
 [ -e "$scratch/none" ] && fail "a folder was made for a bad input" || pass "no folder made for a bad input"
 expect 2 "has no 'job:' key" "$tether" run tests/data/good/material.yaml
@@ -113,5 +103,4 @@ cp tests/data/good/optimize-slack.yaml "$scratch/"
 (cd "$scratch" && "$tether" run optimize-slack.yaml >/dev/null 2>&1)
 if [ -s "$scratch/results/optimize-slack/optimum.yaml" ]; then pass "run with job: optimize writes results/<name>/"; else fail "run wrote no results/optimize-slack/"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -7,13 +7,10 @@
 #  - every exported point file loads; bad options are usage errors.
 # Run from the repository root.
 set -u
-tether=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-passed=0
-failed=0
+. "$(dirname "$0")/lib.sh"
+tether=$(absolute "$1")
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-pass() { passed=$((passed + 1)); echo "ok   $*"; }
-fail() { failed=$((failed + 1)); echo "FAIL $*"; }
 
 small=tests/data/good/pareto-small.yaml
 "$tether" pareto "$small" --out "$scratch/t1" --threads 1 >"$scratch/t1.out"
@@ -68,18 +65,10 @@ else
   fail "resumed sweep differs (resumed $resumed of $kept): $(diff -r "$scratch/full" "$scratch/cut" | head -5)"
 fi
 
-expect() {
-  local want=$1 pattern=$2
-  shift 2
-  "$@" >/dev/null 2>"$scratch/stderr"
-  local got=$?
-  if [ "$got" -eq "$want" ] && grep -Eq -- "$pattern" "$scratch/stderr"; then pass "$* -> $got"; else fail "$* -> $got: $(cat "$scratch/stderr")"; fi
-}
 expect 2 "--threads '0'" "$tether" pareto "$small" --threads 0
 expect 2 "no pareto: section" "$tether" pareto tests/data/good/optimize-slack.yaml
 expect 2 "unknown option '--fast'" "$tether" pareto "$small" --fast
 expect 2 "^tests/data/bad/pareto_reversed.yaml:11:73: error:" "$tether" pareto tests/data/bad/pareto_reversed.yaml
 expect 1 "cannot" "$tether" pareto "$small" --out /proc/forbidden/dir
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -10,13 +10,10 @@
 #  - bad input is exit 2, an unwritable folder exit 1.
 # Run from the repository root.
 set -u
-tether=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-passed=0
-failed=0
+. "$(dirname "$0")/lib.sh"
+tether=$(absolute "$1")
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-pass() { passed=$((passed + 1)); echo "ok   $*"; }
-fail() { failed=$((failed + 1)); echo "FAIL $*"; }
 value() { awk -v k="$1:" '$1 == k { print $2; exit }'; }
 six() { awk -v v="$1" 'BEGIN { printf "%.6g", v }'; }
 # cell FILE LABEL COLUMN: a cell of the Markdown table row whose first cell is LABEL
@@ -96,13 +93,6 @@ fi
 "$tether" review "$problem" --out "$scratch/dated" --date 2026-12-13 >/dev/null
 grep -q "Date: 2026-12-13" "$scratch/dated/review.md" && pass "--date adds a date line" || fail "no date line"
 
-expect() {
-  local want=$1 pattern=$2
-  shift 2
-  "$@" >/dev/null 2>"$scratch/stderr"
-  local got=$?
-  if [ "$got" -eq "$want" ] && grep -Eq -- "$pattern" "$scratch/stderr"; then pass "$* -> $got"; else fail "$* -> $got: $(cat "$scratch/stderr")"; fi
-}
 expect 2 "^tests/data/bad/tailoring.yaml:8:55: error:" "$tether" review tests/data/bad/tailoring.yaml --out "$scratch/bad"
 [ -e "$scratch/bad" ] && fail "a folder was made for a bad input" || pass "nothing written for a bad input"
 expect 1 "cannot" "$tether" review "$problem" --out /proc/forbidden/review
@@ -124,5 +114,4 @@ if [ -s "$scratch/review.png" ] && python3 tests/png_check.py "$scratch/review.p
 else
   fail "no usable screenshot: $(cat "$scratch/png" 2>/dev/null)"
 fi
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

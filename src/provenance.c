@@ -1,0 +1,23 @@
+/* provenance.c: settings, versions and the input's hash in result files. */
+#include "provenance.h"
+
+#include <stdio.h>
+
+#include "versions.h"
+
+void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_problem *problem) {
+  tt_yaml_out_string(y, "algorithm", spec->algorithm);
+  tt_yaml_out_string(y, "local_algorithm", spec->local_algorithm);
+  tt_yaml_out_uint(y, "max_evaluations", spec->max_evaluations);
+  tt_yaml_out_double(y, "relative_tolerance", spec->relative_tolerance);
+  tt_yaml_out_uint(y, "seed", spec->seed);
+  int major, minor, bugfix;
+  tt_version_nlopt(&major, &minor, &bugfix);
+  char nlopt[32];
+  snprintf(nlopt, sizeof nlopt, "%d.%d.%d", major, minor, bugfix);
+  tt_yaml_out_string(y, "tool_version", TT_VERSION);
+  tt_yaml_out_string(y, "nlopt_version", nlopt);
+  tt_yaml_out_string(y, "libyaml_version", tt_version_yaml());
+  tt_yaml_out_string(y, "input", problem->path);
+  tt_yaml_out_string(y, "input_sha256", problem->sha256);
+}
