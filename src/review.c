@@ -463,7 +463,21 @@ static void figure(doc *d, const char *id, const char *file, const char *caption
         continue;
       }
       started = 1;
-      fputs(line, d->html);
+      /* ids are global to the page: give this figure's its own prefix */
+      for (const char *q = line; *q; ++q) {
+        if (strncmp(q, "id=\"", 4) == 0) {
+          fprintf(d->html, "id=\"%s-", id);
+          q += 3;
+        } else if (strncmp(q, "url(#", 5) == 0) {
+          fprintf(d->html, "url(#%s-", id);
+          q += 4;
+        } else if (strncmp(q, "href=\"#", 7) == 0) {
+          fprintf(d->html, "href=\"#%s-", id);
+          q += 6;
+        } else {
+          fputc(*q, d->html);
+        }
+      }
     }
     fclose(svg);
   }

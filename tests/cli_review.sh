@@ -42,6 +42,8 @@ for id in verdict design system comparison figures figure-quasi-static figure-sn
   n=$(xmllint --xpath "count(//*[@id='$id'])" "$html" 2>/dev/null)
   [ "$n" = 1 ] && pass "section or figure '$id' present" || fail "'$id' found $n times"
 done
+dups=$(grep -o ' id="[^"]*"' "$html" | sort | uniq -d | head -3)
+[ -z "$dups" ] && pass "every id in the page is unique (inline figures do not share clip paths)" || fail "duplicate ids: $dups"
 svgs=$(xmllint --xpath "count(//*[local-name()='figure']/*[local-name()='svg'])" "$html" 2>/dev/null)
 [ "$svgs" = 4 ] && pass "four figures embedded as inline SVG" || fail "$svgs inline SVG figures"
 if grep -q 'W = ' "$out/quasi-static.svg" || grep -q '&#x57;&#x20;&#x3d;' "$out/quasi-static.svg"; then

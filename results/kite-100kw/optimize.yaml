@@ -116,10 +116,10 @@ evaluations:
   approx: 13363
   exact: 2
   failed: 0
-run_time: 0.05776270200021827
+run_time: 0.07189838200065424
 evaluations_per_second:
-  approx: 6554419.587957144
-  exact: 362253.19691275904
+  approx: 5823754.129803303
+  exact: 252684.7912427433
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000

@@ -890,6 +890,7 @@ rejected:
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000
+relative_tolerance: 1e-06
 seed: 1
 tool_version: 0.1.0
 nlopt_version: 2.7.1
