@@ -80,6 +80,18 @@ else
   fail "a second run differs"
 fi
 
+# On a terminal the job shows its progress on stderr (script gives it one)
+if command -v script >/dev/null; then
+  sed 's/max_evaluations: 20000/max_evaluations: 200000/; s/relative_tolerance: 1.0e-6/relative_tolerance: 1.0e-13/' \
+    "$problem" >"$scratch/slow.yaml"
+  script -qec "$tether optimize $scratch/slow.yaml --out $scratch/tty" "$scratch/typescript" >/dev/null 2>&1
+  if tr '\r' '\n' <"$scratch/typescript" | grep -Eq '^(global|local|integer) +[0-9]+ evaluations .* best feasible'; then
+    pass "progress is shown on a terminal"
+  else
+    fail "no progress line on a terminal"
+  fi
+fi
+
 # Ctrl-C: a long job, interrupted
 sed 's/max_evaluations: 20000/max_evaluations: 50000000/; s/relative_tolerance: 1.0e-6/relative_tolerance: 1.0e-13/' \
   "$problem" >"$scratch/long.yaml"

@@ -65,6 +65,17 @@ else
   fail "resumed sweep differs (resumed $resumed of $kept): $(diff -r "$scratch/full" "$scratch/cut" | head -5)"
 fi
 
+# `tether run` on a job: pareto file: the front, then its review beside it
+mkdir -p "$scratch/run"
+cp "$small" "$scratch/run/"
+(cd "$scratch/run" && "$tether" run pareto-small.yaml >/dev/null 2>&1)
+if [ -s "$scratch/run/results/pareto-small/pareto.csv" ] &&
+  grep -q 'id="pareto-table"' "$scratch/run/results/pareto-small/review/review.html"; then
+  pass "run with job: pareto writes the front and a review that shows it"
+else
+  fail "run with job: pareto: no front or no review with it"
+fi
+
 expect 2 "--threads '0'" "$tether" pareto "$small" --threads 0
 expect 2 "no pareto: section" "$tether" pareto tests/data/good/optimize-slack.yaml
 expect 2 "unknown option '--fast'" "$tether" pareto "$small" --fast
