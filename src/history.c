@@ -36,7 +36,6 @@ void tt_history_phase(tt_history_writer *w, const tt_phase *phase) {
   if (t1 > t0) {
     /* Uniform grid points strictly inside the phase. */
     double k = floor(t0 / w->step_s) + 1.0;
-    size_t interior = 0;
     const int curved = phase->kind != TT_PHASE_SLACK;
     const double fine = (t1 - t0) / (TT_HISTORY_MIN_INTERIOR + 1);
     const int use_fine = curved && (t1 - t0) < w->step_s * (TT_HISTORY_MIN_INTERIOR + 1);
@@ -44,10 +43,7 @@ void tt_history_phase(tt_history_writer *w, const tt_phase *phase) {
       for (int i = 1; i <= TT_HISTORY_MIN_INTERIOR; ++i) write_row(w, phase, t0 + i * fine);
     } else {
       for (double t = k * w->step_s; t < t1; t = (++k) * w->step_s) {
-        if (t > t0) {
-          write_row(w, phase, t);
-          interior += 1;
-        }
+        if (t > t0) write_row(w, phase, t);
       }
     }
   }

@@ -332,11 +332,6 @@ int tt_design_point_feasible(const tt_design_point *point) {
   return point->exact_ok && point->exact_violation <= 0;
 }
 
-double tt_design_point_variable(const tt_design_spec *spec, const tt_design_point *point, size_t k) {
-  (void)spec;
-  return point->x[k];
-}
-
 /* 1 when a is a better final design than b by the exact model. */
 static int exact_better(const job *j, const tt_design_point *a, const tt_design_point *b) {
   const int fa = tt_design_point_feasible(a), fb = tt_design_point_feasible(b);

@@ -103,10 +103,6 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *
 
 void tt_optimize_result_release(tt_optimize_result *result);
 
-/* The variable values of the result's reported optimum with cells as the
- * whole number evaluated (convenience for writers). */
-double tt_design_point_variable(const tt_design_spec *spec, const tt_design_point *point, size_t k);
-
 /* Whether the point is feasible by the exact model. */
 int tt_design_point_feasible(const tt_design_point *point);
 

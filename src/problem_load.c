@@ -613,15 +613,13 @@ static tt_status load_scatter(load_ctx *ctx, yaml_node_t *map, tt_problem *probl
   return TT_OK;
 }
 
-static tt_status check_tailoring(load_ctx *ctx, yaml_node_t *secondary_map,
-                                 const tt_problem *problem) {
+static tt_status check_tailoring(load_ctx *ctx, const tt_problem *problem) {
   const tt_chain *chain = &problem->chain;
   const double margin = tt_chain_tailoring_margin(chain, chain->primary.breaking_load_N);
   if (margin > 0) return TT_OK;
   const double stretch = chain->primary.breaking_load_N * chain->primary.length_m /
                          chain->primary.axial_rigidity_N;
   tt_mark mark = problem->secondary_spec.length_mark;
-  (void)secondary_map;
   return tt_diag_set(
       ctx->diag, TT_ERR_TAILORING, ctx->path, mark.line, mark.column,
       "not a tailored tether: the secondary's slack D = secondary.length - "
@@ -659,7 +657,7 @@ static tt_status load_tether(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
   if (found[TET_SCATTER] != NULL && load_scatter(ctx, found[TET_SCATTER], problem) != TT_OK) {
     return ctx->diag->code;
   }
-  if (check_tailoring(ctx, found[TET_SECONDARY], problem) != TT_OK) return ctx->diag->code;
+  if (check_tailoring(ctx, problem) != TT_OK) return ctx->diag->code;
   tt_diag local;
   tt_diag_init(&local);
   if (tt_chain_validate(chain, &local) != TT_OK) {
