@@ -236,6 +236,16 @@ static void arrest(tt_approx_sim *sim, tt_phase *p) {
   sim->next = 3;
 }
 
+/* Ends the phase on a known point of the law (the follower stopped at the
+ * arc's end; the law's own numbers are exact there). */
+static void land(tt_approx_sim *sim, tt_phase *p, double elongation, double force,
+                 tt_event_kind event) {
+  p->end_elongation_m = elongation;
+  p->end_force_N = force;
+  p->ends_with = event;
+  sim->motion.elongation_m = elongation;
+}
+
 int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
   const tt_approx_law *law = sim->law;
   const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
@@ -245,16 +255,13 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
         arrest(sim, p);
         return 1;
       }
-      p->end_elongation_m = d1;
-      p->end_force_N = law->first_break_force_N;
-      sim->motion.elongation_m = d1;
+      land(sim, p, d1, law->first_break_force_N,
+           law->has_yield ? TT_EVENT_YIELD : TT_EVENT_FAILURE);
       if (!law->has_yield) {
-        p->ends_with = TT_EVENT_FAILURE;
         p->dissipated_at_end_J = law->energy_to_failure_J;
         sim->motion.dissipated_J += p->dissipated_at_end_J;
         sim->next = 3;
       } else {
-        p->ends_with = TT_EVENT_YIELD;
         sim->next = 1;
       }
       return 1;
@@ -264,10 +271,7 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
         arrest(sim, p);
         return 1;
       }
-      p->end_elongation_m = d2;
-      p->end_force_N = law->yield_end_force_N;
-      sim->motion.elongation_m = d2;
-      p->ends_with = TT_EVENT_YIELD;
+      land(sim, p, d2, law->yield_end_force_N, TT_EVENT_YIELD);
       /* what the yield line released: work along it less the change in
        * stored energy from (d1, F1) to (d2, F2) */
       p->dissipated_at_end_J = tt_approx_work(law, d2) - stored_energy(law, d2, law->yield_end_force_N) -
@@ -279,10 +283,7 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
       const double offset = law->final_offset_m;
       if (sim->motion.elongation_m < offset) {
         follow(sim, p, TT_PHASE_SLACK, 2, 0.0, 0.0, offset - sim->motion.elongation_m);
-        p->end_elongation_m = offset;
-        p->end_force_N = 0.0;
-        p->ends_with = TT_EVENT_TAUT;
-        sim->motion.elongation_m = offset;
+        land(sim, p, offset, 0.0, TT_EVENT_TAUT);
         return 1;
       }
       const double d3 = law->failure_elongation_m;
@@ -292,10 +293,7 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
         arrest(sim, p);
         return 1;
       }
-      p->end_elongation_m = d3;
-      p->end_force_N = law->failure_force_N;
-      sim->motion.elongation_m = d3;
-      p->ends_with = TT_EVENT_FAILURE;
+      land(sim, p, d3, law->failure_force_N, TT_EVENT_FAILURE);
       p->dissipated_at_end_J = law->energy_to_failure_J - sim->motion.dissipated_J;
       sim->motion.dissipated_J = law->energy_to_failure_J;
       sim->next = 3;

@@ -150,18 +150,9 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->approx_optimum));
     tt_yaml_out_end_map(&y);
   }
-  tt_yaml_out_begin_map(&y, "stop_reason");
-  tt_yaml_out_string(&y, "global", r->global_stop);
-  tt_yaml_out_string(&y, "local", r->local_stop);
-  tt_yaml_out_string(&y, "integer", r->integer_stop);
-  tt_yaml_out_string(&y, "exact_polish", r->exact_stop);
-  tt_yaml_out_end_map(&y);
-  tt_yaml_out_begin_map(&y, "evaluations");
-  tt_yaml_out_uint(&y, "total", r->evaluations);
-  tt_yaml_out_uint(&y, "approx", r->approx_evaluations);
-  tt_yaml_out_uint(&y, "exact", r->exact_evaluations);
-  tt_yaml_out_uint(&y, "failed", r->failed_evaluations);
-  tt_yaml_out_end_map(&y);
+  tt_provenance_write_run(&y, r->global_stop, r->local_stop, r->integer_stop,
+                          r->exact_stop, r->evaluations, r->approx_evaluations,
+                          r->exact_evaluations, r->failed_evaluations);
   tt_yaml_out_double(&y, "run_time", r->run_time_s);
   tt_yaml_out_begin_map(&y, "evaluations_per_second");
   tt_yaml_out_double(&y, "approx", r->approx_time_s > 0 ? (double)r->approx_evaluations / r->approx_time_s : 0.0);

@@ -13,6 +13,7 @@
 
 #include "atomic_file.h"
 #include "problem_write.h"
+#include "provenance.h"
 #include "yaml_out.h"
 
 static double now_s(void) {
@@ -88,18 +89,9 @@ static tt_status save_point(const tt_problem *problem, const tt_problem *point_p
     tt_yaml_out_double(&y, "limit", point->limit);
     tt_yaml_out_string(&y, "status", point->status);
     tt_yaml_out_bool(&y, "exact_polished", point->exact_polished);
-    tt_yaml_out_begin_map(&y, "stop_reason");
-    tt_yaml_out_string(&y, "global", point->global_stop);
-    tt_yaml_out_string(&y, "local", point->local_stop);
-    tt_yaml_out_string(&y, "integer", point->integer_stop);
-    tt_yaml_out_string(&y, "exact_polish", point->exact_stop);
-    tt_yaml_out_end_map(&y);
-    tt_yaml_out_begin_map(&y, "evaluations");
-    tt_yaml_out_uint(&y, "total", point->evaluations);
-    tt_yaml_out_uint(&y, "approx", point->approx_evaluations);
-    tt_yaml_out_uint(&y, "exact", point->exact_evaluations);
-    tt_yaml_out_uint(&y, "failed", point->failed_evaluations);
-    tt_yaml_out_end_map(&y);
+    tt_provenance_write_run(&y, point->global_stop, point->local_stop, point->integer_stop,
+                            point->exact_stop, point->evaluations, point->approx_evaluations,
+                            point->exact_evaluations, point->failed_evaluations);
     tt_yaml_out_begin_map(&y, "variables");
     for (size_t k = 0; k < spec->variable_count; ++k) {
       tt_yaml_out_double(&y, tt_var_name(spec->variables[k].kind), point->optimum.x[k]);

@@ -183,18 +183,9 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
                          tt_design_constraint_value((tt_constraint_kind)c, &p->optimum.exact));
     }
     tt_yaml_out_end_map(y);
-    tt_yaml_out_begin_map(y, "stop_reason");
-    tt_yaml_out_string(y, "global", p->global_stop);
-    tt_yaml_out_string(y, "local", p->local_stop);
-    tt_yaml_out_string(y, "integer", p->integer_stop);
-    tt_yaml_out_string(y, "exact_polish", p->exact_stop);
-    tt_yaml_out_end_map(y);
-    tt_yaml_out_begin_map(y, "evaluations");
-    tt_yaml_out_uint(y, "total", p->evaluations);
-    tt_yaml_out_uint(y, "approx", p->approx_evaluations);
-    tt_yaml_out_uint(y, "exact", p->exact_evaluations);
-    tt_yaml_out_uint(y, "failed", p->failed_evaluations);
-    tt_yaml_out_end_map(y);
+    tt_provenance_write_run(y, p->global_stop, p->local_stop, p->integer_stop,
+                            p->exact_stop, p->evaluations, p->approx_evaluations,
+                            p->exact_evaluations, p->failed_evaluations);
   }
   if (!p->exported) tt_yaml_out_string(y, "rejected", p->rejection);
 }

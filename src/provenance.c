@@ -21,3 +21,20 @@ void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_pr
   tt_yaml_out_string(y, "input", problem->path);
   tt_yaml_out_string(y, "input_sha256", problem->sha256);
 }
+
+void tt_provenance_write_run(tt_yaml_out *y, const char *global, const char *local,
+                             const char *integer, const char *exact_polish, size_t total,
+                             size_t approx, size_t exact, size_t failed) {
+  tt_yaml_out_begin_map(y, "stop_reason");
+  tt_yaml_out_string(y, "global", global);
+  tt_yaml_out_string(y, "local", local);
+  tt_yaml_out_string(y, "integer", integer);
+  tt_yaml_out_string(y, "exact_polish", exact_polish);
+  tt_yaml_out_end_map(y);
+  tt_yaml_out_begin_map(y, "evaluations");
+  tt_yaml_out_uint(y, "total", total);
+  tt_yaml_out_uint(y, "approx", approx);
+  tt_yaml_out_uint(y, "exact", exact);
+  tt_yaml_out_uint(y, "failed", failed);
+  tt_yaml_out_end_map(y);
+}

@@ -17,6 +17,7 @@
 #include "chain.h"
 #include "check.h"
 #include "path.h"
+#include "reference_chain.h"
 #include "strength.h"
 
 static tt_element element(double ea, double load, double density, double length) {
@@ -170,19 +171,9 @@ static double independent_energy(const tt_chain *chain, const double *primary,
     stage_law law;
     law.stiffness = 1.0 / ((double)(n - b) / kp + (double)b / ks + (double)(n + 1) / kc);
     law.offset = (double)b * slack;
-    /* thresholds, by scanning the cells */
-    double next_primary = INFINITY, weakest_secondary = INFINITY;
-    size_t next_cell = n;
-    for (size_t i = 0; i < n; ++i) {
-      if (!broken[i] && primary[i] < next_primary) {
-        next_primary = primary[i];
-        next_cell = i;
-      }
-      if (broken[i] && secondary[i] < weakest_secondary) weakest_secondary = secondary[i];
-    }
-    const double cap = fmin(weakest_secondary, pc);
-    const int final = !(next_primary < cap);
-    law.target = final ? cap : next_primary;
+    size_t next_cell;
+    int final;
+    law.target = reference_threshold(n, primary, secondary, broken, pc, &next_cell, &final);
     if (stage_force(d, &law) < law.target) {
       /* root of P(d) = T beyond the current elongation */
       double lo = fmax(d, law.offset), hi = law.offset + 2 * law.target / law.stiffness + 1.0;

@@ -23,6 +23,7 @@
 #include "check.h"
 #include "exact.h"
 #include "problem.h"
+#include "reference_chain.h"
 #include "strength.h"
 
 /* ---- the reference integration ------------------------------------------ */
@@ -106,18 +107,7 @@ static reference_summary reference(const tt_chain *chain, const double *primary,
     if (new_stage) {
       p.stiffness = 1.0 / ((double)(n - b) / kp + (double)b / ks + (double)(n + 1) * cc);
       p.offset = (double)b * slack;
-      double next_primary = HUGE_VAL, weakest_secondary = HUGE_VAL;
-      next_cell = n;
-      for (size_t i = 0; i < n; ++i) {
-        if (!broken[i] && primary[i] < next_primary) {
-          next_primary = primary[i];
-          next_cell = i;
-        }
-        if (broken[i] && secondary[i] < weakest_secondary) weakest_secondary = secondary[i];
-      }
-      const double cap = fmin(weakest_secondary, pc);
-      final = !(next_primary < cap);
-      threshold = final ? cap : next_primary;
+      threshold = reference_threshold(n, primary, secondary, broken, pc, &next_cell, &final);
       new_stage = 0;
       /* scales for the tolerances: elongations and velocities of this stage */
       const double scale_abs[2] = {1e-13 * (p.offset + threshold / p.stiffness + slack),
