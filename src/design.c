@@ -98,6 +98,7 @@ void tt_design_spec_defaults(tt_design_spec *spec) {
   spec->relative_tolerance = 1e-6;
   spec->seed = 1;
   spec->recheck_tolerance = 0.01;
+  spec->feasibility_tolerance = 1e-9;
 }
 
 double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metrics *m) {
@@ -139,6 +140,24 @@ double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
     case TT_CON_COUNT: break;
   }
   return NAN;
+}
+
+double tt_design_allowance(const tt_design_spec *spec, tt_constraint_kind kind) {
+  return kind == TT_CON_TAILORING ? 0.0 : spec->feasibility_tolerance;
+}
+
+double tt_design_violation(const tt_design_spec *spec, const tt_design_metrics *m) {
+  double worst = -HUGE_VAL;
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (!spec->enabled[c]) continue;
+    const tt_constraint_kind kind = (tt_constraint_kind)c;
+    const double g = tt_design_constraint(spec, kind, m);
+    double v = isfinite(g) ? g - tt_design_allowance(spec, kind) : 1.0;
+    /* an untailored chain is no valid tether: worse than any tailored one */
+    if (kind == TT_CON_TAILORING && v > 0) v += 1.0;
+    worst = fmax(worst, v);
+  }
+  return worst;
 }
 
 double tt_design_objective_value(const tt_design_spec *spec, const tt_design_metrics *m) {

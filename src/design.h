@@ -101,6 +101,7 @@ typedef struct {
   double relative_tolerance;
   uint64_t seed;
   double recheck_tolerance;
+  double feasibility_tolerance;   /* a constraint is met when g <= this */
 } tt_design_spec;
 
 /* The pareto: section: an epsilon-constraint sweep of one quantity's limit
@@ -138,7 +139,8 @@ void tt_design_values(const struct tt_problem_s *problem, const tt_design_spec *
 
 /* Fills the defaults of an absent design section: strength_ratio_min 1.1
  * and tailoring enabled, GN_ISRES + LN_COBYLA, 20000 evaluations,
- * relative tolerance 1e-6, seed 1, recheck tolerance 0.01. */
+ * relative tolerance 1e-6, seed 1, recheck tolerance 0.01, feasibility
+ * tolerance 1e-9. */
 void tt_design_spec_defaults(tt_design_spec *spec);
 
 /* Quantities of one design point. */
@@ -163,6 +165,18 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
  * constraint. */
 double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
                             const tt_design_metrics *m);
+
+/* The allowance of constraint `kind` in scaled units: the spec's
+ * feasibility tolerance, except for the tailoring condition, which the
+ * models need strictly (0). */
+double tt_design_allowance(const tt_design_spec *spec, tt_constraint_kind kind);
+
+/* The worst scaled violation of the enabled constraints, each less its
+ * allowance: <= 0 exactly when every constraint is met within the
+ * feasibility tolerance.  A non-finite constraint value counts as 1; a
+ * violated tailoring condition counts 1 more than its value, so that any
+ * untailored design ranks below every tailored one. */
+double tt_design_violation(const tt_design_spec *spec, const tt_design_metrics *m);
 
 /* The objective's value in its own units (J, m/s or kg). */
 double tt_design_objective_value(const tt_design_spec *spec, const tt_design_metrics *m);

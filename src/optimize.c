@@ -9,14 +9,20 @@
 #include <string.h>
 #include <time.h>
 
+#include "optimize_report.h"
+
 static double now_s(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Number of slices of the multi-start polish (see tt_optimize_run). */
-#define TT_SLICES 6
+/* What a job optimizes: the design section's objective, or (to find what
+ * would make an infeasible problem feasible) one constraint's quantity. */
+typedef struct {
+  tt_constraint_kind quantity; /* TT_CON_COUNT: the spec's objective */
+  int minimize;
+} goal;
 
 /* Everything the NLopt callbacks need. */
 typedef struct {
@@ -24,84 +30,92 @@ typedef struct {
   const tt_design_spec *spec;
   const tt_optimize_options *options;
   tt_optimize_result *result;
+  goal goal;
   nlopt_opt opt;            /* the running optimizer, for nlopt_force_stop */
   tt_model model;
-  /* the optimizer's vector u maps onto the free variables: x[map[i]] */
+  /* the optimizer's vector u in [0, 1] maps onto the free variables:
+   * x[map[i]] = lower + u (upper - lower) */
   size_t free_count, map[TT_VAR_COUNT];
+  double lower[TT_VAR_COUNT], upper[TT_VAR_COUNT];
   double base_x[TT_VAR_COUNT]; /* values of the variables not being varied */
-  int cells_fixed;          /* cells held at base_x during this stage */
-  double objective_scale;   /* |objective| at the start */
+  size_t cells_index;       /* index of cells in x; variable_count when not a variable */
+  double objective_scale;   /* |goal| at the centre of the box */
   size_t constraint_count;
   tt_constraint_kind constraints[TT_CON_COUNT];
+  double allowance[TT_CON_COUNT];
   /* the last evaluation, shared by the objective and constraint callbacks */
   double last_u[TT_VAR_COUNT];
   int have_last;
   double last_f, last_g[TT_CON_COUNT];
   /* bookkeeping */
   size_t capacity;
+  int recording;            /* 0 during the profile scan: not in the history */
   int stopped, out_of_memory;
   double started_s, last_progress_s;
   const char *stage;
-  double best_feasible, best_feasible_x[TT_VAR_COUNT];
+  size_t counts_done, counts_total;
+  double overall_best;      /* best feasible goal value of the whole job */
+  int have_overall;
+  /* the best of the current stage */
   int have_feasible;
-  double least_violation, least_violation_x[TT_VAR_COUNT];
-  /* the global stage's best feasible point in each slice of one variable's
-   * range (cells when free): the starts of the multi-start polish */
-  int slicing;
-  size_t slice_variable;
-  int slice_have[TT_SLICES];
-  double slice_value[TT_SLICES], slice_x[TT_SLICES][TT_VAR_COUNT];
+  double best_value, best_x[TT_VAR_COUNT];
+  tt_design_metrics best_m;
+  double least_violation, least_x[TT_VAR_COUNT];
+  tt_design_metrics least_m;
 } job;
+
+/* ---- variables and evaluation ---------------------------------------------- */
 
 static void to_physical(const job *j, const double *u, double *x) {
   memcpy(x, j->base_x, sizeof j->base_x);
   for (size_t i = 0; i < j->free_count; ++i) {
-    const tt_variable *v = &j->spec->variables[j->map[i]];
-    double value = v->min + u[i] * (v->max - v->min);
-    if (value < v->min) value = v->min;
-    if (value > v->max) value = v->max;
-    x[j->map[i]] = value;
+    const size_t k = j->map[i];
+    double value = j->lower[k] + u[i] * (j->upper[k] - j->lower[k]);
+    if (value < j->lower[k]) value = j->lower[k];
+    if (value > j->upper[k]) value = j->upper[k];
+    x[k] = value;
   }
 }
 
 static void to_normalised(const job *j, const double *x, double *u) {
   for (size_t i = 0; i < j->free_count; ++i) {
-    const tt_variable *v = &j->spec->variables[j->map[i]];
-    u[i] = v->max > v->min ? (x[j->map[i]] - v->min) / (v->max - v->min) : 0.0;
+    const size_t k = j->map[i];
+    const double span = j->upper[k] - j->lower[k];
+    double value = span > 0 ? (x[k] - j->lower[k]) / span : 0.0;
+    u[i] = value < 0 ? 0 : value > 1 ? 1 : value;
   }
 }
 
-static double worst_of(const job *j, const double *g) {
+static void reset_bounds(job *j) {
+  for (size_t k = 0; k < j->spec->variable_count; ++k) {
+    j->lower[k] = j->spec->variables[k].min;
+    j->upper[k] = j->spec->variables[k].max;
+  }
+}
+
+/* The worst constraint value less its allowance: <= 0 when feasible. */
+static double violation_of(const job *j, const double *g) {
   double worst = -HUGE_VAL;
-  for (size_t c = 0; c < j->constraint_count; ++c) worst = fmax(worst, g[c]);
+  for (size_t c = 0; c < j->constraint_count; ++c) {
+    double v = g[c] - j->allowance[c];
+    if (j->constraints[c] == TT_CON_TAILORING && v > 0) v += 1.0; /* as tt_design_violation */
+    worst = fmax(worst, v);
+  }
   return worst;
 }
 
-/* Evaluates a design point by the job's model; fills metrics and scaled
- * constraint values; records it in the history.  Returns 0 when the model
- * failed (metrics unusable). */
-static int evaluate(job *j, tt_model model, const double *x, tt_design_metrics *m, double *g) {
-  tt_chain chain;
-  double cells;
-  const double t0 = now_s();
-  tt_design_apply(j->problem, j->spec, x, &chain, &cells);
-  tt_status status = model == TT_MODEL_APPROX
-                         ? tt_design_evaluate_approx(j->problem, &chain, cells, m)
-                         : tt_design_evaluate_exact(j->problem, &chain, m);
-  const double spent = now_s() - t0;
-  if (model == TT_MODEL_APPROX) j->result->approx_time_s += spent;
-  else j->result->exact_time_s += spent;
-  const int ok = status == TT_OK;
-  /* a chain the model does not hold for still has meaningful constraints */
-  const int informative = ok || status == TT_ERR_TAILORING;
+static double goal_value(const job *j, const tt_design_metrics *m) {
+  return j->goal.quantity == TT_CON_COUNT ? tt_design_objective_value(j->spec, m)
+                                          : tt_design_constraint_value(j->goal.quantity, m);
+}
+
+static int goal_better(const job *j, double a, double b) {
+  return j->goal.minimize ? a < b : a > b;
+}
+
+static void record(job *j, tt_model model, const double *x, const tt_chain *chain, int ok,
+                   const tt_design_metrics *m, const double *g) {
   tt_optimize_result *r = j->result;
-  r->evaluations += 1;
-  if (model == TT_MODEL_APPROX) r->approx_evaluations += 1; else r->exact_evaluations += 1;
-  if (!ok) r->failed_evaluations += 1;
-  for (size_t c = 0; c < j->constraint_count; ++c) {
-    const double value = informative ? tt_design_constraint(j->spec, j->constraints[c], m) : 1.0;
-    g[c] = isfinite(value) ? value : 1.0;
-  }
   if (r->history_count == j->capacity && !j->out_of_memory) {
     const size_t grown = j->capacity ? 2 * j->capacity : 1024;
     tt_evaluation_record *h = realloc(r->history, grown * sizeof *h);
@@ -112,25 +126,55 @@ static int evaluate(job *j, tt_model model, const double *x, tt_design_metrics *
       j->capacity = grown;
     }
   }
-  if (r->history_count < j->capacity) {
-    tt_evaluation_record *rec = &r->history[r->history_count++];
-    rec->evaluation = r->evaluations;
-    rec->model = model;
-    memcpy(rec->x, x, sizeof rec->x);
-    /* cells as evaluated: real in the approximate search, whole in the exact */
-    for (size_t k = 0; k < j->spec->variable_count; ++k) {
-      if (j->spec->variables[k].kind == TT_VAR_CELLS && model == TT_MODEL_EXACT) {
-        rec->x[k] = (double)chain.cells;
-      }
-    }
-    rec->objective = ok ? tt_design_objective_value(j->spec, m) : (double)NAN;
-    for (int c = 0; c < TT_CON_COUNT; ++c) {
-      rec->quantity[c] = ok ? tt_design_constraint_value((tt_constraint_kind)c, m) : (double)NAN;
-    }
-    rec->worst_violation = worst_of(j, g);
-    rec->feasible = ok && rec->worst_violation <= 0;
-    rec->failed = !ok;
+  if (r->history_count >= j->capacity) return;
+  tt_evaluation_record *rec = &r->history[r->history_count++];
+  rec->evaluation = r->evaluations;
+  rec->model = model;
+  memcpy(rec->x, x, sizeof rec->x);
+  /* cells as evaluated: real in a relaxation, whole in the exact model */
+  if (j->cells_index < j->spec->variable_count && model == TT_MODEL_EXACT) {
+    rec->x[j->cells_index] = (double)chain->cells;
   }
+  rec->objective = ok ? tt_design_objective_value(j->spec, m) : (double)NAN;
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    rec->quantity[c] = ok ? tt_design_constraint_value((tt_constraint_kind)c, m) : (double)NAN;
+  }
+  rec->worst_violation = violation_of(j, g);
+  rec->feasible = ok && rec->worst_violation <= 0;
+  rec->failed = !ok;
+}
+
+/* Evaluates a design point by `model`; fills metrics and the scaled
+ * constraint values g (in the order of j->constraints); counts it and, out
+ * of the profile scan, records it.  Returns 0 when the model failed
+ * (metrics unusable). */
+static int evaluate(job *j, tt_model model, const double *x, tt_design_metrics *m, double *g) {
+  tt_chain chain;
+  double cells;
+  const double t0 = now_s();
+  tt_design_apply(j->problem, j->spec, x, &chain, &cells);
+  tt_status status = model == TT_MODEL_APPROX
+                         ? tt_design_evaluate_approx(j->problem, &chain, cells, m)
+                         : tt_design_evaluate_exact(j->problem, &chain, m);
+  const double spent = now_s() - t0;
+  tt_optimize_result *r = j->result;
+  if (model == TT_MODEL_APPROX) r->approx_time_s += spent;
+  else r->exact_time_s += spent;
+  const int ok = status == TT_OK;
+  /* a chain the model does not hold for still has meaningful constraints */
+  const int informative = ok || status == TT_ERR_TAILORING;
+  r->evaluations += 1;
+  if (model == TT_MODEL_APPROX) r->approx_evaluations += 1; else r->exact_evaluations += 1;
+  if (!ok) r->failed_evaluations += 1;
+  if (!j->recording) {
+    r->profile_evaluations += 1;
+    if (!ok) r->profile_failed += 1;
+  }
+  for (size_t c = 0; c < j->constraint_count; ++c) {
+    const double value = informative ? tt_design_constraint(j->spec, j->constraints[c], m) : 1.0;
+    g[c] = isfinite(value) ? value : 1.0;
+  }
+  if (j->recording) record(j, model, x, &chain, ok, m, g);
   return ok;
 }
 
@@ -145,11 +189,18 @@ static void report_progress(job *j, double violation) {
   p.approx_evaluations = j->result->approx_evaluations;
   p.exact_evaluations = j->result->exact_evaluations;
   p.failed_evaluations = j->result->failed_evaluations;
-  p.best_objective = j->have_feasible ? j->best_feasible : (double)NAN;
+  p.best_objective = j->have_overall ? j->overall_best : (double)NAN;
   p.worst_violation = violation;
   p.elapsed_s = t - j->started_s;
   p.stage = j->stage;
+  p.counts_done = j->counts_done;
+  p.counts_total = j->counts_total;
   o->progress(&p, o->progress_user);
+}
+
+static int stop_requested(const job *j) {
+  return (j->options != NULL && j->options->stop != NULL && *j->options->stop) ||
+         j->out_of_memory;
 }
 
 /* The shared evaluation behind the NLopt callbacks, cached by u. */
@@ -159,41 +210,33 @@ static void evaluate_cached(job *j, const double *u) {
   tt_design_metrics m;
   to_physical(j, u, x);
   const int ok = evaluate(j, j->model, x, &m, j->last_g);
-  const double value = ok ? tt_design_objective_value(j->spec, &m) : (double)NAN;
+  const double value = ok ? goal_value(j, &m) : (double)NAN;
   if (ok && isfinite(value)) {
     const double scaled = value / j->objective_scale;
-    j->last_f = j->spec->objective == TT_OBJECTIVE_MASS ? scaled : -scaled;
+    j->last_f = j->goal.minimize ? scaled : -scaled;
   } else {
     j->last_f = 1e3;  /* penalty: far worse than any real design */
   }
-  const double violation = worst_of(j, j->last_g);
-  if (ok && violation <= 0 &&
-      (!j->have_feasible || tt_design_better(j->spec, value, j->best_feasible))) {
-    j->best_feasible = value;
-    memcpy(j->best_feasible_x, x, sizeof x);
+  const double violation = violation_of(j, j->last_g);
+  if (ok && violation <= 0 && (!j->have_feasible || goal_better(j, value, j->best_value))) {
+    j->best_value = value;
+    memcpy(j->best_x, x, sizeof x);
+    j->best_m = m;
     j->have_feasible = 1;
-  }
-  if (ok && violation <= 0 && j->slicing) {
-    const tt_variable *v = &j->spec->variables[j->slice_variable];
-    const double span = v->max - v->min;
-    double where = span > 0 ? (x[j->slice_variable] - v->min) / span : 0.0;
-    int slice = (int)(where * TT_SLICES);
-    if (slice >= TT_SLICES) slice = TT_SLICES - 1;
-    if (slice < 0) slice = 0;
-    if (!j->slice_have[slice] || tt_design_better(j->spec, value, j->slice_value[slice])) {
-      j->slice_have[slice] = 1;
-      j->slice_value[slice] = value;
-      memcpy(j->slice_x[slice], x, sizeof x);
+    if (!j->have_overall || goal_better(j, value, j->overall_best)) {
+      j->overall_best = value;
+      j->have_overall = 1;
     }
   }
   if (ok && violation < j->least_violation) {
     j->least_violation = violation;
-    memcpy(j->least_violation_x, x, sizeof x);
+    memcpy(j->least_x, x, sizeof x);
+    j->least_m = m;
   }
   memcpy(j->last_u, u, j->free_count * sizeof *u);
   j->have_last = 1;
   report_progress(j, violation);
-  if ((j->options && j->options->stop && *j->options->stop) || j->out_of_memory) {
+  if (stop_requested(j)) {
     j->stopped = 1;
     nlopt_force_stop(j->opt);
   }
@@ -216,33 +259,52 @@ static void constraints_callback(unsigned m, double *result, unsigned n, const d
   for (unsigned c = 0; c < m; ++c) result[c] = j->last_g[c];
 }
 
-/* Sets which variables move in the next stage: all, or all but cells. */
+/* Sets which variables move in the next stage (all, or all but cells) and
+ * the values of the others. */
 static void choose_free(job *j, const double *x, int fix_cells) {
   j->free_count = 0;
-  j->cells_fixed = fix_cells;
   memcpy(j->base_x, x, sizeof j->base_x);
   for (size_t k = 0; k < j->spec->variable_count; ++k) {
-    const tt_variable *v = &j->spec->variables[k];
-    if (v->max <= v->min) continue;
-    if (fix_cells && v->kind == TT_VAR_CELLS) continue;
+    if (j->upper[k] <= j->lower[k]) continue;
+    if (fix_cells && k == j->cells_index) continue;
     j->map[j->free_count++] = k;
   }
   j->have_last = 0;
 }
 
-/* Runs one NLopt stage from x (physical) with `budget` evaluations; x is
- * replaced by the best point NLopt returns.  Writes NLopt's stop reason. */
-static void run_stage(job *j, const char *algorithm_name, size_t budget, double *x,
-                      char *stop_reason, size_t stop_size, const char *stage) {
-  j->stage = stage;
+static void stage_reset(job *j) {
+  j->have_feasible = 0;
+  j->least_violation = HUGE_VAL;
+}
+
+/* The stage's best point: the best feasible one, else the least violating
+ * one.  Returns 0 when no evaluation succeeded. */
+static int stage_best(const job *j, double *x, tt_design_metrics *m) {
+  if (j->have_feasible) {
+    memcpy(x, j->best_x, sizeof j->best_x);
+    if (m != NULL) *m = j->best_m;
+    return 1;
+  }
+  if (isfinite(j->least_violation)) {
+    memcpy(x, j->least_x, sizeof j->least_x);
+    if (m != NULL) *m = j->least_m;
+    return 1;
+  }
+  return 0;
+}
+
+/* Runs one NLopt stage from x (physical) with `budget` evaluations and
+ * initial step `step` in normalised units (0: NLopt's default); x is
+ * replaced by the point NLopt returns.  Writes NLopt's stop reason. */
+static void run_stage(job *j, const char *algorithm_name, size_t budget, double *x, double step,
+                      char *stop_reason, size_t stop_size) {
   if (j->stopped) {
     snprintf(stop_reason, stop_size, "skipped (interrupted)");
     return;
   }
   if (j->free_count == 0 || budget == 0) {
-    double g[TT_CON_COUNT];
-    tt_design_metrics m;
-    evaluate(j, j->model, x, &m, g);
+    double u[TT_VAR_COUNT] = {0};
+    evaluate_cached(j, u);
     snprintf(stop_reason, stop_size, "nothing to vary");
     return;
   }
@@ -266,6 +328,7 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
   nlopt_set_maxeval(opt, (int)(budget > 2000000000u ? 2000000000u : budget));
   nlopt_set_xtol_rel(opt, j->spec->relative_tolerance);
   nlopt_set_ftol_rel(opt, j->spec->relative_tolerance * 1e-2);
+  if (step > 0) nlopt_set_initial_step1(opt, step);
   to_normalised(j, x, u);
   j->opt = opt;
   j->have_last = 0;
@@ -274,240 +337,681 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
   const nlopt_result status = nlopt_optimize(opt, u, &best);
   snprintf(stop_reason, stop_size, "%s", j->stopped ? "FORCED_STOP (interrupted)"
                                                      : nlopt_result_to_string(status));
-  /* NLopt returns its best point; a feasible best seen in the callbacks wins. */
   to_physical(j, u, x);
   j->opt = NULL;
   nlopt_destroy(opt);
 }
 
-/* A local polish: COBYLA restarted from its own result (a fresh trust
- * region) while that still improves the best feasible objective by more
- * than the relative tolerance, at most four runs within `budget`. */
-static void polish(job *j, const char *algorithm_name, size_t budget, double *x, char *stop_reason,
-                   size_t stop_size, const char *stage) {
+/* A local polish from x: the local algorithm restarted from its own best
+ * point (a fresh trust region) while that still improves the stage's best
+ * feasible value by more than the relative tolerance, at most four runs
+ * within `budget`.  The stage's best is left in the job. */
+static void polish(job *j, const char *algorithm_name, size_t budget, const double *x0,
+                   char *stop_reason, size_t stop_size) {
   const size_t before_total = j->result->evaluations;
+  double x[TT_VAR_COUNT];
+  memcpy(x, x0, sizeof x);
   double previous = NAN;
   for (int run = 0; run < 4 && !j->stopped; ++run) {
     const size_t used = j->result->evaluations - before_total;
     if (used >= budget) break;
-    run_stage(j, algorithm_name, budget - used, x, stop_reason, stop_size, stage);
-    if (j->have_feasible) memcpy(x, j->best_feasible_x, TT_VAR_COUNT * sizeof *x);
+    choose_free(j, x, 1);
+    run_stage(j, algorithm_name, budget - used, x, 0.0, stop_reason, stop_size);
     if (!j->have_feasible) break;
-    const double best = j->best_feasible;
+    memcpy(x, j->best_x, sizeof x);
+    const double best = j->best_value;
     if (!isnan(previous) && fabs(best - previous) <= j->spec->relative_tolerance * fabs(previous)) {
       break;
     }
     previous = best;
-    choose_free(j, x, j->cells_fixed);
   }
 }
 
-/* Both models' view of a point. */
+/* ---- design points ------------------------------------------------------------ */
+
+static double objective_gap(const tt_design_spec *spec, const tt_design_point *p) {
+  if (!p->approx_ok || !p->exact_ok) return HUGE_VAL;
+  const double a = tt_design_objective_value(spec, &p->approx);
+  const double e = tt_design_objective_value(spec, &p->exact);
+  return e != 0 ? (a - e) / fabs(e) : (a == 0 ? 0 : HUGE_VAL);
+}
+
+/* x with cells at the whole count the models see. */
+static void whole_cells(const tt_problem *problem, const tt_design_spec *spec, const double *x,
+                        double *xi, tt_chain *chain) {
+  double cells;
+  tt_design_apply(problem, spec, x, chain, &cells);
+  memcpy(xi, x, TT_VAR_COUNT * sizeof *xi);
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    if (spec->variables[k].kind == TT_VAR_CELLS) xi[k] = (double)chain->cells;
+  }
+}
+
+void tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
+                            const double *x, tt_design_point *p) {
+  memset(p, 0, sizeof *p);
+  whole_cells(problem, spec, x, p->x, &p->chain);
+  p->approx_ok = tt_design_evaluate_approx(problem, &p->chain, (double)p->chain.cells,
+                                           &p->approx) == TT_OK;
+  p->exact_ok = tt_design_evaluate_exact(problem, &p->chain, &p->exact) == TT_OK;
+  p->approx_violation = p->approx_ok ? tt_design_violation(spec, &p->approx) : 1.0;
+  p->exact_violation = p->exact_ok ? tt_design_violation(spec, &p->exact) : 1.0;
+  p->gap = objective_gap(spec, p);
+}
+
+/* Both models' view of a point, counted and recorded as job evaluations. */
 static void assess(job *j, const double *x, tt_design_point *p) {
   double g[TT_CON_COUNT];
-  memcpy(p->x, x, sizeof p->x);
-  double cells;
-  tt_design_apply(j->problem, j->spec, x, &p->chain, &cells);
-  /* evaluate the approximate model at the whole cell count */
-  double xi[TT_VAR_COUNT];
-  memcpy(xi, x, sizeof xi);
-  for (size_t k = 0; k < j->spec->variable_count; ++k) {
-    if (j->spec->variables[k].kind == TT_VAR_CELLS) xi[k] = (double)p->chain.cells;
-  }
-  memcpy(p->x, xi, sizeof p->x);
-  p->approx_ok = evaluate(j, TT_MODEL_APPROX, xi, &p->approx, g);
-  p->approx_violation = p->approx_ok ? worst_of(j, g) : 1.0;
-  p->exact_ok = evaluate(j, TT_MODEL_EXACT, xi, &p->exact, g);
-  p->exact_violation = p->exact_ok ? worst_of(j, g) : 1.0;
-  if (p->approx_ok && p->exact_ok) {
-    const double a = tt_design_objective_value(j->spec, &p->approx);
-    const double e = tt_design_objective_value(j->spec, &p->exact);
-    p->gap = e != 0 ? (a - e) / fabs(e) : (a == 0 ? 0 : HUGE_VAL);
-  } else {
-    p->gap = HUGE_VAL;
-  }
+  memset(p, 0, sizeof *p);
+  whole_cells(j->problem, j->spec, x, p->x, &p->chain);
+  p->approx_ok = evaluate(j, TT_MODEL_APPROX, p->x, &p->approx, g);
+  p->approx_violation = p->approx_ok ? violation_of(j, g) : 1.0;
+  p->exact_ok = evaluate(j, TT_MODEL_EXACT, p->x, &p->exact, g);
+  p->exact_violation = p->exact_ok ? violation_of(j, g) : 1.0;
+  p->gap = objective_gap(j->spec, p);
 }
 
 int tt_design_point_feasible(const tt_design_point *point) {
   return point->exact_ok && point->exact_violation <= 0;
 }
 
-/* 1 when a is a better final design than b by the exact model. */
-static int exact_better(const job *j, const tt_design_point *a, const tt_design_point *b) {
-  const int fa = tt_design_point_feasible(a), fb = tt_design_point_feasible(b);
+/* 1 when a is better than b: feasible before infeasible, then the goal,
+ * then the smaller violation. */
+static int better_by(const job *j, int a_ok, double a_violation, double a_value, int b_ok,
+                     double b_violation, double b_value) {
+  if (a_ok != b_ok) return a_ok;
+  if (!a_ok) return 0;
+  const int fa = a_violation <= 0, fb = b_violation <= 0;
   if (fa != fb) return fa;
-  if (!fa) return a->exact_violation < b->exact_violation;
-  return tt_design_better(j->spec, tt_design_objective_value(j->spec, &a->exact),
-                          tt_design_objective_value(j->spec, &b->exact));
+  if (!fa) return a_violation < b_violation;
+  return goal_better(j, a_value, b_value);
 }
+
+static int exact_better(const job *j, const tt_design_point *a, const tt_design_point *b) {
+  return better_by(j, a->exact_ok, a->exact_violation, goal_value(j, &a->exact), b->exact_ok,
+                   b->exact_violation, goal_value(j, &b->exact));
+}
+
+/* ---- the profile ---------------------------------------------------------------- */
+
+typedef struct {
+  tt_profile_entry *entries;
+  size_t count, capacity;
+} profile;
+
+static double entry_approx_value(const job *j, const tt_profile_entry *e) {
+  return goal_value(j, &e->approx);
+}
+
+/* Whether candidate c improves on entry e by the approximate model (by
+ * more than a relative 1e-12 when both are feasible). */
+static int approx_improves(const job *j, const tt_profile_entry *c, const tt_profile_entry *e) {
+  if (!better_by(j, c->approx_ok, c->approx_violation, entry_approx_value(j, c), e->approx_ok,
+                 e->approx_violation, entry_approx_value(j, e))) {
+    return 0;
+  }
+  if (c->approx_violation <= 0 && e->approx_violation <= 0) {
+    const double a = entry_approx_value(j, c), b = entry_approx_value(j, e);
+    return fabs(a - b) > 1e-12 * fabs(b);
+  }
+  return 1;
+}
+
+/* The ranking of the candidates: by the exact model where both were
+ * evaluated by it, else by the approximate model. */
+static int entry_better(const job *j, const tt_profile_entry *a, const tt_profile_entry *b) {
+  if (a->exact_evaluated && b->exact_evaluated) {
+    if (better_by(j, a->exact_ok, a->exact_violation, goal_value(j, &a->exact), b->exact_ok,
+                  b->exact_violation, goal_value(j, &b->exact))) {
+      return 1;
+    }
+    if (better_by(j, b->exact_ok, b->exact_violation, goal_value(j, &b->exact), a->exact_ok,
+                  a->exact_violation, goal_value(j, &a->exact))) {
+      return 0;
+    }
+  }
+  return better_by(j, a->approx_ok, a->approx_violation, entry_approx_value(j, a), b->approx_ok,
+                   b->approx_violation, entry_approx_value(j, b));
+}
+
+/* The local optimization at one whole cell count from x0 (physical), by
+ * the approximate model; the best point found goes into `out`.  Returns 0
+ * when no evaluation succeeded. */
+static int solve_count(job *j, size_t cells, const double *x0, double step, tt_profile_entry *out) {
+  double x[TT_VAR_COUNT];
+  memcpy(x, x0, sizeof x);
+  if (j->cells_index < j->spec->variable_count) x[j->cells_index] = (double)cells;
+  choose_free(j, x, 1);
+  stage_reset(j);
+  char reason[48];
+  const size_t budget = 60 * (j->free_count + 2);
+  const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
+  run_stage(j, has_local ? j->spec->local_algorithm : "LN_COBYLA", budget, x, step, reason,
+            sizeof reason);
+  memset(out, 0, sizeof *out);
+  out->cells = cells;
+  if (!stage_best(j, out->x, &out->approx)) return 0;
+  if (j->cells_index < j->spec->variable_count) out->x[j->cells_index] = (double)cells;
+  out->approx_ok = 1;
+  out->approx_violation = j->have_feasible ? tt_design_violation(j->spec, &out->approx)
+                                           : j->least_violation;
+  if (j->have_feasible && out->approx_violation > 0) out->approx_violation = 0;
+  return 1;
+}
+
+/* Solves count `cells` from x0 and keeps the result in *e when it
+ * improves on it (or *e is empty).  Returns 1 when it improved a filled
+ * entry. */
+static int solve_into(job *j, size_t cells, const double *x0, double step, tt_profile_entry *e) {
+  tt_profile_entry c;
+  if (!solve_count(j, cells, x0, step, &c)) return 0;
+  const int was_filled = e->approx_ok;
+  if (!was_filled || approx_improves(j, &c, e)) {
+    *e = c;
+    return was_filled;
+  }
+  return 0;
+}
+
+/* The k-th fixed start (k = 0: the centre of the box; then Halton points
+ * in bases 2, 3, 5, ...), physical, cells left to the caller. */
+static void fixed_start(const job *j, int k, double *x) {
+  static const unsigned primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43};
+  memcpy(x, j->base_x, sizeof j->base_x);
+  size_t dim = 0;
+  for (size_t v = 0; v < j->spec->variable_count; ++v) {
+    if (v == j->cells_index || j->upper[v] <= j->lower[v]) continue;
+    double u = 0.5;
+    if (k > 0) {
+      /* the radical inverse of k in the base of this dimension */
+      const unsigned base = primes[dim % (sizeof primes / sizeof *primes)];
+      double f = 1.0, r = 0.0;
+      for (unsigned i = (unsigned)k; i > 0; i /= base) {
+        f /= base;
+        r += f * (double)(i % base);
+      }
+      u = r;
+    }
+    x[v] = j->lower[v] + u * (j->upper[v] - j->lower[v]);
+    ++dim;
+  }
+}
+
+static int profile_reserve(profile *p, size_t count) {
+  if (count <= p->capacity) return 1;
+  size_t grown = p->capacity ? p->capacity : 64;
+  while (grown < count) grown *= 2;
+  tt_profile_entry *e = realloc(p->entries, grown * sizeof *e);
+  if (e == NULL) return 0;
+  memset(e + p->capacity, 0, (grown - p->capacity) * sizeof *e);
+  p->entries = e;
+  p->capacity = grown;
+  return 1;
+}
+
+/* Profiles the counts of p->entries[first .. first + n) (their cells set,
+ * ascending): anchors from the fixed starts, then sweeps up and down with
+ * warm starts until a sweep improves nothing.  Returns the sweeps run. */
+static size_t profile_counts(job *j, profile *p, size_t first, size_t n) {
+  tt_profile_entry *e = p->entries + first;
+  const size_t anchors = n < TT_PROFILE_ANCHORS ? n : TT_PROFILE_ANCHORS;
+  for (size_t a = 0; a < anchors && !j->stopped; ++a) {
+    const size_t i = anchors > 1 ? (size_t)llround((double)a * (double)(n - 1) / (double)(anchors - 1)) : 0;
+    for (int k = 0; k < TT_PROFILE_STARTS && !j->stopped; ++k) {
+      double x[TT_VAR_COUNT];
+      fixed_start(j, k, x);
+      solve_into(j, e[i].cells, x, 0.0, &e[i]);
+    }
+    j->counts_done += 1;
+  }
+  size_t sweeps = 0;
+  int improved = 1;
+  for (int pass = 0; pass < 8 && !j->stopped && (pass < 2 || improved); ++pass) {
+    improved = 0;
+    ++sweeps;
+    if (pass % 2 == 0) {
+      for (size_t i = 1; i < n && !j->stopped; ++i) {
+        if (!e[i - 1].approx_ok) continue;
+        const int was = e[i].approx_ok;
+        improved |= solve_into(j, e[i].cells, e[i - 1].x, 0.02, &e[i]);
+        if (!was && e[i].approx_ok) j->counts_done += 1;
+      }
+    } else {
+      for (size_t i = n - 1; i-- > 0 && !j->stopped;) {
+        if (!e[i + 1].approx_ok) continue;
+        const int was = e[i].approx_ok;
+        improved |= solve_into(j, e[i].cells, e[i + 1].x, 0.02, &e[i]);
+        if (!was && e[i].approx_ok) j->counts_done += 1;
+      }
+    }
+  }
+  return sweeps;
+}
+
+/* The relaxation of the grid interval [a, b] (cells real within it),
+ * warm-started from both ends; its best point by the approximate model. */
+static int relax_interval(job *j, const tt_profile_entry *a, const tt_profile_entry *b,
+                          tt_profile_entry *out) {
+  const size_t k = j->cells_index;
+  j->lower[k] = (double)a->cells;
+  j->upper[k] = (double)b->cells;
+  int have = 0;
+  const tt_profile_entry *ends[2] = {a, b};
+  for (int s = 0; s < 2 && !j->stopped; ++s) {
+    if (!ends[s]->approx_ok) continue;
+    choose_free(j, ends[s]->x, 0);
+    stage_reset(j);
+    double x[TT_VAR_COUNT];
+    memcpy(x, ends[s]->x, sizeof x);
+    char reason[48];
+    run_stage(j, "LN_COBYLA", 60 * (j->free_count + 2), x, 0.02, reason, sizeof reason);
+    tt_profile_entry c;
+    memset(&c, 0, sizeof c);
+    if (!stage_best(j, c.x, &c.approx)) continue;
+    c.approx_ok = 1;
+    c.approx_violation = j->have_feasible ? fmin(0.0, tt_design_violation(j->spec, &c.approx))
+                                          : j->least_violation;
+    if (!have || approx_improves(j, &c, out)) *out = c;
+    have = 1;
+  }
+  reset_bounds(j);
+  return have;
+}
+
+static int compare_cells(const void *a, const void *b) {
+  const tt_profile_entry *x = a, *y = b;
+  return x->cells < y->cells ? -1 : x->cells > y->cells;
+}
+
+/* The whole profile over [nmin, nmax] (see optimize.h). */
+static int build_profile(job *j, size_t nmin, size_t nmax, profile *p) {
+  const size_t total = nmax - nmin + 1;
+  j->result->profile_total = total;
+  j->stage = "profile";
+  if (total <= TT_PROFILE_FULL) {
+    if (!profile_reserve(p, total)) return 0;
+    for (size_t i = 0; i < total; ++i) p->entries[i].cells = nmin + i;
+    p->count = total;
+    j->counts_total = total;
+    j->result->profile_sweeps = profile_counts(j, p, 0, total);
+    return 1;
+  }
+  /* an even grid, then the intervals whose relaxation beats the best count */
+  j->result->profile_bracketed = 1;
+  const size_t grid = TT_PROFILE_FULL;
+  if (!profile_reserve(p, grid)) return 0;
+  for (size_t i = 0; i < grid; ++i) {
+    p->entries[i].cells = nmin + (size_t)llround((double)i * (double)(total - 1) / (double)(grid - 1));
+  }
+  p->count = grid;
+  j->counts_total = grid;
+  j->result->profile_sweeps = profile_counts(j, p, 0, grid);
+  size_t best = 0;
+  for (size_t i = 1; i < grid; ++i) {
+    if (approx_improves(j, &p->entries[i], &p->entries[best])) best = i;
+  }
+  /* the relaxed optimum of every interval */
+  tt_profile_entry *relaxed = calloc(grid - 1, sizeof *relaxed);
+  if (relaxed == NULL) return 0;
+  for (size_t i = 0; i + 1 < grid && !j->stopped; ++i) {
+    relax_interval(j, &p->entries[i], &p->entries[i + 1], &relaxed[i]);
+  }
+  /* scan the intervals that could hold a better count, best first */
+  for (;;) {
+    size_t pick = grid;
+    for (size_t i = 0; i + 1 < grid; ++i) {
+      if (!relaxed[i].approx_ok || p->entries[i + 1].cells - p->entries[i].cells < 2) continue;
+      if (!approx_improves(j, &relaxed[i], &p->entries[best])) continue;
+      if (pick == grid || approx_improves(j, &relaxed[i], &relaxed[pick])) pick = i;
+    }
+    if (pick == grid || j->stopped) break;
+    relaxed[pick].approx_ok = 0; /* scanned */
+    const size_t a = p->entries[pick].cells, b = p->entries[pick + 1].cells;
+    const size_t inner = b - a - 1, at = p->count;
+    if (!profile_reserve(p, at + inner)) {
+      free(relaxed);
+      return 0;
+    }
+    /* the scan of (a, b): warm starts from both ends */
+    tt_profile_entry left = p->entries[pick], right = p->entries[pick + 1];
+    for (size_t i = 0; i < inner; ++i) {
+      memset(&p->entries[at + i], 0, sizeof p->entries[at + i]);
+      p->entries[at + i].cells = a + 1 + i;
+    }
+    p->count = at + inner;
+    j->counts_total += inner;
+    for (size_t i = 0; i < inner && !j->stopped; ++i) {
+      solve_into(j, a + 1 + i, i == 0 ? left.x : p->entries[at + i - 1].x, 0.02,
+                 &p->entries[at + i]);
+      j->counts_done += 1;
+    }
+    for (size_t i = inner; i-- > 0 && !j->stopped;) {
+      solve_into(j, a + 1 + i, i + 1 == inner ? right.x : p->entries[at + i + 1].x, 0.02,
+                 &p->entries[at + i]);
+    }
+    for (size_t i = at; i < p->count; ++i) {
+      if (approx_improves(j, &p->entries[i], &p->entries[best])) best = i;
+    }
+  }
+  free(relaxed);
+  qsort(p->entries, p->count, sizeof *p->entries, compare_cells);
+  return 1;
+}
+
+/* The exact model's view of the profile points (see optimize.h). */
+static void profile_exact(job *j, profile *p) {
+  double cost = 0;
+  for (size_t i = 0; i < p->count; ++i) cost += (double)p->entries[i].cells;
+  size_t *order = NULL;
+  size_t chosen = p->count;
+  if (cost > TT_PROFILE_EXACT_CELLS) {
+    /* only the best TT_PROFILE_EXACT_TOP by the approximate model */
+    order = malloc(p->count * sizeof *order);
+    if (order == NULL) return;
+    for (size_t i = 0; i < p->count; ++i) order[i] = i;
+    chosen = p->count < TT_PROFILE_EXACT_TOP ? p->count : TT_PROFILE_EXACT_TOP;
+    for (size_t a = 0; a < chosen; ++a) {
+      size_t best = a;
+      for (size_t b = a + 1; b < p->count; ++b) {
+        if (approx_improves(j, &p->entries[order[b]], &p->entries[order[best]])) best = b;
+      }
+      const size_t t = order[a];
+      order[a] = order[best];
+      order[best] = t;
+    }
+  }
+  for (size_t k = 0; k < chosen && !j->stopped; ++k) {
+    tt_profile_entry *e = &p->entries[order != NULL ? order[k] : k];
+    if (!e->approx_ok) continue;
+    double g[TT_CON_COUNT];
+    e->exact_evaluated = 1;
+    e->exact_ok = evaluate(j, TT_MODEL_EXACT, e->x, &e->exact, g);
+    e->exact_violation = e->exact_ok ? violation_of(j, g) : 1.0;
+    if (stop_requested(j)) j->stopped = 1;
+  }
+  free(order);
+}
+
+/* The counts to refine: the best entry, then the best other local optima
+ * of the profile (an entry no worse than either neighbour). */
+static size_t pick_candidates(const job *j, const profile *p, size_t *out) {
+  size_t n = 0;
+  while (n < TT_CANDIDATES) {
+    size_t pick = p->count;
+    for (size_t i = 0; i < p->count; ++i) {
+      const tt_profile_entry *e = &p->entries[i];
+      if (!e->approx_ok) continue;
+      int taken = 0;
+      for (size_t k = 0; k < n; ++k) taken |= out[k] == i;
+      if (taken) continue;
+      if (n > 0) {
+        const int left_better = i > 0 && p->entries[i - 1].approx_ok &&
+                                entry_better(j, &p->entries[i - 1], e);
+        const int right_better = i + 1 < p->count && p->entries[i + 1].approx_ok &&
+                                 entry_better(j, &p->entries[i + 1], e);
+        if (left_better || right_better) continue;
+      }
+      if (pick == p->count || entry_better(j, e, &p->entries[pick])) pick = i;
+    }
+    if (pick == p->count) break;
+    out[n++] = pick;
+  }
+  return n;
+}
+
+/* ---- the job ---------------------------------------------------------------------- */
 
 static size_t share(size_t total, double fraction) {
   const double v = floor((double)total * fraction);
   return v < 1 ? 1 : (size_t)v;
 }
 
-tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *options,
-                          tt_optimize_result *result, tt_diag *diag) {
-  memset(result, 0, sizeof *result);
-  const tt_design_spec *spec = &problem->design;
-  if (!spec->present || spec->variable_count == 0) {
-    return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
-                       "the problem has no design: section to optimize");
+/* Refines the design of profile entry e at its count (global stage, then
+ * the local polish from its result and from the entry); returns the best
+ * design by the exact model in *point. */
+static void refine(job *j, const tt_profile_entry *e, size_t global_budget, size_t local_budget,
+                   tt_design_point *point) {
+  const tt_design_spec *spec = j->spec;
+  tt_optimize_result *r = j->result;
+  const int has_local = strcmp(spec->local_algorithm, "none") != 0;
+  const int has_global = strcmp(spec->algorithm, "LN_COBYLA") != 0 || !has_local;
+  double starts[2][TT_VAR_COUNT];
+  int count = 0;
+  memcpy(starts[count++], e->x, sizeof starts[0]);
+  if (has_global) {
+    j->stage = "global";
+    double x[TT_VAR_COUNT];
+    memcpy(x, e->x, sizeof x);
+    choose_free(j, x, 1);
+    stage_reset(j);
+    run_stage(j, spec->algorithm, global_budget, x, 0.0, r->global_stop, sizeof r->global_stop);
+    if (stage_best(j, x, NULL) && memcmp(x, e->x, sizeof x) != 0) memcpy(starts[count++], x, sizeof x);
+  } else {
+    snprintf(r->global_stop, sizeof r->global_stop, "none");
   }
+  int have = 0;
+  tt_design_point best;
+  memset(&best, 0, sizeof best);
+  for (int s = 0; s < count; ++s) {
+    double x[TT_VAR_COUNT];
+    memcpy(x, starts[s], sizeof x);
+    if (has_local) {
+      j->stage = "local";
+      choose_free(j, x, 1);
+      stage_reset(j);
+      polish(j, spec->local_algorithm, local_budget / (size_t)count, x, r->local_stop,
+             sizeof r->local_stop);
+      stage_best(j, x, NULL);
+    } else {
+      snprintf(r->local_stop, sizeof r->local_stop, "none");
+    }
+    tt_design_point p;
+    assess(j, x, &p);
+    if (!have || exact_better(j, &p, &best)) best = p;
+    have = 1;
+  }
+  *point = best;
+}
+
+/* The centre of the box (cells rounded), for the objective's scale. */
+static void centre(const job *j, double *x) {
+  for (size_t k = 0; k < j->spec->variable_count; ++k) {
+    x[k] = 0.5 * (j->spec->variables[k].min + j->spec->variables[k].max);
+    if (k == j->cells_index) x[k] = floor(x[k] + 0.5);
+  }
+}
+
+static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, goal g,
+                         const tt_optimize_options *options, int diagnose,
+                         tt_optimize_result *result, tt_diag *diag);
+
+/* For every violated constraint of the reported optimum: the job without
+ * it, optimizing its quantity (the limit that would make the problem
+ * feasible), and the constraints active there (what it conflicts with). */
+static void diagnose_infeasible(job *j) {
+  tt_optimize_result *r = j->result;
+  const tt_design_spec *spec = j->spec;
+  for (int c = 0; c < TT_CON_COUNT && !j->stopped; ++c) {
+    if (!r->violated[c] || c == TT_CON_TAILORING) continue;
+    const tt_constraint_kind kind = (tt_constraint_kind)c;
+    tt_design_spec relaxed = *spec;
+    relaxed.enabled[c] = 0;
+    const goal sub = {kind, c == TT_CON_MASS_MAX || c == TT_CON_LENGTH_MAX ||
+                                c == TT_CON_ELONGATION_MAX || c == TT_CON_PEAK_FORCE_MAX};
+    tt_optimize_options quiet = {j->options != NULL ? j->options->stop : NULL, NULL, NULL, 1.0};
+    tt_optimize_result s;
+    j->stage = "diagnosis";
+    const tt_status status = run_job(j->problem, &relaxed, sub, &quiet, 0, &s, NULL);
+    r->evaluations += s.evaluations;
+    r->diagnosis_evaluations += s.evaluations;
+    r->approx_evaluations += s.approx_evaluations;
+    r->exact_evaluations += s.exact_evaluations;
+    r->failed_evaluations += s.failed_evaluations;
+    r->approx_time_s += s.approx_time_s;
+    r->exact_time_s += s.exact_time_s;
+    if (status == TT_OK && strcmp(s.status, "interrupted") != 0 && s.optimum.exact_ok) {
+      tt_relaxation *x = &r->relaxations[r->relaxation_count++];
+      memset(x, 0, sizeof *x);
+      x->constraint = kind;
+      x->feasible = tt_design_point_feasible(&s.optimum);
+      x->best_value = tt_design_constraint_value(kind, &s.optimum.exact);
+      memcpy(x->x, s.optimum.x, sizeof x->x);
+      x->cells = s.optimum.chain.cells;
+      for (int k = 0; k < TT_CON_COUNT; ++k) {
+        if (!relaxed.enabled[k]) continue;
+        const double margin = -tt_design_constraint(&relaxed, (tt_constraint_kind)k,
+                                                    &s.optimum.exact);
+        x->conflicts[k] = margin <= TT_ACTIVE_MARGIN;
+      }
+    } else if (s.status != NULL && strcmp(s.status, "interrupted") == 0) {
+      j->stopped = 1;
+    }
+    tt_optimize_result_release(&s);
+  }
+}
+
+static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, goal g,
+                         const tt_optimize_options *options, int diagnose,
+                         tt_optimize_result *result, tt_diag *diag) {
+  memset(result, 0, sizeof *result);
+  result->status = "infeasible";
   job j;
   memset(&j, 0, sizeof j);
   j.problem = problem;
   j.spec = spec;
   j.options = options;
   j.result = result;
+  j.goal = g;
   j.model = TT_MODEL_APPROX;
+  j.recording = 1;
   j.started_s = now_s();
   j.last_progress_s = j.started_s;
   j.least_violation = HUGE_VAL;
+  j.cells_index = spec->variable_count;
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    if (spec->variables[k].kind == TT_VAR_CELLS) j.cells_index = k;
+  }
+  reset_bounds(&j);
   for (int c = 0; c < TT_CON_COUNT; ++c) {
-    if (spec->enabled[c]) j.constraints[j.constraint_count++] = (tt_constraint_kind)c;
+    if (!spec->enabled[c]) continue;
+    j.allowance[j.constraint_count] = tt_design_allowance(spec, (tt_constraint_kind)c);
+    j.constraints[j.constraint_count++] = (tt_constraint_kind)c;
   }
 
-  /* the start */
+  /* the start: evaluated for the report, never used by the search */
   double x[TT_VAR_COUNT] = {0};
   tt_design_start(problem, spec, x);
-  j.objective_scale = 1.0;
   j.stage = "start";
   assess(&j, x, &result->start);
-  if (result->start.approx_ok) {
-    const double v = fabs(tt_design_objective_value(spec, &result->start.approx));
-    if (v > 0 && isfinite(v)) j.objective_scale = v;
+  /* the objective's scale, from the centre of the box */
+  j.objective_scale = 1.0;
+  {
+    double xc[TT_VAR_COUNT] = {0}, gc[TT_CON_COUNT];
+    tt_design_metrics m;
+    centre(&j, xc);
+    if (evaluate(&j, TT_MODEL_APPROX, xc, &m, gc)) {
+      const double v = fabs(goal_value(&j, &m));
+      if (v > 0 && isfinite(v)) j.objective_scale = v;
+    }
+    memcpy(j.base_x, xc, sizeof xc);
   }
 
-  const size_t total = (size_t)spec->max_evaluations;
-  const int has_local = strcmp(spec->local_algorithm, "none") != 0;
-  const char *local = has_local ? spec->local_algorithm : spec->algorithm;
-  int cells_free = 0;
-  for (size_t k = 0; k < spec->variable_count; ++k) {
-    if (spec->variables[k].kind == TT_VAR_CELLS && spec->variables[k].max > spec->variables[k].min) {
-      cells_free = 1;
-    }
-  }
-
-  /* 1-2: continuous search with the approximate model.  The global stage
-   * also keeps its best feasible point in each of TT_SLICES slices of the
-   * cells range (or of the first variable's): long chains have several
-   * valleys along the cell count, so the polish starts from each of those
-   * as well as from the overall best, and keeps the best result. */
-  choose_free(&j, x, 0);
-  j.slicing = 1;
-  j.slice_variable = 0;
-  for (size_t k = 0; k < spec->variable_count; ++k) {
-    if (spec->variables[k].kind == TT_VAR_CELLS) j.slice_variable = k;
-  }
-  run_stage(&j, spec->algorithm, share(total, has_local ? 0.5 : 0.7), x, result->global_stop,
-            sizeof result->global_stop, "global");
-  j.slicing = 0;
-  if (j.have_feasible) memcpy(x, j.best_feasible_x, sizeof x);
-  else if (isfinite(j.least_violation)) memcpy(x, j.least_violation_x, sizeof x);
-  if (has_local) {
-    double starts[TT_SLICES + 1][TT_VAR_COUNT];
-    int count = 0;
-    memcpy(starts[count++], x, sizeof x);
-    for (int sl = 0; sl < TT_SLICES; ++sl) {
-      if (j.slice_have[sl] && memcmp(j.slice_x[sl], x, sizeof x) != 0) {
-        memcpy(starts[count++], j.slice_x[sl], sizeof x);
-      }
-    }
-    const size_t budget = share(total, 0.2) / (size_t)count;
-    int have = 0;
-    double best_value = 0, best_x[TT_VAR_COUNT];
-    memcpy(best_x, x, sizeof x);
-    for (int k = 0; k < count && !j.stopped; ++k) {
-      double xs[TT_VAR_COUNT];
-      memcpy(xs, starts[k], sizeof xs);
-      choose_free(&j, xs, 0);
-      j.have_feasible = 0;
-      j.least_violation = HUGE_VAL;
-      polish(&j, local, budget > 0 ? budget : 1, xs, result->local_stop,
-             sizeof result->local_stop, "local");
-      if (j.have_feasible && (!have || tt_design_better(spec, j.best_feasible, best_value))) {
-        have = 1;
-        best_value = j.best_feasible;
-        memcpy(best_x, j.best_feasible_x, sizeof best_x);
-      }
-    }
-    memcpy(x, best_x, sizeof x);
+  /* 1: the profile over the whole cell counts (one count when cells is
+   * not free) */
+  size_t nmin, nmax;
+  if (j.cells_index < spec->variable_count) {
+    nmin = (size_t)ceil(spec->variables[j.cells_index].min);
+    nmax = (size_t)floor(spec->variables[j.cells_index].max);
   } else {
-    snprintf(result->local_stop, sizeof result->local_stop, "none");
+    nmin = nmax = problem->chain.cells;
   }
+  if (nmin < 1) nmin = 1;
+  if (nmax < nmin) nmax = nmin;
+  profile p = {NULL, 0, 0};
+  j.recording = 0;
+  const int built = build_profile(&j, nmin, nmax, &p);
+  if (built) profile_exact(&j, &p);
+  j.recording = 1;
+  j.counts_total = 0;
+  if (!built) {
+    free(p.entries);
+    return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory for the profile");
+  }
+  result->profile = p.entries;
+  result->profile_count = p.count;
+  snprintf(result->integer_stop, sizeof result->integer_stop, "%s%zu of %zu counts, %zu sweeps",
+           result->profile_bracketed ? "bracket: " : "profile: ", p.count, result->profile_total,
+           result->profile_sweeps);
 
-  /* 3: integer settling, decided by the exact model */
-  size_t cells_index = spec->variable_count;
-  for (size_t k = 0; k < spec->variable_count; ++k) {
-    if (spec->variables[k].kind == TT_VAR_CELLS) cells_index = k;
-  }
+  /* 2: refinement of the best counts */
+  size_t picks[TT_CANDIDATES];
+  const size_t picked = pick_candidates(&j, &p, picks);
   tt_design_point best;
   memset(&best, 0, sizeof best);
   int have_best = 0;
-  if (cells_free) {
-    const tt_variable *v = &spec->variables[cells_index];
-    const double n_star = x[cells_index];
-    double candidates[2] = {floor(n_star), ceil(n_star)};
-    for (int c = 0; c < 2; ++c) {
-      if (candidates[c] < v->min) candidates[c] = v->min;
-      if (candidates[c] > v->max) candidates[c] = v->max;
+  const size_t total = (size_t)spec->max_evaluations;
+  for (size_t k = 0; k < picked && !j.stopped; ++k) {
+    tt_design_point point;
+    refine(&j, &p.entries[picks[k]], share(total, 0.5) / picked, share(total, 0.2) / picked,
+           &point);
+    if (!have_best || exact_better(&j, &point, &best)) {
+      best = point;
+      have_best = 1;
     }
-    const int count = candidates[0] == candidates[1] ? 1 : 2;
-    for (int c = 0; c < count; ++c) {
-      double xc[TT_VAR_COUNT];
-      memcpy(xc, x, sizeof xc);
-      xc[cells_index] = candidates[c];
-      choose_free(&j, xc, 1);
-      j.have_feasible = 0;
-      j.least_violation = HUGE_VAL;
-      polish(&j, local, has_local ? share(total, 0.1) : 0, xc, result->integer_stop,
-             sizeof result->integer_stop, "integer");
-      if (j.have_feasible) memcpy(xc, j.best_feasible_x, sizeof xc);
-      xc[cells_index] = candidates[c];
-      tt_design_point p;
-      assess(&j, xc, &p);
-      if (!have_best || exact_better(&j, &p, &best)) {
-        best = p;
-        have_best = 1;
-      }
-    }
-  } else {
-    snprintf(result->integer_stop, sizeof result->integer_stop, "cells fixed");
-    assess(&j, x, &best);
   }
+  if (!have_best) {
+    /* nothing was refined (interrupted early): the best profile point, or the start */
+    if (picked > 0) assess(&j, p.entries[picks[0]].x, &best);
+    else best = result->start;
+  }
+  if (result->global_stop[0] == '\0') snprintf(result->global_stop, sizeof result->global_stop,
+                                               j.stopped ? "skipped (interrupted)" : "none");
+  if (result->local_stop[0] == '\0') snprintf(result->local_stop, sizeof result->local_stop,
+                                              j.stopped ? "skipped (interrupted)" : "none");
   result->approx_optimum = best;
   result->optimum = best;
 
-  /* 4: the exact re-check, and an exact polish when it fails */
+  /* 3: the exact re-check, and an exact polish when it fails */
   const int recheck_failed = !tt_design_point_feasible(&best) ||
                              !(fabs(best.gap) <= spec->recheck_tolerance);
   if (recheck_failed && !j.stopped) {
-    double xe[TT_VAR_COUNT];
-    memcpy(xe, best.x, sizeof xe);
-    choose_free(&j, xe, 1);
+    const int has_local = strcmp(spec->local_algorithm, "none") != 0;
     j.model = TT_MODEL_EXACT;
-    j.have_feasible = 0;
-    j.least_violation = HUGE_VAL;
+    j.stage = "exact polish";
+    choose_free(&j, best.x, 1);
+    stage_reset(&j);
     size_t budget = share(total, 0.1);
     if (budget < 200) budget = 200;
-    polish(&j, has_local ? local : "LN_COBYLA", budget, xe, result->exact_stop,
-           sizeof result->exact_stop, "exact polish");
-    if (j.have_feasible) memcpy(xe, j.best_feasible_x, sizeof xe);
-    else if (isfinite(j.least_violation)) memcpy(xe, j.least_violation_x, sizeof xe);
+    polish(&j, has_local ? spec->local_algorithm : "LN_COBYLA", budget, best.x,
+           result->exact_stop, sizeof result->exact_stop);
+    double xe[TT_VAR_COUNT];
+    const int have = stage_best(&j, xe, NULL);
     j.model = TT_MODEL_APPROX;
-    tt_design_point polished;
-    assess(&j, xe, &polished);
+    if (have) {
+      tt_design_point polished;
+      assess(&j, xe, &polished);
+      if (exact_better(&j, &polished, &best)) result->optimum = polished;
+    }
     result->exact_polished = 1;
-    if (exact_better(&j, &polished, &best)) result->optimum = polished;
   } else {
     snprintf(result->exact_stop, sizeof result->exact_stop,
              j.stopped ? "skipped (interrupted)" : "not needed");
   }
 
-  result->status = j.stopped ? "interrupted"
-                   : tt_design_point_feasible(&result->optimum) ? "optimized"
-                                                                 : "infeasible";
+  const int feasible = tt_design_point_feasible(&result->optimum);
+  result->status = j.stopped ? "interrupted" : feasible ? "optimized" : "infeasible";
+  if (result->optimum.exact_ok) {
+    for (size_t c = 0; c < j.constraint_count; ++c) {
+      const tt_constraint_kind kind = j.constraints[c];
+      result->violated[kind] =
+          tt_design_constraint(spec, kind, &result->optimum.exact) > j.allowance[c];
+    }
+  }
+  /* 4: what would make an infeasible problem feasible */
+  if (!feasible && !j.stopped && diagnose) {
+    diagnose_infeasible(&j);
+    if (j.stopped) result->status = "interrupted";
+  }
   result->run_time_s = now_s() - j.started_s;
   if (j.out_of_memory) {
     return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
@@ -516,8 +1020,23 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *
   return TT_OK;
 }
 
+tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *options,
+                          tt_optimize_result *result, tt_diag *diag) {
+  const tt_design_spec *spec = &problem->design;
+  if (!spec->present || spec->variable_count == 0) {
+    memset(result, 0, sizeof *result);
+    return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
+                       "the problem has no design: section to optimize");
+  }
+  const goal g = {TT_CON_COUNT, spec->objective == TT_OBJECTIVE_MASS};
+  return run_job(problem, spec, g, options, 1, result, diag);
+}
+
 void tt_optimize_result_release(tt_optimize_result *result) {
   free(result->history);
+  free(result->profile);
   result->history = NULL;
   result->history_count = 0;
+  result->profile = NULL;
+  result->profile_count = 0;
 }

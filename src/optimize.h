@@ -2,26 +2,53 @@
  * the approximate model as objective, every optimum re-checked by the
  * exact model.
  *
- * Method (budget shares of design.optimizer.max_evaluations in brackets):
- *  1. global search over the variables, normalised to [0, 1], with the
- *     approximate model and cells as a real number [50 %];
- *  2. local polish (LN_COBYLA) from the best point found [20 %];
- *  3. integer settling: the two whole cell counts either side of the
- *     continuous optimum, each with the other variables polished by the
- *     local algorithm at that count [10 % each]; the exact model then
- *     picks the better feasible one (cells is never rounded inside the
- *     objective);
- *  4. exact re-check: objective and every constraint by the exact model.
- *     If the design is infeasible by it, or the relative gap between the
- *     two models' objective exceeds recheck_tolerance, a local polish with
- *     the exact model as objective follows [10 %, at least 200
- *     evaluations], and both optima are reported.
+ * The energy to failure has several valleys along the cell count, so the
+ * job does not search a real-valued n mixed with the other variables: it
+ * knows the whole profile instead (method in MODEL.md, "The optimization
+ * job").  Budget shares of design.optimizer.max_evaluations in brackets.
+ *  1. Profile.  For every whole cell count in the bounds the continuous
+ *     variables are optimized at that count by the local algorithm
+ *     (LN_COBYLA), approximate model: from TT_PROFILE_STARTS fixed starts
+ *     (the centre of the box and Halton points) at TT_PROFILE_ANCHORS
+ *     anchor counts, then in sweeps up and down the counts, each count
+ *     warm-started from its neighbour's optimum, until a sweep improves
+ *     no count.  Beyond TT_PROFILE_FULL counts the profile is taken on an
+ *     even grid and every grid interval whose relaxed optimum (cells real
+ *     within the interval, warm-started from both ends) beats the best
+ *     count found is scanned count by count (a bracket that contains the
+ *     best count of the approximate profile, provided each interval's
+ *     relaxed optimum is found).  Every profile point is then evaluated by
+ *     the exact model (all of them while that costs less than
+ *     TT_PROFILE_EXACT_CELLS cell-evaluations; else the best
+ *     TT_PROFILE_EXACT_TOP by the approximate model).  These evaluations
+ *     are summarised in profile.csv, not in the history.
+ *  2. Refinement of the TT_CANDIDATES best counts by the exact model (the
+ *     best one and the best other local optima of the profile): the
+ *     global algorithm over the continuous variables at that count [50 %
+ *     shared], then the local polish from its result and from the profile
+ *     point [20 % shared]; the approximate optimum of each is re-checked by
+ *     the exact model and the best feasible one wins.
+ *  3. Exact re-check: if the winner is infeasible by the exact model, or
+ *     the relative gap between the two models' objective exceeds
+ *     recheck_tolerance, a local polish with the exact model as objective
+ *     follows [10 %, at least 200 evaluations], and both optima are
+ *     reported.
+ *  4. When no design is feasible: for every violated constraint the job
+ *     is run again without it, optimizing its own quantity (least mass
+ *     for mass_max, most first-break force for working_load, ...), which
+ *     gives the limit that would make the problem feasible and the
+ *     constraints that conflict with it (those active there).
+ * Nothing depends on the tether's own values or on `start` keys: starts
+ * come from the bounds, so the answer is the same from any start (the
+ * start is evaluated and reported for comparison only).  A constraint is
+ * met when its scaled value g is at most design.optimizer.
+ * feasibility_tolerance (the tailoring condition: strictly).
  * The objective and constraints never hand NLopt a NaN or an infinity: an
  * evaluation that fails is counted and given a penalty (objective 1e3
- * times the start's, every constraint violated by 1).  NLopt's random
- * numbers are seeded from design.optimizer.seed before every stage that
- * uses them (nlopt_srand, the one process-wide call), so a file and seed
- * give the same optimum bit for bit.
+ * times the reference scale, every constraint violated by 1).  NLopt's
+ * random numbers are seeded from design.optimizer.seed before every stage
+ * (nlopt_srand, the one process-wide call), so a file and seed give the
+ * same optimum bit for bit.
  *
  * The caller may pass a stop flag (set from a signal handler): the job
  * then stops at the next evaluation and returns the best design found so
@@ -68,8 +95,41 @@ typedef struct {
   double best_objective;       /* best feasible so far (NaN: none yet) */
   double worst_violation;      /* of the current evaluation */
   double elapsed_s;
-  const char *stage;           /* "global", "local", "integer", "exact polish" */
+  const char *stage;           /* "profile", "global", "local", "exact polish", "diagnosis" */
+  size_t counts_done, counts_total; /* profile: cell counts solved, of (0: not profiling) */
 } tt_optimize_progress;
+
+/* The profile scan's parameters (optimize.c documents their use). */
+#define TT_PROFILE_FULL 4096
+#define TT_PROFILE_ANCHORS 8
+#define TT_PROFILE_STARTS 5
+#define TT_PROFILE_EXACT_CELLS 20000000.0
+#define TT_PROFILE_EXACT_TOP 32
+#define TT_CANDIDATES 3
+
+/* One whole cell count of the profile: the best design the scan found at
+ * that count by the approximate model, and the exact model's view of it. */
+typedef struct {
+  size_t cells;
+  double x[TT_VAR_COUNT];      /* variable values (cells = this count) */
+  int approx_ok;
+  tt_design_metrics approx;
+  double approx_violation;     /* tt_design_violation by the approximate model */
+  int exact_evaluated, exact_ok;
+  tt_design_metrics exact;
+  double exact_violation;
+} tt_profile_entry;
+
+/* What would make an infeasible problem feasible: the job run without one
+ * violated constraint, optimizing that constraint's own quantity. */
+typedef struct {
+  tt_constraint_kind constraint;
+  int feasible;                /* some design meets every other constraint */
+  double best_value;           /* the best value of its quantity then (exact) */
+  double x[TT_VAR_COUNT];      /* that design */
+  size_t cells;
+  int conflicts[TT_CON_COUNT]; /* the constraints active (or violated) there */
+} tt_relaxation;
 
 typedef void (*tt_progress_fn)(const tt_optimize_progress *progress, void *user);
 
@@ -90,8 +150,19 @@ typedef struct {
   size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
   double run_time_s;
   double approx_time_s, exact_time_s; /* spent inside each model's evaluations */
-  tt_evaluation_record *history;  /* every evaluation, in order (owned) */
+  tt_evaluation_record *history;  /* every evaluation outside the profile scan (owned) */
   size_t history_count;
+  tt_profile_entry *profile;   /* by ascending cells (owned) */
+  size_t profile_count;
+  size_t profile_total;        /* whole counts in the bounds */
+  int profile_bracketed;       /* 1: grid and bracket (more counts than TT_PROFILE_FULL) */
+  size_t profile_evaluations;  /* evaluations of the scan (in `evaluations` too) */
+  size_t profile_failed;       /* of which failed */
+  size_t profile_sweeps;
+  size_t diagnosis_evaluations; /* of the infeasibility diagnosis (in `evaluations` too) */
+  int violated[TT_CON_COUNT];  /* at the reported optimum, by the exact model */
+  tt_relaxation relaxations[TT_CON_COUNT];
+  size_t relaxation_count;
 } tt_optimize_result;
 
 /* Runs the optimization of `problem` (which must have a design section).
@@ -103,7 +174,13 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *
 
 void tt_optimize_result_release(tt_optimize_result *result);
 
-/* Whether the point is feasible by the exact model. */
+/* Whether the point is feasible by the exact model (within the
+ * feasibility tolerance its violation was computed with). */
 int tt_design_point_feasible(const tt_design_point *point);
+
+/* Both models' view of design x of `problem`'s design section at its whole
+ * cell count (the point's violations by tt_design_violation).  Pure. */
+void tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
+                            const double *x, tt_design_point *point);
 
 #endif

@@ -42,8 +42,9 @@ static double relative_margin(const tt_design_spec *spec, tt_constraint_kind c,
   return -tt_design_constraint(spec, c, m);
 }
 
-static const char *constraint_state(double margin) {
-  if (margin < 0) return "violated";
+static const char *constraint_state(const tt_design_spec *spec, tt_constraint_kind c,
+                                    double margin) {
+  if (margin < -tt_design_allowance(spec, c)) return "violated";
   return margin <= TT_ACTIVE_MARGIN ? "active" : "inactive";
 }
 
@@ -93,6 +94,91 @@ static void write_point_objective(tt_yaml_out *y, const tt_design_spec *spec,
   tt_yaml_out_end_map(y);
 }
 
+/* "mass_max 45 kg" */
+static void limit_text(char *out, size_t size, const tt_design_spec *spec, tt_constraint_kind c) {
+  const char *unit = tt_constraint_unit(c);
+  snprintf(out, size, "%s %.6g%s%s", tt_constraint_name(c), constraint_limit(spec, c),
+           unit[0] ? " " : "", unit);
+}
+
+/* The sentence that says why no design is feasible and what would make
+ * one, for relaxation x. */
+void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *spec,
+                                 const tt_relaxation *x) {
+  char limit[96], others[512] = "";
+  limit_text(limit, sizeof limit, spec, x->constraint);
+  size_t used = 0;
+  int any = 0;
+  for (int k = 0; k < TT_CON_COUNT; ++k) {
+    if (!x->conflicts[k] || k == TT_CON_TAILORING) continue;
+    char text[96];
+    if (k == TT_CON_WORKING_LOAD) {
+      snprintf(text, sizeof text, "working_load x safety_factor (%.6g N)", spec->limit[k]);
+    } else {
+      limit_text(text, sizeof text, spec, (tt_constraint_kind)k);
+    }
+    const int w = snprintf(others + used, sizeof others - used, "%s%s", any ? ", " : "", text);
+    if (w > 0 && (size_t)w < sizeof others - used) used += (size_t)w;
+    any = 1;
+  }
+  const char *quantity = tt_constraint_quantity(x->constraint);
+  const char *unit = tt_constraint_unit(x->constraint);
+  const int upper = x->constraint == TT_CON_MASS_MAX || x->constraint == TT_CON_LENGTH_MAX ||
+                    x->constraint == TT_CON_ELONGATION_MAX || x->constraint == TT_CON_PEAK_FORCE_MAX;
+  if (!x->feasible) {
+    snprintf(out, size, "no design meets the other constraints even without %s", limit);
+  } else if (x->constraint == TT_CON_MASS_MAX) {
+    snprintf(out, size, "no design meets %s within %s; the lightest feasible tether weighs %.6g kg",
+             any ? others : "the other constraints", limit, x->best_value);
+  } else {
+    snprintf(out, size, "no design meets %s together with %s; under the other constraints the %s "
+             "%s is %.6g%s%s",
+             limit, any ? others : "the other constraints", upper ? "least" : "largest", quantity,
+             x->best_value, unit[0] ? " " : "", unit);
+  }
+}
+
+static void write_infeasibility(tt_yaml_out *y, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_design_spec *spec = &p->design;
+  int any = 0;
+  for (int c = 0; c < TT_CON_COUNT; ++c) any |= r->violated[c];
+  if (!any) return;
+  tt_yaml_out_begin_map(y, "infeasibility");
+  tt_yaml_out_begin_map(y, "violated");
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (!r->violated[c]) continue;
+    const tt_constraint_kind kind = (tt_constraint_kind)c;
+    tt_yaml_out_double(y, tt_constraint_name(kind), tt_design_constraint_value(kind, &r->optimum.exact));
+  }
+  tt_yaml_out_end_map(y);
+  for (size_t i = 0; i < r->relaxation_count; ++i) {
+    const tt_relaxation *x = &r->relaxations[i];
+    char key[64], text[1024];
+    snprintf(key, sizeof key, "without_%s", tt_constraint_name(x->constraint));
+    tt_yaml_out_begin_map(y, key);
+    tt_yaml_out_bool(y, "feasible", x->feasible);
+    tt_yaml_out_string(y, "quantity", tt_constraint_quantity(x->constraint));
+    tt_yaml_out_double(y, "best_value", x->best_value);
+    tt_yaml_out_double(y, "limit", constraint_limit(spec, x->constraint));
+    tt_yaml_out_begin_map(y, "conflicts_with");
+    for (int k = 0; k < TT_CON_COUNT; ++k) {
+      if (x->conflicts[k]) tt_yaml_out_double(y, tt_constraint_name((tt_constraint_kind)k),
+                                              constraint_limit(spec, (tt_constraint_kind)k));
+    }
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_uint(y, "cells", x->cells);
+    tt_yaml_out_begin_map(y, "variables");
+    for (size_t k = 0; k < spec->variable_count; ++k) {
+      tt_yaml_out_double(y, tt_var_name(spec->variables[k].kind), x->x[k]);
+    }
+    tt_yaml_out_end_map(y);
+    tt_optimize_relaxation_text(text, sizeof text, spec, x);
+    tt_yaml_out_string(y, "message", text);
+    tt_yaml_out_end_map(y);
+  }
+  tt_yaml_out_end_map(y);
+}
+
 static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = &p->design;
   const tt_design_point *o = &r->optimum;
@@ -118,8 +204,9 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_double(&y, "approx_value", tt_design_constraint_value(kind, &o->approx));
     tt_yaml_out_double(&y, "limit", constraint_limit(spec, kind));
     tt_yaml_out_double(&y, "margin", margin);
-    tt_yaml_out_bool(&y, "active", margin >= 0 && margin <= TT_ACTIVE_MARGIN);
-    tt_yaml_out_string(&y, "state", constraint_state(margin));
+    tt_yaml_out_bool(&y, "active", margin >= -tt_design_allowance(spec, kind) &&
+                                       margin <= TT_ACTIVE_MARGIN);
+    tt_yaml_out_string(&y, "state", constraint_state(spec, kind, margin));
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
@@ -153,11 +240,14 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_provenance_write_run(&y, r->global_stop, r->local_stop, r->integer_stop,
                           r->exact_stop, r->evaluations, r->approx_evaluations,
                           r->exact_evaluations, r->failed_evaluations);
-  tt_yaml_out_double(&y, "run_time", r->run_time_s);
-  tt_yaml_out_begin_map(&y, "evaluations_per_second");
-  tt_yaml_out_double(&y, "approx", r->approx_time_s > 0 ? (double)r->approx_evaluations / r->approx_time_s : 0.0);
-  tt_yaml_out_double(&y, "exact", r->exact_time_s > 0 ? (double)r->exact_evaluations / r->exact_time_s : 0.0);
+  tt_yaml_out_begin_map(&y, "profile");
+  tt_yaml_out_uint(&y, "counts", r->profile_count);
+  tt_yaml_out_uint(&y, "counts_in_bounds", r->profile_total);
+  tt_yaml_out_string(&y, "method", r->profile_bracketed ? "grid and bracket" : "every count");
+  tt_yaml_out_uint(&y, "sweeps", r->profile_sweeps);
+  tt_yaml_out_uint(&y, "evaluations", r->profile_evaluations);
   tt_yaml_out_end_map(&y);
+  write_infeasibility(&y, p, r);
   tt_provenance_write(&y, spec, p);
   tt_yaml_out_finish(&y);
 }
@@ -202,6 +292,45 @@ static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result
   }
 }
 
+/* ---- profile.csv ------------------------------------------------------------ */
+
+static void write_profile(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_design_spec *spec = &p->design;
+  char text[TT_NUMFMT_SIZE];
+  const char *objective = tt_objective_name(spec->objective);
+  fprintf(f, "cells,%s_approx,%s_exact", objective, objective);
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (spec->enabled[c] && first_of_quantity(spec, c)) {
+      fprintf(f, ",%s", tt_constraint_quantity((tt_constraint_kind)c));
+    }
+  }
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    if (spec->variables[k].kind != TT_VAR_CELLS) fprintf(f, ",%s", tt_var_name(spec->variables[k].kind));
+  }
+  fprintf(f, ",feasible_approx,feasible_exact\n");
+  for (size_t i = 0; i < r->profile_count; ++i) {
+    const tt_profile_entry *e = &r->profile[i];
+    const int exact = e->exact_evaluated && e->exact_ok;
+    fprintf(f, "%zu,%s", e->cells,
+            e->approx_ok ? tt_numfmt_double(text, tt_design_objective_value(spec, &e->approx)) : "");
+    fprintf(f, ",%s", exact ? tt_numfmt_double(text, tt_design_objective_value(spec, &e->exact)) : "");
+    /* constraint values: the exact model's where it was evaluated */
+    const tt_design_metrics *m = exact ? &e->exact : &e->approx;
+    for (int c = 0; c < TT_CON_COUNT; ++c) {
+      if (spec->enabled[c] && first_of_quantity(spec, c)) {
+        fprintf(f, ",%s", e->approx_ok ? tt_numfmt_double(text, tt_design_constraint_value(
+                                                                   (tt_constraint_kind)c, m))
+                                       : "");
+      }
+    }
+    for (size_t k = 0; k < spec->variable_count; ++k) {
+      if (spec->variables[k].kind != TT_VAR_CELLS) fprintf(f, ",%s", tt_numfmt_double(text, e->x[k]));
+    }
+    fprintf(f, ",%s,%s\n", e->approx_ok && e->approx_violation <= 0 ? "true" : "false",
+            !e->exact_evaluated ? "" : exact && e->exact_violation <= 0 ? "true" : "false");
+  }
+}
+
 /* ---- optimize.md -------------------------------------------------------------- */
 
 static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
@@ -213,8 +342,8 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
           spec->objective == TT_OBJECTIVE_MASS ? "minimize" : "maximize",
           tt_objective_name(spec->objective));
   fprintf(f,
-          "Searched with the approximate model (%s, then %s), cells as a real number, then "
-          "settled on whole cells and re-checked with the exact model%s.\n\n",
+          "Profiled over every whole cell count with the approximate model (%s refinement, %s "
+          "polish at the best counts), then re-checked with the exact model%s.\n\n",
           spec->algorithm, spec->local_algorithm,
           r->exact_polished ? "; the re-check failed, so the design was polished with the exact "
                               "model as objective"
@@ -244,8 +373,27 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
     fprintf(f, "| %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
             tt_constraint_quantity(kind), unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
             tt_design_constraint_value(kind, &o->exact), constraint_limit(spec, kind), margin,
-            constraint_state(margin));
+            constraint_state(spec, kind, margin));
   }
+  int any_violated = 0;
+  for (int c = 0; c < TT_CON_COUNT; ++c) any_violated |= r->violated[c];
+  if (any_violated) {
+    fprintf(f, "\n## Why no design is feasible\n\n");
+    for (size_t i = 0; i < r->relaxation_count; ++i) {
+      char text[1024];
+      tt_optimize_relaxation_text(text, sizeof text, spec, &r->relaxations[i]);
+      fprintf(f, "* %s.\n", text);
+    }
+    if (r->relaxation_count == 0) {
+      fprintf(f, "* the tailoring condition cannot be met within the bounds.\n");
+    }
+  }
+  fprintf(f, "\n## Profile over the cell count\n\n");
+  fprintf(f, "The continuous variables were optimized at %s%zu whole cell counts%s (%zu sweeps, "
+             "%zu evaluations; `profile.csv` lists them); the best counts were refined.\n",
+          r->profile_bracketed ? "" : "every one of the ", r->profile_count,
+          r->profile_bracketed ? " (a grid and the intervals that could hold a better count)" : "",
+          r->profile_sweeps, r->profile_evaluations);
   const double conv_start = conventional_energy(p, s->exact.mass_kg);
   const double conv_opt = conventional_energy(p, o->exact.mass_kg);
   fprintf(f, "\n## Against the starting design and the conventional tether (exact model)\n\n"
@@ -268,10 +416,11 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
   fprintf(f, "| feasible | %s | %s |\n", tt_design_point_feasible(s) ? "yes" : "no",
           tt_design_point_feasible(o) ? "yes" : "no");
   fprintf(f,
-          "\nEvaluations: %zu (approximate %zu, exact %zu, failed %zu); run time %.3g s; seed "
-          "%llu; tether %s; input SHA-256 `%s`.\n",
+          "\nEvaluations: %zu (approximate %zu, exact %zu, failed %zu; %zu of them in the profile "
+          "scan); feasibility tolerance %.3g; seed %llu; tether %s; input SHA-256 `%s`.\n",
           r->evaluations, r->approx_evaluations, r->exact_evaluations, r->failed_evaluations,
-          r->run_time_s, (unsigned long long)spec->seed, TT_VERSION, p->sha256);
+          r->profile_evaluations, spec->feasibility_tolerance, (unsigned long long)spec->seed,
+          TT_VERSION, p->sha256);
 }
 
 tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result *result,
@@ -281,6 +430,7 @@ tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result 
   if ((status = write_one(folder, "optimum.yaml", write_optimum, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "optimize.yaml", write_summary, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "history.csv", write_history, problem, result, diag)) != TT_OK ||
+      (status = write_one(folder, "profile.csv", write_profile, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "optimize.md", write_markdown, problem, result, diag)) != TT_OK) {
     return status;
   }

@@ -200,30 +200,6 @@ static int read_run_record(const tt_problem *problem, const tt_design_spec *spec
   return ok;
 }
 
-/* Both models' view of x (the optimizer's assess(), recomputed). */
-static void assess_point(const tt_problem *point_problem, tt_design_point *p) {
-  const tt_design_spec *spec = &point_problem->design;
-  double cells;
-  tt_design_apply(point_problem, spec, p->x, &p->chain, &cells);
-  p->approx_ok = tt_design_evaluate_approx(point_problem, &p->chain, (double)p->chain.cells,
-                                           &p->approx) == TT_OK;
-  p->exact_ok = tt_design_evaluate_exact(point_problem, &p->chain, &p->exact) == TT_OK;
-  p->approx_violation = p->exact_violation = -HUGE_VAL;
-  for (int c = 0; c < TT_CON_COUNT; ++c) {
-    if (!spec->enabled[c]) continue;
-    p->approx_violation = fmax(p->approx_violation,
-                               tt_design_constraint(spec, (tt_constraint_kind)c, &p->approx));
-    p->exact_violation = fmax(p->exact_violation,
-                              tt_design_constraint(spec, (tt_constraint_kind)c, &p->exact));
-  }
-  if (!p->approx_ok) p->approx_violation = 1.0;
-  if (!p->exact_ok) p->exact_violation = 1.0;
-  const double a = tt_design_objective_value(spec, &p->approx);
-  const double e = tt_design_objective_value(spec, &p->exact);
-  p->gap = p->approx_ok && p->exact_ok ? (e != 0 ? (a - e) / fabs(e) : (a == 0 ? 0 : HUGE_VAL))
-                                       : HUGE_VAL;
-}
-
 /* ---- one point ---------------------------------------------------------------- */
 
 static tt_status run_point(const tt_problem *problem, const tt_pareto_options *options,
@@ -232,7 +208,9 @@ static tt_status run_point(const tt_problem *problem, const tt_pareto_options *o
   tt_pareto_point_problem(problem, point->limit, &point_problem);
   if (options->resume &&
       read_run_record(problem, &point_problem.design, point, options->folder, count)) {
-    assess_point(&point_problem, &point->optimum);
+    double x[TT_VAR_COUNT];
+    memcpy(x, point->optimum.x, sizeof x);
+    tt_design_point_assess(&point_problem, &point_problem.design, x, &point->optimum);
     point->done = 1;
     point->resumed = 1;
     return TT_OK;

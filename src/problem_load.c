@@ -152,8 +152,10 @@ static const key_spec optimizer_keys[] = {
     {"relative_tolerance", KIND_NUMBER, 0, LOWER_POSITIVE, 0, 0.1, 0, 1e-6, ""},
     {"seed", KIND_INTEGER, 0, LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 1, ""},
     {"recheck_tolerance", KIND_NUMBER, 0, LOWER_POSITIVE, 0, 1, 0, 0.01, ""},
+    {"feasibility_tolerance", KIND_NUMBER, 0, LOWER_AT_LEAST, 0, 1e-3, 0, 1e-9, ""},
 };
-enum { OPT_ALGORITHM, OPT_LOCAL, OPT_MAX_EVALUATIONS, OPT_TOLERANCE, OPT_SEED, OPT_RECHECK };
+enum { OPT_ALGORITHM, OPT_LOCAL, OPT_MAX_EVALUATIONS, OPT_TOLERANCE, OPT_SEED, OPT_RECHECK,
+       OPT_FEASIBILITY };
 
 #define MAX_KEYS 16
 
@@ -921,7 +923,10 @@ static tt_status load_design(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
                                               &optimizer_keys[OPT_SEED], &seed) != TT_OK) ||
         (o[OPT_RECHECK] != NULL &&
          read_number(ctx, o[OPT_RECHECK], prefix, &optimizer_keys[OPT_RECHECK],
-                     &design->recheck_tolerance) != TT_OK)) {
+                     &design->recheck_tolerance) != TT_OK) ||
+        (o[OPT_FEASIBILITY] != NULL &&
+         read_number(ctx, o[OPT_FEASIBILITY], prefix, &optimizer_keys[OPT_FEASIBILITY],
+                     &design->feasibility_tolerance) != TT_OK)) {
       return ctx->diag->code;
     }
     design->max_evaluations = evaluations;

@@ -56,6 +56,7 @@ static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   tt_yaml_out_double(y, "relative_tolerance", d->relative_tolerance);
   tt_yaml_out_uint(y, "seed", d->seed);
   tt_yaml_out_double(y, "recheck_tolerance", d->recheck_tolerance);
+  tt_yaml_out_double(y, "feasibility_tolerance", d->feasibility_tolerance);
   tt_yaml_out_end_map(y);
   tt_yaml_out_end_map(y);
 }

@@ -11,6 +11,7 @@ void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_pr
   tt_yaml_out_uint(y, "max_evaluations", spec->max_evaluations);
   tt_yaml_out_double(y, "relative_tolerance", spec->relative_tolerance);
   tt_yaml_out_uint(y, "seed", spec->seed);
+  tt_yaml_out_double(y, "feasibility_tolerance", spec->feasibility_tolerance);
   int major, minor, bugfix;
   tt_version_nlopt(&major, &minor, &bugfix);
   char nlopt[32];

@@ -19,6 +19,7 @@ tether_test(test_approx)
 tether_test(test_sha256)
 tether_test(test_optimize)
 tether_test(test_pareto)
+tether_test(test_profile)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,8 @@
 #    optimize.md, whole, and exits 0;
 #  - optimum.yaml loads, and `capacity`, `critical` and `simulate` on it
 #    recompute what optimize.yaml reports;
-#  - history.csv has one row per evaluation; the input's SHA-256 is right;
+#  - history.csv has one row per evaluation outside the profile scan, and
+#    profile.csv one per cell count; the input's SHA-256 is right;
 #  - the same file and seed give byte-identical optimum.yaml and history.csv;
 #  - Ctrl-C (SIGINT) stops cleanly: status interrupted, files written, exit 1;
 #  - a file without design: or job:, and an unwritable folder, are errors.
@@ -32,7 +33,7 @@ out=$scratch/run1
 "$tether" optimize "$problem" --out "$out" >"$scratch/stdout" 2>"$scratch/stderr"
 code=$?
 if [ "$code" -eq 0 ] && [ ! -s "$scratch/stderr" ]; then pass "optimize exits 0, quiet on stderr when piped"; else fail "optimize exit $code: $(cat "$scratch/stderr")"; fi
-for f in optimum.yaml optimize.yaml history.csv optimize.md; do
+for f in optimum.yaml optimize.yaml history.csv profile.csv optimize.md; do
   if [ -s "$out/$f" ]; then pass "$f written"; else fail "$f missing"; fi
 done
 if ls "$out"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
@@ -63,6 +64,8 @@ if same "$objective" "$energy" 1e-15; then pass "objective.exact = energy_to_fai
 
 rows=$(($(wc -l <"$out/history.csv") - 1))
 total=$(get "$out/optimize.yaml" evaluations total)
+profiled=$(get "$out/optimize.yaml" profile evaluations)
+total=$((total - profiled))
 header=$(head -n 1 "$out/history.csv")
 if [ "$rows" = "$total" ] && [ "$header" = "evaluation,model,cells,primary.length,primary.area,secondary.area,slack_ratio,energy_to_failure,mass,length,elongation_at_failure,first_break_force,strength_ratio,ultimate_force,tailoring_margin,feasible" ]; then
   pass "history.csv: $rows rows, one per evaluation, with the contract's columns"

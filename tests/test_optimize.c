@@ -121,7 +121,8 @@ static void test_reproducible(void) {
              a.evaluations);
   check_true(strcmp(a.status, "optimized") == 0 && tt_design_point_feasible(&a.optimum),
              "kite-100kw: optimized and feasible by the exact model");
-  check_true(a.history_count == a.evaluations, "every evaluation is in the history (%zu)",
+  check_true(a.history_count + a.profile_evaluations + a.diagnosis_evaluations == a.evaluations,
+             "every evaluation outside the profile scan is in the history (%zu)",
              a.history_count);
   /* the optimum beats the (feasible) start */
   check_true(a.optimum.exact.energy_to_failure_J > a.start.exact.energy_to_failure_J,
@@ -156,7 +157,7 @@ static void test_failed_evaluations(void) {
   size_t failed_in_history = 0;
   for (size_t i = 0; i < r.history_count; ++i) failed_in_history += r.history[i].failed ? 1u : 0u;
   check_true(r.exact_polished, "scatter: the exact re-check failed, so the design was polished");
-  check_true(r.failed_evaluations > 0 && failed_in_history == r.failed_evaluations,
+  check_true(failed_in_history > 0 && failed_in_history + r.profile_failed == r.failed_evaluations,
              "scatter: %zu failed evaluations counted and recorded", r.failed_evaluations);
   check_true(tt_design_point_feasible(&r.optimum) && strcmp(r.status, "optimized") == 0,
              "scatter: the polished optimum is feasible by the exact model (%s, margin %.3g m)",
