@@ -22,7 +22,12 @@ static const struct {
     {COLOR_BLACK, 8, 1.5},
     {COLOR_DARK_GREY, 5, 1.5},
     {COLOR_GREY, 1, 3.0},
+    {COLOR_BLACK, 1, 1.5},
 };
+
+static size_t drawable(const tt_series *series) {
+  return series->style == TT_MARKER_CIRCLE ? 1 : 2;
+}
 
 static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, double *y1) {
   *x0 = *y0 = HUGE_VAL;
@@ -30,7 +35,7 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
   int any = 0;
   for (size_t s = 0; s < p->series_count; ++s) {
     const tt_series *series = &p->series[s];
-    if (series->count < 2) continue;
+    if (series->count < drawable(series)) continue;
     for (size_t i = 0; i < series->count; ++i) {
       if (!isfinite(series->x[i]) || !isfinite(series->y[i])) return -1;
       *x0 = fmin(*x0, series->x[i]);
@@ -42,6 +47,15 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
   }
   if (!any) return 0;
   if (*x1 <= *x0) *x1 = *x0 + 1.0;
+  for (size_t s = 0; s < p->series_count; ++s) {
+    if (p->series[s].style == TT_MARKER_CIRCLE) {
+      /* room for a marker at the edge */
+      const double dx = 0.02 * (*x1 - *x0);
+      *x0 -= dx;
+      *x1 += dx;
+      break;
+    }
+  }
   if (*y1 <= *y0) *y1 = *y0 + 1.0;
   const double dy = 0.05 * (*y1 - *y0);
   *y1 += dy;
@@ -60,20 +74,32 @@ static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double 
   plwidth(1.0);
   plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
   pllab(p->x_label, p->y_label, p->title);
-  PLINT opt[8], line_colors[8], line_styles[8], text_colors[8];
-  PLFLT line_widths[8];
-  const char *text[8];
+  PLINT opt[8], line_colors[8], line_styles[8], text_colors[8], symbol_colors[8];
+  PLINT symbol_numbers[8];
+  PLFLT line_widths[8], symbol_scales[8];
+  const char *text[8], *symbols[8];
   PLINT count = 0;
   for (size_t s = 0; s < p->series_count; ++s) {
     const tt_series *series = &p->series[s];
-    if (series->count < 2) continue;
+    if (series->count < drawable(series)) continue;
     const int st = series->style < TT_LINE_STYLE_COUNT ? (int)series->style : 0;
     plcol0(styles[st].color);
     pllsty(styles[st].dash);
     plwidth(styles[st].width);
-    plline((PLINT)series->count, series->x, series->y);
-    if (count < 8) {
-      opt[count] = PL_LEGEND_LINE;
+    const int marker = series->style == TT_MARKER_CIRCLE;
+    if (marker) {
+      plschr(0.0, 2.2);
+      plstring((PLINT)series->count, series->x, series->y, "#(728)");
+      plschr(0.0, 0.9);
+    } else {
+      plline((PLINT)series->count, series->x, series->y);
+    }
+    if (count < 8 && series->label != NULL && series->label[0] != '\0') {
+      opt[count] = marker ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE;
+      symbol_colors[count] = styles[st].color;
+      symbol_scales[count] = 2.0;
+      symbol_numbers[count] = 1;
+      symbols[count] = "#(728)";
       line_colors[count] = styles[st].color;
       line_styles[count] = styles[st].dash;
       line_widths[count] = styles[st].width;
@@ -88,8 +114,8 @@ static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double 
   pllegend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
            PL_POSITION_BOTTOM | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.04, 0.12,
            COLOR_BACKGROUND, COLOR_BLACK, 1, 0, 0, count, opt, 1.0, 0.8, 2.0, 0.0, text_colors,
-           text, NULL, NULL, NULL, NULL, line_colors, line_styles, line_widths, NULL, NULL, NULL,
-           NULL);
+           text, NULL, NULL, NULL, NULL, line_colors, line_styles, line_widths, symbol_colors,
+           symbol_scales, symbol_numbers, symbols);
 }
 
 tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t panel_count,

@@ -24,12 +24,13 @@ typedef enum {
   TT_LINE_DOTTED_BLACK = 2,
   TT_LINE_DASH_DOT_GREY = 3,
   TT_LINE_SOLID_GREY = 4,
+  TT_MARKER_CIRCLE = 5,     /* points only, no line: e.g. the chosen design */
   TT_LINE_STYLE_COUNT
 } tt_line_style;
 
 typedef struct {
   const double *x, *y;
-  size_t count;             /* >= 2 to be drawn */
+  size_t count;             /* >= 2 to be drawn (a marker series: >= 1) */
   const char *label;        /* legend text */
   tt_line_style style;
 } tt_series;

@@ -4,8 +4,8 @@
  *
  * The energy to failure has several valleys along the cell count, so the
  * job does not search a real-valued n mixed with the other variables: it
- * knows the whole profile instead (method in MODEL.md, "The optimization
- * job").  Budget shares of design.optimizer.max_evaluations in brackets.
+ * knows the whole profile instead.  Budget shares of
+ * design.optimizer.max_evaluations in brackets.
  *  1. Profile.  For every whole cell count in the bounds the continuous
  *     variables are optimized at that count by the local algorithm
  *     (LN_COBYLA), approximate model: from TT_PROFILE_STARTS fixed starts

@@ -48,7 +48,7 @@ static void point_stem(char *out, size_t size, size_t index, size_t count) {
   snprintf(out, size, "point-%0*zu", width, index + 1);
 }
 
-static char *point_path(const char *folder, size_t index, size_t count, const char *suffix) {
+char *tt_pareto_point_path(const char *folder, size_t index, size_t count, const char *suffix) {
   char stem[32];
   point_stem(stem, sizeof stem, index, count);
   const size_t size = strlen(folder) + strlen(stem) + strlen(suffix) + 16;
@@ -63,8 +63,8 @@ static tt_status save_point(const tt_problem *problem, const tt_problem *point_p
                             const tt_pareto_point *point, const char *folder, size_t count,
                             tt_diag *diag) {
   const tt_design_spec *spec = &point_problem->design;
-  char *yaml_path = point_path(folder, point->index, count, ".yaml");
-  char *run_path = point_path(folder, point->index, count, ".run.yaml");
+  char *yaml_path = tt_pareto_point_path(folder, point->index, count, ".yaml");
+  char *run_path = tt_pareto_point_path(folder, point->index, count, ".run.yaml");
   tt_status status = yaml_path && run_path ? TT_OK : TT_ERR_NOMEM;
   if (status == TT_ERR_NOMEM) tt_diag_set(diag, status, folder, 0, 0, "out of memory");
   tt_atomic_file out;
@@ -152,7 +152,7 @@ static void copy_text(char *out, size_t size, const char *text) {
  * and limit (the point's fields are then filled, except the metrics). */
 static int read_run_record(const tt_problem *problem, const tt_design_spec *spec,
                            tt_pareto_point *point, const char *folder, size_t count) {
-  char *path = point_path(folder, point->index, count, ".run.yaml");
+  char *path = tt_pareto_point_path(folder, point->index, count, ".run.yaml");
   if (path == NULL) return 0;
   FILE *file = fopen(path, "rb");
   free(path);
@@ -241,6 +241,41 @@ static tt_status run_point(const tt_problem *problem, const tt_pareto_options *o
 
 /* ---- the front ---------------------------------------------------------------- */
 
+/* A point takes the better design of a point with a tighter limit (see
+ * pareto.h).  Points are in ascending limit order. */
+static void repair_points(const tt_problem *problem, tt_pareto_result *result) {
+  tt_design_spec spec = problem->design;
+  spec.objective = problem->pareto.maximize;
+  for (size_t i = 0; i < result->count; ++i) {
+    tt_pareto_point *p = &result->points[i];
+    p->repaired_from = 0;
+    if (!p->done) continue;
+    size_t best = result->count;
+    double best_value = tt_design_point_feasible(&p->optimum)
+                            ? tt_design_objective_value(&spec, &p->optimum.exact)
+                            : (double)NAN;
+    for (size_t j = 0; j < i; ++j) {
+      const tt_pareto_point *q = &result->points[j];
+      if (!q->done || !tt_design_point_feasible(&q->optimum) || q->limit > p->limit) continue;
+      const double v = tt_design_objective_value(&spec, &q->optimum.exact);
+      if (isnan(best_value) || (tt_design_better(&spec, v, best_value) &&
+                                fabs(v - best_value) > 1e-9 * fabs(best_value))) {
+        best = j;
+        best_value = v;
+      }
+    }
+    if (best == result->count) continue;
+    tt_problem point_problem;
+    tt_pareto_point_problem(problem, p->limit, &point_problem);
+    tt_design_point taken;
+    tt_design_point_assess(&point_problem, &point_problem.design, result->points[best].optimum.x,
+                           &taken);
+    if (!tt_design_point_feasible(&taken)) continue;
+    p->optimum = taken;
+    p->repaired_from = best + 1;
+  }
+}
+
 static void select_front(const tt_problem *problem, tt_pareto_result *result) {
   const size_t n = result->count;
   for (size_t i = 0; i < n; ++i) {
@@ -291,6 +326,20 @@ static void select_front(const tt_problem *problem, tt_pareto_result *result) {
     }
     result->front[b] = key;
   }
+}
+
+size_t tt_pareto_choose(const tt_problem *problem, const tt_pareto_result *result) {
+  if (result->front_count == 0) return result->count;
+  const tt_constraint_kind swept = tt_sweep_constraint(problem->pareto.minimize);
+  if (!problem->design.enabled[swept]) return result->front[result->front_count - 1];
+  const double limit = problem->design.limit[swept];
+  const double slack = problem->design.feasibility_tolerance * fabs(limit);
+  size_t chosen = result->count;
+  for (size_t k = 0; k < result->front_count; ++k) {
+    const tt_pareto_point *p = &result->points[result->front[k]];
+    if (tt_pareto_minimized(problem, p) <= limit + slack) chosen = result->front[k];
+  }
+  return chosen;
 }
 
 tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *options,
@@ -355,6 +404,7 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *opti
     result->resumed_count += result->points[i].resumed ? 1u : 0u;
   }
   result->interrupted = result->finished < n;
+  repair_points(problem, result);
   select_front(problem, result);
   result->run_time_s = now_s() - started;
   return TT_OK;

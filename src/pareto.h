@@ -13,6 +13,14 @@
  * exact model), or that repeat an earlier point's design, are rejected
  * with the reason, never dropped.
  *
+ * A point whose optimum is worse by the exact model than that of a point
+ * with a tighter limit (whose design therefore also meets this point's
+ * limits) missed a valley: after the sweep it takes that better design
+ * (repaired_from) and is then rejected as repeating it, so no point of the
+ * front is dominated by a neighbour's missed valley.  The saved files keep
+ * each point's own optimum; the repair is redone, in index order, on every
+ * run, so resumed sweeps give the same front.
+ *
  * Points run in parallel (OpenMP, `threads`); every point is computed from
  * the same seed regardless of which thread runs it, so the results do not
  * depend on the thread count.  Each finished point is saved at once in
@@ -42,6 +50,7 @@ typedef struct {
   size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
   int exact_polished;
   /* after the sweep */
+  size_t repaired_from;       /* 0, or the 1-based point whose better design this point took */
   int exported;               /* on the front */
   char rejection[96];         /* why not, when not */
 } tt_pareto_point;
@@ -87,5 +96,16 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *opti
                         tt_pareto_result *result, tt_diag *diag);
 
 void tt_pareto_result_release(tt_pareto_result *result);
+
+/* "FOLDER/pareto/point-NN<suffix>" of point `index` of a `count`-point
+ * sweep (malloc'ed; NULL when out of memory). */
+char *tt_pareto_point_path(const char *folder, size_t index, size_t count, const char *suffix);
+
+/* The exported point a review of the sweep shows: the best one within the
+ * file's own limit on the swept quantity (its design: section's
+ * mass_max, length_max or elongation_max), or the best of the front when
+ * the file sets none.  Returns result->count when no exported point meets
+ * the file's limit. */
+size_t tt_pareto_choose(const tt_problem *problem, const tt_pareto_result *result);
 
 #endif

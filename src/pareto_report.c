@@ -80,9 +80,21 @@ static tt_status write_one(const char *folder, const char *file, writer_fn write
   return status;
 }
 
+/* The maximized quantity gained per unit of the minimized one between
+ * exported point i of the front and the one before it (NaN for the
+ * first). */
+static double marginal(const report *r, size_t i) {
+  if (i == 0) return NAN;
+  const tt_pareto_point *p = &r->result->points[r->result->front[i]];
+  const tt_pareto_point *q = &r->result->points[r->result->front[i - 1]];
+  const double dmin = tt_pareto_minimized(r->problem, p) - tt_pareto_minimized(r->problem, q);
+  const double dmax = tt_pareto_maximized(r->problem, p) - tt_pareto_maximized(r->problem, q);
+  return dmin != 0 ? dmax / dmin : (double)NAN;
+}
+
 static void write_csv(FILE *f, const report *r) {
   const tt_design_spec *d = &r->point_problem.design;
-  fprintf(f, "point,%s,%s,%s_approx,gap", min_name(r), max_name(r), max_name(r));
+  fprintf(f, "point,%s,%s,%s_approx,gap,marginal", min_name(r), max_name(r), max_name(r));
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, ",%s", tt_var_name(d->variables[k].kind));
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (r->columns[c]) fprintf(f, ",%s", tt_constraint_quantity((tt_constraint_kind)c));
@@ -95,6 +107,7 @@ static void write_csv(FILE *f, const report *r) {
     number(f, tt_pareto_maximized(r->problem, p));
     number(f, approx_max(r, p));
     number(f, p->optimum.gap);
+    number(f, marginal(r, i));
     for (size_t k = 0; k < d->variable_count; ++k) number(f, p->optimum.x[k]);
     for (int c = 0; c < TT_CON_COUNT; ++c) {
       if (r->columns[c]) number(f, tt_design_constraint_value((tt_constraint_kind)c, &p->optimum.exact));
@@ -124,22 +137,25 @@ static void write_markdown(FILE *f, const report *r) {
   fprintf(f, "# Pareto front of %s: %s against %s\n\n", pr->name, max_name(r), min_name(r));
   fprintf(f,
           "Epsilon-constraint sweep: %zu limits on %s from %.6g to %.6g; at each, %s is "
-          "maximized over the design variables (%s then %s on the approximate model, whole "
-          "cells settled and the optimum re-checked with the exact model), every other "
+          "maximized over the design variables (the optimization job: every whole cell count "
+          "profiled, %s and %s refinement at the best counts on the approximate model, the "
+          "optimum re-checked with the exact model), every other "
           "constraint of the design kept.  Values are the exact model's; `gap` is the "
           "approximate model's relative difference in %s.  %zu of %zu points are on the front; "
           "the others are in pareto-rejected.csv.\n\n",
           s->points, min_name(r), s->range_min, s->range_max, max_name(r), d->algorithm,
           d->local_algorithm, max_name(r), r->result->front_count, r->result->count);
-  fprintf(f, "| point | %s | %s | gap |", min_name(r), max_name(r));
+  fprintf(f, "| point | %s | %s | gap | marginal |", min_name(r), max_name(r));
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %s |", tt_var_name(d->variables[k].kind));
-  fprintf(f, " energy gain |\n|---:|---:|---:|---:|");
+  fprintf(f, " energy gain |\n|---:|---:|---:|---:|---:|");
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, "---:|");
   fprintf(f, "---:|\n");
   for (size_t i = 0; i < r->result->front_count; ++i) {
     const tt_pareto_point *p = &r->result->points[r->result->front[i]];
     fprintf(f, "| %zu | %.6g | %.6g | %+.2e |", p->index + 1, tt_pareto_minimized(pr, p),
             tt_pareto_maximized(pr, p), p->optimum.gap);
+    const double m = marginal(r, i);
+    if (isnan(m)) fprintf(f, " |"); else fprintf(f, " %.6g |", m);
     for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %.6g |", p->optimum.x[k]);
     const double gain = energy_gain(r, p);
     if (isnan(gain)) fprintf(f, " |\n"); else fprintf(f, " %.4g |\n", gain);
@@ -152,11 +168,14 @@ static void write_markdown(FILE *f, const report *r) {
     rejected = 1;
     fprintf(f, "| %zu | %.6g | %s |\n", p->index + 1, p->limit, p->rejection);
   }
+  fprintf(f, "\n`marginal` is the %s gained per unit of %s from the point before on the front.\n",
+          max_name(r), min_name(r));
   fprintf(f, "\nSeed %llu; tether %s; input SHA-256 `%s`.\n", (unsigned long long)d->seed,
           TT_VERSION, pr->sha256);
 }
 
-static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_point *p) {
+static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_point *p,
+                             double marginal_value) {
   const tt_design_spec *d = &r->point_problem.design;
   tt_yaml_out_uint(y, "point", p->index + 1);
   tt_yaml_out_double(y, "sweep_limit", p->limit);
@@ -168,7 +187,9 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
     snprintf(key, sizeof key, "%s_approx", max_name(r));
     tt_yaml_out_double(y, key, approx_max(r, p));
     tt_yaml_out_double(y, "gap", p->optimum.gap);
+    if (!isnan(marginal_value)) tt_yaml_out_double(y, "marginal", marginal_value);
     tt_yaml_out_bool(y, "feasible", tt_design_point_feasible(&p->optimum));
+    if (p->repaired_from) tt_yaml_out_uint(y, "design_of_point", p->repaired_from);
     const double gain = energy_gain(r, p);
     if (!isnan(gain)) tt_yaml_out_double(y, "energy_gain", gain);
     tt_yaml_out_begin_map(y, "variables");
@@ -179,6 +200,13 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
     tt_yaml_out_begin_map(y, "constraints");
     for (int c = 0; c < TT_CON_COUNT; ++c) {
       if (!d->enabled[c]) continue;
+      /* one key per quantity (length_min and length_max share one) */
+      int repeated = 0;
+      for (int k = 0; k < c; ++k) {
+        repeated |= d->enabled[k] && strcmp(tt_constraint_quantity((tt_constraint_kind)k),
+                                            tt_constraint_quantity((tt_constraint_kind)c)) == 0;
+      }
+      if (repeated) continue;
       tt_yaml_out_double(y, tt_constraint_quantity((tt_constraint_kind)c),
                          tt_design_constraint_value((tt_constraint_kind)c, &p->optimum.exact));
     }
@@ -215,7 +243,7 @@ static void write_yaml(FILE *f, const report *r) {
     char key[32];
     snprintf(key, sizeof key, "%zu", i + 1);
     tt_yaml_out_begin_map(&y, key);
-    write_point_yaml(&y, r, p);
+    write_point_yaml(&y, r, p, marginal(r, i));
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
@@ -226,7 +254,7 @@ static void write_yaml(FILE *f, const report *r) {
     char key[32];
     snprintf(key, sizeof key, "%zu", p->index + 1);
     tt_yaml_out_begin_map(&y, key);
-    write_point_yaml(&y, r, p);
+    write_point_yaml(&y, r, p, (double)NAN);
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);

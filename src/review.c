@@ -116,6 +116,11 @@ typedef struct {
   double *pareto;
   size_t pareto_rows;
   char pareto_min[32], pareto_max[32];
+  /* profile rows: cells, objective approx, objective exact (NaN: not
+   * evaluated or infeasible) of the feasible counts */
+  double *profile;
+  size_t profile_rows;
+  char profile_objective[48];
 } review_data;
 
 static tt_status summary_at(const review_data *r, double u, const tt_approx_law *law,
@@ -160,6 +165,72 @@ static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
       r->pareto = grown;
     }
     memcpy(&r->pareto[4 * r->pareto_rows++], v, sizeof v);
+  }
+  fclose(f);
+  return status;
+}
+
+/* Splits a CSV line in place into at most `max` fields; returns the count. */
+static size_t csv_fields(char *line, char **fields, size_t max) {
+  size_t n = 0;
+  line[strcspn(line, "\r\n")] = '\0';
+  for (char *p = line; n < max;) {
+    fields[n++] = p;
+    char *comma = strchr(p, ',');
+    if (comma == NULL) break;
+    *comma = '\0';
+    p = comma + 1;
+  }
+  return n;
+}
+
+/* profile.csv: cells, <objective>_approx, <objective>_exact, ...,
+ * feasible_approx, feasible_exact.  Keeps the counts feasible by the exact
+ * model where it was evaluated, else by the approximate one. */
+static tt_status read_profile(review_data *r, const char *path, tt_diag *diag) {
+  FILE *f = fopen(path, "r");
+  if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this profile table");
+  char line[16384];
+  char *fields[64];
+  size_t capacity = 0, columns = 0, row = 0;
+  tt_status status = TT_OK;
+  while (status == TT_OK && fgets(line, sizeof line, f) != NULL) {
+    ++row;
+    const size_t n = csv_fields(line, fields, 64);
+    if (row == 1) {
+      const size_t len = n >= 2 ? strlen(fields[1]) : 0;
+      if (n < 5 || strcmp(fields[0], "cells") != 0 || len < 8 ||
+          strcmp(fields[1] + len - 7, "_approx") != 0 ||
+          strcmp(fields[n - 1], "feasible_exact") != 0) {
+        status = tt_diag_set(diag, TT_ERR_INVALID, path, 1, 1, "not a profile.csv header");
+        break;
+      }
+      snprintf(r->profile_objective, sizeof r->profile_objective, "%.*s", (int)(len - 7), fields[1]);
+      columns = n;
+      continue;
+    }
+    if (n != columns) {
+      status = tt_diag_set(diag, TT_ERR_INVALID, path, row, 1, "%zu fields where the header has %zu",
+                           n, columns);
+      break;
+    }
+    const int exact_known = fields[n - 1][0] != '\0';
+    const int feasible = exact_known ? strcmp(fields[n - 1], "true") == 0
+                                     : strcmp(fields[n - 2], "true") == 0;
+    if (!feasible || fields[1][0] == '\0') continue;
+    if (r->profile_rows == capacity) {
+      capacity = capacity ? 2 * capacity : 256;
+      double *grown = realloc(r->profile, capacity * 3 * sizeof *grown);
+      if (grown == NULL) {
+        status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+        break;
+      }
+      r->profile = grown;
+    }
+    double *v = &r->profile[3 * r->profile_rows++];
+    v[0] = strtod(fields[0], NULL);
+    v[1] = strtod(fields[1], NULL);
+    v[2] = fields[2][0] != '\0' ? strtod(fields[2], NULL) : (double)NAN;
   }
   fclose(f);
   return status;
@@ -219,12 +290,16 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
   if (options->pareto_csv != NULL && (s = read_pareto(r, options->pareto_csv, diag)) != TT_OK) {
     return s;
   }
+  if (options->profile_csv != NULL && (s = read_profile(r, options->profile_csv, diag)) != TT_OK) {
+    return s;
+  }
   return TT_OK;
 }
 
 static void release(review_data *r) {
   tt_strengths_destroy(r->strengths);
   free(r->pareto);
+  free(r->profile);
 }
 
 /* ---- figures ---------------------------------------------------------------- */
@@ -356,6 +431,71 @@ static tt_status figure_pareto(const review_data *r, const char *folder, tt_diag
   free(x);
   free(ye);
   free(ya);
+  return status;
+}
+
+/* The objective of a profile in the units of its figure and table. */
+static double profile_scale(const review_data *r, const char **label) {
+  if (strcmp(r->profile_objective, "energy_to_failure") == 0) {
+    *label = "energy to failure [MJ]";
+    return 1e-6;
+  }
+  if (strcmp(r->profile_objective, "critical_velocity") == 0) {
+    *label = "critical velocity [m/s]";
+    return 1.0;
+  }
+  *label = "mass [kg]";
+  return 1.0;
+}
+
+/* The reviewed design's objective (exact model), in the profile's units. */
+static double reviewed_objective(const review_data *r) {
+  if (strcmp(r->profile_objective, "energy_to_failure") == 0) return r->capacity.energy_to_failure_J;
+  if (strcmp(r->profile_objective, "critical_velocity") == 0) return r->critical_exact;
+  return r->capacity.mass_kg;
+}
+
+static tt_status figure_profile(const review_data *r, const char *folder, tt_diag *diag) {
+  const size_t n = r->profile_rows;
+  double *x = malloc(n * sizeof *x), *ya = malloc(n * sizeof *ya);
+  double *xe = malloc(n * sizeof *xe), *ye = malloc(n * sizeof *ye);
+  tt_status status = TT_OK;
+  if (x == NULL || ya == NULL || xe == NULL || ye == NULL) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  } else {
+    const char *label;
+    const double scale = profile_scale(r, &label);
+    size_t ne = 0;
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = r->profile[3 * i];
+      ya[i] = scale * r->profile[3 * i + 1];
+      if (isfinite(r->profile[3 * i + 2])) {
+        xe[ne] = x[i];
+        ye[ne++] = scale * r->profile[3 * i + 2];
+      }
+    }
+    double cx = (double)r->problem->chain.cells, cy = scale * reviewed_objective(r);
+    double lo = cy, hi = cy;
+    for (size_t i = 0; i < n; ++i) {
+      lo = fmin(lo, ya[i]);
+      hi = fmax(hi, ya[i]);
+    }
+    double vx[2] = {cx, cx}, vy[2] = {lo, hi};
+    char marked[96];
+    snprintf(marked, sizeof marked, "the reviewed design (%zu cells)", r->problem->chain.cells);
+    tt_series series[4] = {{x, ya, n, "best design at each count, approximate", TT_LINE_DASHED_GREY},
+                           {xe, ye, ne, "the same designs, exact", TT_LINE_SOLID_BLACK},
+                           {&cx, &cy, 1, marked, TT_MARKER_CIRCLE},
+                           {vx, vy, 2, "", TT_LINE_DOTTED_BLACK}};
+    tt_panel panel = {"Best objective against the number of cells", "cells", label, series, 4};
+    char *path = join(folder, "profile.svg");
+    status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
+    free(path);
+  }
+  free(x);
+  free(ya);
+  free(xe);
+  free(ye);
   return status;
 }
 
@@ -584,6 +724,29 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     paragraph(d, "At the snap velocity the approximate model's elongation and end time are within "
                  "%.2g %% of the exact model's.", 100 * gap_response);
   }
+  if (r->has_design) {
+    const tt_design_spec *spec = &p->design;
+    char violated[512] = "";
+    size_t used = 0;
+    for (int k = 0; k < TT_CON_COUNT; ++k) {
+      if (!spec->enabled[k]) continue;
+      const tt_constraint_kind kind = (tt_constraint_kind)k;
+      if (tt_design_constraint(spec, kind, &r->design_exact) <= tt_design_allowance(spec, kind)) continue;
+      const int w = snprintf(violated + used, sizeof violated - used, "%s%s", used ? ", " : "",
+                             tt_constraint_name(kind));
+      if (w > 0 && (size_t)w < sizeof violated - used) used += (size_t)w;
+    }
+    if (used == 0) {
+      paragraph(d, "The design meets every constraint of its design section by the exact model "
+                   "(feasibility tolerance %.3g relative to each limit).",
+                spec->feasibility_tolerance);
+    } else {
+      paragraph(d, "The design is INFEASIBLE: by the exact model it violates %s (see Constraints). "
+                   "Where it comes from an optimization, it is the least violating design found, "
+                   "not a design to build; optimize.md says what would make the problem feasible.",
+                violated);
+    }
+  }
   fprintf(d->html, "</div>\n");
 
   heading(d, 2, "design", "Design");
@@ -671,7 +834,9 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       snprintf(limit, sizeof limit, "%.6g", kind == TT_CON_TAILORING ? 0.0 : spec->limit[k]);
       snprintf(mtext, sizeof mtext, "%+.3e", margin);
       const char *cells[6] = {tt_constraint_name(kind), tt_constraint_quantity(kind), value, limit,
-                              mtext, margin < 0 ? "violated" : margin <= 1e-4 ? "active" : "inactive"};
+                              mtext, margin < -tt_design_allowance(spec, kind) ? "violated"
+                                     : margin <= 1e-4                           ? "active"
+                                                                                : "inactive"};
       table_row(d, cells, 6);
     }
     table_end(d);
@@ -690,6 +855,66 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       snprintf(b, sizeof b, "%.6g", r->pareto[4 * i + 1]);
       snprintf(e, sizeof e, "%.6g", r->pareto[4 * i + 2]);
       snprintf(f, sizeof f, "%.6g", r->pareto[4 * i + 3]);
+      const char *cells[4] = {a, b, e, f};
+      table_row(d, cells, 4);
+    }
+    table_end(d);
+  }
+
+  if (r->profile_rows > 0) {
+    heading(d, 2, "profile", "Profile over the number of cells");
+    figure(d, "figure-profile", "profile.svg",
+           "The best objective the optimizer found at every whole cell count (feasible counts "
+           "only), by the approximate model and by the exact model, with the reviewed design "
+           "marked: how flat or sharp the optimum is.");
+    const char *label;
+    const double scale = profile_scale(r, &label);
+    const double own = scale * reviewed_objective(r);
+    /* the bounds, the reviewed count and the round counts (1, 2, 5 x 10^k)
+     * between them, at most 10 rows */
+    const size_t n = r->profile_rows;
+    size_t rows[16];
+    size_t count = 0;
+    const double lo = r->profile[0], hi = r->profile[3 * (n - 1)];
+    double targets[16];
+    size_t nt = 0;
+    targets[nt++] = lo;
+    for (double decade = 1; decade <= hi && nt < 12; decade *= 10) {
+      const double steps[3] = {1, 2, 5};
+      for (int k = 0; k < 3 && nt < 12; ++k) {
+        const double v = steps[k] * decade;
+        if (v > lo && v < hi) targets[nt++] = v;
+      }
+    }
+    targets[nt++] = hi;
+    targets[nt++] = (double)c->cells;
+    for (size_t t = 0; t < nt && count < 10; ++t) {
+      size_t best = 0;
+      for (size_t i = 1; i < n; ++i) {
+        if (fabs(r->profile[3 * i] - targets[t]) < fabs(r->profile[3 * best] - targets[t])) best = i;
+      }
+      int dup = 0;
+      for (size_t k = 0; k < count; ++k) dup |= rows[k] == best;
+      if (!dup) rows[count++] = best;
+    }
+    for (size_t a = 1; a < count; ++a) { /* ascending cells */
+      const size_t key = rows[a];
+      size_t b = a;
+      while (b > 0 && rows[b - 1] > key) {
+        rows[b] = rows[b - 1];
+        --b;
+      }
+      rows[b] = key;
+    }
+    const char *hq[4] = {"cells", label, "exact model", "against the reviewed design"};
+    table_start(d, "profile-table", hq, 4);
+    for (size_t k = 0; k < count; ++k) {
+      const double *v = &r->profile[3 * rows[k]];
+      char a[32], b[64], e[64], f[64];
+      snprintf(a, sizeof a, "%.0f", v[0]);
+      snprintf(b, sizeof b, "%.6g", scale * v[1]);
+      snprintf(e, sizeof e, isfinite(v[2]) ? "%.6g" : "not evaluated", scale * v[2]);
+      snprintf(f, sizeof f, isfinite(v[2]) && own != 0 ? "%+.2f %%" : "", 100 * (scale * v[2] - own) / fabs(own));
       const char *cells[4] = {a, b, e, f};
       table_row(d, cells, 4);
     }
@@ -726,6 +951,7 @@ tt_status tt_review_write(const tt_problem *problem, const tt_review_options *op
                          diag);
   }
   if (status == TT_OK && r.pareto_rows > 0) status = figure_pareto(&r, options->folder, diag);
+  if (status == TT_OK && r.profile_rows > 0) status = figure_profile(&r, options->folder, diag);
   char *md_path = join(options->folder, "review.md");
   char *html_path = join(options->folder, "review.html");
   if (status == TT_OK && (md_path == NULL || html_path == NULL)) {

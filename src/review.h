@@ -14,10 +14,14 @@
  * result the front as a figure and its table; and a plain-language
  * verdict.
  *
+ * Beside an optimization job's profile.csv: the best objective against the
+ * cell count, the reviewed design marked, and a table of what other counts
+ * would cost.
+ *
  * Files in the output folder: review.html (figures inline, so the one file
  * can be mailed), review.md (referencing the SVG files beside it),
  * quasi-static.svg, snap-velocity.svg, snap-critical.svg and, with a
- * Pareto result, pareto-front.svg.  Deterministic apart from the optional
+ * Pareto result, pareto-front.svg, with a profile, profile.svg.  Deterministic apart from the optional
  * date line.  Numbers in tables have 6 significant digits. */
 #ifndef TT_REVIEW_H
 #define TT_REVIEW_H
@@ -29,6 +33,7 @@ typedef struct {
   const char *folder;        /* created if missing */
   const char *date;          /* a date line, or NULL for none */
   const char *pareto_csv;    /* a pareto.csv of this problem to show, or NULL */
+  const char *profile_csv;   /* a profile.csv of the optimization job behind it, or NULL */
 } tt_review_options;
 
 /* Writes the review of `problem`.  Returns TT_OK, or TT_ERR_IO /

@@ -88,7 +88,7 @@ if command -v script >/dev/null; then
   sed 's/max_evaluations: 20000/max_evaluations: 200000/; s/relative_tolerance: 1.0e-6/relative_tolerance: 1.0e-13/' \
     "$problem" >"$scratch/slow.yaml"
   script -qec "$tether optimize $scratch/slow.yaml --out $scratch/tty" "$scratch/typescript" >/dev/null 2>&1
-  if tr '\r' '\n' <"$scratch/typescript" | grep -Eq '^(global|local|integer) +[0-9]+ evaluations .* best feasible'; then
+  if tr '\r' '\n' <"$scratch/typescript" | grep -Eq '^(profile|global|local) +[0-9]+ evaluations .* best feasible'; then
     pass "progress is shown on a terminal"
   else
     fail "no progress line on a terminal"
@@ -117,5 +117,37 @@ expect 0 "" "$tether" optimize tests/data/good/optimize-slack.yaml --out "$scrat
 cp tests/data/good/optimize-slack.yaml "$scratch/"
 (cd "$scratch" && "$tether" run optimize-slack.yaml >/dev/null 2>&1)
 if [ -s "$scratch/results/optimize-slack/optimum.yaml" ]; then pass "run with job: optimize writes results/<name>/"; else fail "run wrote no results/optimize-slack/"; fi
+
+# An infeasible job says what would make it feasible, and `tether run`
+# still reviews its least violating design, marked infeasible
+mkdir -p "$scratch/tight"
+sed 's/mass_max: 20$/mass_max: 12/' "$problem" >"$scratch/tight/kite-tight.yaml"
+(cd "$scratch/tight" && "$tether" run kite-tight.yaml >/dev/null 2>"$scratch/tight/stderr")
+code=$?
+tight=$scratch/tight/results/kite-100kw
+if [ "$code" -eq 1 ] && [ "$(get "$tight/optimize.yaml" - status)" = infeasible ] &&
+  grep -q "the lightest feasible tether weighs" "$tight/optimize.md" &&
+  grep -q "the lightest feasible tether weighs" "$scratch/tight/stderr" &&
+  grep -q "INFEASIBLE" "$tight/review/review.md"; then
+  pass "infeasible: exit 1, the lightest feasible mass in optimize.md and on stderr, the review marks it"
+else
+  fail "infeasible: exit $code, status $(get "$tight/optimize.yaml" - status)"
+fi
+lightest=$(awk '/without_mass_max:/ { m = 1 } m && $1 == "best_value:" { print $2; exit }' "$tight/optimize.yaml")
+sed "s/mass_max: 20\$/mass_max: $lightest/" "$problem" >"$scratch/tight/at.yaml"
+"$tether" optimize "$scratch/tight/at.yaml" --out "$scratch/tight/at" >/dev/null 2>&1
+if [ "$(get "$scratch/tight/at/optimize.yaml" - status)" = optimized ]; then
+  pass "at the reported lightest mass, $lightest kg, the job is feasible"
+else
+  fail "at the reported lightest mass, $lightest kg: $(get "$scratch/tight/at/optimize.yaml" - status)"
+fi
+"$tether" review "$scratch/tight/at/optimum.yaml" --out "$scratch/tight/at/review" >/dev/null 2>&1
+if grep -q 'id="figure-profile"' "$scratch/tight/at/review/review.html" &&
+  [ -s "$scratch/tight/at/review/profile.svg" ] &&
+  grep -Eq '^\| [0-9]+ \| [0-9.]+ \| [0-9.]+ \| [-+][0-9.]+ % \|$' "$scratch/tight/at/review/review.md"; then
+  pass "the review of an optimum.yaml shows the profile.csv beside it, with what other counts cost"
+else
+  fail "no profile figure in the review"
+fi
 
 report

@@ -26,7 +26,7 @@ for f in pareto.csv pareto.md pareto.yaml pareto-rejected.csv; do
   [ -s "$scratch/t1/$f" ] && pass "$f written" || fail "$f missing"
 done
 header=$(head -n 1 "$scratch/t1/pareto.csv")
-if [ "$header" = "point,mass,energy_to_failure,energy_to_failure_approx,gap,primary.area,slack_ratio,first_break_force,strength_ratio,tailoring_margin,energy_gain,feasible" ]; then
+if [ "$header" = "point,mass,energy_to_failure,energy_to_failure_approx,gap,marginal,primary.area,slack_ratio,first_break_force,strength_ratio,tailoring_margin,energy_gain,feasible" ]; then
   pass "pareto.csv has the contract's columns"
 else
   fail "pareto.csv header: $header"
@@ -72,6 +72,14 @@ cp "$small" "$scratch/run/"
 if [ -s "$scratch/run/results/pareto-small/pareto.csv" ] &&
   grep -q 'id="pareto-table"' "$scratch/run/results/pareto-small/review/review.html"; then
   pass "run with job: pareto writes the front and a review that shows it"
+  # the review is of the front's best point (the file sets no mass limit: the last one)
+  last=$(tail -n 1 "$scratch/run/results/pareto-small/pareto.csv" | cut -d, -f1)
+  want=$(printf 'point-%02d.yaml' "$last")
+  if grep -q "$want" "$scratch/run/results/pareto-small/review/review.md"; then
+    pass "the review shows the front's best point ($want)"
+  else
+    fail "the review does not show $want"
+  fi
 else
   fail "run with job: pareto: no front or no review with it"
 fi

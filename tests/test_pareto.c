@@ -7,17 +7,155 @@
  *   more than 0.5 % in the maximised quantity;
  * - every point is saved as a loadable problem file;
  * - a resumed sweep reads its points back instead of recomputing them and
- *   gives the same front. */
+ *   gives the same front;
+ * - pareto.yaml parses with a strict YAML reading (libyaml, every mapping
+ *   checked for duplicate keys), and pareto.csv's `marginal` equals the
+ *   differences of the exported points;
+ * - the bundled kite's sweep (cells free, 7 points): no exported point is
+ *   dominated, and a point never loses to one with a tighter limit. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include <yaml.h>
+
 #include "check.h"
 #include "design.h"
 #include "pareto.h"
+#include "pareto_report.h"
 #include "problem.h"
+
+/* 1 when every mapping under `node` has distinct scalar keys; names the
+ * first duplicate in `duplicate`. */
+static int distinct_keys(yaml_document_t *doc, yaml_node_t *node, char *duplicate, size_t size) {
+  if (node->type == YAML_SEQUENCE_NODE) {
+    for (yaml_node_item_t *i = node->data.sequence.items.start; i < node->data.sequence.items.top; ++i) {
+      if (!distinct_keys(doc, yaml_document_get_node(doc, *i), duplicate, size)) return 0;
+    }
+    return 1;
+  }
+  if (node->type != YAML_MAPPING_NODE) return 1;
+  for (yaml_node_pair_t *a = node->data.mapping.pairs.start; a < node->data.mapping.pairs.top; ++a) {
+    yaml_node_t *ka = yaml_document_get_node(doc, a->key);
+    for (yaml_node_pair_t *b = node->data.mapping.pairs.start; b < a; ++b) {
+      yaml_node_t *kb = yaml_document_get_node(doc, b->key);
+      if (ka->type == YAML_SCALAR_NODE && kb->type == YAML_SCALAR_NODE &&
+          strcmp((const char *)ka->data.scalar.value, (const char *)kb->data.scalar.value) == 0) {
+        snprintf(duplicate, size, "'%s' at line %zu", (const char *)ka->data.scalar.value,
+                 ka->start_mark.line + 1);
+        return 0;
+      }
+    }
+    if (!distinct_keys(doc, yaml_document_get_node(doc, a->value), duplicate, size)) return 0;
+  }
+  return 1;
+}
+
+static void check_strict_yaml(const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!check_true(f != NULL, "%s exists", path)) return;
+  yaml_parser_t parser;
+  yaml_document_t doc;
+  yaml_parser_initialize(&parser);
+  yaml_parser_set_input_file(&parser, f);
+  const int loaded = yaml_parser_load(&parser, &doc);
+  char duplicate[256] = "";
+  int ok = loaded && yaml_document_get_root_node(&doc) != NULL &&
+           distinct_keys(&doc, yaml_document_get_root_node(&doc), duplicate, sizeof duplicate);
+  check_true(ok, "%s parses strictly (no duplicate keys%s%s)", path, duplicate[0] ? ": " : "",
+             duplicate);
+  if (loaded) yaml_document_delete(&doc);
+  yaml_parser_delete(&parser);
+  fclose(f);
+}
+
+/* pareto.csv's marginal column against the exported points' differences. */
+static void check_marginal(const tt_problem *problem, const tt_pareto_result *r, const char *folder) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/pareto.csv", folder);
+  FILE *f = fopen(path, "r");
+  if (!check_true(f != NULL, "%s exists", path)) return;
+  char line[8192];
+  int column = -1, rows = 0, matched = 0;
+  if (fgets(line, sizeof line, f) != NULL) {
+    int k = 0;
+    for (char *t = strtok(line, ",\n"); t != NULL; t = strtok(NULL, ",\n"), ++k) {
+      if (strcmp(t, "marginal") == 0) column = k;
+    }
+  }
+  check_true(column > 0, "pareto.csv has a marginal column (%d)", column);
+  while (column > 0 && fgets(line, sizeof line, f) != NULL && (size_t)rows < r->front_count) {
+    /* the field `column`, possibly empty */
+    const char *p = line;
+    for (int k = 0; k < column && p != NULL; ++k) {
+      p = strchr(p, ',');
+      if (p != NULL) ++p;
+    }
+    const double value = p != NULL && *p != ',' ? strtod(p, NULL) : (double)NAN;
+    if (rows == 0) {
+      matched += isnan(value);
+    } else {
+      const tt_pareto_point *a = &r->points[r->front[rows - 1]], *b = &r->points[r->front[rows]];
+      const double expected = (tt_pareto_maximized(problem, b) - tt_pareto_maximized(problem, a)) /
+                              (tt_pareto_minimized(problem, b) - tt_pareto_minimized(problem, a));
+      matched += fabs(value - expected) <= 1e-12 * fabs(expected);
+    }
+    ++rows;
+  }
+  fclose(f);
+  check_true(rows == (int)r->front_count && matched == rows,
+             "marginal of all %d exported points equals the difference quotient of the front "
+             "(first empty)", rows);
+}
+
+/* The kite's sweep with cells free: nothing on the front is dominated, and
+ * no point is worse than one with a tighter limit. */
+static void test_kite_front(void) {
+  tt_problem *problem = NULL;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  if (!check_true(tt_problem_load("../problems/kite-100kw.yaml", &problem, &diag) == TT_OK,
+                  "kite-100kw.yaml loads (%s)", diag.message)) {
+    return;
+  }
+  problem->pareto.points = 7;
+  char folder[] = "/tmp/tether-pareto-kite-XXXXXX";
+  if (mkdtemp(folder) == NULL) return;
+  tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder};
+  tt_pareto_result r;
+  check_true(tt_pareto_run(problem, &options, &r, &diag) == TT_OK, "kite sweep runs");
+  int monotone = 1, dominated = 0;
+  for (size_t i = 1; i < r.count; ++i) {
+    const tt_pareto_point *a = &r.points[i - 1], *b = &r.points[i];
+    if (tt_design_point_feasible(&a->optimum) && tt_design_point_feasible(&b->optimum) &&
+        tt_pareto_maximized(problem, b) < tt_pareto_maximized(problem, a) * (1 - 1e-9)) {
+      monotone = 0;
+    }
+  }
+  for (size_t i = 0; i < r.front_count; ++i) {
+    for (size_t j = 0; j < r.front_count; ++j) {
+      const tt_pareto_point *p = &r.points[r.front[i]], *q = &r.points[r.front[j]];
+      const double pmin = tt_pareto_minimized(problem, p), pmax = tt_pareto_maximized(problem, p);
+      const double qmin = tt_pareto_minimized(problem, q), qmax = tt_pareto_maximized(problem, q);
+      if (i != j && qmin <= pmin && qmax >= pmax && (qmin < pmin || qmax > pmax)) dominated = 1;
+    }
+  }
+  check_true(monotone, "kite: every point's energy is at least that of every tighter-limit point");
+  check_true(!dominated && r.front_count >= 5, "kite: %zu exported points, none dominated",
+             r.front_count);
+  check_true(tt_pareto_write(problem, &r, folder, &diag) == TT_OK, "kite: the tables are written");
+  char path[512];
+  snprintf(path, sizeof path, "%s/pareto.yaml", folder);
+  check_strict_yaml(path);
+  check_marginal(problem, &r, folder);
+  tt_pareto_result_release(&r);
+  tt_problem_destroy(problem);
+  char command[600];
+  snprintf(command, sizeof command, "rm -rf '%s'", folder);
+  if (system(command) != 0) printf("could not remove %s\n", folder);
+}
 
 static double grid_best(const tt_problem *problem, double mass_limit) {
   tt_problem p;
@@ -103,11 +241,17 @@ int main(void) {
   }
   check_true(again.resumed_count == again.count && same,
              "resume reads all %zu points back and gives the same front", again.resumed_count);
+  check_true(tt_pareto_write(problem, &r, folder, &diag) == TT_OK, "the tables are written");
+  char yaml_path[512];
+  snprintf(yaml_path, sizeof yaml_path, "%s/pareto.yaml", folder);
+  check_strict_yaml(yaml_path);
+  check_marginal(problem, &r, folder);
   tt_pareto_result_release(&again);
   tt_pareto_result_release(&r);
   tt_problem_destroy(problem);
   char command[600];
   snprintf(command, sizeof command, "rm -rf '%s'", folder);
   if (system(command) != 0) printf("could not remove %s\n", folder);
+  test_kite_front();
   return check_report();
 }

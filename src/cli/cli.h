@@ -29,10 +29,15 @@ int tt_cmd_run(int argc, char **argv);
 int tt_cmd_pareto(int argc, char **argv);
 int tt_cmd_review(int argc, char **argv);
 
+/* `tether pareto` with its arguments; when `chosen` is not NULL it receives
+ * the path of the point file a review of the sweep shows (empty: none). */
+int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size);
+
 /* The review of FILE into OUT (NULL: results/<name>/review), with a
  * Pareto table (NULL: the default one if it exists) and a date line (NULL:
  * none).  Returns an exit code. */
-int cli_run_review(const char *file, const char *out, const char *pareto, const char *date);
+int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
+                   const char *date);
 
 /* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
 int cli_usage_error(const char *command, const char *format, ...)

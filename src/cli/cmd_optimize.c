@@ -34,15 +34,20 @@ static const char *run_help =
 
 static void show_progress(const tt_optimize_progress *p, void *user) {
   (void)user;
-  char best[32] = "none yet";
+  char best[32] = "none yet", counts[48] = "";
   if (!isnan(p->best_objective)) snprintf(best, sizeof best, "%.6g", p->best_objective);
-  fprintf(stderr, "\r%-12s %8zu evaluations (%zu exact)  best feasible %s  violation %+.2e  %.1f s ",
-          p->stage, p->evaluations, p->exact_evaluations, best, p->worst_violation, p->elapsed_s);
+  if (p->counts_total > 0) {
+    snprintf(counts, sizeof counts, "  counts %zu/%zu", p->counts_done, p->counts_total);
+  }
+  fprintf(stderr, "\r%-12s %9zu evaluations (%zu exact)%s  best feasible %s  %.1f s   ",
+          p->stage, p->evaluations, p->exact_evaluations, counts, best, p->elapsed_s);
   fflush(stderr);
 }
 
-int cli_run_optimize(const char *file, const char *out);
-int cli_run_optimize(const char *file, const char *out) {
+/* Runs the job and writes its files; *written says whether they were
+ * written (so that a review can follow even when the job was infeasible
+ * or interrupted). */
+static int run_optimize(const char *file, const char *out, int *written) {
   tt_problem *problem = NULL;
   int code = cli_load_problem(file, &problem);
   if (code != TT_EXIT_OK) return code;
@@ -77,6 +82,7 @@ int cli_run_optimize(const char *file, const char *out) {
   cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
   if (status == TT_OK) status = tt_optimize_write(problem, &result, folder, &diag);
+  *written = status == TT_OK;
   if (status != TT_OK) {
     cli_print_diag(&diag);
     code = TT_EXIT_FAILED;
@@ -91,7 +97,17 @@ int cli_run_optimize(const char *file, const char *out) {
     tt_yaml_out_double(&y, "gap", result.optimum.gap);
     tt_yaml_out_uint(&y, "cells", result.optimum.chain.cells);
     tt_yaml_out_uint(&y, "evaluations", result.evaluations);
+    tt_yaml_out_uint(&y, "profile_counts", result.profile_count);
+    /* timings go to standard output only: the result files are deterministic */
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    tt_yaml_out_begin_map(&y, "evaluations_per_second");
+    tt_yaml_out_double(&y, "approx", result.approx_time_s > 0
+                                         ? (double)result.approx_evaluations / result.approx_time_s
+                                         : 0.0);
+    tt_yaml_out_double(&y, "exact", result.exact_time_s > 0
+                                        ? (double)result.exact_evaluations / result.exact_time_s
+                                        : 0.0);
+    tt_yaml_out_end_map(&y);
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
@@ -101,12 +117,23 @@ int cli_run_optimize(const char *file, const char *out) {
                   ? "stopped by the user; the best design so far is written"
                   : "no design meets every constraint by the exact model; the least violating "
                     "one is written");
+      for (size_t i = 0; i < result.relaxation_count; ++i) {
+        char text[1024];
+        tt_optimize_relaxation_text(text, sizeof text, &problem->design, &result.relaxations[i]);
+        fprintf(stderr, "%s: %s\n", file, text);
+      }
       code = TT_EXIT_FAILED;
     }
   }
   tt_optimize_result_release(&result);
   tt_problem_destroy(problem);
   return code;
+}
+
+int cli_run_optimize(const char *file, const char *out);
+int cli_run_optimize(const char *file, const char *out) {
+  int written = 0;
+  return run_optimize(file, out, &written);
 }
 
 int tt_cmd_optimize(int argc, char **argv) {
@@ -157,24 +184,37 @@ int tt_cmd_run(int argc, char **argv) {
   char *args[2] = {NULL, (char *)(uintptr_t)file};
   switch (job) {
     case TT_JOB_OPTIMIZE: {
-      /* the optimum, then its review */
-      code = cli_run_optimize(file, NULL);
-      if (code != TT_EXIT_OK) return code;
-      char optimum[1024], review[1024];
+      /* the optimum, then its review (also of an infeasible or interrupted
+       * job's least violating design, which its verdict marks) */
+      int written = 0;
+      code = run_optimize(file, NULL, &written);
+      if (!written) return code;
+      char optimum[1024], review[1024], profile[1024];
       snprintf(optimum, sizeof optimum, "results/%s/optimum.yaml", name);
       snprintf(review, sizeof review, "results/%s/review", name);
-      return cli_run_review(optimum, review, NULL, NULL);
+      snprintf(profile, sizeof profile, "results/%s/profile.csv", name);
+      fflush(stdout);
+      const int reviewed = cli_run_review(optimum, review, NULL, profile, NULL);
+      return code != TT_EXIT_OK ? code : reviewed;
     }
     case TT_JOB_PARETO: {
+      /* the front, then the review of its best point within the file's
+       * own limit, with the front beside it */
       args[0] = "pareto";
-      code = tt_cmd_pareto(2, args);
+      char chosen[4096];
+      code = cli_run_pareto(2, args, chosen, sizeof chosen);
       if (code != TT_EXIT_OK) return code;
       char table[1024], review[1024];
       snprintf(table, sizeof table, "results/%s/pareto.csv", name);
       snprintf(review, sizeof review, "results/%s/review", name);
-      return cli_run_review(file, review, table, NULL);
+      if (chosen[0] == '\0') {
+        fprintf(stderr, "%s: no point of the front meets the file's own limit; the review shows "
+                        "the file's tether beside the front\n", file);
+      }
+      fflush(stdout);
+      return cli_run_review(chosen[0] != '\0' ? chosen : file, review, table, NULL, NULL);
     }
-    case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL);
+    case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL, NULL);
     case TT_JOB_CAPACITY: args[0] = "capacity"; return tt_cmd_capacity(2, args);
     case TT_JOB_SIMULATE: args[0] = "simulate"; return tt_cmd_simulate(2, args);
     case TT_JOB_CRITICAL: args[0] = "critical"; return tt_cmd_critical(2, args);

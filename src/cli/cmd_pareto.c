@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <omp.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -37,6 +38,10 @@ static void show_progress(const tt_pareto_progress *p, void *user) {
 }
 
 int tt_cmd_pareto(int argc, char **argv) {
+  return cli_run_pareto(argc, argv, NULL, 0);
+}
+
+int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   const char *file = NULL, *out = NULL;
   int resume = 0;
   size_t threads = 0;
@@ -116,6 +121,14 @@ int tt_cmd_pareto(int argc, char **argv) {
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (chosen != NULL) {
+      chosen[0] = '\0';
+      const size_t pick = tt_pareto_choose(problem, &result);
+      char *path = pick < result.count ? tt_pareto_point_path(folder, pick, result.count, ".yaml")
+                                       : NULL;
+      if (path != NULL) snprintf(chosen, chosen_size, "%s", path);
+      free(path);
+    }
     if (code == TT_EXIT_OK && result.interrupted) {
       fprintf(stderr, "%s: interrupted: %zu of %zu points finished and kept; run again with "
                       "--resume to finish the sweep\n", file, result.finished, result.count);

@@ -1,6 +1,8 @@
-/* cmd_review.c: `tether review FILE [--out DIR] [--pareto CSV] [--date TEXT]`. */
+/* cmd_review.c: `tether review FILE [--out DIR] [--pareto CSV] [--profile CSV]
+ * [--date TEXT]`. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -9,7 +11,7 @@
 #include "yaml_out.h"
 
 static const char *review_help =
-    "usage: tether review FILE [--out DIR] [--pareto CSV] [--date TEXT]\n"
+    "usage: tether review FILE [--out DIR] [--pareto CSV] [--profile CSV] [--date TEXT]\n"
     "\n"
     "Writes the design review of FILE (any problem file: a bundled problem, an\n"
     "optimum.yaml, a Pareto point): DIR/review.html, one self-contained page with\n"
@@ -22,12 +24,35 @@ static const char *review_help =
     "  --pareto CSV   also show a Pareto front (a pareto.csv of this problem);\n"
     "                 by default results/<name>/pareto.csv when the file has a\n"
     "                 pareto: section and that table exists\n"
+    "  --profile CSV  also show the optimizer's profile over the cell count (a\n"
+    "                 profile.csv of `tether optimize`); by default the\n"
+    "                 profile.csv beside FILE when FILE is an optimum.yaml\n"
     "  --date TEXT    add a date line (the report is otherwise deterministic)\n";
 
-int cli_run_review(const char *file, const char *out, const char *pareto, const char *date) {
+/* The profile.csv beside an optimum.yaml, or NULL (owned by the caller). */
+static char *default_profile(const char *file) {
+  const char *slash = strrchr(file, '/');
+  const char *base = slash != NULL ? slash + 1 : file;
+  if (strcmp(base, "optimum.yaml") != 0) return NULL;
+  const size_t dir = (size_t)(base - file);
+  char *path = malloc(dir + sizeof "profile.csv");
+  if (path == NULL) return NULL;
+  memcpy(path, file, dir);
+  memcpy(path + dir, "profile.csv", sizeof "profile.csv");
+  if (access(path, R_OK) != 0) {
+    free(path);
+    return NULL;
+  }
+  return path;
+}
+
+int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
+                   const char *date) {
   tt_problem *problem = NULL;
   int code = cli_load_problem(file, &problem);
   if (code != TT_EXIT_OK) return code;
+  char *found_profile = profile == NULL ? default_profile(file) : NULL;
+  if (found_profile != NULL) profile = found_profile;
   char folder[1024], default_pareto[1024];
   snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s/review",
            out != NULL ? out : problem->name);
@@ -35,7 +60,7 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
     snprintf(default_pareto, sizeof default_pareto, "results/%s/pareto.csv", problem->name);
     if (access(default_pareto, R_OK) == 0) pareto = default_pareto;
   }
-  tt_review_options options = {folder, date, pareto};
+  tt_review_options options = {folder, date, pareto, profile};
   tt_diag diag;
   tt_diag_init(&diag);
   if (tt_review_write(problem, &options, &diag) != TT_OK) {
@@ -50,15 +75,17 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
     tt_yaml_out_string(&y, "html", "review.html");
     tt_yaml_out_string(&y, "markdown", "review.md");
     if (pareto != NULL) tt_yaml_out_string(&y, "pareto", pareto);
+    if (profile != NULL) tt_yaml_out_string(&y, "profile", profile);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
   }
   tt_problem_destroy(problem);
+  free(found_profile);
   return code;
 }
 
 int tt_cmd_review(int argc, char **argv) {
-  const char *file = NULL, *out = NULL, *pareto = NULL, *date = NULL;
+  const char *file = NULL, *out = NULL, *pareto = NULL, *profile = NULL, *date = NULL;
   for (int i = 1; i < argc;) {
     const char *value;
     int r;
@@ -76,6 +103,11 @@ int tt_cmd_review(int argc, char **argv) {
       pareto = value;
       continue;
     }
+    if ((r = cli_option("review", argc, argv, &i, "--profile", &value)) != 0) {
+      if (r < 0) return TT_EXIT_INPUT;
+      profile = value;
+      continue;
+    }
     if ((r = cli_option("review", argc, argv, &i, "--date", &value)) != 0) {
       if (r < 0) return TT_EXIT_INPUT;
       date = value;
@@ -88,5 +120,5 @@ int tt_cmd_review(int argc, char **argv) {
     file = argv[i++];
   }
   if (file == NULL) return cli_usage_error("review", "no problem file given");
-  return cli_run_review(file, out, pareto, date);
+  return cli_run_review(file, out, pareto, profile, date);
 }
