@@ -929,8 +929,10 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   if (nmax < nmin) nmax = nmin;
   profile p = {NULL, 0, 0};
   j.recording = 0;
+  const double profile_started = now_s();
   const int built = build_profile(&j, nmin, nmax, &p);
   if (built) profile_exact(&j, &p);
+  result->profile_time_s = now_s() - profile_started;
   j.recording = 1;
   j.counts_total = 0;
   if (!built) {

@@ -150,6 +150,7 @@ typedef struct {
   size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
   double run_time_s;
   double approx_time_s, exact_time_s; /* spent inside each model's evaluations */
+  double profile_time_s;       /* the profile scan, its exact evaluations included */
   tt_evaluation_record *history;  /* every evaluation outside the profile scan (owned) */
   size_t history_count;
   tt_profile_entry *profile;   /* by ascending cells (owned) */

@@ -20,6 +20,10 @@
  *   that the test confirms: the job at that mass (plus 1e-6) is feasible,
  *   at 1 % less it is not.
  *
+ * - beyond TT_PROFILE_FULL counts, the grid-and-bracket profile over
+ *   20-6000 cells finds the best count that two whole scans (20-4000 and
+ *   4001-6000) find, on a problem whose best count is interior.
+ *
  * TETHER_TEST_PROBLEMS=N runs N generated problems instead of 24. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -379,6 +383,49 @@ static void test_generated(int count) {
          worst_excess);
 }
 
+/* ---- the bracket beyond TT_PROFILE_FULL counts ------------------------------------ */
+
+/* The job on the kite with cells in [lo, hi], short primaries allowed and
+ * light connectors, so that the best count is interior (about 3800). */
+static double kite_many_cells(size_t lo, size_t hi, size_t *cells, int *bracketed) {
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_problem *p = NULL;
+  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &diag) != TT_OK) return NAN;
+  tt_design_spec *d = &p->design;
+  for (size_t k = 0; k < d->variable_count; ++k) {
+    if (d->variables[k].kind == TT_VAR_CELLS) {
+      d->variables[k].min = (double)lo;
+      d->variables[k].max = (double)hi;
+    }
+    if (d->variables[k].kind == TT_VAR_PRIMARY_LENGTH) d->variables[k].min = 0.01;
+  }
+  p->chain.connector.length_m = 0.05;
+  tt_optimize_result r;
+  tt_optimize_run(p, NULL, &r, NULL);
+  const double value = strcmp(r.status, "optimized") == 0 ? r.optimum.exact.energy_to_failure_J : (double)NAN;
+  *cells = r.optimum.chain.cells;
+  *bracketed = r.profile_bracketed;
+  tt_optimize_result_release(&r);
+  tt_problem_destroy(p);
+  return value;
+}
+
+static void test_bracket(void) {
+  size_t c_all, c_low, c_high;
+  int b_all, b_low, b_high;
+  const double all = kite_many_cells(20, 6000, &c_all, &b_all);
+  const double low = kite_many_cells(20, 4000, &c_low, &b_low);
+  const double high = kite_many_cells(4001, 6000, &c_high, &b_high);
+  const double best = low >= high ? low : high;
+  const size_t best_cells = low >= high ? c_low : c_high;
+  check_true(b_all && !b_low && !b_high, "5981 counts are bracketed, 3981 and 2000 scanned whole");
+  check_true(c_all == best_cells && fabs(all - best) <= 1e-9 * best,
+             "the bracket over 20-6000 cells finds the best count of the two whole scans (20-4000 "
+             "and 4001-6000): %zu cells, %.10g J; whole scans %zu cells, %.10g J",
+             c_all, all, best_cells, best);
+}
+
 /* ---- a design exactly at its limits ------------------------------------------------ */
 
 static void test_at_limits(void) {
@@ -494,6 +541,7 @@ int main(void) {
   if (env != NULL) count = atoi(env);
   test_at_limits();
   test_infeasible();
+  if (getenv("TETHER_TEST_NO_BRACKET") == NULL) test_bracket();
   test_generated(count);
   return check_report();
 }

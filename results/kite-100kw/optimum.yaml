@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 1.7862562711598264e-05
-    length: 1.0997500000032427
+    area: 1.78625627206652e-05
+    length: 1.0997499999974099
   secondary:
     material: uhmwpe
-    area: 2.1435075257067675e-05
-    length: 1.312285942070964
+    area: 2.14350752610498e-05
+    length: 1.312285942183726
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -100,6 +100,7 @@ static int run_optimize(const char *file, const char *out, int *written) {
     tt_yaml_out_uint(&y, "profile_counts", result.profile_count);
     /* timings go to standard output only: the result files are deterministic */
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    tt_yaml_out_double(&y, "profile_time", result.profile_time_s);
     tt_yaml_out_begin_map(&y, "evaluations_per_second");
     tt_yaml_out_double(&y, "approx", result.approx_time_s > 0
                                          ? (double)result.approx_evaluations / result.approx_time_s

@@ -32,3 +32,31 @@ for threads in 1 2; do
   done
   printf '%-10s %8s %12s\n' kite-100kw "$threads" "$best"
 done
+
+# The bundled optimization job (profile of 381 counts, refinement, exact
+# re-check; one thread) and a 400-cell-bound profile: best of five runs.
+echo
+printf '%-24s %10s %14s %16s %16s\n' job run_time profile_time approx_evals_s exact_evals_s
+for job in kite-100kw wide-400; do
+  file=problems/kite-100kw.yaml
+  if [ "$job" = wide-400 ]; then
+    # cells 1-400 and primaries from 0.5 m: the full profile of 400 counts
+    file=$(mktemp)
+    sed -e 's/cells:          {min: 20, max: 400}/cells:          {min: 1, max: 400}/' \
+      -e 's/primary.length: {min: 1.0, max: 20}/primary.length: {min: 0.5, max: 600}/' \
+      problems/kite-100kw.yaml >"$file"
+  fi
+  best=
+  for run in 1 2 3 4 5; do
+    out=$(mktemp -d)
+    line=$("$tether" optimize "$file" --out "$out" | awk '$1 == "run_time:" { r = $2 }
+      $1 == "profile_time:" { p = $2 } $1 == "approx:" && e { a = $2 } $1 == "exact:" && e { x = $2 }
+      $1 == "evaluations_per_second:" { e = 1 } END { print r, p, a, x }')
+    rm -rf "$out"
+    set -- $line
+    if [ -z "$best" ] || awk -v a="$1" -v b="${best%% *}" 'BEGIN { exit !(a < b) }'; then best=$line; fi
+  done
+  set -- $best
+  printf '%-24s %10.4f %14.4f %16.3g %16.3g\n' "$job" "$1" "$2" "$3" "$4"
+  [ "$job" = wide-400 ] && rm -f "$file"
+done

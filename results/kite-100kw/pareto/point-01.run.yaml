@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12985
-  approx: 12982
-  exact: 3
+  total: 91459
+  approx: 91076
+  exact: 383
   failed: 0
 variables:
-  cells: 63
-  primary.length: 7.517460317460317
-  primary.area: 1.5000000000000002e-05
-  secondary.area: 1.800000001025547e-05
-  slack_ratio: 0.06539226824211872
+  cells: 56
+  primary.length: 8.46964285699946
+  primary.area: 1.4999999992646628e-05
+  secondary.area: 1.799999999911207e-05
+  slack_ratio: 0.06545979117815054

@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 63
+  cells: 56
   primary:
     material: uhmwpe
-    area: 1.5000000000000002e-05
-    length: 7.517460317460317
+    area: 1.4999999992646628e-05
+    length: 8.46964285699946
   secondary:
     material: uhmwpe
-    area: 1.800000001025547e-05
-    length: 8.009044099039166
+    area: 1.799999999911207e-05
+    length: 9.024063909772158
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

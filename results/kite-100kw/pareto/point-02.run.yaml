@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 13981
-  approx: 13978
-  exact: 3
+  total: 89992
+  approx: 89609
+  exact: 383
   failed: 0
 variables:
-  cells: 170
-  primary.length: 2.7230090099697843
-  primary.area: 1.5000042732186207e-05
-  secondary.area: 1.8000555366288494e-05
-  slack_ratio: 0.1253979462942202
+  cells: 108
+  primary.length: 4.34351851527441
+  primary.area: 1.4999999989110272e-05
+  secondary.area: 1.7999999999571693e-05
+  slack_ratio: 0.12568712294855686

@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 170
+  cells: 108
   primary:
     material: uhmwpe
-    area: 1.5000042732186207e-05
-    length: 2.7230090099697843
+    area: 1.4999999989110272e-05
+    length: 4.34351851527441
   secondary:
     material: uhmwpe
-    area: 1.8000555366288494e-05
-    length: 3.064468747560653
+    area: 1.7999999999571693e-05
+    length: 4.889442860933038
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

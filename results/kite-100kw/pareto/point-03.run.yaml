@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 11940
-  approx: 11937
-  exact: 3
+  total: 83674
+  approx: 83290
+  exact: 384
   failed: 0
 variables:
-  cells: 57
-  primary.length: 8.319311777449975
-  primary.area: 1.5052292496270983e-05
-  secondary.area: 1.806301781680542e-05
-  slack_ratio: 0.17856609308680696
+  cells: 326
+  primary.length: 1.3720858895705523
+  primary.area: 1.5000069586290698e-05
+  secondary.area: 1.80000835035502e-05
+  slack_ratio: 0.19008145900733883

@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 57
+  cells: 326
   primary:
     material: uhmwpe
-    area: 1.5052292496270983e-05
-    length: 8.319311777449975
+    area: 1.5000069586290698e-05
+    length: 1.3720858895705523
   secondary:
     material: uhmwpe
-    area: 1.806301781680542e-05
-    length: 9.804858778720277
+    area: 1.80000835035502e-05
+    length: 1.6328939773435052
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12748
-  approx: 12745
-  exact: 3
+  total: 105783
+  approx: 105399
+  exact: 384
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997500000060179
-  primary.area: 1.5464232514265318e-05
-  secondary.area: 1.8557079017118388e-05
-  slack_ratio: 0.19345740380980708
+  primary.length: 1.09975
+  primary.area: 1.5464232514264955e-05
+  secondary.area: 1.855707901712064e-05
+  slack_ratio: 0.19345741627531637

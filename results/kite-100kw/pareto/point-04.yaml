@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 1.5464232514265318e-05
-    length: 1.0997500000060179
+    area: 1.5464232514264955e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 1.8557079017118388e-05
-    length: 1.3125047798470175
+    area: 1.855707901712064e-05
+    length: 1.3125047935487792
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

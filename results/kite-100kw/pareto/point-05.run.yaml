@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 11697
-  approx: 11694
-  exact: 3
+  total: 106345
+  approx: 105958
+  exact: 387
   failed: 0
 variables:
-  cells: 325
-  primary.length: 1.3766154013894607
-  primary.area: 1.594491685139133e-05
-  secondary.area: 1.9133907755135974e-05
-  slack_ratio: 0.18997341507341778
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 1.5943860858276055e-05
+  secondary.area: 1.9132633018799067e-05
+  slack_ratio: 0.19341761923358905

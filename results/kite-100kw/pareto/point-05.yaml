@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 325
+  cells: 400
   primary:
     material: uhmwpe
-    area: 1.594491685139133e-05
-    length: 1.3766154013894607
+    area: 1.5943860858276055e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 1.9133907755135974e-05
-    length: 1.6381357304340805
+    area: 1.9132633018799067e-05
+    length: 1.3124610267521395
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 10440
-  approx: 10437
-  exact: 3
+  total: 105598
+  approx: 105215
+  exact: 383
   failed: 0
 variables:
-  cells: 399
-  primary.length: 1.1027568922305766
-  primary.area: 1.642337762173249e-05
-  secondary.area: 1.9708109218975984e-05
-  slack_ratio: 0.19333123354417917
+  cells: 400
+  primary.length: 1.0997500000000924
+  primary.area: 1.642350804029062e-05
+  secondary.area: 1.970820964792058e-05
+  slack_ratio: 0.19337782059610883

@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 399
+  cells: 400
   primary:
     material: uhmwpe
-    area: 1.642337762173249e-05
-    length: 1.1027568922305766
+    area: 1.642350804029062e-05
+    length: 1.0997500000000924
   secondary:
     material: uhmwpe
-    area: 1.9708109218975984e-05
-    length: 1.3159542425048596
+    area: 1.970820964792058e-05
+    length: 1.3124172582006808
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

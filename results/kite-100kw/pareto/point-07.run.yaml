@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 10873
-  approx: 10870
-  exact: 3
+  total: 106168
+  approx: 105785
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.099750000000837
-  primary.area: 1.690317407819739e-05
-  secondary.area: 2.0283808893877602e-05
-  slack_ratio: 0.19333802032792644
+  primary.length: 1.0997499999999258
+  primary.area: 1.6903174079637604e-05
+  secondary.area: 2.028380889404155e-05
+  slack_ratio: 0.19333802038327802

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 1.690317407819739e-05
-    length: 1.099750000000837
+    area: 1.6903174079637604e-05
+    length: 1.0997499999999258
   secondary:
     material: uhmwpe
-    area: 2.0283808893877602e-05
-    length: 1.3123734878566358
+    area: 2.028380889404155e-05
+    length: 1.3123734879164215
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

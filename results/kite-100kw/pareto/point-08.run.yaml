@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 13417
-  approx: 13414
-  exact: 3
+  total: 103909
+  approx: 103526
+  exact: 383
   failed: 0
 variables:
-  cells: 327
-  primary.length: 1.3675840978593272
-  primary.area: 1.7362552868455838e-05
-  secondary.area: 2.0835063448976626e-05
-  slack_ratio: 0.18996912365849025
+  cells: 400
+  primary.length: 1.0997499999990694
+  primary.area: 1.7382858972356016e-05
+  secondary.area: 2.0859430764195376e-05
+  slack_ratio: 0.19329821860604102

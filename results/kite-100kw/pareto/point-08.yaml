@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 327
+  cells: 400
   primary:
     material: uhmwpe
-    area: 1.7362552868455838e-05
-    length: 1.3675840978593272
+    area: 1.7382858972356016e-05
+    length: 1.0997499999990694
   secondary:
     material: uhmwpe
-    area: 2.0835063448976626e-05
-    length: 1.6273828504589505
+    area: 2.0859430764195376e-05
+    length: 1.312329715910883
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 13365
-  approx: 13363
-  exact: 2
+  total: 105696
+  approx: 105313
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997500000032427
-  primary.area: 1.7862562711598264e-05
-  secondary.area: 2.1435075257067675e-05
-  slack_ratio: 0.19325841515534878
+  primary.length: 1.0997499999974099
+  primary.area: 1.78625627206652e-05
+  secondary.area: 2.14350752610498e-05
+  slack_ratio: 0.19325841526421172

@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 13257
-  approx: 13255
-  exact: 2
+  total: 84248
+  approx: 83865
+  exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
-  primary.area: 1.834228532268258e-05
-  secondary.area: 2.201074238721919e-05
-  slack_ratio: 0.1932186103040857
+  primary.area: 1.8342285322684077e-05
+  secondary.area: 2.2010742387218036e-05
+  slack_ratio: 0.19321861030409895

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 1.834228532268258e-05
+    area: 1.8342285322684077e-05
     length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.201074238721919e-05
-    length: 1.3122421666819182
+    area: 2.2010742387218036e-05
+    length: 1.3122421666819328
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

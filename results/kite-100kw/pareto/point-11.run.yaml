@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12822
-  approx: 12820
-  exact: 2
+  total: 84394
+  approx: 84011
+  exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
-  primary.area: 1.8822026527958507e-05
-  secondary.area: 2.2586432450572707e-05
-  slack_ratio: 0.19317879401739
+  primary.area: 1.882202679032558e-05
+  secondary.area: 2.2586432143396846e-05
+  slack_ratio: 0.1931788038364505

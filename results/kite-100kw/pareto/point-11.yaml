@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 1.8822026527958507e-05
+    area: 1.882202679032558e-05
     length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.2586432450572707e-05
-    length: 1.3121983787206246
+    area: 2.2586432143396846e-05
+    length: 1.3121983895191365
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

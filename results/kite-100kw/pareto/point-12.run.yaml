@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12426
-  approx: 12423
-  exact: 3
+  total: 84347
+  approx: 83964
+  exact: 383
   failed: 0
 variables:
-  cells: 143
-  primary.length: 3.255944920692683
-  primary.area: 1.9136117311100983e-05
-  secondary.area: 2.2963362529524114e-05
-  slack_ratio: 0.18198704412655442
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 1.930178711535065e-05
+  secondary.area: 2.3162144538419817e-05
+  slack_ratio: 0.19313899579638258

@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 143
+  cells: 400
   primary:
     material: uhmwpe
-    area: 1.9136117311100983e-05
-    length: 3.255944920692683
+    area: 1.930178711535065e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.2963362529524114e-05
-    length: 3.8484847126484127
+    area: 2.3162144538419817e-05
+    length: 1.3121546106270716
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12693
-  approx: 12690
-  exact: 3
+  total: 84788
+  approx: 84405
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.09975
-  primary.area: 1.9781566267273895e-05
-  secondary.area: 2.3737879601237404e-05
-  slack_ratio: 0.19309918616986135
+  primary.length: 1.0997499999999998
+  primary.area: 1.9781566307335982e-05
+  secondary.area: 2.3737879568691857e-05
+  slack_ratio: 0.19309918619511246

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 1.9781566267273895e-05
-    length: 1.09975
+    area: 1.9781566307335982e-05
+    length: 1.0997499999999998
   secondary:
     material: uhmwpe
-    area: 2.3737879601237404e-05
-    length: 1.312110829990305
+    area: 2.3737879568691857e-05
+    length: 1.3121108300180746
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

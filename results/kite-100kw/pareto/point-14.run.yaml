@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12281
-  approx: 12278
-  exact: 3
+  total: 83924
+  approx: 83541
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997500001916851
-  primary.area: 2.0261364308220945e-05
-  secondary.area: 2.4313637354185114e-05
-  slack_ratio: 0.1930593711110926
+  primary.length: 1.09975
+  primary.area: 2.0261364365948523e-05
+  secondary.area: 2.4313637239146934e-05
+  slack_ratio: 0.19305937502756032

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.0261364308220945e-05
-    length: 1.0997500001916851
+    area: 2.0261364365948523e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.4313637354185114e-05
-    length: 1.3120670436081159
+    area: 2.4313637239146934e-05
+    length: 1.3120670476865597
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12098
-  approx: 12095
-  exact: 3
+  total: 108825
+  approx: 108442
+  exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
-  primary.area: 2.0741181293515092e-05
-  secondary.area: 2.488941755222609e-05
-  slack_ratio: 0.19301956229474274
+  primary.area: 2.07411812938643e-05
+  secondary.area: 2.4889417552084914e-05
+  slack_ratio: 0.19301956229365005

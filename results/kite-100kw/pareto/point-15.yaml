@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.0741181293515092e-05
+    area: 2.07411812938643e-05
     length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.488941755222609e-05
-    length: 1.3120232636336435
+    area: 2.4889417552084914e-05
+    length: 1.3120232636324418
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

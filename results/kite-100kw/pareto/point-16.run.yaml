@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12604
-  approx: 12601
-  exact: 3
+  total: 85043
+  approx: 84660
+  exact: 383
   failed: 0
 variables:
-  cells: 71
-  primary.length: 6.659154929577465
-  primary.area: 2.0889531150933907e-05
-  secondary.area: 2.5067437381166884e-05
-  slack_ratio: 0.17905248734845083
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 2.1221017092302365e-05
+  secondary.area: 2.5465220510929253e-05
+  slack_ratio: 0.1929797479961766

@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 71
+  cells: 400
   primary:
     material: uhmwpe
-    area: 2.0889531150933907e-05
-    length: 6.659154929577465
+    area: 2.1221017092302365e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.5067437381166884e-05
-    length: 7.851493183357008
+    area: 2.5465220510929253e-05
+    length: 1.3119794778587952
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: ROUNDOFF_LIMITED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12114
-  approx: 12112
-  exact: 2
+  total: 85340
+  approx: 84957
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997500000000537
-  primary.area: 2.1700871764359037e-05
-  secondary.area: 2.6041046117233686e-05
-  slack_ratio: 0.19293993212986293
+  primary.length: 1.0997499999999998
+  primary.area: 2.170087176438346e-05
+  secondary.area: 2.6041046117259656e-05
+  slack_ratio: 0.19293993213153002

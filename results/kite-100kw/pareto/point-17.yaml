@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.1700871764359037e-05
-    length: 1.0997500000000537
+    area: 2.170087176438346e-05
+    length: 1.0997499999999998
   secondary:
     material: uhmwpe
-    area: 2.6041046117233686e-05
-    length: 1.311935690359881
+    area: 2.6041046117259656e-05
+    length: 1.3119356903616497
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

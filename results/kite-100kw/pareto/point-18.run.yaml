@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 13201
-  approx: 13198
-  exact: 3
+  total: 86099
+  approx: 85716
+  exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
-  primary.area: 2.2180745311901677e-05
-  secondary.area: 2.661689437468602e-05
-  slack_ratio: 0.19290011469925142
+  primary.area: 2.2180745313454536e-05
+  secondary.area: 2.661689437403514e-05
+  slack_ratio: 0.1929001147009502

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.2180745311901677e-05
+    area: 2.2180745313454536e-05
     length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.661689437468602e-05
-    length: 1.311891901140502
+    area: 2.661689437403514e-05
+    length: 1.31189190114237
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

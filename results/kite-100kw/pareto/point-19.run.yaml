@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12686
-  approx: 12683
-  exact: 3
+  total: 85618
+  approx: 85235
+  exact: 383
   failed: 0
 variables:
-  cells: 317
-  primary.length: 1.4138801261829654
-  primary.area: 2.254836681240049e-05
-  secondary.area: 2.705816737200965e-05
-  slack_ratio: 0.18918589360542065
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 2.266063774647101e-05
+  secondary.area: 2.7192765276502284e-05
+  slack_ratio: 0.19286029569041294

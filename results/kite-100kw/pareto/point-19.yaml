@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 317
+  cells: 400
   primary:
     material: uhmwpe
-    area: 2.254836681240049e-05
-    length: 1.4138801261829654
+    area: 2.266063774647101e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.705816737200965e-05
-    length: 1.6813663013058346
+    area: 2.7192765276502284e-05
+    length: 1.3118481101855315
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 4 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 11929
-  approx: 11926
-  exact: 3
+  total: 109671
+  approx: 109288
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.099750004984101
-  primary.area: 2.314054884083975e-05
-  secondary.area: 2.776865884577024e-05
-  slack_ratio: 0.19282045382143478
+  primary.length: 1.09975
+  primary.area: 2.3140549045569648e-05
+  secondary.area: 2.7768658848872e-05
+  slack_ratio: 0.19282047513943523

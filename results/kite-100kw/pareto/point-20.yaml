@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.314054884083975e-05
-    length: 1.099750004984101
+    area: 2.3140549045569648e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.776865884577024e-05
-    length: 1.3118043000352606
+    area: 2.7768658848872e-05
+    length: 1.3118043175345937
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

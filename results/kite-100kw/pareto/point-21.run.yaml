@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12296
-  approx: 12294
-  exact: 2
+  total: 85032
+  approx: 84649
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997500000086755
-  primary.area: 2.3620479224629236e-05
-  secondary.area: 2.8344575080885522e-05
-  slack_ratio: 0.19278065298796326
+  primary.length: 1.0997499999999998
+  primary.area: 2.362047923381768e-05
+  secondary.area: 2.834457508049728e-05
+  slack_ratio: 0.1927806530024682

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.3620479224629236e-05
-    length: 1.0997500000086755
+    area: 2.362047923381768e-05
+    length: 1.0997499999999998
   secondary:
     material: uhmwpe
-    area: 2.8344575080885522e-05
-    length: 1.3117605231338605
+    area: 2.834457508049728e-05
+    length: 1.3117605231394642
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12047
-  approx: 12045
-  exact: 2
+  total: 85719
+  approx: 85336
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.09975
-  primary.area: 2.4100428303739558e-05
-  secondary.area: 2.8920513964487483e-05
-  slack_ratio: 0.19274082931161063
+  primary.length: 1.0997500000000002
+  primary.area: 2.4100428317798512e-05
+  secondary.area: 2.8920513966486264e-05
+  slack_ratio: 0.19274082930998607

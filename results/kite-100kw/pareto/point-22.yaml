@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.4100428303739558e-05
-    length: 1.09975
+    area: 2.4100428317798512e-05
+    length: 1.0997500000000002
   secondary:
     material: uhmwpe
-    area: 2.8920513964487483e-05
-    length: 1.3117167270354437
+    area: 2.8920513966486264e-05
+    length: 1.3117167270336576
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

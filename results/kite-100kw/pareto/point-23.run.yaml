@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 11964
-  approx: 11961
-  exact: 3
+  total: 84051
+  approx: 83668
+  exact: 383
   failed: 0
 variables:
-  cells: 399
-  primary.length: 1.1027568935700518
-  primary.area: 2.4574586417608604e-05
-  secondary.area: 2.949427419011865e-05
-  slack_ratio: 0.1926564095304758
+  cells: 400
+  primary.length: 1.09975
+  primary.area: 2.4580396272045507e-05
+  secondary.area: 2.9496475504068192e-05
+  slack_ratio: 0.19270100404765564

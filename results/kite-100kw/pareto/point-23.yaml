@@ -15,15 +15,15 @@ system:
   snap_velocity: 25
   station_velocity: 0
 tether:
-  cells: 399
+  cells: 400
   primary:
     material: uhmwpe
-    area: 2.4574586417608604e-05
-    length: 1.1027568935700518
+    area: 2.4580396272045507e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.949427419011865e-05
-    length: 1.3152100772702389
+    area: 2.9496475504068192e-05
+    length: 1.311672929201409
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

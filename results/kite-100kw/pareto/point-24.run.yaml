@@ -6,16 +6,16 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12404
-  approx: 12402
-  exact: 2
+  total: 83369
+  approx: 82986
+  exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
   primary.area: 2.4999999999999998e-05
   secondary.area: 3e-05
-  slack_ratio: 0.19266618749405454
+  slack_ratio: 0.19266618750327638

@@ -23,7 +23,7 @@ tether:
   secondary:
     material: uhmwpe
     area: 3e-05
-    length: 1.3116346396965866
+    length: 1.3116346397067282
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09

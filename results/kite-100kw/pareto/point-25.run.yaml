@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: FTOL_REACHED
-  integer: XTOL_REACHED
+  local: XTOL_REACHED
+  integer: 'profile: 381 of 381 counts, 3 sweeps'
   exact_polish: not needed
 evaluations:
-  total: 12985
-  approx: 12982
-  exact: 3
+  total: 84378
+  approx: 83995
+  exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997501157588205
-  primary.area: 2.4999996102648267e-05
-  secondary.area: 2.999999993405217e-05
-  slack_ratio: 0.19266615333814097
+  primary.length: 1.09975
+  primary.area: 2.4999999999999998e-05
+  secondary.area: 3e-05
+  slack_ratio: 0.19266618750327638

@@ -18,12 +18,12 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.4999996102648267e-05
-    length: 1.0997501157588205
+    area: 2.4999999999999998e-05
+    length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.999999993405217e-05
-    length: 1.3116347401952475
+    area: 3e-05
+    length: 1.3116346397067282
   connector:
     material: uhmwpe
     area: 3.5e-05
@@ -62,3 +62,4 @@ design:
     relative_tolerance: 1e-06
     seed: 1
     recheck_tolerance: 0.01
+    feasibility_tolerance: 1e-09
