@@ -57,6 +57,9 @@ add_library(tethercore STATIC
   src/chain.c
   src/strength.c
   src/problem.c
+  src/system.c
+  src/snap.c
+  src/model.c
   src/problem_load.c
   src/exact.c
   src/special.c

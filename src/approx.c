@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "arc.h"
+#include "model.h"
 #include "path.h"
 #include "special.h"
 
@@ -357,3 +358,73 @@ tt_status tt_approx_critical_velocity(const tt_approx_law *law, double reduced_m
   *critical_mps = sqrt(2.0 * barrier / reduced_mass_kg);
   return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
 }
+
+/* ---- the approximate model's entry in the model table (model.h) ----------- */
+
+typedef struct {
+  tt_approx_law law;
+} approx_state;
+
+typedef struct {
+  tt_approx_sim sim;
+} approx_sim_state;
+
+_Static_assert(sizeof(approx_state) <= TT_MODEL_STATE_SIZE, "the law fits a tt_model");
+_Static_assert(sizeof(approx_sim_state) <= TT_MODEL_SIM_SIZE, "tt_approx_sim fits a tt_model_sim");
+
+static const tt_approx_law *law_of(const tt_model *model) {
+  return &((const approx_state *)(const void *)model->state.bytes)->law;
+}
+
+/* The law: in closed form for identical cells at the model's (real) cell
+ * count, as the optimizer uses it; from the exact path with scatter. */
+static tt_status approx_prepare(tt_model *model) {
+  tt_approx_law *law = &((approx_state *)(void *)model->state.bytes)->law;
+  return model->strengths != NULL ? tt_approx_law_from_path(model->chain, model->strengths, law)
+                                  : tt_approx_law_uniform(model->chain, model->cells, law);
+}
+
+static tt_status approx_capacity(const tt_model *model, tt_model_capacity *out) {
+  const tt_approx_law *law = law_of(model);
+  out->energy_to_failure_J = law->energy_to_failure_J;
+  out->elongation_at_failure_m = law->failure_elongation_m;
+  out->first_break_force_N = law->first_break_force_N;
+  out->ultimate_force_N = fmax(law->first_break_force_N, law->failure_force_N);
+  return TT_OK;
+}
+
+static int approx_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user) {
+  const tt_approx_law *l = law_of(model);
+  int ok = point(user, 0, 0) && point(user, l->first_break_elongation_m, l->first_break_force_N) &&
+           point(user, l->yield_end_elongation_m, l->yield_end_force_N);
+  if (ok && l->yield_end_force_N == 0 && l->final_offset_m > l->yield_end_elongation_m) {
+    ok = point(user, l->final_offset_m, 0.0);
+  }
+  return ok && point(user, l->failure_elongation_m, l->failure_force_N) &&
+         point(user, l->failure_elongation_m, 0.0);
+}
+
+static tt_status approx_critical(const tt_model *model, double reduced_mass_kg,
+                                 double effective_force_N, double *critical_mps) {
+  return tt_approx_critical_velocity(law_of(model), reduced_mass_kg, effective_force_N,
+                                     critical_mps);
+}
+
+static tt_status approx_summary_op(const tt_model *model, const tt_snap_setup *setup,
+                                   tt_snap_summary *out) {
+  return tt_approx_summary(setup, law_of(model), out);
+}
+
+static void approx_sim_start(tt_model_sim *sim, const tt_model *model, const tt_snap_setup *setup) {
+  tt_approx_start(&((approx_sim_state *)(void *)sim->state.bytes)->sim, setup, law_of(model));
+}
+
+static int approx_sim_next(tt_model_sim *sim, tt_phase *phase) {
+  return tt_approx_next(&((approx_sim_state *)(void *)sim->state.bytes)->sim, phase);
+}
+
+const tt_model_type tt_model_approx = {
+    "approx", "approximate model", "approximate, 3 stages", 1, approx_prepare, NULL,
+    approx_capacity, approx_quasi_static, approx_critical,
+    approx_summary_op, approx_sim_start, approx_sim_next,
+};

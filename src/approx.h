@@ -46,7 +46,7 @@
 #include <stddef.h>
 
 #include "chain.h"
-#include "exact.h"
+#include "snap.h"
 #include "status.h"
 
 typedef struct {

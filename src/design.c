@@ -6,8 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "approx.h"
-#include "exact.h"
+#include "model.h"
 #include "problem.h"
 #include "strength.h"
 
@@ -304,50 +303,50 @@ static tt_status check_metrics(const tt_design_metrics *m) {
   return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;
 }
 
-tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *chain, double cells,
-                                    tt_design_metrics *m) {
+tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *type,
+                             const tt_chain *chain, double cells, tt_design_metrics *m) {
+  /* a search model sees identical cells at a real count; a re-check model
+   * whole cells and the problem's strength realisation */
+  const int nominal = type->real_cells;
+  if (!nominal) cells = (double)chain->cells;
   common_metrics(chain, cells, m);
-  tt_approx_law law;
-  tt_status status = tt_approx_law_uniform(chain, cells, &law);
-  if (status != TT_OK) return status;
-  m->energy_to_failure_J = law.energy_to_failure_J;
-  m->elongation_at_failure_m = law.failure_elongation_m;
-  m->first_break_force_N = law.first_break_force_N;
-  m->ultimate_force_N = fmax(law.first_break_force_N, law.failure_force_N);
-  const tt_system *system = &problem->system;
-  status = tt_approx_critical_velocity(&law, tt_system_reduced_mass(system),
-                                       tt_system_effective_force(system), &m->critical_velocity_mps);
-  if (status != TT_OK) return status;
-  return check_metrics(m);
-}
-
-tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *chain,
-                                   tt_design_metrics *m) {
-  common_metrics(chain, (double)chain->cells, m);
   tt_strengths *strengths = NULL;
   int untailored = 0;
-  if (problem->scatter.enabled) {
+  if (!nominal && problem->scatter.enabled) {
     tt_status status = tt_strengths_draw(chain, &problem->scatter, &strengths, NULL);
     if (status != TT_OK) return status;
     m->tailoring_margin_m =
         tt_chain_tailoring_margin(chain, strengths->primary_N[chain->cells - 1]);
     untailored = !(m->tailoring_margin_m > 0);
   }
-  tt_capacity cap;
-  tt_status status = tt_chain_capacity(chain, strengths, &cap);
+  tt_model model;
+  tt_model_capacity cap;
+  tt_status status = tt_model_prepare(&model, type, chain, strengths, cells);
+  if (status == TT_OK) status = tt_model_capacity_of(&model, &cap);
   if (status == TT_OK) {
     m->energy_to_failure_J = cap.energy_to_failure_J;
     m->elongation_at_failure_m = cap.elongation_at_failure_m;
     m->first_break_force_N = cap.first_break_force_N;
     m->ultimate_force_N = cap.ultimate_force_N;
     const tt_system *system = &problem->system;
-    status = tt_exact_critical_velocity(chain, strengths, tt_system_reduced_mass(system),
+    status = tt_model_critical_velocity(&model, tt_system_reduced_mass(system),
                                         tt_system_effective_force(system),
                                         &m->critical_velocity_mps);
   }
+  tt_model_release(&model);
   tt_strengths_destroy(strengths);
   if (status != TT_OK) return status;
   status = check_metrics(m);
   /* the numbers are there, but the model does not hold for this chain */
   return status == TT_OK && untailored ? TT_ERR_TAILORING : status;
+}
+
+tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *chain, double cells,
+                                    tt_design_metrics *m) {
+  return tt_design_evaluate(problem, &tt_model_approx, chain, cells, m);
+}
+
+tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *chain,
+                                   tt_design_metrics *m) {
+  return tt_design_evaluate(problem, &tt_model_exact, chain, (double)chain->cells, m);
 }

@@ -17,6 +17,7 @@
 #include <stdint.h>
 
 #include "chain.h"
+#include "model.h"
 #include "status.h"
 
 struct tt_problem_s;
@@ -200,17 +201,24 @@ void tt_design_areas(const struct tt_problem_s *problem, const tt_design_spec *s
  * bounds (or the variable's start when given). */
 void tt_design_start(const struct tt_problem_s *problem, const tt_design_spec *spec, double *x);
 
-/* Evaluates a design point by the approximate model (real n, identical
- * cells).  Returns TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */
+/* Evaluates a design point by model `type` (model.h): a model with
+ * real_cells (the search model) at the real cell count `cells` with
+ * identical cells, any other at whole cells = chain->cells with the
+ * problem's strength scatter when it has one.  Returns TT_OK,
+ * TT_ERR_NONFINITE, TT_ERR_NOMEM or TT_ERR_TAILORING (a drawn primary too
+ * strong for the slack: the model does not hold, but every metric is
+ * filled, the margin negative, so a caller can still tell how far off the
+ * design is). */
+tt_status tt_design_evaluate(const struct tt_problem_s *problem, const tt_model_type *type,
+                             const tt_chain *chain, double cells, tt_design_metrics *m);
+
+/* The same by the approximate model (real n, identical cells).  Returns
+ * TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */
 tt_status tt_design_evaluate_approx(const struct tt_problem_s *problem, const tt_chain *chain,
                                     double cells, tt_design_metrics *m);
 
-/* Evaluates a design point by the exact model at integer cells =
- * chain->cells, with the problem's strength scatter when it has one.
- * Returns TT_OK, TT_ERR_NONFINITE, TT_ERR_NOMEM or TT_ERR_TAILORING (a
- * drawn primary too strong for the slack: the model does not hold, but
- * every metric is filled, the margin negative, so a caller can still tell
- * how far off the design is). */
+/* The same by the exact model at whole cells = chain->cells, with the
+ * problem's strength scatter when it has one. */
 tt_status tt_design_evaluate_exact(const struct tt_problem_s *problem, const tt_chain *chain,
                                    tt_design_metrics *m);
 

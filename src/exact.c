@@ -4,90 +4,7 @@
 #include <math.h>
 
 #include "arc.h"
-
-const char *tt_event_kind_str(tt_event_kind kind) {
-  switch (kind) {
-    case TT_EVENT_TAUT: return "taut";
-    case TT_EVENT_BREAK: return "break";
-    case TT_EVENT_FAILURE: return "failure";
-    case TT_EVENT_ARREST: return "arrest";
-    case TT_EVENT_YIELD: return "yield";
-  }
-  return "unknown";
-}
-
-const char *tt_outcome_str(tt_outcome outcome) {
-  return outcome == TT_OUTCOME_FAILED ? "failed" : "arrested";
-}
-
-tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
-                             const tt_strengths *strengths, const tt_system *system,
-                             double snap_velocity_mps, tt_diag *diag) {
-  if (!(isfinite(snap_velocity_mps) && snap_velocity_mps > 0)) {
-    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
-                       "snap velocity %.17g m/s: must be a finite number > 0",
-                       snap_velocity_mps);
-  }
-  const double share = tt_system_airborne_fraction(system);
-  setup->chain = chain;
-  setup->strengths = strengths;
-  setup->reduced_mass_kg = tt_system_reduced_mass(system);
-  setup->inverse_reduced_mass = 1.0 / setup->reduced_mass_kg;
-  setup->effective_force_N = tt_system_effective_force(system);
-  setup->snap_velocity_mps = snap_velocity_mps;
-  setup->airborne_share = share;
-  setup->length_m = tt_chain_length(chain);
-  /* X(0) = 0, x(0) = L, V(0) = V0, v(0) = V0 + u0. */
-  setup->centre_position_m = share * setup->length_m;
-  setup->centre_velocity_mps = system->station_velocity_mps + share * snap_velocity_mps;
-  setup->centre_acceleration_mps2 =
-      isinf(system->station_mass_kg)
-          ? 0.0
-          : (system->airborne_force_N - system->station_force_N) /
-                (system->airborne_mass_kg + system->station_mass_kg);
-  return TT_OK;
-}
-
-void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double time_s,
-                    tt_snap_state *state) {
-  double t = time_s;
-  if (t < phase->start_s) t = phase->start_s;
-  if (t > phase->end_s) t = phase->end_s;
-  double d, v, force;
-  if (t == phase->end_s) {
-    d = phase->end_elongation_m;
-    v = phase->end_velocity_mps;
-    force = phase->end_force_N;
-  } else {
-    double x;
-    tt_arc_state(t - phase->start_s, phase->start_velocity_mps, phase->start_acceleration_mps2,
-                 phase->kappa_per_s2, &x, &v);
-    d = phase->start_elongation_m + x;
-    force = phase->kind == TT_PHASE_SLACK ? 0.0 : phase->start_force_N + phase->stiffness_Npm * x;
-  }
-  const double share = setup->airborne_share;
-  const double a = setup->centre_acceleration_mps2;
-  const double xc = setup->centre_position_m + t * (setup->centre_velocity_mps + 0.5 * a * t);
-  const double vc = setup->centre_velocity_mps + a * t;
-  const double r = d + setup->length_m;
-  state->time_s = t;
-  state->elongation_m = d;
-  state->elongation_rate_mps = v;
-  state->force_N = force;
-  state->stage = phase->stage;
-  state->station_position_m = xc - share * r;
-  state->airborne_position_m = state->station_position_m + r;
-  state->station_velocity_mps = vc - share * v;
-  state->airborne_velocity_mps = state->station_velocity_mps + v;
-}
-
-void tt_motion_start(tt_motion *motion, const tt_snap_setup *setup) {
-  motion->time_s = 0.0;
-  motion->elongation_m = 0.0;
-  motion->velocity_mps = setup->snap_velocity_mps;
-  motion->velocity_squared = setup->snap_velocity_mps * setup->snap_velocity_mps;
-  motion->dissipated_J = 0.0;
-}
+#include "model.h"
 
 void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup) {
   sim->setup = setup;
@@ -95,49 +12,6 @@ void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup) {
   sim->have_segment = 0;
   sim->done = 0;
   tt_motion_start(&sim->motion, setup);
-}
-
-/* Inline here (the exact model's inner loop); exported below for the
- * approximate model. */
-static inline int follow(const tt_snap_setup *setup, tt_motion *m, tt_phase *p,
-                         tt_phase_kind kind, size_t stage, double force0, double stiffness,
-                         double distance) {
-  const double inv_mu = setup->inverse_reduced_mass;
-  tt_arc_result arc;
-  p->kind = kind;
-  p->stage = stage;
-  p->start_s = m->time_s;
-  p->start_elongation_m = m->elongation_m;
-  p->start_velocity_mps = m->velocity_mps;
-  p->stiffness_Npm = stiffness;
-  p->kappa_per_s2 = stiffness * inv_mu;
-  p->start_acceleration_mps2 = (setup->effective_force_N - force0) * inv_mu;
-  p->start_force_N = force0;
-  p->dissipated_before_J = m->dissipated_J;
-  p->dissipated_at_end_J = 0.0;
-  tt_arc_follow(distance, m->velocity_mps, m->velocity_squared, p->start_acceleration_mps2,
-                p->kappa_per_s2, &arc);
-  p->end_s = m->time_s + arc.duration;
-  p->end_elongation_m = m->elongation_m + arc.distance;
-  p->end_velocity_mps = arc.end_speed;
-  p->end_force_N = force0 + stiffness * arc.distance;
-  m->time_s = p->end_s;
-  m->elongation_m = p->end_elongation_m;
-  m->velocity_mps = arc.end_speed;
-  m->velocity_squared = arc.end_speed_sq;
-  return arc.stopped;
-}
-
-int tt_phase_follow(const tt_snap_setup *setup, tt_motion *motion, tt_phase *phase,
-                    tt_phase_kind kind, size_t stage, double force0, double stiffness,
-                    double distance) {
-  return follow(setup, motion, phase, kind, stage, force0, stiffness, distance);
-}
-
-tt_status tt_snap_summary_check(const tt_snap_summary *s) {
-  const double sum = s->peak_force_N + s->max_elongation_m + s->end_time_s +
-                     s->dissipated_energy_J + s->release_velocity_mps;
-  return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;
 }
 
 /* One phase; inlined into the summary loop, where the phase record is a
@@ -154,7 +28,7 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
   if (m->elongation_m < s->taut_elongation_m) {
     /* Slack: a parabola up to the taut edge, always reached since
      * Feff >= 0 and d' > 0 here. */
-    follow(sim->setup, m, p, TT_PHASE_SLACK, stage, 0.0, 0.0,
+    tt_phase_follow(sim->setup, m, p, TT_PHASE_SLACK, stage, 0.0, 0.0,
            s->taut_elongation_m - m->elongation_m);
     p->end_elongation_m = s->taut_elongation_m;
     p->end_force_N = 0.0;
@@ -166,7 +40,7 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
   /* A cascade (the start force already meets the threshold) is an arc of
    * length zero. */
   const double distance = s->end_elongation_m > d0 ? s->end_elongation_m - d0 : 0.0;
-  if (follow(sim->setup, m, p, TT_PHASE_TAUT, stage, s->start_force_N, s->stage.stiffness_Npm,
+  if (tt_phase_follow(sim->setup, m, p, TT_PHASE_TAUT, stage, s->start_force_N, s->stage.stiffness_Npm,
              distance) &&
       distance > 0) {
     /* Arrest: the swing's top lies below the threshold. */
@@ -225,3 +99,63 @@ tt_status tt_exact_critical_velocity(const tt_chain *chain, const tt_strengths *
   *critical_mps = sqrt(2.0 * barrier / reduced_mass_kg);
   return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
 }
+
+/* ---- the exact model's entry in the model table (model.h) ----------------- */
+
+_Static_assert(sizeof(tt_exact_sim) <= TT_MODEL_SIM_SIZE, "tt_exact_sim fits a tt_model_sim");
+
+static tt_status exact_prepare(tt_model *model) {
+  (void)model; /* nothing to derive: every answer walks the chain */
+  return TT_OK;
+}
+
+static tt_status exact_capacity(const tt_model *model, tt_model_capacity *out) {
+  tt_capacity cap;
+  const tt_status status = tt_chain_capacity(model->chain, model->strengths, &cap);
+  out->energy_to_failure_J = cap.energy_to_failure_J;
+  out->elongation_at_failure_m = cap.elongation_at_failure_m;
+  out->first_break_force_N = cap.first_break_force_N;
+  out->ultimate_force_N = cap.ultimate_force_N;
+  return status;
+}
+
+static int exact_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user) {
+  tt_path path;
+  tt_path_segment s;
+  int ok = point(user, 0, 0);
+  tt_path_init(&path, model->chain, model->strengths);
+  while (ok && tt_path_next(&path, &s)) {
+    ok = point(user, s.start_elongation_m, s.start_force_N) &&
+         (s.taut_elongation_m <= s.start_elongation_m || point(user, s.taut_elongation_m, 0.0)) &&
+         point(user, s.end_elongation_m, s.end_force_N);
+    if (ok && s.is_final) ok = point(user, s.end_elongation_m, 0.0);
+  }
+  return ok;
+}
+
+static tt_status exact_critical(const tt_model *model, double reduced_mass_kg,
+                                double effective_force_N, double *critical_mps) {
+  return tt_exact_critical_velocity(model->chain, model->strengths, reduced_mass_kg,
+                                    effective_force_N, critical_mps);
+}
+
+static tt_status exact_summary_op(const tt_model *model, const tt_snap_setup *setup,
+                                  tt_snap_summary *out) {
+  (void)model;
+  return tt_exact_summary(setup, out);
+}
+
+static void exact_sim_start(tt_model_sim *sim, const tt_model *model, const tt_snap_setup *setup) {
+  (void)model;
+  tt_exact_start((tt_exact_sim *)(void *)sim->state.bytes, setup);
+}
+
+static int exact_sim_next(tt_model_sim *sim, tt_phase *phase) {
+  return tt_exact_next((tt_exact_sim *)(void *)sim->state.bytes, phase);
+}
+
+const tt_model_type tt_model_exact = {
+    "exact", "exact model", "exact zig-zag", 0, exact_prepare, NULL, exact_capacity,
+    exact_quasi_static, exact_critical,
+    exact_summary_op, exact_sim_start, exact_sim_next,
+};

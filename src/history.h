@@ -1,7 +1,7 @@
 /* history.h: time histories and event lists of a snap response, as CSV.
  *
- * Model-agnostic: the caller iterates a model's phases (exact.h, and the
- * approximate model) and feeds each to the writer, so that no model knows
+ * Model-agnostic: the caller iterates a model's phases (model.h) and feeds
+ * each to the writer, so that no model knows
  * about files.  The writers only format; the caller owns the streams
  * (normally tt_atomic_file streams).
  *
@@ -18,7 +18,7 @@
 
 #include <stdio.h>
 
-#include "exact.h"
+#include "snap.h"
 
 #define TT_HISTORY_MIN_INTERIOR 4
 

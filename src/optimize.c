@@ -32,7 +32,7 @@ typedef struct {
   tt_optimize_result *result;
   goal goal;
   nlopt_opt opt;            /* the running optimizer, for nlopt_force_stop */
-  tt_model model;
+  const tt_model_type *model; /* the model of the running stage */
   /* the optimizer's vector u in [0, 1] maps onto the free variables:
    * x[map[i]] = lower + u (upper - lower) */
   size_t free_count, map[TT_VAR_COUNT];
@@ -113,7 +113,7 @@ static int goal_better(const job *j, double a, double b) {
   return j->goal.minimize ? a < b : a > b;
 }
 
-static void record(job *j, tt_model model, const double *x, const tt_chain *chain, int ok,
+static void record(job *j, const tt_model_type *model, const double *x, const tt_chain *chain, int ok,
                    const tt_design_metrics *m, const double *g) {
   tt_optimize_result *r = j->result;
   if (r->history_count == j->capacity && !j->out_of_memory) {
@@ -132,7 +132,7 @@ static void record(job *j, tt_model model, const double *x, const tt_chain *chai
   rec->model = model;
   memcpy(rec->x, x, sizeof rec->x);
   /* cells as evaluated: real in a relaxation, whole in the exact model */
-  if (j->cells_index < j->spec->variable_count && model == TT_MODEL_EXACT) {
+  if (j->cells_index < j->spec->variable_count && !model->real_cells) {
     rec->x[j->cells_index] = (double)chain->cells;
   }
   rec->objective = ok ? tt_design_objective_value(j->spec, m) : (double)NAN;
@@ -148,23 +148,22 @@ static void record(job *j, tt_model model, const double *x, const tt_chain *chai
  * constraint values g (in the order of j->constraints); counts it and, out
  * of the profile scan, records it.  Returns 0 when the model failed
  * (metrics unusable). */
-static int evaluate(job *j, tt_model model, const double *x, tt_design_metrics *m, double *g) {
+static int evaluate(job *j, const tt_model_type *model, const double *x, tt_design_metrics *m, double *g) {
   tt_chain chain;
   double cells;
   const double t0 = now_s();
   tt_design_apply(j->problem, j->spec, x, &chain, &cells);
-  tt_status status = model == TT_MODEL_APPROX
-                         ? tt_design_evaluate_approx(j->problem, &chain, cells, m)
-                         : tt_design_evaluate_exact(j->problem, &chain, m);
+  tt_status status = tt_design_evaluate(j->problem, model, &chain, cells, m);
   const double spent = now_s() - t0;
   tt_optimize_result *r = j->result;
-  if (model == TT_MODEL_APPROX) r->approx_time_s += spent;
+  const int search = model->real_cells;
+  if (search) r->approx_time_s += spent;
   else r->exact_time_s += spent;
   const int ok = status == TT_OK;
   /* a chain the model does not hold for still has meaningful constraints */
   const int informative = ok || status == TT_ERR_TAILORING;
   r->evaluations += 1;
-  if (model == TT_MODEL_APPROX) r->approx_evaluations += 1; else r->exact_evaluations += 1;
+  if (search) r->approx_evaluations += 1; else r->exact_evaluations += 1;
   if (!ok) r->failed_evaluations += 1;
   if (!j->recording) {
     r->profile_evaluations += 1;
@@ -404,9 +403,9 @@ static void assess(job *j, const double *x, tt_design_point *p) {
   double g[TT_CON_COUNT];
   memset(p, 0, sizeof *p);
   whole_cells(j->problem, j->spec, x, p->x, &p->chain);
-  p->approx_ok = evaluate(j, TT_MODEL_APPROX, p->x, &p->approx, g);
+  p->approx_ok = evaluate(j, &tt_model_approx, p->x, &p->approx, g);
   p->approx_violation = p->approx_ok ? violation_of(j, g) : 1.0;
-  p->exact_ok = evaluate(j, TT_MODEL_EXACT, p->x, &p->exact, g);
+  p->exact_ok = evaluate(j, &tt_model_exact, p->x, &p->exact, g);
   p->exact_violation = p->exact_ok ? violation_of(j, g) : 1.0;
   p->gap = objective_gap(j->spec, p);
 }
@@ -725,7 +724,7 @@ static void profile_exact(job *j, profile *p) {
     if (!e->approx_ok) continue;
     double g[TT_CON_COUNT];
     e->exact_evaluated = 1;
-    e->exact_ok = evaluate(j, TT_MODEL_EXACT, e->x, &e->exact, g);
+    e->exact_ok = evaluate(j, &tt_model_exact, e->x, &e->exact, g);
     e->exact_violation = e->exact_ok ? violation_of(j, g) : 1.0;
     if (stop_requested(j)) j->stopped = 1;
   }
@@ -882,7 +881,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   j.options = options;
   j.result = result;
   j.goal = g;
-  j.model = TT_MODEL_APPROX;
+  j.model = &tt_model_approx;
   j.recording = 1;
   j.started_s = now_s();
   j.last_progress_s = j.started_s;
@@ -909,7 +908,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     double xc[TT_VAR_COUNT] = {0}, gc[TT_CON_COUNT];
     tt_design_metrics m;
     centre(&j, xc);
-    if (evaluate(&j, TT_MODEL_APPROX, xc, &m, gc)) {
+    if (evaluate(&j, &tt_model_approx, xc, &m, gc)) {
       const double v = fabs(goal_value(&j, &m));
       if (v > 0 && isfinite(v)) j.objective_scale = v;
     }
@@ -978,7 +977,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
                              !(fabs(best.gap) <= spec->recheck_tolerance);
   if (recheck_failed && !j.stopped) {
     const int has_local = strcmp(spec->local_algorithm, "none") != 0;
-    j.model = TT_MODEL_EXACT;
+    j.model = &tt_model_exact;
     j.stage = "exact polish";
     choose_free(&j, best.x, 1);
     stage_reset(&j);
@@ -988,7 +987,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
            result->exact_stop, sizeof result->exact_stop);
     double xe[TT_VAR_COUNT];
     const int have = stage_best(&j, xe, NULL);
-    j.model = TT_MODEL_APPROX;
+    j.model = &tt_model_approx;
     if (have) {
       tt_design_point polished;
       assess(&j, xe, &polished);

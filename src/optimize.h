@@ -64,12 +64,10 @@
 #include "problem.h"
 #include "status.h"
 
-typedef enum { TT_MODEL_APPROX = 0, TT_MODEL_EXACT = 1 } tt_model;
-
 /* One evaluation, as history.csv holds it. */
 typedef struct {
   size_t evaluation;           /* 1-based, in order */
-  tt_model model;
+  const tt_model_type *model;  /* tt_model_approx (search) or tt_model_exact (re-check) */
   double x[TT_VAR_COUNT];      /* variable values (physical units) */
   double objective;            /* in its own units */
   double quantity[TT_CON_COUNT]; /* each constrained quantity */

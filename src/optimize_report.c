@@ -280,7 +280,7 @@ static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result
   fprintf(f, ",feasible\n");
   for (size_t i = 0; i < r->history_count; ++i) {
     const tt_evaluation_record *h = &r->history[i];
-    fprintf(f, "%zu,%s", h->evaluation, h->model == TT_MODEL_EXACT ? "exact" : "approx");
+    fprintf(f, "%zu,%s", h->evaluation, h->model->name);
     for (size_t k = 0; k < spec->variable_count; ++k) fprintf(f, ",%s", tt_numfmt_double(text, h->x[k]));
     fprintf(f, ",%s", tt_numfmt_double(text, h->objective));
     for (int c = 0; c < TT_CON_COUNT; ++c) {

@@ -15,6 +15,7 @@
 #include "sha256.h"
 #include "status.h"
 #include "strength.h"
+#include "system.h"
 
 typedef struct {
   char *name;
@@ -33,16 +34,6 @@ typedef struct {
   tt_mark mark;            /* the element's mapping */
   tt_mark length_mark;
 } tt_element_spec;
-
-typedef struct {
-  double airborne_mass_kg;     /* m > 0 */
-  double station_mass_kg;      /* M > 0, may be +inf: a fixed anchor */
-  double airborne_force_N;     /* F1 >= 0 */
-  double station_force_N;      /* F2 >= 0 */
-  double snap_velocity_mps;    /* u0 > 0, valid when has_snap_velocity */
-  int has_snap_velocity;
-  double station_velocity_mps; /* V0 */
-} tt_system;
 
 /* What `tether run` does with a file (the `job:` key). */
 typedef enum {
@@ -102,15 +93,5 @@ const tt_material *tt_problem_element_material(const tt_problem *problem,
  * for its slack, TT_ERR_NOMEM) point at the scatter section in `diag`. */
 tt_status tt_problem_strengths(const tt_problem *problem, tt_strengths **out,
                                tt_diag *diag);
-
-/* Reduced mass mu = m M / (m + M) [kg] (= m for a fixed anchor). */
-double tt_system_reduced_mass(const tt_system *system);
-
-/* Effective force Feff = (M F1 + m F2) / (m + M) [N] (= F1 for a fixed
- * anchor). */
-double tt_system_effective_force(const tt_system *system);
-
-/* Share of the airborne mass m / (m + M) (0 for a fixed anchor). */
-double tt_system_airborne_fraction(const tt_system *system);
 
 #endif

@@ -8,11 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "approx.h"
 #include "atomic_file.h"
-#include "exact.h"
 #include "figure.h"
-#include "path.h"
+#include "model.h"
 #include "strength.h"
 #include "versions.h"
 
@@ -69,27 +67,23 @@ static int sample_phase(trace *tr, const tt_snap_setup *setup, const tt_phase *p
   return trace_add(tr, st.time_s, st.elongation_m, st.force_N);
 }
 
-static int collect(const tt_snap_setup *setup, const tt_approx_law *law, trace *tr) {
+/* Samples the response of `model`: a response of at most 8 phases (the
+ * approximate model's) gets 60 interior points a phase; a longer one 6 when
+ * the chain has at most 149 cells (2 n + 2 <= 300 phases), none beyond,
+ * where the phases themselves are dense enough. */
+static int collect(const tt_model *model, const tt_snap_setup *setup, trace *tr) {
   tt_phase ph;
+  tt_model_sim sim;
+  size_t phases = 0;
+  tt_model_sim_start(&sim, model, setup);
+  while (tt_model_sim_next(&sim, &ph)) ++phases;
+  const int interior = phases <= 8 ? 60 : 2 * setup->chain->cells + 2 <= 300 ? 6 : 0;
   int jumped = 1;
-  if (law != NULL) {
-    tt_approx_sim sim;
-    tt_approx_start(&sim, setup, law);
-    while (tt_approx_next(&sim, &ph)) {
-      if (!sample_phase(tr, setup, &ph, jumped, 60)) return 0;
-      jumped = 0;
-      tr->failed |= ph.ends_with == TT_EVENT_FAILURE;
-    }
-  } else {
-    tt_exact_sim sim;
-    tt_exact_start(&sim, setup);
-    const size_t phases = 2 * setup->chain->cells + 2;
-    const int interior = phases <= 300 ? 6 : 0;
-    while (tt_exact_next(&sim, &ph)) {
-      if (!sample_phase(tr, setup, &ph, jumped, interior)) return 0;
-      jumped = ph.ends_with == TT_EVENT_BREAK;
-      tr->failed |= ph.ends_with == TT_EVENT_FAILURE;
-    }
+  tt_model_sim_start(&sim, model, setup);
+  while (tt_model_sim_next(&sim, &ph)) {
+    if (!sample_phase(tr, setup, &ph, jumped, interior)) return 0;
+    jumped = ph.ends_with == TT_EVENT_BREAK;
+    tr->failed |= ph.ends_with == TT_EVENT_FAILURE;
   }
   /* after complete failure the tether carries nothing */
   if (tr->failed && !trace_add(tr, tr->t[tr->count - 1], tr->d[tr->count - 1], 0.0)) return 0;
@@ -102,7 +96,9 @@ typedef struct {
   const tt_problem *problem;
   tt_strengths *strengths;
   tt_capacity capacity;
-  tt_approx_law law;
+  tt_model_capacity approx_capacity; /* the approximate model's view of the capacity */
+  tt_model models[2];        /* [REVIEW_EXACT], [REVIEW_APPROX], prepared for the chain */
+  int models_prepared;
   double critical_exact, critical_approx;
   double conventional;      /* NaN without a primary material */
   double conventional_stretch_m;
@@ -123,13 +119,14 @@ typedef struct {
   char profile_objective[48];
 } review_data;
 
-static tt_status summary_at(const review_data *r, double u, const tt_approx_law *law,
-                            tt_snap_summary *out) {
+enum { REVIEW_EXACT = 0, REVIEW_APPROX = 1 };
+
+static tt_status summary_at(const review_data *r, double u, int which, tt_snap_summary *out) {
   tt_snap_setup setup;
   tt_status s = tt_snap_setup_init(&setup, &r->problem->chain, r->strengths, &r->problem->system,
                                    u, NULL);
   if (s != TT_OK) return s;
-  return law != NULL ? tt_approx_summary(&setup, law, out) : tt_exact_summary(&setup, out);
+  return tt_model_summary(&r->models[which], &setup, out);
 }
 
 static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
@@ -244,13 +241,18 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
   if (s != TT_OK) return s;
   const tt_chain *chain = &problem->chain;
   if ((s = tt_chain_capacity(chain, r->strengths, &r->capacity)) != TT_OK) return s;
-  s = r->strengths != NULL ? tt_approx_law_from_path(chain, r->strengths, &r->law)
-                           : tt_approx_law_uniform(chain, (double)chain->cells, &r->law);
-  if (s != TT_OK) return s;
   r->mu = tt_system_reduced_mass(&problem->system);
   r->feff = tt_system_effective_force(&problem->system);
-  if ((s = tt_exact_critical_velocity(chain, r->strengths, r->mu, r->feff, &r->critical_exact)) != TT_OK ||
-      (s = tt_approx_critical_velocity(&r->law, r->mu, r->feff, &r->critical_approx)) != TT_OK) {
+  r->models_prepared = 1;
+  if ((s = tt_model_prepare(&r->models[REVIEW_EXACT], &tt_model_exact, chain, r->strengths,
+                            (double)chain->cells)) != TT_OK ||
+      (s = tt_model_prepare(&r->models[REVIEW_APPROX], &tt_model_approx, chain, r->strengths,
+                            (double)chain->cells)) != TT_OK ||
+      (s = tt_model_critical_velocity(&r->models[REVIEW_EXACT], r->mu, r->feff,
+                                      &r->critical_exact)) != TT_OK ||
+      (s = tt_model_critical_velocity(&r->models[REVIEW_APPROX], r->mu, r->feff,
+                                      &r->critical_approx)) != TT_OK ||
+      (s = tt_model_capacity_of(&r->models[REVIEW_APPROX], &r->approx_capacity)) != TT_OK) {
     return s;
   }
   const tt_material *m = tt_problem_element_material(problem, &problem->primary_spec);
@@ -263,17 +265,17 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
   const double uc = r->critical_exact > 0 ? r->critical_exact : 1.0;
   r->u_below = 0.98 * uc;
   r->u_above = 1.02 * uc;
-  if ((s = summary_at(r, r->u_below, NULL, &r->below_exact)) != TT_OK ||
-      (s = summary_at(r, r->u_below, &r->law, &r->below_approx)) != TT_OK ||
-      (s = summary_at(r, r->u_above, NULL, &r->above_exact)) != TT_OK ||
-      (s = summary_at(r, r->u_above, &r->law, &r->above_approx)) != TT_OK) {
+  if ((s = summary_at(r, r->u_below, REVIEW_EXACT, &r->below_exact)) != TT_OK ||
+      (s = summary_at(r, r->u_below, REVIEW_APPROX, &r->below_approx)) != TT_OK ||
+      (s = summary_at(r, r->u_above, REVIEW_EXACT, &r->above_exact)) != TT_OK ||
+      (s = summary_at(r, r->u_above, REVIEW_APPROX, &r->above_approx)) != TT_OK) {
     return s;
   }
   r->has_snap = problem->system.has_snap_velocity;
   if (r->has_snap) {
     r->u0 = problem->system.snap_velocity_mps;
-    if ((s = summary_at(r, r->u0, NULL, &r->at_exact)) != TT_OK ||
-        (s = summary_at(r, r->u0, &r->law, &r->at_approx)) != TT_OK) {
+    if ((s = summary_at(r, r->u0, REVIEW_EXACT, &r->at_exact)) != TT_OK ||
+        (s = summary_at(r, r->u0, REVIEW_APPROX, &r->at_approx)) != TT_OK) {
       return s;
     }
   }
@@ -297,6 +299,10 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
 }
 
 static void release(review_data *r) {
+  if (r->models_prepared) {
+    tt_model_release(&r->models[REVIEW_EXACT]);
+    tt_model_release(&r->models[REVIEW_APPROX]);
+  }
   tt_strengths_destroy(r->strengths);
   free(r->pareto);
   free(r->profile);
@@ -311,33 +317,19 @@ static char *join(const char *folder, const char *file) {
   return path;
 }
 
+static int trace_point(void *user, double elongation_m, double force_N) {
+  return trace_add(user, 0, elongation_m, force_N);
+}
+
 static tt_status figure_quasi_static(const review_data *r, const char *folder, tt_diag *diag) {
   trace zig = {0}, approx = {0}, conv = {0};
-  tt_path path;
-  tt_path_segment s;
-  int ok = trace_add(&zig, 0, 0, 0);
-  tt_path_init(&path, &r->problem->chain, r->strengths);
-  while (ok && tt_path_next(&path, &s)) {
-    ok = trace_add(&zig, 0, s.start_elongation_m, s.start_force_N) &&
-         (s.taut_elongation_m <= s.start_elongation_m ||
-          trace_add(&zig, 0, s.taut_elongation_m, 0.0)) &&
-         trace_add(&zig, 0, s.end_elongation_m, s.end_force_N);
-    if (ok && s.is_final) ok = trace_add(&zig, 0, s.end_elongation_m, 0.0);
-  }
-  const tt_approx_law *l = &r->law;
-  ok = ok && trace_add(&approx, 0, 0, 0) &&
-       trace_add(&approx, 0, l->first_break_elongation_m, l->first_break_force_N) &&
-       trace_add(&approx, 0, l->yield_end_elongation_m, l->yield_end_force_N);
-  if (ok && l->yield_end_force_N == 0 && l->final_offset_m > l->yield_end_elongation_m) {
-    ok = trace_add(&approx, 0, l->final_offset_m, 0.0);
-  }
-  ok = ok && trace_add(&approx, 0, l->failure_elongation_m, l->failure_force_N) &&
-       trace_add(&approx, 0, l->failure_elongation_m, 0.0);
+  int ok = tt_model_quasi_static(&r->models[REVIEW_EXACT], trace_point, &zig) &&
+           tt_model_quasi_static(&r->models[REVIEW_APPROX], trace_point, &approx);
   char label_exact[96], label_approx[96], label_conv[96];
-  snprintf(label_exact, sizeof label_exact, "exact zig-zag, W = %.4g kJ",
-           r->capacity.energy_to_failure_J / 1e3);
-  snprintf(label_approx, sizeof label_approx, "approximate, 3 stages, W = %.4g kJ",
-           l->energy_to_failure_J / 1e3);
+  snprintf(label_exact, sizeof label_exact, "%s, W = %.4g kJ",
+           tt_model_exact.curve_label, r->capacity.energy_to_failure_J / 1e3);
+  snprintf(label_approx, sizeof label_approx, "%s, W = %.4g kJ",
+           tt_model_approx.curve_label, r->approx_capacity.energy_to_failure_J / 1e3);
   tt_series series[3] = {{zig.d, zig.p, zig.count, label_exact, TT_LINE_SOLID_BLACK},
                          {approx.d, approx.p, approx.count, label_approx, TT_LINE_DASHED_GREY},
                          {NULL, NULL, 0, label_conv, TT_LINE_DOTTED_BLACK}};
@@ -383,7 +375,7 @@ static tt_status figure_snap(const review_data *r, const char *folder, const cha
                        velocities[v], NULL);
     for (int model = 0; model < 2 && ok; ++model) {
       trace *tr = &traces[n];
-      ok = collect(&setup, model ? &r->law : NULL, tr);
+      ok = collect(&r->models[model ? REVIEW_APPROX : REVIEW_EXACT], &setup, tr);
       snprintf(labels[n], sizeof labels[n], "%s, %.4g m/s%s", model ? "approximate" : "exact",
                velocities[v], tr->failed ? " (fails)" : " (arrested)");
       const tt_line_style style = (tt_line_style)(v == 0 ? (model ? 1 : 0) : (model ? 3 : 2));
@@ -783,16 +775,17 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   const char *h4[4] = {"quantity", "exact", "approximate", "difference"};
   table_start(d, "comparison-table", h4, 4);
   compare_row(d, "critical velocity [m/s]", uc, r->critical_approx);
-  compare_row(d, "energy to failure [J]", r->capacity.energy_to_failure_J, r->law.energy_to_failure_J);
+  const tt_model_capacity *ac = &r->approx_capacity;
+  compare_row(d, "energy to failure [J]", r->capacity.energy_to_failure_J, ac->energy_to_failure_J);
   if (isfinite(r->conventional)) {
     compare_row(d, "energy gain", r->capacity.energy_to_failure_J / r->conventional,
-                r->law.energy_to_failure_J / r->conventional);
+                ac->energy_to_failure_J / r->conventional);
   }
   compare_row(d, "elongation at failure [m]", r->capacity.elongation_at_failure_m,
-              r->law.failure_elongation_m);
-  compare_row(d, "first break force [N]", r->capacity.first_break_force_N, r->law.first_break_force_N);
+              ac->elongation_at_failure_m);
+  compare_row(d, "first break force [N]", r->capacity.first_break_force_N, ac->first_break_force_N);
   compare_row(d, "ultimate force [N]", r->capacity.ultimate_force_N,
-              fmax(r->law.first_break_force_N, r->law.failure_force_N));
+              ac->ultimate_force_N);
   if (r->has_snap) {
     compare_row(d, "peak force at the snap velocity [N]", r->at_exact.peak_force_N, r->at_approx.peak_force_N);
     compare_row(d, "max elongation at the snap velocity [m]", r->at_exact.max_elongation_m,

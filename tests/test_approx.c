@@ -23,8 +23,27 @@
 #include "approx.h"
 #include "chain.h"
 #include "check.h"
-#include "exact.h"
+#include "model.h"
 #include "special.h"
+
+
+/* The exact model, through the model table (the reference here). */
+static void exact_critical(const tt_chain *chain, double mu, double feff, double *out) {
+  tt_model model;
+  if (tt_model_prepare(&model, &tt_model_exact, chain, NULL, (double)chain->cells) == TT_OK) {
+    tt_model_critical_velocity(&model, mu, feff, out);
+  }
+  tt_model_release(&model);
+}
+
+static void exact_summary(const tt_snap_setup *setup, tt_snap_summary *out) {
+  tt_model model;
+  if (tt_model_prepare(&model, &tt_model_exact, setup->chain, setup->strengths,
+                       (double)setup->chain->cells) == TT_OK) {
+    tt_model_summary(&model, setup, out);
+  }
+  tt_model_release(&model);
+}
 
 static void test_digamma(void) {
   const double xs[] = {1e-3, 0.37, 1.0, 2.385, 9.999, 10.0, 47.5, 1e3, 1e8, 1e15};
@@ -145,7 +164,7 @@ static void test_single_cell(void) {
       tt_approx_law_uniform(&chain, 1.0, &law);
       const double mu = tt_system_reduced_mass(&system), feff = tt_system_effective_force(&system);
       double ue, ua;
-      tt_exact_critical_velocity(&chain, NULL, mu, feff, &ue);
+      exact_critical(&chain, mu, feff, &ue);
       tt_approx_critical_velocity(&law, mu, feff, &ua);
       char name[96];
       snprintf(name, sizeof name, "n=1 ls=%g F1=%g: critical velocity", lengths[i], forces[f]);
@@ -154,7 +173,7 @@ static void test_single_cell(void) {
         tt_snap_setup setup;
         tt_snap_summary e, a;
         tt_snap_setup_init(&setup, &chain, NULL, &system, factors[k] * ue, NULL);
-        tt_exact_summary(&setup, &e);
+        exact_summary(&setup, &e);
         tt_approx_summary(&setup, &law, &a);
         check_true(same_summary(&a, &e, 1e-10),
                    "n=1 ls=%g F1=%g u=%.2f u_c: approx = exact (%s %s, end %.17g / %.17g)",
@@ -387,7 +406,7 @@ static void test_accuracy(void) {
             tt_approx_law law;
             tt_approx_law_uniform(&chain, (double)cells[i], &law);
             double ue, ua;
-            tt_exact_critical_velocity(&chain, NULL, mu, feff, &ue);
+            exact_critical(&chain, mu, feff, &ue);
             tt_approx_critical_velocity(&law, mu, feff, &ua);
             const double gap = fabs(ua - ue) / ue;
             const int big = cells[i] >= 100;
@@ -396,7 +415,7 @@ static void test_accuracy(void) {
               tt_snap_setup setup;
               tt_snap_summary e, a;
               tt_snap_setup_init(&setup, &chain, NULL, &system, factors[q] * ue, NULL);
-              tt_exact_summary(&setup, &e);
+              exact_summary(&setup, &e);
               tt_approx_summary(&setup, &law, &a);
               compared += 1;
               mismatches += a.outcome != e.outcome;

@@ -10,8 +10,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "approx.h"
-#include "exact.h"
+#include "model.h"
 #include "problem.h"
 #include "status.h"
 #include "yaml_out.h"
@@ -76,17 +75,20 @@ int cli_load_problem(const char *path, tt_problem **problem);
  * when it could not be written. */
 int cli_finish_stdout(void);
 
-/* The models a command can run. */
-typedef enum { CLI_MODEL_EXACT = 1, CLI_MODEL_APPROX = 2, CLI_MODEL_BOTH = 3 } cli_model;
+/* A --model choice: one registered model (model.h), or with `both` the
+ * approximate model against the exact one. */
+typedef struct {
+  const tt_model_type *model; /* NULL with both */
+  int both;
+} cli_model;
 
-/* Parses a --model value: "exact", "approx", and when `allow_both`
- * "both".  Returns 0, or -1 after printing a usage error. */
+/* Parses a --model value: any registered model's name, and when
+ * `allow_both` "both".  Returns 0, or -1 after printing a usage error that
+ * lists them. */
 int cli_parse_model(const char *command, const char *value, int allow_both, cli_model *model);
 
-/* "exact", "approx" or "both". */
+/* The model's name, or "both". */
 const char *cli_model_name(cli_model model);
-
-#endif
 
 /* A loaded problem with its strength realisation, ready for the models. */
 typedef struct {
@@ -109,17 +111,14 @@ int cli_case_set_cells(cli_case *c, size_t cells);
 int cli_snap_velocity(const char *command, const cli_case *c, const char *override_text,
                       double *velocity);
 
-/* The approximate model's law for the case: in closed form for identical
- * cells (as the optimizer uses it), from the exact path with scatter. */
-tt_status cli_case_law(const cli_case *c, tt_approx_law *law);
-
-/* Summary of one model (exact or approx) at `velocity`; TT_OK or
+/* Summary of one model at `velocity` (the model prepared for the case's
+ * chain and strengths, at its whole cell count); TT_OK or
  * TT_ERR_NONFINITE. */
-tt_status cli_case_summary(const cli_case *c, cli_model model, double velocity,
+tt_status cli_case_summary(const cli_case *c, const tt_model_type *model, double velocity,
                            tt_snap_summary *out);
 
 /* Critical velocity of one model. */
-tt_status cli_case_critical(const cli_case *c, cli_model model, double *critical);
+tt_status cli_case_critical(const cli_case *c, const tt_model_type *model, double *critical);
 
 /* Writes the summary keys of MODEL.md section 4 into the current mapping. */
 void cli_write_summary(tt_yaml_out *y, const tt_snap_summary *s);
@@ -144,3 +143,5 @@ void cli_interrupt_restore(cli_interrupt *guard);
 
 /* Seconds on a monotonic clock. */
 double cli_now_s(void);
+
+#endif

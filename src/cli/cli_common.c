@@ -113,14 +113,12 @@ int cli_finish_stdout(void) {
 }
 
 int cli_parse_model(const char *command, const char *value, int allow_both, cli_model *model) {
-  if (strcmp(value, "exact") == 0) {
-    *model = CLI_MODEL_EXACT;
-  } else if (strcmp(value, "approx") == 0) {
-    *model = CLI_MODEL_APPROX;
-  } else if (allow_both && strcmp(value, "both") == 0) {
-    *model = CLI_MODEL_BOTH;
-  } else {
-    cli_usage_error(command, "unknown model '%s'; allowed: exact, approx%s", value,
+  model->both = allow_both && strcmp(value, "both") == 0;
+  model->model = model->both ? NULL : tt_model_find(value);
+  if (!model->both && model->model == NULL) {
+    char names[256];
+    tt_model_names(names, sizeof names);
+    cli_usage_error(command, "unknown model '%s'; allowed: %s%s", value, names,
                     allow_both ? ", both" : "");
     return -1;
   }
@@ -128,12 +126,7 @@ int cli_parse_model(const char *command, const char *value, int allow_both, cli_
 }
 
 const char *cli_model_name(cli_model model) {
-  switch (model) {
-    case CLI_MODEL_EXACT: return "exact";
-    case CLI_MODEL_APPROX: return "approx";
-    case CLI_MODEL_BOTH: return "both";
-  }
-  return "unknown";
+  return model.both ? "both" : model.model->name;
 }
 
 int cli_case_load(const char *path, cli_case *c) {

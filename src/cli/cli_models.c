@@ -1,40 +1,35 @@
-/* cli_models.c: running either model on a loaded case, and printing their
+/* cli_models.c: running a model (model.h) on a loaded case, and printing
  * summaries and differences. */
 #include <math.h>
 
-#include "approx.h"
 #include "cli.h"
-#include "exact.h"
+#include "model.h"
 
-tt_status cli_case_law(const cli_case *c, tt_approx_law *law) {
-  const tt_chain *chain = &c->problem->chain;
-  if (c->strengths != NULL) return tt_approx_law_from_path(chain, c->strengths, law);
-  return tt_approx_law_uniform(chain, (double)chain->cells, law);
-}
-
-tt_status cli_case_summary(const cli_case *c, cli_model model, double velocity,
+tt_status cli_case_summary(const cli_case *c, const tt_model_type *type, double velocity,
                            tt_snap_summary *out) {
+  const tt_chain *chain = &c->problem->chain;
   tt_snap_setup setup;
-  tt_status status = tt_snap_setup_init(&setup, &c->problem->chain, c->strengths,
-                                        &c->problem->system, velocity, NULL);
+  tt_status status = tt_snap_setup_init(&setup, chain, c->strengths, &c->problem->system,
+                                        velocity, NULL);
   if (status != TT_OK) return status;
-  if (model == CLI_MODEL_APPROX) {
-    tt_approx_law law;
-    status = cli_case_law(c, &law);
-    return status != TT_OK ? status : tt_approx_summary(&setup, &law, out);
-  }
-  return tt_exact_summary(&setup, out);
+  tt_model model;
+  status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells);
+  if (status == TT_OK) status = tt_model_summary(&model, &setup, out);
+  tt_model_release(&model);
+  return status;
 }
 
-tt_status cli_case_critical(const cli_case *c, cli_model model, double *critical) {
+tt_status cli_case_critical(const cli_case *c, const tt_model_type *type, double *critical) {
+  const tt_chain *chain = &c->problem->chain;
   const tt_system *system = &c->problem->system;
-  const double mu = tt_system_reduced_mass(system), feff = tt_system_effective_force(system);
-  if (model == CLI_MODEL_APPROX) {
-    tt_approx_law law;
-    tt_status status = cli_case_law(c, &law);
-    return status != TT_OK ? status : tt_approx_critical_velocity(&law, mu, feff, critical);
+  tt_model model;
+  tt_status status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells);
+  if (status == TT_OK) {
+    status = tt_model_critical_velocity(&model, tt_system_reduced_mass(system),
+                                        tt_system_effective_force(system), critical);
   }
-  return tt_exact_critical_velocity(&c->problem->chain, c->strengths, mu, feff, critical);
+  tt_model_release(&model);
+  return status;
 }
 
 void cli_write_summary(tt_yaml_out *y, const tt_snap_summary *s) {

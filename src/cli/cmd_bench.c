@@ -2,7 +2,7 @@
 #include <stdio.h>
 
 #include "cli.h"
-#include "exact.h"
+#include "model.h"
 #include "yaml_out.h"
 
 static const char *bench_help =
@@ -21,22 +21,23 @@ static const char *bench_help =
     "  --velocity V   snap velocity [m/s]; default 1.05 x the critical velocity,\n"
     "                 a failing snap that walks every stage (the worst case)\n";
 
-/* One timed evaluation: the exact summary, or the approximate law and
- * summary together (the law is the part that would be O(n) if done by a
- * path walk; with identical cells it is closed-form). */
-static void evaluate(int approx, const cli_case *c, const tt_snap_setup *setup, tt_approx_law *law,
+/* One timed evaluation: the model prepared for the chain and its summary
+ * (for the approximate model preparing is computing its law, the part
+ * that would be O(n) if done by a path walk; with identical cells it is
+ * closed-form). */
+static void evaluate(const tt_model_type *type, const cli_case *c, const tt_snap_setup *setup,
                      tt_snap_summary *summary) {
-  if (approx) {
-    cli_case_law(c, law);
-    tt_approx_summary(setup, law, summary);
-  } else {
-    tt_exact_summary(setup, summary);
+  const tt_chain *chain = &c->problem->chain;
+  tt_model model;
+  if (tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells) == TT_OK) {
+    tt_model_summary(&model, setup, summary);
   }
+  tt_model_release(&model);
 }
 
 int tt_cmd_bench(int argc, char **argv) {
   const char *file = NULL, *velocity_text = NULL;
-  cli_model model = CLI_MODEL_EXACT;
+  cli_model model = {&tt_model_exact, 0};
   size_t repeat = 0, cells = 0;
   for (int i = 1; i < argc;) {
     const char *value;
@@ -90,17 +91,15 @@ int tt_cmd_bench(int argc, char **argv) {
     code = cli_snap_velocity("bench", &c, velocity_text, &velocity);
   } else {
     double critical = 0;
-    cli_case_critical(&c, CLI_MODEL_EXACT, &critical);
+    cli_case_critical(&c, &tt_model_exact, &critical);
     velocity = critical > 0 ? 1.05 * critical : 1.0;
   }
   if (code == TT_EXIT_OK) {
     tt_snap_setup setup;
     tt_snap_summary summary;
-    tt_approx_law law;
     tt_snap_setup_init(&setup, chain, c.strengths, system, velocity, NULL);
-    const int approx = model == CLI_MODEL_APPROX;
     double start = cli_now_s();
-    evaluate(approx, &c, &setup, &law, &summary);
+    evaluate(model.model, &c, &setup, &summary);
     double once = cli_now_s() - start;
     if (repeat == 0) {
       double target = 0.1 / (once > 1e-9 ? once : 1e-9);
@@ -115,7 +114,7 @@ int tt_cmd_bench(int argc, char **argv) {
     for (int j = 0; j < BATCHES; ++j) {
       start = cli_now_s();
       for (size_t k = 0; k < repeat; ++k) {
-        evaluate(approx, &c, &setup, &law, &summary);
+        evaluate(model.model, &c, &setup, &summary);
         sink += summary.end_time_s;
       }
       batch[j] = (cli_now_s() - start) / (double)repeat;

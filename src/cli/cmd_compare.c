@@ -136,15 +136,19 @@ static void write_markdown(FILE *f, const char *name, const compare_row *rows, s
 
 /* The stage in which the approximate response ends. */
 static int approx_end_stage(const cli_case *c, double velocity) {
+  const tt_chain *chain = &c->problem->chain;
   tt_snap_setup setup;
-  tt_approx_law law;
-  tt_approx_sim sim;
+  tt_model model;
+  tt_model_sim sim;
   tt_phase phase;
-  tt_snap_setup_init(&setup, &c->problem->chain, c->strengths, &c->problem->system, velocity, NULL);
-  cli_case_law(c, &law);
-  tt_approx_start(&sim, &setup, &law);
   int stage = 0;
-  while (tt_approx_next(&sim, &phase)) stage = (int)phase.stage;
+  tt_snap_setup_init(&setup, chain, c->strengths, &c->problem->system, velocity, NULL);
+  if (tt_model_prepare(&model, &tt_model_approx, chain, c->strengths, (double)chain->cells) ==
+      TT_OK) {
+    tt_model_sim_start(&sim, &model, &setup);
+    while (tt_model_sim_next(&sim, &phase)) stage = (int)phase.stage;
+  }
+  tt_model_release(&model);
   return stage;
 }
 
@@ -243,8 +247,8 @@ int tt_cmd_compare(int argc, char **argv) {
   for (int ci = 0; code == TT_EXIT_OK && ci < cells_count; ++ci) {
     if ((code = cli_case_set_cells(&c, (size_t)cells_list[ci])) != TT_EXIT_OK) break;
     double critical_exact = 0, critical_approx = 0;
-    if (cli_case_critical(&c, CLI_MODEL_EXACT, &critical_exact) != TT_OK ||
-        cli_case_critical(&c, CLI_MODEL_APPROX, &critical_approx) != TT_OK) {
+    if (cli_case_critical(&c, &tt_model_exact, &critical_exact) != TT_OK ||
+        cli_case_critical(&c, &tt_model_approx, &critical_approx) != TT_OK) {
       fprintf(stderr, "%s: error: a critical velocity is not finite for %zu cells\n", file,
               c.problem->chain.cells);
       code = TT_EXIT_FAILED;
@@ -267,8 +271,8 @@ int tt_cmd_compare(int argc, char **argv) {
       r->velocity = list[k];
       r->critical_exact = critical_exact;
       r->critical_approx = critical_approx;
-      if (cli_case_summary(&c, CLI_MODEL_EXACT, list[k], &r->exact) != TT_OK ||
-          cli_case_summary(&c, CLI_MODEL_APPROX, list[k], &r->approx) != TT_OK) {
+      if (cli_case_summary(&c, &tt_model_exact, list[k], &r->exact) != TT_OK ||
+          cli_case_summary(&c, &tt_model_approx, list[k], &r->approx) != TT_OK) {
         fprintf(stderr, "%s: error: a response is not finite (%zu cells, %.17g m/s)\n", file,
                 r->cells, list[k]);
         code = TT_EXIT_FAILED;

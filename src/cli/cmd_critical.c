@@ -2,7 +2,7 @@
 #include <stdio.h>
 
 #include "cli.h"
-#include "exact.h"
+#include "model.h"
 #include "yaml_out.h"
 
 static const char *critical_help =
@@ -17,7 +17,7 @@ static const char *critical_help =
 
 int tt_cmd_critical(int argc, char **argv) {
   const char *file = NULL;
-  cli_model model = CLI_MODEL_EXACT;
+  cli_model model = {&tt_model_exact, 0};
   for (int i = 1; i < argc;) {
     const char *value;
     int r;
@@ -42,8 +42,12 @@ int tt_cmd_critical(int argc, char **argv) {
   const tt_system *system = &c.problem->system;
   double approx = 0, exact = 0;
   tt_status status = TT_OK;
-  if (model != CLI_MODEL_EXACT) status = cli_case_critical(&c, CLI_MODEL_APPROX, &approx);
-  if (status == TT_OK && model != CLI_MODEL_APPROX) status = cli_case_critical(&c, CLI_MODEL_EXACT, &exact);
+  if (model.both) {
+    status = cli_case_critical(&c, &tt_model_approx, &approx);
+    if (status == TT_OK) status = cli_case_critical(&c, &tt_model_exact, &exact);
+  } else {
+    status = cli_case_critical(&c, model.model, &exact);
+  }
   if (status != TT_OK) {
     fprintf(stderr, "%s: error: the critical velocity is not finite for this design\n", file);
     code = TT_EXIT_FAILED;
@@ -51,7 +55,7 @@ int tt_cmd_critical(int argc, char **argv) {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "model", cli_model_name(model));
-    if (model == CLI_MODEL_BOTH) {
+    if (model.both) {
       tt_yaml_out_begin_map(&y, "approx");
       tt_yaml_out_double(&y, "critical_velocity", approx);
       tt_yaml_out_end_map(&y);
@@ -62,7 +66,7 @@ int tt_cmd_critical(int argc, char **argv) {
       tt_yaml_out_double(&y, "critical_velocity", cli_relative_difference(approx, exact));
       tt_yaml_out_end_map(&y);
     } else {
-      const double critical = model == CLI_MODEL_APPROX ? approx : exact;
+      const double critical = exact; /* the chosen model's */
       tt_yaml_out_double(&y, "critical_velocity", critical);
       if (system->has_snap_velocity) {
         tt_yaml_out_double(&y, "snap_velocity", system->snap_velocity_mps);

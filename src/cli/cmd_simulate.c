@@ -4,8 +4,8 @@
 
 #include "atomic_file.h"
 #include "cli.h"
-#include "exact.h"
 #include "history.h"
+#include "model.h"
 #include "yaml_out.h"
 
 static const char *simulate_help =
@@ -29,7 +29,7 @@ static const char *simulate_help =
     "                    one row per event (taut, break, failure, arrest)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
-static int write_files(const tt_snap_setup *setup, const tt_approx_law *law, double end_time_s,
+static int write_files(const tt_snap_setup *setup, const tt_model *model, double end_time_s,
                        const char *history, const char *events, size_t samples) {
   tt_diag diag;
   tt_diag_init(&diag);
@@ -48,15 +48,10 @@ static int write_files(const tt_snap_setup *setup, const tt_approx_law *law, dou
   if (!(step > 0)) step = 1.0;
   if (history != NULL) tt_history_begin(&writer, hfile.stream, setup, step);
   if (events != NULL) tt_events_begin(efile.stream);
-  tt_exact_sim sim;
-  tt_approx_sim approx;
+  tt_model_sim sim;
   tt_phase phase;
-  if (law != NULL) {
-    tt_approx_start(&approx, setup, law);
-  } else {
-    tt_exact_start(&sim, setup);
-  }
-  while (law != NULL ? tt_approx_next(&approx, &phase) : tt_exact_next(&sim, &phase)) {
+  tt_model_sim_start(&sim, model, setup);
+  while (tt_model_sim_next(&sim, &phase)) {
     if (history != NULL) tt_history_phase(&writer, &phase);
     if (events != NULL) tt_events_phase(efile.stream, &phase);
   }
@@ -69,7 +64,7 @@ static int write_files(const tt_snap_setup *setup, const tt_approx_law *law, dou
 
 int tt_cmd_simulate(int argc, char **argv) {
   const char *file = NULL, *history = NULL, *events = NULL, *velocity_text = NULL;
-  cli_model model = CLI_MODEL_EXACT;
+  cli_model model = {&tt_model_exact, 0};
   size_t samples = 2000;
   for (int i = 1; i < argc;) {
     const char *value;
@@ -112,7 +107,7 @@ int tt_cmd_simulate(int argc, char **argv) {
     file = argv[i++];
   }
   if (file == NULL) return cli_usage_error("simulate", "no problem file given");
-  if (model == CLI_MODEL_BOTH && (history != NULL || events != NULL)) {
+  if (model.both && (history != NULL || events != NULL)) {
     return cli_usage_error("simulate", "--history and --events write one model: choose "
                                        "--model exact or --model approx");
   }
@@ -127,10 +122,11 @@ int tt_cmd_simulate(int argc, char **argv) {
   tt_snap_summary summary, exact;
   if (code == TT_EXIT_OK) {
     tt_status status = TT_OK;
-    if (model != CLI_MODEL_EXACT) status = cli_case_summary(&c, CLI_MODEL_APPROX, velocity, &summary);
-    if (status == TT_OK && model != CLI_MODEL_APPROX) {
-      status = cli_case_summary(&c, CLI_MODEL_EXACT, velocity, &exact);
-      if (model == CLI_MODEL_EXACT) summary = exact;
+    if (model.both) {
+      status = cli_case_summary(&c, &tt_model_approx, velocity, &summary);
+      if (status == TT_OK) status = cli_case_summary(&c, &tt_model_exact, velocity, &exact);
+    } else {
+      status = cli_case_summary(&c, model.model, velocity, &summary);
     }
     if (status != TT_OK) {
       fprintf(stderr, "%s: error: the response is not finite for this design\n", file);
@@ -138,20 +134,26 @@ int tt_cmd_simulate(int argc, char **argv) {
     }
   }
   if (code == TT_EXIT_OK && (history != NULL || events != NULL)) {
+    const tt_chain *chain = &c.problem->chain;
     tt_snap_setup setup;
-    tt_approx_law law;
-    tt_snap_setup_init(&setup, &c.problem->chain, c.strengths, &c.problem->system, velocity,
-                       NULL);
-    if (model == CLI_MODEL_APPROX) cli_case_law(&c, &law);
-    code = write_files(&setup, model == CLI_MODEL_APPROX ? &law : NULL, summary.end_time_s,
-                       history, events, samples);
+    tt_model prepared;
+    tt_snap_setup_init(&setup, chain, c.strengths, &c.problem->system, velocity, NULL);
+    if (tt_model_prepare(&prepared, model.model, chain, c.strengths, (double)chain->cells) ==
+        TT_OK) {
+      code = write_files(&setup, &prepared, summary.end_time_s, history, events, samples);
+    } else {
+      fprintf(stderr, "%s: error: the %s cannot be prepared for this design\n", file,
+              model.model->title);
+      code = TT_EXIT_FAILED;
+    }
+    tt_model_release(&prepared);
   }
   if (code == TT_EXIT_OK) {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "model", cli_model_name(model));
     tt_yaml_out_double(&y, "snap_velocity", velocity);
-    if (model == CLI_MODEL_BOTH) {
+    if (model.both) {
       tt_yaml_out_begin_map(&y, "approx");
       cli_write_summary(&y, &summary);
       tt_yaml_out_end_map(&y);

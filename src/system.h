@@ -1,0 +1,28 @@
+/* system.h: the two-mass system a tether holds: the airborne mass (kite
+ * or aircraft) and the station, their steady forces and the initial
+ * velocities (MODEL.md, "The system").  Plain data and its derived
+ * quantities; no model. */
+#ifndef TT_SYSTEM_H
+#define TT_SYSTEM_H
+
+typedef struct {
+  double airborne_mass_kg;     /* m > 0 */
+  double station_mass_kg;      /* M > 0, may be +inf: a fixed anchor */
+  double airborne_force_N;     /* F1 >= 0 */
+  double station_force_N;      /* F2 >= 0 */
+  double snap_velocity_mps;    /* u0 > 0, valid when has_snap_velocity */
+  int has_snap_velocity;
+  double station_velocity_mps; /* V0 */
+} tt_system;
+
+/* Reduced mass mu = m M / (m + M) [kg] (= m for a fixed anchor). */
+double tt_system_reduced_mass(const tt_system *system);
+
+/* Effective force Feff = (M F1 + m F2) / (m + M) [N] (= F1 for a fixed
+ * anchor). */
+double tt_system_effective_force(const tt_system *system);
+
+/* Share of the airborne mass m / (m + M) (0 for a fixed anchor). */
+double tt_system_airborne_fraction(const tt_system *system);
+
+#endif
