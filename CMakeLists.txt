@@ -55,12 +55,14 @@ add_library(tethercore STATIC
   src/numfmt.c
   src/rng.c
   src/chain.c
+  src/path.c
   src/strength.c
   src/problem.c
   src/system.c
   src/snap.c
   src/model.c
   src/problem_load.c
+  src/study.c
   src/exact.c
   src/special.c
   src/approx.c

@@ -1,25 +1,24 @@
-/* chain.c: stage law, quasi-static path and energy capacity of a chain. */
+/* chain.c: the stage law of a chain, its validation and the conventional
+ * tether. */
 #include "chain.h"
 
 #include <math.h>
 #include <stdio.h>
 
-#include "path.h"
-#include "strength.h"
 
-static double element_compliance(const tt_element *e) {
+double tt_element_compliance(const tt_element *e) {
   return e->length_m / e->axial_rigidity_N;
 }
 
-static double connectors_compliance(const tt_chain *chain) {
+double tt_chain_connectors_compliance(const tt_chain *chain) {
   if (!chain->has_connector) return 0.0;
-  return ((double)chain->cells + 1.0) * element_compliance(&chain->connector);
+  return ((double)chain->cells + 1.0) * tt_element_compliance(&chain->connector);
 }
 
 
 double tt_chain_compliance(const tt_chain *chain, size_t b) {
-  return tt_stage_compliance((double)chain->cells, (double)b, element_compliance(&chain->primary),
-                          element_compliance(&chain->secondary), connectors_compliance(chain));
+  return tt_stage_compliance((double)chain->cells, (double)b, tt_element_compliance(&chain->primary),
+                          tt_element_compliance(&chain->secondary), tt_chain_connectors_compliance(chain));
 }
 
 double tt_chain_slack(const tt_chain *chain) {
@@ -47,7 +46,7 @@ double tt_chain_mass(const tt_chain *chain) {
 
 double tt_chain_tailoring_margin(const tt_chain *chain, double primary_load_N) {
   return tt_chain_slack(chain) -
-         primary_load_N * element_compliance(&chain->primary);
+         primary_load_N * tt_element_compliance(&chain->primary);
 }
 
 /* Fills everything of stage b but its stiffness and compliance. */
@@ -135,50 +134,8 @@ tt_status tt_chain_validate(const tt_chain *chain, tt_diag *diag) {
         "exceed the primary's elongation at break Pp/kp = %.6g m (short by "
         "%.6g m)",
         tt_chain_slack(chain),
-        chain->primary.breaking_load_N * element_compliance(&chain->primary),
+        chain->primary.breaking_load_N * tt_element_compliance(&chain->primary),
         -margin);
-  }
-  return TT_OK;
-}
-
-void tt_path_init(tt_path *path, const tt_chain *chain, const tt_strengths *strengths) {
-  path->chain = chain;
-  path->strengths = strengths;
-  path->next_stage = 0;
-  path->elongation_m = 0.0;
-  path->work_J = 0.0;
-  path->done = 0;
-  path->slack_m = tt_chain_slack(chain);
-  path->primary_compliance_mpN = element_compliance(&chain->primary);
-  path->secondary_compliance_mpN = element_compliance(&chain->secondary);
-  path->connectors_compliance_mpN = connectors_compliance(chain);
-  path->next_compliance_mpN = tt_chain_compliance(chain, 0);
-  path->next_stiffness_Npm = 1.0 / path->next_compliance_mpN;
-}
-
-tt_status tt_chain_capacity(const tt_chain *chain,
-                            const tt_strengths *strengths, tt_capacity *out) {
-  tt_path path;
-  tt_path_segment s;
-  tt_path_init(&path, chain, strengths);
-  out->ultimate_force_N = 0.0;
-  out->stages = 0;
-  while (tt_path_next(&path, &s)) {
-    if (out->stages == 0) out->first_break_force_N = s.end_force_N;
-    if (s.end_force_N > out->ultimate_force_N) out->ultimate_force_N = s.end_force_N;
-    out->stages += 1;
-    if (s.is_final) {
-      out->elongation_at_failure_m = s.end_elongation_m;
-      out->broken_primaries = s.stage.broken;
-      out->final_break = s.stage.ends_with;
-    }
-  }
-  out->energy_to_failure_J = path.work_J;
-  out->mass_kg = tt_chain_mass(chain);
-  out->length_m = tt_chain_length(chain);
-  if (!isfinite(out->energy_to_failure_J) ||
-      !isfinite(out->elongation_at_failure_m) || !isfinite(out->mass_kg)) {
-    return TT_ERR_NONFINITE;
   }
   return TT_OK;
 }

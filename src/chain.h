@@ -22,7 +22,20 @@
 
 #include "status.h"
 
+/* A strength realisation in break order (drawn by strength.h): primaries
+ * sorted ascending (a tie goes to the lower cell index), each with the
+ * secondary of its cell, and the running minimum of the secondaries loaded
+ * once the first b primaries have broken.  NULL wherever one is taken
+ * means identical cells. */
 typedef struct tt_strengths tt_strengths;
+struct tt_strengths {
+  size_t cells;
+  double *primary_N;        /* [k]: k-th weakest primary, k = 0..n-1 */
+  double *secondary_N;      /* [k]: secondary of the cell of primary_N[k] */
+  double *secondary_min_N;  /* [b-1]: min of secondary_N[0..b-1], b >= 1 */
+  size_t *cell;             /* [k]: cell index of the k-th break */
+};
+
 
 /* One element kind, as the chain sees it. */
 typedef struct {
@@ -75,6 +88,18 @@ void tt_chain_stage_threshold(const tt_chain *chain, const tt_strengths *strengt
  * zero-length connector) contribute exactly zero. */
 double tt_chain_compliance(const tt_chain *chain, size_t b);
 
+/* The one formula for 1/K_b, from the element compliances [m/N]:
+ * primary and secondary per element, connectors all n + 1 together. */
+static inline double tt_stage_compliance(double cells, double broken, double primary,
+                                         double secondary, double connectors) {
+  return (cells - broken) * primary + broken * secondary + connectors;
+}
+
+/* Compliance L / EA [m/N] of one element, and of all n + 1 connectors
+ * together (0 without connectors). */
+double tt_element_compliance(const tt_element *element);
+double tt_chain_connectors_compliance(const tt_chain *chain);
+
 /* Slack of a cell's secondary D = l_s - l_p [m]. */
 double tt_chain_slack(const tt_chain *chain);
 
@@ -94,25 +119,6 @@ double tt_chain_tailoring_margin(const tt_chain *chain, double primary_load_N);
  * TT_ERR_RANGE (a number out of range) or TT_ERR_TAILORING, with the
  * reason in `diag` (no file position). */
 tt_status tt_chain_validate(const tt_chain *chain, tt_diag *diag);
-
-/* Quasi-static energy capacity (MODEL.md section 3). */
-typedef struct {
-  double energy_to_failure_J;     /* W: area under the zig-zag */
-  double elongation_at_failure_m; /* d at complete failure */
-  double first_break_force_N;     /* T_0: force at the first break */
-  double ultimate_force_N;        /* largest force along the path */
-  size_t stages;                  /* stages traversed, final one included */
-  size_t broken_primaries;        /* primaries broken before failure */
-  tt_break_kind final_break;      /* element whose break is complete failure */
-  double mass_kg;
-  double length_m;
-} tt_capacity;
-
-/* Walks the quasi-static path to complete failure: O(n).  Returns TT_OK,
- * or TT_ERR_NONFINITE when a result is not finite (out holds what was
- * computed). */
-tt_status tt_chain_capacity(const tt_chain *chain,
-                            const tt_strengths *strengths, tt_capacity *out);
 
 /* Energy to failure [J] of the conventional tether: one uniform rod of a
  * material (modulus [Pa], strength [Pa], density [kg/m^3]) with the given

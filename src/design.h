@@ -18,9 +18,9 @@
 
 #include "chain.h"
 #include "model.h"
+#include "problem.h"
 #include "status.h"
 
-struct tt_problem_s;
 
 typedef enum {
   TT_OBJECTIVE_ENERGY = 0,           /* energy_to_failure, maximised */
@@ -136,7 +136,7 @@ int tt_design_objective_bounded(const tt_design_spec *spec);
 
 /* The variable values of a problem's own tether, unclamped (what a point
  * file's tether says). */
-void tt_design_values(const struct tt_problem_s *problem, const tt_design_spec *spec, double *x);
+void tt_design_values(const tt_problem *problem, const tt_design_spec *spec, double *x);
 
 /* Fills the defaults of an absent design section: strength_ratio_min 1.1
  * and tailoring enabled, GN_ISRES + LN_COBYLA, 20000 evaluations,
@@ -158,6 +158,10 @@ typedef struct {
   double tailoring_margin_m;     /* D - Pp/kp (strongest primary with scatter) */
   double slack_m;
 } tt_design_metrics;
+
+/* A constraint is "active" when its relative margin is at most this (and
+ * not below minus its allowance). */
+#define TT_ACTIVE_MARGIN 1e-4
 
 /* The value of a metric a constraint limits (tailoring: the margin). */
 double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metrics *m);
@@ -188,18 +192,18 @@ int tt_design_better(const tt_design_spec *spec, double a, double b);
 /* Maps variable values x[k] (in the order of spec->variables) onto a copy
  * of `base` (the problem's chain) given the problem's element specs.
  * *cells_out is the real cell count (x of cells, or base->cells). */
-void tt_design_apply(const struct tt_problem_s *problem, const tt_design_spec *spec,
+void tt_design_apply(const tt_problem *problem, const tt_design_spec *spec,
                      const double *x, tt_chain *chain, double *cells_out);
 
 /* Areas [m^2] of the primary, secondary and connector at a design point:
  * the variable's value where an area is free, the problem's own otherwise
  * (0 for an element not given by material). */
-void tt_design_areas(const struct tt_problem_s *problem, const tt_design_spec *spec,
+void tt_design_areas(const tt_problem *problem, const tt_design_spec *spec,
                      const double *x, double areas[3]);
 
 /* The variable values of the problem's own tether, each clamped into its
  * bounds (or the variable's start when given). */
-void tt_design_start(const struct tt_problem_s *problem, const tt_design_spec *spec, double *x);
+void tt_design_start(const tt_problem *problem, const tt_design_spec *spec, double *x);
 
 /* Evaluates a design point by model `type` (model.h): a model with
  * real_cells (the search model) at the real cell count `cells` with
@@ -209,17 +213,17 @@ void tt_design_start(const struct tt_problem_s *problem, const tt_design_spec *s
  * strong for the slack: the model does not hold, but every metric is
  * filled, the margin negative, so a caller can still tell how far off the
  * design is). */
-tt_status tt_design_evaluate(const struct tt_problem_s *problem, const tt_model_type *type,
+tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *type,
                              const tt_chain *chain, double cells, tt_design_metrics *m);
 
 /* The same by the approximate model (real n, identical cells).  Returns
  * TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */
-tt_status tt_design_evaluate_approx(const struct tt_problem_s *problem, const tt_chain *chain,
+tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *chain,
                                     double cells, tt_design_metrics *m);
 
 /* The same by the exact model at whole cells = chain->cells, with the
  * problem's strength scatter when it has one. */
-tt_status tt_design_evaluate_exact(const struct tt_problem_s *problem, const tt_chain *chain,
+tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *chain,
                                    tt_design_metrics *m);
 
 #endif

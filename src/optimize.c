@@ -9,7 +9,6 @@
 #include <string.h>
 #include <time.h>
 
-#include "optimize_report.h"
 
 static double now_s(void) {
   struct timespec ts;
@@ -873,6 +872,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
                          const tt_optimize_options *options, int diagnose,
                          tt_optimize_result *result, tt_diag *diag) {
   memset(result, 0, sizeof *result);
+  result->spec = spec;
   result->status = "infeasible";
   job j;
   memset(&j, 0, sizeof j);
@@ -1021,9 +1021,9 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   return TT_OK;
 }
 
-tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *options,
-                          tt_optimize_result *result, tt_diag *diag) {
-  const tt_design_spec *spec = &problem->design;
+tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
+                          const tt_optimize_options *options, tt_optimize_result *result,
+                          tt_diag *diag) {
   if (!spec->present || spec->variable_count == 0) {
     memset(result, 0, sizeof *result);
     return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,

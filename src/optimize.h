@@ -139,6 +139,7 @@ typedef struct {
 } tt_optimize_options;
 
 typedef struct {
+  const tt_design_spec *spec;  /* the design space optimized (not owned: must outlive the result) */
   const char *status;          /* "optimized", "infeasible" or "interrupted" */
   tt_design_point start;       /* the problem's own tether (clamped to the bounds) */
   tt_design_point approx_optimum; /* after integer settling, re-checked exactly */
@@ -164,12 +165,14 @@ typedef struct {
   size_t relaxation_count;
 } tt_optimize_result;
 
-/* Runs the optimization of `problem` (which must have a design section).
- * Returns TT_OK with `result` filled (its status says how it ended), or
- * TT_ERR_NOMEM / TT_ERR_INVALID with `diag` set; release the result with
- * tt_optimize_result_release() in every case. */
-tt_status tt_optimize_run(const tt_problem *problem, const tt_optimize_options *options,
-                          tt_optimize_result *result, tt_diag *diag);
+/* Runs the optimization of `problem` over the design space `spec` (a
+ * study's design section, spec->present).  Returns TT_OK with `result`
+ * filled (its status says how it ended), or TT_ERR_NOMEM / TT_ERR_INVALID
+ * with `diag` set; release the result with tt_optimize_result_release() in
+ * every case. */
+tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
+                          const tt_optimize_options *options, tt_optimize_result *result,
+                          tt_diag *diag);
 
 void tt_optimize_result_release(tt_optimize_result *result);
 

@@ -63,13 +63,13 @@ static double conventional_energy(const tt_problem *p, double mass) {
 static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   tt_tether_values values;
   values.chain = r->optimum.chain;
-  tt_design_areas(p, &p->design, r->optimum.x, values.area_m2);
+  tt_design_areas(p, r->spec, r->optimum.x, values.area_m2);
   char line1[256], line2[160];
   snprintf(line1, sizeof line1, "optimum of %s by tether %s (status %s, seed %llu)", p->path,
-           TT_VERSION, r->status, (unsigned long long)p->design.seed);
+           TT_VERSION, r->status, (unsigned long long)r->spec->seed);
   snprintf(line2, sizeof line2, "input sha256 %s", p->sha256);
   const char *header[] = {line1, line2};
-  tt_problem_write(f, p, &values, header, 2, 1);
+  tt_problem_write(f, p, r->spec, &values, header, 2);
 }
 
 /* ---- optimize.yaml -------------------------------------------------------- */
@@ -138,8 +138,8 @@ void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *s
   }
 }
 
-static void write_infeasibility(tt_yaml_out *y, const tt_problem *p, const tt_optimize_result *r) {
-  const tt_design_spec *spec = &p->design;
+static void write_infeasibility(tt_yaml_out *y, const tt_optimize_result *r) {
+  const tt_design_spec *spec = r->spec;
   int any = 0;
   for (int c = 0; c < TT_CON_COUNT; ++c) any |= r->violated[c];
   if (!any) return;
@@ -180,7 +180,7 @@ static void write_infeasibility(tt_yaml_out *y, const tt_problem *p, const tt_op
 }
 
 static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
-  const tt_design_spec *spec = &p->design;
+  const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum;
   tt_yaml_out y;
   tt_yaml_out_start(&y, f);
@@ -247,7 +247,7 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_yaml_out_uint(&y, "sweeps", r->profile_sweeps);
   tt_yaml_out_uint(&y, "evaluations", r->profile_evaluations);
   tt_yaml_out_end_map(&y);
-  write_infeasibility(&y, p, r);
+  write_infeasibility(&y, r);
   tt_provenance_write(&y, spec, p);
   tt_yaml_out_finish(&y);
 }
@@ -267,7 +267,8 @@ static int first_of_quantity(const tt_design_spec *spec, int c) {
 }
 
 static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
-  const tt_design_spec *spec = &p->design;
+  (void)p;
+  const tt_design_spec *spec = r->spec;
   char text[TT_NUMFMT_SIZE];
   fprintf(f, "evaluation,model");
   for (size_t k = 0; k < spec->variable_count; ++k) fprintf(f, ",%s", tt_var_name(spec->variables[k].kind));
@@ -295,7 +296,8 @@ static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result
 /* ---- profile.csv ------------------------------------------------------------ */
 
 static void write_profile(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
-  const tt_design_spec *spec = &p->design;
+  (void)p;
+  const tt_design_spec *spec = r->spec;
   char text[TT_NUMFMT_SIZE];
   const char *objective = tt_objective_name(spec->objective);
   fprintf(f, "cells,%s_approx,%s_exact", objective, objective);
@@ -334,7 +336,7 @@ static void write_profile(FILE *f, const tt_problem *p, const tt_optimize_result
 /* ---- optimize.md -------------------------------------------------------------- */
 
 static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
-  const tt_design_spec *spec = &p->design;
+  const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum, *s = &r->start;
   fprintf(f, "# Optimization of %s\n\n", p->name);
   if (p->description != NULL) fprintf(f, "%s\n\n", p->description);

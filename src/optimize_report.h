@@ -26,10 +26,6 @@
 #include "optimize.h"
 #include "problem.h"
 
-/* A constraint is reported "active" when its relative margin is at most
- * this (and not negative). */
-#define TT_ACTIVE_MARGIN 1e-4
-
 /* The sentence that says why the problem is infeasible and what would make
  * it feasible, from one relaxation of the result. */
 void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *spec,

@@ -22,22 +22,22 @@ static double now_s(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-void tt_pareto_point_problem(const tt_problem *problem, double limit, tt_problem *out) {
-  *out = *problem;
-  const tt_constraint_kind swept = tt_sweep_constraint(problem->pareto.minimize);
-  out->design.objective = problem->pareto.maximize;
-  out->design.enabled[swept] = 1;
-  out->design.limit[swept] = limit;
+void tt_pareto_point_design(const tt_study *study, double limit, tt_design_spec *out) {
+  *out = study->design;
+  const tt_constraint_kind swept = tt_sweep_constraint(study->pareto.minimize);
+  out->objective = study->pareto.maximize;
+  out->enabled[swept] = 1;
+  out->limit[swept] = limit;
 }
 
-double tt_pareto_minimized(const tt_problem *problem, const tt_pareto_point *point) {
-  return tt_design_constraint_value(tt_sweep_constraint(problem->pareto.minimize),
+double tt_pareto_minimized(const tt_study *study, const tt_pareto_point *point) {
+  return tt_design_constraint_value(tt_sweep_constraint(study->pareto.minimize),
                                     &point->optimum.exact);
 }
 
-double tt_pareto_maximized(const tt_problem *problem, const tt_pareto_point *point) {
-  tt_design_spec spec = problem->design;
-  spec.objective = problem->pareto.maximize;
+double tt_pareto_maximized(const tt_study *study, const tt_pareto_point *point) {
+  tt_design_spec spec = study->design;
+  spec.objective = study->pareto.maximize;
   return tt_design_objective_value(&spec, &point->optimum.exact);
 }
 
@@ -59,10 +59,11 @@ char *tt_pareto_point_path(const char *folder, size_t index, size_t count, const
 
 /* ---- saving a finished point ---------------------------------------------- */
 
-static tt_status save_point(const tt_problem *problem, const tt_problem *point_problem,
+static tt_status save_point(const tt_problem *problem, const tt_study *study,
+                            const tt_design_spec *point_design,
                             const tt_pareto_point *point, const char *folder, size_t count,
                             tt_diag *diag) {
-  const tt_design_spec *spec = &point_problem->design;
+  const tt_design_spec *spec = point_design;
   char *yaml_path = tt_pareto_point_path(folder, point->index, count, ".yaml");
   char *run_path = tt_pareto_point_path(folder, point->index, count, ".run.yaml");
   tt_status status = yaml_path && run_path ? TT_OK : TT_ERR_NOMEM;
@@ -71,14 +72,14 @@ static tt_status save_point(const tt_problem *problem, const tt_problem *point_p
   if (status == TT_OK && (status = tt_atomic_file_open(&out, yaml_path, diag)) == TT_OK) {
     tt_tether_values values;
     values.chain = point->optimum.chain;
-    tt_design_areas(point_problem, spec, point->optimum.x, values.area_m2);
+    tt_design_areas(problem, spec, point->optimum.x, values.area_m2);
     char line1[256], line2[128];
     snprintf(line1, sizeof line1, "point %zu of the %s sweep of %s: %s <= %.17g (status %s)",
-             point->index + 1, tt_sweep_name(problem->pareto.minimize), problem->path,
-             tt_sweep_name(problem->pareto.minimize), point->limit, point->status);
+             point->index + 1, tt_sweep_name(study->pareto.minimize), problem->path,
+             tt_sweep_name(study->pareto.minimize), point->limit, point->status);
     snprintf(line2, sizeof line2, "input sha256 %s", problem->sha256);
     const char *header[] = {line1, line2};
-    tt_problem_write(out.stream, point_problem, &values, header, 2, 1);
+    tt_problem_write(out.stream, problem, spec, &values, header, 2);
     status = tt_atomic_file_commit(&out, diag);
   }
   if (status == TT_OK && (status = tt_atomic_file_open(&out, run_path, diag)) == TT_OK) {
@@ -202,22 +203,23 @@ static int read_run_record(const tt_problem *problem, const tt_design_spec *spec
 
 /* ---- one point ---------------------------------------------------------------- */
 
-static tt_status run_point(const tt_problem *problem, const tt_pareto_options *options,
+static tt_status run_point(const tt_problem *problem, const tt_study *study,
+                           const tt_pareto_options *options,
                            tt_pareto_point *point, size_t count, tt_diag *diag) {
-  tt_problem point_problem;
-  tt_pareto_point_problem(problem, point->limit, &point_problem);
+  tt_design_spec point_design;
+  tt_pareto_point_design(study, point->limit, &point_design);
   if (options->resume &&
-      read_run_record(problem, &point_problem.design, point, options->folder, count)) {
+      read_run_record(problem, &point_design, point, options->folder, count)) {
     double x[TT_VAR_COUNT];
     memcpy(x, point->optimum.x, sizeof x);
-    tt_design_point_assess(&point_problem, &point_problem.design, x, &point->optimum);
+    tt_design_point_assess(problem, &point_design, x, &point->optimum);
     point->done = 1;
     point->resumed = 1;
     return TT_OK;
   }
   tt_optimize_options opt = {options->stop, NULL, NULL, 1.0};
   tt_optimize_result r;
-  tt_status status = tt_optimize_run(&point_problem, &opt, &r, diag);
+  tt_status status = tt_optimize_run(problem, &point_design, &opt, &r, diag);
   if (status == TT_OK) {
     copy_text(point->status, sizeof point->status, r.status);
     point->optimum = r.optimum;
@@ -231,7 +233,7 @@ static tt_status run_point(const tt_problem *problem, const tt_pareto_options *o
     point->failed_evaluations = r.failed_evaluations;
     point->exact_polished = r.exact_polished;
     if (strcmp(r.status, "interrupted") != 0) {
-      status = save_point(problem, &point_problem, point, options->folder, count, diag);
+      status = save_point(problem, study, &point_design, point, options->folder, count, diag);
       point->done = status == TT_OK;
     }
   }
@@ -243,9 +245,10 @@ static tt_status run_point(const tt_problem *problem, const tt_pareto_options *o
 
 /* A point takes the better design of a point with a tighter limit (see
  * pareto.h).  Points are in ascending limit order. */
-static void repair_points(const tt_problem *problem, tt_pareto_result *result) {
-  tt_design_spec spec = problem->design;
-  spec.objective = problem->pareto.maximize;
+static void repair_points(const tt_problem *problem, const tt_study *study,
+                          tt_pareto_result *result) {
+  tt_design_spec spec = study->design;
+  spec.objective = study->pareto.maximize;
   for (size_t i = 0; i < result->count; ++i) {
     tt_pareto_point *p = &result->points[i];
     p->repaired_from = 0;
@@ -265,18 +268,17 @@ static void repair_points(const tt_problem *problem, tt_pareto_result *result) {
       }
     }
     if (best == result->count) continue;
-    tt_problem point_problem;
-    tt_pareto_point_problem(problem, p->limit, &point_problem);
+    tt_design_spec point_design;
+    tt_pareto_point_design(study, p->limit, &point_design);
     tt_design_point taken;
-    tt_design_point_assess(&point_problem, &point_problem.design, result->points[best].optimum.x,
-                           &taken);
+    tt_design_point_assess(problem, &point_design, result->points[best].optimum.x, &taken);
     if (!tt_design_point_feasible(&taken)) continue;
     p->optimum = taken;
     p->repaired_from = best + 1;
   }
 }
 
-static void select_front(const tt_problem *problem, tt_pareto_result *result) {
+static void select_front(const tt_study *study, tt_pareto_result *result) {
   const size_t n = result->count;
   for (size_t i = 0; i < n; ++i) {
     tt_pareto_point *p = &result->points[i];
@@ -291,11 +293,11 @@ static void select_front(const tt_problem *problem, tt_pareto_result *result) {
   for (size_t i = 0; i < n; ++i) {
     tt_pareto_point *p = &result->points[i];
     if (p->rejection[0] != '\0') continue;
-    const double pmin = tt_pareto_minimized(problem, p), pmax = tt_pareto_maximized(problem, p);
+    const double pmin = tt_pareto_minimized(study, p), pmax = tt_pareto_maximized(study, p);
     for (size_t j = 0; j < n; ++j) {
       const tt_pareto_point *q = &result->points[j];
       if (j == i || !q->done || !tt_design_point_feasible(&q->optimum)) continue;
-      const double qmin = tt_pareto_minimized(problem, q), qmax = tt_pareto_maximized(problem, q);
+      const double qmin = tt_pareto_minimized(study, q), qmax = tt_pareto_maximized(study, q);
       if (qmin == pmin && qmax == pmax && j < i) {
         snprintf(p->rejection, sizeof p->rejection, "same design as point %zu", j + 1);
         break;
@@ -316,10 +318,10 @@ static void select_front(const tt_problem *problem, tt_pareto_result *result) {
   /* sort the front by the minimised quantity (insertion sort: a few points) */
   for (size_t a = 1; a < result->front_count; ++a) {
     const size_t key = result->front[a];
-    const double v = tt_pareto_minimized(problem, &result->points[key]);
+    const double v = tt_pareto_minimized(study, &result->points[key]);
     size_t b = a;
-    while (b > 0 && (tt_pareto_minimized(problem, &result->points[result->front[b - 1]]) > v ||
-                     (tt_pareto_minimized(problem, &result->points[result->front[b - 1]]) == v &&
+    while (b > 0 && (tt_pareto_minimized(study, &result->points[result->front[b - 1]]) > v ||
+                     (tt_pareto_minimized(study, &result->points[result->front[b - 1]]) == v &&
                       result->front[b - 1] > key))) {
       result->front[b] = result->front[b - 1];
       --b;
@@ -328,25 +330,26 @@ static void select_front(const tt_problem *problem, tt_pareto_result *result) {
   }
 }
 
-size_t tt_pareto_choose(const tt_problem *problem, const tt_pareto_result *result) {
+size_t tt_pareto_choose(const tt_study *study, const tt_pareto_result *result) {
   if (result->front_count == 0) return result->count;
-  const tt_constraint_kind swept = tt_sweep_constraint(problem->pareto.minimize);
-  if (!problem->design.enabled[swept]) return result->front[result->front_count - 1];
-  const double limit = problem->design.limit[swept];
-  const double slack = problem->design.feasibility_tolerance * fabs(limit);
+  const tt_constraint_kind swept = tt_sweep_constraint(study->pareto.minimize);
+  if (!study->design.enabled[swept]) return result->front[result->front_count - 1];
+  const double limit = study->design.limit[swept];
+  const double slack = study->design.feasibility_tolerance * fabs(limit);
   size_t chosen = result->count;
   for (size_t k = 0; k < result->front_count; ++k) {
     const tt_pareto_point *p = &result->points[result->front[k]];
-    if (tt_pareto_minimized(problem, p) <= limit + slack) chosen = result->front[k];
+    if (tt_pareto_minimized(study, p) <= limit + slack) chosen = result->front[k];
   }
   return chosen;
 }
 
-tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *options,
+tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
+                        const tt_pareto_options *options,
                         tt_pareto_result *result, tt_diag *diag) {
   memset(result, 0, sizeof *result);
-  const tt_pareto_spec *spec = &problem->pareto;
-  if (!spec->present || !problem->design.present) {
+  const tt_pareto_spec *spec = &study->pareto;
+  if (!spec->present || !study->design.present) {
     return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
                        "the problem has no pareto: section (and design: section) to sweep");
   }
@@ -384,7 +387,7 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *opti
     if (skip != TT_OK || (options->stop != NULL && *options->stop)) continue;
     tt_diag local;
     tt_diag_init(&local);
-    const tt_status s = run_point(problem, options, &result->points[i], n, &local);
+    const tt_status s = run_point(problem, study, options, &result->points[i], n, &local);
 #pragma omp critical(tt_pareto_report)
     {
       if (s != TT_OK && first_error.code == TT_OK) first_error = local;
@@ -404,8 +407,8 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *opti
     result->resumed_count += result->points[i].resumed ? 1u : 0u;
   }
   result->interrupted = result->finished < n;
-  repair_points(problem, result);
-  select_front(problem, result);
+  repair_points(problem, study, result);
+  select_front(study, result);
   result->run_time_s = now_s() - started;
   return TT_OK;
 }

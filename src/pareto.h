@@ -37,6 +37,7 @@
 
 #include "optimize.h"
 #include "problem.h"
+#include "study.h"
 #include "status.h"
 
 typedef struct {
@@ -79,20 +80,21 @@ typedef struct {
   const char *folder;                           /* where points are saved */
 } tt_pareto_options;
 
-/* The problem a sweep point optimizes: `problem` with the swept limit set
- * and the objective replaced (a shallow copy: it shares the problem's
- * strings and arrays and must not outlive it). */
-void tt_pareto_point_problem(const tt_problem *problem, double limit, tt_problem *out);
+/* The design space a sweep point optimizes: the study's design with the
+ * swept limit set and the objective replaced by the maximised quantity. */
+void tt_pareto_point_design(const tt_study *study, double limit, tt_design_spec *out);
 
 /* The minimised and maximised quantities of a point by the exact model. */
-double tt_pareto_minimized(const tt_problem *problem, const tt_pareto_point *point);
-double tt_pareto_maximized(const tt_problem *problem, const tt_pareto_point *point);
+double tt_pareto_minimized(const tt_study *study, const tt_pareto_point *point);
+double tt_pareto_maximized(const tt_study *study, const tt_pareto_point *point);
 
-/* Runs the sweep of `problem` (which must have design: and pareto:).
+/* Runs the sweep of `study` (which must have design: and pareto:) on
+ * `problem`.
  * Returns TT_OK with `result` filled (result->interrupted when stopped),
  * or TT_ERR_IO / TT_ERR_NOMEM / TT_ERR_INVALID with `diag` set; release
  * the result in every case. */
-tt_status tt_pareto_run(const tt_problem *problem, const tt_pareto_options *options,
+tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
+                        const tt_pareto_options *options,
                         tt_pareto_result *result, tt_diag *diag);
 
 void tt_pareto_result_release(tt_pareto_result *result);
@@ -106,6 +108,6 @@ char *tt_pareto_point_path(const char *folder, size_t index, size_t count, const
  * mass_max, length_max or elongation_max), or the best of the front when
  * the file sets none.  Returns result->count when no exported point meets
  * the file's limit. */
-size_t tt_pareto_choose(const tt_problem *problem, const tt_pareto_result *result);
+size_t tt_pareto_choose(const tt_study *study, const tt_pareto_result *result);
 
 #endif

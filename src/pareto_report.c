@@ -14,21 +14,22 @@
 
 typedef struct {
   const tt_problem *problem;
+  const tt_study *study;
   const tt_pareto_result *result;
-  tt_problem point_problem;  /* the design as every point sees it (limit aside) */
+  tt_design_spec point_design; /* the design as every point sees it (limit aside) */
   int columns[TT_CON_COUNT]; /* constrained quantities with a column of their own */
 } report;
 
 static const char *max_name(const report *r) {
-  return tt_objective_name(r->problem->pareto.maximize);
+  return tt_objective_name(r->study->pareto.maximize);
 }
 
 static const char *min_name(const report *r) {
-  return tt_sweep_name(r->problem->pareto.minimize);
+  return tt_sweep_name(r->study->pareto.minimize);
 }
 
 static void choose_columns(report *r) {
-  const tt_design_spec *d = &r->point_problem.design;
+  const tt_design_spec *d = &r->point_design;
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     const char *q = tt_constraint_quantity((tt_constraint_kind)c);
     int take = d->enabled[c] && strcmp(q, min_name(r)) != 0 && strcmp(q, max_name(r)) != 0;
@@ -40,7 +41,7 @@ static void choose_columns(report *r) {
 }
 
 static double approx_max(const report *r, const tt_pareto_point *p) {
-  tt_design_spec spec = r->point_problem.design;
+  tt_design_spec spec = r->point_design;
   return tt_design_objective_value(&spec, &p->optimum.approx);
 }
 
@@ -87,13 +88,13 @@ static double marginal(const report *r, size_t i) {
   if (i == 0) return NAN;
   const tt_pareto_point *p = &r->result->points[r->result->front[i]];
   const tt_pareto_point *q = &r->result->points[r->result->front[i - 1]];
-  const double dmin = tt_pareto_minimized(r->problem, p) - tt_pareto_minimized(r->problem, q);
-  const double dmax = tt_pareto_maximized(r->problem, p) - tt_pareto_maximized(r->problem, q);
+  const double dmin = tt_pareto_minimized(r->study, p) - tt_pareto_minimized(r->study, q);
+  const double dmax = tt_pareto_maximized(r->study, p) - tt_pareto_maximized(r->study, q);
   return dmin != 0 ? dmax / dmin : (double)NAN;
 }
 
 static void write_csv(FILE *f, const report *r) {
-  const tt_design_spec *d = &r->point_problem.design;
+  const tt_design_spec *d = &r->point_design;
   fprintf(f, "point,%s,%s,%s_approx,gap,marginal", min_name(r), max_name(r), max_name(r));
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, ",%s", tt_var_name(d->variables[k].kind));
   for (int c = 0; c < TT_CON_COUNT; ++c) {
@@ -103,8 +104,8 @@ static void write_csv(FILE *f, const report *r) {
   for (size_t i = 0; i < r->result->front_count; ++i) {
     const tt_pareto_point *p = &r->result->points[r->result->front[i]];
     fprintf(f, "%zu", p->index + 1);
-    number(f, tt_pareto_minimized(r->problem, p));
-    number(f, tt_pareto_maximized(r->problem, p));
+    number(f, tt_pareto_minimized(r->study, p));
+    number(f, tt_pareto_maximized(r->study, p));
     number(f, approx_max(r, p));
     number(f, p->optimum.gap);
     number(f, marginal(r, i));
@@ -124,16 +125,16 @@ static void write_rejected(FILE *f, const report *r) {
     if (p->exported) continue;
     fprintf(f, "%zu", p->index + 1);
     number(f, p->limit);
-    number(f, p->done ? tt_pareto_minimized(r->problem, p) : (double)NAN);
-    number(f, p->done ? tt_pareto_maximized(r->problem, p) : (double)NAN);
+    number(f, p->done ? tt_pareto_minimized(r->study, p) : (double)NAN);
+    number(f, p->done ? tt_pareto_maximized(r->study, p) : (double)NAN);
     fprintf(f, ",%s,\"%s\"\n", p->status, p->rejection);
   }
 }
 
 static void write_markdown(FILE *f, const report *r) {
   const tt_problem *pr = r->problem;
-  const tt_pareto_spec *s = &pr->pareto;
-  const tt_design_spec *d = &r->point_problem.design;
+  const tt_pareto_spec *s = &r->study->pareto;
+  const tt_design_spec *d = &r->point_design;
   fprintf(f, "# Pareto front of %s: %s against %s\n\n", pr->name, max_name(r), min_name(r));
   fprintf(f,
           "Epsilon-constraint sweep: %zu limits on %s from %.6g to %.6g; at each, %s is "
@@ -152,8 +153,8 @@ static void write_markdown(FILE *f, const report *r) {
   fprintf(f, "---:|\n");
   for (size_t i = 0; i < r->result->front_count; ++i) {
     const tt_pareto_point *p = &r->result->points[r->result->front[i]];
-    fprintf(f, "| %zu | %.6g | %.6g | %+.2e |", p->index + 1, tt_pareto_minimized(pr, p),
-            tt_pareto_maximized(pr, p), p->optimum.gap);
+    fprintf(f, "| %zu | %.6g | %.6g | %+.2e |", p->index + 1, tt_pareto_minimized(r->study, p),
+            tt_pareto_maximized(r->study, p), p->optimum.gap);
     const double m = marginal(r, i);
     if (isnan(m)) fprintf(f, " |"); else fprintf(f, " %.6g |", m);
     for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %.6g |", p->optimum.x[k]);
@@ -176,13 +177,13 @@ static void write_markdown(FILE *f, const report *r) {
 
 static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_point *p,
                              double marginal_value) {
-  const tt_design_spec *d = &r->point_problem.design;
+  const tt_design_spec *d = &r->point_design;
   tt_yaml_out_uint(y, "point", p->index + 1);
   tt_yaml_out_double(y, "sweep_limit", p->limit);
   tt_yaml_out_string(y, "status", p->status);
   if (p->done) {
-    tt_yaml_out_double(y, min_name(r), tt_pareto_minimized(r->problem, p));
-    tt_yaml_out_double(y, max_name(r), tt_pareto_maximized(r->problem, p));
+    tt_yaml_out_double(y, min_name(r), tt_pareto_minimized(r->study, p));
+    tt_yaml_out_double(y, max_name(r), tt_pareto_maximized(r->study, p));
     char key[64];
     snprintf(key, sizeof key, "%s_approx", max_name(r));
     tt_yaml_out_double(y, key, approx_max(r, p));
@@ -220,7 +221,7 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
 
 static void write_yaml(FILE *f, const report *r) {
   const tt_problem *pr = r->problem;
-  const tt_pareto_spec *s = &pr->pareto;
+  const tt_pareto_spec *s = &r->study->pareto;
   tt_yaml_out y;
   tt_yaml_out_start(&y, f);
   tt_yaml_out_string(&y, "name", pr->name);
@@ -258,17 +259,19 @@ static void write_yaml(FILE *f, const report *r) {
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
-  tt_provenance_write(&y, &r->point_problem.design, pr);
+  tt_provenance_write(&y, &r->point_design, pr);
   tt_yaml_out_finish(&y);
 }
 
-tt_status tt_pareto_write(const tt_problem *problem, const tt_pareto_result *result,
+tt_status tt_pareto_write(const tt_problem *problem, const tt_study *study,
+                          const tt_pareto_result *result,
                           const char *folder, tt_diag *diag) {
   report r;
   memset(&r, 0, sizeof r);
   r.problem = problem;
+  r.study = study;
   r.result = result;
-  tt_pareto_point_problem(problem, problem->pareto.range_max, &r.point_problem);
+  tt_pareto_point_design(study, study->pareto.range_max, &r.point_design);
   choose_columns(&r);
   tt_status status = tt_make_directories(folder, diag);
   if (status != TT_OK ||

@@ -24,7 +24,8 @@
 
 /* Writes the four tables into `folder`.  Returns TT_OK or TT_ERR_IO /
  * TT_ERR_NOMEM with `diag` naming the file. */
-tt_status tt_pareto_write(const tt_problem *problem, const tt_pareto_result *result,
+tt_status tt_pareto_write(const tt_problem *problem, const tt_study *study,
+                          const tt_pareto_result *result,
                           const char *folder, tt_diag *diag);
 
 #endif

@@ -53,13 +53,6 @@ void tt_path_init(tt_path *path, const tt_chain *chain,
                   const tt_strengths *strengths);
 
 
-/* The one formula for 1/K_b, from the element compliances [m/N]:
- * primary and secondary per element, connectors all n + 1 together. */
-static inline double tt_stage_compliance(double cells, double broken, double primary,
-                                         double secondary, double connectors) {
-  return (cells - broken) * primary + broken * secondary + connectors;
-}
-
 /* Writes the next segment and returns 1, or returns 0 once the final
  * segment (complete failure) has been returned. */
 static inline int tt_path_next(tt_path *path, tt_path_segment *s) {
@@ -110,5 +103,24 @@ static inline int tt_path_next(tt_path *path, tt_path_segment *s) {
   path->next_stage = b + 1;
   return 1;
 }
+
+/* Quasi-static energy capacity (MODEL.md section 3). */
+typedef struct {
+  double energy_to_failure_J;     /* W: area under the zig-zag */
+  double elongation_at_failure_m; /* d at complete failure */
+  double first_break_force_N;     /* T_0: force at the first break */
+  double ultimate_force_N;        /* largest force along the path */
+  size_t stages;                  /* stages traversed, final one included */
+  size_t broken_primaries;        /* primaries broken before failure */
+  tt_break_kind final_break;      /* element whose break is complete failure */
+  double mass_kg;
+  double length_m;
+} tt_capacity;
+
+/* Walks the quasi-static path to complete failure: O(n).  Returns TT_OK,
+ * or TT_ERR_NONFINITE when a result is not finite (out holds what was
+ * computed). */
+tt_status tt_chain_capacity(const tt_chain *chain,
+                            const tt_strengths *strengths, tt_capacity *out);
 
 #endif

@@ -4,19 +4,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-const char *tt_job_name(tt_job job) {
-  switch (job) {
-    case TT_JOB_OPTIMIZE: return "optimize";
-    case TT_JOB_CAPACITY: return "capacity";
-    case TT_JOB_SIMULATE: return "simulate";
-    case TT_JOB_CRITICAL: return "critical";
-    case TT_JOB_PARETO: return "pareto";
-    case TT_JOB_REVIEW: return "review";
-    case TT_JOB_NONE: break;
-  }
-  return "";
-}
-
 void tt_problem_destroy(tt_problem *problem) {
   if (problem == NULL) return;
   for (size_t i = 0; i < problem->material_count; ++i) {

@@ -1,4 +1,7 @@
-/* problem.h: a problem as loaded from its YAML file: plain structs, no YAML.
+/* problem.h: the physical problem as loaded from its YAML file: the
+ * materials, the system and the tether (with its strength scatter), plain
+ * structs, no YAML.  What the file asks to be done with it (design:,
+ * pareto:, job:) is the study (study.h), loaded beside it.
  *
  * A tt_problem owns its strings and arrays; create it with
  * tt_problem_load() (problem_load.c) and free it with tt_problem_destroy().
@@ -11,7 +14,6 @@
 #include <stddef.h>
 
 #include "chain.h"
-#include "design.h"
 #include "sha256.h"
 #include "status.h"
 #include "strength.h"
@@ -35,20 +37,6 @@ typedef struct {
   tt_mark length_mark;
 } tt_element_spec;
 
-/* What `tether run` does with a file (the `job:` key). */
-typedef enum {
-  TT_JOB_NONE = 0,
-  TT_JOB_OPTIMIZE,
-  TT_JOB_CAPACITY,
-  TT_JOB_SIMULATE,
-  TT_JOB_CRITICAL,
-  TT_JOB_PARETO,
-  TT_JOB_REVIEW
-} tt_job;
-
-/* The key of a job ("optimize", ...; "" for none). */
-const char *tt_job_name(tt_job job);
-
 typedef struct tt_problem_s {
   char *path;            /* the file it was read from */
   char sha256[TT_SHA256_HEX_SIZE]; /* of the file's bytes */
@@ -62,26 +50,25 @@ typedef struct tt_problem_s {
   tt_scatter scatter;    /* tether.scatter */
   tt_mark scatter_mark;
   tt_mark system_mark, tether_mark, cells_mark;
-  tt_design_spec design; /* design.present: the file has a design: section */
-  tt_mark design_mark;
-  tt_pareto_spec pareto; /* pareto.present: the file has a pareto: section */
-  tt_mark pareto_mark;
-  tt_job job;
-  tt_mark job_mark;
 } tt_problem;
 
 /* Frees a problem; NULL is a no-op. */
 void tt_problem_destroy(tt_problem *problem);
 
-/* Reads and validates a problem file, all or nothing.  On success returns
- * TT_OK and a new problem in *out (owned by the caller).  On failure *out
+struct tt_study_s;
+
+/* Reads and validates a problem file, all or nothing: the physical problem
+ * and, when `study` is not NULL, its study sections (study.h; validated
+ * either way).  On success returns TT_OK and a new problem in *out (owned
+ * by the caller).  On failure *out
  * is NULL and `diag` holds the first error with the file, line and column:
  * TT_ERR_IO (unreadable), TT_ERR_SYNTAX (malformed YAML), TT_ERR_SCHEMA
  * (unknown, duplicate or missing keys, wrong node kinds, unknown
  * material), TT_ERR_RANGE (non-numeric, non-finite or out-of-range
  * numbers), TT_ERR_TAILORING (the design is not a tailored tether),
  * TT_ERR_NOMEM. */
-tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag);
+tt_status tt_problem_load(const char *path, tt_problem **out, struct tt_study_s *study,
+                          tt_diag *diag);
 
 /* The material of an element, or NULL when it was given directly. */
 const tt_material *tt_problem_element_material(const tt_problem *problem,

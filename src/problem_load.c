@@ -8,6 +8,7 @@
  * are all errors at the offending node.  Loading is all or nothing. */
 #define _POSIX_C_SOURCE 200809L
 #include "problem.h"
+#include "study.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -165,6 +166,7 @@ typedef struct {
   const char *path;
   yaml_document_t *doc;
   tt_diag *diag;
+  tt_study *study;          /* the study sections go here */
 } load_ctx;
 
 static tt_mark node_mark(const yaml_node_t *node) {
@@ -748,7 +750,7 @@ static tt_status check_variable_fits(load_ctx *ctx, const yaml_node_t *key, tt_v
 }
 
 static tt_status load_variables(load_ctx *ctx, yaml_node_t *map, tt_problem *problem) {
-  tt_design_spec *design = &problem->design;
+  tt_design_spec *design = &ctx->study->design;
   const size_t count = (size_t)(map->data.mapping.pairs.top - map->data.mapping.pairs.start);
   if (count == 0) {
     return fail_at(ctx, map, TT_ERR_SCHEMA, "'design.variables' is empty: free at least one "
@@ -841,9 +843,9 @@ static tt_status load_variables(load_ctx *ctx, yaml_node_t *map, tt_problem *pro
 }
 
 static tt_status load_design(load_ctx *ctx, yaml_node_t *map, tt_problem *problem) {
-  tt_design_spec *design = &problem->design;
+  tt_design_spec *design = &ctx->study->design;
   yaml_node_t *found[MAX_KEYS];
-  problem->design_mark = node_mark(map);
+  ctx->study->design_mark = node_mark(map);
   design->present = 1;
   if (match_keys(ctx, map, "design", design_keys, SPEC_COUNT(design_keys), found, NULL) != TT_OK) {
     return ctx->diag->code;
@@ -935,15 +937,15 @@ static tt_status load_design(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
   return TT_OK;
 }
 
-static tt_status load_pareto(load_ctx *ctx, yaml_node_t *map, tt_problem *problem) {
-  tt_pareto_spec *pareto = &problem->pareto;
+static tt_status load_pareto(load_ctx *ctx, yaml_node_t *map) {
+  tt_pareto_spec *pareto = &ctx->study->pareto;
   yaml_node_t *found[MAX_KEYS];
   uint64_t points = 0;
-  problem->pareto_mark = node_mark(map);
+  ctx->study->pareto_mark = node_mark(map);
   if (match_keys(ctx, map, "pareto", pareto_keys, SPEC_COUNT(pareto_keys), found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
-  if (!problem->design.present) {
+  if (!ctx->study->design.present) {
     return fail_at(ctx, map, TT_ERR_SCHEMA,
                    "a pareto: section needs a design: section (its variables, constraints and "
                    "optimizer settings are used at every point)");
@@ -1003,21 +1005,21 @@ static tt_status load_pareto(load_ctx *ctx, yaml_node_t *map, tt_problem *proble
   return TT_OK;
 }
 
-static tt_status load_job(load_ctx *ctx, yaml_node_t *node, tt_problem *problem) {
+static tt_status load_job(load_ctx *ctx, yaml_node_t *node) {
   const char *text = scalar_text(node);
-  problem->job_mark = node_mark(node);
+  ctx->study->job_mark = node_mark(node);
   for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_REVIEW; ++k) {
-    if (strcmp(text, tt_job_name((tt_job)k)) == 0) problem->job = (tt_job)k;
+    if (strcmp(text, tt_job_name((tt_job)k)) == 0) ctx->study->job = (tt_job)k;
   }
-  if (problem->job == TT_JOB_NONE) {
+  if (ctx->study->job == TT_JOB_NONE) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,
                    "'job' is '%s'; allowed: optimize, pareto, review, capacity, simulate, critical", text);
   }
-  if (problem->job == TT_JOB_PARETO && !problem->pareto.present) {
+  if (ctx->study->job == TT_JOB_PARETO && !ctx->study->pareto.present) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,
                    "'job: pareto' needs a pareto: section (minimize, maximize, points, range)");
   }
-  if (problem->job == TT_JOB_OPTIMIZE && !problem->design.present) {
+  if (ctx->study->job == TT_JOB_OPTIMIZE && !ctx->study->design.present) {
     return fail_at(ctx, node, TT_ERR_SCHEMA,
                    "'job: optimize' needs a design: section (objective, variables, constraints)");
   }
@@ -1054,16 +1056,15 @@ static tt_status load_document(load_ctx *ctx, tt_problem *problem) {
       load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
     return ctx->diag->code;
   }
-  tt_design_spec_defaults(&problem->design);
   if (found[TOP_DESIGN] != NULL && load_design(ctx, found[TOP_DESIGN], problem) != TT_OK) {
     return ctx->diag->code;
   }
-  if (found[TOP_PARETO] != NULL && load_pareto(ctx, found[TOP_PARETO], problem) != TT_OK) {
+  if (found[TOP_PARETO] != NULL && load_pareto(ctx, found[TOP_PARETO]) != TT_OK) {
     return ctx->diag->code;
   }
   /* A maximised objective needs a limit; the pareto sweep supplies one. */
-  tt_design_spec *design = &problem->design;
-  if (design->present && !problem->pareto.present && !tt_design_objective_bounded(design)) {
+  tt_design_spec *design = &ctx->study->design;
+  if (design->present && !ctx->study->pareto.present && !tt_design_objective_bounded(design)) {
     const tt_mark m = design->objective_mark;
     return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,
                        design->objective == TT_OBJECTIVE_MASS
@@ -1073,7 +1074,7 @@ static tt_status load_document(load_ctx *ctx, tt_problem *problem) {
                              "elongation_max, length_max or peak_force_max",
                        tt_objective_name(design->objective));
   }
-  if (found[TOP_JOB] != NULL && load_job(ctx, found[TOP_JOB], problem) != TT_OK) {
+  if (found[TOP_JOB] != NULL && load_job(ctx, found[TOP_JOB]) != TT_OK) {
     return ctx->diag->code;
   }
   return TT_OK;
@@ -1131,8 +1132,10 @@ static tt_status read_file(const char *path, unsigned char **data, size_t *lengt
   return TT_OK;
 }
 
-tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
+tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, tt_diag *diag) {
   *out = NULL;
+  tt_study loaded;
+  tt_study_init(&loaded);
   unsigned char *data = NULL;
   size_t length = 0;
   tt_status read_status = read_file(path, &data, &length, diag);
@@ -1140,7 +1143,7 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
   tt_problem *problem = calloc(1, sizeof *problem);
   tt_diag local;
   tt_diag_init(&local);
-  load_ctx ctx = {path, NULL, &local};
+  load_ctx ctx = {path, NULL, &local, &loaded};
   yaml_parser_t parser;
   yaml_document_t doc;
   int have_parser = 0, have_doc = 0;
@@ -1187,5 +1190,6 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_diag *diag) {
     return local.code;
   }
   *out = problem;
+  if (study != NULL) *study = loaded;
   return TT_OK;
 }

@@ -61,9 +61,9 @@ static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   tt_yaml_out_end_map(y);
 }
 
-tt_status tt_problem_write(FILE *stream, const tt_problem *problem,
+tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_design_spec *design,
                            const tt_tether_values *tether, const char *const *header,
-                           size_t header_lines, int with_design) {
+                           size_t header_lines) {
   for (size_t i = 0; i < header_lines; ++i) fprintf(stream, "# %s\n", header[i]);
   tt_yaml_out y;
   if (tt_yaml_out_start(&y, stream) != TT_OK) return TT_ERR_IO;
@@ -107,6 +107,6 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem,
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
-  if (with_design && problem->design.present) write_design(&y, &problem->design);
+  if (design != NULL && design->present) write_design(&y, design);
   return tt_yaml_out_finish(&y);
 }

@@ -10,6 +10,7 @@
 
 #include <stdio.h>
 
+#include "design.h"
 #include "problem.h"
 
 /* The tether to write: the chain and, for elements given by material, their
@@ -23,10 +24,11 @@ typedef struct {
 void tt_tether_values_of(const tt_problem *problem, tt_tether_values *values);
 
 /* Writes `problem` with `tether` to `stream`, preceded by the comment lines
- * in `header` (each line without its "# "; may be NULL).  `with_design`:
- * include the design: section.  Returns TT_OK or TT_ERR_IO. */
-tt_status tt_problem_write(FILE *stream, const tt_problem *problem,
+ * in `header` (each line without its "# "; may be NULL), and `design` as
+ * its design: section (NULL or not present: none).  Returns TT_OK or
+ * TT_ERR_IO. */
+tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_design_spec *design,
                            const tt_tether_values *tether, const char *const *header,
-                           size_t header_lines, int with_design);
+                           size_t header_lines);
 
 #endif

@@ -11,6 +11,7 @@
 #include "atomic_file.h"
 #include "figure.h"
 #include "model.h"
+#include "path.h"
 #include "strength.h"
 #include "versions.h"
 
@@ -107,6 +108,7 @@ typedef struct {
   double u0, u_below, u_above;
   tt_snap_summary at_exact, at_approx, below_exact, below_approx, above_exact, above_approx;
   int has_design;
+  const tt_design_spec *design; /* NULL without a design section */
   tt_design_metrics design_exact, design_approx;
   /* pareto rows: point, min, max exact, max approx */
   double *pareto;
@@ -279,13 +281,14 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
       return s;
     }
   }
-  if (problem->design.present) {
+  if (options->design != NULL && options->design->present) {
     r->has_design = 1;
+    r->design = options->design;
     double x[TT_VAR_COUNT] = {0};
     tt_chain c;
     double cells;
-    tt_design_values(problem, &problem->design, x);
-    tt_design_apply(problem, &problem->design, x, &c, &cells);
+    tt_design_values(problem, r->design, x);
+    tt_design_apply(problem, r->design, x, &c, &cells);
     tt_design_evaluate_approx(problem, &c, cells, &r->design_approx);
     tt_design_evaluate_exact(problem, &c, &r->design_exact);
   }
@@ -717,7 +720,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                  "%.2g %% of the exact model's.", 100 * gap_response);
   }
   if (r->has_design) {
-    const tt_design_spec *spec = &p->design;
+    const tt_design_spec *spec = r->design;
     char violated[512] = "";
     size_t used = 0;
     for (int k = 0; k < TT_CON_COUNT; ++k) {
@@ -817,7 +820,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     heading(d, 2, "constraints", "Constraints");
     const char *h6[6] = {"constraint", "quantity", "value (exact)", "limit", "margin", "state"};
     table_start(d, "constraints-table", h6, 6);
-    const tt_design_spec *spec = &p->design;
+    const tt_design_spec *spec = r->design;
     for (int k = 0; k < TT_CON_COUNT; ++k) {
       if (!spec->enabled[k]) continue;
       const tt_constraint_kind kind = (tt_constraint_kind)k;
@@ -922,7 +925,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   row2(d, "input SHA-256", "%s", p->sha256);
   row2(d, "tool", "tether %s", TT_VERSION);
   row2(d, "libraries", "NLopt %d.%d.%d, libyaml %s", major, minor, bugfix, tt_version_yaml());
-  if (p->design.present) row2(d, "optimizer seed", "%llu", (unsigned long long)p->design.seed);
+  if (r->has_design) row2(d, "optimizer seed", "%llu", (unsigned long long)r->design->seed);
   if (p->scatter.enabled) row2(d, "scatter seed", "%llu", (unsigned long long)p->scatter.seed);
   table_end(d);
   fprintf(d->html, "</body>\n</html>\n");

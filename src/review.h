@@ -26,6 +26,7 @@
 #ifndef TT_REVIEW_H
 #define TT_REVIEW_H
 
+#include "design.h"
 #include "problem.h"
 #include "status.h"
 
@@ -34,6 +35,7 @@ typedef struct {
   const char *date;          /* a date line, or NULL for none */
   const char *pareto_csv;    /* a pareto.csv of this problem to show, or NULL */
   const char *profile_csv;   /* a profile.csv of the optimization job behind it, or NULL */
+  const tt_design_spec *design; /* the file's design: section (its constraints), or NULL */
 } tt_review_options;
 
 /* Writes the review of `problem`.  Returns TT_OK, or TT_ERR_IO /

@@ -26,14 +26,6 @@ typedef struct {
   uint64_t seed;
 } tt_scatter;
 
-struct tt_strengths {
-  size_t cells;
-  double *primary_N;        /* [k]: k-th weakest primary, k = 0..n-1 */
-  double *secondary_N;      /* [k]: secondary of the cell of primary_N[k] */
-  double *secondary_min_N;  /* [b-1]: min of secondary_N[0..b-1], b >= 1 */
-  size_t *cell;             /* [k]: cell index of the k-th break */
-};
-
 /* Draws a realisation for `chain` and `scatter` (which must be enabled)
  * into a new tt_strengths, owned by the caller.  Returns TT_OK,
  * TT_ERR_RANGE (bad modulus), TT_ERR_NOMEM, or TT_ERR_TAILORING when the

@@ -23,6 +23,7 @@
 #include "approx.h"
 #include "chain.h"
 #include "check.h"
+#include "path.h"
 #include "model.h"
 #include "special.h"
 

@@ -21,6 +21,7 @@
 
 #include "chain.h"
 #include "check.h"
+#include "path.h"
 #include "exact.h"
 #include "problem.h"
 #include "reference_chain.h"

@@ -7,12 +7,13 @@
 
 #include "check.h"
 #include "problem.h"
+#include "study.h"
 
 static void test_good_material(void) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load("data/good/material.yaml", &p, &diag);
+  tt_status status = tt_problem_load("data/good/material.yaml", &p, NULL, &diag);
   if (!check_true(status == TT_OK, "material.yaml loads (%s)", diag.message)) return;
   check_true(strcmp(p->name, "good-material") == 0, "name");
   check_true(p->description && strcmp(p->description, "all three element kinds from materials") == 0,
@@ -44,7 +45,7 @@ static void test_good_direct(void) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load("data/good/direct.yaml", &p, &diag);
+  tt_status status = tt_problem_load("data/good/direct.yaml", &p, NULL, &diag);
   if (!check_true(status == TT_OK, "direct.yaml loads (%s)", diag.message)) return;
   check_true(isinf(p->system.station_mass_kg), "station_mass .inf is a fixed anchor");
   check_true(!p->system.has_snap_velocity, "no snap_velocity");
@@ -61,9 +62,10 @@ static void test_good_design(void) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load("../problems/kite-100kw.yaml", &p, &diag);
+  tt_study study;
+  tt_status status = tt_problem_load("../problems/kite-100kw.yaml", &p, &study, &diag);
   if (!check_true(status == TT_OK, "kite-100kw.yaml loads with its design (%s)", diag.message)) return;
-  const tt_design_spec *d = &p->design;
+  const tt_design_spec *d = &study.design;
   check_true(d->present && d->objective == TT_OBJECTIVE_ENERGY && d->variable_count == 5,
              "design: objective and five variables");
   check_true(d->variables[0].kind == TT_VAR_CELLS && d->variables[0].min == 20 &&
@@ -76,7 +78,7 @@ static void test_good_design(void) {
   check_true(strcmp(d->algorithm, "GN_ISRES") == 0 && strcmp(d->local_algorithm, "LN_COBYLA") == 0 &&
                  d->max_evaluations == 20000 && d->seed == 1 && d->recheck_tolerance == 0.01,
              "optimizer settings");
-  check_true(p->job == TT_JOB_OPTIMIZE, "job: optimize");
+  check_true(study.job == TT_JOB_OPTIMIZE, "job: optimize");
   check_true(strlen(p->sha256) == 64, "input SHA-256 recorded");
   tt_problem_destroy(p);
 }
@@ -85,7 +87,7 @@ static void test_good_scatter(void) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load("data/good/scatter.yaml", &p, &diag);
+  tt_status status = tt_problem_load("data/good/scatter.yaml", &p, NULL, &diag);
   if (!check_true(status == TT_OK, "scatter.yaml loads (%s)", diag.message)) return;
   check_true(p->scatter.enabled && p->scatter.weibull_modulus == 8.5 && p->scatter.seed == 7,
              "scatter section");
@@ -164,7 +166,7 @@ static void test_bad_files(void) {
     tt_problem *p = (tt_problem *)1;
     tt_diag diag;
     tt_diag_init(&diag);
-    tt_status status = tt_problem_load(path, &p, &diag);
+    tt_status status = tt_problem_load(path, &p, NULL, &diag);
     check_true(status == c->status && diag.code == c->status && p == NULL,
                "%s: status %s (expected %s)", c->file, tt_status_str(status),
                tt_status_str(c->status));
@@ -177,7 +179,7 @@ static void test_bad_files(void) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  check_true(tt_problem_load("data/bad/no_such_file.yaml", &p, &diag) == TT_ERR_IO &&
+  check_true(tt_problem_load("data/bad/no_such_file.yaml", &p, NULL, &diag) == TT_ERR_IO &&
                  strstr(diag.message, "cannot open") != NULL,
              "missing file: %s", diag.message);
 }

@@ -19,12 +19,13 @@
 #include "design.h"
 #include "optimize.h"
 #include "problem.h"
+#include "study.h"
 
-static tt_problem *load(const char *path) {
+static tt_problem *load(const char *path, tt_study *study) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  if (tt_problem_load(path, &p, &diag) != TT_OK) {
+  if (tt_problem_load(path, &p, study, &diag) != TT_OK) {
     printf("FAIL cannot load %s: %s:%zu:%zu: %s\n", path, diag.file, diag.line, diag.column,
            diag.message);
     return NULL;
@@ -33,15 +34,16 @@ static tt_problem *load(const char *path) {
 }
 
 static void test_closed_form(void) {
-  tt_problem *p = load("data/good/optimize-slack.yaml");
+  tt_study st;
+  tt_problem *p = load("data/good/optimize-slack.yaml", &st);
   if (!p) return;
   tt_optimize_result r;
-  tt_optimize_run(p, NULL, &r, NULL);
+  tt_optimize_run(p, &st.design, NULL, &r, NULL);
   const tt_chain *c = &p->chain;
   const double n = (double)c->cells, lp = c->primary.length_m, eas = c->secondary.axial_rigidity_N;
   const double t = fmin(c->secondary.breaking_load_N, c->connector.breaking_load_N);
   const double ccn = (n + 1) * c->connector.length_m / c->connector.axial_rigidity_N;
-  const double limit = p->design.limit[TT_CON_ELONGATION_MAX];
+  const double limit = st.design.limit[TT_CON_ELONGATION_MAX];
   const double s_star = (limit - t * (n * lp / eas + ccn)) / (n * lp * (1 + t / eas));
   check_true(strcmp(r.status, "optimized") == 0, "closed form: status %s", r.status);
   check_close("closed form: optimal slack_ratio", r.optimum.x[0], s_star, 1e-6, 0);
@@ -53,26 +55,27 @@ static void test_closed_form(void) {
 
 /* Exact-model evaluation of a grid point; returns the objective or NaN
  * when infeasible. */
-static double grid_value(const tt_problem *p, const double *x) {
+static double grid_value(const tt_problem *p, const tt_study *study, const double *x) {
   tt_chain chain;
   double cells;
   tt_design_metrics m;
-  tt_design_apply(p, &p->design, x, &chain, &cells);
+  tt_design_apply(p, &study->design, x, &chain, &cells);
   if (tt_design_evaluate_exact(p, &chain, &m) != TT_OK) return NAN;
   for (int c = 0; c < TT_CON_COUNT; ++c) {
-    if (p->design.enabled[c] && tt_design_constraint(&p->design, (tt_constraint_kind)c, &m) > 0) {
+    if (study->design.enabled[c] && tt_design_constraint(&study->design, (tt_constraint_kind)c, &m) > 0) {
       return NAN;
     }
   }
-  return tt_design_objective_value(&p->design, &m);
+  return tt_design_objective_value(&study->design, &m);
 }
 
 static void test_grid(const char *path, int steps) {
-  tt_problem *p = load(path);
+  tt_study st;
+  tt_problem *p = load(path, &st);
   if (!p) return;
-  const tt_design_spec *d = &p->design;
+  const tt_design_spec *d = &st.design;
   tt_optimize_result r;
-  tt_optimize_run(p, NULL, &r, NULL);
+  tt_optimize_run(p, &st.design, NULL, &r, NULL);
   const double found = tt_design_objective_value(d, &r.optimum.exact);
   check_true(tt_design_point_feasible(&r.optimum), "%s: the optimum is feasible by the exact model",
              path);
@@ -94,7 +97,7 @@ static void test_grid(const char *path, int steps) {
       x[k] = v->kind == TT_VAR_CELLS ? v->min + (double)i
                                      : v->min + (v->max - v->min) * (double)i / (double)(counts[k] - 1);
     }
-    const double value = grid_value(p, x);
+    const double value = grid_value(p, &st, x);
     if (!isnan(value) && (isnan(best) || tt_design_better(d, value, best))) {
       best = value;
       memcpy(best_x, x, sizeof x);
@@ -110,11 +113,12 @@ static void test_grid(const char *path, int steps) {
 }
 
 static void test_reproducible(void) {
-  tt_problem *p = load("../problems/kite-100kw.yaml");
+  tt_study st;
+  tt_problem *p = load("../problems/kite-100kw.yaml", &st);
   if (!p) return;
   tt_optimize_result a, b;
-  tt_optimize_run(p, NULL, &a, NULL);
-  tt_optimize_run(p, NULL, &b, NULL);
+  tt_optimize_run(p, &st.design, NULL, &a, NULL);
+  tt_optimize_run(p, &st.design, NULL, &b, NULL);
   check_true(memcmp(a.optimum.x, b.optimum.x, sizeof a.optimum.x) == 0 &&
                  a.evaluations == b.evaluations && a.history_count == b.history_count,
              "kite-100kw: the same file and seed give the same optimum bit for bit (%zu evaluations)",
@@ -134,12 +138,13 @@ static void test_reproducible(void) {
 }
 
 static void test_interrupt(void) {
-  tt_problem *p = load("../problems/kite-100kw.yaml");
+  tt_study st;
+  tt_problem *p = load("../problems/kite-100kw.yaml", &st);
   if (!p) return;
   static volatile sig_atomic_t stop = 1;
   tt_optimize_options options = {&stop, NULL, NULL, 1.0};
   tt_optimize_result r;
-  tt_optimize_run(p, &options, &r, NULL);
+  tt_optimize_run(p, &st.design, &options, &r, NULL);
   check_true(strcmp(r.status, "interrupted") == 0 && r.evaluations < 20,
              "a stop request interrupts the job at once (%s after %zu evaluations)", r.status,
              r.evaluations);
@@ -150,10 +155,11 @@ static void test_interrupt(void) {
 }
 
 static void test_failed_evaluations(void) {
-  tt_problem *p = load("data/good/optimize-scatter.yaml");
+  tt_study st;
+  tt_problem *p = load("data/good/optimize-scatter.yaml", &st);
   if (!p) return;
   tt_optimize_result r;
-  tt_optimize_run(p, NULL, &r, NULL);
+  tt_optimize_run(p, &st.design, NULL, &r, NULL);
   size_t failed_in_history = 0;
   for (size_t i = 0; i < r.history_count; ++i) failed_in_history += r.history[i].failed ? 1u : 0u;
   check_true(r.exact_polished, "scatter: the exact re-check failed, so the design was polished");

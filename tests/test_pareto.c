@@ -72,7 +72,7 @@ static void check_strict_yaml(const char *path) {
 }
 
 /* pareto.csv's marginal column against the exported points' differences. */
-static void check_marginal(const tt_problem *problem, const tt_pareto_result *r, const char *folder) {
+static void check_marginal(const tt_study *study, const tt_pareto_result *r, const char *folder) {
   char path[512];
   snprintf(path, sizeof path, "%s/pareto.csv", folder);
   FILE *f = fopen(path, "r");
@@ -98,8 +98,8 @@ static void check_marginal(const tt_problem *problem, const tt_pareto_result *r,
       matched += isnan(value);
     } else {
       const tt_pareto_point *a = &r->points[r->front[rows - 1]], *b = &r->points[r->front[rows]];
-      const double expected = (tt_pareto_maximized(problem, b) - tt_pareto_maximized(problem, a)) /
-                              (tt_pareto_minimized(problem, b) - tt_pareto_minimized(problem, a));
+      const double expected = (tt_pareto_maximized(study, b) - tt_pareto_maximized(study, a)) /
+                              (tt_pareto_minimized(study, b) - tt_pareto_minimized(study, a));
       matched += fabs(value - expected) <= 1e-12 * fabs(expected);
     }
     ++rows;
@@ -116,40 +116,42 @@ static void test_kite_front(void) {
   tt_problem *problem = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  if (!check_true(tt_problem_load("../problems/kite-100kw.yaml", &problem, &diag) == TT_OK,
+  tt_study kite_study;
+  const tt_study *study = &kite_study;
+  if (!check_true(tt_problem_load("../problems/kite-100kw.yaml", &problem, &kite_study, &diag) == TT_OK,
                   "kite-100kw.yaml loads (%s)", diag.message)) {
     return;
   }
-  problem->pareto.points = 7;
+  kite_study.pareto.points = 7;
   char folder[] = "/tmp/tether-pareto-kite-XXXXXX";
   if (mkdtemp(folder) == NULL) return;
   tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder};
   tt_pareto_result r;
-  check_true(tt_pareto_run(problem, &options, &r, &diag) == TT_OK, "kite sweep runs");
+  check_true(tt_pareto_run(problem, study, &options, &r, &diag) == TT_OK, "kite sweep runs");
   int monotone = 1, dominated = 0;
   for (size_t i = 1; i < r.count; ++i) {
     const tt_pareto_point *a = &r.points[i - 1], *b = &r.points[i];
     if (tt_design_point_feasible(&a->optimum) && tt_design_point_feasible(&b->optimum) &&
-        tt_pareto_maximized(problem, b) < tt_pareto_maximized(problem, a) * (1 - 1e-9)) {
+        tt_pareto_maximized(study, b) < tt_pareto_maximized(study, a) * (1 - 1e-9)) {
       monotone = 0;
     }
   }
   for (size_t i = 0; i < r.front_count; ++i) {
     for (size_t j = 0; j < r.front_count; ++j) {
       const tt_pareto_point *p = &r.points[r.front[i]], *q = &r.points[r.front[j]];
-      const double pmin = tt_pareto_minimized(problem, p), pmax = tt_pareto_maximized(problem, p);
-      const double qmin = tt_pareto_minimized(problem, q), qmax = tt_pareto_maximized(problem, q);
+      const double pmin = tt_pareto_minimized(study, p), pmax = tt_pareto_maximized(study, p);
+      const double qmin = tt_pareto_minimized(study, q), qmax = tt_pareto_maximized(study, q);
       if (i != j && qmin <= pmin && qmax >= pmax && (qmin < pmin || qmax > pmax)) dominated = 1;
     }
   }
   check_true(monotone, "kite: every point's energy is at least that of every tighter-limit point");
   check_true(!dominated && r.front_count >= 5, "kite: %zu exported points, none dominated",
              r.front_count);
-  check_true(tt_pareto_write(problem, &r, folder, &diag) == TT_OK, "kite: the tables are written");
+  check_true(tt_pareto_write(problem, study, &r, folder, &diag) == TT_OK, "kite: the tables are written");
   char path[512];
   snprintf(path, sizeof path, "%s/pareto.yaml", folder);
   check_strict_yaml(path);
-  check_marginal(problem, &r, folder);
+  check_marginal(study, &r, folder);
   tt_pareto_result_release(&r);
   tt_problem_destroy(problem);
   char command[600];
@@ -157,10 +159,10 @@ static void test_kite_front(void) {
   if (system(command) != 0) printf("could not remove %s\n", folder);
 }
 
-static double grid_best(const tt_problem *problem, double mass_limit) {
-  tt_problem p;
-  tt_pareto_point_problem(problem, mass_limit, &p);
-  const tt_design_spec *d = &p.design;
+static double grid_best(const tt_problem *problem, const tt_study *study, double mass_limit) {
+  tt_design_spec spec;
+  tt_pareto_point_design(study, mass_limit, &spec);
+  const tt_design_spec *d = &spec;
   const int steps = 201;
   double best = -HUGE_VAL;
   for (int a = 0; a < steps; ++a) {
@@ -171,8 +173,8 @@ static double grid_best(const tt_problem *problem, double mass_limit) {
       tt_chain chain;
       double cells;
       tt_design_metrics m;
-      tt_design_apply(&p, d, x, &chain, &cells);
-      if (tt_design_evaluate_exact(&p, &chain, &m) != TT_OK) continue;
+      tt_design_apply(problem, d, x, &chain, &cells);
+      if (tt_design_evaluate_exact(problem, &chain, &m) != TT_OK) continue;
       int feasible = 1;
       for (int c = 0; c < TT_CON_COUNT; ++c) {
         if (d->enabled[c] && tt_design_constraint(d, (tt_constraint_kind)c, &m) > 0) feasible = 0;
@@ -187,7 +189,9 @@ int main(void) {
   tt_problem *problem = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  if (!check_true(tt_problem_load("data/good/pareto-small.yaml", &problem, &diag) == TT_OK,
+  tt_study small_study;
+  const tt_study *study = &small_study;
+  if (!check_true(tt_problem_load("data/good/pareto-small.yaml", &problem, &small_study, &diag) == TT_OK,
                   "pareto-small.yaml loads (%s)", diag.message)) {
     return check_report();
   }
@@ -195,26 +199,26 @@ int main(void) {
   if (mkdtemp(folder) == NULL) return 1;
   tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder};
   tt_pareto_result r;
-  check_true(tt_pareto_run(problem, &options, &r, &diag) == TT_OK, "sweep runs (%s)", diag.message);
+  check_true(tt_pareto_run(problem, study, &options, &r, &diag) == TT_OK, "sweep runs (%s)", diag.message);
   check_true(r.finished == r.count && !r.interrupted && r.front_count >= 3,
              "every point finished, %zu of %zu on the front", r.front_count, r.count);
   for (size_t i = 0; i < r.front_count; ++i) {
     const tt_pareto_point *p = &r.points[r.front[i]];
-    const double pmin = tt_pareto_minimized(problem, p), pmax = tt_pareto_maximized(problem, p);
+    const double pmin = tt_pareto_minimized(study, p), pmax = tt_pareto_maximized(study, p);
     check_true(tt_design_point_feasible(&p->optimum), "point %zu: feasible by the exact model",
                p->index + 1);
     int dominated = 0;
     for (size_t j = 0; j < r.front_count; ++j) {
       const tt_pareto_point *q = &r.points[r.front[j]];
-      const double qmin = tt_pareto_minimized(problem, q), qmax = tt_pareto_maximized(problem, q);
+      const double qmin = tt_pareto_minimized(study, q), qmax = tt_pareto_maximized(study, q);
       if (j != i && qmin <= pmin && qmax >= pmax && (qmin < pmin || qmax > pmax)) dominated = 1;
     }
     check_true(!dominated, "point %zu: no exported point dominates it", p->index + 1);
     if (i > 0) {
       const tt_pareto_point *prev = &r.points[r.front[i - 1]];
-      check_true(tt_pareto_minimized(problem, prev) <= pmin, "front sorted by mass");
+      check_true(tt_pareto_minimized(study, prev) <= pmin, "front sorted by mass");
     }
-    const double best = grid_best(problem, pmin);
+    const double best = grid_best(problem, study, pmin);
     check_true(best <= pmax * 1.005,
                "point %zu (mass %.6g kg): the grid's best at no more mass is %.9g J, the "
                "point's %.9g J (grid better by %.3g)",
@@ -225,14 +229,14 @@ int main(void) {
     tt_problem *loaded = NULL;
     tt_diag d2;
     tt_diag_init(&d2);
-    check_true(tt_problem_load(path, &loaded, &d2) == TT_OK, "%s loads (%s)", path, d2.message);
+    check_true(tt_problem_load(path, &loaded, NULL, &d2) == TT_OK, "%s loads (%s)", path, d2.message);
     tt_problem_destroy(loaded);
   }
   /* resume: everything is read back, nothing recomputed, the same front */
   options.resume = 1;
   options.threads = 1;
   tt_pareto_result again;
-  tt_pareto_run(problem, &options, &again, &diag);
+  tt_pareto_run(problem, study, &options, &again, &diag);
   int same = again.front_count == r.front_count;
   for (size_t i = 0; same && i < r.front_count; ++i) {
     const tt_pareto_point *a = &r.points[r.front[i]], *b = &again.points[again.front[i]];
@@ -241,11 +245,11 @@ int main(void) {
   }
   check_true(again.resumed_count == again.count && same,
              "resume reads all %zu points back and gives the same front", again.resumed_count);
-  check_true(tt_pareto_write(problem, &r, folder, &diag) == TT_OK, "the tables are written");
+  check_true(tt_pareto_write(problem, study, &r, folder, &diag) == TT_OK, "the tables are written");
   char yaml_path[512];
   snprintf(yaml_path, sizeof yaml_path, "%s/pareto.yaml", folder);
   check_strict_yaml(yaml_path);
-  check_marginal(problem, &r, folder);
+  check_marginal(study, &r, folder);
   tt_pareto_result_release(&again);
   tt_pareto_result_release(&r);
   tt_problem_destroy(problem);

@@ -38,6 +38,7 @@
 #include "design.h"
 #include "optimize.h"
 #include "problem.h"
+#include "study.h"
 
 /* ---- the test's own random numbers (splitmix64) ------------------------------ */
 
@@ -106,7 +107,7 @@ static void problem_text(const generated *g, int start, const char *material, do
            material, area_s, lp * (1 + slack), conn, g->variables, g->constraints);
 }
 
-static tt_problem *load_text(const char *text) {
+static tt_problem *load_text(const char *text, tt_study *study) {
   char path[] = "/tmp/tether-test-profile-XXXXXX";
   const int fd = mkstemp(path);
   if (fd < 0) return NULL;
@@ -116,7 +117,7 @@ static tt_problem *load_text(const char *text) {
   tt_problem *p = NULL;
   tt_diag diag;
   tt_diag_init(&diag);
-  if (tt_problem_load(path, &p, &diag) != TT_OK) {
+  if (tt_problem_load(path, &p, study, &diag) != TT_OK) {
     printf("FAIL generated problem does not load: %s:%zu:%zu: %s\n%s\n", diag.file, diag.line,
            diag.column, diag.message, text);
     p = NULL;
@@ -129,6 +130,7 @@ static tt_problem *load_text(const char *text) {
 
 typedef struct {
   const tt_problem *problem;
+  const tt_design_spec *spec;
   double x[TT_VAR_COUNT];
   size_t free_index[TT_VAR_COUNT], free_count;
   size_t evaluations;
@@ -137,7 +139,7 @@ typedef struct {
 
 /* The exact model at normalised u; fills the metrics; 0 when it fails. */
 static int reference_eval(reference_ctx *r, const double *u, tt_design_metrics *m) {
-  const tt_design_spec *spec = &r->problem->design;
+  const tt_design_spec *spec = r->spec;
   double x[TT_VAR_COUNT];
   memcpy(x, r->x, sizeof x);
   for (size_t i = 0; i < r->free_count; ++i) {
@@ -155,7 +157,7 @@ static double reference_value(reference_ctx *r, const double *u, int *ok) {
   tt_design_metrics m;
   *ok = reference_eval(r, u, &m);
   if (!*ok) return 0;
-  return tt_design_objective_value(&r->problem->design, &m);
+  return tt_design_objective_value(r->spec, &m);
 }
 
 static double ref_objective(unsigned n, const double *u, double *grad, void *data) {
@@ -163,7 +165,7 @@ static double ref_objective(unsigned n, const double *u, double *grad, void *dat
   int ok;
   const double scale = r->scale;
   const double v = reference_value(r, u, &ok);
-  const double sign = r->problem->design.objective == TT_OBJECTIVE_MASS ? 1 : -1;
+  const double sign = r->spec->objective == TT_OBJECTIVE_MASS ? 1 : -1;
   if (grad != NULL) {
     for (unsigned i = 0; i < n; ++i) {
       double up[TT_VAR_COUNT], dn[TT_VAR_COUNT];
@@ -183,7 +185,7 @@ static double ref_objective(unsigned n, const double *u, double *grad, void *dat
 static void ref_constraints(unsigned m, double *result, unsigned n, const double *u, double *grad,
                             void *data) {
   reference_ctx *r = data;
-  const tt_design_spec *spec = &r->problem->design;
+  const tt_design_spec *spec = r->spec;
   tt_constraint_kind kinds[TT_CON_COUNT];
   unsigned count = 0;
   for (int c = 0; c < TT_CON_COUNT; ++c) {
@@ -214,17 +216,18 @@ static void ref_constraints(unsigned m, double *result, unsigned n, const double
 static double reference_feasible(reference_ctx *r, const double *u) {
   tt_design_metrics m;
   if (!reference_eval(r, u, &m)) return NAN;
-  if (tt_design_violation(&r->problem->design, &m) > 0) return NAN;
-  return tt_design_objective_value(&r->problem->design, &m);
+  if (tt_design_violation(r->spec, &m) > 0) return NAN;
+  return tt_design_objective_value(r->spec, &m);
 }
 
 /* Scans every whole cell count; returns the best feasible exact objective
  * (NaN when none) and its cell count. */
-static double reference_optimum(const tt_problem *p, size_t *best_cells) {
-  const tt_design_spec *spec = &p->design;
+static double reference_optimum(const tt_problem *p, const tt_design_spec *spec,
+                                size_t *best_cells) {
   reference_ctx r;
   memset(&r, 0, sizeof r);
   r.problem = p;
+  r.spec = spec;
   size_t cells_index = 0;
   for (size_t k = 0; k < spec->variable_count; ++k) {
     if (spec->variables[k].kind == TT_VAR_CELLS) cells_index = k;
@@ -332,18 +335,20 @@ static void test_generated(int count) {
     double results[4], cells[4];
     int same = 1, feasible = 0;
     tt_problem *first = NULL;
+    tt_study first_study;
     char text[4096];
     for (int start = 0; start < 4; ++start) {
       problem_text(&g, start, materials[mat].name, E, su, rho, system, connector, text, sizeof text);
-      tt_problem *p = load_text(text);
+      tt_study st;
+      tt_problem *p = load_text(text, &st);
       if (p == NULL) {
         check_true(0, "%s: start %d loads", g.name, start);
         same = 0;
         break;
       }
       tt_optimize_result r;
-      tt_optimize_run(p, NULL, &r, NULL);
-      results[start] = tt_design_objective_value(&p->design, &r.optimum.exact);
+      tt_optimize_run(p, &st.design, NULL, &r, NULL);
+      results[start] = tt_design_objective_value(&st.design, &r.optimum.exact);
       cells[start] = (double)r.optimum.chain.cells;
       if (start > 0 && (cells[start] != cells[0] ||
                         !(fabs(results[start] - results[0]) <= 1e-9 * fabs(results[0])))) {
@@ -351,8 +356,12 @@ static void test_generated(int count) {
       }
       if (start == 0) feasible = strcmp(r.status, "optimized") == 0;
       tt_optimize_result_release(&r);
-      if (start == 0) first = p;
-      else tt_problem_destroy(p);
+      if (start == 0) {
+        first = p;
+        first_study = st;
+      } else {
+        tt_problem_destroy(p);
+      }
     }
     if (first == NULL) continue;
     check_true(same, "%s: four starting tethers give the same optimum (%.0f cells, %.10g; %.0f, "
@@ -360,9 +369,9 @@ static void test_generated(int count) {
                g.name, cells[0], results[0], cells[1], results[1], cells[2], results[2], cells[3],
                results[3]);
     size_t ref_cells = 0;
-    const double ref = reference_optimum(first, &ref_cells);
+    const double ref = reference_optimum(first, &first_study.design, &ref_cells);
     const double job = results[0];
-    const int minimize = first->design.objective == TT_OBJECTIVE_MASS;
+    const int minimize = first_study.design.objective == TT_OBJECTIVE_MASS;
     if (isnan(ref) || !feasible) {
       check_true(isnan(ref) && !feasible, "%s: neither the reference nor the job finds a feasible "
                  "design (job %s, reference %.10g)", g.name, feasible ? "feasible" : "infeasible", ref);
@@ -374,7 +383,7 @@ static void test_generated(int count) {
                  "%s (%s, %.0f kg, %.0f m, cells %zu-%zu, %s): job %.10g at %.0f cells, reference "
                  "%.10g at %zu cells (reference better by %.3g)",
                  g.name, materials[mat].name, first->system.airborne_mass_kg, g.length,
-                 g.nmin, g.nmax, tt_objective_name(first->design.objective), job, cells[0], ref,
+                 g.nmin, g.nmax, tt_objective_name(first_study.design.objective), job, cells[0], ref,
                  ref_cells, shortfall);
     }
     tt_problem_destroy(first);
@@ -391,8 +400,9 @@ static double kite_many_cells(size_t lo, size_t hi, size_t *cells, int *brackete
   tt_diag diag;
   tt_diag_init(&diag);
   tt_problem *p = NULL;
-  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &diag) != TT_OK) return NAN;
-  tt_design_spec *d = &p->design;
+  tt_study study;
+  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &study, &diag) != TT_OK) return NAN;
+  tt_design_spec *d = &study.design;
   for (size_t k = 0; k < d->variable_count; ++k) {
     if (d->variables[k].kind == TT_VAR_CELLS) {
       d->variables[k].min = (double)lo;
@@ -402,7 +412,7 @@ static double kite_many_cells(size_t lo, size_t hi, size_t *cells, int *brackete
   }
   p->chain.connector.length_m = 0.05;
   tt_optimize_result r;
-  tt_optimize_run(p, NULL, &r, NULL);
+  tt_optimize_run(p, d, NULL, &r, NULL);
   const double value = strcmp(r.status, "optimized") == 0 ? r.optimum.exact.energy_to_failure_J : (double)NAN;
   *cells = r.optimum.chain.cells;
   *bracketed = r.profile_bracketed;
@@ -451,7 +461,7 @@ static void test_at_limits(void) {
       "  secondary: {material: uhmwpe, area: 2.0e-5, length: %.17g}\n"             \
       "  connector: {material: uhmwpe, area: 3.5e-5, length: 0.1}\n"
   snprintf(probe, sizeof probe, AT_LIMITS_HEAD, lp, lp * 1.08);
-  tt_problem *p = load_text(probe);
+  tt_problem *p = load_text(probe, NULL);
   if (p == NULL) return;
   tt_design_metrics m;
   tt_design_evaluate_exact(p, &p->chain, &m);
@@ -466,12 +476,13 @@ static void test_at_limits(void) {
              "  optimizer: {feasibility_tolerance: %s}\n",
              lp, lp, length, length, m.elongation_at_failure_m, m.mass_kg,
              tolerance ? "1.0e-9" : "0");
-    p = load_text(text);
+    tt_study st;
+    p = load_text(text, &st);
     if (p == NULL) return;
     tt_optimize_result r;
-    tt_optimize_run(p, NULL, &r, NULL);
-    const double g_min = tt_design_constraint(&p->design, TT_CON_LENGTH_MIN, &r.optimum.exact);
-    const double g_max = tt_design_constraint(&p->design, TT_CON_LENGTH_MAX, &r.optimum.exact);
+    tt_optimize_run(p, &st.design, NULL, &r, NULL);
+    const double g_min = tt_design_constraint(&st.design, TT_CON_LENGTH_MIN, &r.optimum.exact);
+    const double g_max = tt_design_constraint(&st.design, TT_CON_LENGTH_MAX, &r.optimum.exact);
     if (tolerance) {
       check_true(strcmp(r.status, "optimized") == 0 && fmax(g_min, g_max) > 0,
                  "a design at its limits (length_min and length_max %.17g, past one by %.3g) is "
@@ -489,11 +500,12 @@ static void test_at_limits(void) {
 
 /* ---- an infeasible problem says what would make it feasible ------------------------ */
 
-static int optimized_at_mass(const tt_problem *base, double mass_max, double *found) {
-  tt_problem p = *base;
-  p.design.limit[TT_CON_MASS_MAX] = mass_max;
+static int optimized_at_mass(const tt_problem *problem, const tt_design_spec *base,
+                             double mass_max, double *found) {
+  tt_design_spec spec = *base;
+  spec.limit[TT_CON_MASS_MAX] = mass_max;
   tt_optimize_result r;
-  tt_optimize_run(&p, NULL, &r, NULL);
+  tt_optimize_run(problem, &spec, NULL, &r, NULL);
   const int ok = strcmp(r.status, "optimized") == 0;
   if (found != NULL) *found = r.optimum.exact.mass_kg;
   tt_optimize_result_release(&r);
@@ -504,13 +516,14 @@ static void test_infeasible(void) {
   tt_diag diag;
   tt_diag_init(&diag);
   tt_problem *p = NULL;
-  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &diag) != TT_OK) {
+  tt_study study;
+  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &study, &diag) != TT_OK) {
     check_true(0, "kite-100kw loads: %s", diag.message);
     return;
   }
-  p->design.limit[TT_CON_MASS_MAX] = 12.0;
+  study.design.limit[TT_CON_MASS_MAX] = 12.0;
   tt_optimize_result r;
-  tt_optimize_run(p, NULL, &r, NULL);
+  tt_optimize_run(p, &study.design, NULL, &r, NULL);
   check_true(strcmp(r.status, "infeasible") == 0 && r.violated[TT_CON_MASS_MAX],
              "kite with mass_max 12 kg: %s, mass_max violated", r.status);
   const tt_relaxation *x = NULL;
@@ -524,11 +537,11 @@ static void test_infeasible(void) {
                "the conflicting constraints are named (%d, working_load among them)", conflicts);
     const double lightest = x->best_value;
     double found = NAN;
-    const int feasible = optimized_at_mass(p, lightest * (1 + 1e-6), &found);
+    const int feasible = optimized_at_mass(p, &study.design, lightest * (1 + 1e-6), &found);
     check_true(feasible && found <= lightest * (1 + 1e-6) * (1 + 1e-9),
                "at the lightest feasible mass %.10g kg (+1e-6) the job is feasible (%.10g kg)",
                lightest, found);
-    check_true(!optimized_at_mass(p, lightest * 0.99, NULL),
+    check_true(!optimized_at_mass(p, &study.design, lightest * 0.99, NULL),
                "at 1 %% less (%.10g kg) it is not", lightest * 0.99);
   }
   tt_optimize_result_release(&r);

@@ -12,6 +12,7 @@
 
 #include "model.h"
 #include "problem.h"
+#include "study.h"
 #include "status.h"
 #include "yaml_out.h"
 
@@ -68,8 +69,9 @@ int cli_parse_size(const char *text, size_t *out);
 int cli_is_help(const char *arg);
 
 /* Loads a problem file, printing any error.  Returns TT_EXIT_OK and the
- * problem, or the exit code to return. */
-int cli_load_problem(const char *path, tt_problem **problem);
+ * problem (and its study when `study` is not NULL), or the exit code to
+ * return. */
+int cli_load_problem(const char *path, tt_problem **problem, tt_study *study);
 
 /* Finishes stdout: returns TT_EXIT_OK, or TT_EXIT_FAILED with a message
  * when it could not be written. */

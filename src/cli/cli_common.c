@@ -93,10 +93,10 @@ int cli_is_help(const char *arg) {
   return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
 
-int cli_load_problem(const char *path, tt_problem **problem) {
+int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load(path, problem, &diag);
+  tt_status status = tt_problem_load(path, problem, study, &diag);
   if (status != TT_OK) {
     cli_print_diag(&diag);
     return status == TT_ERR_IO || status == TT_ERR_NOMEM ? TT_EXIT_INPUT : cli_exit_code(status);
@@ -132,7 +132,7 @@ const char *cli_model_name(cli_model model) {
 int cli_case_load(const char *path, cli_case *c) {
   c->problem = NULL;
   c->strengths = NULL;
-  int code = cli_load_problem(path, &c->problem);
+  int code = cli_load_problem(path, &c->problem, NULL);
   if (code != TT_EXIT_OK) return code;
   tt_diag diag;
   tt_diag_init(&diag);

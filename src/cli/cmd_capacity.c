@@ -66,7 +66,7 @@ int tt_cmd_capacity(int argc, char **argv) {
   }
   if (file == NULL) return cli_usage_error("capacity", "no problem file given");
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem);
+  int code = cli_load_problem(file, &problem, NULL);
   if (code != TT_EXIT_OK) return code;
 
   tt_diag diag;

@@ -49,19 +49,20 @@ static void show_progress(const tt_optimize_progress *p, void *user) {
  * or interrupted). */
 static int run_optimize(const char *file, const char *out, int *written) {
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem);
+  tt_study study;
+  int code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
-  if (!problem->design.present) {
+  if (!study.design.present) {
     fprintf(stderr, "%s:1:1: error: the file has no design: section to optimize (objective, "
                     "variables, constraints; see README)\n", file);
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
-  if (!tt_design_objective_bounded(&problem->design)) {
-    const tt_mark m = problem->design.objective_mark;
+  if (!tt_design_objective_bounded(&study.design)) {
+    const tt_mark m = study.design.objective_mark;
     fprintf(stderr, "%s:%zu:%zu: error: only the pareto sweep bounds the objective '%s': run "
                     "tether pareto, or give the design a limit such as mass_max\n",
-            file, m.line, m.column, tt_objective_name(problem->design.objective));
+            file, m.line, m.column, tt_objective_name(study.design.objective));
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
@@ -78,7 +79,7 @@ static int run_optimize(const char *file, const char *out, int *written) {
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_optimize_run(problem, &options, &result, &diag);
+  tt_status status = tt_optimize_run(problem, &study.design, &options, &result, &diag);
   cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
   if (status == TT_OK) status = tt_optimize_write(problem, &result, folder, &diag);
@@ -87,7 +88,7 @@ static int run_optimize(const char *file, const char *out, int *written) {
     cli_print_diag(&diag);
     code = TT_EXIT_FAILED;
   } else {
-    const tt_design_spec *spec = &problem->design;
+    const tt_design_spec *spec = &study.design;
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "status", result.status);
@@ -120,7 +121,7 @@ static int run_optimize(const char *file, const char *out, int *written) {
                     "one is written");
       for (size_t i = 0; i < result.relaxation_count; ++i) {
         char text[1024];
-        tt_optimize_relaxation_text(text, sizeof text, &problem->design, &result.relaxations[i]);
+        tt_optimize_relaxation_text(text, sizeof text, &study.design, &result.relaxations[i]);
         fprintf(stderr, "%s: %s\n", file, text);
       }
       code = TT_EXIT_FAILED;
@@ -176,9 +177,10 @@ int tt_cmd_run(int argc, char **argv) {
   }
   if (file == NULL) return cli_usage_error("run", "no problem file given");
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem);
+  tt_study study;
+  int code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
-  const tt_job job = problem->job;
+  const tt_job job = study.job;
   char name[128];
   snprintf(name, sizeof name, "%s", problem->name);
   tt_problem_destroy(problem);

@@ -78,9 +78,10 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   }
   if (file == NULL) return cli_usage_error("pareto", "no problem file given");
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem);
+  tt_study study;
+  int code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
-  if (!problem->pareto.present) {
+  if (!study.pareto.present) {
     fprintf(stderr, "%s:1:1: error: the file has no pareto: section (minimize, maximize, points, "
                     "range; see README)\n", file);
     tt_problem_destroy(problem);
@@ -100,10 +101,10 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   tt_pareto_result result;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_pareto_run(problem, &options, &result, &diag);
+  tt_status status = tt_pareto_run(problem, &study, &options, &result, &diag);
   cli_interrupt_restore(&guard);
   if (options.progress != NULL) fprintf(stderr, "\n");
-  if (status == TT_OK) status = tt_pareto_write(problem, &result, folder, &diag);
+  if (status == TT_OK) status = tt_pareto_write(problem, &study, &result, folder, &diag);
   if (status != TT_OK) {
     cli_print_diag(&diag);
     code = TT_EXIT_FAILED;
@@ -123,7 +124,7 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
     if (chosen != NULL) {
       chosen[0] = '\0';
-      const size_t pick = tt_pareto_choose(problem, &result);
+      const size_t pick = tt_pareto_choose(&study, &result);
       char *path = pick < result.count ? tt_pareto_point_path(folder, pick, result.count, ".yaml")
                                        : NULL;
       if (path != NULL) snprintf(chosen, chosen_size, "%s", path);

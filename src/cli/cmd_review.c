@@ -49,18 +49,19 @@ static char *default_profile(const char *file) {
 int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
                    const char *date) {
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem);
+  tt_study study;
+  int code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
   char *found_profile = profile == NULL ? default_profile(file) : NULL;
   if (found_profile != NULL) profile = found_profile;
   char folder[1024], default_pareto[1024];
   snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s/review",
            out != NULL ? out : problem->name);
-  if (pareto == NULL && problem->pareto.present) {
+  if (pareto == NULL && study.pareto.present) {
     snprintf(default_pareto, sizeof default_pareto, "results/%s/pareto.csv", problem->name);
     if (access(default_pareto, R_OK) == 0) pareto = default_pareto;
   }
-  tt_review_options options = {folder, date, pareto, profile};
+  tt_review_options options = {folder, date, pareto, profile, &study.design};
   tt_diag diag;
   tt_diag_init(&diag);
   if (tt_review_write(problem, &options, &diag) != TT_OK) {
