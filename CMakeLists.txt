@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 project(tether VERSION 0.1.0 LANGUAGES C)
 
 # tether: design optimisation of tailored composite tethers for airborne wind
@@ -14,6 +14,12 @@ endif()
 
 option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TETHER_WERROR "Treat warnings as errors" OFF)
+option(TETHER_OPENMP "Run Pareto points in parallel with OpenMP" ON)
+
+# The code is POSIX.1-2008 (sigaction, clock_gettime, mkstemp, ...): one
+# definition for every unit, so that no header depends on what another
+# file or a compiler flag happens to define.
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
 
 # Link-time optimisation lets the models inline across their modules.
 include(CheckIPOSupported)
@@ -23,7 +29,9 @@ if(TETHER_IPO AND NOT TETHER_SANITIZE)
 endif()
 
 find_package(NLopt CONFIG REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS C)
+if(TETHER_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS C)
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
@@ -39,6 +47,10 @@ target_compile_options(tether_warnings INTERFACE
 target_compile_options(tether_warnings INTERFACE -fno-math-errno)
 if(TETHER_WERROR)
   target_compile_options(tether_warnings INTERFACE -Werror)
+endif()
+if(NOT TETHER_OPENMP)
+  # the OpenMP pragmas then stand for the serial loop they annotate
+  target_compile_options(tether_warnings INTERFACE -Wno-unknown-pragmas)
 endif()
 
 add_library(tether_sanitizers INTERFACE)
@@ -82,9 +94,12 @@ add_library(tethercore STATIC
   src/versions.c)
 target_include_directories(tethercore PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tethercore
-  PUBLIC PkgConfig::YAML PkgConfig::PLPLOT NLopt::nlopt OpenMP::OpenMP_C m
+  PUBLIC PkgConfig::YAML PkgConfig::PLPLOT NLopt::nlopt m
   PRIVATE tether_warnings tether_sanitizers)
 target_link_libraries(tethercore INTERFACE tether_sanitizers)
+if(TETHER_OPENMP)
+  target_link_libraries(tethercore PUBLIC OpenMP::OpenMP_C)
+endif()
 
 add_executable(tether
   src/cli/main.c

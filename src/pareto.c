@@ -379,6 +379,7 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
   tt_diag_init(&first_error);
   size_t done = 0;
   const int threads = options->threads > 0 ? options->threads : 1;
+  (void)threads; /* without OpenMP the loop below runs on this thread */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (long i = 0; i < (long)n; ++i) {
     int skip;

@@ -21,6 +21,34 @@ tether_test(test_optimize)
 tether_test(test_pareto)
 tether_test(test_profile)
 
+# Every header compiles on its own and twice in one unit: one generated
+# source per header, all linked into test_headers, which lists them.
+file(GLOB tether_headers RELATIVE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/*.h
+     ${CMAKE_SOURCE_DIR}/src/cli/*.h)
+list(SORT tether_headers)
+set(header_sources "")
+set(header_names "")
+foreach(header ${tether_headers})
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}.c)
+  file(CONFIGURE OUTPUT ${source} CONTENT
+       "#include \"${header}\"\n#include \"${header}\"\nint tt_header_${id}(void);\nint tt_header_${id}(void) { return 1; }\n")
+  list(APPEND header_sources ${source})
+  string(APPEND header_names "\"${header}\",")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/headers/main.c CONTENT
+     "#include <stdio.h>\nstatic const char *const names[] = {${header_names}};\nint main(void) {\n  const int n = (int)(sizeof names / sizeof *names);\n  for (int i = 0; i < n; ++i) printf(\"ok   %s compiles alone and twice in one unit\\n\", names[i]);\n  printf(\"%d passed, 0 failed\\n\", n);\n  return n > 0 ? 0 : 1;\n}\n")
+add_executable(test_headers ${CMAKE_CURRENT_BINARY_DIR}/headers/main.c ${header_sources})
+target_include_directories(test_headers PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/cli
+                           ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(test_headers PRIVATE PkgConfig::YAML PkgConfig::PLPLOT NLopt::nlopt
+                      tether_warnings tether_sanitizers)
+add_test(NAME test_headers COMMAND test_headers)
+
+# The include graph of src/: no cycle, no include against the layering.
+add_test(NAME include_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py
+         ${CMAKE_SOURCE_DIR}/src)
+
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -1,6 +1,8 @@
 /* cmd_pareto.c: `tether pareto FILE [--out DIR] [--resume] [--threads N]`. */
 #define _POSIX_C_SOURCE 200809L
+#ifdef _OPENMP
 #include <omp.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,7 +91,11 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   }
   char folder[1024];
   snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s", out != NULL ? out : problem->name);
+#ifdef _OPENMP
   if (threads == 0) threads = (size_t)omp_get_max_threads();
+#else
+  if (threads == 0) threads = 1; /* built without OpenMP: points run one by one */
+#endif
   cli_interrupt guard;
   tt_pareto_options options;
   options.stop = cli_interrupt_install(&guard);
