@@ -73,8 +73,10 @@ add_library(tethercore STATIC
   src/system.c
   src/snap.c
   src/model.c
+  src/schema.c
   src/problem_load.c
   src/study.c
+  src/study_load.c
   src/exact.c
   src/special.c
   src/approx.c

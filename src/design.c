@@ -10,7 +10,17 @@
 #include "problem.h"
 #include "strength.h"
 
-static const char *const objective_names[] = {"energy_to_failure", "critical_velocity", "mass"};
+static const char *const objective_names[] = {
+#define NAME(id, key, minimised) [id] = key,
+    TT_OBJECTIVE_TABLE(NAME)
+#undef NAME
+};
+
+static const int objective_minimised[] = {
+#define SENSE(id, key, minimised) [id] = minimised,
+    TT_OBJECTIVE_TABLE(SENSE)
+#undef SENSE
+};
 
 const char *tt_objective_name(tt_objective objective) {
   return objective_names[objective];
@@ -20,20 +30,9 @@ static const struct {
   const char *name;
   const char *unit;
 } variable_table[TT_VAR_COUNT] = {
-    {"cells", ""},
-    {"primary.area", "m^2"},
-    {"secondary.area", "m^2"},
-    {"connector.area", "m^2"},
-    {"primary.length", "m"},
-    {"secondary.length", "m"},
-    {"connector.length", "m"},
-    {"slack_ratio", ""},
-    {"primary.breaking_load", "N"},
-    {"primary.axial_rigidity", "N"},
-    {"secondary.breaking_load", "N"},
-    {"secondary.axial_rigidity", "N"},
-    {"connector.breaking_load", "N"},
-    {"connector.axial_rigidity", "N"},
+#define ROW(id, key, unit) [id] = {key, unit},
+    TT_VARIABLE_TABLE(ROW)
+#undef ROW
 };
 
 const char *tt_var_name(tt_var_kind kind) { return variable_table[kind].name; }
@@ -48,18 +47,17 @@ tt_var_kind tt_var_from_name(const char *name) {
 
 static const struct {
   const char *name, *quantity, *unit;
+  int upper;
+  double default_limit;
 } constraint_table[TT_CON_COUNT] = {
-    {"mass_max", "mass", "kg"},
-    {"length_min", "length", "m"},
-    {"length_max", "length", "m"},
-    {"elongation_max", "elongation_at_failure", "m"},
-    {"working_load", "first_break_force", "N"},
-    {"strength_ratio_min", "strength_ratio", ""},
-    {"peak_force_max", "ultimate_force", "N"},
-    {"energy_min", "energy_to_failure", "J"},
-    {"critical_velocity_min", "critical_velocity", "m/s"},
-    {"tailoring", "tailoring_margin", "m"},
+#define ROW(id, key, quantity, unit, sense, lowest, inclusive, highest, default_limit) \
+  [id] = {key, quantity, unit, sense == TT_UPPER, default_limit},
+    TT_CONSTRAINT_TABLE(ROW)
+#undef ROW
+    [TT_CON_TAILORING] = {"tailoring", "tailoring_margin", "m", 0, 0.0},
 };
+
+int tt_constraint_upper(tt_constraint_kind kind) { return constraint_table[kind].upper; }
 
 const char *tt_constraint_name(tt_constraint_kind kind) { return constraint_table[kind].name; }
 const char *tt_constraint_quantity(tt_constraint_kind kind) { return constraint_table[kind].quantity; }
@@ -86,18 +84,21 @@ tt_constraint_kind tt_sweep_constraint(tt_sweep_quantity quantity) {
 void tt_design_spec_defaults(tt_design_spec *spec) {
   memset(spec, 0, sizeof *spec);
   spec->objective = TT_OBJECTIVE_ENERGY;
-  spec->enabled[TT_CON_STRENGTH_RATIO_MIN] = 1;
-  spec->limit[TT_CON_STRENGTH_RATIO_MIN] = 1.1;
+  for (int c = 0; c < TT_CON_KEYED; ++c) {
+    if (isnan(constraint_table[c].default_limit)) continue;
+    spec->enabled[c] = 1;
+    spec->limit[c] = constraint_table[c].default_limit;
+  }
   spec->enabled[TT_CON_TAILORING] = 1;
   spec->limit[TT_CON_TAILORING] = 0.0;
-  spec->safety_factor = 1.0;
-  snprintf(spec->algorithm, sizeof spec->algorithm, "GN_ISRES");
-  snprintf(spec->local_algorithm, sizeof spec->local_algorithm, "LN_COBYLA");
-  spec->max_evaluations = 20000;
-  spec->relative_tolerance = 1e-6;
-  spec->seed = 1;
-  spec->recheck_tolerance = 0.01;
-  spec->feasibility_tolerance = 1e-9;
+  spec->safety_factor = TT_DEFAULT_SAFETY_FACTOR;
+  snprintf(spec->algorithm, sizeof spec->algorithm, "%s", TT_DEFAULT_ALGORITHM);
+  snprintf(spec->local_algorithm, sizeof spec->local_algorithm, "%s", TT_DEFAULT_LOCAL_ALGORITHM);
+  spec->max_evaluations = TT_DEFAULT_MAX_EVALUATIONS;
+  spec->relative_tolerance = TT_DEFAULT_RELATIVE_TOLERANCE;
+  spec->seed = TT_DEFAULT_SEED;
+  spec->recheck_tolerance = TT_DEFAULT_RECHECK_TOLERANCE;
+  spec->feasibility_tolerance = TT_DEFAULT_FEASIBILITY_TOLERANCE;
 }
 
 double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metrics *m) {
@@ -119,26 +120,13 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
 
 double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
                             const tt_design_metrics *m) {
+  if (kind == TT_CON_TAILORING) {
+    /* margin relative to the slack, with a hair of room: D > Pp / kp */
+    return 1e-9 - m->tailoring_margin_m / m->slack_m;
+  }
   const double value = tt_design_constraint_value(kind, m);
   const double limit = spec->limit[kind];
-  switch (kind) {
-    case TT_CON_MASS_MAX:
-    case TT_CON_LENGTH_MAX:
-    case TT_CON_ELONGATION_MAX:
-    case TT_CON_PEAK_FORCE_MAX:
-      return value / limit - 1.0;
-    case TT_CON_LENGTH_MIN:
-    case TT_CON_WORKING_LOAD:
-    case TT_CON_STRENGTH_RATIO_MIN:
-    case TT_CON_ENERGY_MIN:
-    case TT_CON_CRITICAL_VELOCITY_MIN:
-      return 1.0 - value / limit;
-    case TT_CON_TAILORING:
-      /* margin relative to the slack, with a hair of room: D > Pp / kp */
-      return 1e-9 - m->tailoring_margin_m / m->slack_m;
-    case TT_CON_COUNT: break;
-  }
-  return NAN;
+  return constraint_table[kind].upper ? value / limit - 1.0 : 1.0 - value / limit;
 }
 
 double tt_design_allowance(const tt_design_spec *spec, tt_constraint_kind kind) {
@@ -164,12 +152,15 @@ double tt_design_objective_value(const tt_design_spec *spec, const tt_design_met
     case TT_OBJECTIVE_ENERGY: return m->energy_to_failure_J;
     case TT_OBJECTIVE_CRITICAL_VELOCITY: return m->critical_velocity_mps;
     case TT_OBJECTIVE_MASS: return m->mass_kg;
+    case TT_OBJECTIVE_COUNT: break;
   }
   return NAN;
 }
 
+int tt_objective_minimised(tt_objective objective) { return objective_minimised[objective]; }
+
 int tt_design_better(const tt_design_spec *spec, double a, double b) {
-  return spec->objective == TT_OBJECTIVE_MASS ? a < b : a > b;
+  return tt_objective_minimised(spec->objective) ? a < b : a > b;
 }
 
 static void set_area(const tt_material *material, double area, tt_element *e) {

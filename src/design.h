@@ -13,6 +13,7 @@
 #ifndef TT_DESIGN_H
 #define TT_DESIGN_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -22,31 +23,45 @@
 #include "status.h"
 
 
+/* The objectives, written once: X(id, key, minimised). */
+#define TT_OBJECTIVE_TABLE(X)                          \
+  X(TT_OBJECTIVE_ENERGY, "energy_to_failure", 0)       \
+  X(TT_OBJECTIVE_CRITICAL_VELOCITY, "critical_velocity", 0) \
+  X(TT_OBJECTIVE_MASS, "mass", 1)
+
 typedef enum {
-  TT_OBJECTIVE_ENERGY = 0,           /* energy_to_failure, maximised */
-  TT_OBJECTIVE_CRITICAL_VELOCITY = 1,/* critical_velocity, maximised */
-  TT_OBJECTIVE_MASS = 2              /* mass, minimised */
+#define TT_OBJECTIVE_ID(id, ...) id,
+  TT_OBJECTIVE_TABLE(TT_OBJECTIVE_ID)
+#undef TT_OBJECTIVE_ID
+  TT_OBJECTIVE_COUNT
 } tt_objective;
 
 /* The key of an objective ("energy_to_failure", "critical_velocity",
- * "mass"). */
+ * "mass"), and whether it is minimised (mass) or maximised. */
 const char *tt_objective_name(tt_objective objective);
+int tt_objective_minimised(tt_objective objective);
+
+/* The design variables, written once: X(id, key, unit). */
+#define TT_VARIABLE_TABLE(X)                                  \
+  X(TT_VAR_CELLS, "cells", "")                                \
+  X(TT_VAR_PRIMARY_AREA, "primary.area", "m^2")               \
+  X(TT_VAR_SECONDARY_AREA, "secondary.area", "m^2")           \
+  X(TT_VAR_CONNECTOR_AREA, "connector.area", "m^2")           \
+  X(TT_VAR_PRIMARY_LENGTH, "primary.length", "m")             \
+  X(TT_VAR_SECONDARY_LENGTH, "secondary.length", "m")         \
+  X(TT_VAR_CONNECTOR_LENGTH, "connector.length", "m")         \
+  X(TT_VAR_SLACK_RATIO, "slack_ratio", "")                    \
+  X(TT_VAR_PRIMARY_LOAD, "primary.breaking_load", "N")        \
+  X(TT_VAR_PRIMARY_RIGIDITY, "primary.axial_rigidity", "N")   \
+  X(TT_VAR_SECONDARY_LOAD, "secondary.breaking_load", "N")    \
+  X(TT_VAR_SECONDARY_RIGIDITY, "secondary.axial_rigidity", "N") \
+  X(TT_VAR_CONNECTOR_LOAD, "connector.breaking_load", "N")    \
+  X(TT_VAR_CONNECTOR_RIGIDITY, "connector.axial_rigidity", "N")
 
 typedef enum {
-  TT_VAR_CELLS,
-  TT_VAR_PRIMARY_AREA,
-  TT_VAR_SECONDARY_AREA,
-  TT_VAR_CONNECTOR_AREA,
-  TT_VAR_PRIMARY_LENGTH,
-  TT_VAR_SECONDARY_LENGTH,
-  TT_VAR_CONNECTOR_LENGTH,
-  TT_VAR_SLACK_RATIO,
-  TT_VAR_PRIMARY_LOAD,
-  TT_VAR_PRIMARY_RIGIDITY,
-  TT_VAR_SECONDARY_LOAD,
-  TT_VAR_SECONDARY_RIGIDITY,
-  TT_VAR_CONNECTOR_LOAD,
-  TT_VAR_CONNECTOR_RIGIDITY,
+#define TT_VARIABLE_ID(id, ...) id,
+  TT_VARIABLE_TABLE(TT_VARIABLE_ID)
+#undef TT_VARIABLE_ID
   TT_VAR_COUNT
 } tt_var_kind;
 
@@ -65,19 +80,54 @@ typedef struct {
   int has_start;     /* 0: start from the tether's own value, clamped */
 } tt_variable;
 
+/* The constraints a design: section can set, written once, in the order of
+ * their keys: X(id, key, the quantity it limits, its unit, sense, the
+ * smallest limit the key takes, whether that one is allowed (1) or only
+ * limits above it (0), the largest limit, the default limit (NAN: off
+ * unless given)).  TT_UPPER: quantity <= limit; TT_LOWER: >= limit.  The
+ * working load's limit is working_load x safety_factor. */
+#define TT_CONSTRAINT_TABLE(X)                                                                 \
+  X(TT_CON_MASS_MAX, "mass_max", "mass", "kg", TT_UPPER, 0, 0, INFINITY, NAN)                  \
+  X(TT_CON_LENGTH_MIN, "length_min", "length", "m", TT_LOWER, 0, 0, INFINITY, NAN)             \
+  X(TT_CON_LENGTH_MAX, "length_max", "length", "m", TT_UPPER, 0, 0, INFINITY, NAN)             \
+  X(TT_CON_ELONGATION_MAX, "elongation_max", "elongation_at_failure", "m", TT_UPPER, 0, 0,     \
+    INFINITY, NAN)                                                                             \
+  X(TT_CON_WORKING_LOAD, "working_load", "first_break_force", "N", TT_LOWER, 0, 0, INFINITY,   \
+    NAN)                                                                                       \
+  X(TT_CON_STRENGTH_RATIO_MIN, "strength_ratio_min", "strength_ratio", "", TT_LOWER, 1, 1, 100, \
+    1.1)                                                                                       \
+  X(TT_CON_PEAK_FORCE_MAX, "peak_force_max", "ultimate_force", "N", TT_UPPER, 0, 0, INFINITY,  \
+    NAN)                                                                                       \
+  X(TT_CON_ENERGY_MIN, "energy_min", "energy_to_failure", "J", TT_LOWER, 0, 0, INFINITY, NAN)  \
+  X(TT_CON_CRITICAL_VELOCITY_MIN, "critical_velocity_min", "critical_velocity", "m/s",         \
+    TT_LOWER, 0, 0, INFINITY, NAN)
+
+enum { TT_LOWER = 0, TT_UPPER = 1 };
+
 typedef enum {
-  TT_CON_MASS_MAX,
-  TT_CON_LENGTH_MIN,
-  TT_CON_LENGTH_MAX,
-  TT_CON_ELONGATION_MAX,
-  TT_CON_WORKING_LOAD,        /* first_break_force >= safety_factor * working_load */
-  TT_CON_STRENGTH_RATIO_MIN,  /* secondary / primary breaking load >= limit */
-  TT_CON_PEAK_FORCE_MAX,      /* ultimate_force <= limit */
-  TT_CON_ENERGY_MIN,
-  TT_CON_CRITICAL_VELOCITY_MIN,
-  TT_CON_TAILORING,           /* always: D > Pp / kp */
+#define TT_CONSTRAINT_ID(id, ...) id,
+  TT_CONSTRAINT_TABLE(TT_CONSTRAINT_ID)
+#undef TT_CONSTRAINT_ID
+  TT_CON_TAILORING, /* built in, always on, no key: D > Pp / kp */
   TT_CON_COUNT
 } tt_constraint_kind;
+
+/* The constraints with a key come first, then the built-in ones. */
+#define TT_CON_KEYED TT_CON_TAILORING
+
+/* Defaults of the design section (README, Optimization). */
+#define TT_DEFAULT_SAFETY_FACTOR 1.0
+#define TT_DEFAULT_ALGORITHM "GN_ISRES"
+#define TT_DEFAULT_LOCAL_ALGORITHM "LN_COBYLA"
+#define TT_DEFAULT_MAX_EVALUATIONS 20000
+#define TT_DEFAULT_RELATIVE_TOLERANCE 1e-6
+#define TT_DEFAULT_SEED 1
+#define TT_DEFAULT_RECHECK_TOLERANCE 0.01
+#define TT_DEFAULT_FEASIBILITY_TOLERANCE 1e-9
+
+/* 1 when constraint `kind` bounds its quantity from above (mass_max, ...),
+ * 0 from below (length_min, working_load, ..., the tailoring margin). */
+int tt_constraint_upper(tt_constraint_kind kind);
 
 /* The constraint's key ("mass_max", ..., "tailoring" for the built-in
  * one), the quantity it limits ("mass", ..., "tailoring_margin") and that
@@ -138,10 +188,9 @@ int tt_design_objective_bounded(const tt_design_spec *spec);
  * file's tether says). */
 void tt_design_values(const tt_problem *problem, const tt_design_spec *spec, double *x);
 
-/* Fills the defaults of an absent design section: strength_ratio_min 1.1
- * and tailoring enabled, GN_ISRES + LN_COBYLA, 20000 evaluations,
- * relative tolerance 1e-6, seed 1, recheck tolerance 0.01, feasibility
- * tolerance 1e-9. */
+/* Fills the defaults of an absent design section: the constraints with a
+ * default limit in TT_CONSTRAINT_TABLE (strength_ratio_min 1.1) and the
+ * tailoring condition enabled, the TT_DEFAULT_ settings. */
 void tt_design_spec_defaults(tt_design_spec *spec);
 
 /* Quantities of one design point. */

@@ -834,8 +834,7 @@ static void diagnose_infeasible(job *j) {
     const tt_constraint_kind kind = (tt_constraint_kind)c;
     tt_design_spec relaxed = *spec;
     relaxed.enabled[c] = 0;
-    const goal sub = {kind, c == TT_CON_MASS_MAX || c == TT_CON_LENGTH_MAX ||
-                                c == TT_CON_ELONGATION_MAX || c == TT_CON_PEAK_FORCE_MAX};
+    const goal sub = {kind, tt_constraint_upper(kind)};
     tt_optimize_options quiet = {j->options != NULL ? j->options->stop : NULL, NULL, NULL, 1.0};
     tt_optimize_result s;
     j->stage = "diagnosis";
@@ -1029,7 +1028,7 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
     return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
                        "the problem has no design: section to optimize");
   }
-  const goal g = {TT_CON_COUNT, spec->objective == TT_OBJECTIVE_MASS};
+  const goal g = {TT_CON_COUNT, tt_objective_minimised(spec->objective)};
   return run_job(problem, spec, g, options, 1, result, diag);
 }
 

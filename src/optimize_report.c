@@ -87,7 +87,7 @@ static void write_point_objective(tt_yaml_out *y, const tt_design_spec *spec,
                                   const tt_design_point *point) {
   tt_yaml_out_begin_map(y, "objective");
   tt_yaml_out_string(y, "name", tt_objective_name(spec->objective));
-  tt_yaml_out_string(y, "sense", spec->objective == TT_OBJECTIVE_MASS ? "minimize" : "maximize");
+  tt_yaml_out_string(y, "sense", tt_objective_minimised(spec->objective) ? "minimize" : "maximize");
   tt_yaml_out_double(y, "approx", tt_design_objective_value(spec, &point->approx));
   tt_yaml_out_double(y, "exact", tt_design_objective_value(spec, &point->exact));
   tt_yaml_out_double(y, "gap", point->gap);
@@ -123,8 +123,7 @@ void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *s
   }
   const char *quantity = tt_constraint_quantity(x->constraint);
   const char *unit = tt_constraint_unit(x->constraint);
-  const int upper = x->constraint == TT_CON_MASS_MAX || x->constraint == TT_CON_LENGTH_MAX ||
-                    x->constraint == TT_CON_ELONGATION_MAX || x->constraint == TT_CON_PEAK_FORCE_MAX;
+  const int upper = tt_constraint_upper(x->constraint);
   if (!x->feasible) {
     snprintf(out, size, "no design meets the other constraints even without %s", limit);
   } else if (x->constraint == TT_CON_MASS_MAX) {
@@ -341,7 +340,7 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
   fprintf(f, "# Optimization of %s\n\n", p->name);
   if (p->description != NULL) fprintf(f, "%s\n\n", p->description);
   fprintf(f, "Status: **%s**; objective: %s %s.  ", r->status,
-          spec->objective == TT_OBJECTIVE_MASS ? "minimize" : "maximize",
+          tt_objective_minimised(spec->objective) ? "minimize" : "maximize",
           tt_objective_name(spec->objective));
   fprintf(f,
           "Profiled over every whole cell count with the approximate model (%s refinement, %s "

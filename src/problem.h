@@ -19,6 +19,9 @@
 #include "strength.h"
 #include "system.h"
 
+/* The most cells a tether may have. */
+#define TT_CELLS_MAX 10000000.0
+
 typedef struct {
   char *name;
   double modulus_Pa;

@@ -17,11 +17,11 @@ import sys
 LAYERS = [
     ("status", ["status", "numfmt", "sha256", "rng", "special", "arc", "versions", "atomic_file",
                 "version"]),
-    ("chain and output", ["chain", "system", "yaml_out", "figure"]),
+    ("chain and output", ["chain", "system", "yaml_out", "figure", "schema"]),
     ("quasi-static path", ["path", "strength", "snap"]),
     ("models and physics", ["model", "exact", "approx", "history", "problem"]),
     ("design", ["design"]),
-    ("study", ["study", "problem_write", "provenance", "problem_load"]),
+    ("study", ["study", "study_load", "problem_write", "provenance", "problem_load"]),
     ("jobs", ["optimize", "review"]),
     ("job reports and sweeps", ["optimize_report", "pareto"]),
     ("sweep reports", ["pareto_report"]),

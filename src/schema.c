@@ -1,0 +1,320 @@
+/* schema.c: the strict YAML walker (schema.h). */
+#include "schema.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- walking context and errors ----------------------------------------- */
+
+
+tt_mark tt_schema_mark(const yaml_node_t *node) {
+  tt_mark mark = {node->start_mark.line + 1, node->start_mark.column + 1};
+  return mark;
+}
+
+tt_status tt_schema_fail(tt_schema *ctx, const yaml_node_t *node, tt_status code,
+                         const char *format, ...) {
+  if (ctx->diag->code != TT_OK) return ctx->diag->code;
+  char message[TT_DIAG_MESSAGE_SIZE];
+  va_list args;
+  va_start(args, format);
+  vsnprintf(message, sizeof message, format, args);
+  va_end(args);
+  tt_mark mark = node != NULL ? tt_schema_mark(node) : (tt_mark){0, 0};
+  return tt_diag_set(ctx->diag, code, ctx->path, mark.line, mark.column, "%s",
+                     message);
+}
+
+const char *tt_schema_kind_name(const yaml_node_t *node) {
+  switch (node->type) {
+    case YAML_SCALAR_NODE: return "a scalar";
+    case YAML_SEQUENCE_NODE: return "a sequence";
+    case YAML_MAPPING_NODE: return "a mapping";
+    default: return "an empty node";
+  }
+}
+
+const char *tt_schema_text(const yaml_node_t *node) {
+  return (const char *)node->data.scalar.value;
+}
+
+/* "system.airborne_mass" from a prefix and a key; prefix may be "". */
+void tt_schema_join_key(char *out, size_t size, const char *prefix, const char *key) {
+  if (prefix[0] == '\0') {
+    snprintf(out, size, "%s", key);
+  } else {
+    snprintf(out, size, "%s.%s", prefix, key);
+  }
+}
+
+void tt_schema_list_keys(char *out, size_t size, const tt_key_spec *specs, size_t count) {
+  size_t used = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < count && used < size; ++i) {
+    int written = snprintf(out + used, size - used, "%s%s", i ? ", " : "", specs[i].key);
+    if (written < 0) break;
+    used += (size_t)written;
+  }
+}
+
+/* Matches the keys of a mapping node against a table: fills found[i] with
+ * the value node of specs[i] (NULL when absent).  Unknown keys, duplicate
+ * keys, non-scalar keys, missing required keys and values of the wrong
+ * node kind are errors. */
+tt_status tt_schema_match(tt_schema *ctx, const yaml_node_t *map, const char *prefix,
+                            const tt_key_spec *specs, size_t count, yaml_node_t **found,
+                            yaml_node_t **found_keys) {
+  for (size_t i = 0; i < count; ++i) {
+    found[i] = NULL;
+    if (found_keys) found_keys[i] = NULL;
+  }
+  char where[256];
+  for (yaml_node_pair_t *pair = map->data.mapping.pairs.start;
+       pair < map->data.mapping.pairs.top; ++pair) {
+    yaml_node_t *key = yaml_document_get_node(ctx->doc, pair->key);
+    yaml_node_t *value = yaml_document_get_node(ctx->doc, pair->value);
+    if (key->type != YAML_SCALAR_NODE) {
+      return tt_schema_fail(ctx, key, TT_ERR_SCHEMA, "keys must be plain names, found %s",
+                     tt_schema_kind_name(key));
+    }
+    size_t index = count;
+    for (size_t i = 0; i < count; ++i) {
+      if (strcmp(tt_schema_text(key), specs[i].key) == 0) index = i;
+    }
+    if (index == count) {
+      char allowed[512];
+      tt_schema_list_keys(allowed, sizeof allowed, specs, count);
+      return tt_schema_fail(ctx, key, TT_ERR_SCHEMA, "unknown key '%s'%s%s; allowed: %s",
+                     tt_schema_text(key), prefix[0] ? " in " : "", prefix, allowed);
+    }
+    tt_schema_join_key(where, sizeof where, prefix, specs[index].key);
+    if (found[index] != NULL) {
+      tt_mark first = tt_schema_mark(found_keys ? found_keys[index] : found[index]);
+      return tt_schema_fail(ctx, key, TT_ERR_SCHEMA,
+                     "duplicate key '%s' (first given at line %zu); give each key once",
+                     where, first.line);
+    }
+    found[index] = value;
+    if (found_keys) found_keys[index] = key;
+    const tt_value_kind kind = specs[index].kind;
+    if (kind == TT_KIND_MAPPING && value->type != YAML_MAPPING_NODE) {
+      return tt_schema_fail(ctx, value, TT_ERR_SCHEMA, "'%s' must be a mapping, found %s",
+                     where, tt_schema_kind_name(value));
+    }
+    if (kind == TT_KIND_SEQUENCE && value->type != YAML_SEQUENCE_NODE) {
+      return tt_schema_fail(ctx, value, TT_ERR_SCHEMA, "'%s' must be a sequence [a, b], found %s",
+                     where, tt_schema_kind_name(value));
+    }
+    if (kind != TT_KIND_MAPPING && kind != TT_KIND_SEQUENCE && value->type != YAML_SCALAR_NODE) {
+      return tt_schema_fail(ctx, value, TT_ERR_SCHEMA, "'%s' must be %s, found %s", where,
+                     kind == TT_KIND_STRING ? "a string" : "a number", tt_schema_kind_name(value));
+    }
+  }
+  for (size_t i = 0; i < count; ++i) {
+    if (specs[i].required && found[i] == NULL) {
+      tt_schema_join_key(where, sizeof where, prefix, specs[i].key);
+      return tt_schema_fail(ctx, map, TT_ERR_SCHEMA, "missing required key '%s'", where);
+    }
+  }
+  return TT_OK;
+}
+
+/* ---- scalars ------------------------------------------------------------ */
+
+static int tt_schema_is_plain(const yaml_node_t *node) {
+  return node->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+}
+
+static int is_yaml_infinity(const char *text, int *sign) {
+  *sign = 1;
+  if (*text == '+' || *text == '-') {
+    if (*text == '-') *sign = -1;
+    ++text;
+  }
+  return strcmp(text, ".inf") == 0 || strcmp(text, ".Inf") == 0 ||
+         strcmp(text, ".INF") == 0;
+}
+
+static int is_yaml_nan(const char *text) {
+  return strcmp(text, ".nan") == 0 || strcmp(text, ".NaN") == 0 ||
+         strcmp(text, ".NAN") == 0;
+}
+
+void tt_schema_describe_bounds(char *out, size_t size, const tt_key_spec *spec) {
+  const char *unit = spec->unit;
+  const char *space = unit[0] ? " " : "";
+  char lower[64] = "";
+  if (spec->lower == TT_LOWER_POSITIVE) snprintf(lower, sizeof lower, "> %g%s%s", spec->min, space, unit);
+  if (spec->lower == TT_LOWER_AT_LEAST) snprintf(lower, sizeof lower, ">= %g%s%s", spec->min, space, unit);
+  if (isinf(spec->max)) {
+    snprintf(out, size, "a finite number%s%s%s", lower[0] ? " " : "", lower,
+             spec->allow_infinity ? ", or .inf" : "");
+  } else if (lower[0]) {
+    snprintf(out, size, "%s and <= %g%s%s", lower, spec->max, space, unit);
+  } else {
+    snprintf(out, size, "<= %g%s%s", spec->max, space, unit);
+  }
+}
+
+static tt_status check_bounds(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                              const tt_key_spec *spec, double value) {
+  int ok = 1;
+  if (spec->lower == TT_LOWER_POSITIVE && !(value > spec->min)) ok = 0;
+  if (spec->lower == TT_LOWER_AT_LEAST && !(value >= spec->min)) ok = 0;
+  if (value > spec->max && !(isinf(value) && spec->allow_infinity)) ok = 0;
+  if (!ok) {
+    char allowed[160];
+    tt_schema_describe_bounds(allowed, sizeof allowed, spec);
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' is %s: must be %s", where,
+                   tt_schema_text(node), allowed);
+  }
+  return TT_OK;
+}
+
+/* A plain decimal number: [+-]digits[.digits][e[+-]digits], or .inf when
+ * the spec allows it. */
+tt_status tt_schema_number(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                              const tt_key_spec *spec, double *out) {
+  const char *text = tt_schema_text(node);
+  char allowed[160];
+  tt_schema_describe_bounds(allowed, sizeof allowed, spec);
+  if (!tt_schema_is_plain(node)) {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE,
+                   "'%s' must be a number (%s), found the quoted string \"%s\"; remove the quotes",
+                   where, allowed, text);
+  }
+  int sign;
+  if (is_yaml_infinity(text, &sign) || is_yaml_nan(text)) {
+    if (spec->allow_infinity && sign > 0 && !is_yaml_nan(text)) {
+      *out = INFINITY;
+      return TT_OK;
+    }
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' is %s: must be %s", where, text, allowed);
+  }
+  int digits = 0;
+  for (const char *p = text; *p; ++p) {
+    if (*p >= '0' && *p <= '9') {
+      digits = 1;
+    } else if (strchr("+-.eE", *p) == NULL) {
+      digits = -1;
+      break;
+    }
+  }
+  char *end = NULL;
+  errno = 0;
+  double value = digits > 0 ? strtod(text, &end) : 0.0;
+  if (digits <= 0 || end == text || *end != '\0') {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' must be a number (%s), found '%s'",
+                   where, allowed, text);
+  }
+  if (errno == ERANGE || !isfinite(value)) {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE,
+                   "'%s' is %s, which a double cannot hold: must be %s", where, text,
+                   allowed);
+  }
+  if (check_bounds(ctx, node, where, spec, value) != TT_OK) return ctx->diag->code;
+  *out = value;
+  return TT_OK;
+}
+
+tt_status tt_schema_integer(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                               const tt_key_spec *spec, uint64_t *out) {
+  const char *text = tt_schema_text(node);
+  char allowed[160];
+  tt_schema_describe_bounds(allowed, sizeof allowed, spec);
+  const char *p = text;
+  if (*p == '+') ++p;
+  int ok = tt_schema_is_plain(node) && *p != '\0';
+  for (const char *q = p; ok && *q; ++q) {
+    if (*q < '0' || *q > '9') ok = 0;
+  }
+  if (!ok) {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' must be a whole number (%s), found '%s'",
+                   where, allowed, text);
+  }
+  errno = 0;
+  unsigned long long value = strtoull(p, NULL, 10);
+  if (errno == ERANGE || (double)value > spec->max ||
+      (spec->lower == TT_LOWER_AT_LEAST && (double)value < spec->min)) {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' is %s: must be a whole number %s",
+                   where, text, allowed);
+  }
+  *out = (uint64_t)value;
+  return TT_OK;
+}
+
+/* Reads an optional number: the default when the node is absent. */
+tt_status tt_schema_read_number(tt_schema *ctx, yaml_node_t *node, const char *prefix,
+                             const tt_key_spec *spec, double *out) {
+  if (node == NULL) {
+    *out = spec->fallback;
+    return TT_OK;
+  }
+  char where[256];
+  tt_schema_join_key(where, sizeof where, prefix, spec->key);
+  return tt_schema_number(ctx, node, where, spec, out);
+}
+
+tt_status tt_schema_copy_string(tt_schema *ctx, const yaml_node_t *node, char **out) {
+  *out = strdup(tt_schema_text(node));
+  if (*out == NULL) return tt_schema_fail(ctx, node, TT_ERR_NOMEM, "out of memory");
+  return TT_OK;
+}
+
+
+tt_status tt_schema_syntax_error(tt_schema *ctx, const yaml_parser_t *parser) {
+  const yaml_mark_t *mark = &parser->problem_mark;
+  if (parser->context != NULL) {
+    return tt_diag_set(ctx->diag, TT_ERR_SYNTAX, ctx->path, mark->line + 1, mark->column + 1,
+                       "malformed YAML: %s %s (line %zu)", parser->problem,
+                       parser->context, parser->context_mark.line + 1);
+  }
+  return tt_diag_set(ctx->diag, TT_ERR_SYNTAX, ctx->path, mark->line + 1, mark->column + 1,
+                     "malformed YAML: %s", parser->problem ? parser->problem : "unknown error");
+}
+
+/* Reads a whole file into a new NUL-terminated buffer. */
+tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *length, tt_diag *diag) {
+  *data = NULL;
+  *length = 0;
+  FILE *file = fopen(path, "rb");
+  if (file == NULL) {
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot open the problem file: %s",
+                       strerror(errno));
+  }
+  size_t capacity = 65536, used = 0;
+  unsigned char *buffer = malloc(capacity + 1);
+  while (buffer != NULL) {
+    used += fread(buffer + used, 1, capacity - used, file);
+    if (used < capacity) break;
+    if (capacity >= ((size_t)1 << 30)) {
+      free(buffer);
+      fclose(file);
+      return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "the problem file is larger than 1 GiB");
+    }
+    unsigned char *grown = realloc(buffer, 2 * capacity + 1);
+    if (grown == NULL) {
+      free(buffer);
+      buffer = NULL;
+      break;
+    }
+    buffer = grown;
+    capacity *= 2;
+  }
+  const int failed = ferror(file);
+  fclose(file);
+  if (buffer == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  if (failed) {
+    free(buffer);
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "error reading the problem file");
+  }
+  buffer[used] = '\0';
+  *data = buffer;
+  *length = used;
+  return TT_OK;
+}
+

@@ -1,0 +1,130 @@
+/* schema.h: a generic strict walker of YAML documents (libyaml) against
+ * key tables.
+ *
+ * A table row (tt_key_spec) gives a key, the kind of node its value must be,
+ * whether it is required, its bounds, whether .inf is allowed, its default
+ * and its unit; the "allowed: ..." text of every message is generated from
+ * the same row.  tt_schema_match() checks a mapping against a table
+ * (unknown, duplicate and missing keys, wrong node kinds), the scalar
+ * readers check numbers (plain decimals only, finite, within bounds).
+ * Every error is set once, in the walker's diagnostic, at the offending
+ * node's file:line:column; later calls keep the first.  Section loaders
+ * (problem_load.c for the physical problem, study_load.c for the study)
+ * are small functions over these tables. */
+#ifndef TT_SCHEMA_H
+#define TT_SCHEMA_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <yaml.h>
+
+#include "status.h"
+
+typedef enum {
+  TT_KIND_SEQUENCE, /* a flow or block sequence */
+  TT_KIND_NUMBER,   /* a plain decimal scalar */
+  TT_KIND_INTEGER,  /* a plain scalar of decimal digits */
+  TT_KIND_STRING,   /* any scalar */
+  TT_KIND_MAPPING   /* a block or flow mapping, walked by its own table */
+} tt_value_kind;
+
+typedef enum {
+  TT_LOWER_NONE,     /* any finite value */
+  TT_LOWER_POSITIVE, /* > min */
+  TT_LOWER_AT_LEAST  /* >= min */
+} tt_lower_bound;
+
+typedef struct {
+  const char *key;
+  tt_value_kind kind;
+  int required;
+  tt_lower_bound lower;
+  double min;          /* lower bound, per `lower` */
+  double max;          /* inclusive upper bound, or INFINITY */
+  int allow_infinity;  /* +inf (".inf") is a valid value */
+  double fallback;     /* default when optional and absent */
+  const char *unit;    /* for messages: "kg", "N", ... ("" when none) */
+} tt_key_spec;
+
+/* A key table and the enum of its row indices, written once:
+ *   #define SYSTEM_KEYS(X) X(SYS_M, "airborne_mass", TT_KIND_NUMBER, 1, ...) ...
+ *   enum { SYSTEM_KEYS(TT_KEY_ID) };
+ *   static const tt_key_spec system_keys[] = {SYSTEM_KEYS(TT_KEY_ROW)};
+ * A row's fields after the id are those of tt_key_spec, in its order. */
+#define TT_KEY_ID(id, ...) id,
+#define TT_KEY_ROW(id, key, kind, required, lower, min, max, allow_infinity, fallback, unit) \
+  {key, kind, required, lower, min, max, allow_infinity, fallback, unit},
+
+/* The number of rows of a key table. */
+#define TT_KEY_COUNT(table) (sizeof(table) / sizeof((table)[0]))
+
+/* The most keys one mapping's table may have. */
+#define TT_SCHEMA_MAX_KEYS 16
+
+/* One document being walked. */
+typedef struct {
+  const char *path;         /* for messages */
+  yaml_document_t *doc;
+  tt_diag *diag;            /* the first error */
+} tt_schema;
+
+/* The 1-based line and column of a node. */
+tt_mark tt_schema_mark(const yaml_node_t *node);
+
+/* Sets the walker's error at `node` (unless one is set) and returns it. */
+tt_status tt_schema_fail(tt_schema *ctx, const yaml_node_t *node, tt_status code,
+                         const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* "a scalar", "a mapping", ... */
+const char *tt_schema_kind_name(const yaml_node_t *node);
+
+/* The text of a scalar node. */
+const char *tt_schema_text(const yaml_node_t *node);
+
+/* "system.airborne_mass" from a prefix (may be "") and a key. */
+void tt_schema_join_key(char *out, size_t size, const char *prefix, const char *key);
+
+/* The keys of a table joined by ", ". */
+void tt_schema_list_keys(char *out, size_t size, const tt_key_spec *specs, size_t count);
+
+/* What a row allows, e.g. "a finite number > 0 kg, or .inf". */
+void tt_schema_describe_bounds(char *out, size_t size, const tt_key_spec *spec);
+
+/* Matches the keys of mapping `map` against `specs`: found[i] is the value
+ * node of specs[i] (NULL when absent), found_keys[i] its key node (may be
+ * NULL).  Unknown keys, duplicate keys, non-scalar keys, missing required
+ * keys and values of the wrong node kind are errors. */
+tt_status tt_schema_match(tt_schema *ctx, const yaml_node_t *map, const char *prefix,
+                          const tt_key_spec *specs, size_t count, yaml_node_t **found,
+                          yaml_node_t **found_keys);
+
+/* A plain decimal number [+-]digits[.digits][e[+-]digits] within the row's
+ * bounds (or .inf when the row allows it); `where` names it in messages. */
+tt_status tt_schema_number(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                           const tt_key_spec *spec, double *out);
+
+/* A plain whole number within the row's bounds. */
+tt_status tt_schema_integer(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                            const tt_key_spec *spec, uint64_t *out);
+
+/* An optional number: the row's default when `node` is NULL. */
+tt_status tt_schema_read_number(tt_schema *ctx, yaml_node_t *node, const char *prefix,
+                                const tt_key_spec *spec, double *out);
+
+/* A copy of a scalar's text (owned by the caller). */
+tt_status tt_schema_copy_string(tt_schema *ctx, const yaml_node_t *node, char **out);
+
+/* Reads a whole file (at most TT_SCHEMA_MAX_BYTES) into a new buffer. */
+#define TT_SCHEMA_MAX_BYTES (64u * 1024u * 1024u)
+tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *length,
+                              tt_diag *diag);
+
+/* Sets the walker's error from a libyaml parser failure (TT_ERR_SYNTAX or
+ * TT_ERR_NOMEM, at the parser's mark). */
+tt_status tt_schema_syntax_error(tt_schema *ctx, const yaml_parser_t *parser);
+
+#endif

@@ -1,0 +1,24 @@
+/* study_load.h: loading the study sections of a problem file (design:,
+ * pareto:, job:) over the walker of schema.h; called by tt_problem_load()
+ * once the physical problem is loaded (the design's variables are checked
+ * against the forms its elements were given in). */
+#ifndef TT_STUDY_LOAD_H
+#define TT_STUDY_LOAD_H
+
+#include <yaml.h>
+
+#include "problem.h"
+#include "schema.h"
+#include "status.h"
+#include "study.h"
+
+tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_problem *problem,
+                               tt_study *study);
+tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study);
+tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study);
+
+/* The checks across sections: a maximised objective needs a limit, which a
+ * constraint or the pareto sweep gives. */
+tt_status tt_study_check(tt_schema *ctx, const tt_study *study);
+
+#endif
