@@ -81,6 +81,7 @@ add_library(tethercore STATIC
   src/special.c
   src/approx.c
   src/sha256.c
+  src/run.c
   src/design.c
   src/optimize.c
   src/optimize_report.c

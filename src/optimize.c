@@ -127,7 +127,7 @@ static void record(job *j, const tt_model_type *model, const double *x, const tt
   }
   if (r->history_count >= j->capacity) return;
   tt_evaluation_record *rec = &r->history[r->history_count++];
-  rec->evaluation = r->evaluations;
+  rec->evaluation = r->run.evaluations;
   rec->model = model;
   memcpy(rec->x, x, sizeof rec->x);
   /* cells as evaluated: real in a relaxation, whole in the exact model */
@@ -161,9 +161,9 @@ static int evaluate(job *j, const tt_model_type *model, const double *x, tt_desi
   const int ok = status == TT_OK;
   /* a chain the model does not hold for still has meaningful constraints */
   const int informative = ok || status == TT_ERR_TAILORING;
-  r->evaluations += 1;
-  if (search) r->approx_evaluations += 1; else r->exact_evaluations += 1;
-  if (!ok) r->failed_evaluations += 1;
+  r->run.evaluations += 1;
+  if (search) r->run.approx_evaluations += 1; else r->run.exact_evaluations += 1;
+  if (!ok) r->run.failed_evaluations += 1;
   if (!j->recording) {
     r->profile_evaluations += 1;
     if (!ok) r->profile_failed += 1;
@@ -183,10 +183,10 @@ static void report_progress(job *j, double violation) {
   if (t - j->last_progress_s < o->progress_interval_s) return;
   j->last_progress_s = t;
   tt_optimize_progress p;
-  p.evaluations = j->result->evaluations;
-  p.approx_evaluations = j->result->approx_evaluations;
-  p.exact_evaluations = j->result->exact_evaluations;
-  p.failed_evaluations = j->result->failed_evaluations;
+  p.evaluations = j->result->run.evaluations;
+  p.approx_evaluations = j->result->run.approx_evaluations;
+  p.exact_evaluations = j->result->run.exact_evaluations;
+  p.failed_evaluations = j->result->run.failed_evaluations;
   p.best_objective = j->have_overall ? j->overall_best : (double)NAN;
   p.worst_violation = violation;
   p.elapsed_s = t - j->started_s;
@@ -295,21 +295,21 @@ static int stage_best(const job *j, double *x, tt_design_metrics *m) {
  * initial step `step` in normalised units (0: NLopt's default); x is
  * replaced by the point NLopt returns.  Writes NLopt's stop reason. */
 static void run_stage(job *j, const char *algorithm_name, size_t budget, double *x, double step,
-                      char *stop_reason, size_t stop_size) {
+                      tt_stop *stop) {
   if (j->stopped) {
-    snprintf(stop_reason, stop_size, "skipped (interrupted)");
+    *stop = TT_STOP_SKIPPED;
     return;
   }
   if (j->free_count == 0 || budget == 0) {
     double u[TT_VAR_COUNT] = {0};
     evaluate_cached(j, u);
-    snprintf(stop_reason, stop_size, "nothing to vary");
+    *stop = TT_STOP_NOTHING_TO_VARY;
     return;
   }
   const nlopt_algorithm algorithm = nlopt_algorithm_from_string(algorithm_name);
   nlopt_opt opt = nlopt_create(algorithm, (unsigned)j->free_count);
   if (opt == NULL) {
-    snprintf(stop_reason, stop_size, "could not create %s", algorithm_name);
+    *stop = TT_STOP_NO_ALGORITHM;
     return;
   }
   double lower[TT_VAR_COUNT], upper[TT_VAR_COUNT], u[TT_VAR_COUNT], tolerances[TT_CON_COUNT];
@@ -333,8 +333,7 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
   nlopt_srand((unsigned long)j->spec->seed);
   double best = 0;
   const nlopt_result status = nlopt_optimize(opt, u, &best);
-  snprintf(stop_reason, stop_size, "%s", j->stopped ? "FORCED_STOP (interrupted)"
-                                                     : nlopt_result_to_string(status));
+  *stop = j->stopped ? TT_STOP_INTERRUPTED : (tt_stop)status;
   to_physical(j, u, x);
   j->opt = NULL;
   nlopt_destroy(opt);
@@ -345,16 +344,16 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
  * feasible value by more than the relative tolerance, at most four runs
  * within `budget`.  The stage's best is left in the job. */
 static void polish(job *j, const char *algorithm_name, size_t budget, const double *x0,
-                   char *stop_reason, size_t stop_size) {
-  const size_t before_total = j->result->evaluations;
+                   tt_stop *stop) {
+  const size_t before_total = j->result->run.evaluations;
   double x[TT_VAR_COUNT];
   memcpy(x, x0, sizeof x);
   double previous = NAN;
   for (int run = 0; run < 4 && !j->stopped; ++run) {
-    const size_t used = j->result->evaluations - before_total;
+    const size_t used = j->result->run.evaluations - before_total;
     if (used >= budget) break;
     choose_free(j, x, 1);
-    run_stage(j, algorithm_name, budget - used, x, 0.0, stop_reason, stop_size);
+    run_stage(j, algorithm_name, budget - used, x, 0.0, stop);
     if (!j->have_feasible) break;
     memcpy(x, j->best_x, sizeof x);
     const double best = j->best_value;
@@ -481,11 +480,10 @@ static int solve_count(job *j, size_t cells, const double *x0, double step, tt_p
   if (j->cells_index < j->spec->variable_count) x[j->cells_index] = (double)cells;
   choose_free(j, x, 1);
   stage_reset(j);
-  char reason[48];
+  tt_stop stop;
   const size_t budget = 60 * (j->free_count + 2);
   const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
-  run_stage(j, has_local ? j->spec->local_algorithm : "LN_COBYLA", budget, x, step, reason,
-            sizeof reason);
+  run_stage(j, has_local ? j->spec->local_algorithm : "LN_COBYLA", budget, x, step, &stop);
   memset(out, 0, sizeof *out);
   out->cells = cells;
   if (!stage_best(j, out->x, &out->approx)) return 0;
@@ -601,8 +599,8 @@ static int relax_interval(job *j, const tt_profile_entry *a, const tt_profile_en
     stage_reset(j);
     double x[TT_VAR_COUNT];
     memcpy(x, ends[s]->x, sizeof x);
-    char reason[48];
-    run_stage(j, "LN_COBYLA", 60 * (j->free_count + 2), x, 0.02, reason, sizeof reason);
+    tt_stop stop;
+    run_stage(j, "LN_COBYLA", 60 * (j->free_count + 2), x, 0.02, &stop);
     tt_profile_entry c;
     memset(&c, 0, sizeof c);
     if (!stage_best(j, c.x, &c.approx)) continue;
@@ -782,10 +780,10 @@ static void refine(job *j, const tt_profile_entry *e, size_t global_budget, size
     memcpy(x, e->x, sizeof x);
     choose_free(j, x, 1);
     stage_reset(j);
-    run_stage(j, spec->algorithm, global_budget, x, 0.0, r->global_stop, sizeof r->global_stop);
+    run_stage(j, spec->algorithm, global_budget, x, 0.0, &r->run.stop[TT_STAGE_GLOBAL]);
     if (stage_best(j, x, NULL) && memcmp(x, e->x, sizeof x) != 0) memcpy(starts[count++], x, sizeof x);
   } else {
-    snprintf(r->global_stop, sizeof r->global_stop, "none");
+    r->run.stop[TT_STAGE_GLOBAL] = TT_STOP_NONE;
   }
   int have = 0;
   tt_design_point best;
@@ -797,11 +795,11 @@ static void refine(job *j, const tt_profile_entry *e, size_t global_budget, size
       j->stage = "local";
       choose_free(j, x, 1);
       stage_reset(j);
-      polish(j, spec->local_algorithm, local_budget / (size_t)count, x, r->local_stop,
-             sizeof r->local_stop);
+      polish(j, spec->local_algorithm, local_budget / (size_t)count, x,
+             &r->run.stop[TT_STAGE_LOCAL]);
       stage_best(j, x, NULL);
     } else {
-      snprintf(r->local_stop, sizeof r->local_stop, "none");
+      r->run.stop[TT_STAGE_LOCAL] = TT_STOP_NONE;
     }
     tt_design_point p;
     assess(j, x, &p);
@@ -839,14 +837,14 @@ static void diagnose_infeasible(job *j) {
     tt_optimize_result s;
     j->stage = "diagnosis";
     const tt_status status = run_job(j->problem, &relaxed, sub, &quiet, 0, &s, NULL);
-    r->evaluations += s.evaluations;
-    r->diagnosis_evaluations += s.evaluations;
-    r->approx_evaluations += s.approx_evaluations;
-    r->exact_evaluations += s.exact_evaluations;
-    r->failed_evaluations += s.failed_evaluations;
+    r->run.evaluations += s.run.evaluations;
+    r->diagnosis_evaluations += s.run.evaluations;
+    r->run.approx_evaluations += s.run.approx_evaluations;
+    r->run.exact_evaluations += s.run.exact_evaluations;
+    r->run.failed_evaluations += s.run.failed_evaluations;
     r->approx_time_s += s.approx_time_s;
     r->exact_time_s += s.exact_time_s;
-    if (status == TT_OK && strcmp(s.status, "interrupted") != 0 && s.optimum.exact_ok) {
+    if (status == TT_OK && s.run.status != TT_RUN_INTERRUPTED && s.optimum.exact_ok) {
       tt_relaxation *x = &r->relaxations[r->relaxation_count++];
       memset(x, 0, sizeof *x);
       x->constraint = kind;
@@ -860,7 +858,7 @@ static void diagnose_infeasible(job *j) {
                                                     &s.optimum.exact);
         x->conflicts[k] = margin <= TT_ACTIVE_MARGIN;
       }
-    } else if (s.status != NULL && strcmp(s.status, "interrupted") == 0) {
+    } else if (s.run.status == TT_RUN_INTERRUPTED) {
       j->stopped = 1;
     }
     tt_optimize_result_release(&s);
@@ -871,8 +869,8 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
                          const tt_optimize_options *options, int diagnose,
                          tt_optimize_result *result, tt_diag *diag) {
   memset(result, 0, sizeof *result);
+  tt_run_summary_init(&result->run);
   result->spec = spec;
-  result->status = "infeasible";
   job j;
   memset(&j, 0, sizeof j);
   j.problem = problem;
@@ -939,9 +937,9 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   }
   result->profile = p.entries;
   result->profile_count = p.count;
-  snprintf(result->integer_stop, sizeof result->integer_stop, "%s%zu of %zu counts, %zu sweeps",
-           result->profile_bracketed ? "bracket: " : "profile: ", p.count, result->profile_total,
-           result->profile_sweeps);
+  result->run.stop[TT_STAGE_INTEGER] =
+      j.stopped ? TT_STOP_INTERRUPTED
+                : result->profile_bracketed ? TT_STOP_BRACKETED : TT_STOP_PROFILED;
 
   /* 2: refinement of the best counts */
   size_t picks[TT_CANDIDATES];
@@ -964,10 +962,11 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     if (picked > 0) assess(&j, p.entries[picks[0]].x, &best);
     else best = result->start;
   }
-  if (result->global_stop[0] == '\0') snprintf(result->global_stop, sizeof result->global_stop,
-                                               j.stopped ? "skipped (interrupted)" : "none");
-  if (result->local_stop[0] == '\0') snprintf(result->local_stop, sizeof result->local_stop,
-                                              j.stopped ? "skipped (interrupted)" : "none");
+  for (int stage = TT_STAGE_GLOBAL; stage <= TT_STAGE_LOCAL; ++stage) {
+    if (result->run.stop[stage] == TT_STOP_NOT_RUN) {
+      result->run.stop[stage] = j.stopped ? TT_STOP_SKIPPED : TT_STOP_NONE;
+    }
+  }
   result->approx_optimum = best;
   result->optimum = best;
 
@@ -983,7 +982,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     size_t budget = share(total, 0.1);
     if (budget < 200) budget = 200;
     polish(&j, has_local ? spec->local_algorithm : "LN_COBYLA", budget, best.x,
-           result->exact_stop, sizeof result->exact_stop);
+           &result->run.stop[TT_STAGE_EXACT_POLISH]);
     double xe[TT_VAR_COUNT];
     const int have = stage_best(&j, xe, NULL);
     j.model = &tt_model_approx;
@@ -992,14 +991,13 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
       assess(&j, xe, &polished);
       if (exact_better(&j, &polished, &best)) result->optimum = polished;
     }
-    result->exact_polished = 1;
+    result->run.exact_polished = 1;
   } else {
-    snprintf(result->exact_stop, sizeof result->exact_stop,
-             j.stopped ? "skipped (interrupted)" : "not needed");
+    result->run.stop[TT_STAGE_EXACT_POLISH] = j.stopped ? TT_STOP_SKIPPED : TT_STOP_NOT_NEEDED;
   }
 
   const int feasible = tt_design_point_feasible(&result->optimum);
-  result->status = j.stopped ? "interrupted" : feasible ? "optimized" : "infeasible";
+  result->run.status = j.stopped ? TT_RUN_INTERRUPTED : feasible ? TT_RUN_OPTIMIZED : TT_RUN_INFEASIBLE;
   if (result->optimum.exact_ok) {
     for (size_t c = 0; c < j.constraint_count; ++c) {
       const tt_constraint_kind kind = j.constraints[c];
@@ -1010,7 +1008,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   /* 4: what would make an infeasible problem feasible */
   if (!feasible && !j.stopped && diagnose) {
     diagnose_infeasible(&j);
-    if (j.stopped) result->status = "interrupted";
+    if (j.stopped) result->run.status = TT_RUN_INTERRUPTED;
   }
   result->run_time_s = now_s() - j.started_s;
   if (j.out_of_memory) {

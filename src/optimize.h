@@ -52,7 +52,7 @@
  *
  * The caller may pass a stop flag (set from a signal handler): the job
  * then stops at the next evaluation and returns the best design found so
- * far with status "interrupted".  Progress is reported through an
+ * far with status TT_RUN_INTERRUPTED.  Progress is reported through an
  * optional callback; the library itself never prints. */
 #ifndef TT_OPTIMIZE_H
 #define TT_OPTIMIZE_H
@@ -62,6 +62,7 @@
 
 #include "design.h"
 #include "problem.h"
+#include "run.h"
 #include "status.h"
 
 /* One evaluation, as history.csv holds it. */
@@ -140,13 +141,10 @@ typedef struct {
 
 typedef struct {
   const tt_design_spec *spec;  /* the design space optimized (not owned: must outlive the result) */
-  const char *status;          /* "optimized", "infeasible" or "interrupted" */
+  tt_run_summary run;          /* status, stop reasons, evaluations (run.h) */
   tt_design_point start;       /* the problem's own tether (clamped to the bounds) */
   tt_design_point approx_optimum; /* after integer settling, re-checked exactly */
   tt_design_point optimum;     /* the reported design (= approx_optimum unless polished) */
-  int exact_polished;          /* 1: step 4's exact polish ran */
-  char global_stop[48], local_stop[48], integer_stop[48], exact_stop[48];
-  size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
   double run_time_s;
   double approx_time_s, exact_time_s; /* spent inside each model's evaluations */
   double profile_time_s;       /* the profile scan, its exact evaluations included */
@@ -156,7 +154,7 @@ typedef struct {
   size_t profile_count;
   size_t profile_total;        /* whole counts in the bounds */
   int profile_bracketed;       /* 1: grid and bracket (more counts than TT_PROFILE_FULL) */
-  size_t profile_evaluations;  /* evaluations of the scan (in `evaluations` too) */
+  size_t profile_evaluations;  /* evaluations of the scan (in run.evaluations too) */
   size_t profile_failed;       /* of which failed */
   size_t profile_sweeps;
   size_t diagnosis_evaluations; /* of the infeasibility diagnosis (in `evaluations` too) */

@@ -66,7 +66,7 @@ static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_design_areas(p, r->spec, r->optimum.x, values.area_m2);
   char line1[256], line2[160];
   snprintf(line1, sizeof line1, "optimum of %s by tether %s (status %s, seed %llu)", p->path,
-           TT_VERSION, r->status, (unsigned long long)r->spec->seed);
+           TT_VERSION, tt_run_status_name(r->run.status), (unsigned long long)r->spec->seed);
   snprintf(line2, sizeof line2, "input sha256 %s", p->sha256);
   const char *header[] = {line1, line2};
   tt_problem_write(f, p, r->spec, &values, header, 2);
@@ -184,7 +184,7 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_yaml_out y;
   tt_yaml_out_start(&y, f);
   tt_yaml_out_string(&y, "name", p->name);
-  tt_yaml_out_string(&y, "status", r->status);
+  tt_yaml_out_string(&y, "status", tt_run_status_name(r->run.status));
   tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(o));
   write_point_objective(&y, spec, o);
   tt_yaml_out_double(&y, "recheck_tolerance", spec->recheck_tolerance);
@@ -228,17 +228,15 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   write_point_objective(&y, spec, &r->start);
   tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->start));
   tt_yaml_out_end_map(&y);
-  tt_yaml_out_bool(&y, "exact_polished", r->exact_polished);
-  if (r->exact_polished) {
+  tt_yaml_out_bool(&y, "exact_polished", r->run.exact_polished);
+  if (r->run.exact_polished) {
     tt_yaml_out_begin_map(&y, "approx_optimum");
     write_point_variables(&y, spec, &r->approx_optimum);
     write_point_objective(&y, spec, &r->approx_optimum);
     tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->approx_optimum));
     tt_yaml_out_end_map(&y);
   }
-  tt_provenance_write_run(&y, r->global_stop, r->local_stop, r->integer_stop,
-                          r->exact_stop, r->evaluations, r->approx_evaluations,
-                          r->exact_evaluations, r->failed_evaluations);
+  tt_provenance_write_run(&y, &r->run);
   tt_yaml_out_begin_map(&y, "profile");
   tt_yaml_out_uint(&y, "counts", r->profile_count);
   tt_yaml_out_uint(&y, "counts_in_bounds", r->profile_total);
@@ -339,14 +337,14 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
   const tt_design_point *o = &r->optimum, *s = &r->start;
   fprintf(f, "# Optimization of %s\n\n", p->name);
   if (p->description != NULL) fprintf(f, "%s\n\n", p->description);
-  fprintf(f, "Status: **%s**; objective: %s %s.  ", r->status,
+  fprintf(f, "Status: **%s**; objective: %s %s.  ", tt_run_status_name(r->run.status),
           tt_objective_minimised(spec->objective) ? "minimize" : "maximize",
           tt_objective_name(spec->objective));
   fprintf(f,
           "Profiled over every whole cell count with the approximate model (%s refinement, %s "
           "polish at the best counts), then re-checked with the exact model%s.\n\n",
           spec->algorithm, spec->local_algorithm,
-          r->exact_polished ? "; the re-check failed, so the design was polished with the exact "
+          r->run.exact_polished ? "; the re-check failed, so the design was polished with the exact "
                               "model as objective"
                             : "");
   fprintf(f, "| | approximate | exact | gap |\n|---|---:|---:|---:|\n");
@@ -419,7 +417,7 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
   fprintf(f,
           "\nEvaluations: %zu (approximate %zu, exact %zu, failed %zu; %zu of them in the profile "
           "scan); feasibility tolerance %.3g; seed %llu; tether %s; input SHA-256 `%s`.\n",
-          r->evaluations, r->approx_evaluations, r->exact_evaluations, r->failed_evaluations,
+          r->run.evaluations, r->run.approx_evaluations, r->run.exact_evaluations, r->run.failed_evaluations,
           r->profile_evaluations, spec->feasibility_tolerance, (unsigned long long)spec->seed,
           TT_VERSION, p->sha256);
 }

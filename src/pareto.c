@@ -9,11 +9,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 #include <yaml.h>
 
 #include "atomic_file.h"
 #include "problem_write.h"
 #include "provenance.h"
+#include "schema.h"
 #include "yaml_out.h"
 
 static double now_s(void) {
@@ -76,7 +78,8 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
     char line1[256], line2[128];
     snprintf(line1, sizeof line1, "point %zu of the %s sweep of %s: %s <= %.17g (status %s)",
              point->index + 1, tt_sweep_name(study->pareto.minimize), problem->path,
-             tt_sweep_name(study->pareto.minimize), point->limit, point->status);
+             tt_sweep_name(study->pareto.minimize), point->limit,
+             tt_run_status_name(point->run.status));
     snprintf(line2, sizeof line2, "input sha256 %s", problem->sha256);
     const char *header[] = {line1, line2};
     tt_problem_write(out.stream, problem, spec, &values, header, 2);
@@ -88,11 +91,9 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
     tt_yaml_out_string(&y, "input_sha256", problem->sha256);
     tt_yaml_out_uint(&y, "point", point->index + 1);
     tt_yaml_out_double(&y, "limit", point->limit);
-    tt_yaml_out_string(&y, "status", point->status);
-    tt_yaml_out_bool(&y, "exact_polished", point->exact_polished);
-    tt_provenance_write_run(&y, point->global_stop, point->local_stop, point->integer_stop,
-                            point->exact_stop, point->evaluations, point->approx_evaluations,
-                            point->exact_evaluations, point->failed_evaluations);
+    tt_yaml_out_string(&y, "status", tt_run_status_name(point->run.status));
+    tt_yaml_out_bool(&y, "exact_polished", point->run.exact_polished);
+    tt_provenance_write_run(&y, &point->run);
     tt_yaml_out_begin_map(&y, "variables");
     for (size_t k = 0; k < spec->variable_count; ++k) {
       tt_yaml_out_double(&y, tt_var_name(spec->variables[k].kind), point->optimum.x[k]);
@@ -112,93 +113,176 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
 
 /* ---- reading a run record back (--resume) ---------------------------------- */
 
-static yaml_node_t *find_key(yaml_document_t *doc, yaml_node_t *map, const char *key) {
-  if (map == NULL || map->type != YAML_MAPPING_NODE) return NULL;
-  for (yaml_node_pair_t *pair = map->data.mapping.pairs.start; pair < map->data.mapping.pairs.top;
-       ++pair) {
-    yaml_node_t *k = yaml_document_get_node(doc, pair->key);
-    if (k->type == YAML_SCALAR_NODE && strcmp((const char *)k->data.scalar.value, key) == 0) {
-      return yaml_document_get_node(doc, pair->value);
+/* The run record's keys (what save_point writes), read by the strict
+ * walker like every other file. */
+#define RECORD_KEYS(X)                                                                       \
+  X(REC_SHA, "input_sha256", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")               \
+  X(REC_POINT, "point", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 1, 1000, 0, 0, "")            \
+  X(REC_LIMIT, "limit", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "")         \
+  X(REC_STATUS, "status", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")                  \
+  X(REC_POLISHED, "exact_polished", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")        \
+  X(REC_STOPS, "stop_reason", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")             \
+  X(REC_EVALUATIONS, "evaluations", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")       \
+  X(REC_VARIABLES, "variables", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")
+enum { RECORD_KEYS(TT_KEY_ID) };
+static const tt_key_spec record_keys[] = {RECORD_KEYS(TT_KEY_ROW)};
+
+#define COUNT_KEYS(X)                                                                        \
+  X(CNT_TOTAL, "total", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")            \
+  X(CNT_APPROX, "approx", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")          \
+  X(CNT_EXACT, "exact", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")            \
+  X(CNT_FAILED, "failed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")
+enum { COUNT_KEYS(TT_KEY_ID) };
+static const tt_key_spec count_keys[] = {COUNT_KEYS(TT_KEY_ROW)};
+
+static const tt_key_spec stop_keys[TT_STAGE_COUNT] = {
+    {"global", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
+    {"local", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
+    {"integer", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
+    {"exact_polish", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
+};
+
+/* The variables of a record: one key per design variable, each a number
+ * within its bounds (cells a whole number). */
+static tt_status read_record_variables(tt_schema *ctx, yaml_node_t *map, const tt_design_spec *spec,
+                                       double *x) {
+  tt_key_spec keys[TT_VAR_COUNT];
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    const tt_variable *v = &spec->variables[k];
+    keys[k] = (tt_key_spec){tt_var_name(v->kind), TT_KIND_NUMBER, 1, TT_LOWER_AT_LEAST, v->min,
+                            v->max, 0, 0, tt_var_unit(v->kind)};
+  }
+  yaml_node_t *found[TT_VAR_COUNT];
+  if (tt_schema_match(ctx, map, "variables", keys, spec->variable_count, found, NULL) != TT_OK) {
+    return ctx->diag->code;
+  }
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    if (tt_schema_read_number(ctx, found[k], "variables", &keys[k], &x[k]) != TT_OK) {
+      return ctx->diag->code;
+    }
+    if (spec->variables[k].kind == TT_VAR_CELLS && x[k] != floor(x[k])) {
+      return tt_schema_fail(ctx, found[k], TT_ERR_RANGE,
+                            "'variables.cells' is %s: must be a whole number",
+                            tt_schema_text(found[k]));
     }
   }
-  return NULL;
+  return TT_OK;
 }
 
-static const char *scalar(yaml_document_t *doc, yaml_node_t *map, const char *key) {
-  yaml_node_t *node = find_key(doc, map, key);
-  return node != NULL && node->type == YAML_SCALAR_NODE ? (const char *)node->data.scalar.value
-                                                        : NULL;
+/* Walks a loaded record; fills the point's run summary and variables.
+ * Returns TT_OK, an error status (the record is bad: `ctx` says where), or
+ * TT_ERR_INVALID without a message when the record is good but belongs to
+ * another input, limit or point, or to an interrupted run. */
+static tt_status walk_record(tt_schema *ctx, const tt_problem *problem, const tt_design_spec *spec,
+                             tt_pareto_point *point) {
+  yaml_node_t *root = yaml_document_get_root_node(ctx->doc);
+  if (root == NULL || root->type != YAML_MAPPING_NODE) {
+    return tt_schema_fail(ctx, root, TT_ERR_SCHEMA, "a run record must be a mapping of keys");
+  }
+  yaml_node_t *found[TT_SCHEMA_MAX_KEYS], *stops[TT_STAGE_COUNT], *counts[TT_SCHEMA_MAX_KEYS];
+  uint64_t index = 0, total = 0, approx = 0, exact = 0, failed = 0;
+  double limit = 0;
+  if (tt_schema_match(ctx, root, "", record_keys, TT_KEY_COUNT(record_keys), found, NULL) != TT_OK ||
+      tt_schema_integer(ctx, found[REC_POINT], "point", &record_keys[REC_POINT], &index) != TT_OK ||
+      tt_schema_read_number(ctx, found[REC_LIMIT], "", &record_keys[REC_LIMIT], &limit) != TT_OK ||
+      tt_schema_match(ctx, found[REC_STOPS], "stop_reason", stop_keys, TT_STAGE_COUNT, stops,
+                      NULL) != TT_OK ||
+      tt_schema_match(ctx, found[REC_EVALUATIONS], "evaluations", count_keys,
+                      TT_KEY_COUNT(count_keys), counts, NULL) != TT_OK ||
+      tt_schema_integer(ctx, counts[CNT_TOTAL], "evaluations.total", &count_keys[CNT_TOTAL],
+                        &total) != TT_OK ||
+      tt_schema_integer(ctx, counts[CNT_APPROX], "evaluations.approx", &count_keys[CNT_APPROX],
+                        &approx) != TT_OK ||
+      tt_schema_integer(ctx, counts[CNT_EXACT], "evaluations.exact", &count_keys[CNT_EXACT],
+                        &exact) != TT_OK ||
+      tt_schema_integer(ctx, counts[CNT_FAILED], "evaluations.failed", &count_keys[CNT_FAILED],
+                        &failed) != TT_OK) {
+    return ctx->diag->code;
+  }
+  tt_run_summary run;
+  tt_run_summary_init(&run);
+  const char *status = tt_schema_text(found[REC_STATUS]);
+  if (!tt_run_status_from_name(status, &run.status)) {
+    return tt_schema_fail(ctx, found[REC_STATUS], TT_ERR_SCHEMA, "unknown run status '%s'", status);
+  }
+  const char *polished = tt_schema_text(found[REC_POLISHED]);
+  if (strcmp(polished, "true") != 0 && strcmp(polished, "false") != 0) {
+    return tt_schema_fail(ctx, found[REC_POLISHED], TT_ERR_SCHEMA,
+                          "'exact_polished' is '%s': must be true or false", polished);
+  }
+  run.exact_polished = strcmp(polished, "true") == 0;
+  for (int stage = 0; stage < TT_STAGE_COUNT; ++stage) {
+    const char *name = tt_schema_text(stops[stage]);
+    if (!tt_stop_from_name(name, &run.stop[stage])) {
+      return tt_schema_fail(ctx, stops[stage], TT_ERR_SCHEMA, "unknown stop reason '%s'", name);
+    }
+  }
+  if (approx + exact != total || failed > total) {
+    return tt_schema_fail(ctx, found[REC_EVALUATIONS], TT_ERR_RANGE,
+                          "'evaluations': approx + exact must equal total, failed at most total");
+  }
+  run.evaluations = (size_t)total;
+  run.approx_evaluations = (size_t)approx;
+  run.exact_evaluations = (size_t)exact;
+  run.failed_evaluations = (size_t)failed;
+  double x[TT_VAR_COUNT] = {0};
+  if (read_record_variables(ctx, found[REC_VARIABLES], spec, x) != TT_OK) return ctx->diag->code;
+  /* a good record, but is it this point's? */
+  if (strcmp(tt_schema_text(found[REC_SHA]), problem->sha256) != 0 || limit != point->limit ||
+      index != point->index + 1 || run.status == TT_RUN_INTERRUPTED ||
+      run.status == TT_RUN_NOT_RUN) {
+    return TT_ERR_INVALID;
+  }
+  point->run = run;
+  memcpy(point->optimum.x, x, sizeof x);
+  return TT_OK;
 }
 
-static int read_double(const char *text, double *out) {
-  if (text == NULL) return 0;
-  char *end = NULL;
-  errno = 0;
-  *out = strtod(text, &end);
-  return end != text && *end == '\0' && errno == 0;
-}
-
-static int read_size(const char *text, size_t *out) {
-  double v;
-  if (!read_double(text, &v) || v < 0 || v != floor(v)) return 0;
-  *out = (size_t)v;
-  return 1;
-}
-
-static void copy_text(char *out, size_t size, const char *text) {
-  snprintf(out, size, "%s", text != NULL ? text : "");
-}
-
-/* Reads point->index's run record; 1 when it is valid for this problem
- * and limit (the point's fields are then filled, except the metrics). */
+/* Reads point->index's run record.  Returns 1 when it belongs to this
+ * problem and limit (the point's run summary and variables are then
+ * filled), 0 when there is none or it belongs elsewhere, -1 when it is bad
+ * (`bad` then says where). */
 static int read_run_record(const tt_problem *problem, const tt_design_spec *spec,
-                           tt_pareto_point *point, const char *folder, size_t count) {
+                           tt_pareto_point *point, const char *folder, size_t count,
+                           tt_diag *bad) {
   char *path = tt_pareto_point_path(folder, point->index, count, ".run.yaml");
   if (path == NULL) return 0;
-  FILE *file = fopen(path, "rb");
-  free(path);
-  if (file == NULL) return 0;
+  unsigned char *data = NULL;
+  size_t length = 0;
+  tt_diag io;
+  tt_diag_init(&io);
+  int result = 0;
+  if (access(path, F_OK) != 0) {
+    free(path);
+    return 0;
+  }
+  if (tt_schema_read_file(path, &data, &length, bad) != TT_OK) {
+    free(path);
+    return -1;
+  }
   yaml_parser_t parser;
   yaml_document_t doc;
-  int ok = 0;
-  if (yaml_parser_initialize(&parser)) {
-    yaml_parser_set_input_file(&parser, file);
-    if (yaml_parser_load(&parser, &doc)) {
-      yaml_node_t *root = yaml_document_get_root_node(&doc);
-      const char *sha = scalar(&doc, root, "input_sha256");
-      double limit;
-      size_t index;
-      ok = sha != NULL && strcmp(sha, problem->sha256) == 0 &&
-           read_double(scalar(&doc, root, "limit"), &limit) && limit == point->limit &&
-           read_size(scalar(&doc, root, "point"), &index) && index == point->index + 1;
-      const char *status = scalar(&doc, root, "status");
-      ok = ok && status != NULL && strcmp(status, "interrupted") != 0;
-      if (ok) {
-        copy_text(point->status, sizeof point->status, status);
-        const char *polished = scalar(&doc, root, "exact_polished");
-        point->exact_polished = polished != NULL && strcmp(polished, "true") == 0;
-        yaml_node_t *stops = find_key(&doc, root, "stop_reason");
-        copy_text(point->global_stop, sizeof point->global_stop, scalar(&doc, stops, "global"));
-        copy_text(point->local_stop, sizeof point->local_stop, scalar(&doc, stops, "local"));
-        copy_text(point->integer_stop, sizeof point->integer_stop, scalar(&doc, stops, "integer"));
-        copy_text(point->exact_stop, sizeof point->exact_stop, scalar(&doc, stops, "exact_polish"));
-        yaml_node_t *evals = find_key(&doc, root, "evaluations");
-        ok = read_size(scalar(&doc, evals, "total"), &point->evaluations) &&
-             read_size(scalar(&doc, evals, "approx"), &point->approx_evaluations) &&
-             read_size(scalar(&doc, evals, "exact"), &point->exact_evaluations) &&
-             read_size(scalar(&doc, evals, "failed"), &point->failed_evaluations);
-        yaml_node_t *variables = find_key(&doc, root, "variables");
-        for (size_t k = 0; ok && k < spec->variable_count; ++k) {
-          ok = read_double(scalar(&doc, variables, tt_var_name(spec->variables[k].kind)),
-                           &point->optimum.x[k]);
-        }
-      }
+  tt_schema ctx = {path, NULL, bad};
+  if (!yaml_parser_initialize(&parser)) {
+    tt_diag_set(bad, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+    result = -1;
+  } else {
+    yaml_parser_set_input_string(&parser, data, length);
+    if (!yaml_parser_load(&parser, &doc)) {
+      tt_schema_syntax_error(&ctx, &parser);
+      result = -1;
+    } else {
+      ctx.doc = &doc;
+      const tt_status status = walk_record(&ctx, problem, spec, point);
+      result = status == TT_OK ? 1 : status == TT_ERR_INVALID && bad->code == TT_OK ? 0 : -1;
       yaml_document_delete(&doc);
     }
     yaml_parser_delete(&parser);
   }
-  fclose(file);
-  return ok;
+  free(data);
+  free(path);
+  (void)io;
+  return result;
 }
 
 /* ---- one point ---------------------------------------------------------------- */
@@ -208,8 +292,16 @@ static tt_status run_point(const tt_problem *problem, const tt_study *study,
                            tt_pareto_point *point, size_t count, tt_diag *diag) {
   tt_design_spec point_design;
   tt_pareto_point_design(study, point->limit, &point_design);
-  if (options->resume &&
-      read_run_record(problem, &point_design, point, options->folder, count)) {
+  tt_diag bad;
+  tt_diag_init(&bad);
+  const int record = options->resume
+                         ? read_run_record(problem, &point_design, point, options->folder, count, &bad)
+                         : 0;
+  if (record < 0) {
+    /* a bad record: reported by the caller, the point recomputed */
+    point->bad_record = bad;
+  }
+  if (record > 0) {
     double x[TT_VAR_COUNT];
     memcpy(x, point->optimum.x, sizeof x);
     tt_design_point_assess(problem, &point_design, x, &point->optimum);
@@ -221,18 +313,9 @@ static tt_status run_point(const tt_problem *problem, const tt_study *study,
   tt_optimize_result r;
   tt_status status = tt_optimize_run(problem, &point_design, &opt, &r, diag);
   if (status == TT_OK) {
-    copy_text(point->status, sizeof point->status, r.status);
+    point->run = r.run;
     point->optimum = r.optimum;
-    copy_text(point->global_stop, sizeof point->global_stop, r.global_stop);
-    copy_text(point->local_stop, sizeof point->local_stop, r.local_stop);
-    copy_text(point->integer_stop, sizeof point->integer_stop, r.integer_stop);
-    copy_text(point->exact_stop, sizeof point->exact_stop, r.exact_stop);
-    point->evaluations = r.evaluations;
-    point->approx_evaluations = r.approx_evaluations;
-    point->exact_evaluations = r.exact_evaluations;
-    point->failed_evaluations = r.failed_evaluations;
-    point->exact_polished = r.exact_polished;
-    if (strcmp(r.status, "interrupted") != 0) {
+    if (r.run.status != TT_RUN_INTERRUPTED) {
       status = save_point(problem, study, &point_design, point, options->folder, count, diag);
       point->done = status == TT_OK;
     }
@@ -287,7 +370,8 @@ static void select_front(const tt_study *study, tt_pareto_result *result) {
     if (!p->done) {
       snprintf(p->rejection, sizeof p->rejection, "not computed (interrupted)");
     } else if (!tt_design_point_feasible(&p->optimum)) {
-      snprintf(p->rejection, sizeof p->rejection, "infeasible by the exact model (%s)", p->status);
+      snprintf(p->rejection, sizeof p->rejection, "infeasible by the exact model (%s)",
+               tt_run_status_name(p->run.status));
     }
   }
   for (size_t i = 0; i < n; ++i) {
@@ -366,7 +450,7 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
     p->index = i;
     p->limit = spec->range_min + (spec->range_max - spec->range_min) * (double)i / (double)(n - 1);
     if (i == n - 1) p->limit = spec->range_max;
-    snprintf(p->status, sizeof p->status, "not run");
+    tt_run_summary_init(&p->run);
   }
   char *dir = malloc(strlen(options->folder) + 16);
   if (dir == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory");
@@ -406,6 +490,10 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
   for (size_t i = 0; i < n; ++i) {
     result->finished += result->points[i].done ? 1u : 0u;
     result->resumed_count += result->points[i].resumed ? 1u : 0u;
+    if (result->points[i].bad_record.code != TT_OK) {
+      if (result->bad_records == 0) result->first_bad_record = result->points[i].bad_record;
+      result->bad_records += 1;
+    }
   }
   result->interrupted = result->finished < n;
   repair_points(problem, study, result);

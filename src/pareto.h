@@ -27,8 +27,12 @@
  * FOLDER/pareto/ (point-NN.yaml, a loadable problem file, and
  * point-NN.run.yaml, its run record); with `resume` the points whose run
  * record matches this file and limit are read back instead of recomputed.
- * A stop request lets the running points end as "interrupted" (they are
- * not saved) and starts no new ones. */
+ * Run records are read back by the strict walker (schema.h): a record that
+ * does not read (a malformed file, a wrong type, a number out of range or
+ * not finite) is counted, its first error kept (bad_records,
+ * first_bad_record) and the point recomputed.  A stop request lets the
+ * running points end as interrupted (they are not saved) and starts no new
+ * ones. */
 #ifndef TT_PARETO_H
 #define TT_PARETO_H
 
@@ -45,11 +49,9 @@ typedef struct {
   double limit;               /* the swept limit */
   int done;                   /* computed or resumed */
   int resumed;                /* read back from a run record */
-  char status[16];            /* optimize status: optimized / infeasible / interrupted */
+  tt_diag bad_record;         /* its run record did not read back (recomputed) */
+  tt_run_summary run;         /* how its optimization went (run.h) */
   tt_design_point optimum;    /* both models' view of the point's optimum */
-  char global_stop[48], local_stop[48], integer_stop[48], exact_stop[48];
-  size_t evaluations, approx_evaluations, exact_evaluations, failed_evaluations;
-  int exact_polished;
   /* after the sweep */
   size_t repaired_from;       /* 0, or the 1-based point whose better design this point took */
   int exported;               /* on the front */
@@ -62,6 +64,8 @@ typedef struct {
   size_t *front;              /* indices of exported points, by the minimised quantity */
   size_t front_count;
   size_t finished, resumed_count;
+  size_t bad_records;         /* run records that did not read back (recomputed) */
+  tt_diag first_bad_record;   /* where the first one went wrong */
   int interrupted;
   double run_time_s;
 } tt_pareto_result;

@@ -127,7 +127,7 @@ static void write_rejected(FILE *f, const report *r) {
     number(f, p->limit);
     number(f, p->done ? tt_pareto_minimized(r->study, p) : (double)NAN);
     number(f, p->done ? tt_pareto_maximized(r->study, p) : (double)NAN);
-    fprintf(f, ",%s,\"%s\"\n", p->status, p->rejection);
+    fprintf(f, ",%s,\"%s\"\n", tt_run_status_name(p->run.status), p->rejection);
   }
 }
 
@@ -180,7 +180,7 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
   const tt_design_spec *d = &r->point_design;
   tt_yaml_out_uint(y, "point", p->index + 1);
   tt_yaml_out_double(y, "sweep_limit", p->limit);
-  tt_yaml_out_string(y, "status", p->status);
+  tt_yaml_out_string(y, "status", tt_run_status_name(p->run.status));
   if (p->done) {
     tt_yaml_out_double(y, min_name(r), tt_pareto_minimized(r->study, p));
     tt_yaml_out_double(y, max_name(r), tt_pareto_maximized(r->study, p));
@@ -212,9 +212,7 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
                          tt_design_constraint_value((tt_constraint_kind)c, &p->optimum.exact));
     }
     tt_yaml_out_end_map(y);
-    tt_provenance_write_run(y, p->global_stop, p->local_stop, p->integer_stop,
-                            p->exact_stop, p->evaluations, p->approx_evaluations,
-                            p->exact_evaluations, p->failed_evaluations);
+    tt_provenance_write_run(y, &p->run);
   }
   if (!p->exported) tt_yaml_out_string(y, "rejected", p->rejection);
 }

@@ -23,19 +23,16 @@ void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_pr
   tt_yaml_out_string(y, "input_sha256", problem->sha256);
 }
 
-void tt_provenance_write_run(tt_yaml_out *y, const char *global, const char *local,
-                             const char *integer, const char *exact_polish, size_t total,
-                             size_t approx, size_t exact, size_t failed) {
+void tt_provenance_write_run(tt_yaml_out *y, const tt_run_summary *run) {
   tt_yaml_out_begin_map(y, "stop_reason");
-  tt_yaml_out_string(y, "global", global);
-  tt_yaml_out_string(y, "local", local);
-  tt_yaml_out_string(y, "integer", integer);
-  tt_yaml_out_string(y, "exact_polish", exact_polish);
+  for (int stage = 0; stage < TT_STAGE_COUNT; ++stage) {
+    tt_yaml_out_string(y, tt_run_stage_key((tt_run_stage)stage), tt_stop_name(run->stop[stage]));
+  }
   tt_yaml_out_end_map(y);
   tt_yaml_out_begin_map(y, "evaluations");
-  tt_yaml_out_uint(y, "total", total);
-  tt_yaml_out_uint(y, "approx", approx);
-  tt_yaml_out_uint(y, "exact", exact);
-  tt_yaml_out_uint(y, "failed", failed);
+  tt_yaml_out_uint(y, "total", run->evaluations);
+  tt_yaml_out_uint(y, "approx", run->approx_evaluations);
+  tt_yaml_out_uint(y, "exact", run->exact_evaluations);
+  tt_yaml_out_uint(y, "failed", run->failed_evaluations);
   tt_yaml_out_end_map(y);
 }

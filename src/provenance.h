@@ -6,6 +6,7 @@
 
 #include "design.h"
 #include "problem.h"
+#include "run.h"
 #include "yaml_out.h"
 
 /* Writes algorithm, local_algorithm, max_evaluations, relative_tolerance
@@ -16,8 +17,6 @@ void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_pr
 /* Writes the stop_reason mapping (global, local, integer, exact_polish)
  * and the evaluations mapping (total, approx, exact, failed) of one
  * optimization run into the current mapping. */
-void tt_provenance_write_run(tt_yaml_out *y, const char *global, const char *local,
-                             const char *integer, const char *exact_polish, size_t total,
-                             size_t approx, size_t exact, size_t failed);
+void tt_provenance_write_run(tt_yaml_out *y, const tt_run_summary *run);
 
 #endif

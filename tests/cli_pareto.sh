@@ -65,6 +65,23 @@ else
   fail "resumed sweep differs (resumed $resumed of $kept): $(diff -r "$scratch/full" "$scratch/cut" | head -5)"
 fi
 
+# A saved run record that does not read back (not a number, out of range,
+# a wrong type) is reported at its line and column and its point
+# recomputed; the files are then the uninterrupted sweep's
+cp -r "$scratch/full" "$scratch/bad"
+sed -i 's/^  primary.area: .*/  primary.area: .nan/' "$scratch/bad/pareto/point-02.run.yaml"
+sed -i 's/^  slack_ratio: .*/  slack_ratio: 1e300/' "$scratch/bad/pareto/point-03.run.yaml"
+sed -i 's/^point: .*/point: [4]/' "$scratch/bad/pareto/point-04.run.yaml"
+"$tether" pareto "$scratch/heavy.yaml" --out "$scratch/bad" --threads 2 --resume \
+  >"$scratch/bad.out" 2>"$scratch/bad.err"
+resumed=$(awk '$1 == "resumed:" { print $2 }' "$scratch/bad.out")
+if [ "$resumed" = 5 ] && grep -Eq "warning: 3 saved run records did not read back.*point-02.run.yaml:[0-9]+:[0-9]+: .*primary.area" "$scratch/bad.err" &&
+  diff -r "$scratch/full" "$scratch/bad" >/dev/null; then
+  pass "bad run records are reported (located) and their points recomputed: $(head -c 200 "$scratch/bad.err")"
+else
+  fail "bad run records: resumed $resumed, $(cat "$scratch/bad.err"), $(diff -r "$scratch/full" "$scratch/bad" | head -3)"
+fi
+
 # `tether run` on a job: pareto file: the front, then its review beside it
 mkdir -p "$scratch/run"
 cp "$small" "$scratch/run/"

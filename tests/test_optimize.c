@@ -45,7 +45,7 @@ static void test_closed_form(void) {
   const double ccn = (n + 1) * c->connector.length_m / c->connector.axial_rigidity_N;
   const double limit = st.design.limit[TT_CON_ELONGATION_MAX];
   const double s_star = (limit - t * (n * lp / eas + ccn)) / (n * lp * (1 + t / eas));
-  check_true(strcmp(r.status, "optimized") == 0, "closed form: status %s", r.status);
+  check_true(r.run.status == TT_RUN_OPTIMIZED, "closed form: status %s", tt_run_status_name(r.run.status));
   check_close("closed form: optimal slack_ratio", r.optimum.x[0], s_star, 1e-6, 0);
   check_close("closed form: elongation at failure on its limit",
               r.optimum.exact.elongation_at_failure_m, limit, 1e-6, 0);
@@ -120,12 +120,12 @@ static void test_reproducible(void) {
   tt_optimize_run(p, &st.design, NULL, &a, NULL);
   tt_optimize_run(p, &st.design, NULL, &b, NULL);
   check_true(memcmp(a.optimum.x, b.optimum.x, sizeof a.optimum.x) == 0 &&
-                 a.evaluations == b.evaluations && a.history_count == b.history_count,
+                 a.run.evaluations == b.run.evaluations && a.history_count == b.history_count,
              "kite-100kw: the same file and seed give the same optimum bit for bit (%zu evaluations)",
-             a.evaluations);
-  check_true(strcmp(a.status, "optimized") == 0 && tt_design_point_feasible(&a.optimum),
+             a.run.evaluations);
+  check_true(a.run.status == TT_RUN_OPTIMIZED && tt_design_point_feasible(&a.optimum),
              "kite-100kw: optimized and feasible by the exact model");
-  check_true(a.history_count + a.profile_evaluations + a.diagnosis_evaluations == a.evaluations,
+  check_true(a.history_count + a.profile_evaluations + a.diagnosis_evaluations == a.run.evaluations,
              "every evaluation outside the profile scan is in the history (%zu)",
              a.history_count);
   /* the optimum beats the (feasible) start */
@@ -145,9 +145,9 @@ static void test_interrupt(void) {
   tt_optimize_options options = {&stop, NULL, NULL, 1.0};
   tt_optimize_result r;
   tt_optimize_run(p, &st.design, &options, &r, NULL);
-  check_true(strcmp(r.status, "interrupted") == 0 && r.evaluations < 20,
-             "a stop request interrupts the job at once (%s after %zu evaluations)", r.status,
-             r.evaluations);
+  check_true(r.run.status == TT_RUN_INTERRUPTED && r.run.evaluations < 20,
+             "a stop request interrupts the job at once (%s after %zu evaluations)", tt_run_status_name(r.run.status),
+             r.run.evaluations);
   check_true(r.optimum.exact_ok && r.optimum.chain.cells >= 20,
              "an interrupted job still returns a design (%zu cells)", r.optimum.chain.cells);
   tt_optimize_result_release(&r);
@@ -162,12 +162,12 @@ static void test_failed_evaluations(void) {
   tt_optimize_run(p, &st.design, NULL, &r, NULL);
   size_t failed_in_history = 0;
   for (size_t i = 0; i < r.history_count; ++i) failed_in_history += r.history[i].failed ? 1u : 0u;
-  check_true(r.exact_polished, "scatter: the exact re-check failed, so the design was polished");
-  check_true(failed_in_history > 0 && failed_in_history + r.profile_failed == r.failed_evaluations,
-             "scatter: %zu failed evaluations counted and recorded", r.failed_evaluations);
-  check_true(tt_design_point_feasible(&r.optimum) && strcmp(r.status, "optimized") == 0,
+  check_true(r.run.exact_polished, "scatter: the exact re-check failed, so the design was polished");
+  check_true(failed_in_history > 0 && failed_in_history + r.profile_failed == r.run.failed_evaluations,
+             "scatter: %zu failed evaluations counted and recorded", r.run.failed_evaluations);
+  check_true(tt_design_point_feasible(&r.optimum) && r.run.status == TT_RUN_OPTIMIZED,
              "scatter: the polished optimum is feasible by the exact model (%s, margin %.3g m)",
-             r.status, r.optimum.exact.tailoring_margin_m);
+             tt_run_status_name(r.run.status), r.optimum.exact.tailoring_margin_m);
   tt_optimize_result_release(&r);
   tt_problem_destroy(p);
 }

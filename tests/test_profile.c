@@ -354,7 +354,7 @@ static void test_generated(int count) {
                         !(fabs(results[start] - results[0]) <= 1e-9 * fabs(results[0])))) {
         same = 0;
       }
-      if (start == 0) feasible = strcmp(r.status, "optimized") == 0;
+      if (start == 0) feasible = r.run.status == TT_RUN_OPTIMIZED;
       tt_optimize_result_release(&r);
       if (start == 0) {
         first = p;
@@ -413,7 +413,7 @@ static double kite_many_cells(size_t lo, size_t hi, size_t *cells, int *brackete
   p->chain.connector.length_m = 0.05;
   tt_optimize_result r;
   tt_optimize_run(p, d, NULL, &r, NULL);
-  const double value = strcmp(r.status, "optimized") == 0 ? r.optimum.exact.energy_to_failure_J : (double)NAN;
+  const double value = r.run.status == TT_RUN_OPTIMIZED ? r.optimum.exact.energy_to_failure_J : (double)NAN;
   *cells = r.optimum.chain.cells;
   *bracketed = r.profile_bracketed;
   tt_optimize_result_release(&r);
@@ -484,14 +484,14 @@ static void test_at_limits(void) {
     const double g_min = tt_design_constraint(&st.design, TT_CON_LENGTH_MIN, &r.optimum.exact);
     const double g_max = tt_design_constraint(&st.design, TT_CON_LENGTH_MAX, &r.optimum.exact);
     if (tolerance) {
-      check_true(strcmp(r.status, "optimized") == 0 && fmax(g_min, g_max) > 0,
+      check_true(r.run.status == TT_RUN_OPTIMIZED && fmax(g_min, g_max) > 0,
                  "a design at its limits (length_min and length_max %.17g, past one by %.3g) is "
                  "%s with the default feasibility tolerance",
-                 length, fmax(g_min, g_max), r.status);
+                 length, fmax(g_min, g_max), tt_run_status_name(r.run.status));
     } else {
-      check_true(strcmp(r.status, "infeasible") == 0,
+      check_true(r.run.status == TT_RUN_INFEASIBLE,
                  "the same design with feasibility_tolerance 0 is %s (the tolerance is what "
-                 "accepts it)", r.status);
+                 "accepts it)", tt_run_status_name(r.run.status));
     }
     tt_optimize_result_release(&r);
     tt_problem_destroy(p);
@@ -506,7 +506,7 @@ static int optimized_at_mass(const tt_problem *problem, const tt_design_spec *ba
   spec.limit[TT_CON_MASS_MAX] = mass_max;
   tt_optimize_result r;
   tt_optimize_run(problem, &spec, NULL, &r, NULL);
-  const int ok = strcmp(r.status, "optimized") == 0;
+  const int ok = r.run.status == TT_RUN_OPTIMIZED;
   if (found != NULL) *found = r.optimum.exact.mass_kg;
   tt_optimize_result_release(&r);
   return ok;
@@ -524,8 +524,8 @@ static void test_infeasible(void) {
   study.design.limit[TT_CON_MASS_MAX] = 12.0;
   tt_optimize_result r;
   tt_optimize_run(p, &study.design, NULL, &r, NULL);
-  check_true(strcmp(r.status, "infeasible") == 0 && r.violated[TT_CON_MASS_MAX],
-             "kite with mass_max 12 kg: %s, mass_max violated", r.status);
+  check_true(r.run.status == TT_RUN_INFEASIBLE && r.violated[TT_CON_MASS_MAX],
+             "kite with mass_max 12 kg: %s, mass_max violated", tt_run_status_name(r.run.status));
   const tt_relaxation *x = NULL;
   for (size_t i = 0; i < r.relaxation_count; ++i) {
     if (r.relaxations[i].constraint == TT_CON_MASS_MAX) x = &r.relaxations[i];

@@ -36,7 +36,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 91459
@@ -71,7 +71,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 89992
@@ -106,7 +106,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 83674
@@ -141,7 +141,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 105783
@@ -176,7 +176,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 106345
@@ -211,7 +211,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 105598
@@ -246,7 +246,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 106168
@@ -281,7 +281,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 103909
@@ -316,7 +316,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 105696
@@ -351,7 +351,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 84248
@@ -386,7 +386,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 84394
@@ -421,7 +421,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 84347
@@ -456,7 +456,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 84788
@@ -491,7 +491,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 83924
@@ -526,7 +526,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 108825
@@ -561,7 +561,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 85043
@@ -596,7 +596,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 85340
@@ -631,7 +631,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 86099
@@ -666,7 +666,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 85618
@@ -701,7 +701,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 4 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 109671
@@ -736,7 +736,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 85032
@@ -771,7 +771,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 85719
@@ -806,7 +806,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 84051
@@ -841,7 +841,7 @@ front:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 83369
@@ -876,7 +876,7 @@ rejected:
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
-      integer: 'profile: 381 of 381 counts, 3 sweeps'
+      integer: whole counts profiled
       exact_polish: not needed
     evaluations:
       total: 84378

@@ -91,31 +91,31 @@ static int run_optimize(const char *file, const char *out, int *written) {
     const tt_design_spec *spec = &study.design;
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
-    tt_yaml_out_string(&y, "status", result.status);
+    tt_yaml_out_string(&y, "status", tt_run_status_name(result.run.status));
     tt_yaml_out_string(&y, "objective", tt_objective_name(spec->objective));
     tt_yaml_out_double(&y, "exact", tt_design_objective_value(spec, &result.optimum.exact));
     tt_yaml_out_double(&y, "approx", tt_design_objective_value(spec, &result.optimum.approx));
     tt_yaml_out_double(&y, "gap", result.optimum.gap);
     tt_yaml_out_uint(&y, "cells", result.optimum.chain.cells);
-    tt_yaml_out_uint(&y, "evaluations", result.evaluations);
+    tt_yaml_out_uint(&y, "evaluations", result.run.evaluations);
     tt_yaml_out_uint(&y, "profile_counts", result.profile_count);
     /* timings go to standard output only: the result files are deterministic */
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
     tt_yaml_out_double(&y, "profile_time", result.profile_time_s);
     tt_yaml_out_begin_map(&y, "evaluations_per_second");
     tt_yaml_out_double(&y, "approx", result.approx_time_s > 0
-                                         ? (double)result.approx_evaluations / result.approx_time_s
+                                         ? (double)result.run.approx_evaluations / result.approx_time_s
                                          : 0.0);
     tt_yaml_out_double(&y, "exact", result.exact_time_s > 0
-                                        ? (double)result.exact_evaluations / result.exact_time_s
+                                        ? (double)result.run.exact_evaluations / result.exact_time_s
                                         : 0.0);
     tt_yaml_out_end_map(&y);
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
-    if (code == TT_EXIT_OK && strcmp(result.status, "optimized") != 0) {
-      fprintf(stderr, "%s: %s: %s\n", file, result.status,
-              strcmp(result.status, "interrupted") == 0
+    if (code == TT_EXIT_OK && result.run.status != TT_RUN_OPTIMIZED) {
+      fprintf(stderr, "%s: %s: %s\n", file, tt_run_status_name(result.run.status),
+              result.run.status == TT_RUN_INTERRUPTED
                   ? "stopped by the user; the best design so far is written"
                   : "no design meets every constraint by the exact model; the least violating "
                     "one is written");

@@ -110,6 +110,14 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   tt_status status = tt_pareto_run(problem, &study, &options, &result, &diag);
   cli_interrupt_restore(&guard);
   if (options.progress != NULL) fprintf(stderr, "\n");
+  if (status == TT_OK && result.bad_records > 0) {
+    const tt_diag *b = &result.first_bad_record;
+    fprintf(stderr, "%s: warning: %zu saved run record%s did not read back and %s recomputed; the "
+                    "first: %s:%zu:%zu: %s\n",
+            file, result.bad_records, result.bad_records == 1 ? "" : "s",
+            result.bad_records == 1 ? "its point was" : "their points were", b->file, b->line,
+            b->column, b->message);
+  }
   if (status == TT_OK) status = tt_pareto_write(problem, &study, &result, folder, &diag);
   if (status != TT_OK) {
     cli_print_diag(&diag);

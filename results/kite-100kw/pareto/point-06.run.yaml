@@ -6,7 +6,7 @@ exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
-  integer: 'profile: 381 of 381 counts, 4 sweeps'
+  integer: whole counts profiled
   exact_polish: not needed
 evaluations:
   total: 105598
