@@ -384,28 +384,58 @@ static void whole_cells(const tt_problem *problem, const tt_design_spec *spec, c
   }
 }
 
-void tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
-                            const double *x, tt_design_point *p) {
+/* Evaluates x by `model`: 1 with its metrics and violation, 0 when the
+ * model failed. */
+typedef int (*point_evaluator)(void *user, const tt_model_type *model, const double *x,
+                               tt_design_metrics *m, double *violation);
+
+/* The one assessment of a design point: both models at its whole cell
+ * count, through `eval` (the job's counts and records its evaluations). */
+static void assess_with(const tt_problem *problem, const tt_design_spec *spec, const double *x,
+                        point_evaluator eval, void *user, tt_design_point *p) {
   memset(p, 0, sizeof *p);
   whole_cells(problem, spec, x, p->x, &p->chain);
-  p->approx_ok = tt_design_evaluate_approx(problem, &p->chain, (double)p->chain.cells,
-                                           &p->approx) == TT_OK;
-  p->exact_ok = tt_design_evaluate_exact(problem, &p->chain, &p->exact) == TT_OK;
-  p->approx_violation = p->approx_ok ? tt_design_violation(spec, &p->approx) : 1.0;
-  p->exact_violation = p->exact_ok ? tt_design_violation(spec, &p->exact) : 1.0;
+  p->approx_ok = eval(user, &tt_model_approx, p->x, &p->approx, &p->approx_violation);
+  if (!p->approx_ok) p->approx_violation = 1.0;
+  p->exact_ok = eval(user, &tt_model_exact, p->x, &p->exact, &p->exact_violation);
+  if (!p->exact_ok) p->exact_violation = 1.0;
   p->gap = objective_gap(spec, p);
+}
+
+typedef struct {
+  const tt_problem *problem;
+  const tt_design_spec *spec;
+} plain_evaluation;
+
+static int evaluate_plain(void *user, const tt_model_type *model, const double *x,
+                          tt_design_metrics *m, double *violation) {
+  const plain_evaluation *e = user;
+  tt_chain chain;
+  double cells;
+  tt_design_apply(e->problem, e->spec, x, &chain, &cells);
+  if (tt_design_evaluate(e->problem, model, &chain, cells, m) != TT_OK) return 0;
+  *violation = tt_design_violation(e->spec, m);
+  return 1;
+}
+
+void tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
+                            const double *x, tt_design_point *p) {
+  plain_evaluation e = {problem, spec};
+  assess_with(problem, spec, x, evaluate_plain, &e, p);
+}
+
+static int evaluate_counted(void *user, const tt_model_type *model, const double *x,
+                            tt_design_metrics *m, double *violation) {
+  job *j = user;
+  double g[TT_CON_COUNT];
+  if (!evaluate(j, model, x, m, g)) return 0;
+  *violation = violation_of(j, g);
+  return 1;
 }
 
 /* Both models' view of a point, counted and recorded as job evaluations. */
 static void assess(job *j, const double *x, tt_design_point *p) {
-  double g[TT_CON_COUNT];
-  memset(p, 0, sizeof *p);
-  whole_cells(j->problem, j->spec, x, p->x, &p->chain);
-  p->approx_ok = evaluate(j, &tt_model_approx, p->x, &p->approx, g);
-  p->approx_violation = p->approx_ok ? violation_of(j, g) : 1.0;
-  p->exact_ok = evaluate(j, &tt_model_exact, p->x, &p->exact, g);
-  p->exact_violation = p->exact_ok ? violation_of(j, g) : 1.0;
-  p->gap = objective_gap(j->spec, p);
+  assess_with(j->problem, j->spec, x, evaluate_counted, j, p);
 }
 
 int tt_design_point_feasible(const tt_design_point *point) {
