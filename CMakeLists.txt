@@ -120,6 +120,13 @@ add_executable(tether
 target_link_libraries(tether PRIVATE tethercore tether_warnings tether_sanitizers)
 set_target_properties(tether PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# `cmake --build build --target results` regenerates every committed result.
+add_custom_target(results
+  COMMAND bash ${CMAKE_SOURCE_DIR}/results/regenerate.sh $<TARGET_FILE:tether>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  DEPENDS tether
+  COMMENT "Regenerating results/")
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -12,4 +12,4 @@ out=results/compare
 "$tether" compare problems/ha2021-n1000.yaml --velocities 70,113,114 --out "$out/ha2021-n1000"
 "$tether" compare problems/kite-100kw.yaml --cells 15,100,1000 --out "$out/kite-100kw"
 "$tether" compare problems/rigid-wing.yaml --cells 15,50,500 --out "$out/rigid-wing"
-"$tether" compare results/compare/large-slack.yaml --cells 15,100,1000 --out "$out/large-slack"
+"$tether" compare problems/large-slack.yaml --cells 15,100,1000 --out "$out/large-slack"
