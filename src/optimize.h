@@ -1,6 +1,6 @@
 /* optimize.h: the optimization job: NLopt over the design variables with
  * the approximate model as objective, every optimum re-checked by the
- * exact model.
+ * exact model (MODEL.md section 6).
  *
  * The energy to failure has several valleys along the cell count, so the
  * job does not search a real-valued n mixed with the other variables: it

@@ -2,7 +2,7 @@
  *
  * Under a slowly imposed elongation the chain force follows the zig-zag of
  * MODEL.md section 2.  Every model walks this same path: the capacity
- * (chain.c) integrates it, the exact snap model (exact.c) traverses it at
+ * (path.c) integrates it, the exact snap model (exact.c) traverses it at
  * the speed the dynamics give.  tt_path_next() is defined here, inline,
  * because it is the inner loop of every exact evaluation.  The iterator
  * allocates nothing; the chain and strengths must outlive it. */

@@ -1,7 +1,7 @@
 /* snap.h: what every snap model shares: the setup of a snap (system and
  * initial state), the phases and events a response is made of, the motion
- * carried from phase to phase, and the response summary (MODEL.md,
- * "The snap").
+ * carried from phase to phase, and the response summary (MODEL.md
+ * section 4).
  *
  * A snap starts at t = 0 with the tether just taut (d = 0), the airborne
  * mass moving away from the station at the snap velocity u0 relative to

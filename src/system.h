@@ -1,6 +1,6 @@
 /* system.h: the two-mass system a tether holds: the airborne mass (kite
  * or aircraft) and the station, their steady forces and the initial
- * velocities (MODEL.md, "The system").  Plain data and its derived
+ * velocities (MODEL.md section 1).  Plain data and its derived
  * quantities; no model. */
 #ifndef TT_SYSTEM_H
 #define TT_SYSTEM_H

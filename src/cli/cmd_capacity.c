@@ -12,7 +12,7 @@
 static const char *capacity_help =
     "usage: tether capacity FILE [--curve PATH]\n"
     "\n"
-    "Quasi-static energy capacity of the tether (MODEL.md section 3), printed as\n"
+    "Quasi-static energy capacity of the tether (src/MODEL.md section 3), printed as\n"
     "YAML: energy_to_failure [J], elongation_at_failure [m], first_break_force [N],\n"
     "ultimate_force [N] (largest force before complete failure), stages, mass [kg],\n"
     "length [m], and when the primary is given by a material, conventional_energy\n"

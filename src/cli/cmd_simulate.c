@@ -12,7 +12,7 @@ static const char *simulate_help =
     "usage: tether simulate FILE [--model M] [--velocity V] [--history PATH]\n"
     "                            [--events PATH] [--samples N]\n"
     "\n"
-    "Snap response of the two-mass system (MODEL.md section 4): at t = 0 the\n"
+    "Snap response of the two-mass system (src/MODEL.md section 4): at t = 0 the\n"
     "tether has just become taut at the snap velocity.  Prints YAML: model,\n"
     "snap_velocity [m/s], outcome (arrested or failed), broken_primaries,\n"
     "peak_force [N], max_elongation [m], end_time [s], dissipated_energy [J],\n"
