@@ -91,6 +91,7 @@ add_library(tethercore STATIC
   src/figure.c
   src/provenance.c
   src/review.c
+  src/job.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c

@@ -150,4 +150,16 @@ else
   fail "no profile figure in the review"
 fi
 
+# `tether run` on the print jobs gives what the command itself prints
+for job in capacity simulate critical; do
+  sed "s/^job: optimize/job: $job/" "$problem" >"$scratch/job-$job.yaml"
+  if "$tether" run "$scratch/job-$job.yaml" >"$scratch/run-$job.out" 2>&1 &&
+    "$tether" "$job" "$scratch/job-$job.yaml" >"$scratch/cmd-$job.out" 2>&1 &&
+    cmp -s "$scratch/run-$job.out" "$scratch/cmd-$job.out"; then
+    pass "run with job: $job prints what tether $job prints"
+  else
+    fail "run with job: $job differs from tether $job: $(head -3 "$scratch/run-$job.out")"
+  fi
+done
+
 report

@@ -25,6 +25,7 @@ LAYERS = [
     ("jobs", ["optimize", "review"]),
     ("job reports and sweeps", ["optimize_report", "pareto"]),
     ("sweep reports", ["pareto_report"]),
+    ("file jobs", ["job"]),
     ("cli", ["cli"]),
 ]
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}

@@ -29,9 +29,10 @@ int tt_cmd_run(int argc, char **argv);
 int tt_cmd_pareto(int argc, char **argv);
 int tt_cmd_review(int argc, char **argv);
 
-/* `tether pareto` with its arguments; when `chosen` is not NULL it receives
- * the path of the point file a review of the sweep shows (empty: none). */
-int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size);
+/* `tether pareto FILE` with its options (threads 0: OpenMP's default);
+ * *chosen (malloc'ed, or NULL) receives the point file a review of the
+ * sweep shows.  Returns an exit code; free *chosen in every case. */
+int cli_pareto(const char *file, const char *out, int resume, size_t threads, char **chosen);
 
 /* The review of FILE into OUT (NULL: results/<name>/review), with a
  * Pareto table (NULL: the default one if it exists) and a date line (NULL:
@@ -53,6 +54,36 @@ void cli_print_diag(const tt_diag *diag);
 /* Exit code for a library status: TT_EXIT_INPUT for input errors,
  * TT_EXIT_FAILED otherwise. */
 int cli_exit_code(tt_status status);
+
+/* A command's options, one table per command:
+ *   const cli_option_spec options[] = {
+ *       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+ *       {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
+ *       {"--resume", CLI_OPTION_FLAG, &resume, 0, 0},
+ *       {"--model", CLI_OPTION_MODEL_OR_BOTH, &model, 0, 0}};
+ * and cli_parse() reads argv against it. */
+typedef enum {
+  CLI_OPTION_FLAG,          /* int *: set to 1 */
+  CLI_OPTION_TEXT,          /* const char **: the value as given */
+  CLI_OPTION_SIZE,          /* size_t *: a whole number in [min, max] */
+  CLI_OPTION_MODEL,         /* cli_model *: a registered model */
+  CLI_OPTION_MODEL_OR_BOTH  /* cli_model *: a registered model, or both */
+} cli_option_kind;
+
+typedef struct {
+  const char *name;         /* "--out" */
+  cli_option_kind kind;
+  void *target;
+  size_t min, max;          /* CLI_OPTION_SIZE */
+} cli_option_spec;
+
+/* Reads argv[1..] of `command`: -h/--help prints `help` (and *code is the
+ * exit code of printing it), every option of the table (`--name VALUE` or
+ * `--name=VALUE`), and exactly one problem file into *file.  Returns 0 to
+ * go on, or 1 with *code the exit code to return (help printed, or a usage
+ * error printed: an unknown option, a bad value, no file or two). */
+int cli_parse(const char *command, const char *help, int argc, char **argv,
+              const cli_option_spec *options, size_t count, const char **file, int *code);
 
 /* Option matching: if argv[*i] is `--name VALUE` or `--name=VALUE`, sets
  * *value, advances *i past it and returns 1; returns -1 when the option is
@@ -91,6 +122,25 @@ int cli_parse_model(const char *command, const char *value, int allow_both, cli_
 
 /* The model's name, or "both". */
 const char *cli_model_name(cli_model model);
+
+/* `tether capacity FILE [--curve PATH]` (curve may be NULL). */
+int cli_capacity(const char *file, const char *curve);
+
+/* `tether critical FILE` with one model, or both. */
+int cli_critical(const char *file, cli_model model);
+
+/* The options of `tether simulate`. */
+typedef struct {
+  cli_model model;
+  const char *velocity_text;  /* NULL: system.snap_velocity */
+  const char *history, *events; /* NULL: none */
+  size_t samples;
+} cli_simulate_settings;
+#define CLI_SIMULATE_DEFAULTS {{&tt_model_exact, 0}, NULL, NULL, NULL, 2000}
+
+/* `tether simulate FILE` with its settings. */
+int cli_simulate(const char *file, const cli_simulate_settings *settings);
+
 
 /* A loaded problem with its strength realisation, ready for the models. */
 typedef struct {

@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -15,7 +16,8 @@ int cli_usage_error(const char *command, const char *format, ...) {
   va_start(args, format);
   vfprintf(stderr, format, args);
   va_end(args);
-  fprintf(stderr, "\n(run 'tether %s--help' for usage)\n", command ? command : "");
+  fprintf(stderr, "\n(run 'tether %s%s--help' for usage)\n", command ? command : "",
+          command ? " " : "");
   return TT_EXIT_INPUT;
 }
 
@@ -62,6 +64,80 @@ int cli_option(const char *command, int argc, char **argv, int *i, const char *n
   *value = argv[*i + 1];
   *i += 2;
   return 1;
+}
+
+int cli_parse(const char *command, const char *help, int argc, char **argv,
+              const cli_option_spec *options, size_t count, const char **file, int *code) {
+  *file = NULL;
+  for (int i = 1; i < argc;) {
+    if (cli_is_help(argv[i])) {
+      fputs(help, stdout);
+      *code = cli_finish_stdout();
+      return 1;
+    }
+    int matched = 0;
+    for (size_t k = 0; k < count && !matched; ++k) {
+      const cli_option_spec *o = &options[k];
+      if (o->kind == CLI_OPTION_FLAG) {
+        if (strcmp(argv[i], o->name) == 0) {
+          *(int *)o->target = 1;
+          ++i;
+          matched = 1;
+        }
+        continue;
+      }
+      const char *value = NULL;
+      const int r = cli_option(command, argc, argv, &i, o->name, &value);
+      if (r == 0) continue;
+      matched = 1;
+      if (r < 0) {
+        *code = TT_EXIT_INPUT;
+        return 1;
+      }
+      switch (o->kind) {
+        case CLI_OPTION_TEXT: *(const char **)o->target = value; break;
+        case CLI_OPTION_SIZE: {
+          size_t n = 0;
+          if (cli_parse_size(value, &n) != 0 || n < o->min || n > o->max) {
+            if (o->max == SIZE_MAX) {
+              *code = cli_usage_error(command, "%s '%s': must be a whole number >= %zu", o->name,
+                                      value, o->min);
+            } else {
+              *code = cli_usage_error(command, "%s '%s': must be a whole number from %zu to %zu",
+                                      o->name, value, o->min, o->max);
+            }
+            return 1;
+          }
+          *(size_t *)o->target = n;
+          break;
+        }
+        case CLI_OPTION_MODEL:
+        case CLI_OPTION_MODEL_OR_BOTH:
+          if (cli_parse_model(command, value, o->kind == CLI_OPTION_MODEL_OR_BOTH,
+                              (cli_model *)o->target) != 0) {
+            *code = TT_EXIT_INPUT;
+            return 1;
+          }
+          break;
+        case CLI_OPTION_FLAG: break;
+      }
+    }
+    if (matched) continue;
+    if (argv[i][0] == '-' && argv[i][1] != '\0') {
+      *code = cli_usage_error(command, "unknown option '%s'", argv[i]);
+      return 1;
+    }
+    if (*file != NULL) {
+      *code = cli_usage_error(command, "more than one problem file given");
+      return 1;
+    }
+    *file = argv[i++];
+  }
+  if (*file == NULL) {
+    *code = cli_usage_error(command, "no problem file given");
+    return 1;
+  }
+  return 0;
 }
 
 int cli_parse_double(const char *text, double *out) {

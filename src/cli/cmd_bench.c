@@ -39,46 +39,19 @@ int tt_cmd_bench(int argc, char **argv) {
   const char *file = NULL, *velocity_text = NULL;
   cli_model model = {&tt_model_exact, 0};
   size_t repeat = 0, cells = 0;
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(bench_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("bench", argc, argv, &i, "--model", &value)) != 0) {
-      if (r < 0 || cli_parse_model("bench", value, 0, &model) != 0) return TT_EXIT_INPUT;
-      continue;
-    }
-    if ((r = cli_option("bench", argc, argv, &i, "--repeat", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      if (cli_parse_size(value, &repeat) != 0 || repeat < 1) {
-        return cli_usage_error("bench", "--repeat '%s': must be a whole number >= 1", value);
-      }
-      continue;
-    }
-    if ((r = cli_option("bench", argc, argv, &i, "--cells", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      if (cli_parse_size(value, &cells) != 0 || cells < 1 || cells > 10000000) {
-        return cli_usage_error("bench", "--cells '%s': must be a whole number from 1 to 1e7",
-                               value);
-      }
-      continue;
-    }
-    if ((r = cli_option("bench", argc, argv, &i, "--velocity", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      velocity_text = value;
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("bench", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("bench", "more than one problem file given");
-    file = argv[i++];
+  const cli_option_spec flags[] = {
+      {"--model", CLI_OPTION_MODEL, &model, 0, 0},
+      {"--repeat", CLI_OPTION_SIZE, &repeat, 1, SIZE_MAX},
+      {"--cells", CLI_OPTION_SIZE, &cells, 1, 10000000},
+      {"--velocity", CLI_OPTION_TEXT, &velocity_text, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("bench", bench_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
+                &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("bench", "no problem file given");
   cli_case c;
-  int code = cli_case_load(file, &c);
+  code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
   if (cells > 0 && (code = cli_case_set_cells(&c, cells)) != TT_EXIT_OK) {
     cli_case_release(&c);

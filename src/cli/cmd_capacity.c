@@ -46,27 +46,21 @@ static void write_curve(FILE *stream, const tt_chain *chain, const tt_strengths 
 
 int tt_cmd_capacity(int argc, char **argv) {
   const char *file = NULL, *curve = NULL;
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(capacity_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("capacity", argc, argv, &i, "--curve", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      curve = value;
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("capacity", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("capacity", "more than one problem file given");
-    file = argv[i++];
+  const cli_option_spec flags[] = {
+      {"--curve", CLI_OPTION_TEXT, &curve, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("capacity", capacity_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
+                &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("capacity", "no problem file given");
+  return cli_capacity(file, curve);
+}
+
+int cli_capacity(const char *file, const char *curve) {
+  int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem, NULL);
+  code = cli_load_problem(file, &problem, NULL);
   if (code != TT_EXIT_OK) return code;
 
   tt_diag diag;

@@ -17,20 +17,10 @@ static const char *check_help =
 
 int tt_cmd_check(int argc, char **argv) {
   const char *file = NULL;
-  for (int i = 1; i < argc;) {
-    if (cli_is_help(argv[i])) {
-      fputs(check_help, stdout);
-      return cli_finish_stdout();
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("check", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("check", "more than one problem file given");
-    file = argv[i++];
-  }
-  if (file == NULL) return cli_usage_error("check", "no problem file given");
+  int code = TT_EXIT_OK;
+  if (cli_parse("check", check_help, argc, argv, NULL, 0, &file, &code) != 0) return code;
   tt_problem *problem = NULL;
-  int code = cli_load_problem(file, &problem, NULL);
+  code = cli_load_problem(file, &problem, NULL);
   if (code != TT_EXIT_OK) return code;
 
   tt_strengths *strengths = NULL;

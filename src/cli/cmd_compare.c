@@ -196,45 +196,27 @@ int tt_cmd_compare(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
   double velocities[MAX_LIST], cells_list[MAX_LIST];
   int velocity_count = 0, cells_count = 0;
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(compare_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("compare", argc, argv, &i, "--velocities", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      velocity_count = parse_list(value, velocities, 0);
-      if (velocity_count <= 0) {
-        return cli_usage_error("compare", "--velocities '%s': give up to %d numbers > 0 [m/s], "
-                               "separated by commas", value, MAX_LIST);
-      }
-      continue;
-    }
-    if ((r = cli_option("compare", argc, argv, &i, "--cells", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      cells_count = parse_list(value, cells_list, 1);
-      if (cells_count <= 0) {
-        return cli_usage_error("compare", "--cells '%s': give up to %d whole numbers from 1 to "
-                               "1e7, separated by commas", value, MAX_LIST);
-      }
-      continue;
-    }
-    if ((r = cli_option("compare", argc, argv, &i, "--out", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      out = value;
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("compare", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("compare", "more than one problem file given");
-    file = argv[i++];
+  const char *velocities_text = NULL, *cells_text = NULL;
+  const cli_option_spec flags[] = {
+      {"--velocities", CLI_OPTION_TEXT, &velocities_text, 0, 0},
+      {"--cells", CLI_OPTION_TEXT, &cells_text, 0, 0},
+      {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("compare", compare_help, argc, argv, flags, sizeof flags / sizeof *flags,
+                &file, &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("compare", "no problem file given");
+  if (velocities_text != NULL && (velocity_count = parse_list(velocities_text, velocities, 0)) <= 0) {
+    return cli_usage_error("compare", "--velocities '%s': give up to %d numbers > 0 [m/s], "
+                           "separated by commas", velocities_text, MAX_LIST);
+  }
+  if (cells_text != NULL && (cells_count = parse_list(cells_text, cells_list, 1)) <= 0) {
+    return cli_usage_error("compare", "--cells '%s': give up to %d whole numbers from 1 to "
+                           "1e7, separated by commas", cells_text, MAX_LIST);
+  }
   cli_case c;
-  int code = cli_case_load(file, &c);
+  code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
   if (cells_count == 0) {
     cells_list[0] = (double)c.problem->chain.cells;

@@ -18,26 +18,21 @@ static const char *critical_help =
 int tt_cmd_critical(int argc, char **argv) {
   const char *file = NULL;
   cli_model model = {&tt_model_exact, 0};
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(critical_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("critical", argc, argv, &i, "--model", &value)) != 0) {
-      if (r < 0 || cli_parse_model("critical", value, 1, &model) != 0) return TT_EXIT_INPUT;
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("critical", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("critical", "more than one problem file given");
-    file = argv[i++];
+  const cli_option_spec flags[] = {
+      {"--model", CLI_OPTION_MODEL_OR_BOTH, &model, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("critical", critical_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
+                &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("critical", "no problem file given");
+  return cli_critical(file, model);
+}
+
+int cli_critical(const char *file, cli_model model) {
+  int code = TT_EXIT_OK;
   cli_case c;
-  int code = cli_case_load(file, &c);
+  code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
   const tt_system *system = &c.problem->system;
   double approx = 0, exact = 0;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "job.h"
 #include "optimize.h"
 #include "optimize_report.h"
 #include "yaml_out.h"
@@ -79,10 +80,9 @@ static int run_optimize(const char *file, const char *out, int *written) {
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_optimize_run(problem, &study.design, &options, &result, &diag);
+  tt_status status = tt_job_optimize(problem, &study, folder, &options, &result, &diag);
   cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
-  if (status == TT_OK) status = tt_optimize_write(problem, &result, folder, &diag);
   *written = status == TT_OK;
   if (status != TT_OK) {
     cli_print_diag(&diag);
@@ -140,51 +140,29 @@ int cli_run_optimize(const char *file, const char *out) {
 
 int tt_cmd_optimize(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(optimize_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("optimize", argc, argv, &i, "--out", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      out = value;
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("optimize", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("optimize", "more than one problem file given");
-    file = argv[i++];
+  const cli_option_spec flags[] = {
+      {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("optimize", optimize_help, argc, argv, flags, sizeof flags / sizeof *flags,
+                &file, &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("optimize", "no problem file given");
   return cli_run_optimize(file, out);
 }
 
 int tt_cmd_run(int argc, char **argv) {
   const char *file = NULL;
-  for (int i = 1; i < argc;) {
-    if (cli_is_help(argv[i])) {
-      fputs(run_help, stdout);
-      return cli_finish_stdout();
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("run", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("run", "more than one problem file given");
-    file = argv[i++];
-  }
-  if (file == NULL) return cli_usage_error("run", "no problem file given");
+  int code = TT_EXIT_OK;
+  if (cli_parse("run", run_help, argc, argv, NULL, 0, &file, &code) != 0) return code;
   tt_problem *problem = NULL;
   tt_study study;
-  int code = cli_load_problem(file, &problem, &study);
+  code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
   const tt_job job = study.job;
   char name[128];
   snprintf(name, sizeof name, "%s", problem->name);
   tt_problem_destroy(problem);
-  char *args[2] = {NULL, (char *)(uintptr_t)file};
   switch (job) {
     case TT_JOB_OPTIMIZE: {
       /* the optimum, then its review (also of an infeasible or interrupted
@@ -203,24 +181,31 @@ int tt_cmd_run(int argc, char **argv) {
     case TT_JOB_PARETO: {
       /* the front, then the review of its best point within the file's
        * own limit, with the front beside it */
-      args[0] = "pareto";
-      char chosen[4096];
-      code = cli_run_pareto(2, args, chosen, sizeof chosen);
-      if (code != TT_EXIT_OK) return code;
+      char *chosen = NULL;
+      code = cli_pareto(file, NULL, 0, 0, &chosen);
+      if (code != TT_EXIT_OK) {
+        free(chosen);
+        return code;
+      }
       char table[1024], review[1024];
       snprintf(table, sizeof table, "results/%s/pareto.csv", name);
       snprintf(review, sizeof review, "results/%s/review", name);
-      if (chosen[0] == '\0') {
+      if (chosen == NULL) {
         fprintf(stderr, "%s: no point of the front meets the file's own limit; the review shows "
                         "the file's tether beside the front\n", file);
       }
       fflush(stdout);
-      return cli_run_review(chosen[0] != '\0' ? chosen : file, review, table, NULL, NULL);
+      code = cli_run_review(chosen != NULL ? chosen : file, review, table, NULL, NULL);
+      free(chosen);
+      return code;
     }
     case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL, NULL);
-    case TT_JOB_CAPACITY: args[0] = "capacity"; return tt_cmd_capacity(2, args);
-    case TT_JOB_SIMULATE: args[0] = "simulate"; return tt_cmd_simulate(2, args);
-    case TT_JOB_CRITICAL: args[0] = "critical"; return tt_cmd_critical(2, args);
+    case TT_JOB_CAPACITY: return cli_capacity(file, NULL);
+    case TT_JOB_SIMULATE: {
+      const cli_simulate_settings defaults = CLI_SIMULATE_DEFAULTS;
+      return cli_simulate(file, &defaults);
+    }
+    case TT_JOB_CRITICAL: return cli_critical(file, (cli_model){&tt_model_exact, 0});
     case TT_JOB_NONE: break;
   }
   fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, pareto, "

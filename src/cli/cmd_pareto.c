@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "job.h"
 #include "pareto.h"
 #include "pareto_report.h"
 #include "yaml_out.h"
@@ -40,45 +41,26 @@ static void show_progress(const tt_pareto_progress *p, void *user) {
 }
 
 int tt_cmd_pareto(int argc, char **argv) {
-  return cli_run_pareto(argc, argv, NULL, 0);
-}
-
-int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   const char *file = NULL, *out = NULL;
   int resume = 0;
   size_t threads = 0;
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(pareto_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("pareto", argc, argv, &i, "--out", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      out = value;
-      continue;
-    }
-    if ((r = cli_option("pareto", argc, argv, &i, "--threads", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      if (cli_parse_size(value, &threads) != 0 || threads < 1 || threads > 1024) {
-        return cli_usage_error("pareto", "--threads '%s': must be a whole number from 1 to 1024",
-                               value);
-      }
-      continue;
-    }
-    if (strcmp(argv[i], "--resume") == 0) {
-      resume = 1;
-      ++i;
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("pareto", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("pareto", "more than one problem file given");
-    file = argv[i++];
+  const cli_option_spec flags[] = {
+      {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+      {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
+      {"--resume", CLI_OPTION_FLAG, &resume, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("pareto", pareto_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
+                &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("pareto", "no problem file given");
+  char *chosen = NULL;
+  code = cli_pareto(file, out, resume, threads, &chosen);
+  free(chosen);
+  return code;
+}
+
+int cli_pareto(const char *file, const char *out, int resume, size_t threads, char **chosen) {
   tt_problem *problem = NULL;
   tt_study study;
   int code = cli_load_problem(file, &problem, &study);
@@ -107,7 +89,7 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
   tt_pareto_result result;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_pareto_run(problem, &study, &options, &result, &diag);
+  tt_status status = tt_job_pareto(problem, &study, &options, &result, chosen, &diag);
   cli_interrupt_restore(&guard);
   if (options.progress != NULL) fprintf(stderr, "\n");
   if (status == TT_OK && result.bad_records > 0) {
@@ -118,7 +100,6 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
             result.bad_records == 1 ? "its point was" : "their points were", b->file, b->line,
             b->column, b->message);
   }
-  if (status == TT_OK) status = tt_pareto_write(problem, &study, &result, folder, &diag);
   if (status != TT_OK) {
     cli_print_diag(&diag);
     code = TT_EXIT_FAILED;
@@ -136,14 +117,6 @@ int cli_run_pareto(int argc, char **argv, char *chosen, size_t chosen_size) {
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
-    if (chosen != NULL) {
-      chosen[0] = '\0';
-      const size_t pick = tt_pareto_choose(&study, &result);
-      char *path = pick < result.count ? tt_pareto_point_path(folder, pick, result.count, ".yaml")
-                                       : NULL;
-      if (path != NULL) snprintf(chosen, chosen_size, "%s", path);
-      free(path);
-    }
     if (code == TT_EXIT_OK && result.interrupted) {
       fprintf(stderr, "%s: interrupted: %zu of %zu points finished and kept; run again with "
                       "--resume to finish the sweep\n", file, result.finished, result.count);

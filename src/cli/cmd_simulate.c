@@ -63,50 +63,29 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
 }
 
 int tt_cmd_simulate(int argc, char **argv) {
-  const char *file = NULL, *history = NULL, *events = NULL, *velocity_text = NULL;
-  cli_model model = {&tt_model_exact, 0};
-  size_t samples = 2000;
-  for (int i = 1; i < argc;) {
-    const char *value;
-    int r;
-    if (cli_is_help(argv[i])) {
-      fputs(simulate_help, stdout);
-      return cli_finish_stdout();
-    }
-    if ((r = cli_option("simulate", argc, argv, &i, "--model", &value)) != 0) {
-      if (r < 0 || cli_parse_model("simulate", value, 1, &model) != 0) return TT_EXIT_INPUT;
-      continue;
-    }
-    if ((r = cli_option("simulate", argc, argv, &i, "--velocity", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      velocity_text = value;
-      continue;
-    }
-    if ((r = cli_option("simulate", argc, argv, &i, "--history", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      history = value;
-      continue;
-    }
-    if ((r = cli_option("simulate", argc, argv, &i, "--events", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      events = value;
-      continue;
-    }
-    if ((r = cli_option("simulate", argc, argv, &i, "--samples", &value)) != 0) {
-      if (r < 0) return TT_EXIT_INPUT;
-      if (cli_parse_size(value, &samples) != 0 || samples < 2 || samples > 100000000) {
-        return cli_usage_error("simulate", "--samples '%s': must be a whole number from 2 to 1e8",
-                               value);
-      }
-      continue;
-    }
-    if (argv[i][0] == '-' && argv[i][1] != '\0') {
-      return cli_usage_error("simulate", "unknown option '%s'", argv[i]);
-    }
-    if (file != NULL) return cli_usage_error("simulate", "more than one problem file given");
-    file = argv[i++];
+  const char *file = NULL;
+  cli_simulate_settings settings = CLI_SIMULATE_DEFAULTS;
+  const cli_option_spec flags[] = {
+      {"--model", CLI_OPTION_MODEL_OR_BOTH, &settings.model, 0, 0},
+      {"--velocity", CLI_OPTION_TEXT, &settings.velocity_text, 0, 0},
+      {"--history", CLI_OPTION_TEXT, &settings.history, 0, 0},
+      {"--events", CLI_OPTION_TEXT, &settings.events, 0, 0},
+      {"--samples", CLI_OPTION_SIZE, &settings.samples, 2, 100000000},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("simulate", simulate_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
+                &code) != 0) {
+    return code;
   }
-  if (file == NULL) return cli_usage_error("simulate", "no problem file given");
+  return cli_simulate(file, &settings);
+}
+
+int cli_simulate(const char *file, const cli_simulate_settings *settings) {
+  const cli_model model = settings->model;
+  const char *history = settings->history, *events = settings->events;
+  const char *velocity_text = settings->velocity_text;
+  const size_t samples = settings->samples;
+  int code = TT_EXIT_OK;
   if (model.both && (history != NULL || events != NULL)) {
     return cli_usage_error("simulate", "--history and --events write one model: choose "
                                        "--model exact or --model approx");
@@ -115,7 +94,7 @@ int tt_cmd_simulate(int argc, char **argv) {
     return cli_usage_error("simulate", "--history and --events name the same file");
   }
   cli_case c;
-  int code = cli_case_load(file, &c);
+  code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
   double velocity = 0;
   code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);

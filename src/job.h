@@ -1,0 +1,61 @@
+/* job.h: the jobs of a problem file as library calls: what `tether
+ * optimize`, `tether pareto`, `tether review` and `tether run` do, apart
+ * from parsing options, showing progress and printing summaries (the
+ * CLI's part).
+ *
+ *   tt_job_optimize  runs the optimization job and writes its files;
+ *   tt_job_pareto    runs the sweep, writes its tables and names the point
+ *                    a review of it shows (its best within the file's own
+ *                    limit);
+ *   tt_job_review    loads a problem file (with its study) and writes its
+ *                    design review, with the profile.csv beside an
+ *                    optimum.yaml by default.
+ * Nothing here prints or exits. */
+#ifndef TT_JOB_H
+#define TT_JOB_H
+
+#include "optimize.h"
+#include "pareto.h"
+#include "problem.h"
+#include "status.h"
+#include "study.h"
+
+/* Runs the optimization of `problem` over `study`'s design into `folder`
+ * (optimum.yaml, optimize.yaml, history.csv, profile.csv, optimize.md).
+ * Returns TT_OK when the files are written (whatever the run's status:
+ * result->run.status says it), else an error with `diag` set; release
+ * the result in every case. */
+tt_status tt_job_optimize(const tt_problem *problem, const tt_study *study, const char *folder,
+                          const tt_optimize_options *options, tt_optimize_result *result,
+                          tt_diag *diag);
+
+/* Runs the sweep of `study` on `problem` into options->folder and writes
+ * its tables.  *chosen (malloc'ed, may be NULL: no exported point meets
+ * the file's limit) is the point file a review of the sweep shows.
+ * Returns TT_OK or an error with `diag` set; release the result and free
+ * *chosen in every case. */
+tt_status tt_job_pareto(const tt_problem *problem, const tt_study *study,
+                        const tt_pareto_options *options, tt_pareto_result *result,
+                        char **chosen, tt_diag *diag);
+
+typedef struct {
+  const char *folder;      /* NULL: results/<name>/review */
+  const char *pareto_csv;  /* NULL: results/<name>/pareto.csv when the file sweeps and it exists */
+  const char *profile_csv; /* NULL: the profile.csv beside an optimum.yaml, if any */
+  const char *date;        /* NULL: no date line */
+} tt_job_review_options;
+
+/* What a review wrote, for the caller to report. */
+typedef struct {
+  int loaded;              /* the file loaded (an error after that is the review's) */
+  char folder[4096];
+  char pareto_csv[4096];   /* "" when none */
+  char profile_csv[4096];  /* "" when none */
+} tt_job_review_result;
+
+/* Loads `file` and writes its review.  Returns TT_OK, or the loader's or
+ * the review's error with `diag` set. */
+tt_status tt_job_review(const char *file, const tt_job_review_options *options,
+                        tt_job_review_result *result, tt_diag *diag);
+
+#endif
