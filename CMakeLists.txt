@@ -84,6 +84,8 @@ add_library(tethercore STATIC
   src/run.c
   src/design.c
   src/optimize.c
+  src/reliability.c
+  src/reliability_report.c
   src/optimize_report.c
   src/problem_write.c
   src/pareto.c
@@ -113,6 +115,7 @@ add_executable(tether
   src/cli/cmd_optimize.c
   src/cli/cmd_pareto.c
   src/cli/cmd_review.c
+  src/cli/cmd_reliability.c
   src/cli/cmd_check.c
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c

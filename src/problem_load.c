@@ -31,6 +31,7 @@
   X(TOP_TETHER, "tether", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_DESIGN, "design", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
+  X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
 enum { TOP_KEYS(TT_KEY_ID) };
 static const tt_key_spec top_keys[] = {TOP_KEYS(TT_KEY_ROW)};
@@ -357,6 +358,8 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
   if ((found[TOP_DESIGN] != NULL &&
        tt_study_load_design(ctx, found[TOP_DESIGN], problem, study) != TT_OK) ||
       (found[TOP_PARETO] != NULL && tt_study_load_pareto(ctx, found[TOP_PARETO], study) != TT_OK) ||
+      (found[TOP_RELIABILITY] != NULL &&
+       tt_study_load_reliability(ctx, found[TOP_RELIABILITY], study) != TT_OK) ||
       tt_study_check(ctx, study) != TT_OK ||
       (found[TOP_JOB] != NULL && tt_study_load_job(ctx, found[TOP_JOB], study) != TT_OK)) {
     return ctx->diag->code;

@@ -8,7 +8,7 @@
 
 #include <stdint.h>
 
-typedef struct {
+typedef struct tt_rng_s {
   uint64_t state[4];
 } tt_rng;
 

@@ -109,7 +109,8 @@ tt_status tt_schema_match(tt_schema *ctx, const yaml_node_t *map, const char *pr
       return tt_schema_fail(ctx, value, TT_ERR_SCHEMA, "'%s' must be a sequence [a, b], found %s",
                      where, tt_schema_kind_name(value));
     }
-    if (kind != TT_KIND_MAPPING && kind != TT_KIND_SEQUENCE && value->type != YAML_SCALAR_NODE) {
+    if (kind != TT_KIND_MAPPING && kind != TT_KIND_SEQUENCE && kind != TT_KIND_ANY &&
+        value->type != YAML_SCALAR_NODE) {
       return tt_schema_fail(ctx, value, TT_ERR_SCHEMA, "'%s' must be %s, found %s", where,
                      kind == TT_KIND_STRING ? "a string" : "a number", tt_schema_kind_name(value));
     }

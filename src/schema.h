@@ -25,7 +25,8 @@ typedef enum {
   TT_KIND_NUMBER,   /* a plain decimal scalar */
   TT_KIND_INTEGER,  /* a plain scalar of decimal digits */
   TT_KIND_STRING,   /* any scalar */
-  TT_KIND_MAPPING   /* a block or flow mapping, walked by its own table */
+  TT_KIND_MAPPING,  /* a block or flow mapping, walked by its own table */
+  TT_KIND_ANY       /* any node: the section loader looks at its kind */
 } tt_value_kind;
 
 typedef enum {

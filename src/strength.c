@@ -33,14 +33,9 @@ static int compare_draws(const void *a, const void *b) {
   return (x->cell > y->cell) - (x->cell < y->cell);
 }
 
-tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
-                            tt_strengths **out, tt_diag *diag) {
+tt_status tt_strengths_draw_from(const tt_chain *chain, const double means[2],
+                                 const double moduli[2], tt_rng *rng, tt_strengths **out) {
   *out = NULL;
-  if (!scatter->enabled || !isfinite(scatter->weibull_modulus) ||
-      !(scatter->weibull_modulus > 0)) {
-    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
-                       "weibull_modulus must be a finite number > 0");
-  }
   const size_t n = chain->cells;
   tt_strengths *s = calloc(1, sizeof *s);
   cell_draw *draws = malloc(n * sizeof *draws);
@@ -55,23 +50,16 @@ tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
       s->secondary_N == NULL || s->secondary_min_N == NULL || s->cell == NULL) {
     free(draws);
     tt_strengths_destroy(s);
-    return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0,
-                       "out of memory drawing %zu cell strengths", n);
+    return TT_ERR_NOMEM;
   }
-
-  tt_rng rng;
-  tt_rng_seed(&rng, scatter->seed);
   for (size_t i = 0; i < n; ++i) {
-    const double up = tt_rng_uniform_open(&rng);
-    const double us = tt_rng_uniform_open(&rng);
-    draws[i].primary_N = chain->primary.breaking_load_N *
-                         tt_weibull_unit_mean(up, scatter->weibull_modulus);
-    draws[i].secondary_N = chain->secondary.breaking_load_N *
-                           tt_weibull_unit_mean(us, scatter->weibull_modulus);
+    const double up = tt_rng_uniform_open(rng);
+    const double us = tt_rng_uniform_open(rng);
+    draws[i].primary_N = means[0] * tt_weibull_unit_mean(up, moduli[0]);
+    draws[i].secondary_N = means[1] * tt_weibull_unit_mean(us, moduli[1]);
     draws[i].cell = i;
   }
   qsort(draws, n, sizeof *draws, compare_draws);
-
   double running_min = INFINITY;
   for (size_t k = 0; k < n; ++k) {
     s->primary_N[k] = draws[k].primary_N;
@@ -82,6 +70,25 @@ tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
   }
   free(draws);
   *out = s;
+  return TT_OK;
+}
+
+tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
+                            tt_strengths **out, tt_diag *diag) {
+  *out = NULL;
+  if (!scatter->enabled || !isfinite(scatter->weibull_modulus) ||
+      !(scatter->weibull_modulus > 0)) {
+    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
+                       "weibull_modulus must be a finite number > 0");
+  }
+  tt_rng rng;
+  tt_rng_seed(&rng, scatter->seed);
+  const double means[2] = {chain->primary.breaking_load_N, chain->secondary.breaking_load_N};
+  const double moduli[2] = {scatter->weibull_modulus, scatter->weibull_modulus};
+  if (tt_strengths_draw_from(chain, means, moduli, &rng, out) != TT_OK) {
+    return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0,
+                       "out of memory drawing %zu cell strengths", chain->cells);
+  }
   return TT_OK;
 }
 

@@ -18,6 +18,7 @@
 #include <stdint.h>
 
 #include "chain.h"
+#include "rng.h"
 #include "status.h"
 
 typedef struct {
@@ -39,6 +40,14 @@ tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
  * TT_OK, TT_ERR_RANGE or TT_ERR_NOMEM. */
 tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
                             tt_strengths **out, tt_diag *diag);
+
+/* Draws a realisation of `chain` with mean primary and secondary loads
+ * means[0], means[1] and Weibull moduli moduli[0], moduli[1] from `rng`
+ * (cell 0's primary, cell 0's secondary, cell 1's primary, ...) into a new
+ * tt_strengths.  Returns TT_OK or TT_ERR_NOMEM. */
+tt_status tt_strengths_draw_from(const tt_chain *chain, const double means[2],
+                                 const double moduli[2], tt_rng *rng,
+                                 tt_strengths **out);
 
 /* Frees a realisation; NULL is a no-op. */
 void tt_strengths_destroy(tt_strengths *strengths);

@@ -19,4 +19,6 @@ const char *tt_job_name(tt_job job) {
 void tt_study_init(tt_study *study) {
   memset(study, 0, sizeof *study);
   tt_design_spec_defaults(&study->design);
+  study->reliability.samples = TT_DEFAULT_RELIABILITY_SAMPLES;
+  study->reliability.quantile = TT_DEFAULT_RELIABILITY_QUANTILE;
 }

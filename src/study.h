@@ -6,6 +6,8 @@
 #ifndef TT_STUDY_H
 #define TT_STUDY_H
 
+#include <stdint.h>
+
 #include "design.h"
 #include "status.h"
 
@@ -23,14 +25,30 @@ typedef enum {
 /* The key of a job ("optimize", ...; "" for none). */
 const char *tt_job_name(tt_job job);
 
+/* The reliability: section: strength scatter as the design criterion
+ * (reliability.h). */
+typedef struct {
+  int present;
+  double modulus[3];           /* Weibull moduli of primary, secondary, connector */
+  double reference_length_m;   /* 0: no size effect */
+  uint64_t samples;            /* realisations of a run and of every re-check */
+  uint64_t seed;
+  double quantile;             /* the lower quantile quoted and optimized */
+  tt_mark mark;
+} tt_reliability_spec;
+
 typedef struct tt_study_s {
   tt_design_spec design; /* design.present: the file has a design: section */
   tt_mark design_mark;
   tt_pareto_spec pareto; /* pareto.present: the file has a pareto: section */
   tt_mark pareto_mark;
+  tt_reliability_spec reliability; /* reliability.present: the file has a reliability: section */
   tt_job job;
   tt_mark job_mark;
 } tt_study;
+
+#define TT_DEFAULT_RELIABILITY_SAMPLES 10000
+#define TT_DEFAULT_RELIABILITY_QUANTILE 0.05
 
 /* An empty study: no design (its defaults filled), no sweep, no job. */
 void tt_study_init(tt_study *study);

@@ -422,6 +422,77 @@ tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study) 
 }
 
 
+/* ---- the reliability section ------------------------------------------------ */
+
+#define RELIABILITY_KEYS(X)                                                                   \
+  X(REL_MODULUS, "weibull_modulus", TT_KIND_ANY, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")     \
+  X(REL_REFERENCE, "reference_length", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0,  \
+    0, "m")                                                                                   \
+  X(REL_SAMPLES, "samples", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 10, 1000000000, 0,         \
+    TT_DEFAULT_RELIABILITY_SAMPLES, "")                                                       \
+  X(REL_SEED, "seed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 0, "") \
+  X(REL_QUANTILE, "quantile", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 0.5, 0,                \
+    TT_DEFAULT_RELIABILITY_QUANTILE, "")
+enum { RELIABILITY_KEYS(TT_KEY_ID) };
+static const tt_key_spec reliability_keys[] = {RELIABILITY_KEYS(TT_KEY_ROW)};
+
+#define MODULUS_KEYS(X)                                                                       \
+  X(MOD_PRIMARY, "primary", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")          \
+  X(MOD_SECONDARY, "secondary", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")      \
+  X(MOD_CONNECTOR, "connector", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")
+enum { MODULUS_KEYS(TT_KEY_ID) };
+static const tt_key_spec modulus_keys[] = {MODULUS_KEYS(TT_KEY_ROW)};
+
+tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *study) {
+  tt_reliability_spec *r = &study->reliability;
+  yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
+  const char *prefix = "reliability";
+  r->mark = tt_schema_mark(map);
+  r->present = 1;
+  uint64_t samples = r->samples, seed = 0;
+  if (tt_schema_match(ctx, map, prefix, reliability_keys, TT_KEY_COUNT(reliability_keys), found,
+                      NULL) != TT_OK ||
+      tt_schema_read_number(ctx, found[REL_REFERENCE], prefix, &reliability_keys[REL_REFERENCE],
+                            &r->reference_length_m) != TT_OK ||
+      (found[REL_SAMPLES] != NULL &&
+       tt_schema_integer(ctx, found[REL_SAMPLES], "reliability.samples",
+                         &reliability_keys[REL_SAMPLES], &samples) != TT_OK) ||
+      tt_schema_integer(ctx, found[REL_SEED], "reliability.seed", &reliability_keys[REL_SEED],
+                        &seed) != TT_OK ||
+      tt_schema_read_number(ctx, found[REL_QUANTILE], prefix, &reliability_keys[REL_QUANTILE],
+                            &r->quantile) != TT_OK) {
+    return ctx->diag->code;
+  }
+  r->samples = samples;
+  r->seed = seed;
+  yaml_node_t *m = found[REL_MODULUS];
+  if (m->type == YAML_SCALAR_NODE) {
+    double modulus;
+    if (tt_schema_read_number(ctx, m, prefix, &reliability_keys[REL_MODULUS], &modulus) != TT_OK) {
+      return ctx->diag->code;
+    }
+    r->modulus[0] = r->modulus[1] = r->modulus[2] = modulus;
+  } else if (m->type == YAML_MAPPING_NODE) {
+    yaml_node_t *per[TT_SCHEMA_MAX_KEYS];
+    const char *where = "reliability.weibull_modulus";
+    if (tt_schema_match(ctx, m, where, modulus_keys, TT_KEY_COUNT(modulus_keys), per, NULL) !=
+        TT_OK) {
+      return ctx->diag->code;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (tt_schema_read_number(ctx, per[k], where, &modulus_keys[k], &r->modulus[k]) != TT_OK) {
+        return ctx->diag->code;
+      }
+    }
+  } else {
+    return tt_schema_fail(ctx, m, TT_ERR_SCHEMA,
+                          "'reliability.weibull_modulus' must be a number or a mapping {primary, "
+                          "secondary, connector}, found %s",
+                          tt_schema_kind_name(m));
+  }
+  return TT_OK;
+}
+
 tt_status tt_study_check(tt_schema *ctx, const tt_study *study) {
   /* A maximised objective needs a limit; the pareto sweep supplies one. */
   const tt_design_spec *design = &study->design;

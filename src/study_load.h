@@ -15,6 +15,7 @@
 tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_problem *problem,
                                tt_study *study);
 tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study);
+tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *study);
 tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study);
 
 /* The checks across sections: a maximised objective needs a limit, which a

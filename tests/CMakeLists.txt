@@ -20,6 +20,7 @@ tether_test(test_sha256)
 tether_test(test_optimize)
 tether_test(test_pareto)
 tether_test(test_profile)
+tether_test(test_reliability)
 
 # Every header compiles on its own and twice in one unit: one generated
 # source per header, all linked into test_headers, which lists them.
@@ -60,6 +61,9 @@ set_tests_properties(cli_optimize PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DI
 
 add_test(NAME cli_pareto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_pareto.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_pareto PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+add_test(NAME cli_reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_reliability.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_reliability PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 add_test(NAME results_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_regenerate.sh $<TARGET_FILE:tether>)
 set_tests_properties(results_regenerate PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -28,6 +28,7 @@ int tt_cmd_optimize(int argc, char **argv);
 int tt_cmd_run(int argc, char **argv);
 int tt_cmd_pareto(int argc, char **argv);
 int tt_cmd_review(int argc, char **argv);
+int tt_cmd_reliability(int argc, char **argv);
 
 /* `tether pareto FILE` with its options (threads 0: OpenMP's default);
  * *chosen (malloc'ed, or NULL) receives the point file a review of the

@@ -15,6 +15,7 @@ static const command_entry commands[] = {
     {"run", tt_cmd_run, "do what the file's job: says (optimize, capacity, ...)"},
     {"optimize", tt_cmd_optimize, "optimize the tether over the file's design: section"},
     {"pareto", tt_cmd_pareto, "Pareto front: sweep a limit, optimize at every point"},
+    {"reliability", tt_cmd_reliability, "Monte Carlo under Weibull strength scatter: quantiles, probabilities"},
     {"review", tt_cmd_review, "design review report: HTML page and Markdown with figures"},
     {"check", tt_cmd_check, "validate a problem file and print its derived quantities"},
     {"capacity", tt_cmd_capacity, "quasi-static energy capacity and the zig-zag curve"},

@@ -1,0 +1,101 @@
+/* cmd_reliability.c: `tether reliability FILE [--samples N] [--threads N]
+ * [--out DIR]`. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "cli.h"
+#include "reliability.h"
+#include "reliability_report.h"
+#include "yaml_out.h"
+
+static const char *reliability_help =
+    "usage: tether reliability FILE [--samples N] [--threads N] [--out DIR]\n"
+    "\n"
+    "Monte Carlo of the tether under the strength scatter of the file's\n"
+    "reliability: section (src/MODEL.md section 10): every primary, secondary\n"
+    "and connector drawn from its Weibull law, each realisation walked by the\n"
+    "exact model.  Prints samples, seed, quantile; for energy_to_failure,\n"
+    "elongation_at_failure, first_break_force and critical_velocity their mean,\n"
+    "median, quantile and its 95 %% interval (quantile_low, quantile_high);\n"
+    "full_progression_probability and arrest_probability (at the snap velocity)\n"
+    "with 95 %% Wilson intervals; and, with a working load, the closed-form\n"
+    "first_break_probability.  Writes DIR/reliability.csv (one row per\n"
+    "realisation) and DIR/reliability.yaml (default DIR: results/<name>/).\n"
+    "\n"
+    "  --samples N   realisations (default: the section's samples)\n"
+    "  --threads N   realisations in parallel on N threads; the results do not\n"
+    "                depend on N\n"
+    "\n"
+    "Ctrl-C stops at the next block of 1024 realisations and writes the\n"
+    "statistics of those finished (exit 1).\n";
+
+int tt_cmd_reliability(int argc, char **argv) {
+  const char *file = NULL, *out = NULL;
+  size_t samples = 0, threads = 0;
+  const cli_option_spec flags[] = {
+      {"--samples", CLI_OPTION_SIZE, &samples, 10, 1000000000},
+      {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
+      {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+  };
+  int code = TT_EXIT_OK;
+  if (cli_parse("reliability", reliability_help, argc, argv, flags, sizeof flags / sizeof *flags,
+                &file, &code) != 0) {
+    return code;
+  }
+  tt_problem *problem = NULL;
+  tt_study study;
+  code = cli_load_problem(file, &problem, &study);
+  if (code != TT_EXIT_OK) return code;
+  if (!study.reliability.present) {
+    fprintf(stderr, "%s:1:1: error: the file has no reliability: section (weibull_modulus, "
+                    "seed; see README)\n", file);
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
+  char folder[4096];
+  const int w = snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s",
+                         out != NULL ? out : problem->name);
+  if (w < 0 || (size_t)w >= sizeof folder) {
+    tt_problem_destroy(problem);
+    return cli_usage_error("reliability", "--out: the path is too long");
+  }
+#ifdef _OPENMP
+  if (threads == 0) threads = (size_t)omp_get_max_threads();
+#else
+  if (threads == 0) threads = 1;
+#endif
+  cli_interrupt guard;
+  tt_reliability_options options = {cli_interrupt_install(&guard), (int)threads, samples};
+  tt_reliability_result result;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_status status = tt_reliability_run(problem, &study, &options, &result, &diag);
+  cli_interrupt_restore(&guard);
+  if (status == TT_OK) status = tt_reliability_write(problem, &study, &result, folder, &diag);
+  if (status != TT_OK) {
+    cli_print_diag(&diag);
+    code = TT_EXIT_FAILED;
+  } else {
+    tt_yaml_out y;
+    tt_yaml_out_start(&y, stdout);
+    tt_yaml_out_string(&y, "status", result.interrupted ? "interrupted" : "complete");
+    tt_reliability_write_summary(&y, &result);
+    tt_yaml_out_uint(&y, "threads", threads);
+    tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    tt_yaml_out_string(&y, "results", folder);
+    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
+    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && result.interrupted) {
+      fprintf(stderr, "%s: interrupted: the statistics of the %zu finished realisations are "
+                      "written\n", file, result.samples);
+      code = TT_EXIT_FAILED;
+    }
+  }
+  tt_reliability_result_release(&result);
+  tt_problem_destroy(problem);
+  return code;
+}

@@ -1,0 +1,239 @@
+/* reliability.c: Monte Carlo over Weibull element strengths
+ * (reliability.h). */
+#include "reliability.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "model.h"
+#include "path.h"
+#include "rng.h"
+#include "strength.h"
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+double tt_weibull_scale(double mean, double modulus) {
+  return mean / tgamma(1.0 + 1.0 / modulus);
+}
+
+void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
+                          double means[3]) {
+  const tt_element *elements[3] = {&chain->primary, &chain->secondary, &chain->connector};
+  for (int k = 0; k < 3; ++k) {
+    double mean = elements[k]->breaking_load_N;
+    const double length = elements[k]->length_m;
+    if (spec->reference_length_m > 0 && length > 0) {
+      mean *= pow(spec->reference_length_m / length, 1.0 / spec->modulus[k]);
+    }
+    means[k] = mean;
+  }
+}
+
+double tt_weakest_below(double load, double mean, double modulus, double count) {
+  if (!(load > 0)) return 0.0;
+  /* log of count (load / lambda)^m, then 1 - exp(-e^that) without cancellation */
+  const double lambda = tt_weibull_scale(mean, modulus);
+  const double exponent = log(count) + modulus * log(load / lambda);
+  if (exponent > 700) return 1.0;
+  return -expm1(-exp(exponent));
+}
+
+/* The stream of realisation `index`: xoshiro256** seeded from the seed and
+ * the index (an odd multiplier keeps the seeding splitmix64 sequences of
+ * different indices apart). */
+static void seed_stream(tt_rng *rng, uint64_t seed, size_t index) {
+  tt_rng_seed(rng, seed + 0x632BE59BD9B4E019ULL * ((uint64_t)index + 1u));
+}
+
+tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability_spec *spec,
+                                 size_t index, tt_realisation *out) {
+  memset(out, 0, sizeof *out);
+  tt_chain chain = problem->chain;
+  double means[3];
+  tt_reliability_means(&chain, spec, means);
+  tt_rng rng;
+  seed_stream(&rng, spec->seed, index);
+  tt_strengths *strengths = NULL;
+  if (tt_strengths_draw_from(&chain, means, spec->modulus, &rng, &strengths) != TT_OK) {
+    return TT_ERR_NOMEM;
+  }
+  if (chain.has_connector) {
+    /* n + 1 connectors in series: the weakest one is what the chain sees */
+    double weakest = HUGE_VAL;
+    for (size_t i = 0; i <= chain.cells; ++i) {
+      const double load = means[2] * tt_weibull_unit_mean(tt_rng_uniform_open(&rng), spec->modulus[2]);
+      if (load < weakest) weakest = load;
+    }
+    chain.connector.breaking_load_N = weakest;
+  }
+  out->untailored = !(tt_chain_tailoring_margin(&chain, strengths->primary_N[chain.cells - 1]) > 0);
+  tt_capacity cap;
+  tt_status status = tt_chain_capacity(&chain, strengths, &cap);
+  if (status == TT_OK) {
+    const tt_system *system = &problem->system;
+    tt_model exact;
+    status = tt_model_prepare(&exact, &tt_model_exact, &chain, strengths, (double)chain.cells);
+    if (status == TT_OK) {
+      status = tt_model_critical_velocity(&exact, tt_system_reduced_mass(system),
+                                          tt_system_effective_force(system),
+                                          &out->critical_velocity_mps);
+    }
+    tt_model_release(&exact);
+    out->energy_to_failure_J = cap.energy_to_failure_J;
+    out->elongation_at_failure_m = cap.elongation_at_failure_m;
+    out->first_break_force_N = cap.first_break_force_N;
+    out->full_progression = cap.broken_primaries == chain.cells;
+    out->failure_stage = cap.broken_primaries;
+    out->failed_by = cap.final_break;
+    out->arrested = !system->has_snap_velocity ||
+                    system->snap_velocity_mps < out->critical_velocity_mps;
+  }
+  tt_strengths_destroy(strengths);
+  return status;
+}
+
+static int compare_doubles(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The 1-based rank of the empirical quantile q of `count` values. */
+static size_t quantile_rank(size_t count, double q) {
+  double rank = ceil((double)count * q);
+  if (rank < 1) rank = 1;
+  if (rank > (double)count) rank = (double)count;
+  return (size_t)rank;
+}
+
+void tt_distribution_of(double *values, size_t count, double q, tt_distribution *out) {
+  memset(out, 0, sizeof *out);
+  if (count == 0) return;
+  qsort(values, count, sizeof *values, compare_doubles);
+  double sum = 0;
+  for (size_t i = 0; i < count; ++i) sum += values[i];
+  out->mean = sum / (double)count;
+  out->median = values[quantile_rank(count, 0.5) - 1];
+  out->quantile = values[quantile_rank(count, q) - 1];
+  /* the 95 % interval of the quantile: the order statistics whose ranks
+   * bound the binomial count of values below it (normal approximation,
+   * one rank of margin either side) */
+  const double n = (double)count, spread = 1.96 * sqrt(n * q * (1.0 - q));
+  double low = floor(n * q - spread), high = ceil(n * q + spread) + 1.0;
+  if (low < 1) low = 1;
+  if (high > n) high = n;
+  out->quantile_low = values[(size_t)low - 1];
+  out->quantile_high = values[(size_t)high - 1];
+}
+
+tt_probability tt_wilson(size_t successes, size_t count) {
+  tt_probability p = {0, 0, 1};
+  if (count == 0) return p;
+  const double n = (double)count, phat = (double)successes / n, z = 1.96, z2 = z * z;
+  const double denominator = 1.0 + z2 / n;
+  const double centre = (phat + z2 / (2 * n)) / denominator;
+  const double half = z * sqrt(phat * (1 - phat) / n + z2 / (4 * n * n)) / denominator;
+  p.value = phat;
+  p.low = fmax(0.0, centre - half);
+  p.high = fmin(1.0, centre + half);
+  return p;
+}
+
+/* Realisations in blocks, so that a stop request ends the run at a block
+ * boundary: the result then depends only on how many blocks finished. */
+#define TT_RELIABILITY_BLOCK 1024
+
+tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
+                             const tt_reliability_options *options, tt_reliability_result *result,
+                             tt_diag *diag) {
+  memset(result, 0, sizeof *result);
+  const tt_reliability_spec *spec = &study->reliability;
+  if (!spec->present) {
+    return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
+                       "the problem has no reliability: section");
+  }
+  const double started = now_s();
+  const size_t samples = options != NULL && options->samples > 0 ? options->samples
+                                                                 : (size_t)spec->samples;
+  const int threads = options != NULL && options->threads > 0 ? options->threads : 1;
+  result->seed = spec->seed;
+  result->quantile = spec->quantile;
+  result->realisations = calloc(samples, sizeof *result->realisations);
+  double *values = malloc(samples * sizeof *values);
+  if (result->realisations == NULL || values == NULL) {
+    free(values);
+    return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
+                       "out of memory for %zu realisations", samples);
+  }
+  int failed = 0;
+  size_t done = 0;
+  (void)threads; /* without OpenMP the loop runs on this thread */
+  for (size_t block = 0; block < samples && !failed; block += TT_RELIABILITY_BLOCK) {
+    if (options != NULL && options->stop != NULL && *options->stop) {
+      result->interrupted = 1;
+      break;
+    }
+    const size_t end = block + TT_RELIABILITY_BLOCK < samples ? block + TT_RELIABILITY_BLOCK : samples;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(| : failed)
+    for (long k = (long)block; k < (long)end; ++k) {
+      if (tt_reliability_realise(problem, spec, (size_t)k, &result->realisations[k]) != TT_OK) {
+        failed = 1;
+      }
+    }
+    done = end;
+  }
+  if (failed) {
+    free(values);
+    return tt_diag_set(diag, TT_ERR_NONFINITE, problem->path, spec->mark.line, spec->mark.column,
+                       "a realisation could not be evaluated (out of memory or not finite)");
+  }
+  result->samples = done;
+  const tt_realisation *r = result->realisations;
+  size_t full = 0, arrested = 0, untailored = 0;
+  for (size_t k = 0; k < done; ++k) {
+    full += r[k].full_progression ? 1u : 0u;
+    arrested += r[k].arrested ? 1u : 0u;
+    untailored += r[k].untailored ? 1u : 0u;
+  }
+  result->full_progression = tt_wilson(full, done);
+  result->arrest = tt_wilson(arrested, done);
+  result->untailored = tt_wilson(untailored, done);
+  result->has_arrest = problem->system.has_snap_velocity;
+  for (int q = 0; q < 4; ++q) {
+    for (size_t k = 0; k < done; ++k) {
+      values[k] = q == 0 ? r[k].energy_to_failure_J
+                  : q == 1 ? r[k].elongation_at_failure_m
+                  : q == 2 ? r[k].first_break_force_N
+                           : r[k].critical_velocity_mps;
+    }
+    tt_distribution *d = q == 0 ? &result->energy_to_failure
+                         : q == 1 ? &result->elongation_at_failure
+                         : q == 2 ? &result->first_break_force
+                                  : &result->critical_velocity;
+    tt_distribution_of(values, done, spec->quantile, d);
+  }
+  free(values);
+  const tt_design_spec *design = &study->design;
+  if (design->present && design->enabled[TT_CON_WORKING_LOAD]) {
+    double means[3];
+    tt_reliability_means(&problem->chain, spec, means);
+    result->has_first_break = 1;
+    result->first_break_load_N = design->limit[TT_CON_WORKING_LOAD];
+    result->first_break_probability =
+        tt_weakest_below(result->first_break_load_N, means[0], spec->modulus[0],
+                         (double)problem->chain.cells);
+  }
+  result->run_time_s = now_s() - started;
+  return TT_OK;
+}
+
+void tt_reliability_result_release(tt_reliability_result *result) {
+  free(result->realisations);
+  result->realisations = NULL;
+  result->samples = 0;
+}

@@ -1,0 +1,119 @@
+/* reliability_report.c: reliability.csv and reliability.yaml. */
+#include "reliability_report.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "numfmt.h"
+#include "versions.h"
+
+static void distribution(tt_yaml_out *y, const char *key, const tt_distribution *d) {
+  tt_yaml_out_begin_map(y, key);
+  tt_yaml_out_double(y, "mean", d->mean);
+  tt_yaml_out_double(y, "median", d->median);
+  tt_yaml_out_double(y, "quantile", d->quantile);
+  tt_yaml_out_double(y, "quantile_low", d->quantile_low);
+  tt_yaml_out_double(y, "quantile_high", d->quantile_high);
+  tt_yaml_out_end_map(y);
+}
+
+static void probability(tt_yaml_out *y, const char *key, const tt_probability *p) {
+  tt_yaml_out_begin_map(y, key);
+  tt_yaml_out_double(y, "value", p->value);
+  tt_yaml_out_double(y, "low", p->low);
+  tt_yaml_out_double(y, "high", p->high);
+  tt_yaml_out_end_map(y);
+}
+
+void tt_reliability_write_summary(tt_yaml_out *y, const tt_reliability_result *r) {
+  tt_yaml_out_uint(y, "samples", r->samples);
+  tt_yaml_out_uint(y, "seed", r->seed);
+  tt_yaml_out_double(y, "quantile", r->quantile);
+  distribution(y, "energy_to_failure", &r->energy_to_failure);
+  distribution(y, "elongation_at_failure", &r->elongation_at_failure);
+  distribution(y, "first_break_force", &r->first_break_force);
+  distribution(y, "critical_velocity", &r->critical_velocity);
+  probability(y, "full_progression_probability", &r->full_progression);
+  if (r->has_arrest) probability(y, "arrest_probability", &r->arrest);
+  probability(y, "untailored_probability", &r->untailored);
+  if (r->has_first_break) {
+    tt_yaml_out_double(y, "first_break_probability", r->first_break_probability);
+    tt_yaml_out_double(y, "first_break_load", r->first_break_load_N);
+  }
+}
+
+static const char *break_name(tt_break_kind kind) {
+  switch (kind) {
+    case TT_BREAK_PRIMARY: return "primary";
+    case TT_BREAK_SECONDARY: return "secondary";
+    case TT_BREAK_CONNECTOR: return "connector";
+  }
+  return "";
+}
+
+static void write_csv(FILE *f, const tt_reliability_result *r) {
+  char a[TT_NUMFMT_SIZE], b[TT_NUMFMT_SIZE], c[TT_NUMFMT_SIZE], d[TT_NUMFMT_SIZE];
+  fprintf(f, "index,energy_to_failure,elongation_at_failure,first_break_force,critical_velocity,"
+             "outcome,full_progression,failure_stage,failed_by,tailored\n");
+  for (size_t k = 0; k < r->samples; ++k) {
+    const tt_realisation *x = &r->realisations[k];
+    fprintf(f, "%zu,%s,%s,%s,%s,%s,%s,%zu,%s,%s\n", k, tt_numfmt_double(a, x->energy_to_failure_J),
+            tt_numfmt_double(b, x->elongation_at_failure_m),
+            tt_numfmt_double(c, x->first_break_force_N),
+            tt_numfmt_double(d, x->critical_velocity_mps),
+            !r->has_arrest ? "" : x->arrested ? "arrested" : "failed",
+            x->full_progression ? "true" : "false", x->failure_stage, break_name(x->failed_by),
+            x->untailored ? "false" : "true");
+  }
+}
+
+static tt_status write_file(const char *folder, const char *name, const tt_problem *problem,
+                            const tt_study *study, const tt_reliability_result *r, tt_diag *diag) {
+  const size_t size = strlen(folder) + strlen(name) + 2;
+  char *path = malloc(size);
+  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  snprintf(path, size, "%s/%s", folder, name);
+  tt_atomic_file out;
+  tt_status status = tt_atomic_file_open(&out, path, diag);
+  if (status == TT_OK) {
+    if (strcmp(name, "reliability.csv") == 0) {
+      write_csv(out.stream, r);
+    } else {
+      const tt_reliability_spec *spec = &study->reliability;
+      tt_yaml_out y;
+      tt_yaml_out_start(&y, out.stream);
+      tt_yaml_out_string(&y, "name", problem->name);
+      tt_yaml_out_string(&y, "status", r->interrupted ? "interrupted" : "complete");
+      tt_reliability_write_summary(&y, r);
+      tt_yaml_out_begin_map(&y, "weibull_modulus");
+      tt_yaml_out_double(&y, "primary", spec->modulus[0]);
+      tt_yaml_out_double(&y, "secondary", spec->modulus[1]);
+      tt_yaml_out_double(&y, "connector", spec->modulus[2]);
+      tt_yaml_out_end_map(&y);
+      tt_yaml_out_double(&y, "reference_length", spec->reference_length_m);
+      tt_yaml_out_string(&y, "tool_version", TT_VERSION);
+      tt_yaml_out_string(&y, "input", problem->path);
+      tt_yaml_out_string(&y, "input_sha256", problem->sha256);
+      if (tt_yaml_out_finish(&y) != TT_OK) status = TT_ERR_IO;
+    }
+    if (status == TT_OK) {
+      status = tt_atomic_file_commit(&out, diag);
+    } else {
+      tt_atomic_file_abort(&out);
+      tt_diag_set(diag, status, path, 0, 0, "error writing this file");
+    }
+  }
+  free(path);
+  return status;
+}
+
+tt_status tt_reliability_write(const tt_problem *problem, const tt_study *study,
+                               const tt_reliability_result *result, const char *folder,
+                               tt_diag *diag) {
+  tt_status status = tt_make_directories(folder, diag);
+  if (status == TT_OK) status = write_file(folder, "reliability.csv", problem, study, result, diag);
+  if (status == TT_OK) status = write_file(folder, "reliability.yaml", problem, study, result, diag);
+  return status;
+}
