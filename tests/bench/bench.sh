@@ -60,3 +60,24 @@ for job in kite-100kw wide-400; do
   printf '%-24s %10.4f %14.4f %16.3g %16.3g\n' "$job" "$1" "$2" "$3" "$4"
   [ "$job" = wide-400 ] && rm -f "$file"
 done
+
+# Reliability: 10^4 realisations of the kite's 400-cell optimum (Weibull
+# modulus 20) on one and two threads, best of three; and the cost of one
+# realisation against one exact evaluation of the same tether.
+echo
+file=$(mktemp)
+sed 's/^job: .*//' results/kite-100kw/optimum.yaml >"$file"
+echo "reliability: {weibull_modulus: 20, samples: 10000, seed: 7}" >>"$file"
+printf '%-24s %8s %12s %22s\n' reliability threads seconds seconds_per_realisation
+for threads in 1 2; do
+  best=
+  for run in 1 2 3; do
+    out=$(mktemp -d)
+    s=$("$tether" reliability "$file" --out "$out" --threads "$threads" | awk '$1 == "run_time:" { print $2 }')
+    rm -rf "$out"
+    best=$(awk -v a="$s" -v b="${best:-1e300}" 'BEGIN { print (a < b) ? a : b }')
+  done
+  printf '%-24s %8s %12.4f %22.3g\n' "kite optimum, 400 cells" "$threads" "$best" "$(awk -v b="$best" 'BEGIN { print b / 10000 }')"
+done
+"$tether" bench "$file" --model exact | awk '$1 == "seconds_per_evaluation:" { printf "one exact evaluation (summary at 1.05 x critical): %.3g s\n", $2 }'
+rm -f "$file"
