@@ -97,8 +97,17 @@ static void write_point_objective(tt_yaml_out *y, const tt_design_spec *spec,
 /* "mass_max 45 kg" */
 static void limit_text(char *out, size_t size, const tt_design_spec *spec, tt_constraint_kind c) {
   const char *unit = tt_constraint_unit(c);
-  snprintf(out, size, "%s %.6g%s%s", tt_constraint_name(c), constraint_limit(spec, c),
+  snprintf(out, size, "%s%s %.6g%s%s", tt_constraint_name(c),
+           c == TT_CON_WORKING_LOAD ? " x safety_factor" : "", constraint_limit(spec, c),
            unit[0] ? " " : "", unit);
+}
+
+/* x to 6 significant digits, rounded away from the infeasible side: up for
+ * an upper limit (a mass that is enough), down for a lower one. */
+static double round_safe(double x, int up) {
+  if (!(x != 0) || !isfinite(x)) return x;
+  const double scale = pow(10.0, floor(log10(fabs(x))) - 5.0);
+  return (up ? ceil(x / scale) : floor(x / scale)) * scale;
 }
 
 /* The sentence that says why no design is feasible and what would make
@@ -112,11 +121,7 @@ void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *s
   for (int k = 0; k < TT_CON_COUNT; ++k) {
     if (!x->conflicts[k] || k == TT_CON_TAILORING) continue;
     char text[96];
-    if (k == TT_CON_WORKING_LOAD) {
-      snprintf(text, sizeof text, "working_load x safety_factor (%.6g N)", spec->limit[k]);
-    } else {
-      limit_text(text, sizeof text, spec, (tt_constraint_kind)k);
-    }
+    limit_text(text, sizeof text, spec, (tt_constraint_kind)k);
     const int w = snprintf(others + used, sizeof others - used, "%s%s", any ? ", " : "", text);
     if (w > 0 && (size_t)w < sizeof others - used) used += (size_t)w;
     any = 1;
@@ -128,12 +133,12 @@ void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *s
     snprintf(out, size, "no design meets the other constraints even without %s", limit);
   } else if (x->constraint == TT_CON_MASS_MAX) {
     snprintf(out, size, "no design meets %s within %s; the lightest feasible tether weighs %.6g kg",
-             any ? others : "the other constraints", limit, x->best_value);
+             any ? others : "the other constraints", limit, round_safe(x->best_value, 1));
   } else {
     snprintf(out, size, "no design meets %s together with %s; under the other constraints the %s "
              "%s is %.6g%s%s",
              limit, any ? others : "the other constraints", upper ? "least" : "largest", quantity,
-             x->best_value, unit[0] ? " " : "", unit);
+             round_safe(x->best_value, upper), unit[0] ? " " : "", unit);
   }
 }
 
@@ -143,6 +148,7 @@ static void write_infeasibility(tt_yaml_out *y, const tt_optimize_result *r) {
   for (int c = 0; c < TT_CON_COUNT; ++c) any |= r->violated[c];
   if (!any) return;
   tt_yaml_out_begin_map(y, "infeasibility");
+  tt_yaml_out_uint(y, "diagnosis_evaluations", r->diagnosis_evaluations);
   tt_yaml_out_begin_map(y, "violated");
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!r->violated[c]) continue;

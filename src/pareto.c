@@ -370,8 +370,24 @@ static void select_front(const tt_study *study, tt_pareto_result *result) {
     if (!p->done) {
       snprintf(p->rejection, sizeof p->rejection, "not computed (interrupted)");
     } else if (!tt_design_point_feasible(&p->optimum)) {
-      snprintf(p->rejection, sizeof p->rejection, "infeasible by the exact model (%s)",
-               tt_run_status_name(p->run.status));
+      /* name what it violates */
+      tt_design_spec spec;
+      tt_pareto_point_design(study, p->limit, &spec);
+      char names[128] = "";
+      size_t used = 0;
+      for (int c = 0; c < TT_CON_COUNT && p->optimum.exact_ok; ++c) {
+        const tt_constraint_kind kind = (tt_constraint_kind)c;
+        if (!spec.enabled[c] ||
+            !(tt_design_constraint(&spec, kind, &p->optimum.exact) > tt_design_allowance(&spec, kind))) {
+          continue;
+        }
+        const int w = snprintf(names + used, sizeof names - used, "%s%s", used ? ", " : "",
+                               tt_constraint_name(kind));
+        if (w > 0 && (size_t)w < sizeof names - used) used += (size_t)w;
+      }
+      snprintf(p->rejection, sizeof p->rejection, "infeasible by the exact model: %s",
+               !p->optimum.exact_ok ? "the exact model cannot evaluate it"
+               : used ? names : "no design meets its limits");
     }
   }
   for (size_t i = 0; i < n; ++i) {
@@ -382,11 +398,19 @@ static void select_front(const tt_study *study, tt_pareto_result *result) {
       const tt_pareto_point *q = &result->points[j];
       if (j == i || !q->done || !tt_design_point_feasible(&q->optimum)) continue;
       const double qmin = tt_pareto_minimized(study, q), qmax = tt_pareto_maximized(study, q);
-      if (qmin == pmin && qmax == pmax && j < i) {
-        snprintf(p->rejection, sizeof p->rejection, "same design as point %zu", j + 1);
-        break;
+      /* values within 1e-9 of each other are the same (rounding noise of
+       * the same design reached at two limits) */
+      const double tol = 1e-9;
+      const int same_min = fabs(qmin - pmin) <= tol * fmax(fabs(qmin), fabs(pmin));
+      const int same_max = fabs(qmax - pmax) <= tol * fmax(fabs(qmax), fabs(pmax));
+      if (same_min && same_max) {
+        if (j < i) {
+          snprintf(p->rejection, sizeof p->rejection, "same design as point %zu", j + 1);
+          break;
+        }
+        continue;
       }
-      if (qmin <= pmin && qmax >= pmax && (qmin < pmin || qmax > pmax)) {
+      if ((qmin <= pmin || same_min) && (qmax >= pmax || same_max)) {
         snprintf(p->rejection, sizeof p->rejection, "dominated by point %zu", j + 1);
         break;
       }

@@ -55,7 +55,7 @@ typedef struct {
   /* after the sweep */
   size_t repaired_from;       /* 0, or the 1-based point whose better design this point took */
   int exported;               /* on the front */
-  char rejection[96];         /* why not, when not */
+  char rejection[192];        /* why not, when not */
 } tt_pareto_point;
 
 typedef struct {

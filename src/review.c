@@ -118,6 +118,8 @@ typedef struct {
    * evaluated or infeasible) of the feasible counts */
   double *profile;
   size_t profile_rows;
+  size_t profile_counts;         /* every row, feasible or not */
+  double profile_min_cells, profile_max_cells;
   char profile_objective[48];
 } review_data;
 
@@ -213,6 +215,10 @@ static tt_status read_profile(review_data *r, const char *path, tt_diag *diag) {
                            n, columns);
       break;
     }
+    const double row_cells = strtod(fields[0], NULL);
+    if (r->profile_counts == 0 || row_cells < r->profile_min_cells) r->profile_min_cells = row_cells;
+    if (r->profile_counts == 0 || row_cells > r->profile_max_cells) r->profile_max_cells = row_cells;
+    r->profile_counts += 1;
     const int exact_known = fields[n - 1][0] != '\0';
     const int feasible = exact_known ? strcmp(fields[n - 1], "true") == 0
                                      : strcmp(fields[n - 2], "true") == 0;
@@ -297,6 +303,15 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
   }
   if (options->profile_csv != NULL && (s = read_profile(r, options->profile_csv, diag)) != TT_OK) {
     return s;
+  }
+  if (options->profile_csv != NULL) {
+    const double cells = (double)problem->chain.cells;
+    if (r->profile_counts == 0 || cells < r->profile_min_cells || cells > r->profile_max_cells) {
+      return tt_diag_set(diag, TT_ERR_INVALID, options->profile_csv, 0, 0,
+                         "this profile spans %.0f to %.0f cells, not the reviewed design's %zu: "
+                         "give the profile.csv of the job whose optimum this is",
+                         r->profile_min_cells, r->profile_max_cells, problem->chain.cells);
+    }
   }
   return TT_OK;
 }
@@ -706,18 +721,33 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     snprintf(agreement, sizeof agreement, "differs from the exact one by %+.2g %%",
              100 * gap_critical);
   }
+  const int close = fabs(gap_critical) <= 0.01 && gap_response <= 0.05;
   paragraph(d, "The approximate model's critical velocity %s. %s", agreement,
-            weak_regime
+            weak_regime && close
+                ? "This short chain with a large slack ratio under steady traction lies in the "
+                  "approximate model's weak regime (a straight yield line can misplace the energy "
+                  "barrier there); for this design the two models agree, but the numbers to use "
+                  "are the exact model's."
+            : weak_regime
                 ? "This is a short chain with a large slack ratio under steady traction, the "
                   "regime where a straight yield line misplaces the energy barrier: trust the "
                   "exact model here, not the approximate one."
-                : (fabs(gap_critical) <= 0.01 && gap_response <= 0.05
-                       ? "The approximate model can be trusted for this design: its response at "
-                         "the snap velocity is within 5 % of the exact one."
-                       : "Use the exact model's numbers for this design."));
+            : close ? "The approximate model can be trusted for this design: its response at "
+                      "the snap velocity is within 5 % of the exact one."
+                    : "Use the exact model's numbers for this design.");
   if (r->has_snap) {
-    paragraph(d, "At the snap velocity the approximate model's elongation and end time are within "
-                 "%.2g %% of the exact model's.", 100 * gap_response);
+    const double gap_dissipated =
+        rel(r->at_approx.dissipated_energy_J, r->at_exact.dissipated_energy_J);
+    if (fabs(gap_dissipated) > 0.05) {
+      paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
+                   "within %.2g %% of the exact model's; its dissipated energy is %+.2g %% off "
+                   "(the yield line spreads over the stage what the zig-zag releases at its "
+                   "breaks), so take the dissipated energy from the exact model.",
+                100 * gap_response, 100 * gap_dissipated);
+    } else {
+      paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
+                   "within %.2g %% of the exact model's.", 100 * gap_response);
+    }
   }
   if (r->has_design) {
     const tt_design_spec *spec = r->design;
@@ -857,6 +887,12 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     table_end(d);
   }
 
+  if (r->profile_counts > 0 && r->profile_rows == 0) {
+    heading(d, 2, "profile", "Profile over the number of cells");
+    paragraph(d, "The optimizer profiled %zu cell counts (%.0f to %.0f) and found no feasible "
+                 "design at any of them, so there is no profile to draw.",
+              r->profile_counts, r->profile_min_cells, r->profile_max_cells);
+  }
   if (r->profile_rows > 0) {
     heading(d, 2, "profile", "Profile over the number of cells");
     figure(d, "figure-profile", "profile.svg",
@@ -902,12 +938,15 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       }
       rows[b] = key;
     }
-    const char *hq[4] = {"cells", label, "exact model", "against the reviewed design"};
+    char approx_head[96], exact_head[96];
+    snprintf(approx_head, sizeof approx_head, "%s, approximate model", label);
+    snprintf(exact_head, sizeof exact_head, "%s, exact model", label);
+    const char *hq[4] = {"cells", approx_head, exact_head, "exact, against the reviewed design"};
     table_start(d, "profile-table", hq, 4);
     for (size_t k = 0; k < count; ++k) {
       const double *v = &r->profile[3 * rows[k]];
       char a[32], b[64], e[64], f[64];
-      snprintf(a, sizeof a, "%.0f", v[0]);
+      snprintf(a, sizeof a, v[0] == (double)c->cells ? "%.0f (reviewed)" : "%.0f", v[0]);
       snprintf(b, sizeof b, "%.6g", scale * v[1]);
       snprintf(e, sizeof e, isfinite(v[2]) ? "%.6g" : "not evaluated", scale * v[2]);
       snprintf(f, sizeof f, isfinite(v[2]) && own != 0 ? "%+.2f %%" : "", 100 * (scale * v[2] - own) / fabs(own));
@@ -915,6 +954,12 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       table_row(d, cells, 4);
     }
     table_end(d);
+    if (r->profile_counts > r->profile_rows) {
+      paragraph(d, "%zu of the %zu counts profiled (%.0f to %.0f) have no feasible design and are "
+                   "left out.",
+                r->profile_counts - r->profile_rows, r->profile_counts, r->profile_min_cells,
+                r->profile_max_cells);
+    }
   }
 
   heading(d, 2, "provenance", "Provenance");
@@ -934,9 +979,9 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
 tt_status tt_review_write(const tt_problem *problem, const tt_review_options *options,
                           tt_diag *diag) {
   review_data r;
-  tt_status status = tt_make_directories(options->folder, diag);
-  if (status != TT_OK) return status;
-  status = gather(&r, problem, options, diag);
+  /* read everything (the tables beside it included) before making the folder */
+  tt_status status = gather(&r, problem, options, diag);
+  if (status == TT_OK) status = tt_make_directories(options->folder, diag);
   if (status == TT_OK) status = figure_quasi_static(&r, options->folder, diag);
   if (status == TT_OK && r.has_snap) {
     status = figure_snap(&r, options->folder, "snap-velocity.svg", "At the snap velocity", &r.u0, 1, diag);

@@ -154,6 +154,9 @@ void tt_schema_describe_bounds(char *out, size_t size, const tt_key_spec *spec) 
   if (isinf(spec->max)) {
     snprintf(out, size, "a finite number%s%s%s", lower[0] ? " " : "", lower,
              spec->allow_infinity ? ", or .inf" : "");
+  } else if (spec->kind == TT_KIND_INTEGER) {
+    /* whole numbers: the bound written out, not rounded */
+    snprintf(out, size, "%s%s<= %.0f", lower, lower[0] ? " and " : "", spec->max);
   } else if (lower[0]) {
     snprintf(out, size, "%s and <= %g%s%s", lower, spec->max, space, unit);
   } else {
@@ -239,7 +242,11 @@ tt_status tt_schema_integer(tt_schema *ctx, const yaml_node_t *node, const char 
   }
   errno = 0;
   unsigned long long value = strtoull(p, NULL, 10);
-  if (errno == ERANGE || (double)value > spec->max ||
+  /* compare as whole numbers: 2^53 + 1 must not round to the bound */
+  const unsigned long long max = spec->max >= 18446744073709551615.0
+                                     ? ~0ULL
+                                     : (unsigned long long)spec->max;
+  if (errno == ERANGE || value > max ||
       (spec->lower == TT_LOWER_AT_LEAST && (double)value < spec->min)) {
     return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' is %s: must be a whole number %s",
                    where, text, allowed);

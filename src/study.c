@@ -11,6 +11,7 @@ const char *tt_job_name(tt_job job) {
     case TT_JOB_CRITICAL: return "critical";
     case TT_JOB_PARETO: return "pareto";
     case TT_JOB_REVIEW: return "review";
+    case TT_JOB_RELIABILITY: return "reliability";
     case TT_JOB_NONE: break;
   }
   return "";

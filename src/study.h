@@ -19,7 +19,8 @@ typedef enum {
   TT_JOB_SIMULATE,
   TT_JOB_CRITICAL,
   TT_JOB_PARETO,
-  TT_JOB_REVIEW
+  TT_JOB_REVIEW,
+  TT_JOB_RELIABILITY
 } tt_job;
 
 /* The key of a job ("optimize", ...; "" for none). */

@@ -403,12 +403,17 @@ tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study
 tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study) {
   const char *text = tt_schema_text(node);
   study->job_mark = tt_schema_mark(node);
-  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_REVIEW; ++k) {
+  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_RELIABILITY; ++k) {
     if (strcmp(text, tt_job_name((tt_job)k)) == 0) study->job = (tt_job)k;
   }
   if (study->job == TT_JOB_NONE) {
     return tt_schema_fail(ctx, node, TT_ERR_SCHEMA,
-                   "'job' is '%s'; allowed: optimize, pareto, review, capacity, simulate, critical", text);
+                   "'job' is '%s'; allowed: optimize, pareto, review, capacity, simulate, critical, "
+                   "reliability", text);
+  }
+  if (study->job == TT_JOB_RELIABILITY && !study->reliability.present) {
+    return tt_schema_fail(ctx, node, TT_ERR_SCHEMA,
+                   "'job: reliability' needs a reliability: section (weibull_modulus, seed)");
   }
   if (study->job == TT_JOB_PARETO && !study->pareto.present) {
     return tt_schema_fail(ctx, node, TT_ERR_SCHEMA,

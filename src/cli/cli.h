@@ -30,6 +30,10 @@ int tt_cmd_pareto(int argc, char **argv);
 int tt_cmd_review(int argc, char **argv);
 int tt_cmd_reliability(int argc, char **argv);
 
+/* `tether reliability FILE` with its options (samples 0: the section's;
+ * threads 0: OpenMP's default). */
+int cli_reliability(const char *file, const char *out, size_t samples, size_t threads);
+
 /* `tether pareto FILE` with its options (threads 0: OpenMP's default);
  * *chosen (malloc'ed, or NULL) receives the point file a review of the
  * sweep shows.  Returns an exit code; free *chosen in every case. */

@@ -95,7 +95,13 @@ int cli_parse(const char *command, const char *help, int argc, char **argv,
         return 1;
       }
       switch (o->kind) {
-        case CLI_OPTION_TEXT: *(const char **)o->target = value; break;
+        case CLI_OPTION_TEXT:
+          if (value[0] == '\0') {
+            *code = cli_usage_error(command, "%s: give a value", o->name);
+            return 1;
+          }
+          *(const char **)o->target = value;
+          break;
         case CLI_OPTION_SIZE: {
           size_t n = 0;
           if (cli_parse_size(value, &n) != 0 || n < o->min || n > o->max) {

@@ -117,6 +117,11 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && !result.interrupted && result.front_count == 0) {
+      fprintf(stderr, "%s: no point of the sweep is feasible by the exact model "
+                      "(pareto-rejected.csv says why)\n", file);
+      code = TT_EXIT_FAILED;
+    }
     if (code == TT_EXIT_OK && result.interrupted) {
       fprintf(stderr, "%s: interrupted: %zu of %zu points finished and kept; run again with "
                       "--resume to finish the sweep\n", file, result.finished, result.count);

@@ -20,15 +20,21 @@ static const char *reliability_help =
     "and connector drawn from its Weibull law, each realisation walked by the\n"
     "exact model.  Prints samples, seed, quantile; for energy_to_failure,\n"
     "elongation_at_failure, first_break_force and critical_velocity their mean,\n"
-    "median, quantile and its 95 %% interval (quantile_low, quantile_high);\n"
-    "full_progression_probability and arrest_probability (at the snap velocity)\n"
-    "with 95 %% Wilson intervals; and, with a working load, the closed-form\n"
-    "first_break_probability.  Writes DIR/reliability.csv (one row per\n"
-    "realisation) and DIR/reliability.yaml (default DIR: results/<name>/).\n"
+    "median, quantile and its 95 % interval (quantile_low, quantile_high);\n"
+    "full_progression_probability, arrest_probability (at the snap velocity) and\n"
+    "untailored_probability (the strongest drawn primary stretches past the\n"
+    "slack, where the model does not hold) with 95 % Wilson intervals; and,\n"
+    "with a design: working load, first_break_probability in closed form at\n"
+    "first_break_load = safety_factor x working_load.  Writes\n"
+    "DIR/reliability.csv (one row per realisation) and DIR/reliability.yaml\n"
+    "(default DIR: results/<name>/).  tether.scatter (one realisation for the\n"
+    "other commands) is not used: the section draws its own.\n"
     "\n"
-    "  --samples N   realisations (default: the section's samples)\n"
-    "  --threads N   realisations in parallel on N threads; the results do not\n"
-    "                depend on N\n"
+    "  --samples N   realisations (default: the section's samples, 10000 when\n"
+    "                it gives none)\n"
+    "  --threads N   realisations in parallel on N threads (default: OpenMP's,\n"
+    "                OMP_NUM_THREADS or the processor count); the results do\n"
+    "                not depend on N\n"
     "\n"
     "Ctrl-C stops at the next block of 1024 realisations and writes the\n"
     "statistics of those finished (exit 1).\n";
@@ -46,6 +52,11 @@ int tt_cmd_reliability(int argc, char **argv) {
                 &file, &code) != 0) {
     return code;
   }
+  return cli_reliability(file, out, samples, threads);
+}
+
+int cli_reliability(const char *file, const char *out, size_t samples, size_t threads) {
+  int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
   tt_study study;
   code = cli_load_problem(file, &problem, &study);
@@ -89,6 +100,13 @@ int tt_cmd_reliability(int argc, char **argv) {
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && result.untailored.value > 0) {
+      fprintf(stderr, "%s: warning: in %.3g %% of the realisations the strongest primary stretches "
+                      "past the slack before it breaks, so its secondary takes load first and the "
+                      "waiting-link model does not hold there; their numbers are included: lengthen "
+                      "the secondary or raise weibull_modulus\n",
+              file, 100 * result.untailored.value);
+    }
     if (code == TT_EXIT_OK && result.interrupted) {
       fprintf(stderr, "%s: interrupted: the statistics of the %zu finished realisations are "
                       "written\n", file, result.samples);
