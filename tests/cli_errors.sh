@@ -109,4 +109,15 @@ else
 fi
 if ls "$scratch"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
 
+# regressions of a fresh-eyes review
+expect 2 "--out: give a value" -- "$tether" optimize ../problems/kite-100kw.yaml --out=
+sed 's/^tether:/tether:\n  scatter: {weibull_modulus: 10, seed: 9007199254740993}/' ../problems/kite-100kw.yaml |
+  awk '!/^  scatter:/ || !seen++' >"$scratch/seed.yaml"
+expect 2 "seed.yaml:[0-9]+:[0-9]+: error: 'tether.scatter.seed' is 9007199254740993: must be a whole number >= 0 and <= 9007199254740992" \
+  -- "$tether" check "$scratch/seed.yaml"
+"$tether" optimize data/good/optimize-grid2.yaml --out "$scratch/grid2" >/dev/null 2>&1
+expect 1 "this profile spans [0-9]+ to [0-9]+ cells, not the reviewed design's 100" \
+  -- "$tether" review ../problems/kite-100kw.yaml --profile "$scratch/grid2/profile.csv" --out "$scratch/badprofile"
+[ -e "$scratch/badprofile" ] && fail "a review folder was made for a bad profile" || pass "no review folder made for a bad profile"
+
 report
