@@ -533,6 +533,33 @@ static void test_edges(void) {
                ratios[i], crit);
   }
 
+  /* A heavy airborne mass on a light station: the reduced mass is the
+   * station's, to rounding, and the critical velocity without forces is
+   * sqrt(2 W / mu) with mu = m M / (m + M), against long double. */
+  const double extremes[2][2] = {{1e6, 1e-9}, {1e9, 1e-8}};
+  for (int i = 0; i < 2; ++i) {
+    const case_spec c = {10, 1.72, 1900.25, 1, 0, 0, 1.0, 0, 0};
+    build_case(&c, &chain, &system);
+    system.airborne_mass_kg = extremes[i][0];
+    system.station_mass_kg = extremes[i][1];
+    system.airborne_force_N = system.station_force_N = 0;
+    const long double m = extremes[i][0], M = extremes[i][1];
+    const double mu_reference = (double)(m * M / (m + M));
+    tt_capacity cap;
+    tt_chain_capacity(&chain, NULL, &cap);
+    double crit = 0;
+    const tt_status st = tt_exact_critical_velocity(&chain, NULL, tt_system_reduced_mass(&system),
+                                                    tt_system_effective_force(&system), &crit);
+    char label[128];
+    snprintf(label, sizeof label, "m = %g kg on M = %g kg: reduced mass", extremes[i][0],
+             extremes[i][1]);
+    check_close(label, tt_system_reduced_mass(&system), mu_reference, 1e-12, 0);
+    snprintf(label, sizeof label, "m = %g kg on M = %g kg: critical velocity sqrt(2 W / mu)",
+             extremes[i][0], extremes[i][1]);
+    check_true(st == TT_OK, "%s: finite", label);
+    check_close(label, crit, sqrt(2 * cap.energy_to_failure_J / mu_reference), 1e-12, 0);
+  }
+
   /* Forces that alone exceed every threshold fail the tether at any speed. */
   const case_spec strong = {4, 1.72, 1900.25, 1, 0, 2.5, 1.0, 0, 0};
   build_case(&strong, &chain, &system);

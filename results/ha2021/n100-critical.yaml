@@ -1,4 +1,4 @@
 model: exact
-critical_velocity: 35.76023431516011
+critical_velocity: 35.760234315160105
 snap_velocity: 34
-velocity_margin: 1.0517715975047093
+velocity_margin: 1.051771597504709

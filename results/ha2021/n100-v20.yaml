@@ -4,6 +4,6 @@ outcome: arrested
 broken_primaries: 27
 peak_force: 2000
 max_elongation: 1.5485009323910026
-end_time: 0.13101493321038193
+end_time: 0.1310149332103819
 dissipated_energy: 1210.0403652282155
 release_velocity: 0

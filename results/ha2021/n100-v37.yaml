@@ -4,6 +4,6 @@ outcome: failed
 broken_primaries: 100
 peak_force: 4000
 max_elongation: 3.5769333333333355
-end_time: 0.13778968450555035
+end_time: 0.1377896845055503
 dissipated_energy: 6624.092817170096
-release_velocity: 9.497665066996479
+release_velocity: 9.497665066996497

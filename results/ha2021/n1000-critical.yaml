@@ -1,4 +1,4 @@
 model: exact
-critical_velocity: 113.49984178409792
+critical_velocity: 113.49984178409791
 snap_velocity: 113
 velocity_margin: 1.0044233786203356

@@ -2,8 +2,8 @@ model: exact
 snap_velocity: 113
 outcome: arrested
 broken_primaries: 1000
-peak_force: 3945.1569447250276
+peak_force: 3945.1569447250286
 max_elongation: 35.61931045334787
-end_time: 0.5207210832075748
+end_time: 0.5207210832075749
 dissipated_energy: 45195.37813927278
 release_velocity: 0

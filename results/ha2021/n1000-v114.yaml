@@ -4,6 +4,6 @@ outcome: failed
 broken_primaries: 1000
 peak_force: 4000
 max_elongation: 35.766933333333355
-end_time: 0.49020794828229
+end_time: 0.4902079482822898
 dissipated_energy: 66729.24480593945
-release_velocity: 10.667048091423311
+release_velocity: 10.667048091423375

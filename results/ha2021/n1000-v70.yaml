@@ -4,6 +4,6 @@ outcome: arrested
 broken_primaries: 377
 peak_force: 2000
 max_elongation: 17.766010155426528
-end_time: 0.43805614131300896
+end_time: 0.4380561413130091
 dissipated_energy: 17042.458597497367
 release_velocity: 0

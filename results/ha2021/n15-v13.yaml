@@ -2,7 +2,7 @@ model: exact
 snap_velocity: 13
 outcome: arrested
 broken_primaries: 15
-peak_force: 3533.0477804110847
+peak_force: 3533.047780411085
 max_elongation: 0.5178823406527919
 end_time: 0.06658124397902124
 dissipated_energy: 623.0067435518563

@@ -6,4 +6,4 @@ peak_force: 4000
 max_elongation: 0.5367666666666671
 end_time: 0.054287042047189135
 dissipated_energy: 946.5400768851896
-release_velocity: 3.642601578295285
+release_velocity: 3.6426015782952867

@@ -3,7 +3,7 @@ snap_velocity: 7
 outcome: arrested
 broken_primaries: 3
 peak_force: 2000
-max_elongation: 0.20717283243873238
-end_time: 0.04957433578125315
+max_elongation: 0.2071728324387324
+end_time: 0.049574335781253163
 dissipated_energy: 127.11879137438758
 release_velocity: 0
