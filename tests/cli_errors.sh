@@ -109,6 +109,11 @@ else
 fi
 if ls "$scratch"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else pass "no temporary files left"; fi
 
+# a folder path too long is an error, not a truncated folder
+long=$(printf 'x%.0s' $(seq 1 5000))
+expect 2 "--out: the path is longer than" -- "$tether" optimize ../problems/kite-100kw.yaml --out "$scratch/$long"
+expect 2 "--out: the path is longer than" -- "$tether" pareto data/good/pareto-small.yaml --out "$scratch/$long"
+
 # regressions of a fresh-eyes review
 expect 2 "--out: give a value" -- "$tether" optimize ../problems/kite-100kw.yaml --out=
 sed 's/^tether:/tether:\n  scatter: {weibull_modulus: 10, seed: 9007199254740993}/' ../problems/kite-100kw.yaml |

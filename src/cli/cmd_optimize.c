@@ -67,11 +67,13 @@ static int run_optimize(const char *file, const char *out, int *written) {
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
-  char folder[1024];
-  if (out != NULL) {
-    snprintf(folder, sizeof folder, "%s", out);
-  } else {
-    snprintf(folder, sizeof folder, "results/%s", problem->name);
+  char folder[4096];
+  const int w = out != NULL ? snprintf(folder, sizeof folder, "%s", out)
+                            : snprintf(folder, sizeof folder, "results/%s", problem->name);
+  if (w < 0 || (size_t)w >= sizeof folder) {
+    tt_problem_destroy(problem);
+    return cli_usage_error("optimize", "--out: the path is longer than %zu bytes",
+                           sizeof folder - 1);
   }
   const int terminal = isatty(STDERR_FILENO);
   cli_interrupt guard;

@@ -71,8 +71,13 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
-  char folder[1024];
-  snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s", out != NULL ? out : problem->name);
+  char folder[4096];
+  const int w = snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s",
+                         out != NULL ? out : problem->name);
+  if (w < 0 || (size_t)w >= sizeof folder) {
+    tt_problem_destroy(problem);
+    return cli_usage_error("pareto", "--out: the path is longer than %zu bytes", sizeof folder - 1);
+  }
 #ifdef _OPENMP
   if (threads == 0) threads = (size_t)omp_get_max_threads();
 #else
