@@ -68,4 +68,12 @@ pareto:
   maximize: energy_to_failure
   points: 25
   range: [16.0, 28.0]
+# The strength scatter of the sub-ropes: braided fibre ropes show Weibull
+# moduli of about 20-40 (glass fibres 5-15); 20, the low end, is what the
+# review's reliability section and `tether reliability` use.
+reliability:
+  weibull_modulus: 20
+  samples: 10000
+  seed: 7
+  quantile: 0.05
 job: optimize

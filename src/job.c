@@ -14,7 +14,7 @@ tt_status tt_job_optimize(const tt_problem *problem, const tt_study *study, cons
                           const tt_optimize_options *options, tt_optimize_result *result,
                           tt_diag *diag) {
   tt_status status = tt_optimize_run(problem, &study->design, options, result, diag);
-  if (status == TT_OK) status = tt_optimize_write(problem, result, folder, diag);
+  if (status == TT_OK) status = tt_optimize_write(problem, result, &study->reliability, folder, diag);
   return status;
 }
 
@@ -71,7 +71,8 @@ tt_status tt_job_review(const char *file, const tt_job_review_options *options,
   }
   tt_review_options review = {result->folder, options->date,
                               result->pareto_csv[0] ? result->pareto_csv : NULL,
-                              result->profile_csv[0] ? result->profile_csv : NULL, &study.design};
+                              result->profile_csv[0] ? result->profile_csv : NULL, &study.design,
+                              &study.reliability};
   status = tt_review_write(problem, &review, diag);
   tt_problem_destroy(problem);
   return status;

@@ -60,7 +60,8 @@ static double conventional_energy(const tt_problem *p, double mass) {
 
 /* ---- optimum.yaml --------------------------------------------------------- */
 
-static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result *r,
+                          const tt_reliability_spec *reliability) {
   tt_tether_values values;
   values.chain = r->optimum.chain;
   tt_design_areas(p, r->spec, r->optimum.x, values.area_m2);
@@ -69,7 +70,7 @@ static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result
            TT_VERSION, tt_run_status_name(r->run.status), (unsigned long long)r->spec->seed);
   snprintf(line2, sizeof line2, "input sha256 %s", p->sha256);
   const char *header[] = {line1, line2};
-  tt_problem_write(f, p, r->spec, &values, header, 2);
+  tt_problem_write(f, p, r->spec, reliability, &values, header, 2);
 }
 
 /* ---- optimize.yaml -------------------------------------------------------- */
@@ -429,10 +430,20 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
 }
 
 tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result *result,
-                            const char *folder, tt_diag *diag) {
+                            const tt_reliability_spec *reliability, const char *folder,
+                            tt_diag *diag) {
   tt_status status = tt_make_directories(folder, diag);
   if (status != TT_OK) return status;
-  if ((status = write_one(folder, "optimum.yaml", write_optimum, problem, result, diag)) != TT_OK ||
+  char *path = join_path(folder, "optimum.yaml");
+  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  tt_atomic_file out;
+  status = tt_atomic_file_open(&out, path, diag);
+  if (status == TT_OK) {
+    write_optimum(out.stream, problem, result, reliability);
+    status = tt_atomic_file_commit(&out, diag);
+  }
+  free(path);
+  if (status != TT_OK ||
       (status = write_one(folder, "optimize.yaml", write_summary, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "history.csv", write_history, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "profile.csv", write_profile, problem, result, diag)) != TT_OK ||

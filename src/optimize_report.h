@@ -1,8 +1,8 @@
 /* optimize_report.h: the files an optimization job leaves in its folder.
  *
  *   optimum.yaml   a complete problem file whose tether is the optimum
- *                  (with the design section, without job:), loadable by
- *                  every command;
+ *                  (with the design and reliability sections, without
+ *                  job:), loadable by every command;
  *   optimize.yaml  objective by both models and their gap, every
  *                  constraint's value, limit, margin and whether it is
  *                  active, the variables, stop reasons, evaluations of each
@@ -25,6 +25,7 @@
 
 #include "optimize.h"
 #include "problem.h"
+#include "study.h"
 
 /* The sentence that says why the problem is infeasible and what would make
  * it feasible, from one relaxation of the result. */
@@ -34,6 +35,7 @@ void tt_optimize_relaxation_text(char *out, size_t size, const tt_design_spec *s
 /* Creates `folder` if needed and writes the five files into it.  Returns
  * TT_OK or TT_ERR_IO / TT_ERR_NOMEM with `diag` naming the file. */
 tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result *result,
-                            const char *folder, tt_diag *diag);
+                            const tt_reliability_spec *reliability, const char *folder,
+                            tt_diag *diag);
 
 #endif

@@ -82,7 +82,7 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
              tt_run_status_name(point->run.status));
     snprintf(line2, sizeof line2, "input sha256 %s", problem->sha256);
     const char *header[] = {line1, line2};
-    tt_problem_write(out.stream, problem, spec, &values, header, 2);
+    tt_problem_write(out.stream, problem, spec, &study->reliability, &values, header, 2);
     status = tt_atomic_file_commit(&out, diag);
   }
   if (status == TT_OK && (status = tt_atomic_file_open(&out, run_path, diag)) == TT_OK) {

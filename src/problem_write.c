@@ -61,7 +61,26 @@ static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   tt_yaml_out_end_map(y);
 }
 
+static void write_reliability(tt_yaml_out *y, const tt_reliability_spec *r) {
+  tt_yaml_out_begin_map(y, "reliability");
+  if (r->modulus[0] == r->modulus[1] && r->modulus[1] == r->modulus[2]) {
+    tt_yaml_out_double(y, "weibull_modulus", r->modulus[0]);
+  } else {
+    tt_yaml_out_begin_map(y, "weibull_modulus");
+    tt_yaml_out_double(y, "primary", r->modulus[0]);
+    tt_yaml_out_double(y, "secondary", r->modulus[1]);
+    tt_yaml_out_double(y, "connector", r->modulus[2]);
+    tt_yaml_out_end_map(y);
+  }
+  if (r->reference_length_m > 0) tt_yaml_out_double(y, "reference_length", r->reference_length_m);
+  tt_yaml_out_uint(y, "samples", r->samples);
+  tt_yaml_out_uint(y, "seed", r->seed);
+  tt_yaml_out_double(y, "quantile", r->quantile);
+  tt_yaml_out_end_map(y);
+}
+
 tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_design_spec *design,
+                           const tt_reliability_spec *reliability,
                            const tt_tether_values *tether, const char *const *header,
                            size_t header_lines) {
   for (size_t i = 0; i < header_lines; ++i) fprintf(stream, "# %s\n", header[i]);
@@ -108,5 +127,6 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
   }
   tt_yaml_out_end_map(&y);
   if (design != NULL && design->present) write_design(&y, design);
+  if (reliability != NULL && reliability->present) write_reliability(&y, reliability);
   return tt_yaml_out_finish(&y);
 }

@@ -12,6 +12,7 @@
 
 #include "design.h"
 #include "problem.h"
+#include "study.h"
 
 /* The tether to write: the chain and, for elements given by material, their
  * areas [m^2] (primary, secondary, connector). */
@@ -24,10 +25,11 @@ typedef struct {
 void tt_tether_values_of(const tt_problem *problem, tt_tether_values *values);
 
 /* Writes `problem` with `tether` to `stream`, preceded by the comment lines
- * in `header` (each line without its "# "; may be NULL), and `design` as
- * its design: section (NULL or not present: none).  Returns TT_OK or
- * TT_ERR_IO. */
+ * in `header` (each line without its "# "; may be NULL), `design` as its
+ * design: section and `reliability` as its reliability: section (NULL or
+ * not present: none).  Returns TT_OK or TT_ERR_IO. */
 tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_design_spec *design,
+                           const tt_reliability_spec *reliability,
                            const tt_tether_values *tether, const char *const *header,
                            size_t header_lines);
 

@@ -12,6 +12,7 @@
 #include "figure.h"
 #include "model.h"
 #include "path.h"
+#include "reliability.h"
 #include "strength.h"
 #include "versions.h"
 
@@ -116,6 +117,9 @@ typedef struct {
   char pareto_min[32], pareto_max[32];
   /* profile rows: cells, objective approx, objective exact (NaN: not
    * evaluated or infeasible) of the feasible counts */
+  int has_reliability;
+  const tt_reliability_spec *reliability;
+  tt_reliability_result mc;      /* the Monte Carlo of the reliability section */
   double *profile;
   size_t profile_rows;
   size_t profile_counts;         /* every row, feasible or not */
@@ -298,6 +302,16 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     tt_design_evaluate_approx(problem, &c, cells, &r->design_approx);
     tt_design_evaluate_exact(problem, &c, &r->design_exact);
   }
+  if (options->reliability != NULL && options->reliability->present) {
+    tt_study study;
+    tt_study_init(&study);
+    study.reliability = *options->reliability;
+    if (r->has_design) study.design = *r->design;
+    tt_reliability_options mc = {NULL, 1, 0};
+    if ((s = tt_reliability_run(problem, &study, &mc, &r->mc, diag)) != TT_OK) return s;
+    r->has_reliability = 1;
+    r->reliability = options->reliability;
+  }
   if (options->pareto_csv != NULL && (s = read_pareto(r, options->pareto_csv, diag)) != TT_OK) {
     return s;
   }
@@ -322,6 +336,7 @@ static void release(review_data *r) {
     tt_model_release(&r->models[REVIEW_APPROX]);
   }
   tt_strengths_destroy(r->strengths);
+  tt_reliability_result_release(&r->mc);
   free(r->pareto);
   free(r->profile);
 }
@@ -506,6 +521,75 @@ static tt_status figure_profile(const review_data *r, const char *folder, tt_dia
   free(ya);
   free(xe);
   free(ye);
+  return status;
+}
+
+/* The empirical distribution of one quantity of the Monte Carlo at 201
+ * evenly spaced probabilities (x: the value scaled, y: the probability). */
+static int empirical(const review_data *r, int which, double scale, double *x, double *y) {
+  const size_t n = r->mc.samples;
+  double *v = malloc(n * sizeof *v);
+  if (v == NULL) return 0;
+  for (size_t k = 0; k < n; ++k) {
+    const tt_realisation *z = &r->mc.realisations[k];
+    v[k] = which == 0 ? z->energy_to_failure_J : z->critical_velocity_mps;
+  }
+  tt_distribution d;
+  tt_distribution_of(v, n, 0.5, &d); /* sorts */
+  for (int j = 0; j <= 200; ++j) {
+    const double q = j / 200.0;
+    size_t rank = (size_t)ceil(q * (double)n);
+    if (rank < 1) rank = 1;
+    x[j] = scale * v[rank - 1];
+    y[j] = q;
+  }
+  free(v);
+  return 1;
+}
+
+static tt_status figure_reliability(const review_data *r, const char *folder, tt_diag *diag) {
+  double x[201], y[201], fx[201], fy[201];
+  if (!empirical(r, 0, 1e-6, x, y) || !empirical(r, 1, 1.0, fx, fy)) {
+    return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  }
+  /* the nominal energy and the quantile as vertical lines */
+  const double nominal = 1e-6 * r->capacity.energy_to_failure_J;
+  const double quantile = 1e-6 * r->mc.energy_to_failure.quantile;
+  double nx[2] = {nominal, nominal}, qx[2] = {quantile, quantile}, vy[2] = {0, 1};
+  char nominal_label[96], quantile_label[96], curve_label[96];
+  snprintf(curve_label, sizeof curve_label, "%zu realisations, Weibull modulus %.3g",
+           r->mc.samples, r->reliability->modulus[0]);
+  snprintf(nominal_label, sizeof nominal_label, "nominal (no scatter), %.4g MJ", nominal);
+  snprintf(quantile_label, sizeof quantile_label, "%.3g quantile, %.4g MJ", r->mc.quantile, quantile);
+  /* a marker on the nominal line, so that it stands clear of the frame */
+  double mx = nominal, my = 0.9;
+  tt_series energy[4] = {{x, y, 201, curve_label, TT_LINE_SOLID_BLACK},
+                         {nx, vy, 2, nominal_label, TT_LINE_DASHED_GREY},
+                         {qx, vy, 2, quantile_label, TT_LINE_DOTTED_BLACK},
+                         {&mx, &my, 1, "", TT_MARKER_CIRCLE}};
+  tt_panel panel = {"Energy to failure under strength scatter (empirical distribution)",
+                    "energy to failure [MJ]", "probability of less", energy, 4};
+  char *path = join(folder, "reliability.svg");
+  tt_status status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
+  free(path);
+  if (status != TT_OK) return status;
+  /* fragility: the probability that a snap at v fails = P(critical velocity < v) */
+  tt_series fragility[2] = {{fx, fy, 201, curve_label, TT_LINE_SOLID_BLACK},
+                            {NULL, NULL, 0, "", TT_LINE_DASHED_GREY}};
+  double sx[2], sy[2] = {0, 1};
+  char snap_label[96];
+  size_t count = 1;
+  if (r->has_snap) {
+    sx[0] = sx[1] = r->u0;
+    snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
+    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_DASHED_GREY};
+    count = 2;
+  }
+  tt_panel fpanel = {"Fragility: probability that the tether fails against the snap velocity",
+                     "snap velocity [m/s]", "probability of failure", fragility, count};
+  path = join(folder, "fragility.svg");
+  status = path ? tt_figure_write_svg(path, &fpanel, 1, diag) : TT_ERR_NOMEM;
+  free(path);
   return status;
 }
 
@@ -772,6 +856,24 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                 violated);
     }
   }
+  if (r->has_reliability) {
+    const tt_reliability_result *m = &r->mc;
+    const double w = r->capacity.energy_to_failure_J;
+    char arrest[160] = "", first[160] = "";
+    if (m->has_arrest) {
+      snprintf(arrest, sizeof arrest, " the snap at %.6g m/s is arrested with probability %.4g "
+               "(95 %%: %.4g to %.4g);", r->u0, m->arrest.value, m->arrest.low, m->arrest.high);
+    }
+    if (m->has_first_break) {
+      snprintf(first, sizeof first, " the weakest primary breaks below %.6g N with probability "
+               "%.3g.", m->first_break_load_N, m->first_break_probability);
+    }
+    paragraph(d, "Under strength scatter (Weibull modulus %.3g, %zu realisations) the median tether "
+                 "absorbs %.3g %% of the nominal energy to failure and the %.3g quantile %.3g %%;"
+                 "%s%s",
+              r->reliability->modulus[0], m->samples, 100 * m->energy_to_failure.median / w,
+              m->quantile, 100 * m->energy_to_failure.quantile / w, arrest, first[0] ? first : "");
+  }
   fprintf(d->html, "</div>\n");
 
   heading(d, 2, "design", "Design");
@@ -962,6 +1064,74 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     }
   }
 
+  if (r->has_reliability) {
+    const tt_reliability_result *m = &r->mc;
+    const tt_reliability_spec *rs = r->reliability;
+    heading(d, 2, "reliability", "Reliability under strength scatter");
+    paragraph(d, "%zu realisations (seed %llu): every primary, secondary and connector drawn from "
+                 "its Weibull law (moduli %.3g, %.3g, %.3g; mean = the nominal load%s), each walked "
+                 "by the exact model.",
+              m->samples, (unsigned long long)m->seed, rs->modulus[0], rs->modulus[1],
+              rs->modulus[2], rs->reference_length_m > 0 ? ", at the reference length" : "");
+    char qhead[64];
+    snprintf(qhead, sizeof qhead, "%.3g quantile [95 %%]", m->quantile);
+    const char *hr[5] = {"quantity", "nominal", "mean", "median", qhead};
+    table_start(d, "reliability-table", hr, 5);
+    const struct {
+      const char *name;
+      double nominal;
+      const tt_distribution *dist;
+    } rows[4] = {{"energy to failure [J]", r->capacity.energy_to_failure_J, &m->energy_to_failure},
+                 {"elongation at failure [m]", r->capacity.elongation_at_failure_m,
+                  &m->elongation_at_failure},
+                 {"first break force [N]", r->capacity.first_break_force_N, &m->first_break_force},
+                 {"critical velocity [m/s]", r->critical_exact, &m->critical_velocity}};
+    for (int k = 0; k < 4; ++k) {
+      char a[64], b[64], c2[64], e[128];
+      snprintf(a, sizeof a, "%.6g", rows[k].nominal);
+      snprintf(b, sizeof b, "%.6g", rows[k].dist->mean);
+      snprintf(c2, sizeof c2, "%.6g", rows[k].dist->median);
+      snprintf(e, sizeof e, "%.6g [%.6g, %.6g]", rows[k].dist->quantile, rows[k].dist->quantile_low,
+               rows[k].dist->quantile_high);
+      const char *cells[5] = {rows[k].name, a, b, c2, e};
+      table_row(d, cells, 5);
+    }
+    table_end(d);
+    const char *hp[4] = {"probability", "value", "95 % low", "95 % high"};
+    table_start(d, "reliability-probabilities", hp, 4);
+    const struct {
+      const char *name;
+      const tt_probability *p;
+      int show;
+    } probs[3] = {{"every primary breaks before complete failure", &m->full_progression, 1},
+                  {"the snap at the snap velocity is arrested", &m->arrest, m->has_arrest},
+                  {"a realisation is not tailored (model does not hold)", &m->untailored, 1}};
+    for (int k = 0; k < 3; ++k) {
+      if (!probs[k].show) continue;
+      char a[32], b[32], c2[32];
+      snprintf(a, sizeof a, "%.4g", probs[k].p->value);
+      snprintf(b, sizeof b, "%.4g", probs[k].p->low);
+      snprintf(c2, sizeof c2, "%.4g", probs[k].p->high);
+      const char *cells[4] = {probs[k].name, a, b, c2};
+      table_row(d, cells, 4);
+    }
+    if (m->has_first_break) {
+      char name[128], a[32];
+      snprintf(name, sizeof name, "the weakest primary breaks below %.6g N (closed form)",
+               m->first_break_load_N);
+      snprintf(a, sizeof a, "%.4g", m->first_break_probability);
+      const char *cells[4] = {name, a, "", ""};
+      table_row(d, cells, 4);
+    }
+    table_end(d);
+    figure(d, "figure-reliability", "reliability.svg",
+           "The energy to failure under strength scatter: the empirical distribution of the "
+           "realisations, with the nominal value and the quantile marked.");
+    figure(d, "figure-fragility", "fragility.svg",
+           "Fragility curve: the fraction of realisations whose critical velocity is below a snap "
+           "velocity, the probability that a snap at that velocity breaks the tether.");
+  }
+
   heading(d, 2, "provenance", "Provenance");
   int major, minor, bugfix;
   tt_version_nlopt(&major, &minor, &bugfix);
@@ -993,6 +1163,7 @@ tt_status tt_review_write(const tt_problem *problem, const tt_review_options *op
   }
   if (status == TT_OK && r.pareto_rows > 0) status = figure_pareto(&r, options->folder, diag);
   if (status == TT_OK && r.profile_rows > 0) status = figure_profile(&r, options->folder, diag);
+  if (status == TT_OK && r.has_reliability) status = figure_reliability(&r, options->folder, diag);
   char *md_path = join(options->folder, "review.md");
   char *html_path = join(options->folder, "review.html");
   if (status == TT_OK && (md_path == NULL || html_path == NULL)) {

@@ -14,6 +14,12 @@
  * result the front as a figure and its table; and a plain-language
  * verdict.
  *
+ * With a reliability: section: the Monte Carlo of reliability.h, the
+ * distribution of the energy to failure against its nominal value, the
+ * fragility curve (the probability of failure against the snap velocity)
+ * and the probabilities with their intervals, and one sentence of the
+ * verdict (reliability.svg, fragility.svg).
+ *
  * Beside an optimization job's profile.csv: the best objective against the
  * cell count, the reviewed design marked, and a table of what other counts
  * would cost.
@@ -27,6 +33,7 @@
 #define TT_REVIEW_H
 
 #include "design.h"
+#include "study.h"
 #include "problem.h"
 #include "status.h"
 
@@ -36,6 +43,7 @@ typedef struct {
   const char *pareto_csv;    /* a pareto.csv of this problem to show, or NULL */
   const char *profile_csv;   /* a profile.csv of the optimization job behind it, or NULL */
   const tt_design_spec *design; /* the file's design: section (its constraints), or NULL */
+  const tt_reliability_spec *reliability; /* the file's reliability: section, or NULL */
 } tt_review_options;
 
 /* Writes the review of `problem`.  Returns TT_OK, or TT_ERR_IO /

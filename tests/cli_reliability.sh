@@ -11,9 +11,12 @@ set -u
 tether=$(absolute "$1")
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
+# the bundled kite without its own reliability section, as the base
+base=$scratch/base.yaml
+sed '/^reliability:/,/^job:/{/^job:/!d}' problems/kite-100kw.yaml >"$base"
 problem=$scratch/kite.yaml
 sed 's/^job: optimize/reliability: {weibull_modulus: 20, samples: 2000, seed: 7}\njob: optimize/' \
-  problems/kite-100kw.yaml >"$problem"
+  "$base" >"$problem"
 "$tether" reliability "$problem" --out "$scratch/one" --threads 1 >"$scratch/one.out"
 code=$?
 [ "$code" -eq 0 ] && pass "reliability runs" || fail "reliability exit $code"
@@ -38,12 +41,23 @@ if cmp -s "$scratch/one/reliability.csv" "$scratch/two/reliability.csv" &&
 else
   fail "1 and 2 threads differ"
 fi
-expect 2 "no reliability: section" "$tether" reliability problems/kite-100kw.yaml --out "$scratch/none"
-sed 's/^job: optimize/reliability: {weibull_modulus: [20], seed: 7}\njob: optimize/' problems/kite-100kw.yaml >"$scratch/bad.yaml"
+expect 2 "no reliability: section" "$tether" reliability "$base" --out "$scratch/none"
+sed 's/^job: optimize/reliability: {weibull_modulus: [20], seed: 7}\njob: optimize/' "$base" >"$scratch/bad.yaml"
 expect 2 "bad.yaml:[0-9]+:[0-9]+: error: 'reliability.weibull_modulus' must be a number or a mapping" \
   "$tether" reliability "$scratch/bad.yaml"
-sed 's/^job: optimize/reliability: {weibull_modulus: 20}\njob: optimize/' problems/kite-100kw.yaml >"$scratch/noseed.yaml"
+sed 's/^job: optimize/reliability: {weibull_modulus: 20}\njob: optimize/' "$base" >"$scratch/noseed.yaml"
 expect 2 "missing required key 'reliability.seed'" "$tether" reliability "$scratch/noseed.yaml"
 expect 2 "--samples '5': must be a whole number from 10" "$tether" reliability "$problem" --samples 5
 [ -e "$scratch/none" ] && fail "a folder was made for a bad input" || pass "no folder made for a bad input"
+# the review of a file with the section shows the same Monte Carlo
+"$tether" review "$problem" --out "$scratch/review" >/dev/null 2>&1
+median=$(awk '/^energy_to_failure:/ { m = 1 } m && $1 == "median:" { print $2; exit }' "$scratch/one.out")
+shown=$(printf '%.6g' "$median")
+if grep -q 'id="reliability-table"' "$scratch/review/review.html" && [ -s "$scratch/review/fragility.svg" ] &&
+  [ -s "$scratch/review/reliability.svg" ] && grep -q "| energy to failure \[J\] | [^|]* | [^|]* | $shown |" "$scratch/review/review.md" &&
+  grep -q "Under strength scatter (Weibull modulus 20" "$scratch/review/review.md"; then
+  pass "the review shows the reliability section (median energy $shown J as tether reliability), its figures and a verdict sentence"
+else
+  fail "the review's reliability section is missing or differs (median $shown)"
+fi
 report

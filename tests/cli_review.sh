@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # cli_review.sh TETHER: design review reports.
 #  - review.html is well-formed (xmllint, as XML: stricter than HTML) and
-#    has every section and figure, each figure an inline SVG;
+#    has every section and figure (the reliability section and its two
+#    figures with the bundled kite's reliability: section), each figure an
+#    inline SVG;
 #  - every number in review.md matches what capacity, critical and simulate
 #    print for the same file (to the report's 6 significant digits);
 #  - the report is deterministic apart from the optional date line;
@@ -33,19 +35,21 @@ else
 fi
 html=$out/review.html
 md=$out/review.md
-for f in review.html review.md quasi-static.svg snap-velocity.svg snap-critical.svg pareto-front.svg; do
+for f in review.html review.md quasi-static.svg snap-velocity.svg snap-critical.svg pareto-front.svg \
+  reliability.svg fragility.svg; do
   [ -s "$out/$f" ] && pass "$f written" || fail "$f missing"
 done
 if xmllint --noout "$html" 2>"$scratch/xmllint"; then pass "review.html is well-formed"; else fail "review.html: $(head -3 "$scratch/xmllint")"; fi
 for id in verdict design system comparison figures figure-quasi-static figure-snap-velocity \
-  figure-snap-critical constraints constraints-table pareto figure-pareto pareto-table provenance; do
+  figure-snap-critical constraints constraints-table pareto figure-pareto pareto-table reliability \
+  reliability-table reliability-probabilities figure-reliability figure-fragility provenance; do
   n=$(xmllint --xpath "count(//*[@id='$id'])" "$html" 2>/dev/null)
   [ "$n" = 1 ] && pass "section or figure '$id' present" || fail "'$id' found $n times"
 done
 dups=$(grep -o ' id="[^"]*"' "$html" | sort | uniq -d | head -3)
 [ -z "$dups" ] && pass "every id in the page is unique (inline figures do not share clip paths)" || fail "duplicate ids: $dups"
 svgs=$(xmllint --xpath "count(//*[local-name()='figure']/*[local-name()='svg'])" "$html" 2>/dev/null)
-[ "$svgs" = 4 ] && pass "four figures embedded as inline SVG" || fail "$svgs inline SVG figures"
+[ "$svgs" = 6 ] && pass "six figures embedded as inline SVG" || fail "$svgs inline SVG figures"
 if grep -q 'W = ' "$out/quasi-static.svg" || grep -q '&#x57;&#x20;&#x3d;' "$out/quasi-static.svg"; then
   pass "the quasi-static figure's legend carries the energies"
 else

@@ -132,4 +132,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw.yaml
-input_sha256: 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
+input_sha256: 53b3ca1507f981867fcdb323593175d906b46f5c0e4be3f16f59ec5e48779071

@@ -1,5 +1,5 @@
 # point 2 of the mass sweep of problems/kite-100kw.yaml: mass <= 16.5 (status optimized)
-# input sha256 3840144f2eb0fcf13aebdc804a8f3e3a996716e1381c2aa1e39ae894b6777809
+# input sha256 53b3ca1507f981867fcdb323593175d906b46f5c0e4be3f16f59ec5e48779071
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -63,3 +63,8 @@ design:
     seed: 1
     recheck_tolerance: 0.01
     feasibility_tolerance: 1e-09
+reliability:
+  weibull_modulus: 20
+  samples: 10000
+  seed: 7
+  quantile: 0.05
