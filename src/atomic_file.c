@@ -72,6 +72,31 @@ tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag) {
   return status;
 }
 
+char *tt_path_join(const char *folder, const char *name) {
+  const size_t size = strlen(folder) + strlen(name) + 2;
+  char *path = malloc(size);
+  if (path != NULL) snprintf(path, size, "%s/%s", folder, name);
+  return path;
+}
+
+tt_status tt_atomic_write(const char *folder, const char *name, tt_atomic_fill fill,
+                          const void *context, tt_diag *diag) {
+  char *path = tt_path_join(folder, name);
+  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  tt_atomic_file out;
+  tt_status status = tt_atomic_file_open(&out, path, diag);
+  if (status == TT_OK) {
+    if (fill(out.stream, context)) {
+      status = tt_atomic_file_commit(&out, diag);
+    } else {
+      tt_atomic_file_abort(&out);
+      status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "error writing this file");
+    }
+  }
+  free(path);
+  return status;
+}
+
 void tt_atomic_file_abort(tt_atomic_file *file) {
   if (file->stream != NULL) fclose(file->stream);
   if (file->temp_path != NULL) unlink(file->temp_path);

@@ -31,6 +31,19 @@ tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag);
  * Safe on a file that was never opened successfully. */
 void tt_atomic_file_abort(tt_atomic_file *file);
 
+/* "FOLDER/NAME" (malloc'ed; NULL when out of memory). */
+char *tt_path_join(const char *folder, const char *name);
+
+/* Fills a stream with one file's content; returns 0 when it could not
+ * write all of it. */
+typedef int (*tt_atomic_fill)(FILE *stream, const void *context);
+
+/* Writes FOLDER/NAME whole or not at all: opens it (tt_atomic_file_open),
+ * lets `fill` write it, commits, or aborts when `fill` failed.  Returns
+ * TT_OK, TT_ERR_IO or TT_ERR_NOMEM with `diag` naming the file. */
+tt_status tt_atomic_write(const char *folder, const char *name, tt_atomic_fill fill,
+                          const void *context, tt_diag *diag);
+
 /* Creates `path` and any missing parent folders (like mkdir -p).  Returns
  * TT_OK or TT_ERR_IO with the reason in `diag`. */
 tt_status tt_make_directories(const char *path, tt_diag *diag);

@@ -133,16 +133,19 @@ double tt_design_allowance(const tt_design_spec *spec, tt_constraint_kind kind) 
   return kind == TT_CON_TAILORING ? 0.0 : spec->feasibility_tolerance;
 }
 
+double tt_design_excess(const tt_design_spec *spec, tt_constraint_kind kind, double g) {
+  double v = isfinite(g) ? g - tt_design_allowance(spec, kind) : 1.0;
+  /* an untailored chain is no valid tether: worse than any tailored one */
+  if (kind == TT_CON_TAILORING && v > 0) v += 1.0;
+  return v;
+}
+
 double tt_design_violation(const tt_design_spec *spec, const tt_design_metrics *m) {
   double worst = -HUGE_VAL;
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!spec->enabled[c]) continue;
     const tt_constraint_kind kind = (tt_constraint_kind)c;
-    const double g = tt_design_constraint(spec, kind, m);
-    double v = isfinite(g) ? g - tt_design_allowance(spec, kind) : 1.0;
-    /* an untailored chain is no valid tether: worse than any tailored one */
-    if (kind == TT_CON_TAILORING && v > 0) v += 1.0;
-    worst = fmax(worst, v);
+    worst = fmax(worst, tt_design_excess(spec, kind, tt_design_constraint(spec, kind, m)));
   }
   return worst;
 }

@@ -225,6 +225,12 @@ double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
  * models need strictly (0). */
 double tt_design_allowance(const tt_design_spec *spec, tt_constraint_kind kind);
 
+/* How far constraint `kind`'s scaled value g lies past its allowance (<= 0
+ * when met); a violated tailoring condition counts 1 more, so that any
+ * untailored design ranks below every tailored one.  A non-finite g
+ * counts as 1. */
+double tt_design_excess(const tt_design_spec *spec, tt_constraint_kind kind, double g);
+
 /* The worst scaled violation of the enabled constraints, each less its
  * allowance: <= 0 exactly when every constraint is met within the
  * feasibility tolerance.  A non-finite constraint value counts as 1; a

@@ -41,7 +41,6 @@ typedef struct {
   double objective_scale;   /* |goal| at the centre of the box */
   size_t constraint_count;
   tt_constraint_kind constraints[TT_CON_COUNT];
-  double allowance[TT_CON_COUNT];
   /* the last evaluation, shared by the objective and constraint callbacks */
   double last_u[TT_VAR_COUNT];
   int have_last;
@@ -96,9 +95,7 @@ static void reset_bounds(job *j) {
 static double violation_of(const job *j, const double *g) {
   double worst = -HUGE_VAL;
   for (size_t c = 0; c < j->constraint_count; ++c) {
-    double v = g[c] - j->allowance[c];
-    if (j->constraints[c] == TT_CON_TAILORING && v > 0) v += 1.0; /* as tt_design_violation */
-    worst = fmax(worst, v);
+    worst = fmax(worst, tt_design_excess(j->spec, j->constraints[c], g[c]));
   }
   return worst;
 }
@@ -920,7 +917,6 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   reset_bounds(&j);
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!spec->enabled[c]) continue;
-    j.allowance[j.constraint_count] = tt_design_allowance(spec, (tt_constraint_kind)c);
     j.constraints[j.constraint_count++] = (tt_constraint_kind)c;
   }
 
@@ -1032,7 +1028,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     for (size_t c = 0; c < j.constraint_count; ++c) {
       const tt_constraint_kind kind = j.constraints[c];
       result->violated[kind] =
-          tt_design_constraint(spec, kind, &result->optimum.exact) > j.allowance[c];
+          tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &result->optimum.exact)) > 0;
     }
   }
   /* 4: what would make an infeasible problem feasible */

@@ -13,28 +13,25 @@
 #include "versions.h"
 #include "yaml_out.h"
 
-static char *join_path(const char *folder, const char *file) {
-  const size_t size = strlen(folder) + strlen(file) + 2;
-  char *path = malloc(size);
-  if (path != NULL) snprintf(path, size, "%s/%s", folder, file);
-  return path;
-}
-
 typedef void (*writer_fn)(FILE *stream, const tt_problem *p, const tt_optimize_result *r);
+
+typedef struct {
+  writer_fn writer;
+  const tt_problem *problem;
+  const tt_optimize_result *result;
+} one_file;
+
+static int fill(FILE *f, const void *context) {
+  const one_file *c = context;
+  c->writer(f, c->problem, c->result);
+  return 1;
+}
 
 static tt_status write_one(const char *folder, const char *file, writer_fn writer,
                            const tt_problem *problem, const tt_optimize_result *result,
                            tt_diag *diag) {
-  char *path = join_path(folder, file);
-  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
-  tt_atomic_file out;
-  tt_status status = tt_atomic_file_open(&out, path, diag);
-  if (status == TT_OK) {
-    writer(out.stream, problem, result);
-    status = tt_atomic_file_commit(&out, diag);
-  }
-  free(path);
-  return status;
+  const one_file context = {writer, problem, result};
+  return tt_atomic_write(folder, file, fill, &context, diag);
 }
 
 static double relative_margin(const tt_design_spec *spec, tt_constraint_kind c,
@@ -71,6 +68,18 @@ static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result
   snprintf(line2, sizeof line2, "input sha256 %s", p->sha256);
   const char *header[] = {line1, line2};
   tt_problem_write(f, p, r->spec, reliability, &values, header, 2);
+}
+
+typedef struct {
+  const tt_problem *problem;
+  const tt_optimize_result *result;
+  const tt_reliability_spec *reliability;
+} optimum_file;
+
+static int fill_optimum(FILE *f, const void *context) {
+  const optimum_file *c = context;
+  write_optimum(f, c->problem, c->result, c->reliability);
+  return 1;
 }
 
 /* ---- optimize.yaml -------------------------------------------------------- */
@@ -434,16 +443,8 @@ tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result 
                             tt_diag *diag) {
   tt_status status = tt_make_directories(folder, diag);
   if (status != TT_OK) return status;
-  char *path = join_path(folder, "optimum.yaml");
-  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
-  tt_atomic_file out;
-  status = tt_atomic_file_open(&out, path, diag);
-  if (status == TT_OK) {
-    write_optimum(out.stream, problem, result, reliability);
-    status = tt_atomic_file_commit(&out, diag);
-  }
-  free(path);
-  if (status != TT_OK ||
+  const optimum_file optimum = {problem, result, reliability};
+  if ((status = tt_atomic_write(folder, "optimum.yaml", fill_optimum, &optimum, diag)) != TT_OK ||
       (status = write_one(folder, "optimize.yaml", write_summary, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "history.csv", write_history, problem, result, diag)) != TT_OK ||
       (status = write_one(folder, "profile.csv", write_profile, problem, result, diag)) != TT_OK ||

@@ -249,8 +249,6 @@ static int read_run_record(const tt_problem *problem, const tt_design_spec *spec
   if (path == NULL) return 0;
   unsigned char *data = NULL;
   size_t length = 0;
-  tt_diag io;
-  tt_diag_init(&io);
   int result = 0;
   if (access(path, F_OK) != 0) {
     free(path);
@@ -281,7 +279,6 @@ static int read_run_record(const tt_problem *problem, const tt_design_spec *spec
   }
   free(data);
   free(path);
-  (void)io;
   return result;
 }
 
@@ -378,7 +375,7 @@ static void select_front(const tt_study *study, tt_pareto_result *result) {
       for (int c = 0; c < TT_CON_COUNT && p->optimum.exact_ok; ++c) {
         const tt_constraint_kind kind = (tt_constraint_kind)c;
         if (!spec.enabled[c] ||
-            !(tt_design_constraint(&spec, kind, &p->optimum.exact) > tt_design_allowance(&spec, kind))) {
+            !(tt_design_excess(&spec, kind, tt_design_constraint(&spec, kind, &p->optimum.exact)) > 0)) {
           continue;
         }
         const int w = snprintf(names + used, sizeof names - used, "%s%s", used ? ", " : "",

@@ -65,20 +65,21 @@ static void number(FILE *f, double v) {
 
 typedef void (*writer_fn)(FILE *f, const report *r);
 
+typedef struct {
+  writer_fn writer;
+  const report *r;
+} one_file;
+
+static int fill(FILE *f, const void *context) {
+  const one_file *c = context;
+  c->writer(f, c->r);
+  return 1;
+}
+
 static tt_status write_one(const char *folder, const char *file, writer_fn writer, const report *r,
                            tt_diag *diag) {
-  const size_t size = strlen(folder) + strlen(file) + 2;
-  char *path = malloc(size);
-  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
-  snprintf(path, size, "%s/%s", folder, file);
-  tt_atomic_file out;
-  tt_status status = tt_atomic_file_open(&out, path, diag);
-  if (status == TT_OK) {
-    writer(out.stream, r);
-    status = tt_atomic_file_commit(&out, diag);
-  }
-  free(path);
-  return status;
+  const one_file context = {writer, r};
+  return tt_atomic_write(folder, file, fill, &context, diag);
 }
 
 /* The maximized quantity gained per unit of the minimized one between

@@ -66,8 +66,10 @@ tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability
   if (chain.has_connector) {
     /* n + 1 connectors in series: the weakest one is what the chain sees */
     double weakest = HUGE_VAL;
+    tt_weibull_unit wc;
+    tt_weibull_unit_init(&wc, spec->modulus[2]);
     for (size_t i = 0; i <= chain.cells; ++i) {
-      const double load = means[2] * tt_weibull_unit_mean(tt_rng_uniform_open(&rng), spec->modulus[2]);
+      const double load = means[2] * tt_weibull_unit_draw(&wc, tt_rng_uniform_open(&rng));
       if (load < weakest) weakest = load;
     }
     chain.connector.breaking_load_N = weakest;
@@ -111,15 +113,23 @@ static size_t quantile_rank(size_t count, double q) {
   return (size_t)rank;
 }
 
+void tt_values_sort(double *values, size_t count) {
+  qsort(values, count, sizeof *values, compare_doubles);
+}
+
+double tt_empirical_quantile(const double *sorted, size_t count, double q) {
+  return sorted[quantile_rank(count, q) - 1];
+}
+
 void tt_distribution_of(double *values, size_t count, double q, tt_distribution *out) {
   memset(out, 0, sizeof *out);
   if (count == 0) return;
-  qsort(values, count, sizeof *values, compare_doubles);
+  tt_values_sort(values, count);
   double sum = 0;
   for (size_t i = 0; i < count; ++i) sum += values[i];
   out->mean = sum / (double)count;
-  out->median = values[quantile_rank(count, 0.5) - 1];
-  out->quantile = values[quantile_rank(count, q) - 1];
+  out->median = tt_empirical_quantile(values, count, 0.5);
+  out->quantile = tt_empirical_quantile(values, count, q);
   /* the 95 % interval of the quantile: the order statistics whose ranks
    * bound the binomial count of values below it (normal approximation,
    * one rank of margin either side) */

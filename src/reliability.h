@@ -109,6 +109,13 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
 
 void tt_reliability_result_release(tt_reliability_result *result);
 
+/* Sorts values[count] ascending. */
+void tt_values_sort(double *values, size_t count);
+
+/* The empirical quantile q of sorted[count] (count >= 1): the order
+ * statistic of rank ceil(count q), at least the first. */
+double tt_empirical_quantile(const double *sorted, size_t count, double q);
+
 /* The distribution of values[count] (sorted in place) at quantile q. */
 void tt_distribution_of(double *values, size_t count, double q, tt_distribution *out);
 

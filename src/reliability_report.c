@@ -2,8 +2,6 @@
 #include "reliability_report.h"
 
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
 #include "atomic_file.h"
 #include "numfmt.h"
@@ -53,7 +51,14 @@ static const char *break_name(tt_break_kind kind) {
   return "";
 }
 
-static void write_csv(FILE *f, const tt_reliability_result *r) {
+typedef struct {
+  const tt_problem *problem;
+  const tt_study *study;
+  const tt_reliability_result *result;
+} files;
+
+static int write_csv(FILE *f, const void *context) {
+  const tt_reliability_result *r = ((const files *)context)->result;
   char a[TT_NUMFMT_SIZE], b[TT_NUMFMT_SIZE], c[TT_NUMFMT_SIZE], d[TT_NUMFMT_SIZE];
   fprintf(f, "index,energy_to_failure,elongation_at_failure,first_break_force,critical_velocity,"
              "outcome,full_progression,failure_stage,failed_by,tailored\n");
@@ -67,53 +72,36 @@ static void write_csv(FILE *f, const tt_reliability_result *r) {
             x->full_progression ? "true" : "false", x->failure_stage, break_name(x->failed_by),
             x->untailored ? "false" : "true");
   }
+  return 1;
 }
 
-static tt_status write_file(const char *folder, const char *name, const tt_problem *problem,
-                            const tt_study *study, const tt_reliability_result *r, tt_diag *diag) {
-  const size_t size = strlen(folder) + strlen(name) + 2;
-  char *path = malloc(size);
-  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
-  snprintf(path, size, "%s/%s", folder, name);
-  tt_atomic_file out;
-  tt_status status = tt_atomic_file_open(&out, path, diag);
-  if (status == TT_OK) {
-    if (strcmp(name, "reliability.csv") == 0) {
-      write_csv(out.stream, r);
-    } else {
-      const tt_reliability_spec *spec = &study->reliability;
-      tt_yaml_out y;
-      tt_yaml_out_start(&y, out.stream);
-      tt_yaml_out_string(&y, "name", problem->name);
-      tt_yaml_out_string(&y, "status", r->interrupted ? "interrupted" : "complete");
-      tt_reliability_write_summary(&y, r);
-      tt_yaml_out_begin_map(&y, "weibull_modulus");
-      tt_yaml_out_double(&y, "primary", spec->modulus[0]);
-      tt_yaml_out_double(&y, "secondary", spec->modulus[1]);
-      tt_yaml_out_double(&y, "connector", spec->modulus[2]);
-      tt_yaml_out_end_map(&y);
-      tt_yaml_out_double(&y, "reference_length", spec->reference_length_m);
-      tt_yaml_out_string(&y, "tool_version", TT_VERSION);
-      tt_yaml_out_string(&y, "input", problem->path);
-      tt_yaml_out_string(&y, "input_sha256", problem->sha256);
-      if (tt_yaml_out_finish(&y) != TT_OK) status = TT_ERR_IO;
-    }
-    if (status == TT_OK) {
-      status = tt_atomic_file_commit(&out, diag);
-    } else {
-      tt_atomic_file_abort(&out);
-      tt_diag_set(diag, status, path, 0, 0, "error writing this file");
-    }
-  }
-  free(path);
-  return status;
+static int write_yaml(FILE *f, const void *context) {
+  const files *c = context;
+  const tt_reliability_result *r = c->result;
+  const tt_reliability_spec *spec = &c->study->reliability;
+  tt_yaml_out y;
+  tt_yaml_out_start(&y, f);
+  tt_yaml_out_string(&y, "name", c->problem->name);
+  tt_yaml_out_string(&y, "status", r->interrupted ? "interrupted" : "complete");
+  tt_reliability_write_summary(&y, r);
+  tt_yaml_out_begin_map(&y, "weibull_modulus");
+  tt_yaml_out_double(&y, "primary", spec->modulus[0]);
+  tt_yaml_out_double(&y, "secondary", spec->modulus[1]);
+  tt_yaml_out_double(&y, "connector", spec->modulus[2]);
+  tt_yaml_out_end_map(&y);
+  tt_yaml_out_double(&y, "reference_length", spec->reference_length_m);
+  tt_yaml_out_string(&y, "tool_version", TT_VERSION);
+  tt_yaml_out_string(&y, "input", c->problem->path);
+  tt_yaml_out_string(&y, "input_sha256", c->problem->sha256);
+  return tt_yaml_out_finish(&y) == TT_OK;
 }
 
 tt_status tt_reliability_write(const tt_problem *problem, const tt_study *study,
                                const tt_reliability_result *result, const char *folder,
                                tt_diag *diag) {
+  const files context = {problem, study, result};
   tt_status status = tt_make_directories(folder, diag);
-  if (status == TT_OK) status = write_file(folder, "reliability.csv", problem, study, result, diag);
-  if (status == TT_OK) status = write_file(folder, "reliability.yaml", problem, study, result, diag);
+  if (status == TT_OK) status = tt_atomic_write(folder, "reliability.csv", write_csv, &context, diag);
+  if (status == TT_OK) status = tt_atomic_write(folder, "reliability.yaml", write_yaml, &context, diag);
   return status;
 }

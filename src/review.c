@@ -343,12 +343,6 @@ static void release(review_data *r) {
 
 /* ---- figures ---------------------------------------------------------------- */
 
-static char *join(const char *folder, const char *file) {
-  const size_t size = strlen(folder) + strlen(file) + 2;
-  char *path = malloc(size);
-  if (path != NULL) snprintf(path, size, "%s/%s", folder, file);
-  return path;
-}
 
 static int trace_point(void *user, double elongation_m, double force_N) {
   return trace_add(user, 0, elongation_m, force_N);
@@ -382,7 +376,7 @@ static tt_status figure_quasi_static(const review_data *r, const char *folder, t
   if (status == TT_OK) {
     tt_panel panel = {"Quasi-static force against elongation", "elongation [m]", "force [kN]",
                       series, count};
-    char *path_svg = join(folder, "quasi-static.svg");
+    char *path_svg = tt_path_join(folder, "quasi-static.svg");
     status = path_svg ? tt_figure_write_svg(path_svg, &panel, 1, diag) : TT_ERR_NOMEM;
     free(path_svg);
   }
@@ -423,7 +417,7 @@ static tt_status figure_snap(const review_data *r, const char *folder, const cha
     snprintf(top, sizeof top, "%s: tether force", title);
     tt_panel panels[2] = {{top, "time [s]", "force [kN]", force, n},
                           {"elongation", "time [s]", "elongation [m]", elongation, n}};
-    char *path = join(folder, file);
+    char *path = tt_path_join(folder, file);
     status = path ? tt_figure_write_svg(path, panels, 2, diag) : TT_ERR_NOMEM;
     free(path);
   }
@@ -449,7 +443,7 @@ static tt_status figure_pareto(const review_data *r, const char *folder, tt_diag
     snprintf(xl, sizeof xl, "%s", r->pareto_min);
     snprintf(yl, sizeof yl, "%s", r->pareto_max);
     tt_panel panel = {"Pareto front", xl, yl, series, 2};
-    char *path = join(folder, "pareto-front.svg");
+    char *path = tt_path_join(folder, "pareto-front.svg");
     status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
     free(path);
   }
@@ -513,7 +507,7 @@ static tt_status figure_profile(const review_data *r, const char *folder, tt_dia
                            {&cx, &cy, 1, marked, TT_MARKER_CIRCLE},
                            {vx, vy, 2, "", TT_LINE_DOTTED_BLACK}};
     tt_panel panel = {"Best objective against the number of cells", "cells", label, series, 4};
-    char *path = join(folder, "profile.svg");
+    char *path = tt_path_join(folder, "profile.svg");
     status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
     free(path);
   }
@@ -534,14 +528,10 @@ static int empirical(const review_data *r, int which, double scale, double *x, d
     const tt_realisation *z = &r->mc.realisations[k];
     v[k] = which == 0 ? z->energy_to_failure_J : z->critical_velocity_mps;
   }
-  tt_distribution d;
-  tt_distribution_of(v, n, 0.5, &d); /* sorts */
+  tt_values_sort(v, n);
   for (int j = 0; j <= 200; ++j) {
-    const double q = j / 200.0;
-    size_t rank = (size_t)ceil(q * (double)n);
-    if (rank < 1) rank = 1;
-    x[j] = scale * v[rank - 1];
-    y[j] = q;
+    y[j] = j / 200.0;
+    x[j] = scale * tt_empirical_quantile(v, n, y[j]);
   }
   free(v);
   return 1;
@@ -569,7 +559,7 @@ static tt_status figure_reliability(const review_data *r, const char *folder, tt
                          {&mx, &my, 1, "", TT_MARKER_CIRCLE}};
   tt_panel panel = {"Energy to failure under strength scatter (empirical distribution)",
                     "energy to failure [MJ]", "probability of less", energy, 4};
-  char *path = join(folder, "reliability.svg");
+  char *path = tt_path_join(folder, "reliability.svg");
   tt_status status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
   free(path);
   if (status != TT_OK) return status;
@@ -587,7 +577,7 @@ static tt_status figure_reliability(const review_data *r, const char *folder, tt
   }
   tt_panel fpanel = {"Fragility: probability that the tether fails against the snap velocity",
                      "snap velocity [m/s]", "probability of failure", fragility, count};
-  path = join(folder, "fragility.svg");
+  path = tt_path_join(folder, "fragility.svg");
   status = path ? tt_figure_write_svg(path, &fpanel, 1, diag) : TT_ERR_NOMEM;
   free(path);
   return status;
@@ -681,7 +671,7 @@ static void row2(doc *d, const char *label, const char *format, ...) {
 static void figure(doc *d, const char *id, const char *file, const char *caption) {
   fprintf(d->md, "![%s](%s)\n\n*%s*\n\n", caption, file, caption);
   fprintf(d->html, "<figure id=\"%s\">\n", id);
-  char *path = join(d->folder, file);
+  char *path = tt_path_join(d->folder, file);
   FILE *svg = path ? fopen(path, "r") : NULL;
   free(path);
   if (svg != NULL) {
@@ -840,7 +830,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     for (int k = 0; k < TT_CON_COUNT; ++k) {
       if (!spec->enabled[k]) continue;
       const tt_constraint_kind kind = (tt_constraint_kind)k;
-      if (tt_design_constraint(spec, kind, &r->design_exact) <= tt_design_allowance(spec, kind)) continue;
+      if (!(tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &r->design_exact)) > 0)) continue;
       const int w = snprintf(violated + used, sizeof violated - used, "%s%s", used ? ", " : "",
                              tt_constraint_name(kind));
       if (w > 0 && (size_t)w < sizeof violated - used) used += (size_t)w;
@@ -963,7 +953,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       snprintf(mtext, sizeof mtext, "%+.3e", margin);
       const char *cells[6] = {tt_constraint_name(kind), tt_constraint_quantity(kind), value, limit,
                               mtext, margin < -tt_design_allowance(spec, kind) ? "violated"
-                                     : margin <= 1e-4                           ? "active"
+                                     : margin <= TT_ACTIVE_MARGIN                ? "active"
                                                                                 : "inactive"};
       table_row(d, cells, 6);
     }
@@ -1164,8 +1154,8 @@ tt_status tt_review_write(const tt_problem *problem, const tt_review_options *op
   if (status == TT_OK && r.pareto_rows > 0) status = figure_pareto(&r, options->folder, diag);
   if (status == TT_OK && r.profile_rows > 0) status = figure_profile(&r, options->folder, diag);
   if (status == TT_OK && r.has_reliability) status = figure_reliability(&r, options->folder, diag);
-  char *md_path = join(options->folder, "review.md");
-  char *html_path = join(options->folder, "review.html");
+  char *md_path = tt_path_join(options->folder, "review.md");
+  char *html_path = tt_path_join(options->folder, "review.html");
   if (status == TT_OK && (md_path == NULL || html_path == NULL)) {
     status = tt_diag_set(diag, TT_ERR_NOMEM, options->folder, 0, 0, "out of memory");
   }

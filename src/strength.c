@@ -6,9 +6,15 @@
 
 #include "rng.h"
 
+void tt_weibull_unit_init(tt_weibull_unit *w, double weibull_modulus) {
+  w->inverse_shape = 1.0 / weibull_modulus;
+  w->gamma = tgamma(1.0 + w->inverse_shape);
+}
+
 double tt_weibull_unit_mean(double u, double weibull_modulus) {
-  const double shape_inv = 1.0 / weibull_modulus;
-  return pow(-log(u), shape_inv) / tgamma(1.0 + shape_inv);
+  tt_weibull_unit w;
+  tt_weibull_unit_init(&w, weibull_modulus);
+  return tt_weibull_unit_draw(&w, u);
 }
 
 void tt_strengths_destroy(tt_strengths *strengths) {
@@ -52,11 +58,14 @@ tt_status tt_strengths_draw_from(const tt_chain *chain, const double means[2],
     tt_strengths_destroy(s);
     return TT_ERR_NOMEM;
   }
+  tt_weibull_unit wp, ws;
+  tt_weibull_unit_init(&wp, moduli[0]);
+  tt_weibull_unit_init(&ws, moduli[1]);
   for (size_t i = 0; i < n; ++i) {
     const double up = tt_rng_uniform_open(rng);
     const double us = tt_rng_uniform_open(rng);
-    draws[i].primary_N = means[0] * tt_weibull_unit_mean(up, moduli[0]);
-    draws[i].secondary_N = means[1] * tt_weibull_unit_mean(us, moduli[1]);
+    draws[i].primary_N = means[0] * tt_weibull_unit_draw(&wp, up);
+    draws[i].secondary_N = means[1] * tt_weibull_unit_draw(&ws, us);
     draws[i].cell = i;
   }
   qsort(draws, n, sizeof *draws, compare_draws);

@@ -14,6 +14,7 @@
 #ifndef TT_STRENGTH_H
 #define TT_STRENGTH_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -54,5 +55,18 @@ void tt_strengths_destroy(tt_strengths *strengths);
 
 /* The Weibull factor of shape m and mean 1 for a uniform draw u in (0,1). */
 double tt_weibull_unit_mean(double u, double weibull_modulus);
+
+/* The same with the shape's constants computed once, for draws in a loop:
+ * tt_weibull_unit_draw(&w, u) == tt_weibull_unit_mean(u, m) to the bit. */
+typedef struct {
+  double inverse_shape;  /* 1 / m */
+  double gamma;          /* Gamma(1 + 1/m) */
+} tt_weibull_unit;
+
+void tt_weibull_unit_init(tt_weibull_unit *w, double weibull_modulus);
+
+static inline double tt_weibull_unit_draw(const tt_weibull_unit *w, double u) {
+  return pow(-log(u), w->inverse_shape) / w->gamma;
+}
 
 #endif

@@ -35,6 +35,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "problem_text.h"
 #include "design.h"
 #include "optimize.h"
 #include "problem.h"
@@ -80,9 +81,6 @@ static const struct {
 static void problem_text(const generated *g, int start, const char *material, double modulus,
                          double strength, double density, const char *system, int connector,
                          char *out, size_t size) {
-  (void)modulus;
-  (void)strength;
-  (void)density;
   static const double start_fraction[4] = {0.0, 0.3, 0.7, 1.0};
   size_t cells = g->nmin + (size_t)floor(start_fraction[start] * (double)(g->nmax - g->nmin));
   if (start == 0 && g->nmax >= 3) cells = 3 > g->nmin ? 3 : g->nmin;
@@ -107,24 +105,6 @@ static void problem_text(const generated *g, int start, const char *material, do
            material, area_s, lp * (1 + slack), conn, g->variables, g->constraints);
 }
 
-static tt_problem *load_text(const char *text, tt_study *study) {
-  char path[] = "/tmp/tether-test-profile-XXXXXX";
-  const int fd = mkstemp(path);
-  if (fd < 0) return NULL;
-  FILE *f = fdopen(fd, "w");
-  fputs(text, f);
-  fclose(f);
-  tt_problem *p = NULL;
-  tt_diag diag;
-  tt_diag_init(&diag);
-  if (tt_problem_load(path, &p, study, &diag) != TT_OK) {
-    printf("FAIL generated problem does not load: %s:%zu:%zu: %s\n%s\n", diag.file, diag.line,
-           diag.column, diag.message, text);
-    p = NULL;
-  }
-  unlink(path);
-  return p;
-}
 
 /* ---- the brute-force reference ---------------------------------------------------- */
 
@@ -340,7 +320,7 @@ static void test_generated(int count) {
     for (int start = 0; start < 4; ++start) {
       problem_text(&g, start, materials[mat].name, E, su, rho, system, connector, text, sizeof text);
       tt_study st;
-      tt_problem *p = load_text(text, &st);
+      tt_problem *p = load_problem_text(text, &st);
       if (p == NULL) {
         check_true(0, "%s: start %d loads", g.name, start);
         same = 0;
@@ -461,7 +441,7 @@ static void test_at_limits(void) {
       "  secondary: {material: uhmwpe, area: 2.0e-5, length: %.17g}\n"             \
       "  connector: {material: uhmwpe, area: 3.5e-5, length: 0.1}\n"
   snprintf(probe, sizeof probe, AT_LIMITS_HEAD, lp, lp * 1.08);
-  tt_problem *p = load_text(probe, NULL);
+  tt_problem *p = load_problem_text(probe, NULL);
   if (p == NULL) return;
   tt_design_metrics m;
   tt_design_evaluate_exact(p, &p->chain, &m);
@@ -477,7 +457,7 @@ static void test_at_limits(void) {
              lp, lp, length, length, m.elongation_at_failure_m, m.mass_kg,
              tolerance ? "1.0e-9" : "0");
     tt_study st;
-    p = load_text(text, &st);
+    p = load_problem_text(text, &st);
     if (p == NULL) return;
     tt_optimize_result r;
     tt_optimize_run(p, &st.design, NULL, &r, NULL);

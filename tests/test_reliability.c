@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "problem_text.h"
 #include "model.h"
 #include "path.h"
 #include "problem.h"
@@ -88,24 +89,6 @@ static int compare(const void *a, const void *b) {
 
 /* ---- problems ------------------------------------------------------------------------- */
 
-static tt_problem *load_text(const char *text, tt_study *study) {
-  char path[] = "/tmp/tether-test-reliability-XXXXXX";
-  const int fd = mkstemp(path);
-  if (fd < 0) return NULL;
-  FILE *f = fdopen(fd, "w");
-  fputs(text, f);
-  fclose(f);
-  tt_problem *p = NULL;
-  tt_diag diag;
-  tt_diag_init(&diag);
-  if (tt_problem_load(path, &p, study, &diag) != TT_OK) {
-    printf("FAIL test problem does not load: %s:%zu:%zu: %s\n%s\n", diag.file, diag.line,
-           diag.column, diag.message, text);
-    p = NULL;
-  }
-  unlink(path);
-  return p;
-}
 
 static tt_problem *design_with_force(size_t cells, double strength_ratio, double modulus,
                                      int connector, size_t samples, double force,
@@ -124,7 +107,7 @@ static tt_problem *design_with_force(size_t cells, double strength_ratio, double
            connector ? "  connector: {axial_rigidity: 4.0e6, breaking_load: 140000, length: 0.1}\n"
                      : "",
            modulus, samples);
-  return load_text(text, study);
+  return load_problem_text(text, study);
 }
 
 static tt_problem *design(size_t cells, double strength_ratio, double modulus, int connector,
@@ -158,7 +141,6 @@ static void test_against_independent(void) {
     double *primary = malloc(n * sizeof *primary), *secondary = malloc(n * sizeof *secondary);
     double *energy = malloc(samples * sizeof *energy);
     double sum = 0, sum2 = 0;
-    size_t full = 0;
     const double m = cases[c].modulus;
     for (size_t k = 0; k < samples; ++k) {
       for (size_t i = 0; i < n; ++i) {
@@ -172,7 +154,6 @@ static void test_against_independent(void) {
       energy[k] = walk_energy(&p->chain, primary, secondary, connector);
       sum += energy[k];
       sum2 += energy[k] * energy[k];
-      (void)full;
     }
     qsort(energy, samples, sizeof *energy, compare);
     const double mean = sum / (double)samples;
@@ -283,7 +264,7 @@ static void test_one_cell(void) {
            "reliability: {weibull_modulus: {primary: 8, secondary: 1000, connector: 1000}, "
            "samples: 20000, seed: 5}\n");
   tt_study study;
-  tt_problem *p = load_text(text, &study);
+  tt_problem *p = load_problem_text(text, &study);
   if (p == NULL) return;
   tt_reliability_options options = {NULL, 2, 0};
   tt_reliability_result r;
@@ -297,10 +278,8 @@ static void test_one_cell(void) {
   qsort(w, n, sizeof *w, compare);
   const double lambda = 1000 / tgamma(1 + 1.0 / 8);
   double ks = 0;
+  const double fixed = 0.5 * 3000 * 3000 * cs;
   for (size_t k = 0; k < n; ++k) {
-    const double ps = r.realisations[0].energy_to_failure_J; /* unused: Ps below */
-    (void)ps;
-    const double fixed = 0.5 * 3000 * 3000 * cs;
     const double pp = sqrt(fmax(0.0, 2 * (w[k] - fixed) / cp));
     const double cdf = 1 - exp(-pow(pp / lambda, 8));
     ks = fmax(ks, fmax(fabs(cdf - (double)(k + 1) / (double)n), fabs(cdf - (double)k / (double)n)));

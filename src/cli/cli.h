@@ -90,11 +90,6 @@ typedef struct {
 int cli_parse(const char *command, const char *help, int argc, char **argv,
               const cli_option_spec *options, size_t count, const char **file, int *code);
 
-/* Option matching: if argv[*i] is `--name VALUE` or `--name=VALUE`, sets
- * *value, advances *i past it and returns 1; returns -1 when the option is
- * given without a value (error printed); 0 when argv[*i] is not it. */
-int cli_option(const char *command, int argc, char **argv, int *i, const char *name,
-               const char **value);
 
 /* Strict number parsing: the whole text must be a finite decimal.
  * Return 0 on success, -1 otherwise (nothing printed). */
@@ -108,6 +103,16 @@ int cli_is_help(const char *arg);
  * problem (and its study when `study` is not NULL), or the exit code to
  * return. */
 int cli_load_problem(const char *path, tt_problem **problem, tt_study *study);
+
+/* The results folder of `command`: `out`, or results/<name> when it is
+ * NULL, into folder[size].  Returns TT_EXIT_OK, or TT_EXIT_INPUT after a
+ * usage error when the path does not fit. */
+int cli_results_folder(const char *command, const char *out, const char *name, char *folder,
+                       size_t size);
+
+/* The threads to run on: `requested`, or when 0 OpenMP's default
+ * (OMP_NUM_THREADS or the processor count; 1 in a build without OpenMP). */
+size_t cli_threads(size_t requested);
 
 /* Finishes stdout: returns TT_EXIT_OK, or TT_EXIT_FAILED with a message
  * when it could not be written. */

@@ -2,6 +2,10 @@
 #define _POSIX_C_SOURCE 200809L
 #include "cli.h"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -46,8 +50,11 @@ int cli_exit_code(tt_status status) {
   }
 }
 
-int cli_option(const char *command, int argc, char **argv, int *i, const char *name,
-               const char **value) {
+/* Option matching: if argv[*i] is `--name VALUE` or `--name=VALUE`, sets
+ * *value, advances *i past it and returns 1; returns -1 when the option is
+ * given without a value (error printed); 0 when argv[*i] is not it. */
+static int cli_option(const char *command, int argc, char **argv, int *i, const char *name,
+                      const char **value) {
   const char *arg = argv[*i];
   const size_t length = strlen(name);
   if (strncmp(arg, name, length) != 0) return 0;
@@ -184,6 +191,25 @@ int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
     return status == TT_ERR_IO || status == TT_ERR_NOMEM ? TT_EXIT_INPUT : cli_exit_code(status);
   }
   return TT_EXIT_OK;
+}
+
+int cli_results_folder(const char *command, const char *out, const char *name, char *folder,
+                       size_t size) {
+  const int w = out != NULL ? snprintf(folder, size, "%s", out)
+                            : snprintf(folder, size, "results/%s", name);
+  if (w < 0 || (size_t)w >= size) {
+    return cli_usage_error(command, "--out: the path is longer than %zu bytes", size - 1);
+  }
+  return TT_EXIT_OK;
+}
+
+size_t cli_threads(size_t requested) {
+  if (requested > 0) return requested;
+#ifdef _OPENMP
+  return (size_t)omp_get_max_threads();
+#else
+  return 1; /* built without OpenMP: one thread */
+#endif
 }
 
 int cli_finish_stdout(void) {

@@ -68,12 +68,9 @@ static int run_optimize(const char *file, const char *out, int *written) {
     return TT_EXIT_INPUT;
   }
   char folder[4096];
-  const int w = out != NULL ? snprintf(folder, sizeof folder, "%s", out)
-                            : snprintf(folder, sizeof folder, "results/%s", problem->name);
-  if (w < 0 || (size_t)w >= sizeof folder) {
+  if (cli_results_folder("optimize", out, problem->name, folder, sizeof folder) != TT_EXIT_OK) {
     tt_problem_destroy(problem);
-    return cli_usage_error("optimize", "--out: the path is longer than %zu bytes",
-                           sizeof folder - 1);
+    return TT_EXIT_INPUT;
   }
   const int terminal = isatty(STDERR_FILENO);
   cli_interrupt guard;

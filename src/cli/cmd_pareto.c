@@ -1,8 +1,5 @@
 /* cmd_pareto.c: `tether pareto FILE [--out DIR] [--resume] [--threads N]`. */
 #define _POSIX_C_SOURCE 200809L
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,17 +69,11 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
     return TT_EXIT_INPUT;
   }
   char folder[4096];
-  const int w = snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s",
-                         out != NULL ? out : problem->name);
-  if (w < 0 || (size_t)w >= sizeof folder) {
+  if (cli_results_folder("pareto", out, problem->name, folder, sizeof folder) != TT_EXIT_OK) {
     tt_problem_destroy(problem);
-    return cli_usage_error("pareto", "--out: the path is longer than %zu bytes", sizeof folder - 1);
+    return TT_EXIT_INPUT;
   }
-#ifdef _OPENMP
-  if (threads == 0) threads = (size_t)omp_get_max_threads();
-#else
-  if (threads == 0) threads = 1; /* built without OpenMP: points run one by one */
-#endif
+  threads = cli_threads(threads);
   cli_interrupt guard;
   tt_pareto_options options;
   options.stop = cli_interrupt_install(&guard);

@@ -3,9 +3,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "cli.h"
 #include "reliability.h"
@@ -68,17 +65,11 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
     return TT_EXIT_INPUT;
   }
   char folder[4096];
-  const int w = snprintf(folder, sizeof folder, out != NULL ? "%s" : "results/%s",
-                         out != NULL ? out : problem->name);
-  if (w < 0 || (size_t)w >= sizeof folder) {
+  if (cli_results_folder("reliability", out, problem->name, folder, sizeof folder) != TT_EXIT_OK) {
     tt_problem_destroy(problem);
-    return cli_usage_error("reliability", "--out: the path is too long");
+    return TT_EXIT_INPUT;
   }
-#ifdef _OPENMP
-  if (threads == 0) threads = (size_t)omp_get_max_threads();
-#else
-  if (threads == 0) threads = 1;
-#endif
+  threads = cli_threads(threads);
   cli_interrupt guard;
   tt_reliability_options options = {cli_interrupt_install(&guard), (int)threads, samples};
   tt_reliability_result result;
