@@ -65,9 +65,10 @@ done
 # modulus 20) on one and two threads, best of three; and the cost of one
 # realisation against one exact evaluation of the same tether.
 echo
+# (optimum.yaml carries the bundled kite's reliability section: modulus 20,
+# 10^4 realisations, seed 7)
 file=$(mktemp)
-sed 's/^job: .*//' results/kite-100kw/optimum.yaml >"$file"
-echo "reliability: {weibull_modulus: 20, samples: 10000, seed: 7}" >>"$file"
+cp results/kite-100kw/optimum.yaml "$file"
 printf '%-24s %8s %12s %22s\n' reliability threads seconds seconds_per_realisation
 for threads in 1 2; do
   best=
