@@ -137,6 +137,22 @@ static tt_status summary_at(const review_data *r, double u, int which, tt_snap_s
   return tt_model_summary(&r->models[which], &setup, out);
 }
 
+/* Appends one row of `width` doubles to a growing row-major table;
+ * 0 when memory runs out (the table is left as it was). */
+static int table_append(double **rows, size_t *count, size_t *capacity, size_t width,
+                        const double *values) {
+  if (*count == *capacity) {
+    const size_t grown = *capacity ? 2 * *capacity : 64;
+    double *bigger = realloc(*rows, grown * width * sizeof *bigger);
+    if (bigger == NULL) return 0;
+    *rows = bigger;
+    *capacity = grown;
+  }
+  memcpy(&(*rows)[width * *count], values, width * sizeof *values);
+  *count += 1;
+  return 1;
+}
+
 static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
   FILE *f = fopen(path, "r");
   if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this Pareto table");
@@ -160,16 +176,10 @@ static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
     }
     double v[4];
     if (sscanf(line, "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]) != 4) continue;
-    if (r->pareto_rows == capacity) {
-      capacity = capacity ? 2 * capacity : 32;
-      double *grown = realloc(r->pareto, capacity * 4 * sizeof *grown);
-      if (grown == NULL) {
-        status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
-        break;
-      }
-      r->pareto = grown;
+    if (!table_append(&r->pareto, &r->pareto_rows, &capacity, 4, v)) {
+      status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+      break;
     }
-    memcpy(&r->pareto[4 * r->pareto_rows++], v, sizeof v);
   }
   fclose(f);
   return status;
@@ -227,19 +237,12 @@ static tt_status read_profile(review_data *r, const char *path, tt_diag *diag) {
     const int feasible = exact_known ? strcmp(fields[n - 1], "true") == 0
                                      : strcmp(fields[n - 2], "true") == 0;
     if (!feasible || fields[1][0] == '\0') continue;
-    if (r->profile_rows == capacity) {
-      capacity = capacity ? 2 * capacity : 256;
-      double *grown = realloc(r->profile, capacity * 3 * sizeof *grown);
-      if (grown == NULL) {
-        status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
-        break;
-      }
-      r->profile = grown;
+    const double v[3] = {row_cells, strtod(fields[1], NULL),
+                         fields[2][0] != '\0' ? strtod(fields[2], NULL) : (double)NAN};
+    if (!table_append(&r->profile, &r->profile_rows, &capacity, 3, v)) {
+      status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+      break;
     }
-    double *v = &r->profile[3 * r->profile_rows++];
-    v[0] = strtod(fields[0], NULL);
-    v[1] = strtod(fields[1], NULL);
-    v[2] = fields[2][0] != '\0' ? strtod(fields[2], NULL) : (double)NAN;
   }
   fclose(f);
   return status;

@@ -104,6 +104,11 @@ int cli_is_help(const char *arg);
  * return. */
 int cli_load_problem(const char *path, tt_problem **problem, tt_study *study);
 
+/* For a command whose study section the file lacks: says so at the file's
+ * 1:1, naming the section and its keys, destroys the problem and returns
+ * TT_EXIT_INPUT. */
+int cli_no_section(const char *path, const char *section, const char *keys, tt_problem *problem);
+
 /* The results folder of `command`: `out`, or results/<name> when it is
  * NULL, into folder[size].  Returns TT_EXIT_OK, or TT_EXIT_INPUT after a
  * usage error when the path does not fit. */

@@ -193,6 +193,12 @@ int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   return TT_EXIT_OK;
 }
 
+int cli_no_section(const char *path, const char *section, const char *keys, tt_problem *problem) {
+  fprintf(stderr, "%s:1:1: error: the file has no %s (%s; see README)\n", path, section, keys);
+  tt_problem_destroy(problem);
+  return TT_EXIT_INPUT;
+}
+
 int cli_results_folder(const char *command, const char *out, const char *name, char *folder,
                        size_t size) {
   const int w = out != NULL ? snprintf(folder, size, "%s", out)

@@ -54,10 +54,8 @@ static int run_optimize(const char *file, const char *out, int *written) {
   int code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
   if (!study.design.present) {
-    fprintf(stderr, "%s:1:1: error: the file has no design: section to optimize (objective, "
-                    "variables, constraints; see README)\n", file);
-    tt_problem_destroy(problem);
-    return TT_EXIT_INPUT;
+    return cli_no_section(file, "design: section to optimize", "objective, variables, constraints",
+                          problem);
   }
   if (!tt_design_objective_bounded(&study.design)) {
     const tt_mark m = study.design.objective_mark;

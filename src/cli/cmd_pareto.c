@@ -63,10 +63,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
   int code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
   if (!study.pareto.present) {
-    fprintf(stderr, "%s:1:1: error: the file has no pareto: section (minimize, maximize, points, "
-                    "range; see README)\n", file);
-    tt_problem_destroy(problem);
-    return TT_EXIT_INPUT;
+    return cli_no_section(file, "pareto: section", "minimize, maximize, points, range", problem);
   }
   char folder[4096];
   if (cli_results_folder("pareto", out, problem->name, folder, sizeof folder) != TT_EXIT_OK) {

@@ -59,10 +59,7 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
   code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
   if (!study.reliability.present) {
-    fprintf(stderr, "%s:1:1: error: the file has no reliability: section (weibull_modulus, "
-                    "seed; see README)\n", file);
-    tt_problem_destroy(problem);
-    return TT_EXIT_INPUT;
+    return cli_no_section(file, "reliability: section", "weibull_modulus, seed", problem);
   }
   char folder[4096];
   if (cli_results_folder("reliability", out, problem->name, folder, sizeof folder) != TT_EXIT_OK) {
