@@ -83,6 +83,7 @@ add_library(tethercore STATIC
   src/sha256.c
   src/run.c
   src/design.c
+  src/sampling.c
   src/optimize.c
   src/reliability.c
   src/reliability_report.c

@@ -112,6 +112,10 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
     case TT_CON_PEAK_FORCE_MAX: return m->ultimate_force_N;
     case TT_CON_ENERGY_MIN: return m->energy_to_failure_J;
     case TT_CON_CRITICAL_VELOCITY_MIN: return m->critical_velocity_mps;
+    case TT_CON_FIRST_BREAK_PROBABILITY_MAX: return m->first_break_probability;
+    case TT_CON_ARREST_PROBABILITY_MIN: return m->arrest_probability;
+    case TT_CON_ENERGY_QUANTILE_MIN: return m->energy_quantile_J;
+    case TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN: return m->critical_velocity_quantile_mps;
     case TT_CON_TAILORING: return m->tailoring_margin_m;
     case TT_CON_COUNT: break;
   }
@@ -126,6 +130,12 @@ double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
   }
   const double value = tt_design_constraint_value(kind, m);
   const double limit = spec->limit[kind];
+  if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) {
+    /* a probability that spans decades: its logarithm, which near the limit
+     * is the relative excess like every other g (a probability below 1e-300
+     * counts as 1e-300, so that g stays finite) */
+    return log(fmax(value, 1e-300) / limit);
+  }
   return constraint_table[kind].upper ? value / limit - 1.0 : 1.0 - value / limit;
 }
 
@@ -155,6 +165,8 @@ double tt_design_objective_value(const tt_design_spec *spec, const tt_design_met
     case TT_OBJECTIVE_ENERGY: return m->energy_to_failure_J;
     case TT_OBJECTIVE_CRITICAL_VELOCITY: return m->critical_velocity_mps;
     case TT_OBJECTIVE_MASS: return m->mass_kg;
+    case TT_OBJECTIVE_ENERGY_QUANTILE: return m->energy_quantile_J;
+    case TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE: return m->critical_velocity_quantile_mps;
     case TT_OBJECTIVE_COUNT: break;
   }
   return NAN;
@@ -253,7 +265,9 @@ int tt_design_objective_bounded(const tt_design_spec *spec) {
   const int *on = spec->enabled;
   if (spec->objective == TT_OBJECTIVE_MASS) {
     return on[TT_CON_ENERGY_MIN] || on[TT_CON_CRITICAL_VELOCITY_MIN] || on[TT_CON_WORKING_LOAD] ||
-           on[TT_CON_LENGTH_MIN];
+           on[TT_CON_LENGTH_MIN] || on[TT_CON_FIRST_BREAK_PROBABILITY_MAX] ||
+           on[TT_CON_ARREST_PROBABILITY_MIN] || on[TT_CON_ENERGY_QUANTILE_MIN] ||
+           on[TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN];
   }
   return on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] || on[TT_CON_LENGTH_MAX] ||
          on[TT_CON_PEAK_FORCE_MAX];
@@ -288,6 +302,47 @@ static void common_metrics(const tt_chain *chain, double cells, tt_design_metric
   m->strength_ratio = chain->secondary.breaking_load_N / chain->primary.breaking_load_N;
   m->slack_m = tt_chain_slack(chain);
   m->tailoring_margin_m = tt_chain_tailoring_margin(chain, chain->primary.breaking_load_N);
+  m->first_break_probability = NAN;
+  m->energy_quantile_J = NAN;
+  m->critical_velocity_quantile_mps = NAN;
+  m->arrest_probability = NAN;
+}
+
+void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
+                          double means[3]) {
+  const tt_element *elements[3] = {&chain->primary, &chain->secondary, &chain->connector};
+  for (int k = 0; k < 3; ++k) {
+    double mean = elements[k]->breaking_load_N;
+    const double length = elements[k]->length_m;
+    if (spec->reference_length_m > 0 && length > 0) {
+      mean *= pow(spec->reference_length_m / length, 1.0 / spec->modulus[k]);
+    }
+    means[k] = mean;
+  }
+}
+
+void tt_design_reliability_closed_form(const tt_design_spec *spec, const tt_chain *chain,
+                                       double cells, tt_design_metrics *m) {
+  m->first_break_probability = NAN;
+  m->energy_quantile_J = NAN;
+  m->critical_velocity_quantile_mps = NAN;
+  m->arrest_probability = NAN;
+  if (!spec->reliability.present || !spec->enabled[TT_CON_WORKING_LOAD]) return;
+  double means[3];
+  tt_reliability_means(chain, &spec->reliability, means);
+  m->first_break_probability = tt_weakest_below(spec->limit[TT_CON_WORKING_LOAD], means[0],
+                                                spec->reliability.modulus[0], cells);
+}
+
+int tt_design_needs_sampling(const tt_design_spec *spec) {
+  return spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
+         spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE ||
+         spec->enabled[TT_CON_ARREST_PROBABILITY_MIN] || spec->enabled[TT_CON_ENERGY_QUANTILE_MIN] ||
+         spec->enabled[TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN];
+}
+
+int tt_design_needs_reliability(const tt_design_spec *spec) {
+  return tt_design_needs_sampling(spec) || spec->enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX];
 }
 
 static tt_status check_metrics(const tt_design_metrics *m) {

@@ -27,7 +27,9 @@
 #define TT_OBJECTIVE_TABLE(X)                          \
   X(TT_OBJECTIVE_ENERGY, "energy_to_failure", 0)       \
   X(TT_OBJECTIVE_CRITICAL_VELOCITY, "critical_velocity", 0) \
-  X(TT_OBJECTIVE_MASS, "mass", 1)
+  X(TT_OBJECTIVE_MASS, "mass", 1)                      \
+  X(TT_OBJECTIVE_ENERGY_QUANTILE, "energy_quantile", 0) \
+  X(TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE, "critical_velocity_quantile", 0)
 
 typedef enum {
 #define TT_OBJECTIVE_ID(id, ...) id,
@@ -37,7 +39,10 @@ typedef enum {
 } tt_objective;
 
 /* The key of an objective ("energy_to_failure", "critical_velocity",
- * "mass"), and whether it is minimised (mass) or maximised. */
+ * "mass", "energy_quantile", "critical_velocity_quantile"), and whether it
+ * is minimised (mass) or maximised.  The two quantile objectives are the
+ * reliability section's lower quantile of the distribution under strength
+ * scatter (reliability.h): a design for reliability. */
 const char *tt_objective_name(tt_objective objective);
 int tt_objective_minimised(tt_objective objective);
 
@@ -100,7 +105,15 @@ typedef struct {
     NAN)                                                                                       \
   X(TT_CON_ENERGY_MIN, "energy_min", "energy_to_failure", "J", TT_LOWER, 0, 0, INFINITY, NAN)  \
   X(TT_CON_CRITICAL_VELOCITY_MIN, "critical_velocity_min", "critical_velocity", "m/s",         \
-    TT_LOWER, 0, 0, INFINITY, NAN)
+    TT_LOWER, 0, 0, INFINITY, NAN)                                                             \
+  X(TT_CON_FIRST_BREAK_PROBABILITY_MAX, "first_break_probability_max",                        \
+    "first_break_probability", "", TT_UPPER, 0, 0, 1, NAN)                                     \
+  X(TT_CON_ARREST_PROBABILITY_MIN, "arrest_probability_min", "arrest_probability", "",         \
+    TT_LOWER, 0, 0, 1, NAN)                                                                    \
+  X(TT_CON_ENERGY_QUANTILE_MIN, "energy_quantile_min", "energy_quantile", "J", TT_LOWER, 0, 0, \
+    INFINITY, NAN)                                                                             \
+  X(TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN, "critical_velocity_quantile_min",                  \
+    "critical_velocity_quantile", "m/s", TT_LOWER, 0, 0, INFINITY, NAN)
 
 enum { TT_LOWER = 0, TT_UPPER = 1 };
 
@@ -136,6 +149,19 @@ const char *tt_constraint_name(tt_constraint_kind kind);
 const char *tt_constraint_quantity(tt_constraint_kind kind);
 const char *tt_constraint_unit(tt_constraint_kind kind);
 
+/* The reliability: section: strength scatter as the design criterion
+ * (reliability.h).  The design section keeps a copy, so that every
+ * evaluation of a design can state its reliability. */
+typedef struct {
+  int present;
+  double modulus[3];           /* Weibull moduli of primary, secondary, connector */
+  double reference_length_m;   /* 0: no size effect */
+  uint64_t samples;            /* realisations of a run and of every re-check */
+  uint64_t seed;
+  double quantile;             /* the lower quantile quoted and optimized */
+  tt_mark mark;
+} tt_reliability_spec;
+
 typedef struct {
   int present;                    /* the file has a design: section */
   tt_objective objective;
@@ -153,7 +179,20 @@ typedef struct {
   uint64_t seed;
   double recheck_tolerance;
   double feasibility_tolerance;   /* a constraint is met when g <= this */
+  tt_mark constraint_mark[TT_CON_COUNT]; /* where the file sets each one (0: not given) */
+  tt_reliability_spec reliability; /* a copy of the study's (present: the file has one) */
 } tt_design_spec;
+
+/* 1 when the objective or an enabled constraint is a quantity of the
+ * Monte Carlo over strength scatter (energy_quantile,
+ * critical_velocity_quantile, arrest_probability); first_break_probability
+ * is in closed form and needs no sampling. */
+int tt_design_needs_sampling(const tt_design_spec *spec);
+
+/* 1 when the objective or an enabled constraint needs a reliability:
+ * section (the quantile objectives and the four probability and quantile
+ * constraints). */
+int tt_design_needs_reliability(const tt_design_spec *spec);
 
 /* The pareto: section: an epsilon-constraint sweep of one quantity's limit
  * (the swept quantity is minimised across the front) while another is
@@ -180,8 +219,8 @@ tt_constraint_kind tt_sweep_constraint(tt_sweep_quantity quantity);
 
 /* 1 when at least one enabled constraint bounds the objective (for a
  * maximised one: mass_max, elongation_max, length_max or peak_force_max;
- * for mass: energy_min, critical_velocity_min, working_load or
- * length_min). */
+ * for mass: energy_min, critical_velocity_min, working_load, length_min
+ * or one of the four reliability constraints). */
 int tt_design_objective_bounded(const tt_design_spec *spec);
 
 /* The variable values of a problem's own tether, unclamped (what a point
@@ -206,7 +245,28 @@ typedef struct {
   double strength_ratio;
   double tailoring_margin_m;     /* D - Pp/kp (strongest primary with scatter) */
   double slack_m;
+  /* under strength scatter (reliability section): the probability that the
+   * weakest primary breaks below safety_factor x working_load, in closed
+   * form (NaN without a reliability section or a working load); the
+   * Monte Carlo's quantiles and arrest probability (NaN when not sampled) */
+  double first_break_probability;
+  double energy_quantile_J;
+  double critical_velocity_quantile_mps;
+  double arrest_probability;
 } tt_design_metrics;
+
+/* The mean breaking loads of the chain's primary, secondary and connector
+ * under the reliability section's size effect: nominal x (reference_length
+ * / l)^(1/m) for an element of length l > 0 when reference_length > 0,
+ * the nominal load otherwise. */
+void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
+                          double means[3]);
+
+/* Fills m's first_break_probability for `chain` at (real) cell count
+ * `cells`, in closed form, and marks the sampled quantities NaN (not
+ * sampled). */
+void tt_design_reliability_closed_form(const tt_design_spec *spec, const tt_chain *chain,
+                                       double cells, tt_design_metrics *m);
 
 /* A constraint is "active" when its relative margin is at most this (and
  * not below minus its allowance). */

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "sampling.h"
 
 static double now_s(void) {
   struct timespec ts;
@@ -60,7 +61,66 @@ typedef struct {
   tt_design_metrics best_m;
   double least_violation, least_x[TT_VAR_COUNT];
   tt_design_metrics least_m;
+  /* a sampled goal: the common sample of every count visited (a small
+   * cache: a set is a pure function of its count, so what the cache holds
+   * changes the time, never the answer) */
+  int sampling;
+  size_t search_samples;    /* the size of the common sample in use */
+  uint64_t sample_seed;     /* and its stream seed */
+  tt_sample_set sets[TT_SAMPLE_CACHE];
+  size_t set_used[TT_SAMPLE_CACHE], set_clock;
+  double *energies, *velocities; /* [search_samples] scratch */
 } job;
+
+/* ---- the common sample -------------------------------------------------------- */
+
+static int threads_of(const job *j) {
+  return j->options != NULL && j->options->threads > 0 ? j->options->threads : 1;
+}
+
+/* The common sample of `cells` cells, from the cache or drawn. */
+static const tt_sample_set *sample_set(job *j, size_t cells) {
+  size_t slot = 0;
+  for (size_t k = 0; k < TT_SAMPLE_CACHE; ++k) {
+    if (j->sets[k].samples == j->search_samples && j->sets[k].cells == cells &&
+        j->sets[k].seed == j->sample_seed) {
+      j->set_used[k] = ++j->set_clock;
+      return &j->sets[k];
+    }
+    if (j->set_used[k] < j->set_used[slot]) slot = k;
+  }
+  tt_sample_set_release(&j->sets[slot]);
+  const tt_reliability_spec *r = &j->spec->reliability;
+  if (tt_sample_set_create(&j->sets[slot], cells, j->search_samples, r, j->sample_seed) != TT_OK) {
+    j->out_of_memory = 1;
+    return NULL;
+  }
+  j->set_used[slot] = ++j->set_clock;
+  return &j->sets[slot];
+}
+
+/* The sampled quantities of `chain` on the common sample of its count.
+ * Returns 0 when they could not be computed. */
+static int sample_design(job *j, const tt_chain *chain, tt_design_metrics *m) {
+  const tt_sample_set *set = sample_set(j, chain->cells);
+  tt_sample_summary summary;
+  if (set == NULL || tt_sample_set_evaluate(set, chain, &j->problem->system, &j->spec->reliability,
+                                            threads_of(j), j->energies, j->velocities,
+                                            &summary) != TT_OK) {
+    return 0;
+  }
+  m->energy_quantile_J = summary.energy_quantile_J;
+  m->critical_velocity_quantile_mps = summary.critical_velocity_quantile_mps;
+  m->arrest_probability = summary.arrest_probability;
+  return 1;
+}
+
+static void sampling_release(job *j) {
+  for (size_t k = 0; k < TT_SAMPLE_CACHE; ++k) tt_sample_set_release(&j->sets[k]);
+  free(j->energies);
+  free(j->velocities);
+  j->energies = j->velocities = NULL;
+}
 
 /* ---- variables and evaluation ---------------------------------------------- */
 
@@ -150,6 +210,10 @@ static int evaluate(job *j, const tt_model_type *model, const double *x, tt_desi
   const double t0 = now_s();
   tt_design_apply(j->problem, j->spec, x, &chain, &cells);
   tt_status status = tt_design_evaluate(j->problem, model, &chain, cells, m);
+  if (status == TT_OK || status == TT_ERR_TAILORING) {
+    tt_design_reliability_closed_form(j->spec, &chain, model->real_cells ? cells : (double)chain.cells, m);
+    if (j->sampling && !sample_design(j, &chain, m)) status = TT_ERR_NONFINITE;
+  }
   const double spent = now_s() - t0;
   tt_optimize_result *r = j->result;
   const int search = model->real_cells;
@@ -411,6 +475,33 @@ static int evaluate_plain(void *user, const tt_model_type *model, const double *
   double cells;
   tt_design_apply(e->problem, e->spec, x, &chain, &cells);
   if (tt_design_evaluate(e->problem, model, &chain, cells, m) != TT_OK) return 0;
+  tt_design_reliability_closed_form(e->spec, &chain, model->real_cells ? cells : (double)chain.cells,
+                                    m);
+  if (tt_design_needs_sampling(e->spec)) {
+    /* the search model on the common sample, the re-check model on the
+     * section's samples: what the optimization job reports */
+    const tt_reliability_spec *r = &e->spec->reliability;
+    tt_sample_summary summary;
+    tt_status status;
+    if (model->real_cells) {
+      tt_sample_set set;
+      status = tt_sample_set_create(&set, chain.cells, tt_sample_search_size(r), r,
+                                    tt_sample_search_seed(r));
+      double *scratch = status == TT_OK ? malloc(2 * set.samples * sizeof *scratch) : NULL;
+      status = scratch == NULL ? TT_ERR_NOMEM
+                               : tt_sample_set_evaluate(&set, &chain, &e->problem->system, r, 1,
+                                                        scratch, scratch + set.samples, &summary);
+      free(scratch);
+      tt_sample_set_release(&set);
+    } else {
+      status = tt_sample_stream_evaluate(&chain, &e->problem->system, r, r->seed,
+                                         (size_t)r->samples, 1, &summary);
+    }
+    if (status != TT_OK) return 0;
+    m->energy_quantile_J = summary.energy_quantile_J;
+    m->critical_velocity_quantile_mps = summary.critical_velocity_quantile_mps;
+    m->arrest_probability = summary.arrest_probability;
+  }
   *violation = tt_design_violation(e->spec, m);
   return 1;
 }
@@ -721,6 +812,60 @@ static int build_profile(job *j, size_t nmin, size_t nmax, profile *p) {
   return 1;
 }
 
+/* The profile of a sampled goal (see optimize.h): at most TT_SAMPLED_GRID
+ * counts on an even grid, profiled as above, then the gaps either side of
+ * the best count halved, warm-started from both ends, until the best
+ * count's neighbours are the next whole counts. */
+static int build_profile_sampled(job *j, size_t nmin, size_t nmax, profile *p) {
+  const size_t total = nmax - nmin + 1;
+  const size_t grid = total < TT_SAMPLED_GRID ? total : TT_SAMPLED_GRID;
+  j->result->profile_total = total;
+  j->result->profile_sampled = 1;
+  j->stage = "profile";
+  if (!profile_reserve(p, grid)) return 0;
+  for (size_t i = 0; i < grid; ++i) {
+    p->entries[i].cells =
+        grid > 1 ? nmin + (size_t)llround((double)i * (double)(total - 1) / (double)(grid - 1))
+                 : nmin;
+  }
+  p->count = grid;
+  j->counts_total = grid;
+  j->result->profile_sweeps = profile_counts(j, p, 0, grid);
+  while (!j->stopped) {
+    size_t best = 0;
+    for (size_t i = 1; i < p->count; ++i) {
+      if (approx_improves(j, &p->entries[i], &p->entries[best])) best = i;
+    }
+    if (!p->entries[best].approx_ok) break;
+    /* the counts halfway to either neighbour, with the ends to start from */
+    size_t mids[2], added = 0;
+    double from[2][2][TT_VAR_COUNT];
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 && best == 0) || (side == 1 && best + 1 == p->count)) continue;
+      const tt_profile_entry *a = &p->entries[best], *b = &p->entries[side ? best + 1 : best - 1];
+      const size_t gap = a->cells > b->cells ? a->cells - b->cells : b->cells - a->cells;
+      if (gap < 2) continue;
+      mids[added] = (a->cells + b->cells) / 2;
+      memcpy(from[added][0], a->x, sizeof from[0][0]);
+      memcpy(from[added][1], b->approx_ok ? b->x : a->x, sizeof from[0][0]);
+      ++added;
+    }
+    if (added == 0) break;
+    if (!profile_reserve(p, p->count + added)) return 0;
+    for (size_t k = 0; k < added && !j->stopped; ++k) {
+      tt_profile_entry *e = &p->entries[p->count++];
+      memset(e, 0, sizeof *e);
+      e->cells = mids[k];
+      j->counts_total += 1;
+      solve_into(j, mids[k], from[k][0], 0.02, e);
+      solve_into(j, mids[k], from[k][1], 0.02, e);
+      j->counts_done += 1;
+    }
+    qsort(p->entries, p->count, sizeof *p->entries, compare_cells);
+  }
+  return 1;
+}
+
 /* The exact model's view of the profile points (see optimize.h). */
 static void profile_exact(job *j, profile *p) {
   double cost = 0;
@@ -860,7 +1005,8 @@ static void diagnose_infeasible(job *j) {
     tt_design_spec relaxed = *spec;
     relaxed.enabled[c] = 0;
     const goal sub = {kind, tt_constraint_upper(kind)};
-    tt_optimize_options quiet = {j->options != NULL ? j->options->stop : NULL, NULL, NULL, 1.0};
+    tt_optimize_options quiet = {j->options != NULL ? j->options->stop : NULL, NULL, NULL, 1.0,
+                                 threads_of(j)};
     tt_optimize_result s;
     j->stage = "diagnosis";
     const tt_status status = run_job(j->problem, &relaxed, sub, &quiet, 0, &s, NULL);
@@ -892,6 +1038,188 @@ static void diagnose_infeasible(job *j) {
   }
 }
 
+/* ---- the re-check of a design for reliability --------------------------------------- */
+
+static int sampled_constraint(tt_constraint_kind kind) {
+  return kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
+         kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN;
+}
+
+/* The Monte Carlo of the section's samples on point p (what `tether
+ * reliability` gives for it); its quantities replace the exact view's
+ * sampled ones.  Returns 0 when it did not run to the end. */
+static int recheck_point(job *j, tt_design_point *p, tt_reliability_result *out) {
+  memset(out, 0, sizeof *out);
+  if (!p->exact_ok) return 0;
+  tt_problem copy = *j->problem;
+  copy.chain = p->chain;
+  tt_study study;
+  tt_study_init(&study);
+  study.design = *j->spec;
+  study.reliability = j->spec->reliability;
+  const tt_reliability_options o = {j->options != NULL ? j->options->stop : NULL, threads_of(j), 0};
+  tt_diag diag;
+  tt_diag_init(&diag);
+  const tt_status status = tt_reliability_run(&copy, &study, &o, out, &diag);
+  free(out->realisations);
+  out->realisations = NULL;
+  if (status != TT_OK || out->interrupted) {
+    if (out->interrupted) j->stopped = 1;
+    return 0;
+  }
+  p->exact.energy_quantile_J = out->energy_to_failure.quantile;
+  p->exact.critical_velocity_quantile_mps = out->critical_velocity.quantile;
+  p->exact.arrest_probability = out->arrest.value;
+  p->exact_violation = tt_design_violation(j->spec, &p->exact);
+  p->gap = objective_gap(j->spec, p);
+  return 1;
+}
+
+/* How far a sampled constraint's search value must move for its re-check
+ * value to meet the limit: the ratio of the two (at least 1 + the
+ * re-check's relative shortfall, at most 2 per round). */
+static double backoff_factor(const job *j, tt_constraint_kind kind, const tt_design_metrics *search,
+                             const tt_design_metrics *full) {
+  const double s = tt_design_constraint_value(kind, search);
+  const double f = tt_design_constraint_value(kind, full);
+  const double shortfall = tt_design_constraint(j->spec, kind, full);
+  double factor = f > 0 && s > 0 ? s / f : 2.0;
+  if (factor < 1.0 + shortfall) factor = 1.0 + shortfall;
+  if (!(factor <= 2.0)) factor = 2.0;
+  return factor;
+}
+
+/* The size of the polish sample at `cells` cells: the section's samples,
+ * at most TT_POLISH_SAMPLE_CELLS cell factors in all, at least the search
+ * sample. */
+static size_t polish_sample_size(const job *j, size_t cells) {
+  const tt_reliability_spec *r = &j->spec->reliability;
+  double size = floor(TT_POLISH_SAMPLE_CELLS / (double)cells);
+  if (size > (double)r->samples) size = (double)r->samples;
+  if (size < (double)j->search_samples) size = (double)j->search_samples;
+  return (size_t)size;
+}
+
+/* Switches the job's common sample to `size` realisations (the same
+ * stream seed: the search sample's realisations come first).  Returns 0
+ * when out of memory. */
+static int use_sample(job *j, size_t size) {
+  if (size > j->search_samples) {
+    double *e = realloc(j->energies, size * sizeof *e);
+    if (e != NULL) j->energies = e;
+    double *v = realloc(j->velocities, size * sizeof *v);
+    if (v != NULL) j->velocities = v;
+    if (e == NULL || v == NULL) {
+      j->out_of_memory = 1;
+      return 0;
+    }
+  }
+  j->search_samples = size;
+  return 1;
+}
+
+/* Step 3a (see optimize.h): the local polish of the optimum at its count on
+ * the larger polish sample, whose estimate the re-check then tests. */
+static void sampled_polish(job *j) {
+  tt_optimize_result *r = j->result;
+  tt_sampling_check *c = &r->sampling;
+  const size_t size = polish_sample_size(j, r->optimum.chain.cells);
+  c->polish_samples = size;
+  if (!use_sample(j, size)) return;
+  tt_design_point start;
+  assess(j, r->optimum.x, &start);
+  r->optimum = start;
+  if (size == c->search_samples || j->stopped) return;
+  const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
+  j->model = &tt_model_approx;
+  j->stage = "sample polish";
+  choose_free(j, start.x, 1);
+  stage_reset(j);
+  tt_stop stop;
+  polish(j, has_local ? j->spec->local_algorithm : "LN_COBYLA", 60 * (j->free_count + 2), start.x,
+         &stop);
+  double x[TT_VAR_COUNT];
+  if (!stage_best(j, x, NULL)) return;
+  tt_design_point polished;
+  assess(j, x, &polished);
+  if (exact_better(j, &polished, &r->optimum)) r->optimum = polished;
+}
+
+/* Step 3b (see optimize.h): the optimum re-checked on the full sample and,
+ * while that violates a sampled constraint, polished on the common sample
+ * with that constraint's limit backed off. */
+static void sampled_recheck(job *j) {
+  tt_optimize_result *r = j->result;
+  tt_sampling_check *c = &r->sampling;
+  const tt_design_spec *spec = j->spec;
+  for (int k = 0; k < TT_CON_COUNT; ++k) c->backoff[k] = 1.0;
+  tt_design_point best = r->optimum;
+  tt_reliability_result full;
+  c->search = best.exact;
+  if (!recheck_point(j, &best, &full)) return;
+  r->optimum = best;
+  c->recheck = full;
+  c->recheck_ok = 1;
+  tt_design_spec backed = *spec;
+  const int has_local = strcmp(spec->local_algorithm, "none") != 0;
+  for (size_t round = 0; round < TT_BACKOFF_ROUNDS && !j->stopped; ++round) {
+    int violated = 0;
+    for (int k = 0; k < TT_CON_COUNT; ++k) {
+      const tt_constraint_kind kind = (tt_constraint_kind)k;
+      if (!spec->enabled[k] || !sampled_constraint(kind)) continue;
+      if (tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &r->optimum.exact)) <= 0) {
+        continue;
+      }
+      violated = 1;
+      c->backoff[k] *= backoff_factor(j, kind, &c->search, &r->optimum.exact);
+      backed.limit[k] = spec->limit[k] * c->backoff[k];
+      if (kind == TT_CON_ARREST_PROBABILITY_MIN && backed.limit[k] > 1.0) backed.limit[k] = 1.0;
+    }
+    if (!violated) break;
+    j->spec = &backed;
+    j->model = &tt_model_approx;
+    j->stage = "reliability polish";
+    choose_free(j, r->optimum.x, 1);
+    stage_reset(j);
+    size_t budget = share((size_t)spec->max_evaluations, 0.1);
+    if (budget < 200) budget = 200;
+    tt_stop stop;
+    polish(j, has_local ? spec->local_algorithm : "LN_COBYLA", budget, r->optimum.x, &stop);
+    double x[TT_VAR_COUNT];
+    const int have = stage_best(j, x, NULL);
+    j->spec = spec;
+    c->polish_rounds += 1;
+    if (!have) break;
+    tt_design_point polished;
+    assess(j, x, &polished);
+    const tt_design_metrics search = polished.exact;
+    if (!recheck_point(j, &polished, &full)) break;
+    if (exact_better(j, &polished, &r->optimum)) {
+      r->optimum = polished;
+      c->search = search;
+      c->recheck = full;
+    }
+  }
+  c->passed = 1;
+  for (int k = 0; k < TT_CON_COUNT; ++k) {
+    const tt_constraint_kind kind = (tt_constraint_kind)k;
+    if (spec->enabled[k] && sampled_constraint(kind) &&
+        tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &r->optimum.exact)) > 0) {
+      c->passed = 0;
+    }
+  }
+  const tt_distribution *d = spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ? &c->recheck.energy_to_failure
+                             : spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE
+                                 ? &c->recheck.critical_velocity
+                                 : NULL;
+  if (d != NULL) {
+    const double v = tt_design_objective_value(spec, &c->search);
+    c->objective_within = v >= d->quantile_low && v <= d->quantile_high;
+  } else {
+    c->objective_within = 1;
+  }
+}
+
 static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, goal g,
                          const tt_optimize_options *options, int diagnose,
                          tt_optimize_result *result, tt_diag *diag) {
@@ -918,6 +1246,22 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!spec->enabled[c]) continue;
     j.constraints[j.constraint_count++] = (tt_constraint_kind)c;
+  }
+  j.sampling = tt_design_needs_sampling(spec) ||
+               (g.quantity < TT_CON_COUNT && sampled_constraint(g.quantity));
+  if (j.sampling) {
+    j.search_samples = tt_sample_search_size(&spec->reliability);
+    j.sample_seed = tt_sample_search_seed(&spec->reliability);
+    j.energies = malloc(j.search_samples * sizeof *j.energies);
+    j.velocities = malloc(j.search_samples * sizeof *j.velocities);
+    result->sampling.run = 1;
+    result->sampling.search_samples = j.search_samples;
+    result->sampling.search_seed = tt_sample_search_seed(&spec->reliability);
+    if (j.energies == NULL || j.velocities == NULL) {
+      sampling_release(&j);
+      return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
+                         "out of memory for the common sample");
+    }
   }
 
   /* the start: evaluated for the report, never used by the search */
@@ -952,13 +1296,15 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   profile p = {NULL, 0, 0};
   j.recording = 0;
   const double profile_started = now_s();
-  const int built = build_profile(&j, nmin, nmax, &p);
+  const int built = j.sampling ? build_profile_sampled(&j, nmin, nmax, &p)
+                               : build_profile(&j, nmin, nmax, &p);
   if (built) profile_exact(&j, &p);
   result->profile_time_s = now_s() - profile_started;
   j.recording = 1;
   j.counts_total = 0;
   if (!built) {
     free(p.entries);
+    sampling_release(&j);
     return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory for the profile");
   }
   result->profile = p.entries;
@@ -1022,6 +1368,11 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     result->run.stop[TT_STAGE_EXACT_POLISH] = j.stopped ? TT_STOP_SKIPPED : TT_STOP_NOT_NEEDED;
   }
 
+  /* 3a, 3b: the polish of a design for reliability on a larger sample,
+   * and its re-check on the section's own */
+  if (j.sampling && !j.stopped) sampled_polish(&j);
+  if (j.sampling && !j.stopped) sampled_recheck(&j);
+
   const int feasible = tt_design_point_feasible(&result->optimum);
   result->run.status = j.stopped ? TT_RUN_INTERRUPTED : feasible ? TT_RUN_OPTIMIZED : TT_RUN_INFEASIBLE;
   if (result->optimum.exact_ok) {
@@ -1037,6 +1388,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     if (j.stopped) result->run.status = TT_RUN_INTERRUPTED;
   }
   result->run_time_s = now_s() - j.started_s;
+  sampling_release(&j);
   if (j.out_of_memory) {
     return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
                        "out of memory recording the evaluation history");

@@ -62,6 +62,7 @@
 
 #include "design.h"
 #include "problem.h"
+#include "reliability.h"
 #include "run.h"
 #include "status.h"
 
@@ -105,6 +106,10 @@ typedef struct {
 #define TT_PROFILE_EXACT_CELLS 20000000.0
 #define TT_PROFILE_EXACT_TOP 32
 #define TT_CANDIDATES 3
+#define TT_SAMPLED_GRID 16
+#define TT_SAMPLE_CACHE 8
+#define TT_BACKOFF_ROUNDS 3
+#define TT_POLISH_SAMPLE_CELLS 4.0e6
 
 /* One whole cell count of the profile: the best design the scan found at
  * that count by the approximate model, and the exact model's view of it. */
@@ -137,7 +142,26 @@ typedef struct {
   tt_progress_fn progress;           /* may be NULL */
   void *progress_user;
   double progress_interval_s;        /* e.g. 0.2 */
+  int threads;                       /* for the Monte Carlo of a sampled design (0: 1) */
 } tt_optimize_options;
+
+/* The re-check of a design for reliability (a sampled objective or
+ * constraint): the optimum's sampled quantities on the search's common
+ * sample against a Monte Carlo of the section's `samples` realisations,
+ * the ones `tether reliability` draws (an independent sample). */
+typedef struct {
+  int run;                     /* the design space needs sampling */
+  size_t search_samples;       /* realisations of the common sample of the search */
+  size_t polish_samples;       /* of the polish sample (the same stream, more realisations) */
+  uint64_t search_seed;
+  tt_design_metrics search;    /* the optimum's quantities on the polish sample */
+  tt_reliability_result recheck; /* the full Monte Carlo (realisations released) */
+  int recheck_ok;              /* the Monte Carlo ran to the end */
+  int passed;                  /* every sampled constraint met by the re-check's estimate */
+  int objective_within;        /* the search's objective inside the re-check's 95 % interval */
+  size_t polish_rounds;        /* back-off polishes run (see optimize.h) */
+  double backoff[TT_CON_COUNT]; /* the limit factor each sampled constraint was polished at */
+} tt_sampling_check;
 
 typedef struct {
   const tt_design_spec *spec;  /* the design space optimized (not owned: must outlive the result) */
@@ -161,6 +185,8 @@ typedef struct {
   int violated[TT_CON_COUNT];  /* at the reported optimum, by the exact model */
   tt_relaxation relaxations[TT_CON_COUNT];
   size_t relaxation_count;
+  tt_sampling_check sampling;  /* designs for reliability only (sampling.run) */
+  int profile_sampled;         /* 1: the grid and bisection of a sampled goal */
 } tt_optimize_result;
 
 /* Runs the optimization of `problem` over the design space `spec` (a

@@ -194,6 +194,76 @@ static void write_infeasibility(tt_yaml_out *y, const tt_optimize_result *r) {
   tt_yaml_out_end_map(y);
 }
 
+/* The quantity of sampled constraint or objective `kind` in the re-check's
+ * distribution: the interval of a quantile, or of a probability. */
+static void recheck_interval(const tt_sampling_check *c, const char *quantity, double *low,
+                             double *high) {
+  const tt_reliability_result *m = &c->recheck;
+  if (strcmp(quantity, "energy_quantile") == 0) {
+    *low = m->energy_to_failure.quantile_low;
+    *high = m->energy_to_failure.quantile_high;
+  } else if (strcmp(quantity, "critical_velocity_quantile") == 0) {
+    *low = m->critical_velocity.quantile_low;
+    *high = m->critical_velocity.quantile_high;
+  } else {
+    *low = m->arrest.low;
+    *high = m->arrest.high;
+  }
+}
+
+/* reliability_recheck: the search's estimate against the full Monte Carlo
+ * (designs for reliability only). */
+static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
+  const tt_sampling_check *c = &r->sampling;
+  if (!c->run) return;
+  const tt_design_spec *spec = r->spec;
+  tt_yaml_out_begin_map(y, "reliability_recheck");
+  tt_yaml_out_uint(y, "search_samples", c->search_samples);
+  tt_yaml_out_uint(y, "polish_samples", c->polish_samples);
+  tt_yaml_out_uint(y, "search_seed", c->search_seed);
+  tt_yaml_out_uint(y, "samples", c->recheck.samples);
+  tt_yaml_out_uint(y, "seed", spec->reliability.seed);
+  tt_yaml_out_double(y, "quantile", spec->reliability.quantile);
+  tt_yaml_out_bool(y, "completed", c->recheck_ok);
+  if (c->recheck_ok) {
+    const char *objective = tt_objective_name(spec->objective);
+    if (spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
+        spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE) {
+      double low, high;
+      recheck_interval(c, objective, &low, &high);
+      tt_yaml_out_begin_map(y, "objective");
+      tt_yaml_out_string(y, "name", objective);
+      tt_yaml_out_double(y, "search", tt_design_objective_value(spec, &c->search));
+      tt_yaml_out_double(y, "recheck", tt_design_objective_value(spec, &r->optimum.exact));
+      tt_yaml_out_double(y, "recheck_low", low);
+      tt_yaml_out_double(y, "recheck_high", high);
+      tt_yaml_out_bool(y, "within_interval", c->objective_within);
+      tt_yaml_out_end_map(y);
+    }
+    tt_yaml_out_begin_map(y, "constraints");
+    for (int k = TT_CON_ARREST_PROBABILITY_MIN; k <= TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN; ++k) {
+      if (!spec->enabled[k]) continue;
+      const tt_constraint_kind kind = (tt_constraint_kind)k;
+      double low, high;
+      recheck_interval(c, tt_constraint_quantity(kind), &low, &high);
+      tt_yaml_out_begin_map(y, tt_constraint_name(kind));
+      tt_yaml_out_double(y, "search", tt_design_constraint_value(kind, &c->search));
+      tt_yaml_out_double(y, "recheck", tt_design_constraint_value(kind, &r->optimum.exact));
+      tt_yaml_out_double(y, "recheck_low", low);
+      tt_yaml_out_double(y, "recheck_high", high);
+      tt_yaml_out_double(y, "limit", spec->limit[k]);
+      tt_yaml_out_bool(y, "met", tt_design_excess(spec, kind, tt_design_constraint(
+                                                               spec, kind, &r->optimum.exact)) <= 0);
+      tt_yaml_out_double(y, "backoff", c->backoff[k]);
+      tt_yaml_out_end_map(y);
+    }
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_uint(y, "polish_rounds", c->polish_rounds);
+    tt_yaml_out_bool(y, "passed", c->passed);
+  }
+  tt_yaml_out_end_map(y);
+}
+
 static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum;
@@ -238,6 +308,15 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_double(&y, "conventional_energy", conventional);
     tt_yaml_out_double(&y, "energy_gain", o->exact.energy_to_failure_J / conventional);
   }
+  /* under strength scatter, where the file has a reliability section */
+  if (isfinite(o->exact.first_break_probability)) {
+    tt_yaml_out_double(&y, "first_break_probability", o->exact.first_break_probability);
+  }
+  if (isfinite(o->exact.energy_quantile_J)) {
+    tt_yaml_out_double(&y, "energy_quantile", o->exact.energy_quantile_J);
+    tt_yaml_out_double(&y, "critical_velocity_quantile", o->exact.critical_velocity_quantile_mps);
+    tt_yaml_out_double(&y, "arrest_probability", o->exact.arrest_probability);
+  }
   tt_yaml_out_end_map(&y);
   tt_yaml_out_begin_map(&y, "start");
   write_point_variables(&y, spec, &r->start);
@@ -256,10 +335,14 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_yaml_out_begin_map(&y, "profile");
   tt_yaml_out_uint(&y, "counts", r->profile_count);
   tt_yaml_out_uint(&y, "counts_in_bounds", r->profile_total);
-  tt_yaml_out_string(&y, "method", r->profile_bracketed ? "grid and bracket" : "every count");
+  tt_yaml_out_string(&y, "method", r->profile_sampled && r->profile_count < r->profile_total
+                                       ? "grid and bisection"
+                                   : r->profile_bracketed ? "grid and bracket"
+                                                          : "every count");
   tt_yaml_out_uint(&y, "sweeps", r->profile_sweeps);
   tt_yaml_out_uint(&y, "evaluations", r->profile_evaluations);
   tt_yaml_out_end_map(&y);
+  write_sampling(&y, r);
   write_infeasibility(&y, r);
   tt_provenance_write(&y, spec, p);
   tt_yaml_out_finish(&y);
@@ -403,11 +486,60 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
       fprintf(f, "* the tailoring condition cannot be met within the bounds.\n");
     }
   }
+  const tt_sampling_check *c = &r->sampling;
+  if (c->run && c->recheck_ok) {
+    fprintf(f, "\n## Reliability re-check\n\n"
+               "The search saw %zu common realisations of the Weibull strengths at every design "
+               "(seed %llu), the polish at the best count %zu; the optimum was then re-checked on "
+               "%zu independent realisations (seed %llu, what `tether reliability` draws), "
+               "%zu back-off polish%s.\n\n"
+               "| quantity | search | re-check | 95 %% interval | limit | met |\n"
+               "|---|---:|---:|---|---:|---|\n",
+            c->search_samples, (unsigned long long)c->search_seed, c->polish_samples,
+            c->recheck.samples, (unsigned long long)spec->reliability.seed, c->polish_rounds,
+            c->polish_rounds == 1 ? "" : "es");
+    if (spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
+        spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE) {
+      double low, high;
+      recheck_interval(c, tt_objective_name(spec->objective), &low, &high);
+      fprintf(f, "| %s (objective) | %.6g | %.6g | [%.6g, %.6g] | | %s |\n",
+              tt_objective_name(spec->objective), tt_design_objective_value(spec, &c->search),
+              tt_design_objective_value(spec, &o->exact), low, high,
+              c->objective_within ? "search inside the interval" : "search outside the interval");
+    }
+    for (int k = TT_CON_ARREST_PROBABILITY_MIN; k <= TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN; ++k) {
+      if (!spec->enabled[k]) continue;
+      const tt_constraint_kind kind = (tt_constraint_kind)k;
+      double low, high;
+      recheck_interval(c, tt_constraint_quantity(kind), &low, &high);
+      fprintf(f, "| %s | %.6g | %.6g | [%.6g, %.6g] | %.6g | %s |\n", tt_constraint_quantity(kind),
+              tt_design_constraint_value(kind, &c->search), tt_design_constraint_value(kind, &o->exact),
+              low, high, spec->limit[k],
+              tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &o->exact)) <= 0 ? "yes"
+                                                                                             : "no");
+    }
+    if (isfinite(o->exact.first_break_probability)) {
+      fprintf(f, "| first_break_probability (closed form) | %.6g | %.6g | exact | %s | %s |\n",
+              o->exact.first_break_probability, o->exact.first_break_probability,
+              spec->enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX] ? "" : "-",
+              spec->enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX]
+                  ? (o->exact.first_break_probability <=
+                             spec->limit[TT_CON_FIRST_BREAK_PROBABILITY_MAX] *
+                                 (1 + spec->feasibility_tolerance)
+                         ? "yes"
+                         : "no")
+                  : "-");
+    }
+  }
   fprintf(f, "\n## Profile over the cell count\n\n");
+  const int partial = r->profile_bracketed || r->profile_count < r->profile_total;
   fprintf(f, "The continuous variables were optimized at %s%zu whole cell counts%s (%zu sweeps, "
              "%zu evaluations; `profile.csv` lists them); the best counts were refined.\n",
-          r->profile_bracketed ? "" : "every one of the ", r->profile_count,
-          r->profile_bracketed ? " (a grid and the intervals that could hold a better count)" : "",
+          partial ? "" : "every one of the ", r->profile_count,
+          !partial ? ""
+          : r->profile_sampled
+              ? " (a grid, then the gaps beside the best count halved down to the next counts)"
+              : " (a grid and the intervals that could hold a better count)",
           r->profile_sweeps, r->profile_evaluations);
   const double conv_start = conventional_energy(p, s->exact.mass_kg);
   const double conv_opt = conventional_energy(p, o->exact.mass_kg);

@@ -7,9 +7,6 @@
 #include <string.h>
 #include <time.h>
 
-#include "model.h"
-#include "path.h"
-#include "rng.h"
 #include "strength.h"
 
 static double now_s(void) {
@@ -18,107 +15,9 @@ static double now_s(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-double tt_weibull_scale(double mean, double modulus) {
-  return mean / tgamma(1.0 + 1.0 / modulus);
-}
-
-void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
-                          double means[3]) {
-  const tt_element *elements[3] = {&chain->primary, &chain->secondary, &chain->connector};
-  for (int k = 0; k < 3; ++k) {
-    double mean = elements[k]->breaking_load_N;
-    const double length = elements[k]->length_m;
-    if (spec->reference_length_m > 0 && length > 0) {
-      mean *= pow(spec->reference_length_m / length, 1.0 / spec->modulus[k]);
-    }
-    means[k] = mean;
-  }
-}
-
-double tt_weakest_below(double load, double mean, double modulus, double count) {
-  if (!(load > 0)) return 0.0;
-  /* log of count (load / lambda)^m, then 1 - exp(-e^that) without cancellation */
-  const double lambda = tt_weibull_scale(mean, modulus);
-  const double exponent = log(count) + modulus * log(load / lambda);
-  if (exponent > 700) return 1.0;
-  return -expm1(-exp(exponent));
-}
-
-/* The stream of realisation `index`: xoshiro256** seeded from the seed and
- * the index (an odd multiplier keeps the seeding splitmix64 sequences of
- * different indices apart). */
-static void seed_stream(tt_rng *rng, uint64_t seed, size_t index) {
-  tt_rng_seed(rng, seed + 0x632BE59BD9B4E019ULL * ((uint64_t)index + 1u));
-}
-
 tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability_spec *spec,
                                  size_t index, tt_realisation *out) {
-  memset(out, 0, sizeof *out);
-  tt_chain chain = problem->chain;
-  double means[3];
-  tt_reliability_means(&chain, spec, means);
-  tt_rng rng;
-  seed_stream(&rng, spec->seed, index);
-  tt_strengths *strengths = NULL;
-  if (tt_strengths_draw_from(&chain, means, spec->modulus, &rng, &strengths) != TT_OK) {
-    return TT_ERR_NOMEM;
-  }
-  if (chain.has_connector) {
-    /* n + 1 connectors in series: the weakest one is what the chain sees */
-    double weakest = HUGE_VAL;
-    tt_weibull_unit wc;
-    tt_weibull_unit_init(&wc, spec->modulus[2]);
-    for (size_t i = 0; i <= chain.cells; ++i) {
-      const double load = means[2] * tt_weibull_unit_draw(&wc, tt_rng_uniform_open(&rng));
-      if (load < weakest) weakest = load;
-    }
-    chain.connector.breaking_load_N = weakest;
-  }
-  out->untailored = !(tt_chain_tailoring_margin(&chain, strengths->primary_N[chain.cells - 1]) > 0);
-  tt_capacity cap;
-  tt_status status = tt_chain_capacity(&chain, strengths, &cap);
-  if (status == TT_OK) {
-    const tt_system *system = &problem->system;
-    tt_model exact;
-    status = tt_model_prepare(&exact, &tt_model_exact, &chain, strengths, (double)chain.cells);
-    if (status == TT_OK) {
-      status = tt_model_critical_velocity(&exact, tt_system_reduced_mass(system),
-                                          tt_system_effective_force(system),
-                                          &out->critical_velocity_mps);
-    }
-    tt_model_release(&exact);
-    out->energy_to_failure_J = cap.energy_to_failure_J;
-    out->elongation_at_failure_m = cap.elongation_at_failure_m;
-    out->first_break_force_N = cap.first_break_force_N;
-    out->full_progression = cap.broken_primaries == chain.cells;
-    out->failure_stage = cap.broken_primaries;
-    out->failed_by = cap.final_break;
-    out->arrested = !system->has_snap_velocity ||
-                    system->snap_velocity_mps < out->critical_velocity_mps;
-  }
-  tt_strengths_destroy(strengths);
-  return status;
-}
-
-static int compare_doubles(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-/* The 1-based rank of the empirical quantile q of `count` values. */
-static size_t quantile_rank(size_t count, double q) {
-  double rank = ceil((double)count * q);
-  if (rank < 1) rank = 1;
-  if (rank > (double)count) rank = (double)count;
-  return (size_t)rank;
-}
-
-void tt_values_sort(double *values, size_t count) {
-  qsort(values, count, sizeof *values, compare_doubles);
-}
-
-double tt_empirical_quantile(const double *sorted, size_t count, double q) {
-  return sorted[quantile_rank(count, q) - 1];
+  return tt_sample_realise(&problem->chain, &problem->system, spec, spec->seed, index, out);
 }
 
 void tt_distribution_of(double *values, size_t count, double q, tt_distribution *out) {

@@ -30,22 +30,10 @@
 #include <stdint.h>
 
 #include "chain.h"
+#include "sampling.h"
 #include "problem.h"
 #include "status.h"
 #include "study.h"
-
-/* One realisation's answers. */
-typedef struct {
-  double energy_to_failure_J;
-  double elongation_at_failure_m;
-  double first_break_force_N;
-  double critical_velocity_mps;
-  int arrested;                /* at the snap velocity (1 when the file gives none: unknown) */
-  int full_progression;        /* every primary broke before complete failure */
-  size_t failure_stage;        /* primaries broken at complete failure */
-  tt_break_kind failed_by;     /* the element whose break was complete failure */
-  int untailored;              /* the strongest drawn primary stretches past the slack */
-} tt_realisation;
 
 /* A quantity's distribution. */
 typedef struct {
@@ -80,22 +68,9 @@ typedef struct {
   size_t samples;                    /* 0: the section's */
 } tt_reliability_options;
 
-/* The Weibull scale lambda of a load with mean `mean` and modulus m:
- * mean / Gamma(1 + 1/m). */
-double tt_weibull_scale(double mean, double modulus);
-
-/* The mean breaking loads of the chain's primary, secondary and connector
- * under the section's size effect. */
-void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
-                          double means[3]);
-
-/* The probability that the weakest of `count` elements of mean load `mean`
- * and modulus m breaks below `load`, in closed form:
- * 1 - exp(-count (load / lambda)^m), computed without cancellation. */
-double tt_weakest_below(double load, double mean, double modulus, double count);
-
-/* Draws realisation `index` of `problem`'s tether and walks it by the
- * exact model.  Returns TT_OK, TT_ERR_NOMEM or TT_ERR_NONFINITE. */
+/* Draws realisation `index` of `problem`'s tether (the stream of the
+ * section's seed) and walks it by the exact model: tt_sample_realise().
+ * Returns TT_OK, TT_ERR_NOMEM or TT_ERR_NONFINITE. */
 tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability_spec *spec,
                                  size_t index, tt_realisation *out);
 
@@ -108,13 +83,6 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
                              tt_diag *diag);
 
 void tt_reliability_result_release(tt_reliability_result *result);
-
-/* Sorts values[count] ascending. */
-void tt_values_sort(double *values, size_t count);
-
-/* The empirical quantile q of sorted[count] (count >= 1): the order
- * statistic of rank ceil(count q), at least the first. */
-double tt_empirical_quantile(const double *sorted, size_t count, double q);
 
 /* The distribution of values[count] (sorted in place) at quantile q. */
 void tt_distribution_of(double *values, size_t count, double q, tt_distribution *out);

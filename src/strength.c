@@ -126,3 +126,16 @@ tt_status tt_strengths_create(const tt_chain *chain, const tt_scatter *scatter,
   }
   return TT_OK;
 }
+
+double tt_weibull_scale(double mean, double modulus) {
+  return mean / tgamma(1.0 + 1.0 / modulus);
+}
+
+double tt_weakest_below(double load, double mean, double modulus, double count) {
+  if (!(load > 0)) return 0.0;
+  /* log of count (load / lambda)^m, then 1 - exp(-e^that) without cancellation */
+  const double lambda = tt_weibull_scale(mean, modulus);
+  const double exponent = log(count) + modulus * log(load / lambda);
+  if (exponent > 700) return 1.0;
+  return -expm1(-exp(exponent));
+}

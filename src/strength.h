@@ -69,4 +69,14 @@ static inline double tt_weibull_unit_draw(const tt_weibull_unit *w, double u) {
   return pow(-log(u), w->inverse_shape) / w->gamma;
 }
 
+/* The Weibull scale lambda of a load with mean `mean` and modulus m:
+ * mean / Gamma(1 + 1/m). */
+double tt_weibull_scale(double mean, double modulus);
+
+/* The probability that the weakest of `count` elements of mean load `mean`
+ * and modulus m breaks below `load`, in closed form:
+ * 1 - exp(-count (load / lambda)^m), computed without cancellation
+ * (count may be real: the search model's relaxed cell count). */
+double tt_weakest_below(double load, double mean, double modulus, double count);
+
 #endif

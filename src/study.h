@@ -26,18 +26,6 @@ typedef enum {
 /* The key of a job ("optimize", ...; "" for none). */
 const char *tt_job_name(tt_job job);
 
-/* The reliability: section: strength scatter as the design criterion
- * (reliability.h). */
-typedef struct {
-  int present;
-  double modulus[3];           /* Weibull moduli of primary, secondary, connector */
-  double reference_length_m;   /* 0: no size effect */
-  uint64_t samples;            /* realisations of a run and of every re-check */
-  uint64_t seed;
-  double quantile;             /* the lower quantile quoted and optimized */
-  tt_mark mark;
-} tt_reliability_spec;
-
 typedef struct tt_study_s {
   tt_design_spec design; /* design.present: the file has a design: section */
   tt_mark design_mark;

@@ -274,6 +274,7 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
         return ctx->diag->code;
       }
       design->enabled[k] = 1;
+      design->constraint_mark[k] = tt_schema_mark(c[k]);
     }
     if (c[CON_SAFETY_FACTOR] != NULL) {
       if (c[TT_CON_WORKING_LOAD] == NULL) {
@@ -359,13 +360,20 @@ tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study
                    minimize);
   }
   const char *maximize = tt_schema_text(found[PAR_MAXIMIZE]);
-  if (strcmp(maximize, "energy_to_failure") == 0) {
-    pareto->maximize = TT_OBJECTIVE_ENERGY;
-  } else if (strcmp(maximize, "critical_velocity") == 0) {
-    pareto->maximize = TT_OBJECTIVE_CRITICAL_VELOCITY;
-  } else {
+  static const tt_objective maximizable[] = {TT_OBJECTIVE_ENERGY, TT_OBJECTIVE_CRITICAL_VELOCITY,
+                                             TT_OBJECTIVE_ENERGY_QUANTILE,
+                                             TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE};
+  int known = 0;
+  for (size_t k = 0; k < sizeof maximizable / sizeof *maximizable; ++k) {
+    if (strcmp(maximize, tt_objective_name(maximizable[k])) == 0) {
+      pareto->maximize = maximizable[k];
+      known = 1;
+    }
+  }
+  if (!known) {
     return tt_schema_fail(ctx, found[PAR_MAXIMIZE], TT_ERR_SCHEMA,
-                   "'pareto.maximize' is '%s'; allowed: energy_to_failure, critical_velocity",
+                   "'pareto.maximize' is '%s'; allowed: energy_to_failure, critical_velocity, "
+                   "energy_quantile, critical_velocity_quantile",
                    maximize);
   }
   if (tt_schema_integer(ctx, found[PAR_POINTS], "pareto.points", &pareto_keys[PAR_POINTS], &points) != TT_OK) {
@@ -498,9 +506,57 @@ tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *
   return TT_OK;
 }
 
-tt_status tt_study_check(tt_schema *ctx, const tt_study *study) {
+/* The first reliability quantity of the design section, for an error that
+ * says where it is: the objective, else the first such constraint. */
+static tt_mark reliability_use(const tt_design_spec *design, const char **what) {
+  if (design->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
+      design->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE) {
+    *what = tt_objective_name(design->objective);
+    return design->objective_mark;
+  }
+  static const tt_constraint_kind kinds[] = {
+      TT_CON_FIRST_BREAK_PROBABILITY_MAX, TT_CON_ARREST_PROBABILITY_MIN,
+      TT_CON_ENERGY_QUANTILE_MIN, TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN};
+  for (size_t k = 0; k < sizeof kinds / sizeof *kinds; ++k) {
+    if (design->enabled[kinds[k]]) {
+      *what = tt_constraint_name(kinds[k]);
+      return design->constraint_mark[kinds[k]];
+    }
+  }
+  *what = "";
+  return design->objective_mark;
+}
+
+tt_status tt_study_check(tt_schema *ctx, tt_study *study) {
+  tt_design_spec *design = &study->design;
+  /* the design section's copy of the reliability section */
+  design->reliability = study->reliability;
+  if (design->present && !study->reliability.present && tt_design_needs_reliability(design)) {
+    const char *what;
+    const tt_mark m = reliability_use(design, &what);
+    return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,
+                       "'%s' is a quantity under strength scatter: it needs a reliability: "
+                       "section (weibull_modulus, seed; optionally samples, quantile)",
+                       what);
+  }
+  if (design->present && design->enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX] &&
+      !design->enabled[TT_CON_WORKING_LOAD]) {
+    const tt_mark m = design->constraint_mark[TT_CON_FIRST_BREAK_PROBABILITY_MAX];
+    return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,
+                       "'design.constraints.first_break_probability_max' is the probability "
+                       "that the weakest primary breaks below safety_factor x working_load: "
+                       "give working_load (and safety_factor) too");
+  }
+  if (study->pareto.present && !study->reliability.present &&
+      (study->pareto.maximize == TT_OBJECTIVE_ENERGY_QUANTILE ||
+       study->pareto.maximize == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE)) {
+    const tt_mark m = study->pareto_mark;
+    return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,
+                       "'pareto.maximize: %s' is a quantity under strength scatter: it needs a "
+                       "reliability: section (weibull_modulus, seed)",
+                       tt_objective_name(study->pareto.maximize));
+  }
   /* A maximised objective needs a limit; the pareto sweep supplies one. */
-  const tt_design_spec *design = &study->design;
   if (design->present && !study->pareto.present && !tt_design_objective_bounded(design)) {
     const tt_mark m = design->objective_mark;
     return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,

@@ -19,7 +19,10 @@ tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *
 tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study);
 
 /* The checks across sections: a maximised objective needs a limit, which a
- * constraint or the pareto sweep gives. */
-tt_status tt_study_check(tt_schema *ctx, const tt_study *study);
+ * constraint or the pareto sweep gives; a reliability objective or
+ * constraint needs a reliability: section (and first_break_probability_max
+ * a working_load).  Copies the reliability section into the design
+ * section's. */
+tt_status tt_study_check(tt_schema *ctx, tt_study *study);
 
 #endif

@@ -142,7 +142,7 @@ static void test_interrupt(void) {
   tt_problem *p = load("../problems/kite-100kw.yaml", &st);
   if (!p) return;
   static volatile sig_atomic_t stop = 1;
-  tt_optimize_options options = {&stop, NULL, NULL, 1.0};
+  tt_optimize_options options = {&stop, NULL, NULL, 1.0, 1};
   tt_optimize_result r;
   tt_optimize_run(p, &st.design, &options, &r, NULL);
   check_true(r.run.status == TT_RUN_INTERRUPTED && r.run.evaluations < 20,

@@ -91,6 +91,7 @@ design:
   ultimate_force: 64305.2257831494
   conventional_energy: 839160.839237418
   energy_gain: 5.954928553503624
+  first_break_probability: 0.9991817320470334
 start:
   variables:
     cells: 100

@@ -14,7 +14,7 @@
 #include "yaml_out.h"
 
 static const char *optimize_help =
-    "usage: tether optimize FILE [--out DIR]\n"
+    "usage: tether optimize FILE [--out DIR] [--threads N]\n"
     "\n"
     "Optimizes the tether of FILE over its design: section (README: Optimization):\n"
     "a global search and a local polish with the approximate model, whole cell\n"
@@ -23,7 +23,10 @@ static const char *optimize_help =
     "(default DIR: results/<name>/) and prints a short YAML summary.  On a\n"
     "terminal, progress goes to stderr.  Ctrl-C stops cleanly and writes the best\n"
     "design so far with status interrupted.  Exit code 0 when a feasible optimum\n"
-    "was found, 1 when none was (infeasible) or the run was interrupted.\n";
+    "was found, 1 when none was (infeasible) or the run was interrupted.  A design\n"
+    "for reliability (energy_quantile, critical_velocity_quantile, arrest_probability_min,\n"
+    "...) runs its Monte Carlo on N threads (default: all); results are identical\n"
+    "for any N.\n";
 
 static const char *run_help =
     "usage: tether run FILE\n"
@@ -48,7 +51,7 @@ static void show_progress(const tt_optimize_progress *p, void *user) {
 /* Runs the job and writes its files; *written says whether they were
  * written (so that a review can follow even when the job was infeasible
  * or interrupted). */
-static int run_optimize(const char *file, const char *out, int *written) {
+static int run_optimize(const char *file, const char *out, size_t threads, int *written) {
   tt_problem *problem = NULL;
   tt_study study;
   int code = cli_load_problem(file, &problem, &study);
@@ -73,7 +76,7 @@ static int run_optimize(const char *file, const char *out, int *written) {
   const int terminal = isatty(STDERR_FILENO);
   cli_interrupt guard;
   tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,
-                                 NULL, 0.2};
+                                 NULL, 0.2, (int)cli_threads(threads)};
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
@@ -129,23 +132,25 @@ static int run_optimize(const char *file, const char *out, int *written) {
   return code;
 }
 
-int cli_run_optimize(const char *file, const char *out);
-int cli_run_optimize(const char *file, const char *out) {
+int cli_run_optimize(const char *file, const char *out, size_t threads);
+int cli_run_optimize(const char *file, const char *out, size_t threads) {
   int written = 0;
-  return run_optimize(file, out, &written);
+  return run_optimize(file, out, threads, &written);
 }
 
 int tt_cmd_optimize(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
+  size_t threads = 0;
   const cli_option_spec flags[] = {
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+      {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("optimize", optimize_help, argc, argv, flags, sizeof flags / sizeof *flags,
                 &file, &code) != 0) {
     return code;
   }
-  return cli_run_optimize(file, out);
+  return cli_run_optimize(file, out, threads);
 }
 
 int tt_cmd_run(int argc, char **argv) {
@@ -165,7 +170,7 @@ int tt_cmd_run(int argc, char **argv) {
       /* the optimum, then its review (also of an infeasible or interrupted
        * job's least violating design, which its verdict marks) */
       int written = 0;
-      code = run_optimize(file, NULL, &written);
+      code = run_optimize(file, NULL, 0, &written);
       if (!written) return code;
       char optimum[1024], review[1024], profile[1024];
       snprintf(optimum, sizeof optimum, "results/%s/optimum.yaml", name);
