@@ -1212,11 +1212,19 @@ static void sampled_recheck(job *j) {
                              : spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE
                                  ? &c->recheck.critical_velocity
                                  : NULL;
+  c->objective_agrees = 1;
   if (d != NULL) {
+    /* the search's own interval, from the polish sample at the optimum */
+    tt_design_metrics m;
+    if (!sample_design(j, &r->optimum.chain, &m)) return;
+    const double *sorted = spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ? j->energies
+                                                                           : j->velocities;
+    tt_quantile_interval(sorted, j->search_samples, spec->reliability.quantile, &c->search_low,
+                         &c->search_high);
     const double v = tt_design_objective_value(spec, &c->search);
-    c->objective_within = v >= d->quantile_low && v <= d->quantile_high;
-  } else {
-    c->objective_within = 1;
+    const double hs = 0.5 * (c->search_high - c->search_low);
+    const double hr = 0.5 * (d->quantile_high - d->quantile_low);
+    c->objective_agrees = fabs(v - d->quantile) <= sqrt(hs * hs + hr * hr);
   }
 }
 

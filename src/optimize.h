@@ -158,7 +158,10 @@ typedef struct {
   tt_reliability_result recheck; /* the full Monte Carlo (realisations released) */
   int recheck_ok;              /* the Monte Carlo ran to the end */
   int passed;                  /* every sampled constraint met by the re-check's estimate */
-  int objective_within;        /* the search's objective inside the re-check's 95 % interval */
+  double search_low, search_high; /* the 95 % interval of the search's objective (its sample) */
+  int objective_agrees;        /* search - re-check within the 95 % interval of a difference of
+                                * two independent estimates: sqrt(h_search^2 + h_recheck^2),
+                                * h the half-widths */
   size_t polish_rounds;        /* back-off polishes run (see optimize.h) */
   double backoff[TT_CON_COUNT]; /* the limit factor each sampled constraint was polished at */
 } tt_sampling_check;

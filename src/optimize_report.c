@@ -234,10 +234,12 @@ static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
       tt_yaml_out_begin_map(y, "objective");
       tt_yaml_out_string(y, "name", objective);
       tt_yaml_out_double(y, "search", tt_design_objective_value(spec, &c->search));
+      tt_yaml_out_double(y, "search_low", c->search_low);
+      tt_yaml_out_double(y, "search_high", c->search_high);
       tt_yaml_out_double(y, "recheck", tt_design_objective_value(spec, &r->optimum.exact));
       tt_yaml_out_double(y, "recheck_low", low);
       tt_yaml_out_double(y, "recheck_high", high);
-      tt_yaml_out_bool(y, "within_interval", c->objective_within);
+      tt_yaml_out_bool(y, "agree", c->objective_agrees);
       tt_yaml_out_end_map(y);
     }
     tt_yaml_out_begin_map(y, "constraints");
@@ -505,7 +507,8 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
       fprintf(f, "| %s (objective) | %.6g | %.6g | [%.6g, %.6g] | | %s |\n",
               tt_objective_name(spec->objective), tt_design_objective_value(spec, &c->search),
               tt_design_objective_value(spec, &o->exact), low, high,
-              c->objective_within ? "search inside the interval" : "search outside the interval");
+              c->objective_agrees ? "the two agree within their intervals"
+                                  : "the two differ beyond their intervals");
     }
     for (int k = TT_CON_ARREST_PROBABILITY_MIN; k <= TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN; ++k) {
       if (!spec->enabled[k]) continue;

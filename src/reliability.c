@@ -29,15 +29,7 @@ void tt_distribution_of(double *values, size_t count, double q, tt_distribution 
   out->mean = sum / (double)count;
   out->median = tt_empirical_quantile(values, count, 0.5);
   out->quantile = tt_empirical_quantile(values, count, q);
-  /* the 95 % interval of the quantile: the order statistics whose ranks
-   * bound the binomial count of values below it (normal approximation,
-   * one rank of margin either side) */
-  const double n = (double)count, spread = 1.96 * sqrt(n * q * (1.0 - q));
-  double low = floor(n * q - spread), high = ceil(n * q + spread) + 1.0;
-  if (low < 1) low = 1;
-  if (high > n) high = n;
-  out->quantile_low = values[(size_t)low - 1];
-  out->quantile_high = values[(size_t)high - 1];
+  tt_quantile_interval(values, count, q, &out->quantile_low, &out->quantile_high);
 }
 
 tt_probability tt_wilson(size_t successes, size_t count) {

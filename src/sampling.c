@@ -251,3 +251,13 @@ double tt_empirical_quantile(const double *sorted, size_t count, double q) {
   if (rank > (double)count) rank = (double)count;
   return sorted[(size_t)rank - 1];
 }
+
+void tt_quantile_interval(const double *sorted, size_t count, double q, double *low,
+                          double *high) {
+  const double n = (double)count, spread = 1.96 * sqrt(n * q * (1.0 - q));
+  double lo = floor(n * q - spread), hi = ceil(n * q + spread) + 1.0;
+  if (lo < 1) lo = 1;
+  if (hi > n) hi = n;
+  *low = sorted[(size_t)lo - 1];
+  *high = sorted[(size_t)hi - 1];
+}

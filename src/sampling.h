@@ -110,4 +110,10 @@ void tt_values_sort(double *values, size_t count);
  * statistic of rank ceil(count q), at least the first. */
 double tt_empirical_quantile(const double *sorted, size_t count, double q);
 
+/* The 95 % confidence interval of the empirical quantile q of sorted[count]:
+ * the order statistics whose ranks bound the binomial count of values
+ * below it (normal approximation, one rank of margin either side). */
+void tt_quantile_interval(const double *sorted, size_t count, double q, double *low,
+                          double *high);
+
 #endif
