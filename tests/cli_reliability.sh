@@ -4,7 +4,13 @@
 #    realisation) and reliability.yaml (with the seed and the input's hash);
 #  - 1 and 2 threads give byte-identical files;
 #  - the first break probability is stated (closed form) with a working load;
-#  - a file without the section, a bad modulus, bad options are errors.
+#  - a file without the section, a bad modulus, bad options are errors;
+#  - designs for reliability: a quantile objective or a reliability
+#    constraint without the section, and first_break_probability_max
+#    without a working load, are located errors; `tether optimize` of an
+#    energy_quantile job writes reliability_recheck, whose re-check equals
+#    `tether reliability` on the optimum it wrote, byte-identical for 1 and
+#    2 threads; a Pareto sweep of energy_quantile runs.
 # Run from the repository root.
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -59,5 +65,50 @@ if grep -q 'id="reliability-table"' "$scratch/review/review.html" && [ -s "$scra
   pass "the review shows the reliability section (median energy $shown J as tether reliability), its figures and a verdict sentence"
 else
   fail "the review's reliability section is missing or differs (median $shown)"
+fi
+# ---- designs for reliability ----
+sed 's/objective: energy_to_failure/objective: energy_quantile/' "$base" >"$scratch/noq.yaml"
+expect 2 "noq.yaml:[0-9]+:[0-9]+: error: 'energy_quantile' is a quantity under strength scatter: it needs a reliability: section" \
+  "$tether" check "$scratch/noq.yaml"
+sed 's/    safety_factor: 1.5/    safety_factor: 1.5\n    arrest_probability_min: 0.9/' "$base" >"$scratch/noa.yaml"
+expect 2 "noa.yaml:[0-9]+:[0-9]+: error: 'arrest_probability_min' is a quantity under strength scatter" \
+  "$tether" optimize "$scratch/noa.yaml" --out "$scratch/noa"
+sed -e '/working_load: 30000/d' -e '/safety_factor: 1.5/d' \
+  -e 's/    mass_max: 20/    mass_max: 20\n    first_break_probability_max: 1.0e-4/' "$problem" >"$scratch/nowl.yaml"
+expect 2 "nowl.yaml:[0-9]+:[0-9]+: error: 'design.constraints.first_break_probability_max' is the probability" \
+  "$tether" check "$scratch/nowl.yaml"
+sed 's/    first_break_probability_max: 1.0e-4/    first_break_probability_max: 1.5/' "$scratch/nowl.yaml" >"$scratch/big.yaml"
+expect 2 "first_break_probability_max" "$tether" check "$scratch/big.yaml"
+[ -e "$scratch/noa" ] && fail "a folder was made for a bad design for reliability" ||
+  pass "no folder made for a bad design for reliability"
+# a small design for reliability: 20-60 cells
+sed -e 's/objective: energy_to_failure/objective: energy_quantile/' -e 's/cells:          {min: 20, max: 400}/cells:          {min: 20, max: 60}/' \
+  -e 's/max_evaluations: 20000/max_evaluations: 3000/' "$problem" >"$scratch/rq.yaml"
+"$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq1" --threads 1 >"$scratch/rq1.out" 2>&1
+code=$?
+"$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq2" --threads 2 >/dev/null 2>&1
+recheck=$(awk '/^reliability_recheck:/ { r = 1 } r && $1 == "recheck:" { print $2; exit }' "$scratch/rq1/optimize.yaml")
+"$tether" reliability "$scratch/rq1/optimum.yaml" --out "$scratch/rqr" >"$scratch/rqr.out"
+direct=$(awk '/^energy_to_failure:/ { m = 1 } m && $1 == "quantile:" { print $2; exit }' "$scratch/rqr.out")
+if [ "$code" -eq 0 ] && [ -n "$recheck" ] && [ "$recheck" = "$direct" ] &&
+  grep -q "^    agree: true" "$scratch/rq1/optimize.yaml" && grep -q "^  passed: true" "$scratch/rq1/optimize.yaml"; then
+  pass "optimize energy_quantile: re-check $recheck J is tether reliability's on the optimum, search and re-check agree"
+else
+  fail "optimize energy_quantile: exit $code, re-check '$recheck', tether reliability '$direct'"
+fi
+same=1
+for f in optimize.yaml optimum.yaml profile.csv history.csv optimize.md; do
+  cmp -s "$scratch/rq1/$f" "$scratch/rq2/$f" || same=0
+done
+[ "$same" = 1 ] && pass "a design for reliability: 1 and 2 threads give byte-identical files" ||
+  fail "a design for reliability differs between 1 and 2 threads"
+sed -e '/^pareto:/,/^  range:/d' -e 's/^job: optimize/pareto: {minimize: mass, maximize: energy_quantile, points: 2, range: [18, 22]}\njob: optimize/' \
+  "$scratch/rq.yaml" >"$scratch/rp.yaml"
+"$tether" pareto "$scratch/rp.yaml" --out "$scratch/rp" --threads 2 >/dev/null 2>&1
+code=$?
+if [ "$code" -eq 0 ] && head -1 "$scratch/rp/pareto.csv" | grep -q "energy_quantile"; then
+  pass "a Pareto sweep of mass against energy_quantile runs ($(($(wc -l <"$scratch/rp/pareto.csv") - 1)) points)"
+else
+  fail "pareto energy_quantile: exit $code"
 fi
 report
