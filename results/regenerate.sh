@@ -11,3 +11,4 @@ here=$(dirname "$0")
 bash "$here/ha2021/regenerate.sh" "$tether"
 bash "$here/compare/regenerate.sh" "$tether"
 bash "$here/kite-100kw/regenerate.sh" "$tether"
+bash "$here/kite-100kw-reliability/regenerate.sh" "$tether"

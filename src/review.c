@@ -466,6 +466,16 @@ static double profile_scale(const review_data *r, const char **label) {
     *label = "critical velocity [m/s]";
     return 1.0;
   }
+  /* a design for reliability: the profile is on the search's common
+   * sample, the reviewed design on the section's own */
+  if (strcmp(r->profile_objective, "energy_quantile") == 0) {
+    *label = "lower quantile of the energy to failure [MJ]";
+    return 1e-6;
+  }
+  if (strcmp(r->profile_objective, "critical_velocity_quantile") == 0) {
+    *label = "lower quantile of the critical velocity [m/s]";
+    return 1.0;
+  }
   *label = "mass [kg]";
   return 1.0;
 }
@@ -474,6 +484,12 @@ static double profile_scale(const review_data *r, const char **label) {
 static double reviewed_objective(const review_data *r) {
   if (strcmp(r->profile_objective, "energy_to_failure") == 0) return r->capacity.energy_to_failure_J;
   if (strcmp(r->profile_objective, "critical_velocity") == 0) return r->critical_exact;
+  if (strcmp(r->profile_objective, "energy_quantile") == 0) {
+    return r->mc.samples > 0 ? r->mc.energy_to_failure.quantile : (double)NAN;
+  }
+  if (strcmp(r->profile_objective, "critical_velocity_quantile") == 0) {
+    return r->mc.samples > 0 ? r->mc.critical_velocity.quantile : (double)NAN;
+  }
   return r->capacity.mass_kg;
 }
 
@@ -997,6 +1013,14 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     const char *label;
     const double scale = profile_scale(r, &label);
     const double own = scale * reviewed_objective(r);
+    if (strstr(r->profile_objective, "quantile") != NULL) {
+      paragraph(d, "The objective is a quantile under strength scatter: the profile's values are "
+                   "the search's estimates on its common sample of realisations, and lie above "
+                   "the truth where the search picked a design for its luck on that sample; the "
+                   "reviewed design's value is the re-check's on the reliability section's %zu "
+                   "realisations (optimize.yaml: reliability_recheck).",
+                r->mc.samples);
+    }
     /* the bounds, the reviewed count and the round counts (1, 2, 5 x 10^k)
      * between them, at most 10 rows */
     const size_t n = r->profile_rows;
