@@ -38,6 +38,20 @@
  *     for mass_max, most first-break force for working_load, ...), which
  *     gives the limit that would make the problem feasible and the
  *     constraints that conflict with it (those active there).
+ *  5. A design for reliability (tt_design_needs_sampling: a quantile
+ *     objective or a sampled constraint, MODEL.md section 11): every
+ *     evaluation adds the sampled quantities on the common sample of its
+ *     cell count (sampling.h: max(100, 10/quantile) realisations of a
+ *     stream independent of the re-check's); the profile is a grid of at
+ *     most TT_SAMPLED_GRID counts bisected around the best count instead of
+ *     every count; after step 3 the optimum is polished at its count on
+ *     the polish sample (the section's samples of the same stream, at most
+ *     TT_POLISH_SAMPLE_CELLS factors) [60 x (free + 2)], then re-checked on
+ *     the section's own samples (the realisations `tether reliability`
+ *     draws); a sampled constraint the re-check violates is backed off and
+ *     the design polished again on the polish sample, at most
+ *     TT_BACKOFF_ROUNDS times [10 %, at least 200, each].  The optimum's
+ *     exact view then holds the re-check's values; `sampling` the rest.
  * Nothing depends on the tether's own values or on `start` keys: starts
  * come from the bounds, so the answer is the same from any start (the
  * start is evaluated and reported for comparison only).  A constraint is

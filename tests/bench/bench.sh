@@ -82,3 +82,41 @@ for threads in 1 2; do
 done
 "$tether" bench "$file" --model exact | awk '$1 == "seconds_per_evaluation:" { printf "one exact evaluation (summary at 1.05 x critical): %.3g s\n", $2 }'
 rm -f "$file"
+
+# Designs for reliability: the bundled job (search on 200 common
+# realisations per design, polish and re-check on 10^4) on one and two
+# threads, best of three; and the cost of one realisation of a 400-cell
+# tether in the search (cells fixed at 400 and no first-break limit, which
+# 400 cells cannot meet: an evaluation walks the 200 realisations of the
+# common sample) against one deterministic evaluation
+# by the approximate model.
+echo
+printf '%-32s %8s %12s %16s\n' "design for reliability" threads run_time evaluations
+for threads in 1 2; do
+  best=
+  for run in 1 2 3; do
+    out=$(mktemp -d)
+    line=$("$tether" optimize problems/kite-100kw-reliability.yaml --out "$out" --threads "$threads" |
+      awk '$1 == "run_time:" { r = $2 } $1 == "evaluations:" { e = $2 } END { print r, e }')
+    rm -rf "$out"
+    set -- $line
+    if [ -z "$best" ] || awk -v a="$1" -v b="${best%% *}" 'BEGIN { exit !(a < b) }'; then best=$line; fi
+  done
+  set -- $best
+  printf '%-32s %8s %12.4f %16s\n' kite-100kw-reliability "$threads" "$1" "$2"
+done
+file=$(mktemp)
+sed -e 's/cells:          {min: 5, max: 400}/cells:          {min: 400, max: 400}/' \
+  -e 's/primary.length: {min: 1.0, max: 100}/primary.length: {min: 1.0, max: 1.3}/' \
+  -e '/first_break_probability_max/d' problems/kite-100kw-reliability.yaml >"$file"
+out=$(mktemp -d)
+rate=$("$tether" optimize "$file" --out "$out" --threads 1 |
+  awk '$1 == "evaluations_per_second:" { e = 1 } e && $1 == "approx:" { print $2; exit }')
+rm -rf "$out" "$file"
+out=$(mktemp -d)
+det=$("$tether" optimize problems/kite-100kw.yaml --out "$out" |
+  awk '$1 == "evaluations_per_second:" { e = 1 } e && $1 == "approx:" { print $2; exit }')
+rm -rf "$out"
+awk -v r="$rate" -v d="$det" 'BEGIN {
+  printf "one realisation of 400 cells in the search: %.3g s; one approximate evaluation: %.3g s; ratio %.0f\n",
+    1 / (200 * r), 1 / d, d / (200 * r) }'
