@@ -61,6 +61,49 @@ void tt_schema_list_keys(char *out, size_t size, const tt_key_spec *specs, size_
   }
 }
 
+/* The edit distance (insertions, deletions, substitutions and swaps of
+ * neighbours) between a and b, or more than `cap` once it exceeds it; for
+ * the "did you mean" of an unknown key, so keys are short. */
+static size_t edit_distance(const char *a, const char *b, size_t cap) {
+  enum { MAX = 64 };
+  const size_t n = strlen(a), m = strlen(b);
+  if (n >= MAX || m >= MAX) return cap + 1;
+  if ((n > m ? n - m : m - n) > cap) return cap + 1;
+  size_t d[MAX + 1][MAX + 1];
+  for (size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (size_t i = 1; i <= n; ++i) {
+    for (size_t j = 1; j <= m; ++j) {
+      size_t best = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+      if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+          d[i - 2][j - 2] + 1 < best) {
+        best = d[i - 2][j - 2] + 1;
+      }
+      d[i][j] = best;
+    }
+  }
+  return d[n][m];
+}
+
+/* The key of the table nearest to `text` (within 2 edits, or a third of
+ * its length for long keys), or NULL. */
+static const char *nearest_key(const char *text, const tt_key_spec *specs, size_t count) {
+  size_t cap = strlen(text) / 3;
+  if (cap < 2) cap = 2;
+  const char *best = NULL;
+  size_t best_distance = cap + 1;
+  for (size_t i = 0; i < count; ++i) {
+    const size_t distance = edit_distance(text, specs[i].key, cap);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = specs[i].key;
+    }
+  }
+  return best;
+}
+
 /* Matches the keys of a mapping node against a table: fills found[i] with
  * the value node of specs[i] (NULL when absent).  Unknown keys, duplicate
  * keys, non-scalar keys, missing required keys and values of the wrong
@@ -86,10 +129,12 @@ tt_status tt_schema_match(tt_schema *ctx, const yaml_node_t *map, const char *pr
       if (strcmp(tt_schema_text(key), specs[i].key) == 0) index = i;
     }
     if (index == count) {
-      char allowed[512];
+      char allowed[512], hint[96] = "";
       tt_schema_list_keys(allowed, sizeof allowed, specs, count);
-      return tt_schema_fail(ctx, key, TT_ERR_SCHEMA, "unknown key '%s'%s%s; allowed: %s",
-                     tt_schema_text(key), prefix[0] ? " in " : "", prefix, allowed);
+      const char *near = nearest_key(tt_schema_text(key), specs, count);
+      if (near != NULL) snprintf(hint, sizeof hint, " (did you mean '%s'?)", near);
+      return tt_schema_fail(ctx, key, TT_ERR_SCHEMA, "unknown key '%s'%s%s%s; allowed: %s",
+                     tt_schema_text(key), prefix[0] ? " in " : "", prefix, hint, allowed);
     }
     tt_schema_join_key(where, sizeof where, prefix, specs[index].key);
     if (found[index] != NULL) {

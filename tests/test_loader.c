@@ -107,8 +107,8 @@ typedef struct {
 
 static const bad_case bad_cases[] = {
     {"syntax", TT_ERR_SYNTAX, 3, 7, "malformed YAML: did not find expected ',' or '}'"},
-    {"unknown_key", TT_ERR_SCHEMA, 4, 3, "unknown key 'cels' in tether; allowed: cells, primary"},
-    {"unknown_top", TT_ERR_SCHEMA, 2, 1, "unknown key 'systems'; allowed: name, description"},
+    {"unknown_key", TT_ERR_SCHEMA, 4, 3, "unknown key 'cels' in tether (did you mean 'cells'?); allowed: cells, primary"},
+    {"unknown_top", TT_ERR_SCHEMA, 2, 1, "unknown key 'systems' (did you mean 'system'?); allowed: name, description"},
     {"duplicate_key", TT_ERR_SCHEMA, 5, 3, "duplicate key 'system.airborne_mass' (first given at line 3)"},
     {"wrong_kind", TT_ERR_SCHEMA, 2, 9, "'system' must be a mapping, found a scalar"},
     {"wrong_kind_scalar", TT_ERR_SCHEMA, 3, 18, "'system.airborne_mass' must be a number, found a sequence"},
