@@ -75,6 +75,7 @@ add_library(tethercore STATIC
   src/model.c
   src/schema.c
   src/problem_load.c
+  src/plausibility.c
   src/study.c
   src/study_load.c
   src/exact.c

@@ -103,6 +103,18 @@ void tt_yaml_out_end_list(tt_yaml_out *out) {
   emit(out, &event);
 }
 
+void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *const *values,
+                             size_t count) {
+  yaml_event_t event;
+  scalar(out, key, 1);
+  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1,
+                                       count ? YAML_BLOCK_SEQUENCE_STYLE : YAML_FLOW_SEQUENCE_STYLE);
+  emit(out, &event);
+  for (size_t i = 0; i < count; ++i) scalar(out, values[i], 0);
+  yaml_sequence_end_event_initialize(&event);
+  emit(out, &event);
+}
+
 tt_status tt_yaml_out_finish(tt_yaml_out *out) {
   if (!out->started) return TT_ERR_IO;
   yaml_event_t event;

@@ -42,6 +42,10 @@ void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key);
 void tt_yaml_out_list_double(tt_yaml_out *out, double value);
 void tt_yaml_out_end_list(tt_yaml_out *out);
 
+/* A block sequence of strings under `key` (an empty one as []). */
+void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *const *values,
+                             size_t count);
+
 /* Closes the root mapping and the document, flushes, and releases the
  * emitter.  Returns TT_OK, or TT_ERR_IO if anything failed. */
 tt_status tt_yaml_out_finish(tt_yaml_out *out);

@@ -63,6 +63,8 @@ set_tests_properties(cli_optimize PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DI
 add_test(NAME cli_pareto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_pareto.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_pareto PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+add_test(NAME cli_warnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_warnings.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_warnings PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_reliability.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_reliability PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 

@@ -1,6 +1,7 @@
 /* cli_common.c: option parsing, diagnostics and loading for the commands. */
 #define _POSIX_C_SOURCE 200809L
 #include "cli.h"
+#include "plausibility.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -189,6 +190,13 @@ int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   if (status != TT_OK) {
     cli_print_diag(&diag);
     return status == TT_ERR_IO || status == TT_ERR_NOMEM ? TT_EXIT_INPUT : cli_exit_code(status);
+  }
+  /* valid but implausible values: said, never fatal */
+  tt_warning warnings[TT_WARNINGS_MAX];
+  const size_t count = tt_problem_warnings(*problem, warnings, TT_WARNINGS_MAX);
+  for (size_t i = 0; i < count; ++i) {
+    fprintf(stderr, "%s:%zu:%zu: warning: %s\n", path, warnings[i].mark.line,
+            warnings[i].mark.column, warnings[i].message);
   }
   return TT_EXIT_OK;
 }

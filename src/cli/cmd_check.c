@@ -4,6 +4,7 @@
 
 #include "chain.h"
 #include "cli.h"
+#include "plausibility.h"
 #include "yaml_out.h"
 
 static const char *check_help =
@@ -12,7 +13,9 @@ static const char *check_help =
     "Validates a problem file and prints, as YAML, the derived quantities of\n"
     "its tether: cells, unstretched length [m], mass [kg], the stage stiffness\n"
     "range [N/m], the slack D [m], the primary's elongation at break [m] and the\n"
-    "tailoring margin (D minus that elongation) [m].  Exit code 2, with\n"
+    "tailoring margin (D minus that elongation) [m], and `warnings:`, the values\n"
+    "that are valid but implausible for a tether (a modulus below 1 GPa, ...: the\n"
+    "usual unit slips; also on stderr, as for every command).  Exit code 2, with\n"
     "file:line:column, on any invalid input.\n";
 
 int tt_cmd_check(int argc, char **argv) {
@@ -57,6 +60,11 @@ int tt_cmd_check(int argc, char **argv) {
     tt_yaml_out_double(&out, "tailoring_margin_strongest",
                        tt_chain_tailoring_margin(chain, strengths->primary_N[chain->cells - 1]));
   }
+  tt_warning warnings[TT_WARNINGS_MAX];
+  const char *texts[TT_WARNINGS_MAX];
+  const size_t count = tt_problem_warnings(problem, warnings, TT_WARNINGS_MAX);
+  for (size_t i = 0; i < count; ++i) texts[i] = warnings[i].message;
+  tt_yaml_out_string_list(&out, "warnings", texts, count);
   tt_status status = tt_yaml_out_finish(&out);
   tt_strengths_destroy(strengths);
   tt_problem_destroy(problem);

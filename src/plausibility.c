@@ -1,0 +1,122 @@
+/* plausibility.c: implausible values and their likely unit slips
+ * (plausibility.h). */
+#include "plausibility.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "chain.h"
+
+/* The bounds a tether's values plausibly lie in. */
+#define MODULUS_MIN 1e9
+#define MODULUS_MAX 1e12
+#define STRENGTH_MIN 1e6
+#define STRENGTH_MAX 1e10
+#define DENSITY_MIN 500.0
+#define DENSITY_MAX 10000.0
+#define AREA_MAX 0.01
+#define MASS_RATIO_MAX 10.0
+
+typedef struct {
+  tt_warning *out;
+  size_t max, count;
+} warnings;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void warn(warnings *w, tt_mark mark, const char *format, ...) {
+  if (w->count >= w->max) return;
+  tt_warning *x = &w->out[w->count++];
+  x->mark = mark;
+  va_list args;
+  va_start(args, format);
+  vsnprintf(x->message, sizeof x->message, format, args);
+  va_end(args);
+}
+
+static int within(double value, double low, double high) {
+  return value >= low && value <= high;
+}
+
+/* Writes ": did you mean V <unit> = V x factor?" when that lands in
+ * [low, high], for the first of the candidate units that does; "" otherwise. */
+static void unit_hint(char *text, size_t size, double value, double low, double high,
+                             const char *const *units, const double *factors, size_t count) {
+  text[0] = '\0';
+  for (size_t k = 0; k < count; ++k) {
+    const double meant = value * factors[k];
+    if (within(meant, low, high)) {
+      snprintf(text, size, ": did you mean %g %s = %.6g?", value, units[k], meant);
+      return;
+    }
+  }
+}
+
+static void check_material(warnings *w, const tt_material *m) {
+  char hint[128];
+  static const char *const pressure_units[] = {"GPa", "MPa", "kPa"};
+  static const double pressure_factors[] = {1e9, 1e6, 1e3};
+  if (!within(m->modulus_Pa, MODULUS_MIN, MODULUS_MAX)) {
+    const int low = m->modulus_Pa < MODULUS_MIN;
+    hint[0] = '\0';
+    if (low) {
+      unit_hint(hint, sizeof hint, m->modulus_Pa, MODULUS_MIN, MODULUS_MAX, pressure_units,
+                pressure_factors, 3);
+    }
+    warn(w, m->mark, "materials.%s.modulus is %g Pa, %s, implausible for a tether material%s",
+         m->name, m->modulus_Pa, low ? "below 1 GPa" : "above 1 TPa",
+         hint[0] ? hint : " (the modulus is in Pa)");
+  }
+  if (!within(m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX)) {
+    const int low = m->strength_Pa < STRENGTH_MIN;
+    hint[0] = '\0';
+    if (low) {
+      unit_hint(hint, sizeof hint, m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX, pressure_units,
+                pressure_factors, 3);
+    }
+    warn(w, m->mark, "materials.%s.strength is %g Pa, %s, implausible for a tether material%s",
+         m->name, m->strength_Pa, low ? "below 1 MPa" : "above 10 GPa",
+         hint[0] ? hint : " (the strength is in Pa)");
+  }
+  if (!within(m->density_kgpm3, DENSITY_MIN, DENSITY_MAX)) {
+    static const char *const low_units[] = {"g/cm^3"};
+    static const double low_factors[] = {1e3};
+    hint[0] = '\0';
+    if (m->density_kgpm3 < DENSITY_MIN) {
+      unit_hint(hint, sizeof hint, m->density_kgpm3, DENSITY_MIN, DENSITY_MAX, low_units,
+                low_factors, 1);
+    }
+    warn(w, m->mark,
+         "materials.%s.density is %g kg/m^3, outside 500-10000 kg/m^3, implausible for a "
+         "tether material%s",
+         m->name, m->density_kgpm3, hint[0] ? hint : " (the density is in kg/m^3)");
+  }
+}
+
+static void check_area(warnings *w, const tt_element_spec *spec, const char *name) {
+  if (!spec->present || spec->material_index < 0 || !(spec->area_m2 > AREA_MAX)) return;
+  char hint[128];
+  static const char *const units[] = {"mm^2", "cm^2"};
+  static const double factors[] = {1e-6, 1e-4};
+  unit_hint(hint, sizeof hint, spec->area_m2, 1e-9, AREA_MAX, units, factors, 2);
+  warn(w, spec->mark, "tether.%s.area is %g m^2, above 0.01 m^2 (a rope of 113 mm diameter)%s",
+       name, spec->area_m2, hint[0] ? hint : " (the area is in m^2)");
+}
+
+size_t tt_problem_warnings(const tt_problem *problem, tt_warning *out, size_t max) {
+  warnings w = {out, max, 0};
+  for (size_t i = 0; i < problem->material_count; ++i) check_material(&w, &problem->materials[i]);
+  check_area(&w, &problem->primary_spec, "primary");
+  check_area(&w, &problem->secondary_spec, "secondary");
+  check_area(&w, &problem->connector_spec, "connector");
+  const double mass = tt_chain_mass(&problem->chain);
+  const double airborne = problem->system.airborne_mass_kg;
+  if (mass > MASS_RATIO_MAX * airborne) {
+    warn(&w, problem->tether_mark,
+         "the tether weighs %.4g kg, %.3g x the airborne mass of %g kg (more than 10 x): check "
+         "the areas (m^2), lengths (m) and densities (kg/m^3)",
+         mass, mass / airborne, airborne);
+  }
+  return w.count;
+}

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# cli_warnings.sh TETHER: values that are valid but implausible for a tether
+# (plausibility.h).  One file per class under tests/data/warn/: each loads
+# (exit 0), says its warning on stderr with file:line:column and the unit
+# slip it probably was, and `check` lists it under `warnings:`; a bundled
+# problem has none.  Run from the repository root.
+set -u
+. "$(dirname "$0")/lib.sh"
+tether=$(absolute "$1")
+dir=tests/data/warn
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+# file | the warning it must give (a fixed string)
+while IFS='|' read -r file expected; do
+  [ -z "$file" ] && continue
+  "$tether" check "$dir/$file" >"$scratch/out" 2>"$scratch/err"
+  code=$?
+  if [ "$code" -eq 0 ] && grep -qE "^$dir/$file:[0-9]+:[0-9]+: warning: " "$scratch/err" &&
+    grep -qF -- "$expected" "$scratch/err" && grep -q "^warnings:" "$scratch/out" &&
+    grep -qF -- "$expected" "$scratch/out"; then
+    pass "$file: exit 0, located warning on stderr and under warnings: ($expected)"
+  else
+    fail "$file: exit $code; stderr: $(head -3 "$scratch/err" | tr '\n' ' ')"
+  fi
+done <<'CASES'
+modulus_low.yaml|materials.fibre.modulus is 110 Pa, below 1 GPa, implausible for a tether material: did you mean 110 GPa = 1.1e+11?
+modulus_high.yaml|materials.fibre.modulus is 1.1e+14 Pa, above 1 TPa, implausible for a tether material (the modulus is in Pa)
+strength_low.yaml|materials.fibre.strength is 3000 Pa, below 1 MPa, implausible for a tether material: did you mean 3000 MPa = 3e+09?
+strength_high.yaml|materials.fibre.strength is 2e+10 Pa, above 10 GPa, implausible for a tether material (the strength is in Pa)
+density_low.yaml|materials.fibre.density is 0.975 kg/m^3, outside 500-10000 kg/m^3, implausible for a tether material: did you mean 0.975 g/cm^3 = 975?
+density_high.yaml|materials.fibre.density is 97500 kg/m^3, outside 500-10000 kg/m^3, implausible for a tether material (the density is in kg/m^3)
+area.yaml|tether.primary.area is 15 m^2, above 0.01 m^2 (a rope of 113 mm diameter): did you mean 15 mm^2 = 1.5e-05?
+mass.yaml|the tether weighs 1.75 kg, 87.5 x the airborne mass of 0.02 kg (more than 10 x): check the areas (m^2), lengths (m) and densities (kg/m^3)
+CASES
+# every command says them (here capacity), and a bundled problem has none
+"$tether" capacity "$dir/area.yaml" >/dev/null 2>"$scratch/err"
+[ "$?" -eq 0 ] && grep -q "warning: tether.primary.area is 15 m^2" "$scratch/err" &&
+  pass "capacity says the warnings too, at exit 0" || fail "capacity: no warning"
+"$tether" check problems/kite-100kw.yaml >"$scratch/out" 2>"$scratch/err"
+[ ! -s "$scratch/err" ] && grep -q "^warnings: \[\]" "$scratch/out" &&
+  pass "the bundled kite has no warning (warnings: [])" || fail "the bundled kite warns: $(cat "$scratch/err")"
+report

@@ -1,0 +1,9 @@
+# areas entered in mm^2
+name: warn-area
+materials:
+  fibre: {modulus: 1.1e11, strength: 3.0e9, density: 975}
+system: {airborne_mass: 60, station_mass: 20000, airborne_force: 30000, snap_velocity: 25}
+tether:
+  cells: 10
+  primary: {material: fibre, area: 15, length: 4.9}
+  secondary: {material: fibre, area: 20, length: 5.3}

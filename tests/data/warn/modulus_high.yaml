@@ -1,0 +1,9 @@
+# a modulus above 1 TPa
+name: warn-modulus-high
+materials:
+  fibre: {modulus: 1.1e14, strength: 3.0e9, density: 975}
+system: {airborne_mass: 60, station_mass: 20000, airborne_force: 30000, snap_velocity: 25}
+tether:
+  cells: 10
+  primary: {material: fibre, area: 1.5e-5, length: 4.9}
+  secondary: {material: fibre, area: 2.0e-5, length: 5.3}
