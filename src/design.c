@@ -107,6 +107,7 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
     case TT_CON_LENGTH_MIN:
     case TT_CON_LENGTH_MAX: return m->length_m;
     case TT_CON_ELONGATION_MAX: return m->elongation_at_failure_m;
+    case TT_CON_ELONGATION_RATIO_MAX: return m->elongation_at_failure_m / m->length_m;
     case TT_CON_WORKING_LOAD: return m->first_break_force_N;
     case TT_CON_STRENGTH_RATIO_MIN: return m->strength_ratio;
     case TT_CON_PEAK_FORCE_MAX: return m->ultimate_force_N;
@@ -137,6 +138,13 @@ double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
     return log(fmax(value, 1e-300) / limit);
   }
   return constraint_table[kind].upper ? value / limit - 1.0 : 1.0 - value / limit;
+}
+
+const char *tt_design_constraint_state(const tt_design_spec *spec, tt_constraint_kind kind,
+                                       const tt_design_metrics *m, double *margin) {
+  *margin = -tt_design_constraint(spec, kind, m);
+  if (*margin < -tt_design_allowance(spec, kind)) return "violated";
+  return *margin <= TT_ACTIVE_MARGIN ? "active" : "inactive";
 }
 
 double tt_design_allowance(const tt_design_spec *spec, tt_constraint_kind kind) {
@@ -269,8 +277,8 @@ int tt_design_objective_bounded(const tt_design_spec *spec) {
            on[TT_CON_ARREST_PROBABILITY_MIN] || on[TT_CON_ENERGY_QUANTILE_MIN] ||
            on[TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN];
   }
-  return on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] || on[TT_CON_LENGTH_MAX] ||
-         on[TT_CON_PEAK_FORCE_MAX];
+  return on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] || on[TT_CON_ELONGATION_RATIO_MAX] ||
+         on[TT_CON_LENGTH_MAX] || on[TT_CON_PEAK_FORCE_MAX];
 }
 
 void tt_design_values(const tt_problem *problem, const tt_design_spec *spec, double *x) {

@@ -97,6 +97,8 @@ typedef struct {
   X(TT_CON_LENGTH_MAX, "length_max", "length", "m", TT_UPPER, 0, 0, INFINITY, NAN)             \
   X(TT_CON_ELONGATION_MAX, "elongation_max", "elongation_at_failure", "m", TT_UPPER, 0, 0,     \
     INFINITY, NAN)                                                                             \
+  X(TT_CON_ELONGATION_RATIO_MAX, "elongation_max_ratio", "elongation_ratio", "", TT_UPPER, 0,  \
+    0, INFINITY, NAN)                                                                          \
   X(TT_CON_WORKING_LOAD, "working_load", "first_break_force", "N", TT_LOWER, 0, 0, INFINITY,   \
     NAN)                                                                                       \
   X(TT_CON_STRENGTH_RATIO_MIN, "strength_ratio_min", "strength_ratio", "", TT_LOWER, 1, 1, 100, \
@@ -279,6 +281,12 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
  * constraint. */
 double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
                             const tt_design_metrics *m);
+
+/* The state of enabled constraint `kind` at metrics m: "violated" (past
+ * its allowance), "active" (margin at most TT_ACTIVE_MARGIN) or
+ * "inactive"; *margin gets the relative margin -g. */
+const char *tt_design_constraint_state(const tt_design_spec *spec, tt_constraint_kind kind,
+                                       const tt_design_metrics *m, double *margin);
 
 /* The allowance of constraint `kind` in scaled units: the spec's
  * feasibility tolerance, except for the tailoring condition, which the

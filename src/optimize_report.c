@@ -34,17 +34,6 @@ static tt_status write_one(const char *folder, const char *file, writer_fn write
   return tt_atomic_write(folder, file, fill, &context, diag);
 }
 
-static double relative_margin(const tt_design_spec *spec, tt_constraint_kind c,
-                              const tt_design_metrics *m) {
-  return -tt_design_constraint(spec, c, m);
-}
-
-static const char *constraint_state(const tt_design_spec *spec, tt_constraint_kind c,
-                                    double margin) {
-  if (margin < -tt_design_allowance(spec, c)) return "violated";
-  return margin <= TT_ACTIVE_MARGIN ? "active" : "inactive";
-}
-
 static double constraint_limit(const tt_design_spec *spec, tt_constraint_kind c) {
   return c == TT_CON_TAILORING ? 0.0 : spec->limit[c];
 }
@@ -284,7 +273,8 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!spec->enabled[c]) continue;
     const tt_constraint_kind kind = (tt_constraint_kind)c;
-    const double margin = relative_margin(spec, kind, &o->exact);
+    double margin;
+    const char *state = tt_design_constraint_state(spec, kind, &o->exact, &margin);
     tt_yaml_out_begin_map(&y, tt_constraint_name(kind));
     tt_yaml_out_string(&y, "quantity", tt_constraint_quantity(kind));
     tt_yaml_out_double(&y, "value", tt_design_constraint_value(kind, &o->exact));
@@ -293,7 +283,7 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_double(&y, "margin", margin);
     tt_yaml_out_bool(&y, "active", margin >= -tt_design_allowance(spec, kind) &&
                                        margin <= TT_ACTIVE_MARGIN);
-    tt_yaml_out_string(&y, "state", constraint_state(spec, kind, margin));
+    tt_yaml_out_string(&y, "state", state);
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
@@ -468,12 +458,13 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!spec->enabled[c]) continue;
     const tt_constraint_kind kind = (tt_constraint_kind)c;
-    const double margin = relative_margin(spec, kind, &o->exact);
+    double margin;
+    const char *state = tt_design_constraint_state(spec, kind, &o->exact, &margin);
     const char *unit = tt_constraint_unit(kind);
     fprintf(f, "| %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
             tt_constraint_quantity(kind), unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
             tt_design_constraint_value(kind, &o->exact), constraint_limit(spec, kind), margin,
-            constraint_state(spec, kind, margin));
+            state);
   }
   int any_violated = 0;
   for (int c = 0; c < TT_CON_COUNT; ++c) any_violated |= r->violated[c];

@@ -162,4 +162,26 @@ for job in capacity simulate critical; do
   fi
 done
 
+# elongation_max_ratio: the elongation at failure over the unstretched
+# length, honoured by the optimum; `check` on the optimum evaluates the
+# design section's constraints on it
+sed 's/    elongation_max: 100/    elongation_max_ratio: 0.15/' "$problem" >"$scratch/ratio.yaml"
+"$tether" optimize "$scratch/ratio.yaml" --out "$scratch/ratio" >/dev/null 2>&1
+ratio=$(awk '/^  elongation_max_ratio:/ { r = 1 } r && $1 == "value:" { print $2; exit }' "$scratch/ratio/optimize.yaml")
+elong=$(awk '/^design:/ { d = 1 } d && $1 == "elongation_at_failure:" { print $2; exit }' "$scratch/ratio/optimize.yaml")
+length=$(awk '/^design:/ { d = 1 } d && $1 == "length:" { print $2; exit }' "$scratch/ratio/optimize.yaml")
+if [ "$(get "$scratch/ratio/optimize.yaml" - status)" = optimized ] &&
+  awk -v r="$ratio" -v e="$elong" -v l="$length" 'BEGIN { exit !(r <= 0.15 * (1 + 1e-9) && r > 0.149 && (r - e / l) ^ 2 < 1e-24) }'; then
+  pass "elongation_max_ratio 0.15: the optimum's ratio $ratio = $elong m / $length m, active"
+else
+  fail "elongation_max_ratio: ratio '$ratio', elongation '$elong', length '$length'"
+fi
+"$tether" check "$scratch/ratio/optimum.yaml" >"$scratch/ratio/check.out" 2>&1
+checked=$(awk '/^  elongation_max_ratio:/ { r = 1 } r && $1 == "value:" { print $2; exit }' "$scratch/ratio/check.out")
+if grep -q "^  feasible: true" "$scratch/ratio/check.out" && [ "$checked" = "$ratio" ]; then
+  pass "check on the optimum: its design constraints feasible, the ratio as optimize reported"
+else
+  fail "check on the optimum: $(grep -A2 design_constraints "$scratch/ratio/check.out" | tr '\n' ' ')"
+fi
+
 report

@@ -4,6 +4,9 @@
 
 #include "chain.h"
 #include "cli.h"
+#include "design.h"
+#include "optimize.h"
+#include "study.h"
 #include "plausibility.h"
 #include "yaml_out.h"
 
@@ -13,7 +16,10 @@ static const char *check_help =
     "Validates a problem file and prints, as YAML, the derived quantities of\n"
     "its tether: cells, unstretched length [m], mass [kg], the stage stiffness\n"
     "range [N/m], the slack D [m], the primary's elongation at break [m] and the\n"
-    "tailoring margin (D minus that elongation) [m], and `warnings:`, the values\n"
+    "tailoring margin (D minus that elongation) [m]; with a design: section,\n"
+    "`design_constraints:`, each constraint on the file's own tether by the exact\n"
+    "model (value, limit, margin, state) and whether it is feasible; and\n"
+    "`warnings:`, the values\n"
     "that are valid but implausible for a tether (a modulus below 1 GPa, ...: the\n"
     "usual unit slips; also on stderr, as for every command).  Exit code 2, with\n"
     "file:line:column, on any invalid input.\n";
@@ -23,7 +29,8 @@ int tt_cmd_check(int argc, char **argv) {
   int code = TT_EXIT_OK;
   if (cli_parse("check", check_help, argc, argv, NULL, 0, &file, &code) != 0) return code;
   tt_problem *problem = NULL;
-  code = cli_load_problem(file, &problem, NULL);
+  tt_study study;
+  code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
 
   tt_strengths *strengths = NULL;
@@ -59,6 +66,31 @@ int tt_cmd_check(int argc, char **argv) {
     tt_yaml_out_double(&out, "strongest_primary", strengths->primary_N[chain->cells - 1]);
     tt_yaml_out_double(&out, "tailoring_margin_strongest",
                        tt_chain_tailoring_margin(chain, strengths->primary_N[chain->cells - 1]));
+  }
+  if (study.design.present) {
+    /* the design section's constraints on the file's own tether, by the
+     * exact model (a design for reliability: on the section's samples) */
+    const tt_design_spec *spec = &study.design;
+    double x[TT_VAR_COUNT] = {0};
+    tt_design_values(problem, spec, x);
+    tt_design_point point;
+    tt_design_point_assess(problem, spec, x, &point);
+    tt_yaml_out_begin_map(&out, "design_constraints");
+    tt_yaml_out_bool(&out, "feasible", tt_design_point_feasible(&point));
+    for (int c = 0; c < TT_CON_COUNT && point.exact_ok; ++c) {
+      if (!spec->enabled[c]) continue;
+      const tt_constraint_kind kind = (tt_constraint_kind)c;
+      double margin;
+      const char *state = tt_design_constraint_state(spec, kind, &point.exact, &margin);
+      tt_yaml_out_begin_map(&out, tt_constraint_name(kind));
+      tt_yaml_out_string(&out, "quantity", tt_constraint_quantity(kind));
+      tt_yaml_out_double(&out, "value", tt_design_constraint_value(kind, &point.exact));
+      tt_yaml_out_double(&out, "limit", kind == TT_CON_TAILORING ? 0.0 : spec->limit[c]);
+      tt_yaml_out_double(&out, "margin", margin);
+      tt_yaml_out_string(&out, "state", state);
+      tt_yaml_out_end_map(&out);
+    }
+    tt_yaml_out_end_map(&out);
   }
   tt_warning warnings[TT_WARNINGS_MAX];
   const char *texts[TT_WARNINGS_MAX];
