@@ -252,7 +252,9 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
   const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
   switch (sim->next) {
     case 0: /* stage I */
-      if (follow(sim, p, TT_PHASE_TAUT, 0, 0.0, 1.0 / law->first_compliance_mpN, d1)) {
+      /* from d = 0, or from inside stage I (a tensioned start) */
+      if (follow(sim, p, TT_PHASE_TAUT, 0, sim->motion.elongation_m / law->first_compliance_mpN,
+                 1.0 / law->first_compliance_mpN, d1 - sim->motion.elongation_m)) {
         arrest(sim, p);
         return 1;
       }
@@ -341,6 +343,13 @@ tt_status tt_approx_summary(const tt_snap_setup *setup, const tt_approx_law *law
 
 tt_status tt_approx_critical_velocity(const tt_approx_law *law, double reduced_mass_kg,
                                       double effective_force_N, double *critical_mps) {
+  return tt_approx_critical_velocity_from(law, reduced_mass_kg, effective_force_N, 0.0,
+                                          critical_mps);
+}
+
+tt_status tt_approx_critical_velocity_from(const tt_approx_law *law, double reduced_mass_kg,
+                                           double effective_force_N, double initial_elongation_m,
+                                           double *critical_mps) {
   const double d1 = law->first_break_elongation_m, d2 = law->yield_end_elongation_m;
   const double d3 = law->failure_elongation_m, feff = effective_force_N;
   double barrier = tt_approx_work(law, d1) - feff * d1;
@@ -354,8 +363,11 @@ tt_status tt_approx_critical_velocity(const tt_approx_law *law, double reduced_m
     barrier = fmax(barrier, tt_approx_work(law, d2) - feff * d2);
     barrier = fmax(barrier, law->energy_to_failure_J - feff * d3);
   }
-  if (barrier < 0) barrier = 0;
-  *critical_mps = sqrt(2.0 * barrier / reduced_mass_kg);
+  /* W - Feff d at the start: 0 for a just-taut tether */
+  const double d0 = initial_elongation_m;
+  const double start = d0 > 0 ? tt_approx_work(law, d0) - feff * d0 : 0.0;
+  if (barrier < start) barrier = start;
+  *critical_mps = sqrt(2.0 * (barrier - start) / reduced_mass_kg);
   return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
 }
 
@@ -405,9 +417,10 @@ static int approx_quasi_static(const tt_model *model, tt_curve_point_fn point, v
 }
 
 static tt_status approx_critical(const tt_model *model, double reduced_mass_kg,
-                                 double effective_force_N, double *critical_mps) {
-  return tt_approx_critical_velocity(law_of(model), reduced_mass_kg, effective_force_N,
-                                     critical_mps);
+                                 double effective_force_N, double initial_elongation_m,
+                                 double *critical_mps) {
+  return tt_approx_critical_velocity_from(law_of(model), reduced_mass_kg, effective_force_N,
+                                          initial_elongation_m, critical_mps);
 }
 
 static tt_status approx_summary_op(const tt_model *model, const tt_snap_setup *setup,

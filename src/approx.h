@@ -113,4 +113,11 @@ tt_status tt_approx_summary(const tt_snap_setup *setup, const tt_approx_law *law
 tt_status tt_approx_critical_velocity(const tt_approx_law *law, double reduced_mass_kg,
                                       double effective_force_N, double *critical_mps);
 
+/* The same for a snap that starts at elongation `initial_elongation_m` on
+ * stage I (a tensioned tether): sqrt(2 (U - U(d0)) / mu).  With d0 = 0
+ * this is tt_approx_critical_velocity(). */
+tt_status tt_approx_critical_velocity_from(const tt_approx_law *law, double reduced_mass_kg,
+                                           double effective_force_N, double initial_elongation_m,
+                                           double *critical_mps);
+
 #endif

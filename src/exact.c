@@ -40,7 +40,12 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
   /* A cascade (the start force already meets the threshold) is an arc of
    * length zero. */
   const double distance = s->end_elongation_m > d0 ? s->end_elongation_m - d0 : 0.0;
-  if (tt_phase_follow(sim->setup, m, p, TT_PHASE_TAUT, stage, s->start_force_N, s->stage.stiffness_Npm,
+  /* the force where the motion is: the stage's start, or (a tensioned
+   * start) a point inside the first stage */
+  const double force0 = d0 == s->start_elongation_m
+                            ? s->start_force_N
+                            : s->stage.stiffness_Npm * (d0 - s->stage.slack_offset_m);
+  if (tt_phase_follow(sim->setup, m, p, TT_PHASE_TAUT, stage, force0, s->stage.stiffness_Npm,
              distance) &&
       distance > 0) {
     /* Arrest: the swing's top lies below the threshold. */
@@ -88,15 +93,26 @@ tt_status tt_exact_summary(const tt_snap_setup *setup, tt_snap_summary *out) {
 tt_status tt_exact_critical_velocity(const tt_chain *chain, const tt_strengths *strengths,
                                      double reduced_mass_kg, double effective_force_N,
                                      double *critical_mps) {
+  return tt_exact_critical_velocity_from(chain, strengths, reduced_mass_kg, effective_force_N, 0.0,
+                                         critical_mps);
+}
+
+tt_status tt_exact_critical_velocity_from(const tt_chain *chain, const tt_strengths *strengths,
+                                          double reduced_mass_kg, double effective_force_N,
+                                          double initial_elongation_m, double *critical_mps) {
   tt_path path;
   tt_path_segment s;
   tt_path_init(&path, chain, strengths);
-  double barrier = 0.0; /* largest W_k - Feff d_k seen */
+  /* W - Feff d at the start (0 for a just-taut tether), then the largest
+   * W_k - Feff d_k seen */
+  const double d0 = initial_elongation_m;
+  const double start = d0 > 0 ? 0.5 * d0 * d0 * path.next_stiffness_Npm - effective_force_N * d0 : 0.0;
+  double barrier = start;
   while (tt_path_next(&path, &s)) {
     const double u = s.work_before_J + s.work_J - effective_force_N * s.end_elongation_m;
     if (u > barrier) barrier = u;
   }
-  *critical_mps = sqrt(2.0 * barrier / reduced_mass_kg);
+  *critical_mps = sqrt(2.0 * (barrier - start) / reduced_mass_kg);
   return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
 }
 
@@ -134,9 +150,10 @@ static int exact_quasi_static(const tt_model *model, tt_curve_point_fn point, vo
 }
 
 static tt_status exact_critical(const tt_model *model, double reduced_mass_kg,
-                                double effective_force_N, double *critical_mps) {
-  return tt_exact_critical_velocity(model->chain, model->strengths, reduced_mass_kg,
-                                    effective_force_N, critical_mps);
+                                double effective_force_N, double initial_elongation_m,
+                                double *critical_mps) {
+  return tt_exact_critical_velocity_from(model->chain, model->strengths, reduced_mass_kg,
+                                         effective_force_N, initial_elongation_m, critical_mps);
 }
 
 static tt_status exact_summary_op(const tt_model *model, const tt_snap_setup *setup,

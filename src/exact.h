@@ -60,4 +60,12 @@ tt_status tt_exact_critical_velocity(const tt_chain *chain, const tt_strengths *
                                      double reduced_mass_kg, double effective_force_N,
                                      double *critical_mps);
 
+/* The same for a snap that starts at elongation `initial_elongation_m` in
+ * the first stage (a tensioned tether, MODEL.md section 12): the kinetic
+ * energy must exceed max_k (W_k - Feff d_k) - (W(d0) - Feff d0).  With
+ * d0 = 0 this is tt_exact_critical_velocity(). */
+tt_status tt_exact_critical_velocity_from(const tt_chain *chain, const tt_strengths *strengths,
+                                          double reduced_mass_kg, double effective_force_N,
+                                          double initial_elongation_m, double *critical_mps);
+
 #endif

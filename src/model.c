@@ -52,7 +52,15 @@ int tt_model_quasi_static(const tt_model *model, tt_curve_point_fn point, void *
 
 tt_status tt_model_critical_velocity(const tt_model *model, double reduced_mass_kg,
                                      double effective_force_N, double *critical_mps) {
-  return model->type->critical_velocity(model, reduced_mass_kg, effective_force_N, critical_mps);
+  return model->type->critical_velocity(model, reduced_mass_kg, effective_force_N, 0.0,
+                                        critical_mps);
+}
+
+tt_status tt_model_critical_velocity_from(const tt_model *model, double reduced_mass_kg,
+                                          double effective_force_N, double initial_elongation_m,
+                                          double *critical_mps) {
+  return model->type->critical_velocity(model, reduced_mass_kg, effective_force_N,
+                                        initial_elongation_m, critical_mps);
 }
 
 tt_status tt_model_summary(const tt_model *model, const tt_snap_setup *setup,

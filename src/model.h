@@ -87,9 +87,12 @@ struct tt_model_type {
    * there.  Returns 0 when `point` stopped it, else 1. */
   int (*quasi_static)(const tt_model *model, tt_curve_point_fn point, void *user);
   /* The infimum of the snap velocities that fail the tether, for reduced
-   * mass mu > 0 and effective force Feff (system.h). */
+   * mass mu > 0 and effective force Feff (system.h), the snap starting at
+   * elongation d0 on the first stage (0: just taut; Feff c_0: tensioned,
+   * MODEL.md section 12). */
   tt_status (*critical_velocity)(const tt_model *model, double reduced_mass_kg,
-                                 double effective_force_N, double *critical_mps);
+                                 double effective_force_N, double initial_elongation_m,
+                                 double *critical_mps);
   tt_status (*summary)(const tt_model *model, const tt_snap_setup *setup, tt_snap_summary *out);
   /* Phases of the response: start, then next until it returns 0 (after the
    * phase that ends with arrest or complete failure).  The model and the
@@ -125,6 +128,10 @@ tt_status tt_model_capacity_of(const tt_model *model, tt_model_capacity *out);
 int tt_model_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user);
 tt_status tt_model_critical_velocity(const tt_model *model, double reduced_mass_kg,
                                      double effective_force_N, double *critical_mps);
+/* The same for a snap starting at elongation d0 on the first stage. */
+tt_status tt_model_critical_velocity_from(const tt_model *model, double reduced_mass_kg,
+                                          double effective_force_N, double initial_elongation_m,
+                                          double *critical_mps);
 tt_status tt_model_summary(const tt_model *model, const tt_snap_setup *setup,
                            tt_snap_summary *out);
 void tt_model_sim_start(tt_model_sim *sim, const tt_model *model, const tt_snap_setup *setup);

@@ -21,13 +21,40 @@ const char *tt_outcome_str(tt_outcome outcome) {
   return outcome == TT_OUTCOME_FAILED ? "failed" : "arrested";
 }
 
-tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
-                             const tt_strengths *strengths, const tt_system *system,
-                             double snap_velocity_mps, tt_diag *diag) {
-  if (!(isfinite(snap_velocity_mps) && snap_velocity_mps > 0)) {
+const char *tt_start_state_str(tt_start_state state) {
+  return state == TT_START_TENSIONED ? "tensioned" : "slack";
+}
+
+double tt_snap_equilibrium(const tt_chain *chain, const tt_strengths *strengths,
+                           const tt_system *system, int *ok) {
+  tt_stage first;
+  tt_chain_stage(chain, strengths, 0, &first);
+  const double force = tt_system_effective_force(system);
+  *ok = force < first.threshold_N;
+  return force * first.compliance_mpN;
+}
+
+tt_status tt_snap_setup_init_state(tt_snap_setup *setup, const tt_chain *chain,
+                                   const tt_strengths *strengths, const tt_system *system,
+                                   double snap_velocity_mps, tt_start_state state, tt_diag *diag) {
+  const int tensioned = state == TT_START_TENSIONED;
+  if (!(isfinite(snap_velocity_mps) && (tensioned ? snap_velocity_mps >= 0 : snap_velocity_mps > 0))) {
     return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
-                       "snap velocity %.17g m/s: must be a finite number > 0",
-                       snap_velocity_mps);
+                       "snap velocity %.17g m/s: must be a finite number %s", snap_velocity_mps,
+                       tensioned ? ">= 0" : "> 0");
+  }
+  double d0 = 0.0;
+  if (tensioned) {
+    int ok;
+    d0 = tt_snap_equilibrium(chain, strengths, system, &ok);
+    if (!ok) {
+      tt_stage first;
+      tt_chain_stage(chain, strengths, 0, &first);
+      return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
+                         "a tensioned start needs the steady forces' effective force (%.6g N) "
+                         "below the first break (%.6g N): the forces alone break the tether",
+                         tt_system_effective_force(system), first.threshold_N);
+    }
   }
   const double share = tt_system_airborne_fraction(system);
   setup->chain = chain;
@@ -36,10 +63,11 @@ tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
   setup->inverse_reduced_mass = 1.0 / setup->reduced_mass_kg;
   setup->effective_force_N = tt_system_effective_force(system);
   setup->snap_velocity_mps = snap_velocity_mps;
+  setup->initial_elongation_m = d0;
   setup->airborne_share = share;
   setup->length_m = tt_chain_length(chain);
-  /* X(0) = 0, x(0) = L, V(0) = V0, v(0) = V0 + u0. */
-  setup->centre_position_m = share * setup->length_m;
+  /* X(0) = 0, x(0) = L + d0, V(0) = V0, v(0) = V0 + u0. */
+  setup->centre_position_m = share * (setup->length_m + d0);
   setup->centre_velocity_mps = system->station_velocity_mps + share * snap_velocity_mps;
   setup->centre_acceleration_mps2 =
       isinf(system->station_mass_kg)
@@ -47,6 +75,13 @@ tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
           : (system->airborne_force_N - system->station_force_N) /
                 (system->airborne_mass_kg + system->station_mass_kg);
   return TT_OK;
+}
+
+tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
+                             const tt_strengths *strengths, const tt_system *system,
+                             double snap_velocity_mps, tt_diag *diag) {
+  return tt_snap_setup_init_state(setup, chain, strengths, system, snap_velocity_mps,
+                                  TT_START_SLACK, diag);
 }
 
 void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double time_s,
@@ -84,7 +119,7 @@ void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double ti
 
 void tt_motion_start(tt_motion *motion, const tt_snap_setup *setup) {
   motion->time_s = 0.0;
-  motion->elongation_m = 0.0;
+  motion->elongation_m = setup->initial_elongation_m;
   motion->velocity_mps = setup->snap_velocity_mps;
   motion->velocity_squared = setup->snap_velocity_mps * setup->snap_velocity_mps;
   motion->dissipated_J = 0.0;

@@ -3,9 +3,10 @@
  * carried from phase to phase, and the response summary (MODEL.md
  * section 4).
  *
- * A snap starts at t = 0 with the tether just taut (d = 0), the airborne
- * mass moving away from the station at the snap velocity u0 relative to
- * it.  The relative elongation d obeys mu d'' = Feff - P(d), P being the
+ * A snap starts at t = 0 with the tether just taut (d = 0), or tensioned
+ * in the static equilibrium of the steady forces (d = Feff c_0), the
+ * airborne mass moving away from the station at the snap velocity u0
+ * relative to it.  The relative elongation d obeys mu d'' = Feff - P(d), P being the
  * model's force law; within a phase P is linear in d, so every phase is an
  * arc of arc.h.  Models (model.h) produce phases and summaries; writers
  * (history.h) and reports consume them without knowing the model. */
@@ -25,7 +26,8 @@ typedef struct {
   double reduced_mass_kg;         /* mu */
   double inverse_reduced_mass;    /* 1 / mu [1/kg] */
   double effective_force_N;       /* Feff */
-  double snap_velocity_mps;       /* u0 = d'(0) > 0 */
+  double snap_velocity_mps;       /* u0 = d'(0): > 0 just taut, >= 0 tensioned */
+  double initial_elongation_m;    /* d(0): 0 just taut, Feff c_0 tensioned */
   /* absolute motion: x = xc + (1 - share) (d + L), X = xc - share (d + L) */
   double airborne_share;          /* m / (m + M), 0 for a fixed anchor */
   double length_m;                /* L */
@@ -35,12 +37,34 @@ typedef struct {
 } tt_snap_setup;
 
 /* Prepares a response of `chain` (with `strengths`, may be NULL) under
- * `system` at snap velocity `snap_velocity_mps`.  Returns TT_OK, or
- * TT_ERR_RANGE when the velocity is not finite and > 0 (`diag` says so).
- * The chain and strengths must outlive the setup. */
+ * `system` at snap velocity `snap_velocity_mps`, the tether just taut.
+ * Returns TT_OK, or TT_ERR_RANGE when the velocity is not finite and > 0
+ * (`diag` says so).  The chain and strengths must outlive the setup. */
 tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
                              const tt_strengths *strengths, const tt_system *system,
                              double snap_velocity_mps, tt_diag *diag);
+
+/* How a snap starts (a load case's initial_state): just taut (d = 0,
+ * today's seed case) or tensioned, in the static equilibrium of the steady
+ * forces on the first stage (P = Feff, d = Feff c_0) with the snap
+ * velocity a sudden relative velocity on top (a gust, a winch brake). */
+typedef enum { TT_START_SLACK = 0, TT_START_TENSIONED = 1 } tt_start_state;
+
+/* "slack" or "tensioned". */
+const char *tt_start_state_str(tt_start_state state);
+
+/* The elongation of the tensioned equilibrium, Feff c_0 [m]; *ok is 0 when
+ * Feff reaches the first stage's threshold (the steady forces alone break
+ * the weakest primary: there is no equilibrium). */
+double tt_snap_equilibrium(const tt_chain *chain, const tt_strengths *strengths,
+                           const tt_system *system, int *ok);
+
+/* As tt_snap_setup_init() from `state`: tensioned allows u0 = 0 (the
+ * tether then stays at rest).  Returns TT_OK, or TT_ERR_RANGE for a bad
+ * velocity or a tensioned start without equilibrium (`diag` says so). */
+tt_status tt_snap_setup_init_state(tt_snap_setup *setup, const tt_chain *chain,
+                                   const tt_strengths *strengths, const tt_system *system,
+                                   double snap_velocity_mps, tt_start_state state, tt_diag *diag);
 
 typedef enum { TT_PHASE_SLACK = 0, TT_PHASE_TAUT = 1, TT_PHASE_YIELD = 2 } tt_phase_kind;
 
@@ -117,7 +141,8 @@ typedef struct {
   double dissipated_J;      /* released so far */
 } tt_motion;
 
-/* The motion at t = 0: d = 0, d' = the snap velocity. */
+/* The motion at t = 0: d = the setup's initial elongation, d' = the snap
+ * velocity. */
 void tt_motion_start(tt_motion *motion, const tt_snap_setup *setup);
 
 /* Fills `phase` with the arc that starts from `motion` under the linear law
