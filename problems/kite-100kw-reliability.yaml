@@ -43,7 +43,7 @@ tether:
 # deterministic job cannot be kept: at modulus 20 a first-break probability
 # of 1e-4 needs primaries of about twice the 45 kN (so the ultimate force
 # passes 90 kN: here at most 120 kN), and the lightest such tether weighs
-# 28.3 kg against 20 (tether optimize with mass_max 20 says so): here at
+# 26.2 kg against 20 (tether optimize with mass_max 20 says so): here at
 # most 30 kg.
 design:
   objective: energy_quantile

@@ -135,7 +135,7 @@ double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
     /* a probability that spans decades: its logarithm, which near the limit
      * is the relative excess like every other g (a probability below 1e-300
      * counts as 1e-300, so that g stays finite) */
-    return log(fmax(value, 1e-300) / limit);
+    return isnan(value) ? (double)NAN : log(fmax(value, 1e-300) / limit);
   }
   return constraint_table[kind].upper ? value / limit - 1.0 : 1.0 - value / limit;
 }

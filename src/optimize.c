@@ -65,11 +65,12 @@ typedef struct {
    * cache: a set is a pure function of its count, so what the cache holds
    * changes the time, never the answer) */
   int sampling;
-  size_t search_samples;    /* the size of the common sample in use */
-  uint64_t sample_seed;     /* and its stream seed */
+  int polishing;            /* the polish sample is in use, else the search's */
+  uint64_t sample_seed;     /* the stream seed of both */
   tt_sample_set sets[TT_SAMPLE_CACHE];
   size_t set_used[TT_SAMPLE_CACHE], set_clock;
-  double *energies, *velocities; /* [search_samples] scratch */
+  double *energies, *velocities; /* [scratch_size] scratch */
+  size_t scratch_size;
 } job;
 
 /* ---- the common sample -------------------------------------------------------- */
@@ -78,11 +79,30 @@ static int threads_of(const job *j) {
   return j->options != NULL && j->options->threads > 0 ? j->options->threads : 1;
 }
 
-/* The common sample of `cells` cells, from the cache or drawn. */
+/* The size of the sample in use at `cells` cells. */
+static size_t sample_size(const job *j, size_t cells) {
+  const tt_reliability_spec *r = &j->spec->reliability;
+  return j->polishing ? tt_sample_polish_size(r, cells) : tt_sample_search_size(r, cells);
+}
+
+/* The sample in use at `cells` cells, from the cache or drawn, with the
+ * scratch grown to its size. */
 static const tt_sample_set *sample_set(job *j, size_t cells) {
+  const size_t size = sample_size(j, cells);
+  if (size > j->scratch_size) {
+    double *e = realloc(j->energies, size * sizeof *e);
+    if (e != NULL) j->energies = e;
+    double *v = realloc(j->velocities, size * sizeof *v);
+    if (v != NULL) j->velocities = v;
+    if (e == NULL || v == NULL) {
+      j->out_of_memory = 1;
+      return NULL;
+    }
+    j->scratch_size = size;
+  }
   size_t slot = 0;
   for (size_t k = 0; k < TT_SAMPLE_CACHE; ++k) {
-    if (j->sets[k].samples == j->search_samples && j->sets[k].cells == cells &&
+    if (j->sets[k].samples == size && j->sets[k].cells == cells &&
         j->sets[k].seed == j->sample_seed) {
       j->set_used[k] = ++j->set_clock;
       return &j->sets[k];
@@ -91,7 +111,7 @@ static const tt_sample_set *sample_set(job *j, size_t cells) {
   }
   tt_sample_set_release(&j->sets[slot]);
   const tt_reliability_spec *r = &j->spec->reliability;
-  if (tt_sample_set_create(&j->sets[slot], cells, j->search_samples, r, j->sample_seed) != TT_OK) {
+  if (tt_sample_set_create(&j->sets[slot], cells, size, r, j->sample_seed) != TT_OK) {
     j->out_of_memory = 1;
     return NULL;
   }
@@ -478,21 +498,16 @@ static int evaluate_plain(void *user, const tt_model_type *model, const double *
   tt_design_reliability_closed_form(e->spec, &chain, model->real_cells ? cells : (double)chain.cells,
                                     m);
   if (tt_design_needs_sampling(e->spec)) {
-    /* the search model on the common sample, the re-check model on the
-     * section's samples: what the optimization job reports */
+    /* the search model on the polish sample, the re-check model on the
+     * section's samples: what the optimization job reports for its optimum
+     * (the polish sample's realisations drawn one by one: the same
+     * numbers as its common sample, without keeping it) */
     const tt_reliability_spec *r = &e->spec->reliability;
     tt_sample_summary summary;
     tt_status status;
     if (model->real_cells) {
-      tt_sample_set set;
-      status = tt_sample_set_create(&set, chain.cells, tt_sample_search_size(r), r,
-                                    tt_sample_search_seed(r));
-      double *scratch = status == TT_OK ? malloc(2 * set.samples * sizeof *scratch) : NULL;
-      status = scratch == NULL ? TT_ERR_NOMEM
-                               : tt_sample_set_evaluate(&set, &chain, &e->problem->system, r, 1,
-                                                        scratch, scratch + set.samples, &summary);
-      free(scratch);
-      tt_sample_set_release(&set);
+      status = tt_sample_stream_evaluate(&chain, &e->problem->system, r, tt_sample_search_seed(r),
+                                         tt_sample_polish_size(r, chain.cells), 1, &summary);
     } else {
       status = tt_sample_stream_evaluate(&chain, &e->problem->system, r, r->seed,
                                          (size_t)r->samples, 1, &summary);
@@ -1057,7 +1072,13 @@ static int recheck_point(job *j, tt_design_point *p, tt_reliability_result *out)
   tt_study_init(&study);
   study.design = *j->spec;
   study.reliability = j->spec->reliability;
-  const tt_reliability_options o = {j->options != NULL ? j->options->stop : NULL, threads_of(j), 0};
+  /* after a stop request the re-check still runs when it is short (at
+   * most TT_RECHECK_AFTER_STOP cell-walks), so that even an interrupted
+   * job reports its design by the re-check, never by the search's sample */
+  const double work = (double)j->spec->reliability.samples * (double)p->chain.cells;
+  if (j->stopped && work > TT_RECHECK_AFTER_STOP) return 0;
+  const tt_reliability_options o = {j->stopped || j->options == NULL ? NULL : j->options->stop,
+                                    threads_of(j), 0};
   tt_diag diag;
   tt_diag_init(&diag);
   const tt_status status = tt_reliability_run(&copy, &study, &o, out, &diag);
@@ -1089,47 +1110,19 @@ static double backoff_factor(const job *j, tt_constraint_kind kind, const tt_des
   return factor;
 }
 
-/* The size of the polish sample at `cells` cells: the section's samples,
- * at most TT_POLISH_SAMPLE_CELLS cell factors in all, at least the search
- * sample. */
-static size_t polish_sample_size(const job *j, size_t cells) {
-  const tt_reliability_spec *r = &j->spec->reliability;
-  double size = floor(TT_POLISH_SAMPLE_CELLS / (double)cells);
-  if (size > (double)r->samples) size = (double)r->samples;
-  if (size < (double)j->search_samples) size = (double)j->search_samples;
-  return (size_t)size;
-}
-
-/* Switches the job's common sample to `size` realisations (the same
- * stream seed: the search sample's realisations come first).  Returns 0
- * when out of memory. */
-static int use_sample(job *j, size_t size) {
-  if (size > j->search_samples) {
-    double *e = realloc(j->energies, size * sizeof *e);
-    if (e != NULL) j->energies = e;
-    double *v = realloc(j->velocities, size * sizeof *v);
-    if (v != NULL) j->velocities = v;
-    if (e == NULL || v == NULL) {
-      j->out_of_memory = 1;
-      return 0;
-    }
-  }
-  j->search_samples = size;
-  return 1;
-}
-
 /* Step 3a (see optimize.h): the local polish of the optimum at its count on
  * the larger polish sample, whose estimate the re-check then tests. */
 static void sampled_polish(job *j) {
   tt_optimize_result *r = j->result;
   tt_sampling_check *c = &r->sampling;
-  const size_t size = polish_sample_size(j, r->optimum.chain.cells);
-  c->polish_samples = size;
-  if (!use_sample(j, size)) return;
+  const size_t cells = r->optimum.chain.cells;
+  c->search_samples = tt_sample_search_size(&j->spec->reliability, cells);
+  c->polish_samples = tt_sample_polish_size(&j->spec->reliability, cells);
+  j->polishing = 1;
   tt_design_point start;
   assess(j, r->optimum.x, &start);
   r->optimum = start;
-  if (size == c->search_samples || j->stopped) return;
+  if (c->polish_samples == c->search_samples || j->stopped) return;
   const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
   j->model = &tt_model_approx;
   j->stage = "sample polish";
@@ -1156,7 +1149,18 @@ static void sampled_recheck(job *j) {
   tt_design_point best = r->optimum;
   tt_reliability_result full;
   c->search = best.exact;
-  if (!recheck_point(j, &best, &full)) return;
+  if (c->search_samples == 0) {
+    c->search_samples = tt_sample_search_size(&spec->reliability, best.chain.cells);
+  }
+  if (!recheck_point(j, &best, &full)) {
+    /* no re-check: the sampled quantities are unknown, the design not
+     * shown feasible */
+    r->optimum.exact.energy_quantile_J = NAN;
+    r->optimum.exact.critical_velocity_quantile_mps = NAN;
+    r->optimum.exact.arrest_probability = NAN;
+    if (r->optimum.exact_ok) r->optimum.exact_violation = fmax(r->optimum.exact_violation, 1.0);
+    return;
+  }
   r->optimum = best;
   c->recheck = full;
   c->recheck_ok = 1;
@@ -1219,7 +1223,8 @@ static void sampled_recheck(job *j) {
     if (!sample_design(j, &r->optimum.chain, &m)) return;
     const double *sorted = spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ? j->energies
                                                                            : j->velocities;
-    tt_quantile_interval(sorted, j->search_samples, spec->reliability.quantile, &c->search_low,
+    tt_quantile_interval(sorted, sample_size(j, r->optimum.chain.cells), spec->reliability.quantile,
+                         &c->search_low,
                          &c->search_high);
     const double v = tt_design_objective_value(spec, &c->search);
     const double hs = 0.5 * (c->search_high - c->search_low);
@@ -1258,18 +1263,9 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   j.sampling = tt_design_needs_sampling(spec) ||
                (g.quantity < TT_CON_COUNT && sampled_constraint(g.quantity));
   if (j.sampling) {
-    j.search_samples = tt_sample_search_size(&spec->reliability);
     j.sample_seed = tt_sample_search_seed(&spec->reliability);
-    j.energies = malloc(j.search_samples * sizeof *j.energies);
-    j.velocities = malloc(j.search_samples * sizeof *j.velocities);
     result->sampling.run = 1;
-    result->sampling.search_samples = j.search_samples;
-    result->sampling.search_seed = tt_sample_search_seed(&spec->reliability);
-    if (j.energies == NULL || j.velocities == NULL) {
-      sampling_release(&j);
-      return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
-                         "out of memory for the common sample");
-    }
+    result->sampling.search_seed = j.sample_seed;
   }
 
   /* the start: evaluated for the report, never used by the search */
@@ -1379,7 +1375,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   /* 3a, 3b: the polish of a design for reliability on a larger sample,
    * and its re-check on the section's own */
   if (j.sampling && !j.stopped) sampled_polish(&j);
-  if (j.sampling && !j.stopped) sampled_recheck(&j);
+  if (j.sampling) sampled_recheck(&j);
 
   const int feasible = tt_design_point_feasible(&result->optimum);
   result->run.status = j.stopped ? TT_RUN_INTERRUPTED : feasible ? TT_RUN_OPTIMIZED : TT_RUN_INFEASIBLE;

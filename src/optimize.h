@@ -123,7 +123,7 @@ typedef struct {
 #define TT_SAMPLED_GRID 16
 #define TT_SAMPLE_CACHE 8
 #define TT_BACKOFF_ROUNDS 3
-#define TT_POLISH_SAMPLE_CELLS 4.0e6
+#define TT_RECHECK_AFTER_STOP 2.0e8
 
 /* One whole cell count of the profile: the best design the scan found at
  * that count by the approximate model, and the exact model's view of it. */
@@ -165,8 +165,8 @@ typedef struct {
  * the ones `tether reliability` draws (an independent sample). */
 typedef struct {
   int run;                     /* the design space needs sampling */
-  size_t search_samples;       /* realisations of the common sample of the search */
-  size_t polish_samples;       /* of the polish sample (the same stream, more realisations) */
+  size_t search_samples;       /* realisations of the search's common sample at the optimum's count */
+  size_t polish_samples;       /* of the polish sample there (the same stream, more realisations) */
   uint64_t search_seed;
   tt_design_metrics search;    /* the optimum's quantities on the polish sample */
   tt_reliability_result recheck; /* the full Monte Carlo (realisations released) */

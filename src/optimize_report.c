@@ -251,6 +251,9 @@ static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
     tt_yaml_out_end_map(y);
     tt_yaml_out_uint(y, "polish_rounds", c->polish_rounds);
     tt_yaml_out_bool(y, "passed", c->passed);
+    /* realisations whose strongest primary stretches past the slack: the
+     * model's tailoring condition fails there */
+    tt_yaml_out_double(y, "untailored_probability", c->recheck.untailored.value);
   }
   tt_yaml_out_end_map(y);
 }
@@ -265,8 +268,14 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(o));
   write_point_objective(&y, spec, o);
   tt_yaml_out_double(&y, "recheck_tolerance", spec->recheck_tolerance);
-  tt_yaml_out_bool(&y, "recheck_passed", tt_design_point_feasible(&r->approx_optimum) &&
-                                             fabs(r->approx_optimum.gap) <= spec->recheck_tolerance);
+  /* the exact model's re-check of the approximate optimum; for a design
+   * for reliability also the re-check on the reliability section's samples
+   * (reliability_recheck: passed and agree) */
+  const tt_sampling_check *sc = &r->sampling;
+  tt_yaml_out_bool(&y, "recheck_passed",
+                   tt_design_point_feasible(&r->approx_optimum) &&
+                       fabs(r->approx_optimum.gap) <= spec->recheck_tolerance &&
+                       (!sc->run || (sc->recheck_ok && sc->passed && sc->objective_agrees)));
   write_point_variables(&y, spec, o);
   tt_yaml_out_uint(&y, "cells", o->chain.cells);
   tt_yaml_out_begin_map(&y, "constraints");
@@ -524,6 +533,15 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
                          : "no")
                   : "-");
     }
+  }
+  if (c->run && c->recheck_ok && c->recheck.untailored.value > 0) {
+    fprintf(f, "\nIn %.3g %% of the re-check's realisations (95 %%: %.3g to %.3g %%) the "
+               "strongest drawn primary stretches past the slack before it breaks: the "
+               "tailoring condition fails there and the model's numbers for them are not a "
+               "tailored tether's; lengthen the secondaries or raise the slack ratio's lower "
+               "bound.\n",
+            100 * c->recheck.untailored.value, 100 * c->recheck.untailored.low,
+            100 * c->recheck.untailored.high);
   }
   fprintf(f, "\n## Profile over the cell count\n\n");
   const int partial = r->profile_bracketed || r->profile_count < r->profile_total;

@@ -137,16 +137,28 @@ static void write_markdown(FILE *f, const report *r) {
   const tt_pareto_spec *s = &r->study->pareto;
   const tt_design_spec *d = &r->point_design;
   fprintf(f, "# Pareto front of %s: %s against %s\n\n", pr->name, max_name(r), min_name(r));
+  const int sampled = tt_design_needs_sampling(d);
   fprintf(f,
           "Epsilon-constraint sweep: %zu limits on %s from %.6g to %.6g; at each, %s is "
-          "maximized over the design variables (the optimization job: every whole cell count "
-          "profiled, %s and %s refinement at the best counts on the approximate model, the "
-          "optimum re-checked with the exact model), every other "
-          "constraint of the design kept.  Values are the exact model's; `gap` is the "
-          "approximate model's relative difference in %s.  %zu of %zu points are on the front; "
-          "the others are in pareto-rejected.csv.\n\n",
-          s->points, min_name(r), s->range_min, s->range_max, max_name(r), d->algorithm,
-          d->local_algorithm, max_name(r), r->result->front_count, r->result->count);
+          "maximized over the design variables (the optimization job: %s, %s and %s "
+          "refinement at the best counts on the approximate model, the optimum re-checked "
+          "with the exact model%s), every other "
+          "constraint of the design kept.  Values are the exact model's%s; `gap` is the "
+          "approximate model's relative difference in %s%s.  %zu of %zu points are on the "
+          "front; the others are in pareto-rejected.csv.\n\n",
+          s->points, min_name(r), s->range_min, s->range_max, max_name(r),
+          sampled ? "a grid of cell counts bisected around the best, every design on a common "
+                    "sample of Weibull realisations"
+                  : "every whole cell count profiled",
+          d->algorithm, d->local_algorithm,
+          sampled ? " and polished on a larger sample, then re-checked on the reliability "
+                    "section's own samples"
+                  : "",
+          sampled ? " (quantities under strength scatter: the re-check's)" : "", max_name(r),
+          sampled ? " (for a quantity under scatter: the polish sample's estimate against the "
+                    "re-check's)"
+                  : "",
+          r->result->front_count, r->result->count);
   fprintf(f, "| point | %s | %s | gap | marginal |", min_name(r), max_name(r));
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %s |", tt_var_name(d->variables[k].kind));
   fprintf(f, " energy gain |\n|---:|---:|---:|---:|---:|");

@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "review.h"
 
+#include "optimize.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -11,6 +13,7 @@
 #include "atomic_file.h"
 #include "figure.h"
 #include "model.h"
+#include "optimize.h"
 #include "path.h"
 #include "reliability.h"
 #include "strength.h"
@@ -297,13 +300,16 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
   if (options->design != NULL && options->design->present) {
     r->has_design = 1;
     r->design = options->design;
+    /* both models' view of the design, as the optimizer reports it (with a
+     * reliability section: the closed-form first-break probability, and
+     * for a design for reliability the sampled quantities on the polish
+     * and the re-check samples) */
     double x[TT_VAR_COUNT] = {0};
-    tt_chain c;
-    double cells;
     tt_design_values(problem, r->design, x);
-    tt_design_apply(problem, r->design, x, &c, &cells);
-    tt_design_evaluate_approx(problem, &c, cells, &r->design_approx);
-    tt_design_evaluate_exact(problem, &c, &r->design_exact);
+    tt_design_point point;
+    tt_design_point_assess(problem, r->design, x, &point);
+    r->design_approx = point.approx;
+    r->design_exact = point.exact;
   }
   if (options->reliability != NULL && options->reliability->present) {
     tt_study study;

@@ -227,10 +227,20 @@ uint64_t tt_sample_search_seed(const tt_reliability_spec *spec) {
   return spec->seed ^ 0x9E3779B97F4A7C15ULL;
 }
 
-size_t tt_sample_search_size(const tt_reliability_spec *spec) {
+size_t tt_sample_search_size(const tt_reliability_spec *spec, size_t cells) {
   double size = ceil(10.0 / spec->quantile);
   if (size < 100) size = 100;
   if (size > (double)spec->samples) size = (double)spec->samples;
+  const double cap = floor(TT_SEARCH_SAMPLE_CELLS / (double)cells);
+  if (size > cap) size = cap < 20 ? 20 : cap;
+  return (size_t)size;
+}
+
+size_t tt_sample_polish_size(const tt_reliability_spec *spec, size_t cells) {
+  double size = floor(TT_POLISH_SAMPLE_CELLS / (double)cells);
+  if (size > (double)spec->samples) size = (double)spec->samples;
+  const double search = (double)tt_sample_search_size(spec, cells);
+  if (size < search) size = search;
   return (size_t)size;
 }
 

@@ -98,10 +98,22 @@ tt_status tt_sample_stream_evaluate(const tt_chain *chain, const tt_system *syst
  * reliability` draws). */
 uint64_t tt_sample_search_seed(const tt_reliability_spec *spec);
 
-/* The size of the search's common sample: 10 / quantile realisations (so
- * that the quantile is at least the 10th smallest value), at least 100, at
- * most the section's samples. */
-size_t tt_sample_search_size(const tt_reliability_spec *spec);
+/* Caps on a sample's size, in cell factors (realisations x cells): the
+ * search's common sample of one count (TT_SAMPLE_CACHE of them are kept)
+ * and the polish sample. */
+#define TT_SEARCH_SAMPLE_CELLS 2.0e6
+#define TT_POLISH_SAMPLE_CELLS 4.0e6
+
+/* The size of the search's common sample at `cells` cells: 10 / quantile
+ * realisations (so that the quantile is at least the 10th smallest value),
+ * at least 100, at most the section's samples, and at most
+ * TT_SEARCH_SAMPLE_CELLS / cells (but at least 20). */
+size_t tt_sample_search_size(const tt_reliability_spec *spec, size_t cells);
+
+/* The size of the polish sample at `cells` cells (the same stream as the
+ * search's, more realisations): the section's samples, at most
+ * TT_POLISH_SAMPLE_CELLS / cells, at least the search's. */
+size_t tt_sample_polish_size(const tt_reliability_spec *spec, size_t cells);
 
 /* Sorts values[count] ascending. */
 void tt_values_sort(double *values, size_t count);

@@ -83,7 +83,8 @@ expect 2 "first_break_probability_max" "$tether" check "$scratch/big.yaml"
   pass "no folder made for a bad design for reliability"
 # a small design for reliability: 20-60 cells
 sed -e 's/objective: energy_to_failure/objective: energy_quantile/' -e 's/cells:          {min: 20, max: 400}/cells:          {min: 20, max: 60}/' \
-  -e 's/max_evaluations: 20000/max_evaluations: 3000/' "$problem" >"$scratch/rq.yaml"
+  -e 's/max_evaluations: 20000/max_evaluations: 3000/' \
+  -e 's/    safety_factor: 1.5/    safety_factor: 1.5\n    arrest_probability_min: 0.9/' "$problem" >"$scratch/rq.yaml"
 "$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq1" --threads 1 >"$scratch/rq1.out" 2>&1
 code=$?
 "$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq2" --threads 2 >/dev/null 2>&1
@@ -102,6 +103,16 @@ for f in optimize.yaml optimum.yaml profile.csv history.csv optimize.md; do
 done
 [ "$same" = 1 ] && pass "a design for reliability: 1 and 2 threads give byte-identical files" ||
   fail "a design for reliability differs between 1 and 2 threads"
+# the review of the optimum judges its constraints as the job did: no NaN,
+# the first-break probability and the sampled arrest probability stated
+"$tether" review "$scratch/rq1/optimum.yaml" --out "$scratch/rq1/review" >/dev/null 2>&1
+if grep -q "The design meets every constraint" "$scratch/rq1/review/review.md" &&
+  ! grep -qi "| nan |" "$scratch/rq1/review/review.md" &&
+  grep -q "^| arrest_probability_min | arrest_probability | [0-9.]* |" "$scratch/rq1/review/review.md"; then
+  pass "the review of a design for reliability finds it feasible, every constraint value finite"
+else
+  fail "the review of a design for reliability: $(grep -i "infeasible\|nan" "$scratch/rq1/review/review.md" | head -2)"
+fi
 sed -e '/^pareto:/,/^  range:/d' -e 's/^job: optimize/pareto: {minimize: mass, maximize: energy_quantile, points: 2, range: [18, 22]}\njob: optimize/' \
   "$scratch/rq.yaml" >"$scratch/rp.yaml"
 "$tether" pareto "$scratch/rp.yaml" --out "$scratch/rp" --threads 2 >/dev/null 2>&1
@@ -111,4 +122,15 @@ if [ "$code" -eq 0 ] && head -1 "$scratch/rp/pareto.csv" | grep -q "energy_quant
 else
   fail "pareto energy_quantile: exit $code"
 fi
+# --resume of a sampled sweep: the kept point is re-assessed as the job
+# reported it, the removed one recomputed: the files equal the fresh run's
+cp -r "$scratch/rp" "$scratch/rp-resume"
+rm -f "$scratch"/rp-resume/pareto/point-2.* "$scratch"/rp-resume/pareto/point-02.*
+"$tether" pareto "$scratch/rp.yaml" --out "$scratch/rp-resume" --threads 2 --resume >/dev/null 2>&1
+same=1
+for f in pareto.csv pareto.yaml pareto-rejected.csv pareto.md; do
+  cmp -s "$scratch/rp/$f" "$scratch/rp-resume/$f" || same=0
+done
+[ "$same" = 1 ] && pass "a resumed sweep of energy_quantile gives the fresh run's files" ||
+  fail "a resumed sweep of energy_quantile differs: $(diff "$scratch/rp/pareto.csv" "$scratch/rp-resume/pareto.csv" | head -3 | tr '\n' ' ')"
 report

@@ -154,6 +154,7 @@ reliability_recheck:
   constraints: {}
   polish_rounds: 0
   passed: true
+  untailored_probability: 0
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000
@@ -164,4 +165,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw-reliability.yaml
-input_sha256: 2070933e3eb3e69ed42b086331b78ff5c8c7326148f6b26b22a13d4323714274
+input_sha256: 1e37d5fc41e4d2a554a921c10277ac07f37e338fc3e69f70ee7664c7b0ae415f

@@ -1,5 +1,5 @@
 # optimum of problems/kite-100kw-reliability.yaml by tether 0.1.0 (status optimized, seed 1)
-# input sha256 2070933e3eb3e69ed42b086331b78ff5c8c7326148f6b26b22a13d4323714274
+# input sha256 1e37d5fc41e4d2a554a921c10277ac07f37e338fc3e69f70ee7664c7b0ae415f
 name: kite-100kw-reliability
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
