@@ -253,7 +253,7 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
   switch (sim->next) {
     case 0: /* stage I */
       /* from d = 0, or from inside stage I (a tensioned start) */
-      if (follow(sim, p, TT_PHASE_TAUT, 0, sim->motion.elongation_m / law->first_compliance_mpN,
+      if (follow(sim, p, TT_PHASE_TAUT, 0, sim->setup->initial_force_N,
                  1.0 / law->first_compliance_mpN, d1 - sim->motion.elongation_m)) {
         arrest(sim, p);
         return 1;

@@ -54,6 +54,7 @@ static const struct {
   [id] = {key, quantity, unit, sense == TT_UPPER, default_limit},
     TT_CONSTRAINT_TABLE(ROW)
 #undef ROW
+    [TT_CON_LOAD_CASES] = {"arrest_all_load_cases", "load_case_margin", "", 0, 1.0},
     [TT_CON_TAILORING] = {"tailoring", "tailoring_margin", "m", 0, 0.0},
 };
 
@@ -117,6 +118,7 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
     case TT_CON_ARREST_PROBABILITY_MIN: return m->arrest_probability;
     case TT_CON_ENERGY_QUANTILE_MIN: return m->energy_quantile_J;
     case TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN: return m->critical_velocity_quantile_mps;
+    case TT_CON_LOAD_CASES: return m->load_case_margin;
     case TT_CON_TAILORING: return m->tailoring_margin_m;
     case TT_CON_COUNT: break;
   }
@@ -131,6 +133,9 @@ double tt_design_constraint(const tt_design_spec *spec, tt_constraint_kind kind,
   }
   const double value = tt_design_constraint_value(kind, m);
   const double limit = spec->limit[kind];
+  if (kind == TT_CON_LOAD_CASES && isinf(value) && value > 0) {
+    return -1.0; /* no case can fail: met */
+  }
   if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) {
     /* a probability that spans decades: its logarithm, which near the limit
      * is the relative excess like every other g (a probability below 1e-300
@@ -314,6 +319,7 @@ static void common_metrics(const tt_chain *chain, double cells, tt_design_metric
   m->energy_quantile_J = NAN;
   m->critical_velocity_quantile_mps = NAN;
   m->arrest_probability = NAN;
+  m->load_case_margin = INFINITY;
 }
 
 void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
@@ -360,6 +366,46 @@ static tt_status check_metrics(const tt_design_metrics *m) {
   return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;
 }
 
+/* The least critical velocity / snap velocity over the problem's load
+ * cases, by the prepared model (MODEL.md section 12): a tensioned case
+ * starts at d0 = Feff c_0 on the first stage (c_0 at the model's cell
+ * count), and has no equilibrium, margin 0, when Feff reaches the first
+ * stage's threshold. */
+static tt_status load_case_margin(const tt_problem *problem, const tt_model *model,
+                                  const tt_chain *chain, const tt_strengths *strengths,
+                                  double cells, tt_design_metrics *m) {
+  m->load_case_margin = INFINITY;
+  tt_stage first;
+  tt_chain_stage(chain, strengths, 0, &first);
+  const double c0 = tt_stage_compliance(cells, 0, tt_element_compliance(&chain->primary),
+                                        tt_element_compliance(&chain->secondary),
+                                        chain->has_connector
+                                            ? (cells + 1.0) * tt_element_compliance(&chain->connector)
+                                            : 0.0);
+  for (size_t k = 0; k < problem->load_case_count; ++k) {
+    const tt_load_case *c = &problem->load_cases[k];
+    tt_system system;
+    tt_load_case_system(problem, c, &system);
+    const double force = tt_system_effective_force(&system);
+    double d0 = 0.0;
+    if (c->tensioned) {
+      if (!(force < first.threshold_N)) {
+        m->load_case_margin = 0.0;
+        continue;
+      }
+      d0 = force * c0;
+    }
+    double critical;
+    const tt_status status = tt_model_critical_velocity_from(
+        model, tt_system_reduced_mass(&system), force, d0, &critical);
+    if (status != TT_OK) return status;
+    if (c->snap_velocity_mps > 0) {
+      m->load_case_margin = fmin(m->load_case_margin, critical / c->snap_velocity_mps);
+    }
+  }
+  return TT_OK;
+}
+
 tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *type,
                              const tt_chain *chain, double cells, tt_design_metrics *m) {
   /* a search model sees identical cells at a real count; a re-check model
@@ -390,6 +436,7 @@ tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *typ
                                         tt_system_effective_force(system),
                                         &m->critical_velocity_mps);
   }
+  if (status == TT_OK) status = load_case_margin(problem, &model, chain, strengths, cells, m);
   tt_model_release(&model);
   tt_strengths_destroy(strengths);
   if (status != TT_OK) return status;

@@ -123,12 +123,15 @@ typedef enum {
 #define TT_CONSTRAINT_ID(id, ...) id,
   TT_CONSTRAINT_TABLE(TT_CONSTRAINT_ID)
 #undef TT_CONSTRAINT_ID
+  TT_CON_LOAD_CASES, /* arrest_all_load_cases: true: every load case arrested */
   TT_CON_TAILORING, /* built in, always on, no key: D > Pp / kp */
   TT_CON_COUNT
 } tt_constraint_kind;
 
-/* The constraints with a key come first, then the built-in ones. */
-#define TT_CON_KEYED TT_CON_TAILORING
+/* The constraints with a number key come first, then the one set by a
+ * true/false key (arrest_all_load_cases: load_case_margin >= 1), then the
+ * built-in one. */
+#define TT_CON_KEYED TT_CON_LOAD_CASES
 
 /* Defaults of the design section (README, Optimization). */
 #define TT_DEFAULT_SAFETY_FACTOR 1.0
@@ -252,6 +255,10 @@ typedef struct {
    * form (NaN without a reliability section or a working load); the
    * Monte Carlo's quantiles and arrest probability (NaN when not sampled) */
   double first_break_probability;
+  /* the load cases (problem.h): the least critical velocity / snap
+   * velocity over the cases (+inf without cases or when every case starts
+   * at rest; 0 when a tensioned case has no equilibrium) */
+  double load_case_margin;
   double energy_quantile_J;
   double critical_velocity_quantile_mps;
   double arrest_probability;

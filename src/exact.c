@@ -42,8 +42,9 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
   const double distance = s->end_elongation_m > d0 ? s->end_elongation_m - d0 : 0.0;
   /* the force where the motion is: the stage's start, or (a tensioned
    * start) a point inside the first stage */
-  const double force0 = d0 == s->start_elongation_m
-                            ? s->start_force_N
+  const double force0 = d0 == s->start_elongation_m ? s->start_force_N
+                        : stage == 0 && d0 == sim->setup->initial_elongation_m
+                            ? sim->setup->initial_force_N
                             : s->stage.stiffness_Npm * (d0 - s->stage.slack_offset_m);
   if (tt_phase_follow(sim->setup, m, p, TT_PHASE_TAUT, stage, force0, s->stage.stiffness_Npm,
              distance) &&

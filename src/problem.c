@@ -10,6 +10,7 @@ void tt_problem_destroy(tt_problem *problem) {
     free(problem->materials[i].name);
   }
   free(problem->materials);
+  free(problem->load_cases);
   free(problem->path);
   free(problem->name);
   free(problem->description);
@@ -34,4 +35,12 @@ tt_status tt_problem_strengths(const tt_problem *problem, tt_strengths **out,
                 problem->scatter_mark.column, "%s", local.message);
   }
   return status;
+}
+
+void tt_load_case_system(const tt_problem *problem, const tt_load_case *c, tt_system *out) {
+  *out = problem->system;
+  if (c->has_airborne_force) out->airborne_force_N = c->airborne_force_N;
+  if (c->has_station_force) out->station_force_N = c->station_force_N;
+  out->snap_velocity_mps = c->snap_velocity_mps;
+  out->has_snap_velocity = 1;
 }

@@ -40,6 +40,22 @@ typedef struct {
   tt_mark length_mark;
 } tt_element_spec;
 
+/* One load case (the load_cases: list): a scenario a review asks about.
+ * The system's masses with the case's steady forces (the system's where
+ * the case gives none), its snap velocity and how the snap starts
+ * (snap.h: just taut, or tensioned in the steady forces' equilibrium). */
+#define TT_LOAD_CASES_MAX 64
+#define TT_LOAD_CASE_NAME_MAX 64
+
+typedef struct {
+  char name[TT_LOAD_CASE_NAME_MAX + 1]; /* [A-Za-z0-9._-]+, unique */
+  double snap_velocity_mps;   /* > 0 slack, >= 0 tensioned */
+  int has_airborne_force, has_station_force;
+  double airborne_force_N, station_force_N;
+  int tensioned;              /* initial_state: tensioned (else slack) */
+  tt_mark mark;
+} tt_load_case;
+
 typedef struct tt_problem_s {
   char *path;            /* the file it was read from */
   char sha256[TT_SHA256_HEX_SIZE]; /* of the file's bytes */
@@ -53,7 +69,14 @@ typedef struct tt_problem_s {
   tt_scatter scatter;    /* tether.scatter */
   tt_mark scatter_mark;
   tt_mark system_mark, tether_mark, cells_mark;
+  tt_load_case *load_cases;  /* [load_case_count], in file order (owned) */
+  size_t load_case_count;
 } tt_problem;
+
+/* The system of load case `c`: the problem's masses and station velocity,
+ * the case's forces (the system's where the case gives none) and its snap
+ * velocity. */
+void tt_load_case_system(const tt_problem *problem, const tt_load_case *c, tt_system *out);
 
 /* Frees a problem; NULL is a no-op. */
 void tt_problem_destroy(tt_problem *problem);

@@ -9,6 +9,7 @@
  * break the tailoring condition are all errors at the offending node.
  * Loading is all or nothing. */
 #include "problem.h"
+#include "snap.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -32,6 +33,7 @@
   X(TOP_DESIGN, "design", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
+  X(TOP_LOAD_CASES, "load_cases", TT_KIND_SEQUENCE, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
 enum { TOP_KEYS(TT_KEY_ID) };
 static const tt_key_spec top_keys[] = {TOP_KEYS(TT_KEY_ROW)};
@@ -163,6 +165,111 @@ static tt_status load_system(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
     return ctx->diag->code;
   }
   s->has_snap_velocity = found[SYS_U0] != NULL;
+  return TT_OK;
+}
+
+#define CASE_KEYS(X) \
+  X(CASE_NAME, "name", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
+  X(CASE_U0, "snap_velocity", TT_KIND_NUMBER, 1, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "m/s") \
+  X(CASE_F1, "airborne_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N") \
+  X(CASE_F2, "station_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N") \
+  X(CASE_STATE, "initial_state", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
+enum { CASE_KEYS(TT_KEY_ID) };
+static const tt_key_spec case_keys[] = {CASE_KEYS(TT_KEY_ROW)};
+
+/* The load_cases: list (problem.h), checked against the tether once it is
+ * loaded: a tensioned case needs the steady forces below the first
+ * break. */
+static tt_status load_cases(tt_schema *ctx, yaml_node_t *list, tt_problem *problem) {
+  const size_t count = (size_t)(list->data.sequence.items.top - list->data.sequence.items.start);
+  if (count == 0 || count > TT_LOAD_CASES_MAX) {
+    return tt_schema_fail(ctx, list, TT_ERR_RANGE,
+                          "'load_cases' has %zu cases: give 1 to %d, each {name, snap_velocity, "
+                          "airborne_force, station_force, initial_state}",
+                          count, TT_LOAD_CASES_MAX);
+  }
+  problem->load_cases = calloc(count, sizeof *problem->load_cases);
+  if (problem->load_cases == NULL) return tt_schema_fail(ctx, list, TT_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; i < count; ++i) {
+    yaml_node_t *item = yaml_document_get_node(ctx->doc, list->data.sequence.items.start[i]);
+    char prefix[48];
+    snprintf(prefix, sizeof prefix, "load_cases[%zu]", i + 1);
+    if (item->type != YAML_MAPPING_NODE) {
+      return tt_schema_fail(ctx, item, TT_ERR_SCHEMA,
+                            "'%s' must be a mapping {name, snap_velocity, ...}, found %s", prefix,
+                            tt_schema_kind_name(item));
+    }
+    tt_load_case *c = &problem->load_cases[i];
+    yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
+    c->mark = tt_schema_mark(item);
+    if (tt_schema_match(ctx, item, prefix, case_keys, TT_KEY_COUNT(case_keys), found, NULL) != TT_OK ||
+        tt_schema_read_number(ctx, found[CASE_U0], prefix, &case_keys[CASE_U0],
+                              &c->snap_velocity_mps) != TT_OK ||
+        tt_schema_read_number(ctx, found[CASE_F1], prefix, &case_keys[CASE_F1],
+                              &c->airborne_force_N) != TT_OK ||
+        tt_schema_read_number(ctx, found[CASE_F2], prefix, &case_keys[CASE_F2],
+                              &c->station_force_N) != TT_OK) {
+      return ctx->diag->code;
+    }
+    const char *name = tt_schema_text(found[CASE_NAME]);
+    const size_t length = strlen(name);
+    int ok = length > 0 && length <= TT_LOAD_CASE_NAME_MAX;
+    for (const char *q = name; ok && *q; ++q) {
+      ok = (*q >= 'a' && *q <= 'z') || (*q >= 'A' && *q <= 'Z') || (*q >= '0' && *q <= '9') ||
+           *q == '-' || *q == '_' || *q == '.';
+    }
+    if (!ok) {
+      return tt_schema_fail(ctx, found[CASE_NAME], TT_ERR_RANGE,
+                            "'%s.name' is '%s': it must be 1 to %d letters, digits, '-', '_' or "
+                            "'.'",
+                            prefix, name, TT_LOAD_CASE_NAME_MAX);
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (strcmp(problem->load_cases[j].name, name) == 0) {
+        return tt_schema_fail(ctx, found[CASE_NAME], TT_ERR_SCHEMA,
+                              "load case '%s' is given twice (first at line %zu): give each "
+                              "case its own name",
+                              name, problem->load_cases[j].mark.line);
+      }
+    }
+    memcpy(c->name, name, length + 1);
+    c->has_airborne_force = found[CASE_F1] != NULL;
+    c->has_station_force = found[CASE_F2] != NULL;
+    if (found[CASE_STATE] != NULL) {
+      const char *state = tt_schema_text(found[CASE_STATE]);
+      if (strcmp(state, "tensioned") == 0) {
+        c->tensioned = 1;
+      } else if (strcmp(state, "slack") != 0) {
+        return tt_schema_fail(ctx, found[CASE_STATE], TT_ERR_SCHEMA,
+                              "'%s.initial_state' is '%s'; allowed: slack (just taut at the "
+                              "snap velocity), tensioned (in the steady forces' equilibrium, "
+                              "the snap velocity on top)",
+                              prefix, state);
+      }
+    }
+    if (!c->tensioned && !(c->snap_velocity_mps > 0)) {
+      return tt_schema_fail(ctx, found[CASE_U0], TT_ERR_RANGE,
+                            "'%s.snap_velocity' is 0: a slack start needs a snap velocity > 0 "
+                            "(a tensioned one may start at rest)",
+                            prefix);
+    }
+    problem->load_case_count = i + 1;
+    if (c->tensioned) {
+      tt_system system;
+      tt_load_case_system(problem, c, &system);
+      int equilibrium;
+      tt_snap_equilibrium(&problem->chain, NULL, &system, &equilibrium);
+      if (!equilibrium) {
+        return tt_schema_fail(ctx, found[CASE_STATE], TT_ERR_RANGE,
+                              "load case '%s' is tensioned, but its steady forces (effective "
+                              "force %.6g N) reach the first primary's breaking load (%.6g N): "
+                              "there is no equilibrium to start from; lower the forces or use "
+                              "initial_state: slack",
+                              c->name, tt_system_effective_force(&system),
+                              problem->chain.primary.breaking_load_N);
+      }
+    }
+  }
   return TT_OK;
 }
 
@@ -353,6 +460,9 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
   }
   if (load_system(ctx, found[TOP_SYSTEM], problem) != TT_OK ||
       load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
+    return ctx->diag->code;
+  }
+  if (found[TOP_LOAD_CASES] != NULL && load_cases(ctx, found[TOP_LOAD_CASES], problem) != TT_OK) {
     return ctx->diag->code;
   }
   if ((found[TOP_DESIGN] != NULL &&

@@ -44,6 +44,10 @@ static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   tt_yaml_out_begin_map(y, "constraints");
   for (int c = 0; c < TT_CON_TAILORING; ++c) {
     if (!d->enabled[c]) continue;
+    if (c == TT_CON_LOAD_CASES) {
+      tt_yaml_out_bool(y, "arrest_all_load_cases", 1);
+      continue;
+    }
     const double limit = c == TT_CON_WORKING_LOAD ? d->working_load_N : d->limit[c];
     tt_yaml_out_double(y, tt_constraint_name((tt_constraint_kind)c), limit);
     if (c == TT_CON_WORKING_LOAD) tt_yaml_out_double(y, "safety_factor", d->safety_factor);
@@ -109,6 +113,20 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
   if (s->has_snap_velocity) tt_yaml_out_double(&y, "snap_velocity", s->snap_velocity_mps);
   tt_yaml_out_double(&y, "station_velocity", s->station_velocity_mps);
   tt_yaml_out_end_map(&y);
+  if (problem->load_case_count > 0) {
+    tt_yaml_out_begin_block_list(&y, "load_cases");
+    for (size_t i = 0; i < problem->load_case_count; ++i) {
+      const tt_load_case *lc = &problem->load_cases[i];
+      tt_yaml_out_begin_item(&y);
+      tt_yaml_out_string(&y, "name", lc->name);
+      tt_yaml_out_double(&y, "snap_velocity", lc->snap_velocity_mps);
+      if (lc->has_airborne_force) tt_yaml_out_double(&y, "airborne_force", lc->airborne_force_N);
+      if (lc->has_station_force) tt_yaml_out_double(&y, "station_force", lc->station_force_N);
+      tt_yaml_out_string(&y, "initial_state", lc->tensioned ? "tensioned" : "slack");
+      tt_yaml_out_end_map(&y);
+    }
+    tt_yaml_out_end_list(&y);
+  }
   const tt_chain *c = &tether->chain;
   tt_yaml_out_begin_map(&y, "tether");
   tt_yaml_out_uint(&y, "cells", c->cells);

@@ -64,6 +64,7 @@ tt_status tt_snap_setup_init_state(tt_snap_setup *setup, const tt_chain *chain,
   setup->effective_force_N = tt_system_effective_force(system);
   setup->snap_velocity_mps = snap_velocity_mps;
   setup->initial_elongation_m = d0;
+  setup->initial_force_N = tensioned ? tt_system_effective_force(system) : 0.0;
   setup->airborne_share = share;
   setup->length_m = tt_chain_length(chain);
   /* X(0) = 0, x(0) = L + d0, V(0) = V0, v(0) = V0 + u0. */

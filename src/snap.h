@@ -28,6 +28,7 @@ typedef struct {
   double effective_force_N;       /* Feff */
   double snap_velocity_mps;       /* u0 = d'(0): > 0 just taut, >= 0 tensioned */
   double initial_elongation_m;    /* d(0): 0 just taut, Feff c_0 tensioned */
+  double initial_force_N;         /* P(0): 0 just taut, Feff tensioned (exactly: at rest d'' = 0) */
   /* absolute motion: x = xc + (1 - share) (d + L), X = xc - share (d + L) */
   double airborne_share;          /* m / (m + M), 0 for a fixed anchor */
   double length_m;                /* L */

@@ -41,8 +41,9 @@ static const tt_key_spec constraint_keys[] = {
     TT_CONSTRAINT_TABLE(ROW)
 #undef ROW
     {"safety_factor", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1, 100, 0, TT_DEFAULT_SAFETY_FACTOR, ""},
+    {"arrest_all_load_cases", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, ""},
 };
-enum { CON_SAFETY_FACTOR = TT_CON_KEYED };
+enum { CON_SAFETY_FACTOR = TT_CON_KEYED, CON_ARREST_ALL };
 
 
 #define OPTIMIZER_KEYS(X) \
@@ -284,6 +285,26 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
       if (tt_schema_read_number(ctx, c[CON_SAFETY_FACTOR], prefix, &constraint_keys[CON_SAFETY_FACTOR],
                       &design->safety_factor) != TT_OK) {
         return ctx->diag->code;
+      }
+    }
+    if (c[CON_ARREST_ALL] != NULL) {
+      const char *text = tt_schema_text(c[CON_ARREST_ALL]);
+      if (strcmp(text, "true") != 0 && strcmp(text, "false") != 0) {
+        return tt_schema_fail(ctx, c[CON_ARREST_ALL], TT_ERR_SCHEMA,
+                       "'design.constraints.arrest_all_load_cases' is '%s': must be true or "
+                       "false",
+                       text);
+      }
+      if (strcmp(text, "true") == 0) {
+        if (problem->load_case_count == 0) {
+          return tt_schema_fail(ctx, c[CON_ARREST_ALL], TT_ERR_SCHEMA,
+                         "'design.constraints.arrest_all_load_cases' needs a load_cases: list "
+                         "(each {name, snap_velocity, airborne_force, station_force, "
+                         "initial_state})");
+        }
+        design->enabled[TT_CON_LOAD_CASES] = 1;
+        design->limit[TT_CON_LOAD_CASES] = 1.0;
+        design->constraint_mark[TT_CON_LOAD_CASES] = tt_schema_mark(c[CON_ARREST_ALL]);
       }
     }
     if (design->enabled[TT_CON_WORKING_LOAD]) {

@@ -103,6 +103,19 @@ void tt_yaml_out_end_list(tt_yaml_out *out) {
   emit(out, &event);
 }
 
+void tt_yaml_out_begin_block_list(tt_yaml_out *out, const char *key) {
+  yaml_event_t event;
+  scalar(out, key, 1);
+  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1, YAML_BLOCK_SEQUENCE_STYLE);
+  emit(out, &event);
+}
+
+void tt_yaml_out_begin_item(tt_yaml_out *out) {
+  yaml_event_t event;
+  yaml_mapping_start_event_initialize(&event, NULL, NULL, 1, YAML_FLOW_MAPPING_STYLE);
+  emit(out, &event);
+}
+
 void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *const *values,
                              size_t count) {
   yaml_event_t event;

@@ -42,6 +42,12 @@ void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key);
 void tt_yaml_out_list_double(tt_yaml_out *out, double value);
 void tt_yaml_out_end_list(tt_yaml_out *out);
 
+/* A block sequence of mappings under `key`: begin it, then for each item
+ * tt_yaml_out_begin_item() ... tt_yaml_out_end_map(), then
+ * tt_yaml_out_end_list(). */
+void tt_yaml_out_begin_block_list(tt_yaml_out *out, const char *key);
+void tt_yaml_out_begin_item(tt_yaml_out *out);
+
 /* A block sequence of strings under `key` (an empty one as []). */
 void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *const *values,
                              size_t count);

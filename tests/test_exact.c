@@ -23,6 +23,7 @@
 #include "check.h"
 #include "path.h"
 #include "exact.h"
+#include "model.h"
 #include "problem.h"
 #include "reference_chain.h"
 #include "strength.h"
@@ -77,8 +78,9 @@ static double event_value(int which, const double y[2], const ode_params *p, dou
   }
 }
 
-static reference_summary reference(const tt_chain *chain, const double *primary,
-                                   const double *secondary, double mu, double feff, double u0) {
+static reference_summary reference_from(const tt_chain *chain, const double *primary,
+                                        const double *secondary, double mu, double feff,
+                                        double u0, double d0) {
   const size_t n = chain->cells;
   const double kp = chain->primary.axial_rigidity_N / chain->primary.length_m;
   const double ks = chain->secondary.axial_rigidity_N / chain->secondary.length_m;
@@ -98,7 +100,7 @@ static reference_summary reference(const tt_chain *chain, const double *primary,
   in.h = 0;
   in.control = NULL;
 
-  double t = 0, y[2] = {0, u0};
+  double t = 0, y[2] = {d0, u0};
   size_t b = 0;
   double threshold = 0;
   int final = 0;
@@ -204,6 +206,11 @@ static reference_summary reference(const tt_chain *chain, const double *primary,
   gsl_odeiv2_step_free(in.step);
   free(broken);
   return out;
+}
+
+static reference_summary reference(const tt_chain *chain, const double *primary,
+                                   const double *secondary, double mu, double feff, double u0) {
+  return reference_from(chain, primary, secondary, mu, feff, u0, 0.0);
 }
 
 /* ---- generated cases ---------------------------------------------------- */
@@ -411,6 +418,136 @@ static void test_against_integration(void) {
              coverage_force);
   check_true(coverage_cascade > 0 && coverage_early > 0, "coverage: cascades %d, early failures %d",
              coverage_cascade, coverage_early);
+}
+
+/* ---- the tensioned start (MODEL.md section 12) ----------------------------- */
+
+/* A snap from the steady forces' equilibrium, d0 = Feff c_0, against the
+ * integration started there: every summary quantity, the critical
+ * velocity (arrested 2 % below it, failed 2 % above), the energy balance
+ * from the start's own energy, and the tether at rest at u0 = 0. */
+static void test_tensioned(void) {
+  static const case_spec cases[] = {
+      /* cells, ls, Ps, connector, M/m, F1/Pp, (factor unused), weibull, seed */
+      {1, 2.45, 1900.25, 0, 0, 0.6, 0, 0, 0},
+      {5, 1.72, 1900.25, 1, 0, 0.35, 0, 0, 0},
+      {9, 2.0, 1900.25, 1, 250, 0.7, 0, 0, 0},
+      {16, 1.712, 1500.5, 1, 12.5, 0.5, 0, 0, 0},
+      {20, 1.73, 1350.75, 1, 3.7, 0.9, 0, 0, 0},
+      {12, 1.9, 1900.25, 0, 900, 0.15, 0, 0, 0},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof *cases; ++i) {
+    tt_chain chain;
+    tt_system system;
+    build_case(&cases[i], &chain, &system);
+    const double mu = tt_system_reduced_mass(&system), feff = tt_system_effective_force(&system);
+    int ok;
+    const double d0 = tt_snap_equilibrium(&chain, NULL, &system, &ok);
+    if (!check_true(ok && d0 > 0, "tensioned case %zu: an equilibrium at d0 = %.6g m", i, d0)) {
+      continue;
+    }
+    double critical, slack_critical;
+    tt_exact_critical_velocity_from(&chain, NULL, mu, feff, d0, &critical);
+    tt_exact_critical_velocity(&chain, NULL, mu, feff, &slack_critical);
+    double *primary = malloc(chain.cells * sizeof *primary);
+    double *secondary = malloc(chain.cells * sizeof *secondary);
+    for (size_t k = 0; k < chain.cells; ++k) {
+      primary[k] = chain.primary.breaking_load_N;
+      secondary[k] = chain.secondary.breaking_load_N;
+    }
+    const double factors[] = {0.3, 0.98, 1.02, 1.6};
+    for (size_t f = 0; f < 4; ++f) {
+      const double u0 = factors[f] * critical;
+      tt_snap_setup setup;
+      tt_snap_summary s;
+      tt_snap_setup_init_state(&setup, &chain, NULL, &system, u0, TT_START_TENSIONED, NULL);
+      tt_exact_summary(&setup, &s);
+      const reference_summary r = reference_from(&chain, primary, secondary, mu, feff, u0, d0);
+      char label[160], name[220];
+      snprintf(label, sizeof label, "tensioned case %zu (n=%zu, F1/Pp=%g, u0=%.3g x critical)", i,
+               chain.cells, cases[i].force_ratio, factors[f]);
+      check_true((s.outcome == TT_OUTCOME_FAILED) == r.failed && s.broken_primaries == r.broken &&
+                     (s.outcome == TT_OUTCOME_FAILED) == (factors[f] > 1),
+                 "%s: outcome %s (integration %s), broken %zu/%zu", label,
+                 tt_outcome_str(s.outcome), r.failed ? "failed" : "arrested", s.broken_primaries,
+                 r.broken);
+      snprintf(name, sizeof name, "%s peak_force", label);
+      check_close(name, s.peak_force_N, r.peak_force, 1e-7, 0);
+      snprintf(name, sizeof name, "%s max_elongation", label);
+      check_close(name, s.max_elongation_m, r.max_elongation, 1e-7, 0);
+      snprintf(name, sizeof name, "%s end_time", label);
+      check_close(name, s.end_time_s, r.end_time, 1e-7, 0);
+      /* the energy balance from the start's own energy:
+       * mu d'^2/2 + stored + dissipated - Feff d = mu u0^2/2 + Feff^2 c0/2 - Feff d0 */
+      const double start_energy = 0.5 * mu * u0 * u0 + 0.5 * feff * d0 - feff * d0;
+      double worst = 0;
+      tt_exact_sim sim;
+      tt_phase phase;
+      tt_exact_start(&sim, &setup);
+      while (tt_exact_next(&sim, &phase)) {
+        for (int k = 0; k <= 6; ++k) {
+          tt_snap_state st;
+          tt_phase_state(&setup, &phase, phase.start_s + (phase.end_s - phase.start_s) * k / 6.0,
+                         &st);
+          const double stored = phase.kind == TT_PHASE_TAUT
+                                    ? st.force_N * st.force_N / (2 * phase.stiffness_Npm)
+                                    : 0.0;
+          const double balance = 0.5 * mu * st.elongation_rate_mps * st.elongation_rate_mps +
+                                 stored + phase.dissipated_before_J - feff * st.elongation_m -
+                                 start_energy;
+          const double scale = 0.5 * mu * u0 * u0 + fabs(feff * st.elongation_m) +
+                               phase.dissipated_before_J;
+          worst = fmax(worst, fabs(balance) / scale);
+        }
+      }
+      check_true(worst <= 1e-9, "%s: energy balance from the tensioned start, worst %.3g", label,
+                 worst);
+    }
+    /* at rest it stays at rest */
+    tt_snap_setup setup;
+    tt_snap_summary s;
+    tt_snap_setup_init_state(&setup, &chain, NULL, &system, 0.0, TT_START_TENSIONED, NULL);
+    tt_exact_summary(&setup, &s);
+    check_true(s.outcome == TT_OUTCOME_ARRESTED && s.broken_primaries == 0 && s.end_time_s == 0 &&
+                   fabs(s.max_elongation_m - d0) <= 1e-15 * d0 &&
+                   fabs(s.peak_force_N - feff) <= 1e-12 * feff,
+               "tensioned case %zu at u0 = 0 stays at rest: d = %.9g (d0 %.9g), P = %.9g (Feff "
+               "%.9g)",
+               i, s.max_elongation_m, d0, s.peak_force_N, feff);
+    /* the approximate model from the same start: one cell is the exact
+     * model, and at rest it stays at rest */
+    tt_model approx;
+    tt_model_prepare(&approx, &tt_model_approx, &chain, NULL, (double)chain.cells);
+    double approx_critical;
+    tt_model_critical_velocity_from(&approx, mu, feff, d0, &approx_critical);
+    tt_snap_summary a;
+    tt_model_summary(&approx, &setup, &a);
+    check_true(a.outcome == TT_OUTCOME_ARRESTED && a.broken_primaries == 0 && a.end_time_s == 0 &&
+                   a.max_elongation_m == s.max_elongation_m && a.peak_force_N == s.peak_force_N,
+               "tensioned case %zu at u0 = 0: the approximate model stays at rest too", i);
+    if (chain.cells == 1) {
+      check_close("tensioned, one cell: the approximate critical velocity is the exact one",
+                  approx_critical, critical, 1e-12, 0);
+    }
+    tt_model_release(&approx);
+    /* from tension the step load is gone: a slack start fails sooner */
+    check_true(critical >= slack_critical,
+               "tensioned case %zu: critical velocity %.6g from tension >= %.6g just taut", i,
+               critical, slack_critical);
+    free(primary);
+    free(secondary);
+  }
+  /* no equilibrium: the forces alone break the first primary */
+  tt_chain chain;
+  tt_system system;
+  const case_spec heavy = {5, 1.72, 1900.25, 1, 0, 1.2, 0, 0, 0};
+  build_case(&heavy, &chain, &system);
+  tt_snap_setup setup;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  check_true(tt_snap_setup_init_state(&setup, &chain, NULL, &system, 1.0, TT_START_TENSIONED,
+                                      &diag) == TT_ERR_RANGE,
+             "a tensioned start under forces above the first break is refused: %s", diag.message);
 }
 
 /* ---- the critical velocity against a bisection on the outcome ----------- */
@@ -621,6 +758,7 @@ int main(void) {
   gsl_set_error_handler_off();
   test_tangent();
   test_against_integration();
+  test_tensioned();
   test_critical_bisection();
   test_absolute_motion();
   test_edges();

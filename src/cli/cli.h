@@ -148,10 +148,11 @@ int cli_critical(const char *file, cli_model model);
 typedef struct {
   cli_model model;
   const char *velocity_text;  /* NULL: system.snap_velocity */
+  const char *load_case;      /* NULL: every load case (or the system's without any) */
   const char *history, *events; /* NULL: none */
   size_t samples;
 } cli_simulate_settings;
-#define CLI_SIMULATE_DEFAULTS {{&tt_model_exact, 0}, NULL, NULL, NULL, 2000}
+#define CLI_SIMULATE_DEFAULTS {{&tt_model_exact, 0}, NULL, NULL, NULL, NULL, 2000}
 
 /* `tether simulate FILE` with its settings. */
 int cli_simulate(const char *file, const cli_simulate_settings *settings);
@@ -183,9 +184,19 @@ int cli_snap_velocity(const char *command, const cli_case *c, const char *overri
  * TT_ERR_NONFINITE. */
 tt_status cli_case_summary(const cli_case *c, const tt_model_type *model, double velocity,
                            tt_snap_summary *out);
+/* The same for the system `system` (a load case's) from start state
+ * `start` (snap.h). */
+tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *model,
+                                const tt_system *system, double velocity, tt_start_state start,
+                                tt_snap_summary *out);
 
 /* Critical velocity of one model. */
 tt_status cli_case_critical(const cli_case *c, const tt_model_type *model, double *critical);
+/* The same for `system` from `start`; TT_ERR_RANGE when a tensioned start
+ * has no equilibrium. */
+tt_status cli_case_critical_from(const cli_case *c, const tt_model_type *model,
+                                 const tt_system *system, tt_start_state start,
+                                 double *critical);
 
 /* Writes the summary keys of MODEL.md section 4 into the current mapping. */
 void cli_write_summary(tt_yaml_out *y, const tt_snap_summary *s);

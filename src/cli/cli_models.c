@@ -5,12 +5,13 @@
 #include "cli.h"
 #include "model.h"
 
-tt_status cli_case_summary(const cli_case *c, const tt_model_type *type, double velocity,
-                           tt_snap_summary *out) {
+tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
+                                const tt_system *system, double velocity, tt_start_state start,
+                                tt_snap_summary *out) {
   const tt_chain *chain = &c->problem->chain;
   tt_snap_setup setup;
-  tt_status status = tt_snap_setup_init(&setup, chain, c->strengths, &c->problem->system,
-                                        velocity, NULL);
+  tt_status status = tt_snap_setup_init_state(&setup, chain, c->strengths, system, velocity, start,
+                                              NULL);
   if (status != TT_OK) return status;
   tt_model model;
   status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells);
@@ -19,17 +20,33 @@ tt_status cli_case_summary(const cli_case *c, const tt_model_type *type, double 
   return status;
 }
 
-tt_status cli_case_critical(const cli_case *c, const tt_model_type *type, double *critical) {
+tt_status cli_case_summary(const cli_case *c, const tt_model_type *type, double velocity,
+                           tt_snap_summary *out) {
+  return cli_case_summary_from(c, type, &c->problem->system, velocity, TT_START_SLACK, out);
+}
+
+tt_status cli_case_critical_from(const cli_case *c, const tt_model_type *type,
+                                 const tt_system *system, tt_start_state start,
+                                 double *critical) {
   const tt_chain *chain = &c->problem->chain;
-  const tt_system *system = &c->problem->system;
+  double d0 = 0.0;
+  if (start == TT_START_TENSIONED) {
+    int ok;
+    d0 = tt_snap_equilibrium(chain, c->strengths, system, &ok);
+    if (!ok) return TT_ERR_RANGE;
+  }
   tt_model model;
   tt_status status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells);
   if (status == TT_OK) {
-    status = tt_model_critical_velocity(&model, tt_system_reduced_mass(system),
-                                        tt_system_effective_force(system), critical);
+    status = tt_model_critical_velocity_from(&model, tt_system_reduced_mass(system),
+                                             tt_system_effective_force(system), d0, critical);
   }
   tt_model_release(&model);
   return status;
+}
+
+tt_status cli_case_critical(const cli_case *c, const tt_model_type *type, double *critical) {
+  return cli_case_critical_from(c, type, &c->problem->system, TT_START_SLACK, critical);
 }
 
 void cli_write_summary(tt_yaml_out *y, const tt_snap_summary *s) {

@@ -13,7 +13,11 @@ static const char *critical_help =
     "arrested), from the energy balance along the quasi-static path.  Prints\n"
     "YAML: model, critical_velocity, and the snap_velocity margin when the\n"
     "file gives one (critical / snap velocity).  With --model both: approx:,\n"
-    "exact: and difference: (approx - exact, relative) mappings.\n";
+    "exact: and difference: (approx - exact, relative) mappings.  With a\n"
+    "load_cases: list, also load_cases:, for each case its initial_state,\n"
+    "snap_velocity, critical_velocity (from its own forces and start: a tensioned\n"
+    "case from the steady forces' equilibrium) and velocity_margin (critical / snap\n"
+    "velocity; not for a case at rest).\n";
 
 int tt_cmd_critical(int argc, char **argv) {
   const char *file = NULL;
@@ -27,6 +31,44 @@ int tt_cmd_critical(int argc, char **argv) {
     return code;
   }
   return cli_critical(file, model);
+}
+
+/* load_cases: every case's critical velocity by the chosen model (or both). */
+static tt_status write_load_cases(tt_yaml_out *y, const cli_case *c, cli_model model) {
+  const tt_problem *p = c->problem;
+  tt_yaml_out_begin_map(y, "load_cases");
+  for (size_t k = 0; k < p->load_case_count; ++k) {
+    const tt_load_case *lc = &p->load_cases[k];
+    tt_system system;
+    tt_load_case_system(p, lc, &system);
+    const tt_start_state start = lc->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
+    double approx = 0, exact = 0;
+    tt_status status = TT_OK;
+    if (model.both) {
+      status = cli_case_critical_from(c, &tt_model_approx, &system, start, &approx);
+      if (status == TT_OK) status = cli_case_critical_from(c, &tt_model_exact, &system, start, &exact);
+    } else {
+      status = cli_case_critical_from(c, model.model, &system, start, &exact);
+    }
+    if (status != TT_OK) return status;
+    tt_yaml_out_begin_map(y, lc->name);
+    tt_yaml_out_string(y, "initial_state", tt_start_state_str(start));
+    tt_yaml_out_double(y, "snap_velocity", lc->snap_velocity_mps);
+    if (model.both) {
+      tt_yaml_out_double(y, "critical_velocity_approx", approx);
+      tt_yaml_out_double(y, "critical_velocity_exact", exact);
+      tt_yaml_out_double(y, "difference", cli_relative_difference(approx, exact));
+    } else {
+      tt_yaml_out_double(y, "critical_velocity", exact);
+    }
+    /* a case at rest has no margin to state */
+    if (lc->snap_velocity_mps > 0) {
+      tt_yaml_out_double(y, "velocity_margin", exact / lc->snap_velocity_mps);
+    }
+    tt_yaml_out_end_map(y);
+  }
+  tt_yaml_out_end_map(y);
+  return TT_OK;
 }
 
 int cli_critical(const char *file, cli_model model) {
@@ -67,6 +109,10 @@ int cli_critical(const char *file, cli_model model) {
         tt_yaml_out_double(&y, "snap_velocity", system->snap_velocity_mps);
         tt_yaml_out_double(&y, "velocity_margin", critical / system->snap_velocity_mps);
       }
+    }
+    if (c.problem->load_case_count > 0 && write_load_cases(&y, &c, model) != TT_OK) {
+      fprintf(stderr, "%s: error: a load case's critical velocity is not finite\n", file);
+      code = TT_EXIT_FAILED;
     }
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();

@@ -9,20 +9,25 @@
 #include "yaml_out.h"
 
 static const char *simulate_help =
-    "usage: tether simulate FILE [--model M] [--velocity V] [--history PATH]\n"
-    "                            [--events PATH] [--samples N]\n"
+    "usage: tether simulate FILE [--model M] [--velocity V] [--case NAME]\n"
+    "                            [--history PATH] [--events PATH] [--samples N]\n"
     "\n"
     "Snap response of the two-mass system (src/MODEL.md section 4): at t = 0 the\n"
     "tether has just become taut at the snap velocity.  Prints YAML: model,\n"
     "snap_velocity [m/s], outcome (arrested or failed), broken_primaries,\n"
     "peak_force [N], max_elongation [m], end_time [s], dissipated_energy [J],\n"
-    "release_velocity [m/s] (0 when arrested).\n"
+    "release_velocity [m/s] (0 when arrested).  With a load_cases: list and\n"
+    "neither --velocity nor --case, every case: load_cases:, for each its\n"
+    "initial_state, snap_velocity and the summary (a tensioned case starts in the\n"
+    "steady forces' equilibrium, src/MODEL.md section 12).\n"
     "\n"
     "  --model M         exact (default): the closed-form event-driven model;\n"
     "                    approx: the three-stage work-equivalent model; both: both,\n"
     "                    as approx:, exact: and difference: (approx - exact,\n"
     "                    relative) mappings\n"
     "  --velocity V      snap velocity [m/s], overrides system.snap_velocity\n"
+    "  --case NAME       the load case NAME only (its forces, start and velocity)\n"
+    "  --case NAME       the load case NAME only (its forces, start and velocity)\n"
     "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
     "                    every event instant, a uniform grid, and each stage's curve\n"
     "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
@@ -62,12 +67,79 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
   return code;
 }
 
+/* The summary of one response, or with both models both and their
+ * difference. */
+static void write_response(tt_yaml_out *y, cli_model model, const tt_snap_summary *summary,
+                           const tt_snap_summary *exact) {
+  if (model.both) {
+    tt_yaml_out_begin_map(y, "approx");
+    cli_write_summary(y, summary);
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_begin_map(y, "exact");
+    cli_write_summary(y, exact);
+    tt_yaml_out_end_map(y);
+    tt_yaml_out_begin_map(y, "difference");
+    cli_write_difference(y, summary, exact);
+    tt_yaml_out_end_map(y);
+  } else {
+    cli_write_summary(y, summary);
+  }
+}
+
+/* Every load case of the file: load_cases: name -> its start, velocity and
+ * response. */
+static int simulate_cases(const cli_case *c, cli_model model) {
+  const tt_problem *p = c->problem;
+  tt_yaml_out y;
+  tt_yaml_out_start(&y, stdout);
+  tt_yaml_out_string(&y, "model", cli_model_name(model));
+  tt_yaml_out_begin_map(&y, "load_cases");
+  int code = TT_EXIT_OK;
+  for (size_t k = 0; k < p->load_case_count && code == TT_EXIT_OK; ++k) {
+    const tt_load_case *lc = &p->load_cases[k];
+    tt_system system;
+    tt_load_case_system(p, lc, &system);
+    const tt_start_state start = lc->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
+    tt_snap_summary summary, exact;
+    tt_status status;
+    if (model.both) {
+      status = cli_case_summary_from(c, &tt_model_approx, &system, lc->snap_velocity_mps, start,
+                                     &summary);
+      if (status == TT_OK) {
+        status = cli_case_summary_from(c, &tt_model_exact, &system, lc->snap_velocity_mps, start,
+                                       &exact);
+      }
+    } else {
+      status = cli_case_summary_from(c, model.model, &system, lc->snap_velocity_mps, start,
+                                     &summary);
+    }
+    if (status != TT_OK) {
+      fprintf(stderr, "%s: error: load case '%s': %s\n", p->path, lc->name,
+              status == TT_ERR_RANGE ? "its steady forces alone break the tether: no tensioned "
+                                       "equilibrium"
+                                     : "the response is not finite for this design");
+      code = TT_EXIT_FAILED;
+      break;
+    }
+    tt_yaml_out_begin_map(&y, lc->name);
+    tt_yaml_out_string(&y, "initial_state", tt_start_state_str(start));
+    tt_yaml_out_double(&y, "snap_velocity", lc->snap_velocity_mps);
+    write_response(&y, model, &summary, &exact);
+    tt_yaml_out_end_map(&y);
+  }
+  tt_yaml_out_end_map(&y);
+  if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
+  if (code == TT_EXIT_OK) code = cli_finish_stdout();
+  return code;
+}
+
 int tt_cmd_simulate(int argc, char **argv) {
   const char *file = NULL;
   cli_simulate_settings settings = CLI_SIMULATE_DEFAULTS;
   const cli_option_spec flags[] = {
       {"--model", CLI_OPTION_MODEL_OR_BOTH, &settings.model, 0, 0},
       {"--velocity", CLI_OPTION_TEXT, &settings.velocity_text, 0, 0},
+      {"--case", CLI_OPTION_TEXT, &settings.load_case, 0, 0},
       {"--history", CLI_OPTION_TEXT, &settings.history, 0, 0},
       {"--events", CLI_OPTION_TEXT, &settings.events, 0, 0},
       {"--samples", CLI_OPTION_SIZE, &settings.samples, 2, 100000000},
@@ -96,16 +168,55 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
+  const tt_problem *problem = c.problem;
+  /* which case: the system's (with --velocity, or without load cases), one
+   * load case (--case), or every load case */
+  const tt_load_case *chosen = NULL;
+  if (settings->load_case != NULL) {
+    for (size_t k = 0; k < problem->load_case_count; ++k) {
+      if (strcmp(problem->load_cases[k].name, settings->load_case) == 0) {
+        chosen = &problem->load_cases[k];
+      }
+    }
+    if (chosen == NULL || velocity_text != NULL) {
+      cli_case_release(&c);
+      return cli_usage_error("simulate", velocity_text != NULL
+                                             ? "--case and --velocity: give one"
+                                             : "--case '%s': the file has no such load case",
+                             settings->load_case);
+    }
+  }
+  const int all_cases = chosen == NULL && velocity_text == NULL && problem->load_case_count > 0;
+  if (all_cases && (history != NULL || events != NULL)) {
+    cli_case_release(&c);
+    return cli_usage_error("simulate", "--history and --events write one response: choose a "
+                                       "load case with --case NAME (or give --velocity)");
+  }
+  if (all_cases) {
+    code = simulate_cases(&c, model);
+    cli_case_release(&c);
+    return code;
+  }
+  tt_system system = problem->system;
+  tt_start_state start = TT_START_SLACK;
   double velocity = 0;
-  code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
+  if (chosen != NULL) {
+    tt_load_case_system(problem, chosen, &system);
+    start = chosen->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
+    velocity = chosen->snap_velocity_mps;
+  } else {
+    code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
+  }
   tt_snap_summary summary, exact;
   if (code == TT_EXIT_OK) {
     tt_status status = TT_OK;
     if (model.both) {
-      status = cli_case_summary(&c, &tt_model_approx, velocity, &summary);
-      if (status == TT_OK) status = cli_case_summary(&c, &tt_model_exact, velocity, &exact);
+      status = cli_case_summary_from(&c, &tt_model_approx, &system, velocity, start, &summary);
+      if (status == TT_OK) {
+        status = cli_case_summary_from(&c, &tt_model_exact, &system, velocity, start, &exact);
+      }
     } else {
-      status = cli_case_summary(&c, model.model, velocity, &summary);
+      status = cli_case_summary_from(&c, model.model, &system, velocity, start, &summary);
     }
     if (status != TT_OK) {
       fprintf(stderr, "%s: error: the response is not finite for this design\n", file);
@@ -113,10 +224,10 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     }
   }
   if (code == TT_EXIT_OK && (history != NULL || events != NULL)) {
-    const tt_chain *chain = &c.problem->chain;
+    const tt_chain *chain = &problem->chain;
     tt_snap_setup setup;
     tt_model prepared;
-    tt_snap_setup_init(&setup, chain, c.strengths, &c.problem->system, velocity, NULL);
+    tt_snap_setup_init_state(&setup, chain, c.strengths, &system, velocity, start, NULL);
     if (tt_model_prepare(&prepared, model.model, chain, c.strengths, (double)chain->cells) ==
         TT_OK) {
       code = write_files(&setup, &prepared, summary.end_time_s, history, events, samples);
@@ -131,20 +242,12 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "model", cli_model_name(model));
-    tt_yaml_out_double(&y, "snap_velocity", velocity);
-    if (model.both) {
-      tt_yaml_out_begin_map(&y, "approx");
-      cli_write_summary(&y, &summary);
-      tt_yaml_out_end_map(&y);
-      tt_yaml_out_begin_map(&y, "exact");
-      cli_write_summary(&y, &exact);
-      tt_yaml_out_end_map(&y);
-      tt_yaml_out_begin_map(&y, "difference");
-      cli_write_difference(&y, &summary, &exact);
-      tt_yaml_out_end_map(&y);
-    } else {
-      cli_write_summary(&y, &summary);
+    if (chosen != NULL) {
+      tt_yaml_out_string(&y, "load_case", chosen->name);
+      tt_yaml_out_string(&y, "initial_state", tt_start_state_str(start));
     }
+    tt_yaml_out_double(&y, "snap_velocity", velocity);
+    write_response(&y, model, &summary, &exact);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
   }
