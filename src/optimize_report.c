@@ -95,6 +95,10 @@ static void write_point_objective(tt_yaml_out *y, const tt_design_spec *spec,
 
 /* "mass_max 45 kg" */
 static void limit_text(char *out, size_t size, const tt_design_spec *spec, tt_constraint_kind c) {
+  if (c == TT_CON_LOAD_CASES) {
+    snprintf(out, size, "arrest_all_load_cases (every load case arrested)");
+    return;
+  }
   const char *unit = tt_constraint_unit(c);
   snprintf(out, size, "%s%s %.6g%s%s", tt_constraint_name(c),
            c == TT_CON_WORKING_LOAD ? " x safety_factor" : "", constraint_limit(spec, c),

@@ -128,6 +128,15 @@ typedef struct {
   size_t profile_counts;         /* every row, feasible or not */
   double profile_min_cells, profile_max_cells;
   char profile_objective[48];
+  /* the load cases (problem.h), by both models: the response at the case's
+   * snap velocity and its critical velocity (no_equilibrium: a tensioned
+   * case whose steady forces alone break the tether) */
+  size_t case_count;
+  struct {
+    int no_equilibrium;
+    tt_snap_summary exact, approx;
+    double critical_exact, critical_approx;
+  } cases[TT_LOAD_CASES_MAX];
 } review_data;
 
 enum { REVIEW_EXACT = 0, REVIEW_APPROX = 1 };
@@ -294,6 +303,31 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     r->u0 = problem->system.snap_velocity_mps;
     if ((s = summary_at(r, r->u0, REVIEW_EXACT, &r->at_exact)) != TT_OK ||
         (s = summary_at(r, r->u0, REVIEW_APPROX, &r->at_approx)) != TT_OK) {
+      return s;
+    }
+  }
+  /* every load case, by both models */
+  r->case_count = problem->load_case_count;
+  for (size_t k = 0; k < r->case_count; ++k) {
+    const tt_load_case *lc = &problem->load_cases[k];
+    tt_system system;
+    tt_load_case_system(problem, lc, &system);
+    const tt_start_state start = lc->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
+    tt_snap_setup setup;
+    if (tt_snap_setup_init_state(&setup, &problem->chain, r->strengths, &system,
+                                 lc->snap_velocity_mps, start, NULL) != TT_OK) {
+      r->cases[k].no_equilibrium = 1;
+      continue;
+    }
+    const double mu = tt_system_reduced_mass(&system), feff = tt_system_effective_force(&system);
+    if ((s = tt_model_summary(&r->models[REVIEW_EXACT], &setup, &r->cases[k].exact)) != TT_OK ||
+        (s = tt_model_summary(&r->models[REVIEW_APPROX], &setup, &r->cases[k].approx)) != TT_OK ||
+        (s = tt_model_critical_velocity_from(&r->models[REVIEW_EXACT], mu, feff,
+                                             setup.initial_elongation_m,
+                                             &r->cases[k].critical_exact)) != TT_OK ||
+        (s = tt_model_critical_velocity_from(&r->models[REVIEW_APPROX], mu, feff,
+                                             setup.initial_elongation_m,
+                                             &r->cases[k].critical_approx)) != TT_OK) {
       return s;
     }
   }
@@ -871,6 +905,51 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                 violated);
     }
   }
+  if (r->case_count > 0) {
+    size_t arrested = 0, closest = r->case_count, damaged = r->case_count;
+    double worst = -1;
+    char failing[512] = "";
+    size_t used = 0;
+    for (size_t k = 0; k < r->case_count; ++k) {
+      const tt_load_case *lc = &p->load_cases[k];
+      const int ok = !r->cases[k].no_equilibrium &&
+                     r->cases[k].exact.outcome == TT_OUTCOME_ARRESTED;
+      if (ok) {
+        arrested += 1;
+        if (damaged == r->case_count ||
+            r->cases[k].exact.broken_primaries > r->cases[damaged].exact.broken_primaries) {
+          damaged = k;
+        }
+      } else {
+        const int w = snprintf(failing + used, sizeof failing - used, "%s%s", used ? ", " : "",
+                               lc->name);
+        if (w > 0 && (size_t)w < sizeof failing - used) used += (size_t)w;
+      }
+      const double u = r->cases[k].no_equilibrium ? (double)INFINITY
+                       : r->cases[k].critical_exact > 0
+                           ? lc->snap_velocity_mps / r->cases[k].critical_exact
+                           : (double)INFINITY;
+      if (u > worst) {
+        worst = u;
+        closest = k;
+      }
+    }
+    char damage[256] = "";
+    if (damaged < r->case_count) {
+      snprintf(damage, sizeof damage, " The worst damage a survived case leaves: %zu of %zu "
+               "primaries broken (%s), peak force %.6g N.",
+               r->cases[damaged].exact.broken_primaries, c->cells, p->load_cases[damaged].name,
+               r->cases[damaged].exact.peak_force_N);
+    }
+    char nearest[192] = "";
+    if (closest < r->case_count && isfinite(worst)) {
+      snprintf(nearest, sizeof nearest, "; the closest to failure is %s, at %.3g of its critical "
+               "velocity", p->load_cases[closest].name, worst);
+    }
+    paragraph(d, "Of its %zu load cases the tether arrests %zu by the exact model%s%s%s%s.%s",
+              r->case_count, arrested, used ? " (it FAILS in " : "", failing, used ? ")" : "",
+              nearest, damage);
+  }
   if (r->has_reliability) {
     const tt_reliability_result *m = &r->mc;
     const double w = r->capacity.energy_to_failure_J;
@@ -890,6 +969,78 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
               m->quantile, 100 * m->energy_to_failure.quantile / w, arrest, first[0] ? first : "");
   }
   fprintf(d->html, "</div>\n");
+
+  /* one table of every requirement: the design's constraints and the load
+   * cases, by the exact model */
+  if (r->has_design || r->case_count > 0) {
+    heading(d, 2, "requirements", "Requirements");
+    paragraph(d, "Every constraint of the design section and every load case, by the exact "
+                 "model.  Utilisation is how much of the limit is used (value / limit for an "
+                 "upper limit, limit / value for a lower one; a load case's snap velocity over "
+                 "its critical velocity): at most 1 passes%s.",
+              r->case_count > 0 ? "; for a load case the damage a survived snap leaves (the "
+                                  "primaries broken) and its peak force"
+                                : "");
+    const char *h[8] = {"requirement", "quantity", "value", "limit", "utilisation", "pass",
+                        "primaries broken", "peak force [N]"};
+    const size_t columns = r->case_count > 0 ? 8 : 6;
+    table_start(d, "requirements-table", h, columns);
+    if (r->has_design) {
+      const tt_design_spec *spec = r->design;
+      for (int k = 0; k < TT_CON_COUNT; ++k) {
+        if (!spec->enabled[k]) continue;
+        const tt_constraint_kind kind = (tt_constraint_kind)k;
+        double margin;
+        tt_design_constraint_state(spec, kind, &r->design_exact, &margin);
+        const double value = tt_design_constraint_value(kind, &r->design_exact);
+        const double limit = kind == TT_CON_TAILORING ? 0.0 : spec->limit[k];
+        const int pass = tt_design_excess(spec, kind, tt_design_constraint(spec, kind,
+                                                                            &r->design_exact)) <= 0;
+        char vtext[64], ltext[64], utext[64], quantity[80];
+        const char *unit = tt_constraint_unit(kind);
+        snprintf(quantity, sizeof quantity, "%s%s%s%s", tt_constraint_quantity(kind),
+                 unit[0] ? " [" : "", unit, unit[0] ? "]" : "");
+        snprintf(vtext, sizeof vtext, "%.6g", value);
+        snprintf(ltext, sizeof ltext, "%.6g", limit);
+        if (kind == TT_CON_TAILORING || limit == 0 || value == 0) {
+          snprintf(utext, sizeof utext, "%s", "-");
+        } else {
+          snprintf(utext, sizeof utext, "%.4g",
+                   tt_constraint_upper(kind) ? value / limit : limit / value);
+        }
+        const char *cells[8] = {tt_constraint_name(kind), quantity, vtext, ltext, utext,
+                                pass ? "pass" : "FAIL", "", ""};
+        table_row(d, cells, columns);
+      }
+    }
+    for (size_t k = 0; k < r->case_count; ++k) {
+      const tt_load_case *lc = &p->load_cases[k];
+      char name[96], vtext[64], ltext[64], utext[64], broken[32], peak[64];
+      snprintf(name, sizeof name, "load case %s (%s)", lc->name,
+               lc->tensioned ? "tensioned" : "slack");
+      snprintf(vtext, sizeof vtext, "%.6g", lc->snap_velocity_mps);
+      if (r->cases[k].no_equilibrium) {
+        const char *cells[8] = {name, "snap velocity [m/s]", vtext, "-", "-",
+                                "FAIL (the steady forces alone break it)", "-", "-"};
+        table_row(d, cells, columns);
+        continue;
+      }
+      const tt_snap_summary *e = &r->cases[k].exact;
+      snprintf(ltext, sizeof ltext, "%.6g", r->cases[k].critical_exact);
+      snprintf(utext, sizeof utext, "%.4g",
+               r->cases[k].critical_exact > 0 ? lc->snap_velocity_mps / r->cases[k].critical_exact
+                                              : (double)INFINITY);
+      snprintf(broken, sizeof broken, "%zu", e->broken_primaries);
+      snprintf(peak, sizeof peak, "%.6g", e->peak_force_N);
+      const char *cells[8] = {name, "snap velocity [m/s] (limit: critical velocity)", vtext,
+                              ltext, utext,
+                              e->outcome == TT_OUTCOME_ARRESTED ? "pass (arrested)"
+                                                                : "FAIL (fails completely)",
+                              broken, peak};
+      table_row(d, cells, columns);
+    }
+    table_end(d);
+  }
 
   heading(d, 2, "design", "Design");
   const char *h2[2] = {"item", "value"};
@@ -962,28 +1113,6 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   figure(d, "figure-snap-critical", "snap-critical.svg",
          "Snap response just below (0.98) and just above (1.02) the critical velocity, exact and "
          "approximate.");
-
-  if (r->has_design) {
-    heading(d, 2, "constraints", "Constraints");
-    const char *h6[6] = {"constraint", "quantity", "value (exact)", "limit", "margin", "state"};
-    table_start(d, "constraints-table", h6, 6);
-    const tt_design_spec *spec = r->design;
-    for (int k = 0; k < TT_CON_COUNT; ++k) {
-      if (!spec->enabled[k]) continue;
-      const tt_constraint_kind kind = (tt_constraint_kind)k;
-      const double margin = -tt_design_constraint(spec, kind, &r->design_exact);
-      char value[64], limit[64], mtext[64];
-      snprintf(value, sizeof value, "%.6g", tt_design_constraint_value(kind, &r->design_exact));
-      snprintf(limit, sizeof limit, "%.6g", kind == TT_CON_TAILORING ? 0.0 : spec->limit[k]);
-      snprintf(mtext, sizeof mtext, "%+.3e", margin);
-      const char *cells[6] = {tt_constraint_name(kind), tt_constraint_quantity(kind), value, limit,
-                              mtext, margin < -tt_design_allowance(spec, kind) ? "violated"
-                                     : margin <= TT_ACTIVE_MARGIN                ? "active"
-                                                                                : "inactive"};
-      table_row(d, cells, 6);
-    }
-    table_end(d);
-  }
 
   if (r->pareto_rows > 0) {
     heading(d, 2, "pareto", "Pareto front");

@@ -184,4 +184,19 @@ else
   fail "check on the optimum: $(grep -A2 design_constraints "$scratch/ratio/check.out" | tr '\n' ' ')"
 fi
 
+# arrest_all_load_cases: the optimum arrests every load case, as critical
+# says for each (a tensioned gust and a fast slack snap)
+sed -e 's/^job: optimize/load_cases:\n  - {name: gust, snap_velocity: 150, initial_state: tensioned}\n  - {name: snap, snap_velocity: 250}\njob: optimize/' \
+  -e 's/    peak_force_max: 90000/    peak_force_max: 90000\n    arrest_all_load_cases: true/' "$problem" >"$scratch/cases.yaml"
+"$tether" optimize "$scratch/cases.yaml" --out "$scratch/cases" >/dev/null 2>&1
+"$tether" critical "$scratch/cases/optimum.yaml" >"$scratch/cases/critical.out" 2>&1
+least=$(awk '$1 == "velocity_margin:" && c { if (m == "" || $2 < m) m = $2 } /^load_cases:/ { c = 1 } END { print m }' "$scratch/cases/critical.out")
+reported=$(awk '/^  arrest_all_load_cases:/ { r = 1 } r && $1 == "value:" { print $2; exit }' "$scratch/cases/optimize.yaml")
+if [ "$(get "$scratch/cases/optimize.yaml" - status)" = optimized ] &&
+  awk -v a="$least" -v b="$reported" 'BEGIN { exit !(a >= 1 && (a - b) ^ 2 < 1e-20 * a * a) }'; then
+  pass "arrest_all_load_cases: the optimum's least margin $least over the cases (critical) >= 1, as optimize.yaml says"
+else
+  fail "arrest_all_load_cases: least margin '$least', reported '$reported'"
+fi
+
 report

@@ -9,7 +9,11 @@
 #  - the report is deterministic apart from the optional date line;
 #  - headless Chromium renders the page to a non-blank screenshot (skipped,
 #    exit 77, where Chromium is not installed; CI installs it);
-#  - bad input is exit 2, an unwritable folder exit 1.
+#  - bad input is exit 2, an unwritable folder exit 1;
+#  - with three load cases (slack, tensioned, tensioned with other forces)
+#    every case's row of the requirements table matches `critical` (its
+#    critical velocity) and `simulate --case` (outcome, primaries broken,
+#    peak force) for that case, and the verdict counts them.
 # Run from the repository root.
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -41,7 +45,7 @@ for f in review.html review.md quasi-static.svg snap-velocity.svg snap-critical.
 done
 if xmllint --noout "$html" 2>"$scratch/xmllint"; then pass "review.html is well-formed"; else fail "review.html: $(head -3 "$scratch/xmllint")"; fi
 for id in verdict design system comparison figures figure-quasi-static figure-snap-velocity \
-  figure-snap-critical constraints constraints-table pareto figure-pareto pareto-table reliability \
+  figure-snap-critical requirements requirements-table pareto figure-pareto pareto-table reliability \
   reliability-table reliability-probabilities figure-reliability figure-fragility provenance; do
   n=$(xmllint --xpath "count(//*[@id='$id'])" "$html" 2>/dev/null)
   [ "$n" = 1 ] && pass "section or figure '$id' present" || fail "'$id' found $n times"
@@ -120,4 +124,36 @@ if [ -s "$scratch/review.png" ] && python3 tests/png_check.py "$scratch/review.p
 else
   fail "no usable screenshot: $(cat "$scratch/png" 2>/dev/null)"
 fi
+# three load cases: the requirements table against critical and simulate
+cases=$scratch/cases.yaml
+sed 's/^job: optimize/load_cases:\n  - {name: snap-25, snap_velocity: 25}\n  - {name: gust, snap_velocity: 40, initial_state: tensioned}\n  - {name: brake, snap_velocity: 8, airborne_force: 45000, station_force: 10000, initial_state: tensioned}\njob: optimize/' \
+  problems/kite-100kw.yaml >"$cases"
+"$tether" review "$cases" --out "$scratch/cases" >/dev/null 2>&1
+"$tether" critical "$cases" >"$scratch/cases-critical"
+good=0
+for spec in snap-25:slack gust:tensioned brake:tensioned; do
+  name=${spec%%:*}
+  state=${spec#*:}
+  "$tether" simulate "$cases" --case "$name" >"$scratch/case-$name"
+  label="load case $name ($state)"
+  crit=$(awk -v n="  $name:" '$0 == n { c = 1 } c && $1 == "critical_velocity:" { print $2; exit }' "$scratch/cases-critical")
+  row_limit=$(cell "$scratch/cases/review.md" "$label" 3)
+  row_broken=$(cell "$scratch/cases/review.md" "$label" 6)
+  row_peak=$(cell "$scratch/cases/review.md" "$label" 7)
+  row_pass=$(cell "$scratch/cases/review.md" "$label" 5)
+  outcome=$(value outcome <"$scratch/case-$name")
+  if [ -n "$crit" ] && [ "$row_limit" = "$(six "$crit")" ] &&
+    [ "$row_broken" = "$(value broken_primaries <"$scratch/case-$name")" ] &&
+    [ "$row_peak" = "$(six "$(value peak_force <"$scratch/case-$name")")" ] &&
+    { { [ "$outcome" = arrested ] && [ "$row_pass" = "pass (arrested)" ]; } ||
+      { [ "$outcome" = failed ] && [ "$row_pass" = "FAIL (fails completely)" ]; }; }; then
+    good=$((good + 1))
+  else
+    fail "$label: review '$row_limit' '$row_broken' '$row_peak' '$row_pass', critical '$crit', simulate $(tr '\n' ' ' <"$scratch/case-$name")"
+  fi
+done
+[ "$good" = 3 ] && pass "three load cases: each requirements row matches critical and simulate --case"
+grep -q "Of its 3 load cases the tether arrests" "$scratch/cases/review.md" &&
+  pass "the verdict counts the load cases" || fail "no load-case sentence in the verdict"
+
 report
