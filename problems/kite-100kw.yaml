@@ -22,6 +22,15 @@ system:
   station_force: 0           # winch brake [N]
   snap_velocity: 25          # relative velocity when the tether snaps taut [m/s]
   station_velocity: 0
+# The scenarios a review asks about (src/MODEL.md section 12): the snap of
+# a slack tether at 25 m/s (the system's own case); a gust that raises the
+# traction to 40 kN while the tether is already loaded, with a 15 m/s
+# relative velocity on top; and a winch brake under the normal 30 kN
+# traction, a sudden 8 m/s of relative velocity.
+load_cases:
+  - {name: snap-25, snap_velocity: 25}
+  - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
+  - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
   cells: 100
   primary:   {material: uhmwpe, area: 1.5e-5, length: 4.9}

@@ -974,13 +974,18 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
    * cases, by the exact model */
   if (r->has_design || r->case_count > 0) {
     heading(d, 2, "requirements", "Requirements");
-    paragraph(d, "Every constraint of the design section and every load case, by the exact "
-                 "model.  Utilisation is how much of the limit is used (value / limit for an "
-                 "upper limit, limit / value for a lower one; a load case's snap velocity over "
-                 "its critical velocity): at most 1 passes%s.",
-              r->case_count > 0 ? "; for a load case the damage a survived snap leaves (the "
-                                  "primaries broken) and its peak force"
-                                : "");
+    if (r->case_count > 0) {
+      paragraph(d, "Every %s load case, by the exact model.  Utilisation is how much of the "
+                   "limit is used (value / limit for an upper limit, limit / value for a lower "
+                   "one; a load case's snap velocity over its critical velocity): at most 1 "
+                   "passes; for a load case also the damage a survived snap leaves (the "
+                   "primaries broken) and its peak force.",
+                r->has_design ? "constraint of the design section and every" : "");
+    } else {
+      paragraph(d, "Every constraint of the design section, by the exact model.  Utilisation is "
+                   "how much of the limit is used (value / limit for an upper limit, limit / "
+                   "value for a lower one): at most 1 passes.");
+    }
     const char *h[8] = {"requirement", "quantity", "value", "limit", "utilisation", "pass",
                         "primaries broken", "peak force [N]"};
     const size_t columns = r->case_count > 0 ? 8 : 6;

@@ -186,7 +186,7 @@ fi
 
 # arrest_all_load_cases: the optimum arrests every load case, as critical
 # says for each (a tensioned gust and a fast slack snap)
-sed -e 's/^job: optimize/load_cases:\n  - {name: gust, snap_velocity: 150, initial_state: tensioned}\n  - {name: snap, snap_velocity: 250}\njob: optimize/' \
+sed -e '/^load_cases:/,/^tether:/{/^tether:/!d}' -e 's/^job: optimize/load_cases:\n  - {name: gust, snap_velocity: 150, initial_state: tensioned}\n  - {name: snap, snap_velocity: 250}\njob: optimize/' \
   -e 's/    peak_force_max: 90000/    peak_force_max: 90000\n    arrest_all_load_cases: true/' "$problem" >"$scratch/cases.yaml"
 "$tether" optimize "$scratch/cases.yaml" --out "$scratch/cases" >/dev/null 2>&1
 "$tether" critical "$scratch/cases/optimum.yaml" >"$scratch/cases/critical.out" 2>&1

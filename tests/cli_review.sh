@@ -126,7 +126,7 @@ else
 fi
 # three load cases: the requirements table against critical and simulate
 cases=$scratch/cases.yaml
-sed 's/^job: optimize/load_cases:\n  - {name: snap-25, snap_velocity: 25}\n  - {name: gust, snap_velocity: 40, initial_state: tensioned}\n  - {name: brake, snap_velocity: 8, airborne_force: 45000, station_force: 10000, initial_state: tensioned}\njob: optimize/' \
+sed -e '/^load_cases:/,/^tether:/{/^tether:/!d}' -e 's/^job: optimize/load_cases:\n  - {name: snap-25, snap_velocity: 25}\n  - {name: gust, snap_velocity: 40, initial_state: tensioned}\n  - {name: brake, snap_velocity: 8, airborne_force: 45000, station_force: 10000, initial_state: tensioned}\njob: optimize/' \
   problems/kite-100kw.yaml >"$cases"
 "$tether" review "$cases" --out "$scratch/cases" >/dev/null 2>&1
 "$tether" critical "$cases" >"$scratch/cases-critical"

@@ -1,5 +1,5 @@
 # point 25 of the mass sweep of problems/kite-100kw.yaml: mass <= 28 (status optimized)
-# input sha256 53b3ca1507f981867fcdb323593175d906b46f5c0e4be3f16f59ec5e48779071
+# input sha256 59d395c6953842afc04835c00cfb33ca8656fe26c855e96e65306348802d2d47
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -14,6 +14,10 @@ system:
   station_force: 0
   snap_velocity: 25
   station_velocity: 0
+load_cases:
+- {name: snap-25, snap_velocity: 25, initial_state: slack}
+- {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
+- {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
   cells: 400
   primary:
