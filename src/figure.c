@@ -10,23 +10,41 @@
 #include <string.h>
 #include <unistd.h>
 
-/* Colour map 0 entries: 0 background, then the line colours. */
-enum { COLOR_BACKGROUND = 0, COLOR_BLACK = 1, COLOR_DARK_GREY = 2, COLOR_GREY = 3 };
+/* Colour map 0 entries: 0 background, black for axes and text, then the
+ * Okabe-Ito colours the lines use (Okabe and Ito 2008, "Color Universal
+ * Design"): apart for every common colour-vision deficiency, and of
+ * different lightness, so that with the dash patterns they stay apart in
+ * grey. */
+enum {
+  COLOR_BACKGROUND = 0, COLOR_BLACK = 1, COLOR_VERMILLION = 2, COLOR_BLUE = 3,
+  COLOR_GREEN = 4, COLOR_SKY = 5, COLOR_PURPLE = 6
+};
 
 static const struct {
   int color, dash;  /* PLplot line style 1 = solid, 2 = short dashes, ... */
   double width;
 } styles[TT_LINE_STYLE_COUNT] = {
     {COLOR_BLACK, 1, 2.0},
-    {COLOR_DARK_GREY, 2, 2.0},
-    {COLOR_BLACK, 8, 1.5},
-    {COLOR_DARK_GREY, 5, 1.5},
-    {COLOR_GREY, 1, 3.0},
-    {COLOR_BLACK, 1, 1.5},
+    {COLOR_VERMILLION, 2, 2.0},
+    {COLOR_BLUE, 8, 2.0},
+    {COLOR_GREEN, 5, 2.0},
+    {COLOR_SKY, 1, 3.5},
+    {COLOR_PURPLE, 1, 1.5},
+    {COLOR_BLACK, 1, 1.0},
 };
 
+static int is_marker(tt_line_style style) {
+  return style == TT_MARKER_CIRCLE || style == TT_MARKER_DOT;
+}
+
+/* The marker glyph (Hershey) and its size. */
+static const char *marker_glyph(tt_line_style style, double *scale) {
+  *scale = style == TT_MARKER_CIRCLE ? 2.2 : 1.2;
+  return style == TT_MARKER_CIRCLE ? "#(728)" : "#(727)";
+}
+
 static size_t drawable(const tt_series *series) {
-  return series->style == TT_MARKER_CIRCLE ? 1 : 2;
+  return is_marker(series->style) ? 1 : 2;
 }
 
 static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, double *y1) {
@@ -48,7 +66,7 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
   if (!any) return 0;
   if (*x1 <= *x0) *x1 = *x0 + 1.0;
   for (size_t s = 0; s < p->series_count; ++s) {
-    if (p->series[s].style == TT_MARKER_CIRCLE) {
+    if (is_marker(p->series[s].style)) {
       /* room for a marker at the edge */
       const double dx = 0.02 * (*x1 - *x0);
       *x0 -= dx;
@@ -67,7 +85,8 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
 static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double x1, double y0,
                        double y1) {
   const double top = 1.0 - (double)k / (double)n, height = 1.0 / (double)n;
-  plvpor(0.1, 0.95, top - height + 0.16 * height, top - 0.12 * height);
+  /* the axes on the left, the legend to their right: outside the data */
+  plvpor(0.11, 0.55, top - height + 0.16 * height, top - 0.12 * height);
   plwind(x0, x1, y0, y1);
   plcol0(COLOR_BLACK);
   pllsty(1);
@@ -86,10 +105,12 @@ static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double 
     plcol0(styles[st].color);
     pllsty(styles[st].dash);
     plwidth(styles[st].width);
-    const int marker = series->style == TT_MARKER_CIRCLE;
+    const int marker = is_marker(series->style);
+    double glyph_scale;
+    const char *glyph = marker_glyph(series->style, &glyph_scale);
     if (marker) {
-      plschr(0.0, 2.2);
-      plstring((PLINT)series->count, series->x, series->y, "#(728)");
+      plschr(0.0, glyph_scale);
+      plstring((PLINT)series->count, series->x, series->y, glyph);
       plschr(0.0, 0.9);
     } else {
       plline((PLINT)series->count, series->x, series->y);
@@ -97,9 +118,9 @@ static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double 
     if (count < 8 && series->label != NULL && series->label[0] != '\0') {
       opt[count] = marker ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE;
       symbol_colors[count] = styles[st].color;
-      symbol_scales[count] = 2.0;
+      symbol_scales[count] = glyph_scale;
       symbol_numbers[count] = 1;
-      symbols[count] = "#(728)";
+      symbols[count] = glyph;
       line_colors[count] = styles[st].color;
       line_styles[count] = styles[st].dash;
       line_widths[count] = styles[st].width;
@@ -111,8 +132,9 @@ static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double 
   pllsty(1);
   plwidth(1.0);
   PLFLT legend_width, legend_height;
+  /* right of the axes: outside the data */
   pllegend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_BOTTOM | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.04, 0.12,
+           PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.03, 0.0, 0.08,
            COLOR_BACKGROUND, COLOR_BLACK, 1, 0, 0, count, opt, 1.0, 0.8, 2.0, 0.0, text_colors,
            text, NULL, NULL, NULL, NULL, line_colors, line_styles, line_widths, symbol_colors,
            symbol_scales, symbol_numbers, symbols);
@@ -154,8 +176,11 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
   plscolbg(255, 255, 255);
   plscol0(COLOR_BACKGROUND, 255, 255, 255);
   plscol0(COLOR_BLACK, 0, 0, 0);
-  plscol0(COLOR_DARK_GREY, 95, 95, 95);
-  plscol0(COLOR_GREY, 160, 160, 160);
+  plscol0(COLOR_VERMILLION, 213, 94, 0);
+  plscol0(COLOR_BLUE, 0, 114, 178);
+  plscol0(COLOR_GREEN, 0, 158, 115);
+  plscol0(COLOR_SKY, 86, 180, 233);
+  plscol0(COLOR_PURPLE, 204, 121, 167);
   plinit();
   pladv(0);
   plschr(0.0, 0.9);

@@ -1,9 +1,10 @@
 /* figure.h: line figures as SVG files, drawn with PLplot's svg driver.
  *
  * A figure is one or more panels stacked vertically, each with labelled
- * axes (units in the labels), a title and a legend, and lines drawn in
- * black and greys with distinct dash patterns so that they stay apart when
- * printed in grey.  The file is written to a temporary name and renamed,
+ * axes (units in the labels), a title and a legend below the axes (never
+ * over the data), and lines in the Okabe-Ito palette (distinguishable with
+ * the common colour-vision deficiencies) with distinct dash patterns and
+ * widths, so that they stay apart when printed in grey.  The file is written to a temporary name and renamed,
  * so it appears whole or not at all.
  *
  * PLplot keeps its state in the library (its "current stream"); this
@@ -17,14 +18,16 @@
 
 #include "status.h"
 
-/* Line styles, in the order a figure's series usually need them. */
+/* Line styles, in the order a figure's series usually need them (the
+ * exact model first, the approximate one second): */
 typedef enum {
-  TT_LINE_SOLID_BLACK = 0,
-  TT_LINE_DASHED_GREY = 1,
-  TT_LINE_DOTTED_BLACK = 2,
-  TT_LINE_DASH_DOT_GREY = 3,
-  TT_LINE_SOLID_GREY = 4,
-  TT_MARKER_CIRCLE = 5,     /* points only, no line: e.g. the chosen design */
+  TT_LINE_FIRST = 0,        /* black, solid */
+  TT_LINE_SECOND = 1,       /* vermillion, dashed */
+  TT_LINE_THIRD = 2,        /* blue, dotted */
+  TT_LINE_FOURTH = 3,       /* bluish green, dash-dot */
+  TT_LINE_BAND = 4,         /* sky blue, solid and wide */
+  TT_MARKER_CIRCLE = 5,     /* reddish purple stars, no line: e.g. the chosen design */
+  TT_MARKER_DOT = 6,        /* black crosses, no line: e.g. computed points */
   TT_LINE_STYLE_COUNT
 } tt_line_style;
 

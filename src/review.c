@@ -114,7 +114,7 @@ typedef struct {
   int has_design;
   const tt_design_spec *design; /* NULL without a design section */
   tt_design_metrics design_exact, design_approx;
-  /* pareto rows: point, min, max exact, max approx */
+  /* pareto rows: point, min, max exact, max approx, marginal */
   double *pareto;
   size_t pareto_rows;
   char pareto_min[32], pareto_max[32];
@@ -140,6 +140,7 @@ typedef struct {
 } review_data;
 
 enum { REVIEW_EXACT = 0, REVIEW_APPROX = 1 };
+enum { REVIEW_PARETO_COLUMNS = 5 };
 
 static tt_status summary_at(const review_data *r, double u, int which, tt_snap_summary *out) {
   tt_snap_setup setup;
@@ -165,38 +166,6 @@ static int table_append(double **rows, size_t *count, size_t *capacity, size_t w
   return 1;
 }
 
-static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
-  FILE *f = fopen(path, "r");
-  if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this Pareto table");
-  char line[8192];
-  size_t capacity = 0;
-  int header = 1;
-  tt_status status = TT_OK;
-  while (fgets(line, sizeof line, f) != NULL) {
-    if (header) {
-      char *comma = strchr(line, ',');
-      char *second = comma ? strchr(comma + 1, ',') : NULL;
-      char *third = second ? strchr(second + 1, ',') : NULL;
-      if (comma == NULL || second == NULL || third == NULL) {
-        status = tt_diag_set(diag, TT_ERR_INVALID, path, 1, 1, "not a pareto.csv header");
-        break;
-      }
-      snprintf(r->pareto_min, sizeof r->pareto_min, "%.*s", (int)(second - comma - 1), comma + 1);
-      snprintf(r->pareto_max, sizeof r->pareto_max, "%.*s", (int)(third - second - 1), second + 1);
-      header = 0;
-      continue;
-    }
-    double v[4];
-    if (sscanf(line, "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]) != 4) continue;
-    if (!table_append(&r->pareto, &r->pareto_rows, &capacity, 4, v)) {
-      status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
-      break;
-    }
-  }
-  fclose(f);
-  return status;
-}
-
 /* Splits a CSV line in place into at most `max` fields; returns the count. */
 static size_t csv_fields(char *line, char **fields, size_t max) {
   size_t n = 0;
@@ -209,6 +178,44 @@ static size_t csv_fields(char *line, char **fields, size_t max) {
     p = comma + 1;
   }
   return n;
+}
+
+/* pareto.csv: point, <minimized>, <maximized>, <maximized>_approx, gap,
+ * marginal, ...: the first four and the marginal (NaN where empty, the
+ * first point). */
+static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
+  FILE *f = fopen(path, "r");
+  if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this Pareto table");
+  char line[8192];
+  size_t capacity = 0;
+  int header = 1;
+  tt_status status = TT_OK;
+  while (fgets(line, sizeof line, f) != NULL) {
+    char *fields[8];
+    const size_t n = csv_fields(line, fields, 8);
+    if (header) {
+      if (n < 6) {
+        status = tt_diag_set(diag, TT_ERR_INVALID, path, 1, 1, "not a pareto.csv header");
+        break;
+      }
+      snprintf(r->pareto_min, sizeof r->pareto_min, "%s", fields[1]);
+      snprintf(r->pareto_max, sizeof r->pareto_max, "%s", fields[2]);
+      header = 0;
+      continue;
+    }
+    if (n < 6) continue;
+    double v[REVIEW_PARETO_COLUMNS];
+    int ok = 1;
+    for (int k = 0; k < 4; ++k) ok &= sscanf(fields[k], "%lf", &v[k]) == 1;
+    if (!ok) continue;
+    if (sscanf(fields[5], "%lf", &v[4]) != 1) v[4] = NAN;
+    if (!table_append(&r->pareto, &r->pareto_rows, &capacity, REVIEW_PARETO_COLUMNS, v)) {
+      status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+      break;
+    }
+  }
+  fclose(f);
+  return status;
 }
 
 /* profile.csv: cells, <objective>_approx, <objective>_exact, ...,
@@ -400,9 +407,9 @@ static tt_status figure_quasi_static(const review_data *r, const char *folder, t
            tt_model_exact.curve_label, r->capacity.energy_to_failure_J / 1e3);
   snprintf(label_approx, sizeof label_approx, "%s, W = %.4g kJ",
            tt_model_approx.curve_label, r->approx_capacity.energy_to_failure_J / 1e3);
-  tt_series series[3] = {{zig.d, zig.p, zig.count, label_exact, TT_LINE_SOLID_BLACK},
-                         {approx.d, approx.p, approx.count, label_approx, TT_LINE_DASHED_GREY},
-                         {NULL, NULL, 0, label_conv, TT_LINE_DOTTED_BLACK}};
+  tt_series series[3] = {{zig.d, zig.p, zig.count, label_exact, TT_LINE_FIRST},
+                         {approx.d, approx.p, approx.count, label_approx, TT_LINE_SECOND},
+                         {NULL, NULL, 0, label_conv, TT_LINE_THIRD}};
   size_t count = 2;
   if (ok && isfinite(r->conventional)) {
     const double f = 2.0 * r->conventional / r->conventional_stretch_m; /* W = F e / 2 */
@@ -468,24 +475,102 @@ static tt_status figure_snap(const review_data *r, const char *folder, const cha
   return status;
 }
 
+/* The label with its unit and the display scale of a Pareto quantity. */
+static double pareto_unit(const char *quantity, const char **label) {
+  static const struct {
+    const char *name, *label;
+    double scale;
+  } units[] = {
+      {"mass", "mass [kg]", 1.0},
+      {"length", "length [m]", 1.0},
+      {"elongation_at_failure", "elongation at failure [m]", 1.0},
+      {"energy_to_failure", "energy to failure [MJ]", 1e-6},
+      {"critical_velocity", "critical velocity [m/s]", 1.0},
+      {"energy_quantile", "lower quantile of the energy to failure [MJ]", 1e-6},
+      {"critical_velocity_quantile", "lower quantile of the critical velocity [m/s]", 1.0},
+  };
+  for (size_t k = 0; k < sizeof units / sizeof *units; ++k) {
+    if (strcmp(quantity, units[k].name) == 0) {
+      *label = units[k].label;
+      return units[k].scale;
+    }
+  }
+  *label = quantity;
+  return 1.0;
+}
+
+/* The reviewed design's value of a Pareto quantity (NaN when unknown). */
+static double reviewed_value(const review_data *r, const char *quantity) {
+  if (strcmp(quantity, "mass") == 0) return r->capacity.mass_kg;
+  if (strcmp(quantity, "length") == 0) return r->capacity.length_m;
+  if (strcmp(quantity, "elongation_at_failure") == 0) return r->capacity.elongation_at_failure_m;
+  if (strcmp(quantity, "energy_to_failure") == 0) return r->capacity.energy_to_failure_J;
+  if (strcmp(quantity, "critical_velocity") == 0) return r->critical_exact;
+  if (r->mc.samples > 0 && strcmp(quantity, "energy_quantile") == 0) {
+    return r->mc.energy_to_failure.quantile;
+  }
+  if (r->mc.samples > 0 && strcmp(quantity, "critical_velocity_quantile") == 0) {
+    return r->mc.critical_velocity.quantile;
+  }
+  return NAN;
+}
+
+/* The limit the file's own design section sets on the swept quantity, or
+ * NaN. */
+static double own_limit(const review_data *r, const char *quantity) {
+  if (!r->has_design) return NAN;
+  const tt_design_spec *spec = r->design;
+  for (int k = 0; k < TT_CON_KEYED; ++k) {
+    if (spec->enabled[k] && tt_constraint_upper((tt_constraint_kind)k) &&
+        strcmp(tt_constraint_quantity((tt_constraint_kind)k), quantity) == 0) {
+      return spec->limit[k];
+    }
+  }
+  return NAN;
+}
+
+/* The front by both models with its points marked, the file's own limit
+ * on the swept quantity and the reviewed design, and the region left of
+ * the lightest feasible point, where no design is feasible, marked. */
 static tt_status figure_pareto(const review_data *r, const char *folder, tt_diag *diag) {
   const size_t n = r->pareto_rows;
+  const char *xl, *yl;
+  const double sx = pareto_unit(r->pareto_min, &xl), sy = pareto_unit(r->pareto_max, &yl);
   double *x = malloc(n * sizeof *x), *ye = malloc(n * sizeof *ye), *ya = malloc(n * sizeof *ya);
   tt_status status = TT_OK;
   if (x == NULL || ye == NULL || ya == NULL) {
     status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
   } else {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (size_t i = 0; i < n; ++i) {
-      x[i] = r->pareto[4 * i + 1];
-      ye[i] = r->pareto[4 * i + 2];
-      ya[i] = r->pareto[4 * i + 3];
+      x[i] = sx * r->pareto[REVIEW_PARETO_COLUMNS * i + 1];
+      ye[i] = sy * r->pareto[REVIEW_PARETO_COLUMNS * i + 2];
+      ya[i] = sy * r->pareto[REVIEW_PARETO_COLUMNS * i + 3];
+      lo = fmin(lo, fmin(ye[i], ya[i]));
+      hi = fmax(hi, fmax(ye[i], ya[i]));
     }
-    tt_series series[2] = {{x, ye, n, "exact model", TT_LINE_SOLID_BLACK},
-                           {x, ya, n, "approximate model", TT_LINE_DASHED_GREY}};
-    char xl[64], yl[64];
-    snprintf(xl, sizeof xl, "%s", r->pareto_min);
-    snprintf(yl, sizeof yl, "%s", r->pareto_max);
-    tt_panel panel = {"Pareto front", xl, yl, series, 2};
+    tt_series series[6];
+    size_t count = 0;
+    series[count++] = (tt_series){x, ye, n, "front, exact model", TT_LINE_FIRST};
+    series[count++] = (tt_series){x, ya, n, "front, approximate model", TT_LINE_SECOND};
+    series[count++] = (tt_series){x, ye, n, "optimized points", TT_MARKER_DOT};
+    /* left of the lightest point no design meets the other constraints */
+    double wall_x[2] = {x[0], x[0]}, wall_y[2] = {lo, hi};
+    char wall[96];
+    snprintf(wall, sizeof wall, "below %.4g: no feasible design", x[0]);
+    series[count++] = (tt_series){wall_x, wall_y, 2, wall, TT_LINE_FOURTH};
+    const double limit = sx * own_limit(r, r->pareto_min);
+    double limit_x[2] = {limit, limit}, limit_y[2] = {lo, hi};
+    char limit_label[96];
+    if (isfinite(limit)) {
+      snprintf(limit_label, sizeof limit_label, "the file's limit, %.4g", limit);
+      series[count++] = (tt_series){limit_x, limit_y, 2, limit_label, TT_LINE_THIRD};
+    }
+    double mark_x = sx * reviewed_value(r, r->pareto_min), mark_y = sy * reviewed_value(r, r->pareto_max);
+    if (isfinite(mark_x) && isfinite(mark_y)) {
+      series[count++] = (tt_series){&mark_x, &mark_y, 1, "the reviewed design", TT_MARKER_CIRCLE};
+    }
+    tt_panel panel = {"Pareto front", xl, yl, series, count};
     char *path = tt_path_join(folder, "pareto-front.svg");
     status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
     free(path);
@@ -561,10 +646,10 @@ static tt_status figure_profile(const review_data *r, const char *folder, tt_dia
     double vx[2] = {cx, cx}, vy[2] = {lo, hi};
     char marked[96];
     snprintf(marked, sizeof marked, "the reviewed design (%zu cells)", r->problem->chain.cells);
-    tt_series series[4] = {{x, ya, n, "best design at each count, approximate", TT_LINE_DASHED_GREY},
-                           {xe, ye, ne, "the same designs, exact", TT_LINE_SOLID_BLACK},
+    tt_series series[4] = {{x, ya, n, "best design at each count, approximate", TT_LINE_SECOND},
+                           {xe, ye, ne, "the same designs, exact", TT_LINE_FIRST},
                            {&cx, &cy, 1, marked, TT_MARKER_CIRCLE},
-                           {vx, vy, 2, "", TT_LINE_DOTTED_BLACK}};
+                           {vx, vy, 2, "", TT_LINE_THIRD}};
     tt_panel panel = {"Best objective against the number of cells", "cells", label, series, 4};
     char *path = tt_path_join(folder, "profile.svg");
     status = path ? tt_figure_write_svg(path, &panel, 1, diag) : TT_ERR_NOMEM;
@@ -612,9 +697,9 @@ static tt_status figure_reliability(const review_data *r, const char *folder, tt
   snprintf(quantile_label, sizeof quantile_label, "%.3g quantile, %.4g MJ", r->mc.quantile, quantile);
   /* a marker on the nominal line, so that it stands clear of the frame */
   double mx = nominal, my = 0.9;
-  tt_series energy[4] = {{x, y, 201, curve_label, TT_LINE_SOLID_BLACK},
-                         {nx, vy, 2, nominal_label, TT_LINE_DASHED_GREY},
-                         {qx, vy, 2, quantile_label, TT_LINE_DOTTED_BLACK},
+  tt_series energy[4] = {{x, y, 201, curve_label, TT_LINE_FIRST},
+                         {nx, vy, 2, nominal_label, TT_LINE_SECOND},
+                         {qx, vy, 2, quantile_label, TT_LINE_THIRD},
                          {&mx, &my, 1, "", TT_MARKER_CIRCLE}};
   tt_panel panel = {"Energy to failure under strength scatter (empirical distribution)",
                     "energy to failure [MJ]", "probability of less", energy, 4};
@@ -623,15 +708,15 @@ static tt_status figure_reliability(const review_data *r, const char *folder, tt
   free(path);
   if (status != TT_OK) return status;
   /* fragility: the probability that a snap at v fails = P(critical velocity < v) */
-  tt_series fragility[2] = {{fx, fy, 201, curve_label, TT_LINE_SOLID_BLACK},
-                            {NULL, NULL, 0, "", TT_LINE_DASHED_GREY}};
+  tt_series fragility[2] = {{fx, fy, 201, curve_label, TT_LINE_FIRST},
+                            {NULL, NULL, 0, "", TT_LINE_SECOND}};
   double sx[2], sy[2] = {0, 1};
   char snap_label[96];
   size_t count = 1;
   if (r->has_snap) {
     sx[0] = sx[1] = r->u0;
     snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
-    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_DASHED_GREY};
+    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_SECOND};
     count = 2;
   }
   tt_panel fpanel = {"Fragility: probability that the tether fails against the snap velocity",
@@ -1123,17 +1208,33 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     heading(d, 2, "pareto", "Pareto front");
     figure(d, "figure-pareto", "pareto-front.svg",
            "The Pareto front: each point optimized at its limit, by the exact and the approximate "
-           "model.");
-    const char *hp[4] = {"point", r->pareto_min, r->pareto_max, "approximate"};
-    table_start(d, "pareto-table", hp, 4);
+           "model, with the file's own limit and the reviewed design marked; left of the "
+           "lightest point no design meets the other constraints.");
+    const char *xl, *yl;
+    const double sx = pareto_unit(r->pareto_min, &xl), sy = pareto_unit(r->pareto_max, &yl);
+    char approx_label[96], marginal_label[128];
+    snprintf(approx_label, sizeof approx_label, "%s, approximate", yl);
+    /* the units inside the labels' brackets: "marginal [MJ per kg]" */
+    const char *ux = strchr(xl, '['), *uy = strchr(yl, '[');
+    if (ux != NULL && uy != NULL) {
+      snprintf(marginal_label, sizeof marginal_label, "marginal [%.*s per %.*s]",
+               (int)strcspn(uy + 1, "]"), uy + 1, (int)strcspn(ux + 1, "]"), ux + 1);
+    } else {
+      snprintf(marginal_label, sizeof marginal_label, "marginal");
+    }
+    const char *hp[5] = {"point", xl, yl, approx_label, marginal_label};
+    table_start(d, "pareto-table", hp, 5);
     for (size_t i = 0; i < r->pareto_rows; ++i) {
-      char a[32], b[64], e[64], f[64];
-      snprintf(a, sizeof a, "%.0f", r->pareto[4 * i]);
-      snprintf(b, sizeof b, "%.6g", r->pareto[4 * i + 1]);
-      snprintf(e, sizeof e, "%.6g", r->pareto[4 * i + 2]);
-      snprintf(f, sizeof f, "%.6g", r->pareto[4 * i + 3]);
-      const char *cells[4] = {a, b, e, f};
-      table_row(d, cells, 4);
+      const double *row = &r->pareto[REVIEW_PARETO_COLUMNS * i];
+      char a[32], b[64], e[64], f[64], g[64];
+      snprintf(a, sizeof a, "%.0f", row[0]);
+      snprintf(b, sizeof b, "%.6g", sx * row[1]);
+      snprintf(e, sizeof e, "%.6g", sy * row[2]);
+      snprintf(f, sizeof f, "%.6g", sy * row[3]);
+      if (isfinite(row[4])) snprintf(g, sizeof g, "%.6g", sy / sx * row[4]);
+      else snprintf(g, sizeof g, "%s", "-");
+      const char *cells[5] = {a, b, e, f, g};
+      table_row(d, cells, 5);
     }
     table_end(d);
   }

@@ -7,8 +7,9 @@
 #  - every number in review.md matches what capacity, critical and simulate
 #    print for the same file (to the report's 6 significant digits);
 #  - the report is deterministic apart from the optional date line;
-#  - headless Chromium renders the page to a non-blank screenshot (skipped,
-#    exit 77, where Chromium is not installed; CI installs it);
+#  - headless Chromium renders the page to a non-blank screenshot with its
+#    figures in colour (two hues of the Okabe-Ito palette or more; skipped, exit
+#    77, where Chromium is not installed; CI installs it);
 #  - bad input is exit 2, an unwritable folder exit 1;
 #  - with three load cases (slack, tensioned, tensioned with other forces)
 #    every case's row of the requirements table matches `critical` (its
@@ -119,8 +120,8 @@ timeout 120 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no
   --disable-background-networking --disable-component-update --disable-sync \
   --user-data-dir="$scratch/chrome" --window-size=1000,3000 --screenshot="$scratch/review.png" \
   "file://$html" >/dev/null 2>&1
-if [ -s "$scratch/review.png" ] && python3 tests/png_check.py "$scratch/review.png" >"$scratch/png"; then
-  pass "Chromium renders a non-blank page: $(cat "$scratch/png")"
+if [ -s "$scratch/review.png" ] && python3 tests/png_check.py "$scratch/review.png" --colour >"$scratch/png"; then
+  pass "Chromium renders a non-blank page, its figures in colour: $(cat "$scratch/png")"
 else
   fail "no usable screenshot: $(cat "$scratch/png" 2>/dev/null)"
 fi

@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
-"""png_check.py FILE: exit 0 when FILE is a PNG screenshot with content.
+"""png_check.py FILE [--colour]: exit 0 when FILE is a PNG screenshot with
+content.
 
 Decodes the PNG with the standard library only (zlib, no imaging package)
 and requires that at least 2 % of the pixels are not background-white and
 that the image has at least 8 distinct colours: a blank or failed render
-has neither.  Prints what it measured."""
+has neither.  With --colour it also requires colour: saturated pixels
+(max - min channel above 80) in at least two hue sixths (the figures'
+vermillion, blue and green lines), 20 sampled pixels each.  Prints what it
+measured."""
 import struct
 import sys
 import zlib
@@ -56,16 +60,32 @@ def pixels(path):
 def main():
     width, height, channels, rows = pixels(sys.argv[1])
     inked, colours, total = 0, set(), 0
-    for row in rows[::4]:
-        for x in range(0, width * channels, channels * 4):
+    hues = [0] * 6
+    for row in rows[::2]:
+        for x in range(0, width * channels, channels * 2):
             rgb = row[x:x + 3]
             total += 1
             colours.add(rgb)
             if rgb != b"\xff\xff\xff":
                 inked += 1
+            r, g, b = rgb
+            top, low = max(rgb), min(rgb)
+            if top - low > 80:
+                if top == r:
+                    h = ((g - b) / (top - low)) % 6
+                elif top == g:
+                    h = (b - r) / (top - low) + 2
+                else:
+                    h = (r - g) / (top - low) + 4
+                hues[int(h) % 6] += 1
     share = inked / max(total, 1)
-    print(f"{width}x{height} pixels, {share:.1%} not white, {len(colours)} colours")
-    return 0 if share >= 0.02 and len(colours) >= 8 else 1
+    coloured = sum(1 for n in hues if n >= 20)
+    print(f"{width}x{height} pixels, {share:.1%} not white, {len(colours)} colours, "
+          f"saturated pixels in {coloured} hue sixths {hues}")
+    ok = share >= 0.02 and len(colours) >= 8
+    if "--colour" in sys.argv[2:]:
+        ok = ok and coloured >= 2
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
