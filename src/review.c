@@ -903,7 +903,10 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   html_text(d->html, title);
   fprintf(d->html, "</h1>\n");
   if (p->description != NULL) paragraph(d, "%s", p->description);
-  if (options->date != NULL) paragraph(d, "Date: %s", options->date);
+  /* the revision line: what exactly is reviewed, by what */
+  paragraph(d, "Revision: %s, SHA-256 %.16s, reviewed with tether %s%s%s.", p->path, p->sha256,
+            TT_VERSION, options->date != NULL ? " on " : "",
+            options->date != NULL ? options->date : "");
 
   /* verdict first: what the board reads */
   heading(d, 2, "verdict", "Verdict");
@@ -950,21 +953,54 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                 ? "This is a short chain with a large slack ratio under steady traction, the "
                   "regime where a straight yield line misplaces the energy barrier: trust the "
                   "exact model here, not the approximate one."
-            : close ? "The approximate model can be trusted for this design: its response at "
-                      "the snap velocity is within 5 % of the exact one."
+            : close ? "The approximate model can be trusted for this design's critical velocity "
+                      "and response (its elongation and end time at the snap velocity within 5 % "
+                      "of the exact ones); any other quantity beyond 5 % is named below."
                     : "Use the exact model's numbers for this design.");
   if (r->has_snap) {
-    const double gap_dissipated =
-        rel(r->at_approx.dissipated_energy_J, r->at_exact.dissipated_energy_J);
-    if (fabs(gap_dissipated) > 0.05) {
-      paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
-                   "within %.2g %% of the exact model's; its dissipated energy is %+.2g %% off "
-                   "(the yield line spreads over the stage what the zig-zag releases at its "
-                   "breaks), so take the dissipated energy from the exact model.",
-                100 * gap_response, 100 * gap_dissipated);
-    } else {
-      paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
-                   "within %.2g %% of the exact model's.", 100 * gap_response);
+    paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
+                 "within %.2g %% of the exact model's.", 100 * gap_response);
+  }
+  {
+    /* every quantity of the comparison table beyond the approximate
+     * model's stated accuracy, 5 %, named with its difference */
+    const tt_model_capacity *ac = &r->approx_capacity;
+    const struct {
+      const char *label;
+      double exact, approx;
+      int shown;
+    } rows[] = {
+        {"the critical velocity", uc, r->critical_approx, 1},
+        {"the energy to failure", r->capacity.energy_to_failure_J, ac->energy_to_failure_J, 1},
+        {"the elongation at failure", r->capacity.elongation_at_failure_m,
+         ac->elongation_at_failure_m, 1},
+        {"the first break force", r->capacity.first_break_force_N, ac->first_break_force_N, 1},
+        {"the ultimate force", r->capacity.ultimate_force_N, ac->ultimate_force_N, 1},
+        {"the peak force at the snap velocity", r->at_exact.peak_force_N,
+         r->at_approx.peak_force_N, r->has_snap},
+        {"the elongation at the snap velocity", r->at_exact.max_elongation_m,
+         r->at_approx.max_elongation_m, r->has_snap},
+        {"the end time at the snap velocity", r->at_exact.end_time_s, r->at_approx.end_time_s,
+         r->has_snap},
+        {"the dissipated energy at the snap velocity", r->at_exact.dissipated_energy_J,
+         r->at_approx.dissipated_energy_J, r->has_snap},
+    };
+    char list[1024] = "";
+    size_t used = 0;
+    for (size_t k = 0; k < sizeof rows / sizeof *rows; ++k) {
+      if (!rows[k].shown) continue;
+      const double gap = rel(rows[k].approx, rows[k].exact);
+      if (!(fabs(gap) > 0.05)) continue;
+      const int w = isfinite(gap) ? snprintf(list + used, sizeof list - used, "%s%s (%+.2g %%)",
+                                             used ? ", " : "", rows[k].label, 100 * gap)
+                                  : snprintf(list + used, sizeof list - used, "%s%s",
+                                             used ? ", " : "", rows[k].label);
+      if (w > 0 && (size_t)w < sizeof list - used) used += (size_t)w;
+    }
+    if (used > 0) {
+      paragraph(d, "Beyond its stated accuracy of 5 %% the approximate model differs from the "
+                   "exact one in %s: take %s from the exact model.",
+                list, strchr(list, ',') != NULL ? "these" : "it");
     }
   }
   if (r->has_design) {
@@ -1388,6 +1424,48 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     figure(d, "figure-fragility", "fragility.svg",
            "Fragility curve: the fraction of realisations whose critical velocity is below a snap "
            "velocity, the probability that a snap at that velocity breaks the tether.");
+  }
+
+  /* what the numbers above rest on */
+  heading(d, 2, "assumptions", "Assumptions and limits");
+  {
+    const double tether_mass = r->capacity.mass_kg, airborne = p->system.airborne_mass_kg;
+    char mass_note[320];
+    snprintf(mass_note, sizeof mass_note,
+             "here it weighs %.4g kg, %.3g x the airborne mass%s", tether_mass,
+             tether_mass / airborne,
+             tether_mass / airborne > 0.1
+                 ? ": enough for the tether's own inertia and its stress waves to matter, which "
+                   "the lumped-mass model (not yet built) would check"
+                 : "");
+    paragraph(d, "Massless tether: both models carry one force along the whole chain at every "
+                 "instant, with no stress waves and no inertia of the tether itself (%s).",
+              mass_note);
+    paragraph(d, "Constant forces: the traction and the brake stay at their values during the "
+                 "snap (no aerodynamic damping or control response); a tensioned load case starts "
+                 "in the static equilibrium of those forces.");
+    paragraph(d, "No damping, creep or splice efficiency: every element is linear elastic up to "
+                 "its breaking load as given (terminations and splices at full strength), and "
+                 "energy leaves the chain only at breaks.");
+    if (r->has_reliability) {
+      paragraph(d, "Strength: the numbers above are for nominal breaking loads; the reliability "
+                   "section gives the distribution under Weibull scatter (modulus %.3g for the "
+                   "primaries, %zu realisations, seed %llu).",
+                r->reliability->modulus[0], r->mc.samples,
+                (unsigned long long)r->reliability->seed);
+    } else if (p->scatter.enabled) {
+      paragraph(d, "Strength: one realisation of Weibull scatter (modulus %.3g, seed %llu), not a "
+                   "distribution; add a reliability: section for quantiles and probabilities.",
+                p->scatter.weibull_modulus, (unsigned long long)p->scatter.seed);
+    } else {
+      paragraph(d, "Strength: deterministic, every primary breaking at exactly its nominal load; "
+                   "real sub-ropes scatter (a reliability: section says by how much that costs).");
+    }
+    paragraph(d, "The approximate model is the seed's three stages of equal work; its known weak "
+                 "regime is a short chain (under 100 cells) with a slack ratio above 10 %% under "
+                 "steady traction, where a straight yield line can misplace the energy barrier: "
+                 "this design is %s it (%zu cells, slack ratio %.3g %%, effective force %.6g N).",
+              weak_regime ? "IN" : "not in", c->cells, 100 * slack_ratio, r->feff);
   }
 
   heading(d, 2, "provenance", "Provenance");

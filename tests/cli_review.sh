@@ -46,7 +46,7 @@ for f in review.html review.md quasi-static.svg snap-velocity.svg snap-critical.
 done
 if xmllint --noout "$html" 2>"$scratch/xmllint"; then pass "review.html is well-formed"; else fail "review.html: $(head -3 "$scratch/xmllint")"; fi
 for id in verdict design system comparison figures figure-quasi-static figure-snap-velocity \
-  figure-snap-critical requirements requirements-table pareto figure-pareto pareto-table reliability \
+  figure-snap-critical requirements requirements-table assumptions pareto figure-pareto pareto-table reliability \
   reliability-table reliability-probabilities figure-reliability figure-fragility provenance; do
   n=$(xmllint --xpath "count(//*[@id='$id'])" "$html" 2>/dev/null)
   [ "$n" = 1 ] && pass "section or figure '$id' present" || fail "'$id' found $n times"
@@ -102,7 +102,7 @@ else
   fail "the report is not deterministic"
 fi
 "$tether" review "$problem" --out "$scratch/dated" --date 2026-12-13 >/dev/null
-grep -q "Date: 2026-12-13" "$scratch/dated/review.md" && pass "--date adds a date line" || fail "no date line"
+grep -q "^Revision: problems/kite-100kw.yaml, SHA-256 [0-9a-f]\{16\}, reviewed with tether [0-9.]* on 2026-12-13\.$" "$scratch/dated/review.md" && pass "--date goes into the revision line" || fail "no date in the revision line"
 
 expect 2 "^tests/data/bad/tailoring.yaml:8:55: error:" "$tether" review tests/data/bad/tailoring.yaml --out "$scratch/bad"
 [ -e "$scratch/bad" ] && fail "a folder was made for a bad input" || pass "nothing written for a bad input"
