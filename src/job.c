@@ -34,13 +34,18 @@ tt_status tt_job_pareto(const tt_problem *problem, const tt_study *study,
   return status;
 }
 
-/* dir/profile.csv when `file` is dir/optimum.yaml and it exists. */
-static int profile_beside(const char *file, char *out, size_t size) {
+/* dir/<other> for `file` = dir/<name>, when it exists. */
+static int beside(const char *file, const char *name, const char *other, char *out, size_t size) {
   const char *slash = strrchr(file, '/');
   const char *base = slash != NULL ? slash + 1 : file;
-  if (strcmp(base, "optimum.yaml") != 0) return 0;
-  const int w = snprintf(out, size, "%.*sprofile.csv", (int)(base - file), file);
+  if (strcmp(base, name) != 0) return 0;
+  const int w = snprintf(out, size, "%.*s%s", (int)(base - file), file, other);
   return w > 0 && (size_t)w < size && access(out, R_OK) == 0;
+}
+
+/* dir/profile.csv when `file` is dir/optimum.yaml and it exists. */
+static int profile_beside(const char *file, char *out, size_t size) {
+  return beside(file, "optimum.yaml", "profile.csv", out, size);
 }
 
 tt_status tt_job_review(const char *file, const tt_job_review_options *options,
@@ -69,9 +74,14 @@ tt_status tt_job_review(const char *file, const tt_job_review_options *options,
   } else if (!profile_beside(file, result->profile_csv, sizeof result->profile_csv)) {
     result->profile_csv[0] = '\0';
   }
+  char optimize_yaml[4096];
+  const int has_job = result->profile_csv[0] &&
+                      beside(result->profile_csv, "profile.csv", "optimize.yaml", optimize_yaml,
+                             sizeof optimize_yaml);
   tt_review_options review = {result->folder, options->date,
                               result->pareto_csv[0] ? result->pareto_csv : NULL,
-                              result->profile_csv[0] ? result->profile_csv : NULL, &study.design,
+                              result->profile_csv[0] ? result->profile_csv : NULL,
+                              has_job ? optimize_yaml : NULL, &study.design,
                               &study.reliability};
   status = tt_review_write(problem, &review, diag);
   tt_problem_destroy(problem);

@@ -2,13 +2,12 @@
 #define _POSIX_C_SOURCE 200809L
 #include "review.h"
 
-#include "optimize.h"
-
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <yaml.h>
 
 #include "atomic_file.h"
 #include "figure.h"
@@ -16,6 +15,7 @@
 #include "optimize.h"
 #include "path.h"
 #include "reliability.h"
+#include "schema.h"
 #include "strength.h"
 #include "versions.h"
 
@@ -131,6 +131,15 @@ typedef struct {
   /* the load cases (problem.h), by both models: the response at the case's
    * snap velocity and its critical velocity (no_equilibrium: a tensioned
    * case whose steady forces alone break the tether) */
+  /* the optimization job behind it (its optimize.yaml): its status, the
+   * messages that say what would make it feasible, and the starting design
+   * by both models */
+  int has_job;
+  char job_status[32];
+  char job_messages[8][512];
+  size_t job_message_count;
+  int has_start;
+  tt_design_point start;
   size_t case_count;
   struct {
     int no_equilibrium;
@@ -216,6 +225,85 @@ static tt_status read_pareto(review_data *r, const char *path, tt_diag *diag) {
   }
   fclose(f);
   return status;
+}
+
+/* A value of mapping `map` by key, or NULL. */
+static yaml_node_t *yaml_value(yaml_document_t *doc, yaml_node_t *map, const char *key) {
+  if (map == NULL || map->type != YAML_MAPPING_NODE) return NULL;
+  for (yaml_node_pair_t *pair = map->data.mapping.pairs.start; pair < map->data.mapping.pairs.top;
+       ++pair) {
+    yaml_node_t *k = yaml_document_get_node(doc, pair->key);
+    if (k != NULL && k->type == YAML_SCALAR_NODE && strcmp((const char *)k->data.scalar.value, key) == 0) {
+      return yaml_document_get_node(doc, pair->value);
+    }
+  }
+  return NULL;
+}
+
+static const char *yaml_text(const yaml_node_t *node) {
+  return node != NULL && node->type == YAML_SCALAR_NODE ? (const char *)node->data.scalar.value
+                                                        : NULL;
+}
+
+/* optimize.yaml (what optimize_report.c writes) beside the reviewed
+ * optimum: the status, the infeasibility messages and the start's
+ * variables (all of the design's, or no start).  A file that does not
+ * parse is an error; missing keys just leave the parts out. */
+static tt_status read_job(review_data *r, const char *path, tt_diag *diag) {
+  unsigned char *data = NULL;
+  size_t length = 0;
+  tt_status status = tt_schema_read_file(path, &data, &length, diag);
+  if (status != TT_OK) return status;
+  yaml_parser_t parser;
+  yaml_document_t doc;
+  if (!yaml_parser_initialize(&parser)) {
+    free(data);
+    return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  }
+  yaml_parser_set_input_string(&parser, data, length);
+  if (!yaml_parser_load(&parser, &doc)) {
+    yaml_parser_delete(&parser);
+    free(data);
+    return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0, "not an optimize.yaml: it does not parse");
+  }
+  yaml_node_t *root = yaml_document_get_root_node(&doc);
+  const char *job_status = yaml_text(yaml_value(&doc, root, "status"));
+  if (job_status != NULL) {
+    r->has_job = 1;
+    snprintf(r->job_status, sizeof r->job_status, "%s", job_status);
+  }
+  yaml_node_t *infeasibility = yaml_value(&doc, root, "infeasibility");
+  if (infeasibility != NULL && infeasibility->type == YAML_MAPPING_NODE) {
+    for (yaml_node_pair_t *pair = infeasibility->data.mapping.pairs.start;
+         pair < infeasibility->data.mapping.pairs.top && r->job_message_count < 8; ++pair) {
+      const char *message = yaml_text(yaml_value(&doc, yaml_document_get_node(&doc, pair->value),
+                                                 "message"));
+      if (message != NULL) {
+        snprintf(r->job_messages[r->job_message_count++], sizeof r->job_messages[0], "%s",
+                 message);
+      }
+    }
+  }
+  yaml_node_t *vars = yaml_value(&doc, yaml_value(&doc, root, "start"), "variables");
+  if (r->has_design && vars != NULL) {
+    const tt_design_spec *spec = r->design;
+    double x[TT_VAR_COUNT] = {0};
+    size_t found = 0;
+    for (size_t k = 0; k < spec->variable_count; ++k) {
+      const char *text = yaml_text(yaml_value(&doc, vars, tt_var_name(spec->variables[k].kind)));
+      char *end = NULL;
+      if (text != NULL) x[k] = strtod(text, &end);
+      if (text != NULL && end != text && *end == '\0' && isfinite(x[k])) ++found;
+    }
+    if (found == spec->variable_count) {
+      tt_design_point_assess(r->problem, spec, x, &r->start);
+      r->has_start = r->start.exact_ok;
+    }
+  }
+  yaml_document_delete(&doc);
+  yaml_parser_delete(&parser);
+  free(data);
+  return TT_OK;
 }
 
 /* profile.csv: cells, <objective>_approx, <objective>_exact, ...,
@@ -351,6 +439,9 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     tt_design_point_assess(problem, r->design, x, &point);
     r->design_approx = point.approx;
     r->design_exact = point.exact;
+  }
+  if (options->optimize_yaml != NULL && (s = read_job(r, options->optimize_yaml, diag)) != TT_OK) {
+    return s;
   }
   if (options->reliability != NULL && options->reliability->present) {
     tt_study study;
@@ -1111,6 +1202,12 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                         "primaries broken", "peak force [N]"};
     const size_t columns = r->case_count > 0 ? 8 : 6;
     table_start(d, "requirements-table", h, columns);
+    if (r->has_job) {
+      const int optimized = strcmp(r->job_status, "optimized") == 0;
+      const char *cells[8] = {"the optimization job", "status", r->job_status, "optimized", "-",
+                              optimized ? "pass" : "FAIL", "", ""};
+      table_row(d, cells, columns);
+    }
     if (r->has_design) {
       const tt_design_spec *spec = r->design;
       for (int k = 0; k < TT_CON_COUNT; ++k) {
@@ -1165,6 +1262,44 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                               broken, peak};
       table_row(d, cells, columns);
     }
+    table_end(d);
+    for (size_t k = 0; k < r->job_message_count; ++k) {
+      paragraph(d, "What would make it feasible: %s.", r->job_messages[k]);
+    }
+  }
+
+  /* against the starting design of the job behind it */
+  if (r->has_start) {
+    heading(d, 2, "start", "Against the starting design");
+    paragraph(d, "The optimization job's starting tether (optimize.yaml: start) and the reviewed "
+                 "design, by the exact model.");
+    const char *hs[3] = {"quantity", "start", "reviewed design"};
+    table_start(d, "start-table", hs, 3);
+    const tt_design_metrics *a = &r->start.exact;
+    const struct {
+      const char *label;
+      double start, reviewed;
+    } rows[] = {
+        {"cells", (double)r->start.chain.cells, (double)c->cells},
+        {"energy to failure [J]", a->energy_to_failure_J, r->capacity.energy_to_failure_J},
+        {"critical velocity [m/s]", a->critical_velocity_mps, r->critical_exact},
+        {"mass [kg]", a->mass_kg, r->capacity.mass_kg},
+        {"length [m]", a->length_m, r->capacity.length_m},
+        {"elongation at failure [m]", a->elongation_at_failure_m,
+         r->capacity.elongation_at_failure_m},
+        {"first break force [N]", a->first_break_force_N, r->capacity.first_break_force_N},
+        {"ultimate force [N]", a->ultimate_force_N, r->capacity.ultimate_force_N},
+    };
+    for (size_t k = 0; k < sizeof rows / sizeof *rows; ++k) {
+      char st[64], rv[64];
+      snprintf(st, sizeof st, "%.6g", rows[k].start);
+      snprintf(rv, sizeof rv, "%.6g", rows[k].reviewed);
+      const char *cells[3] = {rows[k].label, st, rv};
+      table_row(d, cells, 3);
+    }
+    const char *cells[3] = {"meets the design section", tt_design_point_feasible(&r->start) ? "yes" : "no",
+                            "see Requirements"};
+    table_row(d, cells, 3);
     table_end(d);
   }
 

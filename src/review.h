@@ -42,6 +42,7 @@ typedef struct {
   const char *date;          /* a date line, or NULL for none */
   const char *pareto_csv;    /* a pareto.csv of this problem to show, or NULL */
   const char *profile_csv;   /* a profile.csv of the optimization job behind it, or NULL */
+  const char *optimize_yaml; /* its optimize.yaml (status, start), or NULL */
   const tt_design_spec *design; /* the file's design: section (its constraints), or NULL */
   const tt_reliability_spec *reliability; /* the file's reliability: section, or NULL */
 } tt_review_options;
