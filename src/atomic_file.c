@@ -30,6 +30,14 @@ tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *d
   if (fd < 0) {
     int err = errno;
     release(file);
+    if (err == ENOENT) {
+      /* the usual slip: an output path into a folder not made yet */
+      const char *slash = strrchr(path, '/');
+      return tt_diag_set(diag, TT_ERR_IO, path, 0, 0,
+                         "cannot write this file: its folder %.*s does not exist; create it "
+                         "first (mkdir -p) or choose another path",
+                         slash != NULL ? (int)(slash - path) : 1, slash != NULL ? path : ".");
+    }
     return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s",
                        strerror(err));
   }

@@ -82,7 +82,7 @@ expect 2 "--cells 'x'" -- "$tether" bench "$good" --cells x
 expect 2 "name the same file" -- "$tether" simulate "$good" --history "$scratch/out.csv" --events "$scratch/out.csv"
 
 # Unwritable outputs fail the run (exit 1) and leave nothing behind.
-expect 1 "cannot write this file" -- "$tether" capacity "$good" --curve "$scratch/missing/out.csv"
+expect 1 "cannot write this file: its folder .*/missing does not exist; create it first" -- "$tether" capacity "$good" --curve "$scratch/missing/out.csv"
 expect 1 "cannot write this file" -- "$tether" simulate "$good" --history "$scratch/out.csv" \
   --events "$scratch/missing/out.csv"
 no_file "simulate with one unwritable output"
