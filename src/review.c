@@ -986,7 +986,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   html_text(d->html, title);
   fprintf(d->html,
           "</title>\n<style>\nbody { font-family: sans-serif; max-width: 860px; margin: 2em auto; "
-          "color: #111; }\ntable { border-collapse: collapse; margin: 1em 0; }\nth, td { border: "
+          "color: #111; }\ntable { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }\nth, td { border: "
           "1px solid #888; padding: 0.25em 0.6em; text-align: right; }\nth:first-child { "
           "text-align: left; }\nfigure { margin: 1.5em 0; }\nfigure svg { width: 100%%; height: "
           "auto; }\nfigcaption { font-style: italic; }\n.verdict { border-left: 4px solid #333; "
@@ -1189,9 +1189,10 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     if (r->case_count > 0) {
       paragraph(d, "Every %s load case, by the exact model.  Utilisation is how much of the "
                    "limit is used (value / limit for an upper limit, limit / value for a lower "
-                   "one; a load case's snap velocity over its critical velocity): at most 1 "
-                   "passes; for a load case also the damage a survived snap leaves (the "
-                   "primaries broken) and its peak force.",
+                   "one): at most 1 passes.  A load case's limit is its critical velocity, so it "
+                   "passes when its snap is arrested; beside it the damage a survived snap "
+                   "leaves (the primaries broken) and its peak force; \"no equilibrium\": the "
+                   "steady forces alone break a tensioned tether.",
                 r->has_design ? "constraint of the design section and every" : "");
     } else {
       paragraph(d, "Every constraint of the design section, by the exact model.  Utilisation is "
@@ -1243,8 +1244,8 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                lc->tensioned ? "tensioned" : "slack");
       snprintf(vtext, sizeof vtext, "%.6g", lc->snap_velocity_mps);
       if (r->cases[k].no_equilibrium) {
-        const char *cells[8] = {name, "snap velocity [m/s]", vtext, "-", "-",
-                                "FAIL (the steady forces alone break it)", "-", "-"};
+        const char *cells[8] = {name, "snap velocity [m/s]", vtext, "no equilibrium", "-",
+                                "FAIL", "-", "-"};
         table_row(d, cells, columns);
         continue;
       }
@@ -1255,10 +1256,8 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                                               : (double)INFINITY);
       snprintf(broken, sizeof broken, "%zu", e->broken_primaries);
       snprintf(peak, sizeof peak, "%.6g", e->peak_force_N);
-      const char *cells[8] = {name, "snap velocity [m/s] (limit: critical velocity)", vtext,
-                              ltext, utext,
-                              e->outcome == TT_OUTCOME_ARRESTED ? "pass (arrested)"
-                                                                : "FAIL (fails completely)",
+      const char *cells[8] = {name, "snap velocity [m/s]", vtext, ltext, utext,
+                              e->outcome == TT_OUTCOME_ARRESTED ? "pass" : "FAIL",
                               broken, peak};
       table_row(d, cells, columns);
     }

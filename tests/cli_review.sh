@@ -146,8 +146,8 @@ for spec in snap-25:slack gust:tensioned brake:tensioned; do
   if [ -n "$crit" ] && [ "$row_limit" = "$(six "$crit")" ] &&
     [ "$row_broken" = "$(value broken_primaries <"$scratch/case-$name")" ] &&
     [ "$row_peak" = "$(six "$(value peak_force <"$scratch/case-$name")")" ] &&
-    { { [ "$outcome" = arrested ] && [ "$row_pass" = "pass (arrested)" ]; } ||
-      { [ "$outcome" = failed ] && [ "$row_pass" = "FAIL (fails completely)" ]; }; }; then
+    { { [ "$outcome" = arrested ] && [ "$row_pass" = pass ]; } ||
+      { [ "$outcome" = failed ] && [ "$row_pass" = FAIL ]; }; }; then
     good=$((good + 1))
   else
     fail "$label: review '$row_limit' '$row_broken' '$row_peak' '$row_pass', critical '$crit', simulate $(tr '\n' ' ' <"$scratch/case-$name")"
