@@ -113,7 +113,9 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
     case TT_CON_STRENGTH_RATIO_MIN: return m->strength_ratio;
     case TT_CON_PEAK_FORCE_MAX: return m->ultimate_force_N;
     case TT_CON_ENERGY_MIN: return m->energy_to_failure_J;
-    case TT_CON_CRITICAL_VELOCITY_MIN: return m->critical_velocity_mps;
+    case TT_CON_CRITICAL_VELOCITY_MIN:
+      /* a response limit: it holds for the system's case and every load case */
+      return fmin(m->critical_velocity_mps, m->load_case_critical_min);
     case TT_CON_FIRST_BREAK_PROBABILITY_MAX: return m->first_break_probability;
     case TT_CON_ARREST_PROBABILITY_MIN: return m->arrest_probability;
     case TT_CON_ENERGY_QUANTILE_MIN: return m->energy_quantile_J;
@@ -320,6 +322,7 @@ static void common_metrics(const tt_chain *chain, double cells, tt_design_metric
   m->critical_velocity_quantile_mps = NAN;
   m->arrest_probability = NAN;
   m->load_case_margin = INFINITY;
+  m->load_case_critical_min = INFINITY;
 }
 
 void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
@@ -375,6 +378,7 @@ static tt_status load_case_margin(const tt_problem *problem, const tt_model *mod
                                   const tt_chain *chain, const tt_strengths *strengths,
                                   double cells, tt_design_metrics *m) {
   m->load_case_margin = INFINITY;
+  m->load_case_critical_min = INFINITY;
   tt_stage first;
   tt_chain_stage(chain, strengths, 0, &first);
   const double c0 = tt_stage_compliance(cells, 0, tt_element_compliance(&chain->primary),
@@ -391,6 +395,7 @@ static tt_status load_case_margin(const tt_problem *problem, const tt_model *mod
     if (c->tensioned) {
       if (!(force < first.threshold_N)) {
         m->load_case_margin = 0.0;
+        m->load_case_critical_min = 0.0;
         continue;
       }
       d0 = force * c0;
@@ -399,6 +404,7 @@ static tt_status load_case_margin(const tt_problem *problem, const tt_model *mod
     const tt_status status = tt_model_critical_velocity_from(
         model, tt_system_reduced_mass(&system), force, d0, &critical);
     if (status != TT_OK) return status;
+    m->load_case_critical_min = fmin(m->load_case_critical_min, critical);
     if (c->snap_velocity_mps > 0) {
       m->load_case_margin = fmin(m->load_case_margin, critical / c->snap_velocity_mps);
     }

@@ -259,6 +259,7 @@ typedef struct {
    * velocity over the cases (+inf without cases or when every case starts
    * at rest; 0 when a tensioned case has no equilibrium) */
   double load_case_margin;
+  double load_case_critical_min; /* the least critical velocity over the cases (+inf without) */
   double energy_quantile_J;
   double critical_velocity_quantile_mps;
   double arrest_probability;

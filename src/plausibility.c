@@ -53,32 +53,26 @@ static void unit_hint(char *text, size_t size, double value, double low, double 
   }
 }
 
+/* A material's pressure-like value (modulus, strength) outside [low,
+ * high]: below, the hint of the unit it was probably given in. */
+static void check_pressure(warnings *w, const tt_material *m, const char *key, double value,
+                           double low, double high, const char *below, const char *above) {
+  if (within(value, low, high)) return;
+  static const char *const units[] = {"GPa", "MPa", "kPa"};
+  static const double factors[] = {1e9, 1e6, 1e3};
+  char hint[128] = "", fallback[64];
+  if (value < low) unit_hint(hint, sizeof hint, value, low, high, units, factors, 3);
+  snprintf(fallback, sizeof fallback, " (the %s is in Pa)", key);
+  warn(w, m->mark, "materials.%s.%s is %g Pa, %s, implausible for a tether material%s", m->name,
+       key, value, value < low ? below : above, hint[0] ? hint : fallback);
+}
+
 static void check_material(warnings *w, const tt_material *m) {
   char hint[128];
-  static const char *const pressure_units[] = {"GPa", "MPa", "kPa"};
-  static const double pressure_factors[] = {1e9, 1e6, 1e3};
-  if (!within(m->modulus_Pa, MODULUS_MIN, MODULUS_MAX)) {
-    const int low = m->modulus_Pa < MODULUS_MIN;
-    hint[0] = '\0';
-    if (low) {
-      unit_hint(hint, sizeof hint, m->modulus_Pa, MODULUS_MIN, MODULUS_MAX, pressure_units,
-                pressure_factors, 3);
-    }
-    warn(w, m->mark, "materials.%s.modulus is %g Pa, %s, implausible for a tether material%s",
-         m->name, m->modulus_Pa, low ? "below 1 GPa" : "above 1 TPa",
-         hint[0] ? hint : " (the modulus is in Pa)");
-  }
-  if (!within(m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX)) {
-    const int low = m->strength_Pa < STRENGTH_MIN;
-    hint[0] = '\0';
-    if (low) {
-      unit_hint(hint, sizeof hint, m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX, pressure_units,
-                pressure_factors, 3);
-    }
-    warn(w, m->mark, "materials.%s.strength is %g Pa, %s, implausible for a tether material%s",
-         m->name, m->strength_Pa, low ? "below 1 MPa" : "above 10 GPa",
-         hint[0] ? hint : " (the strength is in Pa)");
-  }
+  check_pressure(w, m, "modulus", m->modulus_Pa, MODULUS_MIN, MODULUS_MAX, "below 1 GPa",
+                 "above 1 TPa");
+  check_pressure(w, m, "strength", m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX, "below 1 MPa",
+                 "above 10 GPa");
   if (!within(m->density_kgpm3, DENSITY_MIN, DENSITY_MAX)) {
     static const char *const low_units[] = {"g/cm^3"};
     static const double low_factors[] = {1e3};

@@ -202,4 +202,15 @@ else
   fail "arrest_all_load_cases: least margin '$least', reported '$reported'"
 fi
 
+# critical_velocity_min concerns the response: it holds for the system's
+# case and every load case, the least critical velocity of them
+sed 's/    peak_force_max: 90000/    peak_force_max: 90000\n    critical_velocity_min: 150/' "$problem" >"$scratch/cv.yaml"
+"$tether" check "$scratch/cv.yaml" >"$scratch/cv.check"
+"$tether" critical "$scratch/cv.yaml" >"$scratch/cv.critical"
+checked=$(awk '/^  critical_velocity_min:/ { r = 1 } r && $1 == "value:" { print $2; exit }' "$scratch/cv.check")
+least=$(awk '$1 == "critical_velocity:" { if (m == "" || $2 < m) m = $2 } END { print m }' "$scratch/cv.critical")
+[ -n "$checked" ] && [ "$checked" = "$least" ] &&
+  pass "critical_velocity_min is judged on the least critical velocity over the system and its load cases ($least m/s)" ||
+  fail "critical_velocity_min: check '$checked', least over the cases '$least'"
+
 report
