@@ -442,7 +442,6 @@ tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *typ
                                         tt_system_effective_force(system),
                                         &m->critical_velocity_mps);
   }
-  if (status == TT_OK) status = load_case_margin(problem, &model, chain, strengths, cells, m);
   tt_model_release(&model);
   tt_strengths_destroy(strengths);
   if (status != TT_OK) return status;
@@ -459,4 +458,27 @@ tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *c
 tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *chain,
                                    tt_design_metrics *m) {
   return tt_design_evaluate(problem, &tt_model_exact, chain, (double)chain->cells, m);
+}
+
+int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *problem) {
+  return problem->load_case_count > 0 &&
+         (spec->enabled[TT_CON_LOAD_CASES] || spec->enabled[TT_CON_CRITICAL_VELOCITY_MIN]);
+}
+
+tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_model_type *type,
+                                        const tt_chain *chain, double cells,
+                                        tt_design_metrics *m) {
+  const int nominal = type->real_cells;
+  if (!nominal) cells = (double)chain->cells;
+  tt_strengths *strengths = NULL;
+  if (!nominal && problem->scatter.enabled) {
+    const tt_status status = tt_strengths_draw(chain, &problem->scatter, &strengths, NULL);
+    if (status != TT_OK) return status;
+  }
+  tt_model model;
+  tt_status status = tt_model_prepare(&model, type, chain, strengths, cells);
+  if (status == TT_OK) status = load_case_margin(problem, &model, chain, strengths, cells, m);
+  tt_model_release(&model);
+  tt_strengths_destroy(strengths);
+  return status;
 }

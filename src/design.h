@@ -347,6 +347,19 @@ void tt_design_start(const tt_problem *problem, const tt_design_spec *spec, doub
 tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *type,
                              const tt_chain *chain, double cells, tt_design_metrics *m);
 
+/* 1 when the spec needs the load cases' critical velocities
+ * (arrest_all_load_cases, or critical_velocity_min, which holds for every
+ * case) and the problem has load cases. */
+int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *problem);
+
+/* Fills m's load_case_margin and load_case_critical_min by model `type`
+ * at `cells` (as tt_design_evaluate: real for the search model); without
+ * it they stay +inf (no case can fail).  Returns TT_OK, TT_ERR_NOMEM or
+ * TT_ERR_NONFINITE. */
+tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_model_type *type,
+                                        const tt_chain *chain, double cells,
+                                        tt_design_metrics *m);
+
 /* The same by the approximate model (real n, identical cells).  Returns
  * TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */
 tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *chain,

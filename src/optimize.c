@@ -230,6 +230,11 @@ static int evaluate(job *j, const tt_model_type *model, const double *x, tt_desi
   const double t0 = now_s();
   tt_design_apply(j->problem, j->spec, x, &chain, &cells);
   tt_status status = tt_design_evaluate(j->problem, model, &chain, cells, m);
+  if ((status == TT_OK || status == TT_ERR_TAILORING) &&
+      tt_design_needs_load_cases(j->spec, j->problem)) {
+    const tt_status cases = tt_design_evaluate_load_cases(j->problem, model, &chain, cells, m);
+    if (cases != TT_OK) status = cases;
+  }
   if (status == TT_OK || status == TT_ERR_TAILORING) {
     tt_design_reliability_closed_form(j->spec, &chain, model->real_cells ? cells : (double)chain.cells, m);
     if (j->sampling && !sample_design(j, &chain, m)) status = TT_ERR_NONFINITE;
@@ -495,6 +500,10 @@ static int evaluate_plain(void *user, const tt_model_type *model, const double *
   double cells;
   tt_design_apply(e->problem, e->spec, x, &chain, &cells);
   if (tt_design_evaluate(e->problem, model, &chain, cells, m) != TT_OK) return 0;
+  if (tt_design_needs_load_cases(e->spec, e->problem) &&
+      tt_design_evaluate_load_cases(e->problem, model, &chain, cells, m) != TT_OK) {
+    return 0;
+  }
   tt_design_reliability_closed_form(e->spec, &chain, model->real_cells ? cells : (double)chain.cells,
                                     m);
   if (tt_design_needs_sampling(e->spec)) {
