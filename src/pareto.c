@@ -266,7 +266,9 @@ static int read_run_record(const tt_problem *problem, const tt_design_spec *spec
     result = -1;
   } else {
     yaml_parser_set_input_string(&parser, data, length);
-    if (!yaml_parser_load(&parser, &doc)) {
+    if (tt_schema_check_depth(&ctx, data, length) != TT_OK) {
+      result = -1;
+    } else if (!yaml_parser_load(&parser, &doc)) {
       tt_schema_syntax_error(&ctx, &parser);
       result = -1;
     } else {

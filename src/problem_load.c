@@ -500,7 +500,9 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, t
     have_parser = 1;
     tt_sha256_hex(data, length, problem->sha256);
     yaml_parser_set_input_string(&parser, data, length);
-    if (!yaml_parser_load(&parser, &doc)) {
+    if (tt_schema_check_depth(&ctx, data, length) != TT_OK) {
+      /* too deep to build: said where */
+    } else if (!yaml_parser_load(&parser, &doc)) {
       tt_schema_syntax_error(&ctx, &parser);
     } else {
       have_doc = 1;

@@ -330,7 +330,9 @@ tt_status tt_schema_syntax_error(tt_schema *ctx, const yaml_parser_t *parser) {
                      "malformed YAML: %s", parser->problem ? parser->problem : "unknown error");
 }
 
-/* Reads a whole file into a new NUL-terminated buffer. */
+/* Reads a whole file into a new NUL-terminated buffer, at most
+ * TT_SCHEMA_MAX_BYTES of it: a larger input (or an endless one, such as
+ * /dev/zero) is refused where the limit is reached, before it is held. */
 tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *length, tt_diag *diag) {
   *data = NULL;
   *length = 0;
@@ -344,19 +346,34 @@ tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *le
   while (buffer != NULL) {
     used += fread(buffer + used, 1, capacity - used, file);
     if (used < capacity) break;
-    if (capacity >= ((size_t)1 << 30)) {
+    if (used > TT_SCHEMA_MAX_BYTES) {
+      /* where the limit was passed, for the message */
+      size_t line = 1, column = 1;
+      for (size_t i = 0; i < TT_SCHEMA_MAX_BYTES; ++i) {
+        if (buffer[i] == '\n') {
+          ++line;
+          column = 1;
+        } else {
+          ++column;
+        }
+      }
       free(buffer);
       fclose(file);
-      return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "the problem file is larger than 1 GiB");
+      return tt_diag_set(diag, TT_ERR_IO, path, line, column,
+                         "the file is larger than %d MiB, the limit for a problem file: a "
+                         "problem file is a few kB of YAML",
+                         (int)(TT_SCHEMA_MAX_BYTES >> 20));
     }
-    unsigned char *grown = realloc(buffer, 2 * capacity + 1);
+    const size_t grown_size = 2 * capacity < TT_SCHEMA_MAX_BYTES + 1 ? 2 * capacity
+                                                                     : TT_SCHEMA_MAX_BYTES + 1;
+    unsigned char *grown = realloc(buffer, grown_size + 1);
     if (grown == NULL) {
       free(buffer);
       buffer = NULL;
       break;
     }
     buffer = grown;
-    capacity *= 2;
+    capacity = grown_size;
   }
   const int failed = ferror(file);
   fclose(file);
@@ -369,5 +386,35 @@ tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *le
   *data = buffer;
   *length = used;
   return TT_OK;
+}
+
+tt_status tt_schema_check_depth(tt_schema *ctx, const unsigned char *data, size_t length) {
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser)) {
+    return tt_diag_set(ctx->diag, TT_ERR_NOMEM, ctx->path, 0, 0, "out of memory");
+  }
+  yaml_parser_set_input_string(&parser, data, length);
+  tt_status status = TT_OK;
+  size_t depth = 0;
+  for (;;) {
+    yaml_event_t event;
+    if (!yaml_parser_parse(&parser, &event)) break; /* the loader reports the syntax error */
+    const yaml_event_type_t type = event.type;
+    if (type == YAML_MAPPING_START_EVENT || type == YAML_SEQUENCE_START_EVENT) {
+      if (++depth > TT_SCHEMA_MAX_DEPTH) {
+        status = tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, event.start_mark.line + 1,
+                             event.start_mark.column + 1,
+                             "mappings and lists nest deeper than %d levels here, the limit for "
+                             "a problem file (its own sections nest 4 deep)",
+                             TT_SCHEMA_MAX_DEPTH);
+      }
+    } else if (type == YAML_MAPPING_END_EVENT || type == YAML_SEQUENCE_END_EVENT) {
+      if (depth > 0) --depth;
+    }
+    yaml_event_delete(&event);
+    if (status != TT_OK || type == YAML_STREAM_END_EVENT) break;
+  }
+  yaml_parser_delete(&parser);
+  return status;
 }
 

@@ -120,9 +120,20 @@ tt_status tt_schema_read_number(tt_schema *ctx, yaml_node_t *node, const char *p
 tt_status tt_schema_copy_string(tt_schema *ctx, const yaml_node_t *node, char **out);
 
 /* Reads a whole file (at most TT_SCHEMA_MAX_BYTES) into a new buffer. */
-#define TT_SCHEMA_MAX_BYTES (64u * 1024u * 1024u)
 tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *length,
                               tt_diag *diag);
+
+/* The limits every input read by the loader is held to: its size and how
+ * deep mappings and lists may nest. */
+#define TT_SCHEMA_MAX_BYTES ((size_t)16 << 20)
+#define TT_SCHEMA_MAX_DEPTH 64
+
+/* Walks the YAML events of data[length] once (linear time) and fails, at
+ * the node where it happens, when mappings and lists nest deeper than
+ * TT_SCHEMA_MAX_DEPTH: before the loader builds the document.  A syntax
+ * error is left to the loader.  Returns TT_OK, TT_ERR_SCHEMA or
+ * TT_ERR_NOMEM with ctx->diag set. */
+tt_status tt_schema_check_depth(tt_schema *ctx, const unsigned char *data, size_t length);
 
 /* Sets the walker's error from a libyaml parser failure (TT_ERR_SYNTAX or
  * TT_ERR_NOMEM, at the parser's mark). */

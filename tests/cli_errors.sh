@@ -125,4 +125,15 @@ expect 1 "this profile spans [0-9]+ to [0-9]+ cells, not the reviewed design's 1
   -- "$tether" review ../problems/kite-100kw.yaml --profile "$scratch/grid2/profile.csv" --out "$scratch/badprofile"
 [ -e "$scratch/badprofile" ] && fail "a review folder was made for a bad profile" || pass "no review folder made for a bad profile"
 
+# issue 16, item 5: inputs that cannot stall the loader.  A 100,000-level
+# flow nesting (200 kB) is refused where it passes 64 levels, in linear
+# time (it took 42 s when libyaml built the document first); /dev/zero is
+# refused at 16 MiB instead of consuming memory until it fails
+python3 -c "n = 100000; open('$scratch/deep.yaml', 'w').write('name: deep\ndescription: ' + '[' * n + ']' * n + chr(10))"
+started=$(date +%s%N)
+expect 2 "deep.yaml:2:77: error: mappings and lists nest deeper than 64 levels here" -- "$tether" check "$scratch/deep.yaml"
+elapsed=$((($(date +%s%N) - started) / 1000000))
+[ "$elapsed" -lt 5000 ] && pass "the 100,000-level file is refused in $elapsed ms" || fail "the deep file took $elapsed ms"
+expect 2 "/dev/zero:1:16777217: error: the file is larger than 16 MiB, the limit for a problem file" -- "$tether" check /dev/zero
+
 report
