@@ -14,16 +14,48 @@ static void release(tt_atomic_file *file) {
   file->final_path = NULL;
   file->temp_path = NULL;
   file->stream = NULL;
+  file->is_stdout = 0;
+}
+
+/* Opens a target that is not a regular file (or "-") for writing in
+ * place: 1 when `path` is one (file->stream then set, or NULL on error),
+ * 0 for a regular file or a path that does not exist yet. */
+static int open_direct(tt_atomic_file *file, const char *path) {
+  if (strcmp(path, "-") == 0) {
+    file->stream = stdout;
+    file->is_stdout = 1;
+    return 1;
+  }
+  struct stat st;
+  if (stat(path, &st) != 0 || S_ISREG(st.st_mode)) return 0;
+  if (S_ISDIR(st.st_mode)) {
+    errno = EISDIR;
+    return 1;
+  }
+  file->stream = fopen(path, "w");
+  return 1;
 }
 
 tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *diag) {
   file->stream = NULL;
+  file->is_stdout = 0;
   file->final_path = strdup(path);
   const size_t size = strlen(path) + sizeof ".tmp.XXXXXX";
   file->temp_path = malloc(size);
   if (file->final_path == NULL || file->temp_path == NULL) {
     release(file);
     return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  }
+  if (open_direct(file, path)) {
+    free(file->temp_path);
+    file->temp_path = NULL;
+    if (file->stream == NULL) {
+      const int err = errno;
+      release(file);
+      return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s",
+                         strerror(err));
+    }
+    return TT_OK;
   }
   snprintf(file->temp_path, size, "%s.tmp.XXXXXX", path);
   int fd = mkstemp(file->temp_path);
@@ -61,18 +93,19 @@ tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag) {
   }
   int failed = fflush(file->stream) != 0 || ferror(file->stream);
   int err = errno;
-  if (fclose(file->stream) != 0 && !failed) {
+  if (!file->is_stdout && fclose(file->stream) != 0 && !failed) {
     failed = 1;
     err = errno;
   }
   file->stream = NULL;
-  if (!failed && rename(file->temp_path, file->final_path) != 0) {
+  /* a direct target (no temporary file) is written in place */
+  if (!failed && file->temp_path != NULL && rename(file->temp_path, file->final_path) != 0) {
     failed = 1;
     err = errno;
   }
   tt_status status = TT_OK;
   if (failed) {
-    unlink(file->temp_path);
+    if (file->temp_path != NULL) unlink(file->temp_path);
     status = tt_diag_set(diag, TT_ERR_IO, file->final_path, 0, 0,
                          "error writing this file: %s", strerror(err));
   }
@@ -106,7 +139,7 @@ tt_status tt_atomic_write(const char *folder, const char *name, tt_atomic_fill f
 }
 
 void tt_atomic_file_abort(tt_atomic_file *file) {
-  if (file->stream != NULL) fclose(file->stream);
+  if (file->stream != NULL && !file->is_stdout) fclose(file->stream);
   if (file->temp_path != NULL) unlink(file->temp_path);
   release(file);
 }

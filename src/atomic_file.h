@@ -14,10 +14,15 @@
 typedef struct {
   FILE *stream;       /* write here between open and commit/abort */
   char *final_path;
-  char *temp_path;
+  char *temp_path;    /* NULL when writing directly (see tt_atomic_file_open) */
+  int is_stdout;      /* "-": standard output, flushed but not closed */
 } tt_atomic_file;
 
-/* Creates the temporary file for `path`.  Returns TT_OK, TT_ERR_IO (the
+/* A target that exists and is not a regular file (a device such as
+ * /dev/null or /dev/stdout, a FIFO, a socket) is written directly, never
+ * renamed over; "-" is standard output.  Errors are still checked at
+ * every write and at commit, but what a device received cannot be taken
+ * back.  Otherwise: creates the temporary file for `path`.  Returns TT_OK, TT_ERR_IO (the
  * folder is missing or not writable: `diag` says which path and why) or
  * TT_ERR_NOMEM.  On error `file` holds nothing to release. */
 tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *diag);

@@ -136,4 +136,18 @@ elapsed=$((($(date +%s%N) - started) / 1000000))
 [ "$elapsed" -lt 5000 ] && pass "the 100,000-level file is refused in $elapsed ms" || fail "the deep file took $elapsed ms"
 expect 2 "/dev/zero:1:16777217: error: the file is larger than 16 MiB, the limit for a problem file" -- "$tether" check /dev/zero
 
+# issue 16, item 1: an output that names a device is written in place,
+# never renamed over (as root that replaced /dev/null with a regular file)
+"$tether" capacity "$good" --curve /dev/null >/dev/null 2>"$scratch/stderr"
+code=$?
+[ "$code" -eq 0 ] && [ -c /dev/null ] && pass "--curve /dev/null: exit 0, /dev/null still a device" ||
+  fail "--curve /dev/null: exit $code, $(ls -l /dev/null)"
+if [ -e /dev/full ]; then
+  expect 1 "/dev/full: error: error writing this file: No space left on device" -- "$tether" capacity "$good" --curve /dev/full
+  [ -c /dev/full ] && pass "/dev/full still a device" || fail "/dev/full replaced"
+fi
+rows=$("$tether" simulate "$good" --history - 2>/dev/null | grep -c '^[0-9]')
+[ "$rows" -gt 10 ] && pass "--history - writes the history to standard output ($rows rows)" ||
+  fail "--history -: $rows rows on standard output"
+
 report
