@@ -351,11 +351,26 @@ void tt_design_reliability_closed_form(const tt_design_spec *spec, const tt_chai
                                                 spec->reliability.modulus[0], cells);
 }
 
+int tt_constraint_sampled(tt_constraint_kind kind) {
+  return kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
+         kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN;
+}
+
+int tt_objective_sampled(tt_objective objective) {
+  return objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
+         objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE;
+}
+
+double tt_design_constraint_limit(const tt_design_spec *spec, tt_constraint_kind kind) {
+  return kind == TT_CON_TAILORING ? 0.0 : spec->limit[kind];
+}
+
 int tt_design_needs_sampling(const tt_design_spec *spec) {
-  return spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
-         spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE ||
-         spec->enabled[TT_CON_ARREST_PROBABILITY_MIN] || spec->enabled[TT_CON_ENERGY_QUANTILE_MIN] ||
-         spec->enabled[TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN];
+  if (tt_objective_sampled(spec->objective)) return 1;
+  for (int k = 0; k < TT_CON_COUNT; ++k) {
+    if (spec->enabled[k] && tt_constraint_sampled((tt_constraint_kind)k)) return 1;
+  }
+  return 0;
 }
 
 int tt_design_needs_reliability(const tt_design_spec *spec) {
@@ -480,5 +495,19 @@ tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_mode
   if (status == TT_OK) status = load_case_margin(problem, &model, chain, strengths, cells, m);
   tt_model_release(&model);
   tt_strengths_destroy(strengths);
+  return status;
+}
+
+tt_status tt_design_evaluate_for(const tt_problem *problem, const tt_design_spec *spec,
+                                 const tt_model_type *type, const tt_chain *chain, double cells,
+                                 tt_design_metrics *m) {
+  tt_status status = tt_design_evaluate(problem, type, chain, cells, m);
+  if (status != TT_OK && status != TT_ERR_TAILORING) return status;
+  if (tt_design_needs_load_cases(spec, problem)) {
+    const tt_status cases = tt_design_evaluate_load_cases(problem, type, chain, cells, m);
+    if (cases != TT_OK) return cases;
+  }
+  tt_design_reliability_closed_form(spec, chain, type->real_cells ? cells : (double)chain->cells,
+                                    m);
   return status;
 }

@@ -188,6 +188,16 @@ typedef struct {
   tt_reliability_spec reliability; /* a copy of the study's (present: the file has one) */
 } tt_design_spec;
 
+/* 1 for a constraint whose quantity comes from the Monte Carlo over
+ * strength scatter (arrest_probability_min, energy_quantile_min,
+ * critical_velocity_quantile_min); 1 for a quantile objective. */
+int tt_constraint_sampled(tt_constraint_kind kind);
+int tt_objective_sampled(tt_objective objective);
+
+/* The limit of enabled constraint `kind` as reports print it (0 for the
+ * tailoring margin). */
+double tt_design_constraint_limit(const tt_design_spec *spec, tt_constraint_kind kind);
+
 /* 1 when the objective or an enabled constraint is a quantity of the
  * Monte Carlo over strength scatter (energy_quantile,
  * critical_velocity_quantile, arrest_probability); first_break_probability
@@ -359,6 +369,14 @@ int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *pro
 tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_model_type *type,
                                         const tt_chain *chain, double cells,
                                         tt_design_metrics *m);
+
+/* Evaluates a design point as tt_design_evaluate() and adds what the design
+ * section asks beyond the model: the load cases' critical velocities when
+ * a constraint needs them and the closed-form first-break probability (the
+ * sampled quantities stay NaN: the caller samples).  Same returns. */
+tt_status tt_design_evaluate_for(const tt_problem *problem, const tt_design_spec *spec,
+                                 const tt_model_type *type, const tt_chain *chain, double cells,
+                                 tt_design_metrics *m);
 
 /* The same by the approximate model (real n, identical cells).  Returns
  * TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */

@@ -229,15 +229,9 @@ static int evaluate(job *j, const tt_model_type *model, const double *x, tt_desi
   double cells;
   const double t0 = now_s();
   tt_design_apply(j->problem, j->spec, x, &chain, &cells);
-  tt_status status = tt_design_evaluate(j->problem, model, &chain, cells, m);
-  if ((status == TT_OK || status == TT_ERR_TAILORING) &&
-      tt_design_needs_load_cases(j->spec, j->problem)) {
-    const tt_status cases = tt_design_evaluate_load_cases(j->problem, model, &chain, cells, m);
-    if (cases != TT_OK) status = cases;
-  }
-  if (status == TT_OK || status == TT_ERR_TAILORING) {
-    tt_design_reliability_closed_form(j->spec, &chain, model->real_cells ? cells : (double)chain.cells, m);
-    if (j->sampling && !sample_design(j, &chain, m)) status = TT_ERR_NONFINITE;
+  tt_status status = tt_design_evaluate_for(j->problem, j->spec, model, &chain, cells, m);
+  if ((status == TT_OK || status == TT_ERR_TAILORING) && j->sampling && !sample_design(j, &chain, m)) {
+    status = TT_ERR_NONFINITE;
   }
   const double spent = now_s() - t0;
   tt_optimize_result *r = j->result;
@@ -499,13 +493,7 @@ static int evaluate_plain(void *user, const tt_model_type *model, const double *
   tt_chain chain;
   double cells;
   tt_design_apply(e->problem, e->spec, x, &chain, &cells);
-  if (tt_design_evaluate(e->problem, model, &chain, cells, m) != TT_OK) return 0;
-  if (tt_design_needs_load_cases(e->spec, e->problem) &&
-      tt_design_evaluate_load_cases(e->problem, model, &chain, cells, m) != TT_OK) {
-    return 0;
-  }
-  tt_design_reliability_closed_form(e->spec, &chain, model->real_cells ? cells : (double)chain.cells,
-                                    m);
+  if (tt_design_evaluate_for(e->problem, e->spec, model, &chain, cells, m) != TT_OK) return 0;
   if (tt_design_needs_sampling(e->spec)) {
     /* the search model on the polish sample, the re-check model on the
      * section's samples: what the optimization job reports for its optimum
@@ -1064,11 +1052,6 @@ static void diagnose_infeasible(job *j) {
 
 /* ---- the re-check of a design for reliability --------------------------------------- */
 
-static int sampled_constraint(tt_constraint_kind kind) {
-  return kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
-         kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN;
-}
-
 /* The Monte Carlo of the section's samples on point p (what `tether
  * reliability` gives for it); its quantities replace the exact view's
  * sampled ones.  Returns 0 when it did not run to the end. */
@@ -1179,7 +1162,7 @@ static void sampled_recheck(job *j) {
     int violated = 0;
     for (int k = 0; k < TT_CON_COUNT; ++k) {
       const tt_constraint_kind kind = (tt_constraint_kind)k;
-      if (!spec->enabled[k] || !sampled_constraint(kind)) continue;
+      if (!spec->enabled[k] || !tt_constraint_sampled(kind)) continue;
       if (tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &r->optimum.exact)) <= 0) {
         continue;
       }
@@ -1216,7 +1199,7 @@ static void sampled_recheck(job *j) {
   c->passed = 1;
   for (int k = 0; k < TT_CON_COUNT; ++k) {
     const tt_constraint_kind kind = (tt_constraint_kind)k;
-    if (spec->enabled[k] && sampled_constraint(kind) &&
+    if (spec->enabled[k] && tt_constraint_sampled(kind) &&
         tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &r->optimum.exact)) > 0) {
       c->passed = 0;
     }
@@ -1270,7 +1253,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     j.constraints[j.constraint_count++] = (tt_constraint_kind)c;
   }
   j.sampling = tt_design_needs_sampling(spec) ||
-               (g.quantity < TT_CON_COUNT && sampled_constraint(g.quantity));
+               (g.quantity < TT_CON_COUNT && tt_constraint_sampled(g.quantity));
   if (j.sampling) {
     j.sample_seed = tt_sample_search_seed(&spec->reliability);
     result->sampling.run = 1;

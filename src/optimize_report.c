@@ -34,9 +34,6 @@ static tt_status write_one(const char *folder, const char *file, writer_fn write
   return tt_atomic_write(folder, file, fill, &context, diag);
 }
 
-static double constraint_limit(const tt_design_spec *spec, tt_constraint_kind c) {
-  return c == TT_CON_TAILORING ? 0.0 : spec->limit[c];
-}
 
 static double conventional_energy(const tt_problem *p, double mass) {
   const tt_material *m = tt_problem_element_material(p, &p->primary_spec);
@@ -101,7 +98,7 @@ static void limit_text(char *out, size_t size, const tt_design_spec *spec, tt_co
   }
   const char *unit = tt_constraint_unit(c);
   snprintf(out, size, "%s%s %.6g%s%s", tt_constraint_name(c),
-           c == TT_CON_WORKING_LOAD ? " x safety_factor" : "", constraint_limit(spec, c),
+           c == TT_CON_WORKING_LOAD ? " x safety_factor" : "", tt_design_constraint_limit(spec, c),
            unit[0] ? " " : "", unit);
 }
 
@@ -167,11 +164,11 @@ static void write_infeasibility(tt_yaml_out *y, const tt_optimize_result *r) {
     tt_yaml_out_bool(y, "feasible", x->feasible);
     tt_yaml_out_string(y, "quantity", tt_constraint_quantity(x->constraint));
     tt_yaml_out_double(y, "best_value", x->best_value);
-    tt_yaml_out_double(y, "limit", constraint_limit(spec, x->constraint));
+    tt_yaml_out_double(y, "limit", tt_design_constraint_limit(spec, x->constraint));
     tt_yaml_out_begin_map(y, "conflicts_with");
     for (int k = 0; k < TT_CON_COUNT; ++k) {
       if (x->conflicts[k]) tt_yaml_out_double(y, tt_constraint_name((tt_constraint_kind)k),
-                                              constraint_limit(spec, (tt_constraint_kind)k));
+                                              tt_design_constraint_limit(spec, (tt_constraint_kind)k));
     }
     tt_yaml_out_end_map(y);
     tt_yaml_out_uint(y, "cells", x->cells);
@@ -220,8 +217,7 @@ static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
   tt_yaml_out_bool(y, "completed", c->recheck_ok);
   if (c->recheck_ok) {
     const char *objective = tt_objective_name(spec->objective);
-    if (spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
-        spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE) {
+    if (tt_objective_sampled(spec->objective)) {
       double low, high;
       recheck_interval(c, objective, &low, &high);
       tt_yaml_out_begin_map(y, "objective");
@@ -236,8 +232,8 @@ static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
       tt_yaml_out_end_map(y);
     }
     tt_yaml_out_begin_map(y, "constraints");
-    for (int k = TT_CON_ARREST_PROBABILITY_MIN; k <= TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN; ++k) {
-      if (!spec->enabled[k]) continue;
+    for (int k = 0; k < TT_CON_COUNT; ++k) {
+      if (!spec->enabled[k] || !tt_constraint_sampled((tt_constraint_kind)k)) continue;
       const tt_constraint_kind kind = (tt_constraint_kind)k;
       double low, high;
       recheck_interval(c, tt_constraint_quantity(kind), &low, &high);
@@ -292,7 +288,7 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_string(&y, "quantity", tt_constraint_quantity(kind));
     tt_yaml_out_double(&y, "value", tt_design_constraint_value(kind, &o->exact));
     tt_yaml_out_double(&y, "approx_value", tt_design_constraint_value(kind, &o->approx));
-    tt_yaml_out_double(&y, "limit", constraint_limit(spec, kind));
+    tt_yaml_out_double(&y, "limit", tt_design_constraint_limit(spec, kind));
     tt_yaml_out_double(&y, "margin", margin);
     tt_yaml_out_bool(&y, "active", margin >= -tt_design_allowance(spec, kind) &&
                                        margin <= TT_ACTIVE_MARGIN);
@@ -476,7 +472,7 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
     const char *unit = tt_constraint_unit(kind);
     fprintf(f, "| %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
             tt_constraint_quantity(kind), unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
-            tt_design_constraint_value(kind, &o->exact), constraint_limit(spec, kind), margin,
+            tt_design_constraint_value(kind, &o->exact), tt_design_constraint_limit(spec, kind), margin,
             state);
   }
   int any_violated = 0;
@@ -504,8 +500,7 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
             c->search_samples, (unsigned long long)c->search_seed, c->polish_samples,
             c->recheck.samples, (unsigned long long)spec->reliability.seed, c->polish_rounds,
             c->polish_rounds == 1 ? "" : "es");
-    if (spec->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
-        spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE) {
+    if (tt_objective_sampled(spec->objective)) {
       double low, high;
       recheck_interval(c, tt_objective_name(spec->objective), &low, &high);
       fprintf(f, "| %s (objective) | %.6g | %.6g | [%.6g, %.6g] | | %s |\n",
@@ -514,8 +509,8 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
               c->objective_agrees ? "the two agree within their intervals"
                                   : "the two differ beyond their intervals");
     }
-    for (int k = TT_CON_ARREST_PROBABILITY_MIN; k <= TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN; ++k) {
-      if (!spec->enabled[k]) continue;
+    for (int k = 0; k < TT_CON_COUNT; ++k) {
+      if (!spec->enabled[k] || !tt_constraint_sampled((tt_constraint_kind)k)) continue;
       const tt_constraint_kind kind = (tt_constraint_kind)k;
       double low, high;
       recheck_interval(c, tt_constraint_quantity(kind), &low, &high);

@@ -566,8 +566,9 @@ static tt_status figure_snap(const review_data *r, const char *folder, const cha
   return status;
 }
 
-/* The label with its unit and the display scale of a Pareto quantity. */
-static double pareto_unit(const char *quantity, const char **label) {
+/* The label with its unit and the display scale of a Pareto or profile
+ * quantity. */
+static double quantity_unit(const char *quantity, const char **label) {
   static const struct {
     const char *name, *label;
     double scale;
@@ -590,7 +591,8 @@ static double pareto_unit(const char *quantity, const char **label) {
   return 1.0;
 }
 
-/* The reviewed design's value of a Pareto quantity (NaN when unknown). */
+/* The reviewed design's value of a Pareto or profile quantity (NaN when
+ * unknown). */
 static double reviewed_value(const review_data *r, const char *quantity) {
   if (strcmp(quantity, "mass") == 0) return r->capacity.mass_kg;
   if (strcmp(quantity, "length") == 0) return r->capacity.length_m;
@@ -626,7 +628,7 @@ static double own_limit(const review_data *r, const char *quantity) {
 static tt_status figure_pareto(const review_data *r, const char *folder, tt_diag *diag) {
   const size_t n = r->pareto_rows;
   const char *xl, *yl;
-  const double sx = pareto_unit(r->pareto_min, &xl), sy = pareto_unit(r->pareto_max, &yl);
+  const double sx = quantity_unit(r->pareto_min, &xl), sy = quantity_unit(r->pareto_max, &yl);
   double *x = malloc(n * sizeof *x), *ye = malloc(n * sizeof *ye), *ya = malloc(n * sizeof *ya);
   tt_status status = TT_OK;
   if (x == NULL || ye == NULL || ya == NULL) {
@@ -674,39 +676,14 @@ static tt_status figure_pareto(const review_data *r, const char *folder, tt_diag
 
 /* The objective of a profile in the units of its figure and table. */
 static double profile_scale(const review_data *r, const char **label) {
-  if (strcmp(r->profile_objective, "energy_to_failure") == 0) {
-    *label = "energy to failure [MJ]";
-    return 1e-6;
-  }
-  if (strcmp(r->profile_objective, "critical_velocity") == 0) {
-    *label = "critical velocity [m/s]";
-    return 1.0;
-  }
-  /* a design for reliability: the profile is on the search's common
-   * sample, the reviewed design on the section's own */
-  if (strcmp(r->profile_objective, "energy_quantile") == 0) {
-    *label = "lower quantile of the energy to failure [MJ]";
-    return 1e-6;
-  }
-  if (strcmp(r->profile_objective, "critical_velocity_quantile") == 0) {
-    *label = "lower quantile of the critical velocity [m/s]";
-    return 1.0;
-  }
-  *label = "mass [kg]";
-  return 1.0;
+  return quantity_unit(r->profile_objective, label);
 }
 
-/* The reviewed design's objective (exact model), in the profile's units. */
+/* The reviewed design's objective (exact model; a quantile: the
+ * reliability section's Monte Carlo, while the profile is on the search's
+ * common sample). */
 static double reviewed_objective(const review_data *r) {
-  if (strcmp(r->profile_objective, "energy_to_failure") == 0) return r->capacity.energy_to_failure_J;
-  if (strcmp(r->profile_objective, "critical_velocity") == 0) return r->critical_exact;
-  if (strcmp(r->profile_objective, "energy_quantile") == 0) {
-    return r->mc.samples > 0 ? r->mc.energy_to_failure.quantile : (double)NAN;
-  }
-  if (strcmp(r->profile_objective, "critical_velocity_quantile") == 0) {
-    return r->mc.samples > 0 ? r->mc.critical_velocity.quantile : (double)NAN;
-  }
-  return r->capacity.mass_kg;
+  return reviewed_value(r, r->profile_objective);
 }
 
 static tt_status figure_profile(const review_data *r, const char *folder, tt_diag *diag) {
@@ -1217,7 +1194,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
         double margin;
         tt_design_constraint_state(spec, kind, &r->design_exact, &margin);
         const double value = tt_design_constraint_value(kind, &r->design_exact);
-        const double limit = kind == TT_CON_TAILORING ? 0.0 : spec->limit[k];
+        const double limit = tt_design_constraint_limit(spec, kind);
         const int pass = tt_design_excess(spec, kind, tt_design_constraint(spec, kind,
                                                                             &r->design_exact)) <= 0;
         char vtext[64], ltext[64], utext[64], quantity[80];
@@ -1381,7 +1358,7 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
            "model, with the file's own limit and the reviewed design marked; left of the "
            "lightest point no design meets the other constraints.");
     const char *xl, *yl;
-    const double sx = pareto_unit(r->pareto_min, &xl), sy = pareto_unit(r->pareto_max, &yl);
+    const double sx = quantity_unit(r->pareto_min, &xl), sy = quantity_unit(r->pareto_max, &yl);
     char approx_label[96], marginal_label[128];
     snprintf(approx_label, sizeof approx_label, "%s, approximate", yl);
     /* the units inside the labels' brackets: "marginal [MJ per kg]" */

@@ -530,18 +530,16 @@ tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *
 /* The first reliability quantity of the design section, for an error that
  * says where it is: the objective, else the first such constraint. */
 static tt_mark reliability_use(const tt_design_spec *design, const char **what) {
-  if (design->objective == TT_OBJECTIVE_ENERGY_QUANTILE ||
-      design->objective == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE) {
+  if (tt_objective_sampled(design->objective)) {
     *what = tt_objective_name(design->objective);
     return design->objective_mark;
   }
-  static const tt_constraint_kind kinds[] = {
-      TT_CON_FIRST_BREAK_PROBABILITY_MAX, TT_CON_ARREST_PROBABILITY_MIN,
-      TT_CON_ENERGY_QUANTILE_MIN, TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN};
-  for (size_t k = 0; k < sizeof kinds / sizeof *kinds; ++k) {
-    if (design->enabled[kinds[k]]) {
-      *what = tt_constraint_name(kinds[k]);
-      return design->constraint_mark[kinds[k]];
+  for (int k = 0; k < TT_CON_COUNT; ++k) {
+    const tt_constraint_kind kind = (tt_constraint_kind)k;
+    if (design->enabled[k] &&
+        (tt_constraint_sampled(kind) || kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX)) {
+      *what = tt_constraint_name(kind);
+      return design->constraint_mark[kind];
     }
   }
   *what = "";
@@ -569,8 +567,7 @@ tt_status tt_study_check(tt_schema *ctx, tt_study *study) {
                        "give working_load (and safety_factor) too");
   }
   if (study->pareto.present && !study->reliability.present &&
-      (study->pareto.maximize == TT_OBJECTIVE_ENERGY_QUANTILE ||
-       study->pareto.maximize == TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE)) {
+      tt_objective_sampled(study->pareto.maximize)) {
     const tt_mark m = study->pareto_mark;
     return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, m.line, m.column,
                        "'pareto.maximize: %s' is a quantity under strength scatter: it needs a "

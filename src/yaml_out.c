@@ -85,11 +85,16 @@ void tt_yaml_out_end_map(tt_yaml_out *out) {
   emit(out, &event);
 }
 
-void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key) {
+/* `key`, then the start of a sequence of `style` under it. */
+static void sequence_start(tt_yaml_out *out, const char *key, yaml_sequence_style_t style) {
   yaml_event_t event;
   scalar(out, key, 1);
-  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1, YAML_FLOW_SEQUENCE_STYLE);
+  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1, style);
   emit(out, &event);
+}
+
+void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key) {
+  sequence_start(out, key, YAML_FLOW_SEQUENCE_STYLE);
 }
 
 void tt_yaml_out_list_double(tt_yaml_out *out, double value) {
@@ -104,10 +109,7 @@ void tt_yaml_out_end_list(tt_yaml_out *out) {
 }
 
 void tt_yaml_out_begin_block_list(tt_yaml_out *out, const char *key) {
-  yaml_event_t event;
-  scalar(out, key, 1);
-  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1, YAML_BLOCK_SEQUENCE_STYLE);
-  emit(out, &event);
+  sequence_start(out, key, YAML_BLOCK_SEQUENCE_STYLE);
 }
 
 void tt_yaml_out_begin_item(tt_yaml_out *out) {
@@ -118,14 +120,9 @@ void tt_yaml_out_begin_item(tt_yaml_out *out) {
 
 void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *const *values,
                              size_t count) {
-  yaml_event_t event;
-  scalar(out, key, 1);
-  yaml_sequence_start_event_initialize(&event, NULL, NULL, 1,
-                                       count ? YAML_BLOCK_SEQUENCE_STYLE : YAML_FLOW_SEQUENCE_STYLE);
-  emit(out, &event);
+  sequence_start(out, key, count ? YAML_BLOCK_SEQUENCE_STYLE : YAML_FLOW_SEQUENCE_STYLE);
   for (size_t i = 0; i < count; ++i) scalar(out, values[i], 0);
-  yaml_sequence_end_event_initialize(&event);
-  emit(out, &event);
+  tt_yaml_out_end_list(out);
 }
 
 tt_status tt_yaml_out_finish(tt_yaml_out *out) {

@@ -85,7 +85,7 @@ int tt_cmd_check(int argc, char **argv) {
       tt_yaml_out_begin_map(&out, tt_constraint_name(kind));
       tt_yaml_out_string(&out, "quantity", tt_constraint_quantity(kind));
       tt_yaml_out_double(&out, "value", tt_design_constraint_value(kind, &point.exact));
-      tt_yaml_out_double(&out, "limit", kind == TT_CON_TAILORING ? 0.0 : spec->limit[c]);
+      tt_yaml_out_double(&out, "limit", tt_design_constraint_limit(spec, kind));
       tt_yaml_out_double(&out, "margin", margin);
       tt_yaml_out_string(&out, "state", state);
       tt_yaml_out_end_map(&out);
