@@ -79,6 +79,7 @@ add_library(tethercore STATIC
   src/study.c
   src/study_load.c
   src/exact.c
+  src/lumped.c
   src/special.c
   src/approx.c
   src/sha256.c

@@ -416,11 +416,11 @@ static int approx_quasi_static(const tt_model *model, tt_curve_point_fn point, v
          point(user, l->failure_elongation_m, 0.0);
 }
 
-static tt_status approx_critical(const tt_model *model, double reduced_mass_kg,
-                                 double effective_force_N, double initial_elongation_m,
+static tt_status approx_critical(const tt_model *model, const tt_snap_setup *setup,
                                  double *critical_mps) {
-  return tt_approx_critical_velocity_from(law_of(model), reduced_mass_kg, effective_force_N,
-                                          initial_elongation_m, critical_mps);
+  return tt_approx_critical_velocity_from(law_of(model), setup->reduced_mass_kg,
+                                          setup->effective_force_N, setup->initial_elongation_m,
+                                          critical_mps);
 }
 
 static tt_status approx_summary_op(const tt_model *model, const tt_snap_setup *setup,
@@ -439,5 +439,5 @@ static int approx_sim_next(tt_model_sim *sim, tt_phase *phase) {
 const tt_model_type tt_model_approx = {
     "approx", "approximate model", "approximate, 3 stages", 1, approx_prepare, NULL,
     approx_capacity, approx_quasi_static, approx_critical,
-    approx_summary_op, approx_sim_start, approx_sim_next,
+    approx_summary_op, approx_sim_start, approx_sim_next, NULL, 0,
 };

@@ -186,6 +186,8 @@ typedef struct {
   double feasibility_tolerance;   /* a constraint is met when g <= this */
   tt_mark constraint_mark[TT_CON_COUNT]; /* where the file sets each one (0: not given) */
   tt_reliability_spec reliability; /* a copy of the study's (present: the file has one) */
+  int truth_lumped;               /* design.truth_model: lumped */
+  tt_mark truth_mark;
 } tt_design_spec;
 
 /* 1 for a constraint whose quantity comes from the Monte Carlo over

@@ -150,11 +150,11 @@ static int exact_quasi_static(const tt_model *model, tt_curve_point_fn point, vo
   return ok;
 }
 
-static tt_status exact_critical(const tt_model *model, double reduced_mass_kg,
-                                double effective_force_N, double initial_elongation_m,
+static tt_status exact_critical(const tt_model *model, const tt_snap_setup *setup,
                                 double *critical_mps) {
-  return tt_exact_critical_velocity_from(model->chain, model->strengths, reduced_mass_kg,
-                                         effective_force_N, initial_elongation_m, critical_mps);
+  return tt_exact_critical_velocity_from(model->chain, model->strengths, setup->reduced_mass_kg,
+                                         setup->effective_force_N, setup->initial_elongation_m,
+                                         critical_mps);
 }
 
 static tt_status exact_summary_op(const tt_model *model, const tt_snap_setup *setup,
@@ -175,5 +175,5 @@ static int exact_sim_next(tt_model_sim *sim, tt_phase *phase) {
 const tt_model_type tt_model_exact = {
     "exact", "exact model", "exact zig-zag", 0, exact_prepare, NULL, exact_capacity,
     exact_quasi_static, exact_critical,
-    exact_summary_op, exact_sim_start, exact_sim_next,
+    exact_summary_op, exact_sim_start, exact_sim_next, NULL, 0,
 };

@@ -8,6 +8,7 @@
 const tt_model_type *const tt_model_types[] = {
     &tt_model_exact,
     &tt_model_approx,
+    &tt_model_lumped,
     NULL,
 };
 
@@ -30,6 +31,13 @@ void tt_model_names(char *out, size_t size) {
 
 tt_status tt_model_prepare(tt_model *model, const tt_model_type *type, const tt_chain *chain,
                            const tt_strengths *strengths, double cells) {
+  return tt_model_prepare_with(model, type, chain, strengths, cells, NULL);
+}
+
+tt_status tt_model_prepare_with(tt_model *model, const tt_model_type *type, const tt_chain *chain,
+                                const tt_strengths *strengths, double cells,
+                                const tt_lumped_options *lumped) {
+  model->lumped = lumped;
   model->type = type;
   model->chain = chain;
   model->strengths = strengths;
@@ -50,17 +58,33 @@ int tt_model_quasi_static(const tt_model *model, tt_curve_point_fn point, void *
   return model->type->quasi_static(model, point, user);
 }
 
+tt_status tt_model_critical_velocity_for(const tt_model *model, const tt_snap_setup *setup,
+                                         double *critical_mps) {
+  return model->type->critical_velocity(model, setup, critical_mps);
+}
+
 tt_status tt_model_critical_velocity(const tt_model *model, double reduced_mass_kg,
                                      double effective_force_N, double *critical_mps) {
-  return model->type->critical_velocity(model, reduced_mass_kg, effective_force_N, 0.0,
-                                        critical_mps);
+  return tt_model_critical_velocity_from(model, reduced_mass_kg, effective_force_N, 0.0,
+                                         critical_mps);
 }
 
 tt_status tt_model_critical_velocity_from(const tt_model *model, double reduced_mass_kg,
                                           double effective_force_N, double initial_elongation_m,
                                           double *critical_mps) {
-  return model->type->critical_velocity(model, reduced_mass_kg, effective_force_N,
-                                        initial_elongation_m, critical_mps);
+  if (model->type->needs_system) return TT_ERR_INVALID;
+  /* a massless model sees only mu, Feff and d0 */
+  tt_snap_setup setup;
+  memset(&setup, 0, sizeof setup);
+  setup.chain = model->chain;
+  setup.strengths = model->strengths;
+  setup.reduced_mass_kg = reduced_mass_kg;
+  setup.inverse_reduced_mass = 1.0 / reduced_mass_kg;
+  setup.effective_force_N = effective_force_N;
+  setup.initial_elongation_m = initial_elongation_m;
+  setup.initial_force_N = initial_elongation_m > 0 ? effective_force_N : 0.0;
+  setup.start = initial_elongation_m > 0 ? TT_START_TENSIONED : TT_START_SLACK;
+  return model->type->critical_velocity(model, &setup, critical_mps);
 }
 
 tt_status tt_model_summary(const tt_model *model, const tt_snap_setup *setup,

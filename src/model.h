@@ -28,6 +28,11 @@
 
 typedef struct tt_model_type tt_model_type;
 
+/* The lumped model's settings and samples (lumped.h). */
+typedef struct tt_lumped_options tt_lumped_options;
+typedef struct tt_lumped_sample tt_lumped_sample;
+typedef int (*tt_lumped_sample_fn)(void *user, const tt_lumped_sample *sample);
+
 /* In-place storage for a model's prepared state and for a response
  * iterator (each model checks at compile time that it fits; a model whose
  * state is larger allocates it in prepare and frees it in release). */
@@ -40,6 +45,7 @@ typedef struct {
   const tt_chain *chain;
   const tt_strengths *strengths;  /* NULL: identical cells */
   double cells;                   /* the cell count the model sees (real where it can) */
+  const tt_lumped_options *lumped; /* the lumped model's settings (NULL: its defaults) */
   union {
     double align_double;
     void *align_pointer;
@@ -86,19 +92,26 @@ struct tt_model_type {
    * its corner points from (0, 0) to complete failure and the drop to zero
    * there.  Returns 0 when `point` stopped it, else 1. */
   int (*quasi_static)(const tt_model *model, tt_curve_point_fn point, void *user);
-  /* The infimum of the snap velocities that fail the tether, for reduced
-   * mass mu > 0 and effective force Feff (system.h), the snap starting at
-   * elongation d0 on the first stage (0: just taut; Feff c_0: tensioned,
+  /* The infimum of the snap velocities that fail the tether under
+   * `setup` (its system and start; its velocity is ignored).  A massless
+   * model reads only mu, Feff and d0 (0: just taut; Feff c_0: tensioned,
    * MODEL.md section 12). */
-  tt_status (*critical_velocity)(const tt_model *model, double reduced_mass_kg,
-                                 double effective_force_N, double initial_elongation_m,
+  tt_status (*critical_velocity)(const tt_model *model, const tt_snap_setup *setup,
                                  double *critical_mps);
   tt_status (*summary)(const tt_model *model, const tt_snap_setup *setup, tt_snap_summary *out);
   /* Phases of the response: start, then next until it returns 0 (after the
    * phase that ends with arrest or complete failure).  The model and the
-   * setup must outlive the iterator. */
+   * setup must outlive the iterator.  NULL for a model whose response has
+   * no closed-form phases (lumped): it has `sample` instead. */
   void (*sim_start)(tt_model_sim *sim, const tt_model *model, const tt_snap_setup *setup);
   int (*sim_next)(tt_model_sim *sim, tt_phase *phase);
+  /* The response sampled every step_s and at every event (lumped.h), with
+   * its summary; NULL for the phase models. */
+  tt_status (*sample)(const tt_model *model, const tt_snap_setup *setup, double step_s,
+                      tt_lumped_sample_fn fn, void *user, tt_snap_summary *out);
+  /* 1: the model needs the masses themselves (tether inertia), not only
+   * mu and Feff: tt_model_critical_velocity() and _from() refuse it. */
+  int needs_system;
 };
 
 /* The registered models, in the order of help texts; NULL-terminated. */
@@ -109,6 +122,8 @@ extern const tt_model_type *const tt_model_types[];
  * tt_model_exact. */
 extern const tt_model_type tt_model_exact;
 extern const tt_model_type tt_model_approx;
+/* The truth check with tether inertia (lumped.h). */
+extern const tt_model_type tt_model_lumped;
 
 /* The model registered under `name`, or NULL. */
 const tt_model_type *tt_model_find(const char *name);
@@ -122,10 +137,19 @@ void tt_model_names(char *out, size_t size);
  * this returns. */
 tt_status tt_model_prepare(tt_model *model, const tt_model_type *type, const tt_chain *chain,
                            const tt_strengths *strengths, double cells);
+/* The same with the lumped model's settings (NULL: the defaults). */
+tt_status tt_model_prepare_with(tt_model *model, const tt_model_type *type, const tt_chain *chain,
+                                const tt_strengths *strengths, double cells,
+                                const tt_lumped_options *lumped);
 void tt_model_release(tt_model *model);
 
 tt_status tt_model_capacity_of(const tt_model *model, tt_model_capacity *out);
 int tt_model_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user);
+/* The critical velocity under `setup` (its velocity ignored): every model. */
+tt_status tt_model_critical_velocity_for(const tt_model *model, const tt_snap_setup *setup,
+                                         double *critical_mps);
+/* The same for a massless model from mu and Feff alone (TT_ERR_INVALID
+ * for a model with needs_system), the snap just taut. */
 tt_status tt_model_critical_velocity(const tt_model *model, double reduced_mass_kg,
                                      double effective_force_N, double *critical_mps);
 /* The same for a snap starting at elongation d0 on the first stage. */

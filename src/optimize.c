@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "lumped.h"
 #include "sampling.h"
 
 static double now_s(void) {
@@ -1225,6 +1226,43 @@ static void sampled_recheck(job *j) {
   }
 }
 
+/* The lumped model's critical velocity of the optimum (its whole cells,
+ * the problem's strength realisation, the system's masses and forces, a
+ * just-taut start) and, with truth_model: lumped, its verdict on
+ * critical_velocity_min. */
+static void lumped_recheck(const tt_problem *problem, const tt_design_spec *spec,
+                           const tt_design_point *optimum, tt_lumped_check *out) {
+  memset(out, 0, sizeof *out);
+  out->run = 1;
+  out->exact_critical_velocity_mps = optimum->exact.critical_velocity_mps;
+  out->critical_velocity_mps = NAN;
+  tt_strengths *strengths = NULL;
+  tt_status status = TT_OK;
+  if (problem->scatter.enabled) {
+    status = tt_strengths_draw(&optimum->chain, &problem->scatter, &strengths, NULL);
+  }
+  tt_lumped *lumped = NULL;
+  if (status == TT_OK) {
+    status = tt_lumped_create(&optimum->chain, strengths, &problem->lumped, &lumped, NULL);
+  }
+  tt_snap_setup setup;
+  if (status == TT_OK) {
+    status = tt_snap_setup_init(&setup, &optimum->chain, strengths, &problem->system, 1.0, NULL);
+  }
+  if (status == TT_OK) {
+    status = tt_lumped_critical_velocity(lumped, &setup, &out->critical_velocity_mps);
+  }
+  tt_lumped_destroy(lumped);
+  tt_strengths_destroy(strengths);
+  out->status = status;
+  out->judges = spec->truth_lumped && spec->enabled[TT_CON_CRITICAL_VELOCITY_MIN];
+  if (out->judges) {
+    const double limit = spec->limit[TT_CON_CRITICAL_VELOCITY_MIN];
+    out->met = status == TT_OK &&
+               1.0 - out->critical_velocity_mps / limit <= spec->feasibility_tolerance;
+  }
+}
+
 static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, goal g,
                          const tt_optimize_options *options, int diagnose,
                          tt_optimize_result *result, tt_diag *diag) {
@@ -1369,13 +1407,21 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   if (j.sampling && !j.stopped) sampled_polish(&j);
   if (j.sampling) sampled_recheck(&j);
 
-  const int feasible = tt_design_point_feasible(&result->optimum);
+  /* 3c: the truth check with the tether's inertia */
+  if ((diagnose || spec->truth_lumped) && result->optimum.exact_ok && !j.stopped) {
+    lumped_recheck(problem, spec, &result->optimum, &result->lumped);
+  }
+  const int feasible = tt_design_point_feasible(&result->optimum) &&
+                       !(result->lumped.judges && !result->lumped.met);
   result->run.status = j.stopped ? TT_RUN_INTERRUPTED : feasible ? TT_RUN_OPTIMIZED : TT_RUN_INFEASIBLE;
   if (result->optimum.exact_ok) {
     for (size_t c = 0; c < j.constraint_count; ++c) {
       const tt_constraint_kind kind = j.constraints[c];
       result->violated[kind] =
           tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &result->optimum.exact)) > 0;
+    }
+    if (result->lumped.judges && !result->lumped.met) {
+      result->violated[TT_CON_CRITICAL_VELOCITY_MIN] = 1;
     }
   }
   /* 4: what would make an infeasible problem feasible */

@@ -180,6 +180,18 @@ typedef struct {
   double backoff[TT_CON_COUNT]; /* the limit factor each sampled constraint was polished at */
 } tt_sampling_check;
 
+/* The lumped-mass truth check of the optimum (lumped.h): its critical
+ * velocity with the tether's inertia, beside the exact model's; with
+ * design.truth_model: lumped it judges critical_velocity_min. */
+typedef struct {
+  int run;                     /* computed (the top-level job, or truth_model: lumped) */
+  tt_status status;            /* TT_OK, or why the lumped model could not answer */
+  double critical_velocity_mps;
+  double exact_critical_velocity_mps;
+  int judges;                  /* truth_model: lumped with critical_velocity_min */
+  int met;                     /* critical_velocity_min met by the lumped value (when judges) */
+} tt_lumped_check;
+
 typedef struct {
   const tt_design_spec *spec;  /* the design space optimized (not owned: must outlive the result) */
   tt_run_summary run;          /* status, stop reasons, evaluations (run.h) */
@@ -204,6 +216,7 @@ typedef struct {
   size_t relaxation_count;
   tt_sampling_check sampling;  /* designs for reliability only (sampling.run) */
   int profile_sampled;         /* 1: the grid and bisection of a sampled goal */
+  tt_lumped_check lumped;      /* the truth check with the tether's inertia */
 } tt_optimize_result;
 
 /* Runs the optimization of `problem` over the design space `spec` (a

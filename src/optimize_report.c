@@ -319,6 +319,32 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_double(&y, "arrest_probability", o->exact.arrest_probability);
   }
   tt_yaml_out_end_map(&y);
+  if (r->lumped.run) {
+    /* the truth check with the tether's inertia (src/MODEL.md section 13) */
+    tt_yaml_out_begin_map(&y, "lumped_recheck");
+    tt_yaml_out_uint(&y, "segments_per_element", p->lumped.segments_per_element);
+    tt_yaml_out_double(&y, "damping_ratio", p->lumped.damping_ratio);
+    tt_yaml_out_double(&y, "tolerance", p->lumped.tolerance);
+    if (r->lumped.status == TT_OK) {
+      tt_yaml_out_double(&y, "critical_velocity", r->lumped.critical_velocity_mps);
+      tt_yaml_out_double(&y, "critical_velocity_relative_tolerance", TT_LUMPED_CRITICAL_TOLERANCE);
+      tt_yaml_out_double(&y, "exact_critical_velocity", r->lumped.exact_critical_velocity_mps);
+      tt_yaml_out_double(&y, "difference",
+                         r->lumped.exact_critical_velocity_mps > 0
+                             ? r->lumped.critical_velocity_mps /
+                                       r->lumped.exact_critical_velocity_mps -
+                                   1.0
+                             : 0.0);
+    } else {
+      tt_yaml_out_string(&y, "error", tt_status_str(r->lumped.status));
+    }
+    tt_yaml_out_string(&y, "truth_model", spec->truth_lumped ? "lumped" : "exact");
+    if (r->lumped.judges) {
+      tt_yaml_out_double(&y, "critical_velocity_min", spec->limit[TT_CON_CRITICAL_VELOCITY_MIN]);
+      tt_yaml_out_bool(&y, "critical_velocity_min_met", r->lumped.met);
+    }
+    tt_yaml_out_end_map(&y);
+  }
   tt_yaml_out_begin_map(&y, "start");
   write_point_variables(&y, spec, &r->start);
   write_point_objective(&y, spec, &r->start);

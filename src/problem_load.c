@@ -34,7 +34,8 @@
   X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_LOAD_CASES, "load_cases", TT_KIND_SEQUENCE, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
+  X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
+  X(TOP_LUMPED, "lumped", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
 enum { TOP_KEYS(TT_KEY_ID) };
 static const tt_key_spec top_keys[] = {TOP_KEYS(TT_KEY_ROW)};
 
@@ -362,6 +363,37 @@ static tt_status load_element(tt_schema *ctx, yaml_node_t *map, const char *pref
   return TT_OK;
 }
 
+/* lumped: the lumped-mass model's settings (lumped.h, MODEL.md section 13). */
+#define LUMPED_KEYS(X)                                                                       \
+  X(LUMP_SEGMENTS, "segments_per_element", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 1,         \
+    TT_LUMPED_SEGMENTS_MAX, 0, TT_LUMPED_SEGMENTS_DEFAULT, "")                               \
+  X(LUMP_DAMPING, "damping_ratio", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1, 0,            \
+    TT_LUMPED_DAMPING_DEFAULT, "")                                                           \
+  X(LUMP_TOLERANCE, "tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1e-12, 0.1, 0,        \
+    TT_LUMPED_TOLERANCE_DEFAULT, "")
+enum { LUMPED_KEYS(TT_KEY_ID) };
+static const tt_key_spec lumped_keys[] = {LUMPED_KEYS(TT_KEY_ROW)};
+
+static tt_status load_lumped(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
+  yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
+  const char *prefix = "lumped";
+  uint64_t segments = TT_LUMPED_SEGMENTS_DEFAULT;
+  if (tt_schema_match(ctx, map, prefix, lumped_keys, TT_KEY_COUNT(lumped_keys), found, NULL) !=
+          TT_OK ||
+      (found[LUMP_SEGMENTS] != NULL &&
+       tt_schema_integer(ctx, found[LUMP_SEGMENTS], "lumped.segments_per_element",
+                         &lumped_keys[LUMP_SEGMENTS], &segments) != TT_OK) ||
+      tt_schema_read_number(ctx, found[LUMP_DAMPING], prefix, &lumped_keys[LUMP_DAMPING],
+                            &problem->lumped.damping_ratio) != TT_OK ||
+      tt_schema_read_number(ctx, found[LUMP_TOLERANCE], prefix, &lumped_keys[LUMP_TOLERANCE],
+                            &problem->lumped.tolerance) != TT_OK) {
+    return ctx->diag->code;
+  }
+  problem->lumped.segments_per_element = (size_t)segments;
+  problem->has_lumped = 1;
+  return TT_OK;
+}
+
 static tt_status load_scatter(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
   const char *prefix = "tether.scatter";
@@ -460,6 +492,10 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
   }
   if (load_system(ctx, found[TOP_SYSTEM], problem) != TT_OK ||
       load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
+    return ctx->diag->code;
+  }
+  tt_lumped_options_default(&problem->lumped);
+  if (found[TOP_LUMPED] != NULL && load_lumped(ctx, found[TOP_LUMPED], problem) != TT_OK) {
     return ctx->diag->code;
   }
   if (found[TOP_LOAD_CASES] != NULL && load_cases(ctx, found[TOP_LOAD_CASES], problem) != TT_OK) {

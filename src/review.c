@@ -140,6 +140,14 @@ typedef struct {
   size_t job_message_count;
   int has_start;
   tt_design_point start;
+  /* the lumped-mass truth check (lumped.h): its critical velocity and its
+   * response at the snap velocity, or why it could not run */
+  int has_lumped;
+  char lumped_reason[256];
+  double critical_lumped;
+  tt_snap_summary at_lumped;
+  tt_lumped_stats lumped_stats;
+  double transit_s;
   size_t case_count;
   struct {
     int no_equilibrium;
@@ -400,6 +408,34 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
         (s = summary_at(r, r->u0, REVIEW_APPROX, &r->at_approx)) != TT_OK) {
       return s;
     }
+  }
+  /* the truth check with the tether's inertia */
+  r->transit_s = tt_lumped_transit_time(chain);
+  {
+    tt_lumped *lumped = NULL;
+    tt_diag local;
+    tt_diag_init(&local);
+    s = tt_lumped_create(chain, r->strengths, &problem->lumped, &lumped, &local);
+    if (s == TT_OK) {
+      tt_snap_setup setup;
+      const double u = r->has_snap ? r->u0 : uc;
+      s = tt_snap_setup_init(&setup, chain, r->strengths, &problem->system, u, NULL);
+      if (s == TT_OK) s = tt_lumped_critical_velocity(lumped, &setup, &r->critical_lumped);
+      if (s == TT_OK) {
+        s = tt_lumped_response(lumped, &setup, 0.0, NULL, NULL, &r->at_lumped, &r->lumped_stats);
+      }
+      if (s == TT_OK) {
+        r->has_lumped = 1;
+      } else {
+        snprintf(r->lumped_reason, sizeof r->lumped_reason,
+                 "the lumped model did not complete (%s)", tt_status_str(s));
+      }
+    } else {
+      snprintf(r->lumped_reason, sizeof r->lumped_reason, "%s", local.message);
+    }
+    tt_lumped_destroy(lumped);
+    if (s == TT_ERR_NOMEM) return s;
+    s = TT_OK;
   }
   /* every load case, by both models */
   r->case_count = problem->load_case_count;
@@ -1338,6 +1374,70 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                  "same mass and length: it absorbs %.6g J before it breaks.", r->conventional);
   }
 
+  heading(d, 2, "inertia", "Tether inertia");
+  {
+    const double tether_mass = r->capacity.mass_kg, airborne = p->system.airborne_mass_kg;
+    const double response = r->has_snap ? r->at_exact.end_time_s : r->below_exact.end_time_s;
+    paragraph(d, "The two models above treat the tether as massless. The lumped-mass model "
+                 "(src/MODEL.md section 13) gives every element its mass, so that a snap "
+                 "travels along the tether as a stress wave and the energy released at a break "
+                 "stays in the chain as waves and vibration. The tether weighs %.4g kg, %.3g x "
+                 "the airborne mass; a tension wave needs L/c = %.4g s to cross it, against a "
+                 "response time of %.4g s (%.3g crossings).",
+              tether_mass, tether_mass / airborne, r->transit_s, response,
+              r->transit_s > 0 ? response / r->transit_s : 0.0);
+    if (!r->has_lumped) {
+      paragraph(d, "The lumped-mass model could not run for this design: %s.", r->lumped_reason);
+    } else {
+      const char *h3[4] = {"quantity", "massless (exact)", "lumped", "difference"};
+      table_start(d, "inertia-table", h3, 4);
+      compare_row(d, "critical velocity [m/s]", uc, r->critical_lumped);
+      const tt_snap_summary *e = r->has_snap ? &r->at_exact : &r->below_exact;
+      const tt_snap_summary *l = &r->at_lumped;
+      char ev[64], lv[64];
+      snprintf(ev, sizeof ev, "%s", tt_outcome_str(e->outcome));
+      snprintf(lv, sizeof lv, "%s", tt_outcome_str(l->outcome));
+      const char *out_cells[4] = {r->has_snap ? "outcome at the snap velocity"
+                                              : "outcome at 0.98 x the critical velocity",
+                                  ev, lv, e->outcome == l->outcome ? "same" : "DIFFERS"};
+      table_row(d, out_cells, 4);
+      snprintf(ev, sizeof ev, "%zu", e->broken_primaries);
+      snprintf(lv, sizeof lv, "%zu", l->broken_primaries);
+      const char *b_cells[4] = {"broken primaries", ev, lv, ""};
+      table_row(d, b_cells, 4);
+      compare_row(d, "peak force [N]", e->peak_force_N, l->peak_force_N);
+      compare_row(d, "max elongation [m]", e->max_elongation_m, l->max_elongation_m);
+      table_end(d);
+      const double dv = rel(r->critical_lumped, uc);
+      const double dp = rel(l->peak_force_N, e->peak_force_N);
+      const double worst = fmax(fabs(dv), fabs(dp));
+      if (e->outcome == l->outcome && worst <= 0.05) {
+        paragraph(d, "Verdict: the massless answer holds within %.2g %% (critical velocity %+.2g "
+                     "%%, peak force %+.2g %%).",
+                  100 * worst, 100 * dv, 100 * dp);
+      } else {
+        paragraph(d, "Verdict: the massless answer does NOT hold: with its inertia the tether's "
+                     "critical velocity is %.4g m/s, %+.3g %% against the massless %.4g m/s%s, "
+                     "and the peak force %+.3g %%.",
+                  r->critical_lumped, 100 * dv, uc,
+                  e->outcome == l->outcome ? ""
+                                           : l->outcome == TT_OUTCOME_FAILED
+                                               ? "; the snap the massless model arrests fails"
+                                               : "; the snap the massless model fails is arrested",
+                  100 * dp);
+      }
+      paragraph(d, "Lumped model settings: %zu segment(s) per element, damping ratio %.3g, energy "
+                   "tolerance %.3g (step %.4g s, largest energy-balance residual %.2g); the "
+                   "critical velocity is bracketed on the outcome to %.0e relative. Undamped, the "
+                   "energy the massless model loses at a break stays in the chain, and its "
+                   "impact on the engaging secondary can break it: the damping ratio of a real "
+                   "tether decides how much of the massless answer survives.",
+                p->lumped.segments_per_element, p->lumped.damping_ratio, p->lumped.tolerance,
+                r->lumped_stats.step_s, r->lumped_stats.energy_residual,
+                TT_LUMPED_CRITICAL_TOLERANCE);
+    }
+  }
+
   heading(d, 2, "figures", "Figures");
   figure(d, "figure-quasi-static", "quasi-static.svg",
          "Quasi-static force against elongation: the exact zig-zag, the approximate three-stage "
@@ -1546,11 +1646,12 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
              "here it weighs %.4g kg, %.3g x the airborne mass%s", tether_mass,
              tether_mass / airborne,
              tether_mass / airborne > 0.1
-                 ? ": enough for the tether's own inertia and its stress waves to matter, which "
-                   "the lumped-mass model (not yet built) would check"
+                 ? ": enough for the tether's own inertia and its stress waves to matter (see "
+                   "Tether inertia for the lumped-mass model's check)"
                  : "");
-    paragraph(d, "Massless tether: both models carry one force along the whole chain at every "
-                 "instant, with no stress waves and no inertia of the tether itself (%s).",
+    paragraph(d, "Massless tether: the exact and approximate models carry one force along the "
+                 "whole chain at every instant, with no stress waves and no inertia of the tether "
+                 "itself (%s).",
               mass_note);
     paragraph(d, "Constant forces: the traction and the brake stay at their values during the "
                  "snap (no aerodynamic damping or control response); a tensioned load case starts "

@@ -75,6 +75,9 @@ tt_status tt_snap_setup_init_state(tt_snap_setup *setup, const tt_chain *chain,
           ? 0.0
           : (system->airborne_force_N - system->station_force_N) /
                 (system->airborne_mass_kg + system->station_mass_kg);
+  setup->system = *system;
+  setup->system.snap_velocity_mps = snap_velocity_mps;
+  setup->start = state;
   return TT_OK;
 }
 

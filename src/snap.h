@@ -19,6 +19,12 @@
 #include "status.h"
 #include "system.h"
 
+/* How a snap starts (a load case's initial_state): just taut (d = 0,
+ * today's seed case) or tensioned, in the static equilibrium of the steady
+ * forces on the first stage (P = Feff, d = Feff c_0) with the snap
+ * velocity a sudden relative velocity on top (a gust, a winch brake). */
+typedef enum { TT_START_SLACK = 0, TT_START_TENSIONED = 1 } tt_start_state;
+
 /* Everything a snap response depends on, derived once. */
 typedef struct {
   const tt_chain *chain;
@@ -35,6 +41,8 @@ typedef struct {
   double centre_position_m;       /* xc(0), with X(0) = 0 and x(0) = L */
   double centre_velocity_mps;     /* xc'(0) */
   double centre_acceleration_mps2;/* (F1 - F2) / (m + M), 0 for a fixed anchor */
+  tt_system system;               /* the masses and forces themselves (the lumped model) */
+  tt_start_state start;
 } tt_snap_setup;
 
 /* Prepares a response of `chain` (with `strengths`, may be NULL) under
@@ -44,12 +52,6 @@ typedef struct {
 tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
                              const tt_strengths *strengths, const tt_system *system,
                              double snap_velocity_mps, tt_diag *diag);
-
-/* How a snap starts (a load case's initial_state): just taut (d = 0,
- * today's seed case) or tensioned, in the static equilibrium of the steady
- * forces on the first stage (P = Feff, d = Feff c_0) with the snap
- * velocity a sudden relative velocity on top (a gust, a winch brake). */
-typedef enum { TT_START_SLACK = 0, TT_START_TENSIONED = 1 } tt_start_state;
 
 /* "slack" or "tensioned". */
 const char *tt_start_state_str(tt_start_state state);

@@ -21,7 +21,8 @@ static const tt_key_spec pareto_keys[] = {PARETO_KEYS(TT_KEY_ROW)};
   X(DES_OBJECTIVE, "objective", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(DES_VARIABLES, "variables", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(DES_CONSTRAINTS, "constraints", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(DES_OPTIMIZER, "optimizer", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
+  X(DES_OPTIMIZER, "optimizer", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
+  X(DES_TRUTH, "truth_model", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
 enum { DESIGN_KEYS(TT_KEY_ID) };
 static const tt_key_spec design_keys[] = {DESIGN_KEYS(TT_KEY_ROW)};
 
@@ -239,6 +240,19 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
   design->present = 1;
   if (tt_schema_match(ctx, map, "design", design_keys, TT_KEY_COUNT(design_keys), found, NULL) != TT_OK) {
     return ctx->diag->code;
+  }
+  if (found[DES_TRUTH] != NULL) {
+    const char *truth = tt_schema_text(found[DES_TRUTH]);
+    if (strcmp(truth, "lumped") == 0) {
+      design->truth_lumped = 1;
+    } else if (strcmp(truth, "exact") != 0) {
+      return tt_schema_fail(ctx, found[DES_TRUTH], TT_ERR_SCHEMA,
+                            "'design.truth_model' is '%s'; allowed: exact (the default: the "
+                            "re-check judges every constraint), lumped (critical_velocity_min "
+                            "judged by the lumped-mass model, src/MODEL.md section 13)",
+                            truth);
+    }
+    design->truth_mark = tt_schema_mark(found[DES_TRUTH]);
   }
   const char *objective = tt_schema_text(found[DES_OBJECTIVE]);
   int matched = 0;

@@ -64,8 +64,8 @@ expect 2 "--velocity 'nan'" -- "$tether" simulate "$good" --velocity nan
 expect 2 "--velocity 'inf'" -- "$tether" simulate "$good" --velocity inf
 expect 2 "--velocity '1e999'" -- "$tether" simulate "$good" --velocity 1e999
 expect 2 "--samples '1'" -- "$tether" simulate "$good" --samples 1
-expect 2 "unknown model 'quantum'; allowed: exact, approx, both" -- "$tether" simulate "$good" --model quantum
-expect 2 "unknown model 'both'; allowed: exact, approx$" -- "$tether" bench "$good" --model both
+expect 2 "unknown model 'quantum'; allowed: exact, approx, lumped, both" -- "$tether" simulate "$good" --model quantum
+expect 2 "unknown model 'both'; allowed: exact, approx, lumped$" -- "$tether" bench "$good" --model both
 expect 2 "write one model" -- "$tether" simulate "$good" --model both --history "$scratch/out.csv"
 no_file "simulate --model both --history"
 expect 2 "--velocities '1,,2'" -- "$tether" compare "$good" --velocities 1,,2

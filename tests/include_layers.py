@@ -19,7 +19,7 @@ LAYERS = [
                 "version"]),
     ("chain and output", ["chain", "system", "yaml_out", "figure", "schema"]),
     ("quasi-static path", ["path", "strength", "snap"]),
-    ("models and physics", ["model", "exact", "approx", "history", "problem", "plausibility"]),
+    ("models and physics", ["model", "exact", "approx", "lumped", "history", "problem", "plausibility"]),
     ("design", ["design", "run", "sampling"]),
     ("study", ["study", "study_load", "problem_write", "provenance", "problem_load"]),
     ("jobs", ["optimize", "review", "reliability"]),

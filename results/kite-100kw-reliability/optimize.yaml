@@ -103,6 +103,15 @@ design:
   energy_quantile: 2999503.5111696906
   critical_velocity_quantile: 181.47890110933764
   arrest_probability: 0.9997
+lumped_recheck:
+  segments_per_element: 1
+  damping_ratio: 0
+  tolerance: 0.0001
+  critical_velocity: 30.031421191103902
+  critical_velocity_relative_tolerance: 0.001
+  exact_critical_velocity: 220.69953937332275
+  difference: -0.8639262171711901
+  truth_model: exact
 start:
   variables:
     cells: 100

@@ -92,6 +92,15 @@ design:
   conventional_energy: 839160.839237418
   energy_gain: 5.954928553503624
   first_break_probability: 0.9991817320470334
+lumped_recheck:
+  segments_per_element: 1
+  damping_ratio: 0
+  tolerance: 0.0001
+  critical_velocity: 0
+  critical_velocity_relative_tolerance: 0.001
+  exact_critical_velocity: 258.98096907967863
+  difference: -1
+  truth_model: exact
 start:
   variables:
     cells: 100

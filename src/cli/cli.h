@@ -190,6 +190,10 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *model,
                                 const tt_system *system, double velocity, tt_start_state start,
                                 tt_snap_summary *out);
 
+/* Whether `type` can run the case: the lumped model needs the elements'
+ * mass (prints the located reason; exit code, TT_EXIT_OK when it can). */
+int cli_model_check(const cli_case *c, const tt_model_type *type);
+
 /* Critical velocity of one model. */
 tt_status cli_case_critical(const cli_case *c, const tt_model_type *model, double *critical);
 /* The same for `system` from `start`; TT_ERR_RANGE when a tensioned start

@@ -1,9 +1,23 @@
 /* cli_models.c: running a model (model.h) on a loaded case, and printing
  * summaries and differences. */
 #include <math.h>
+#include <stdio.h>
 
 #include "cli.h"
 #include "model.h"
+
+int cli_model_check(const cli_case *c, const tt_model_type *type) {
+  if (type != &tt_model_lumped) return TT_EXIT_OK;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_lumped *l = NULL;
+  const tt_status status =
+      tt_lumped_create(&c->problem->chain, c->strengths, &c->problem->lumped, &l, &diag);
+  tt_lumped_destroy(l);
+  if (status == TT_OK) return TT_EXIT_OK;
+  fprintf(stderr, "%s: error: %s\n", c->problem->path, diag.message);
+  return status == TT_ERR_NOMEM ? TT_EXIT_FAILED : TT_EXIT_INPUT;
+}
 
 tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
                                 const tt_system *system, double velocity, tt_start_state start,
@@ -14,7 +28,8 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
                                               NULL);
   if (status != TT_OK) return status;
   tt_model model;
-  status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells);
+  status = tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
+                                 &c->problem->lumped);
   if (status == TT_OK) status = tt_model_summary(&model, &setup, out);
   tt_model_release(&model);
   return status;
@@ -29,18 +44,15 @@ tt_status cli_case_critical_from(const cli_case *c, const tt_model_type *type,
                                  const tt_system *system, tt_start_state start,
                                  double *critical) {
   const tt_chain *chain = &c->problem->chain;
-  double d0 = 0.0;
-  if (start == TT_START_TENSIONED) {
-    int ok;
-    d0 = tt_snap_equilibrium(chain, c->strengths, system, &ok);
-    if (!ok) return TT_ERR_RANGE;
-  }
+  /* the setup of a snap at any velocity: the critical one ignores it */
+  tt_snap_setup setup;
+  tt_status status =
+      tt_snap_setup_init_state(&setup, chain, c->strengths, system, 1.0, start, NULL);
+  if (status != TT_OK) return status;
   tt_model model;
-  tt_status status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells);
-  if (status == TT_OK) {
-    status = tt_model_critical_velocity_from(&model, tt_system_reduced_mass(system),
-                                             tt_system_effective_force(system), d0, critical);
-  }
+  status = tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
+                                 &c->problem->lumped);
+  if (status == TT_OK) status = tt_model_critical_velocity_for(&model, &setup, critical);
   tt_model_release(&model);
   return status;
 }

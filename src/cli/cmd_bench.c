@@ -6,7 +6,8 @@
 #include "yaml_out.h"
 
 static const char *bench_help =
-    "usage: tether bench FILE [--model exact|approx] [--repeat K] [--cells N] [--velocity V]\n"
+    "usage: tether bench FILE [--model exact|approx|lumped] [--repeat K] [--cells N]\n"
+    "                         [--velocity V]\n"
     "\n"
     "Times five batches of K summary evaluations of the snap response in-process\n"
     "and prints YAML: model, cells, velocity [m/s], outcome, evaluations (5 K),\n"
@@ -15,11 +16,15 @@ static const char *bench_help =
     "\n"
     "  --model M      exact (default), or approx: one evaluation is then the\n"
     "                 closed-form law plus the three-stage response, as the\n"
-    "                 optimizer's objective does it\n"
+    "                 optimizer's objective does it; or lumped: one evaluation\n"
+    "                 builds the lumped tether and integrates the response (also\n"
+    "                 prints nodes, steps, step and runs)\n"
     "  --repeat K     evaluations per batch (default: about 0.1 s worth)\n"
     "  --cells N      replace tether.cells by N (strength scatter is redrawn)\n"
     "  --velocity V   snap velocity [m/s]; default 1.05 x the critical velocity,\n"
-    "                 a failing snap that walks every stage (the worst case)\n";
+    "                 a failing snap that walks every stage (the worst case); for\n"
+    "                 lumped its own critical velocity (not timed): the longest\n"
+    "                 response\n";
 
 /* One timed evaluation: the model prepared for the chain and its summary
  * (for the approximate model preparing is computing its law, the part
@@ -29,7 +34,8 @@ static void evaluate(const tt_model_type *type, const cli_case *c, const tt_snap
                      tt_snap_summary *summary) {
   const tt_chain *chain = &c->problem->chain;
   tt_model model;
-  if (tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells) == TT_OK) {
+  if (tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
+                            &c->problem->lumped) == TT_OK) {
     tt_model_summary(&model, setup, summary);
   }
   tt_model_release(&model);
@@ -53,6 +59,10 @@ int tt_cmd_bench(int argc, char **argv) {
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
+  if ((code = cli_model_check(&c, model.model)) != TT_EXIT_OK) {
+    cli_case_release(&c);
+    return code;
+  }
   if (cells > 0 && (code = cli_case_set_cells(&c, cells)) != TT_EXIT_OK) {
     cli_case_release(&c);
     return code;
@@ -64,8 +74,13 @@ int tt_cmd_bench(int argc, char **argv) {
     code = cli_snap_velocity("bench", &c, velocity_text, &velocity);
   } else {
     double critical = 0;
-    cli_case_critical(&c, &tt_model_exact, &critical);
-    velocity = critical > 0 ? 1.05 * critical : 1.0;
+    if (model.model == &tt_model_lumped) {
+      cli_case_critical(&c, &tt_model_lumped, &critical);
+      velocity = critical > 0 ? critical : 1.0;
+    } else {
+      cli_case_critical(&c, &tt_model_exact, &critical);
+      velocity = critical > 0 ? 1.05 * critical : 1.0;
+    }
   }
   if (code == TT_EXIT_OK) {
     tt_snap_setup setup;
@@ -111,6 +126,19 @@ int tt_cmd_bench(int argc, char **argv) {
     tt_yaml_out_uint(&y, "evaluations", (uint64_t)repeat * BATCHES);
     tt_yaml_out_double(&y, "seconds_per_evaluation", batch[0]);
     tt_yaml_out_double(&y, "seconds_per_evaluation_median", batch[BATCHES / 2]);
+    if (model.model == &tt_model_lumped) {
+      tt_lumped *l = NULL;
+      tt_lumped_stats stats;
+      if (tt_lumped_create(chain, c.strengths, &c.problem->lumped, &l, NULL) == TT_OK &&
+          tt_lumped_response(l, &setup, 0.0, NULL, NULL, &summary, &stats) == TT_OK) {
+        tt_yaml_out_uint(&y, "segments_per_element", c.problem->lumped.segments_per_element);
+        tt_yaml_out_uint(&y, "steps", stats.steps);
+        tt_yaml_out_double(&y, "step", stats.step_s);
+        tt_yaml_out_uint(&y, "runs", stats.runs);
+        tt_yaml_out_double(&y, "energy_residual", stats.energy_residual);
+      }
+      tt_lumped_destroy(l);
+    }
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
   }

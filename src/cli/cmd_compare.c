@@ -9,9 +9,11 @@
 #include "numfmt.h"
 
 static const char *compare_help =
-    "usage: tether compare FILE [--velocities V1,V2,...] [--cells N1,N2,...] [--out PATH]\n"
+    "usage: tether compare FILE [--model approx|lumped] [--velocities V1,V2,...]\n"
+    "                           [--cells N1,N2,...] [--out PATH]\n"
     "\n"
-    "Compares the approximate three-stage model with the exact one for every\n"
+    "Compares the approximate three-stage model (or with --model lumped the\n"
+    "lumped-mass tether, its columns named _lumped) with the exact one for every\n"
     "combination of cell count and snap velocity: outcome, broken_primaries,\n"
     "peak_force, max_elongation, end_time, dissipated_energy and\n"
     "critical_velocity by both models, with relative differences\n"
@@ -69,24 +71,29 @@ static void csv_number(FILE *f, double x, int last) {
   fprintf(f, "%s%s", tt_numfmt_double(text, x), last ? "\n" : ",");
 }
 
-static void write_csv(FILE *f, const compare_row *rows, size_t count) {
-  fprintf(f,
-          "cells,velocity_mps,velocity_ratio,outcome_exact,outcome_approx,outcome_match,"
-          "approx_stage,broken_primaries_exact,broken_primaries_approx,"
-          "peak_force_exact_N,peak_force_approx_N,peak_force_rel_diff,"
-          "max_elongation_exact_m,max_elongation_approx_m,max_elongation_rel_diff,"
-          "end_time_exact_s,end_time_approx_s,end_time_rel_diff,"
-          "dissipated_energy_exact_J,dissipated_energy_approx_J,dissipated_energy_rel_diff,"
-          "critical_velocity_exact_mps,critical_velocity_approx_mps,critical_velocity_rel_diff\n");
+static void write_csv(FILE *f, const tt_model_type *other, const compare_row *rows,
+                      size_t count) {
+  const char *o = other->name;
+  const int approx = other == &tt_model_approx;
+  fprintf(f, "cells,velocity_mps,velocity_ratio,outcome_exact,outcome_%s,outcome_match,%s", o,
+          approx ? "approx_stage," : "");
+  fprintf(f, "broken_primaries_exact,broken_primaries_%s,", o);
+  const char *quantities[] = {"peak_force", "max_elongation", "end_time", "dissipated_energy",
+                              "critical_velocity"};
+  const char *units[] = {"N", "m", "s", "J", "mps"};
+  for (int k = 0; k < 5; ++k) {
+    fprintf(f, "%s_exact_%s,%s_%s_%s,%s_rel_diff%s", quantities[k], units[k], quantities[k], o,
+            units[k], quantities[k], k == 4 ? "\n" : ",");
+  }
   for (size_t i = 0; i < count; ++i) {
     const compare_row *r = &rows[i];
     fprintf(f, "%zu,", r->cells);
     csv_number(f, r->velocity, 0);
     csv_number(f, r->velocity / r->critical_exact, 0);
-    fprintf(f, "%s,%s,%s,%s,%zu,%zu,", tt_outcome_str(r->exact.outcome),
-            tt_outcome_str(r->approx.outcome),
-            r->exact.outcome == r->approx.outcome ? "true" : "false", stage_name(r->approx_stage),
-            r->exact.broken_primaries, r->approx.broken_primaries);
+    fprintf(f, "%s,%s,%s,", tt_outcome_str(r->exact.outcome), tt_outcome_str(r->approx.outcome),
+            r->exact.outcome == r->approx.outcome ? "true" : "false");
+    if (approx) fprintf(f, "%s,", stage_name(r->approx_stage));
+    fprintf(f, "%zu,%zu,", r->exact.broken_primaries, r->approx.broken_primaries);
     const double pairs[][2] = {
         {r->exact.peak_force_N, r->approx.peak_force_N},
         {r->exact.max_elongation_m, r->approx.max_elongation_m},
@@ -102,27 +109,41 @@ static void write_csv(FILE *f, const compare_row *rows, size_t count) {
   }
 }
 
-static void write_markdown(FILE *f, const char *name, const compare_row *rows, size_t count) {
-  fprintf(f, "# Approximate against exact model: %s\n\n", name);
-  fprintf(f,
-          "Relative differences are (approx - exact) / |exact|.  `u/u_c` is the snap\n"
-          "velocity over the exact critical velocity; `stage` is where the approximate\n"
-          "response ends (I elastic, II yield line, III last elastic stage).\n\n");
-  fprintf(f,
-          "| cells | velocity [m/s] | u/u_c | outcome exact | outcome approx | stage | broken "
-          "exact / approx | peak force [N] | diff | max elongation [m] | diff | end time [s] | "
-          "diff | dissipated [J] | diff | critical velocity exact / approx [m/s] | diff |\n");
-  fprintf(f, "|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+static void write_markdown(FILE *f, const tt_model_type *other, const char *name,
+                           const compare_row *rows, size_t count) {
+  const char *o = other->name;
+  const int approx = other == &tt_model_approx;
+  if (approx) {
+    fprintf(f, "# Approximate against exact model: %s\n\n", name);
+    fprintf(f,
+            "Relative differences are (approx - exact) / |exact|.  `u/u_c` is the snap\n"
+            "velocity over the exact critical velocity; `stage` is where the approximate\n"
+            "response ends (I elastic, II yield line, III last elastic stage).\n\n");
+  } else {
+    fprintf(f, "# %c%s against exact model: %s\n\n", other->title[0] - 32, other->title + 1,
+            name);
+    fprintf(f,
+            "Relative differences are (%s - exact) / |exact|.  `u/u_c` is the snap\n"
+            "velocity over the exact (massless) critical velocity.\n\n",
+            o);
+  }
+  fprintf(f, "| cells | velocity [m/s] | u/u_c | outcome exact | outcome %s |%s broken "
+             "exact / %s | peak force [N] | diff | max elongation [m] | diff | end time [s] | "
+             "diff | dissipated [J] | diff | critical velocity exact / %s [m/s] | diff |\n",
+          o, approx ? " stage |" : "", o, o);
+  fprintf(f, "|---:|---:|---:|---|---|%s---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+          approx ? "---|" : "");
   for (size_t i = 0; i < count; ++i) {
     const compare_row *r = &rows[i];
+    fprintf(f, "| %zu | %.6g | %.4f | %s | %s%s |", r->cells, r->velocity,
+            r->velocity / r->critical_exact, tt_outcome_str(r->exact.outcome),
+            tt_outcome_str(r->approx.outcome),
+            r->exact.outcome == r->approx.outcome ? "" : " **(differs)**");
+    if (approx) fprintf(f, " %s |", stage_name(r->approx_stage));
     fprintf(f,
-            "| %zu | %.6g | %.4f | %s | %s%s | %s | %zu / %zu | %.6g | %+.2e | %.6g | %+.2e | "
+            " %zu / %zu | %.6g | %+.2e | %.6g | %+.2e | "
             "%.6g | %+.2e | %.6g | %+.2e | %.6g / %.6g | %+.2e |\n",
-            r->cells, r->velocity, r->velocity / r->critical_exact,
-            tt_outcome_str(r->exact.outcome), tt_outcome_str(r->approx.outcome),
-            r->exact.outcome == r->approx.outcome ? "" : " **(differs)**",
-            stage_name(r->approx_stage), r->exact.broken_primaries, r->approx.broken_primaries,
-            r->exact.peak_force_N,
+            r->exact.broken_primaries, r->approx.broken_primaries, r->exact.peak_force_N,
             cli_relative_difference(r->approx.peak_force_N, r->exact.peak_force_N),
             r->exact.max_elongation_m,
             cli_relative_difference(r->approx.max_elongation_m, r->exact.max_elongation_m),
@@ -152,9 +173,10 @@ static int approx_end_stage(const cli_case *c, double velocity) {
   return stage;
 }
 
-static int write_outputs(const char *out, const char *name, const compare_row *rows, size_t count) {
+static int write_outputs(const char *out, const tt_model_type *other, const char *name,
+                         const compare_row *rows, size_t count) {
   if (out == NULL) {
-    write_markdown(stdout, name, rows, count);
+    write_markdown(stdout, other, name, rows, count);
     return cli_finish_stdout();
   }
   size_t length = strlen(out);
@@ -179,8 +201,8 @@ static int write_outputs(const char *out, const char *name, const compare_row *r
       tt_atomic_file_abort(&fc);
       code = TT_EXIT_FAILED;
     } else {
-      write_csv(fc.stream, rows, count);
-      write_markdown(fm.stream, name, rows, count);
+      write_csv(fc.stream, other, rows, count);
+      write_markdown(fm.stream, other, name, rows, count);
       if (tt_atomic_file_commit(&fc, &diag) != TT_OK) code = TT_EXIT_FAILED;
       if (tt_atomic_file_commit(&fm, &diag) != TT_OK) code = TT_EXIT_FAILED;
     }
@@ -197,7 +219,9 @@ int tt_cmd_compare(int argc, char **argv) {
   double velocities[MAX_LIST], cells_list[MAX_LIST];
   int velocity_count = 0, cells_count = 0;
   const char *velocities_text = NULL, *cells_text = NULL;
+  cli_model model = {&tt_model_approx, 0};
   const cli_option_spec flags[] = {
+      {"--model", CLI_OPTION_MODEL, &model, 0, 0},
       {"--velocities", CLI_OPTION_TEXT, &velocities_text, 0, 0},
       {"--cells", CLI_OPTION_TEXT, &cells_text, 0, 0},
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
@@ -218,6 +242,16 @@ int tt_cmd_compare(int argc, char **argv) {
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
+  const tt_model_type *other = model.model;
+  if (other == &tt_model_exact) {
+    cli_case_release(&c);
+    return cli_usage_error("compare", "--model exact: compare another model (approx or lumped) "
+                                      "with the exact one");
+  }
+  if ((code = cli_model_check(&c, other)) != TT_EXIT_OK) {
+    cli_case_release(&c);
+    return code;
+  }
   if (cells_count == 0) {
     cells_list[0] = (double)c.problem->chain.cells;
     cells_count = 1;
@@ -230,7 +264,7 @@ int tt_cmd_compare(int argc, char **argv) {
     if ((code = cli_case_set_cells(&c, (size_t)cells_list[ci])) != TT_EXIT_OK) break;
     double critical_exact = 0, critical_approx = 0;
     if (cli_case_critical(&c, &tt_model_exact, &critical_exact) != TT_OK ||
-        cli_case_critical(&c, &tt_model_approx, &critical_approx) != TT_OK) {
+        cli_case_critical(&c, other, &critical_approx) != TT_OK) {
       fprintf(stderr, "%s: error: a critical velocity is not finite for %zu cells\n", file,
               c.problem->chain.cells);
       code = TT_EXIT_FAILED;
@@ -254,15 +288,15 @@ int tt_cmd_compare(int argc, char **argv) {
       r->critical_exact = critical_exact;
       r->critical_approx = critical_approx;
       if (cli_case_summary(&c, &tt_model_exact, list[k], &r->exact) != TT_OK ||
-          cli_case_summary(&c, &tt_model_approx, list[k], &r->approx) != TT_OK) {
+          cli_case_summary(&c, other, list[k], &r->approx) != TT_OK) {
         fprintf(stderr, "%s: error: a response is not finite (%zu cells, %.17g m/s)\n", file,
                 r->cells, list[k]);
         code = TT_EXIT_FAILED;
       }
-      r->approx_stage = approx_end_stage(&c, list[k]);
+      if (other == &tt_model_approx) r->approx_stage = approx_end_stage(&c, list[k]);
     }
   }
-  if (code == TT_EXIT_OK) code = write_outputs(out, c.problem->name, rows, count);
+  if (code == TT_EXIT_OK) code = write_outputs(out, other, c.problem->name, rows, count);
   free(rows);
   cli_case_release(&c);
   return code;

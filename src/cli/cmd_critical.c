@@ -76,6 +76,10 @@ int cli_critical(const char *file, cli_model model) {
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
+  if (!model.both && (code = cli_model_check(&c, model.model)) != TT_EXIT_OK) {
+    cli_case_release(&c);
+    return code;
+  }
   const tt_system *system = &c.problem->system;
   double approx = 0, exact = 0;
   tt_status status = TT_OK;
@@ -105,6 +109,10 @@ int cli_critical(const char *file, cli_model model) {
     } else {
       const double critical = exact; /* the chosen model's */
       tt_yaml_out_double(&y, "critical_velocity", critical);
+      if (model.model == &tt_model_lumped) {
+        /* found by bracketing on the outcome */
+        tt_yaml_out_double(&y, "relative_tolerance", TT_LUMPED_CRITICAL_TOLERANCE);
+      }
       if (system->has_snap_velocity) {
         tt_yaml_out_double(&y, "snap_velocity", system->snap_velocity_mps);
         tt_yaml_out_double(&y, "velocity_margin", critical / system->snap_velocity_mps);

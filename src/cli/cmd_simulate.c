@@ -22,17 +22,41 @@ static const char *simulate_help =
     "steady forces' equilibrium, src/MODEL.md section 12).\n"
     "\n"
     "  --model M         exact (default): the closed-form event-driven model;\n"
-    "                    approx: the three-stage work-equivalent model; both: both,\n"
-    "                    as approx:, exact: and difference: (approx - exact,\n"
-    "                    relative) mappings\n"
+    "                    approx: the three-stage work-equivalent model; lumped: the\n"
+    "                    lumped-mass tether with its inertia and stress waves (the\n"
+    "                    file's lumped: section, src/MODEL.md section 13); both:\n"
+    "                    approx and exact, as approx:, exact: and difference:\n"
+    "                    (approx - exact, relative) mappings\n"
     "  --velocity V      snap velocity [m/s], overrides system.snap_velocity\n"
-    "  --case NAME       the load case NAME only (its forces, start and velocity)\n"
     "  --case NAME       the load case NAME only (its forces, start and velocity)\n"
     "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
     "                    every event instant, a uniform grid, and each stage's curve\n"
+    "                    (lumped: force_station_N, the station end's tension, before\n"
+    "                    stage; a row every step past each grid time and every event)\n"
     "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
     "                    one row per event (taut, break, failure, arrest)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
+
+/* The files of a sampled model (lumped): every sample a history row, every
+ * event an event row. */
+typedef struct {
+  FILE *history, *events;
+} sampled_files;
+
+static int sampled_row(void *user, const tt_lumped_sample *s) {
+  const sampled_files *f = user;
+  if (f->history != NULL) {
+    fprintf(f->history, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%zu\n", s->time_s,
+            s->airborne_position_m, s->station_position_m, s->airborne_velocity_mps,
+            s->station_velocity_mps, s->elongation_m, s->force_N, s->force_station_N, s->broken);
+  }
+  if (f->events != NULL && s->event >= 0) {
+    fprintf(f->events, "%.17g,%s,%zu,%.17g,%.17g,%.17g\n", s->time_s,
+            tt_event_kind_str((tt_event_kind)s->event), s->broken, s->elongation_m,
+            s->airborne_velocity_mps - s->station_velocity_mps, s->force_N);
+  }
+  return 1;
+}
 
 static int write_files(const tt_snap_setup *setup, const tt_model *model, double end_time_s,
                        const char *history, const char *events, size_t samples) {
@@ -51,16 +75,39 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
   tt_history_writer writer;
   double step = end_time_s / (double)(samples - 1);
   if (!(step > 0)) step = 1.0;
-  if (history != NULL) tt_history_begin(&writer, hfile.stream, setup, step);
-  if (events != NULL) tt_events_begin(efile.stream);
-  tt_model_sim sim;
-  tt_phase phase;
-  tt_model_sim_start(&sim, model, setup);
-  while (tt_model_sim_next(&sim, &phase)) {
-    if (history != NULL) tt_history_phase(&writer, &phase);
-    if (events != NULL) tt_events_phase(efile.stream, &phase);
-  }
   int code = TT_EXIT_OK;
+  if (model->type->sim_start == NULL) {
+    /* a sampled model: its own rows, with the tension at both ends */
+    sampled_files files = {history != NULL ? hfile.stream : NULL,
+                           events != NULL ? efile.stream : NULL};
+    if (files.history != NULL) {
+      fputs("t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,force_station_N,stage\n",
+            files.history);
+    }
+    if (files.events != NULL) tt_events_begin(files.events);
+    tt_snap_summary ignored;
+    if (model->type->sample(model, setup, step, sampled_row, &files, &ignored) != TT_OK) {
+      tt_diag_set(&diag, TT_ERR_RANGE, NULL, 0, 0, "the %s's response failed to complete",
+                  model->type->title);
+      code = TT_EXIT_FAILED;
+    }
+  } else {
+    if (history != NULL) tt_history_begin(&writer, hfile.stream, setup, step);
+    if (events != NULL) tt_events_begin(efile.stream);
+    tt_model_sim sim;
+    tt_phase phase;
+    tt_model_sim_start(&sim, model, setup);
+    while (tt_model_sim_next(&sim, &phase)) {
+      if (history != NULL) tt_history_phase(&writer, &phase);
+      if (events != NULL) tt_events_phase(efile.stream, &phase);
+    }
+  }
+  if (code != TT_EXIT_OK) {
+    cli_print_diag(&diag);
+    if (history != NULL) tt_atomic_file_abort(&hfile);
+    if (events != NULL) tt_atomic_file_abort(&efile);
+    return code;
+  }
   if (history != NULL && tt_atomic_file_commit(&hfile, &diag) != TT_OK) code = TT_EXIT_FAILED;
   if (events != NULL && tt_atomic_file_commit(&efile, &diag) != TT_OK) code = TT_EXIT_FAILED;
   if (code != TT_EXIT_OK) cli_print_diag(&diag);
@@ -168,6 +215,10 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
+  if (!model.both && (code = cli_model_check(&c, model.model)) != TT_EXIT_OK) {
+    cli_case_release(&c);
+    return code;
+  }
   const tt_problem *problem = c.problem;
   /* which case: the system's (with --velocity, or without load cases), one
    * load case (--case), or every load case */
@@ -228,8 +279,8 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     tt_snap_setup setup;
     tt_model prepared;
     tt_snap_setup_init_state(&setup, chain, c.strengths, &system, velocity, start, NULL);
-    if (tt_model_prepare(&prepared, model.model, chain, c.strengths, (double)chain->cells) ==
-        TT_OK) {
+    if (tt_model_prepare_with(&prepared, model.model, chain, c.strengths, (double)chain->cells,
+                              &problem->lumped) == TT_OK) {
       code = write_files(&setup, &prepared, summary.end_time_s, history, events, samples);
     } else {
       fprintf(stderr, "%s: error: the %s cannot be prepared for this design\n", file,

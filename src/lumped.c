@@ -1,0 +1,857 @@
+/* lumped.c: the lumped-mass tether (lumped.h, MODEL.md section 13). */
+#include "lumped.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model.h"
+#include "system.h"
+
+typedef enum { ROLE_PRIMARY = 0, ROLE_SECONDARY = 1 } element_role;
+
+/* One spring of k per element. */
+typedef struct {
+  uint32_t upper, lower;  /* node indices; upper is nearer the airborne end */
+  uint32_t element;
+  double rest_m;          /* unstretched length / k */
+  double stiffness_Npm;   /* k / compliance; 0 while inactive or broken */
+  double load_N;          /* the tension that ends the element */
+} segment;
+
+/* A cell's primary or secondary, each in series with the connector
+ * halves at its ends (MODEL.md section 13). */
+typedef struct {
+  element_role role;
+  size_t first, count;    /* its segments */
+  size_t partner;         /* the cell's other element */
+  size_t inner;           /* its first inner node (k > 1): k - 1 consecutive nodes */
+  int fails;              /* reaching load_N is complete failure (a secondary, a connector) */
+} element;
+
+struct tt_lumped {
+  tt_lumped_options options;
+  size_t cells;
+  size_t nodes, segments, elements;
+  size_t top, bottom;       /* the airborne and the station node */
+  size_t path_segments;     /* the primary path: segments 0 .. path_segments - 1, top down */
+  double length_m;          /* L */
+  double tether_mass_kg;
+  double transit_s;         /* tt_lumped_transit_time */
+  double *node_mass_kg;     /* the tether's share of every node */
+  double *position_m;       /* just taut, the station node at 0 */
+  segment *segs;
+  element *elems;
+};
+
+void tt_lumped_options_default(tt_lumped_options *options) {
+  options->segments_per_element = TT_LUMPED_SEGMENTS_DEFAULT;
+  options->damping_ratio = TT_LUMPED_DAMPING_DEFAULT;
+  options->tolerance = TT_LUMPED_TOLERANCE_DEFAULT;
+}
+
+double tt_lumped_transit_time(const tt_chain *chain) {
+  const tt_element *p = &chain->primary, *c = &chain->connector;
+  double t = (double)chain->cells * p->length_m * sqrt(p->linear_density_kgpm / p->axial_rigidity_N);
+  if (chain->has_connector) {
+    t += (double)(chain->cells + 1) * c->length_m *
+         sqrt(c->linear_density_kgpm / c->axial_rigidity_N);
+  }
+  return t;
+}
+
+void tt_lumped_destroy(tt_lumped *lumped) {
+  if (lumped == NULL) return;
+  free(lumped->node_mass_kg);
+  free(lumped->position_m);
+  free(lumped->segs);
+  free(lumped->elems);
+  free(lumped);
+}
+
+/* The most nodes a lumped tether may have (memory: about 100 bytes each). */
+#define LUMPED_NODES_MAX 50000000.0
+
+/* Builder state: appends an element of k segments between two nodes. */
+typedef struct {
+  tt_lumped *l;
+  size_t next_node, next_segment, next_element;
+} builder;
+
+static size_t new_node(builder *b, double position_m) {
+  const size_t i = b->next_node++;
+  b->l->position_m[i] = position_m;
+  b->l->node_mass_kg[i] = 0.0;
+  return i;
+}
+
+/* An element of `rest` length and `compliance` (its own and its connector
+ * shares) and `mass` from node `upper` (at pu) down to node `lower` (at pl;
+ * created when lower is SIZE_MAX), with k - 1 inner nodes evenly spaced.
+ * Returns the lower node. */
+static size_t add_element(builder *b, element_role role, double rest, double compliance,
+                          double mass, double load_N, int fails, size_t upper, double pu,
+                          size_t lower, double pl) {
+  tt_lumped *l = b->l;
+  const size_t k = l->options.segments_per_element;
+  element *el = &l->elems[b->next_element];
+  el->role = role;
+  el->first = b->next_segment;
+  el->count = k;
+  el->fails = fails;
+  el->inner = b->next_node;
+  size_t above = upper;
+  for (size_t j = 0; j < k; ++j) {
+    size_t below;
+    if (j + 1 < k) {
+      below = new_node(b, pu - (pu - pl) * (double)(j + 1) / (double)k);
+    } else {
+      below = lower != SIZE_MAX ? lower : new_node(b, pl);
+    }
+    segment *s = &l->segs[b->next_segment++];
+    s->upper = (uint32_t)above;
+    s->lower = (uint32_t)below;
+    s->element = (uint32_t)b->next_element;
+    s->rest_m = rest / (double)k;
+    s->stiffness_Npm = (double)k / compliance;
+    s->load_N = load_N;
+    l->node_mass_kg[above] += 0.5 * mass / (double)k;
+    l->node_mass_kg[below] += 0.5 * mass / (double)k;
+    above = below;
+  }
+  b->next_element += 1;
+  return above;
+}
+
+tt_status tt_lumped_create(const tt_chain *chain, const tt_strengths *strengths,
+                           const tt_lumped_options *options, tt_lumped **out, tt_diag *diag) {
+  *out = NULL;
+  const size_t n = chain->cells, k = options->segments_per_element;
+  const int conn = chain->has_connector;
+  if (k < 1 || k > TT_LUMPED_SEGMENTS_MAX) {
+    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
+                       "lumped.segments_per_element %zu: must be 1 to %d", k,
+                       TT_LUMPED_SEGMENTS_MAX);
+  }
+  if (!(chain->primary.linear_density_kgpm > 0 && chain->secondary.linear_density_kgpm > 0)) {
+    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
+                       "the lumped model needs the primaries' and secondaries' mass: give "
+                       "them a material, or a linear_density > 0");
+  }
+  const double joints = (double)n + 1.0;
+  const double elements = 2.0 * (double)n;
+  const double nodes = joints + elements * (double)(k - 1);
+  if (nodes > LUMPED_NODES_MAX) {
+    return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
+                       "the lumped tether would have %.3g nodes; at most %.3g (fewer "
+                       "lumped.segments_per_element)",
+                       nodes, LUMPED_NODES_MAX);
+  }
+  tt_lumped *l = calloc(1, sizeof *l);
+  if (l == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0, "out of memory");
+  l->options = *options;
+  l->cells = n;
+  l->nodes = (size_t)nodes;
+  l->elements = (size_t)elements;
+  l->segments = l->elements * k;
+  l->node_mass_kg = malloc(l->nodes * sizeof *l->node_mass_kg);
+  l->position_m = malloc(l->nodes * sizeof *l->position_m);
+  l->segs = malloc(l->segments * sizeof *l->segs);
+  l->elems = malloc(l->elements * sizeof *l->elems);
+  if (!l->node_mass_kg || !l->position_m || !l->segs || !l->elems) {
+    tt_lumped_destroy(l);
+    return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0, "out of memory");
+  }
+  /* the breaking loads in physical cell order */
+  double *primary_load = NULL, *secondary_load = NULL;
+  if (strengths != NULL) {
+    primary_load = malloc(2 * n * sizeof *primary_load);
+    if (primary_load == NULL) {
+      tt_lumped_destroy(l);
+      return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0, "out of memory");
+    }
+    secondary_load = primary_load + n;
+    for (size_t i = 0; i < n; ++i) {
+      primary_load[strengths->cell[i]] = strengths->primary_N[i];
+      secondary_load[strengths->cell[i]] = strengths->secondary_N[i];
+    }
+  }
+  l->length_m = tt_chain_length(chain);
+  l->tether_mass_kg = tt_chain_mass(chain);
+  l->transit_s = tt_lumped_transit_time(chain);
+  /* Two passes: the primaries first (segments 0 .. path - 1, top down,
+   * so that the tensioned start can walk them), then the secondaries
+   * between the same joints.  A connector's mass sits at its joint; its
+   * compliance and length go half to the cell on either side (all of it
+   * to the one cell beside an end connector). */
+  builder b = {l, 0, 0, 0};
+  size_t *cell_top = malloc(2 * n * sizeof *cell_top);
+  if (cell_top == NULL) {
+    free(primary_load);
+    tt_lumped_destroy(l);
+    return tt_diag_set(diag, TT_ERR_NOMEM, NULL, 0, 0, "out of memory");
+  }
+  size_t *cell_bottom = cell_top + n;
+  const tt_element *pe = &chain->primary, *se = &chain->secondary, *ce = &chain->connector;
+  const double lc = conn ? ce->length_m : 0.0;
+  const double cc = conn ? tt_element_compliance(ce) : 0.0;
+  const double mc = conn ? ce->linear_density_kgpm * ce->length_m : 0.0;
+  const double pc = conn ? ce->breaking_load_N : (double)INFINITY;
+  double y = l->length_m;
+  size_t node = new_node(&b, y);
+  l->top = node;
+  l->node_mass_kg[node] += mc;
+  for (size_t i = 0; i < n; ++i) {
+    const double share = (i == 0 ? 1.0 : 0.5) + (i + 1 == n ? 1.0 : 0.5);
+    const double rest = pe->length_m + share * lc;
+    const double load = primary_load ? primary_load[i] : pe->breaking_load_N;
+    cell_top[i] = node;
+    /* a connector at most as strong as the primary fails first (a tie too) */
+    node = add_element(&b, ROLE_PRIMARY, rest, tt_element_compliance(pe) + share * cc,
+                       pe->linear_density_kgpm * pe->length_m, pc <= load ? pc : load,
+                       pc <= load, node, y, SIZE_MAX, y - rest);
+    y -= rest;
+    l->node_mass_kg[node] += mc;
+    cell_bottom[i] = node;
+  }
+  l->bottom = node;
+  l->position_m[node] = 0.0;
+  l->path_segments = b.next_segment;
+  for (size_t i = 0; i < n; ++i) {
+    const double share = (i == 0 ? 1.0 : 0.5) + (i + 1 == n ? 1.0 : 0.5);
+    const double load = secondary_load ? secondary_load[i] : se->breaking_load_N;
+    add_element(&b, ROLE_SECONDARY, se->length_m + share * lc,
+                tt_element_compliance(se) + share * cc, se->linear_density_kgpm * se->length_m,
+                pc < load ? pc : load, 1, cell_top[i], l->position_m[cell_top[i]],
+                cell_bottom[i], l->position_m[cell_bottom[i]]);
+    l->elems[i].partner = n + i;
+    l->elems[n + i].partner = i;
+  }
+  free(cell_top);
+  free(primary_load);
+  *out = l;
+  return TT_OK;
+}
+
+/* ---- the response ---------------------------------------------------------- */
+
+/* Per-response data: node masses with the end masses, dashpots, state. */
+typedef struct {
+  const tt_lumped *l;
+  size_t nodes, segments;
+  double *inv_mass;   /* 0 for a fixed station */
+  double *mass;
+  double *mass0, *inv_mass0; /* every node with its own mass only */
+  double *damping0;   /* per segment [N s/m], as built */
+  double *damping;    /* the run's: 0 while inactive or broken */
+  segment *seg;       /* the run's own copy: a broken element's have stiffness 0 */
+  double *x, *v, *a, *xn, *vn, *an;
+  double force_top, force_bottom; /* steady forces: F1 up, -F2 down (0 for an anchor) */
+  double *block;
+} run_state;
+
+static void run_free(run_state *r) { free(r->block); }
+
+static tt_status run_alloc(run_state *r, const tt_lumped *l) {
+  r->l = l;
+  r->nodes = l->nodes;
+  r->segments = l->segments;
+  r->block = malloc((10 * l->nodes + 2 * l->segments) * sizeof(double));
+  if (r->block == NULL) return TT_ERR_NOMEM;
+  double *p = r->block;
+  r->inv_mass = p, p += l->nodes;
+  r->mass = p, p += l->nodes;
+  r->mass0 = p, p += l->nodes;
+  r->inv_mass0 = p, p += l->nodes;
+  r->x = p, p += l->nodes;
+  r->v = p, p += l->nodes;
+  r->a = p, p += l->nodes;
+  r->xn = p, p += l->nodes;
+  r->vn = p, p += l->nodes;
+  r->an = p, p += l->nodes;
+  r->damping0 = p, p += l->segments;
+  r->damping = p;
+  return TT_OK;
+}
+
+/* Forces at positions x with dashpot velocities vh into acc; returns the
+ * sums a step needs.  Broken segments have stiffness 0. */
+typedef struct {
+  double elastic_J;
+  double damping_power_W;
+  double peak_N;
+  int crossing;       /* some segment's tension reaches its load */
+} force_sums;
+
+static inline double tension_of(const segment *s, double damping, const double *x,
+                                const double *vh) {
+  const double e = x[s->upper] - x[s->lower] - s->rest_m;
+  if (!(e > 0)) return 0.0;
+  const double t = s->stiffness_Npm * e + damping * (vh[s->upper] - vh[s->lower]);
+  return t > 0 ? t : 0.0;
+}
+
+static force_sums forces(const run_state *r, const double *x, const double *vh, double *acc) {
+  const tt_lumped *l = r->l;
+  force_sums f = {0.0, 0.0, 0.0, 0};
+  for (size_t i = 0; i < r->nodes; ++i) acc[i] = 0.0;
+  acc[l->top] = r->force_top;
+  acc[l->bottom] += r->force_bottom;
+  const segment *seg = r->seg;
+  const double *c = r->damping;
+  for (size_t j = 0; j < r->segments; ++j) {
+    const segment *s = &seg[j];
+    const double e = x[s->upper] - x[s->lower] - s->rest_m;
+    if (e > 0) {
+      const double spring = s->stiffness_Npm * e;
+      double t = spring;
+      if (c[j] > 0) {
+        const double rate = vh[s->upper] - vh[s->lower];
+        t += c[j] * rate;
+        if (t < 0) t = 0;
+        f.damping_power_W += (t - spring) * rate;
+      }
+      acc[s->upper] -= t;
+      acc[s->lower] += t;
+      f.elastic_J += 0.5 * spring * e;
+      if (t > f.peak_N) f.peak_N = t;
+      if (t >= s->load_N) f.crossing = 1;
+    }
+  }
+  for (size_t i = 0; i < r->nodes; ++i) acc[i] *= r->inv_mass[i];
+  return f;
+}
+
+/* The half kick and drift of a step of length h from (x, v, a) into
+ * (xn, vn = the half-step velocity). */
+static void drift(const run_state *r, double h) {
+  for (size_t i = 0; i < r->nodes; ++i) {
+    const double vh = r->v[i] + 0.5 * h * r->a[i];
+    r->vn[i] = vh;
+    r->xn[i] = r->x[i] + h * vh;
+  }
+}
+
+/* The tension of segment j after a drift of theta h, as drift() and
+ * forces() compute it. */
+static double tension_after(const run_state *r, size_t j, double h) {
+  const segment *s = &r->seg[j];
+  double xs[2], vs[2];
+  const uint32_t ends[2] = {s->upper, s->lower};
+  for (int e = 0; e < 2; ++e) {
+    const double vh = r->v[ends[e]] + 0.5 * h * r->a[ends[e]];
+    vs[e] = vh;
+    xs[e] = r->x[ends[e]] + h * vh;
+  }
+  const double ext = xs[0] - xs[1] - s->rest_m;
+  if (!(ext > 0)) return 0.0;
+  double t = s->stiffness_Npm * ext;
+  if (r->damping[j] > 0) {
+    t += r->damping[j] * (vs[0] - vs[1]);
+    if (t < 0) t = 0;
+  }
+  return t;
+}
+
+/* The earliest fraction of the step h at which a segment's tension
+ * reaches its load, among those that do at its end; *which is that
+ * segment.  Bisection on each (the tension is smooth in the fraction). */
+static double locate_crossing(const run_state *r, double h, size_t *which) {
+  double best = 1.0;
+  *which = SIZE_MAX;
+  const segment *seg = r->seg;
+  for (size_t j = 0; j < r->segments; ++j) {
+    if (!(seg[j].stiffness_Npm > 0)) continue;
+    if (!(tension_after(r, j, h) >= seg[j].load_N)) continue;
+    double lo = 0.0, hi = 1.0;
+    if (tension_after(r, j, lo * h) >= seg[j].load_N) {
+      hi = 0.0;
+    } else {
+      for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (tension_after(r, j, mid * h) >= seg[j].load_N) hi = mid; else lo = mid;
+      }
+    }
+    if (hi < best || *which == SIZE_MAX) {
+      best = hi;
+      *which = j;
+    }
+  }
+  return best;
+}
+
+/* Elastic energy of an element's segments at positions x. */
+static double element_energy(const tt_lumped *l, const segment *seg, const element *el,
+                             const double *x) {
+  double w = 0.0;
+  for (size_t j = el->first; j < el->first + el->count; ++j) {
+    const double e = x[seg[j].upper] - x[seg[j].lower] - seg[j].rest_m;
+    if (e > 0) w += 0.5 * seg[j].stiffness_Npm * e * e;
+  }
+  (void)l;
+  return w;
+}
+
+/* Tension through the airborne end and the station end. */
+static void end_tensions(const run_state *r, const segment *seg, const double *x,
+                         const double *v, double *top, double *bottom) {
+  const tt_lumped *l = r->l;
+  *top = *bottom = 0.0;
+  for (size_t j = 0; j < r->segments; ++j) {
+    if (seg[j].upper == l->top) *top += tension_of(&seg[j], r->damping[j], x, v);
+    if (seg[j].lower == l->bottom) *bottom += tension_of(&seg[j], r->damping[j], x, v);
+  }
+}
+
+typedef struct {
+  double step_s;
+  double sample_step_s;
+  tt_lumped_sample_fn sample;
+  void *user;
+} run_settings;
+
+typedef struct {
+  tt_snap_summary summary;
+  double residual;
+  size_t steps;
+  double input_energy_J;
+} run_result;
+
+/* Starting state: just taut, or the tensioned equilibrium with its node
+ * accelerations; all at rest relative to the station but the airborne
+ * node (the frame moves with V0). */
+static void initial_state(run_state *r, segment *seg, const tt_snap_setup *setup,
+                          double centre_acceleration) {
+  const tt_lumped *l = r->l;
+  memcpy(r->x, l->position_m, r->nodes * sizeof *r->x);
+  if (setup->start == TT_START_TENSIONED) {
+    /* the path from the top: tension T_j = F1 - a_c (masses above) */
+    double above = r->mass[l->top];
+    double *tension = r->xn; /* scratch, one per path segment */
+    for (size_t j = 0; j < l->path_segments; ++j) {
+      tension[j] = setup->system.airborne_force_N - centre_acceleration * above;
+      above += r->mass[seg[j].lower];
+    }
+    /* positions from the station up */
+    r->x[l->bottom] = 0.0;
+    for (size_t j = l->path_segments; j-- > 0;) {
+      const double t = tension[j] > 0 ? tension[j] : 0.0;
+      r->x[seg[j].upper] = r->x[seg[j].lower] + seg[j].rest_m + t / seg[j].stiffness_Npm;
+    }
+  }
+  for (size_t i = 0; i < r->nodes; ++i) r->v[i] = 0.0;
+  r->v[l->top] = setup->snap_velocity_mps;
+}
+
+static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup,
+                          const run_settings *settings, run_result *res) {
+  const tt_lumped *l = r->l;
+  r->seg = seg;
+  const tt_system *sys = &setup->system;
+  const int anchored = isinf(sys->station_mass_kg);
+  const double total_mass = sys->airborne_mass_kg + sys->station_mass_kg + l->tether_mass_kg;
+  const double centre_acceleration =
+      anchored ? 0.0 : (sys->airborne_force_N - sys->station_force_N) / total_mass;
+  /* Secondaries take no load until their primary breaks (under the
+   * tailoring condition they are slack until then); their inner nodes
+   * ride with the primary's (one node, both masses) and are parked. */
+  memcpy(seg, l->segs, l->segments * sizeof *seg);
+  memcpy(r->mass, r->mass0, r->nodes * sizeof *r->mass);
+  memcpy(r->inv_mass, r->inv_mass0, r->nodes * sizeof *r->inv_mass);
+  const size_t k = l->options.segments_per_element;
+  for (size_t j = 0; j < l->segments; ++j) {
+    const int inactive = l->elems[seg[j].element].role == ROLE_SECONDARY;
+    if (inactive) seg[j].stiffness_Npm = 0.0;
+    r->damping[j] = inactive ? 0.0 : r->damping0[j];
+  }
+  for (size_t e = l->cells; e < l->elements && k > 1; ++e) {
+    const element *sec = &l->elems[e], *pri = &l->elems[sec->partner];
+    for (size_t j = 0; j + 1 < k; ++j) {
+      const size_t q = sec->inner + j, p = pri->inner + j;
+      seg[sec->first + j].lower = (uint32_t)p;
+      seg[sec->first + j + 1].upper = (uint32_t)p;
+      r->mass[p] += r->mass[q];
+      r->mass[q] = 0.0;
+      r->inv_mass[q] = 0.0;
+      r->inv_mass[p] = 1.0 / r->mass[p];
+    }
+  }
+  initial_state(r, seg, setup, centre_acceleration);
+  const double h_full = settings->step_s;
+  force_sums f = forces(r, r->x, r->v, r->a);
+  const double x_top0 = r->x[l->top], x_bottom0 = r->x[l->bottom];
+  double kinetic = 0.0;
+  for (size_t i = 0; i < r->nodes; ++i) kinetic += 0.5 * r->mass[i] * r->v[i] * r->v[i];
+  const double input = kinetic + f.elastic_J;
+  double scale = input;
+  double dissipated = 0.0, residual = 0.0;
+  tt_snap_summary *s = &res->summary;
+  memset(s, 0, sizeof *s);
+  s->outcome = TT_OUTCOME_ARRESTED;
+  s->peak_force_N = f.peak_N;
+  s->max_elongation_m = r->x[l->top] - r->x[l->bottom] - l->length_m;
+  s->phases = 1;
+  double t = 0.0, next_sample = 0.0;
+  const double watch = 2.0 * l->transit_s;
+  double prev_rate = setup->snap_velocity_mps;
+  int watching = !(prev_rate > 0);
+  double watch_end = watching ? watch : 0.0;
+  /* the step budget: about a minute of work */
+  const double budget = 4e10 / (double)(r->nodes + r->segments);
+  size_t steps = 0;
+  tt_lumped_sample sm;
+  const double V0 = sys->station_velocity_mps;
+#define EMIT(kind, time)                                                            \
+  do {                                                                              \
+    if (settings->sample) {                                                         \
+      sm.time_s = (time);                                                           \
+      sm.airborne_position_m = r->x[l->top] + V0 * sm.time_s;                       \
+      sm.station_position_m = r->x[l->bottom] + V0 * sm.time_s;                     \
+      sm.airborne_velocity_mps = r->v[l->top] + V0;                                 \
+      sm.station_velocity_mps = r->v[l->bottom] + V0;                               \
+      sm.elongation_m = r->x[l->top] - r->x[l->bottom] - l->length_m;               \
+      end_tensions(r, seg, r->x, r->v, &sm.force_N, &sm.force_station_N);           \
+      sm.broken = s->broken_primaries;                                              \
+      sm.event = (kind);                                                            \
+      if (!settings->sample(settings->user, &sm)) return TT_ERR_IO;                 \
+    }                                                                               \
+  } while (0)
+  EMIT(-1, 0.0);
+  next_sample = settings->sample_step_s;
+  for (;;) {
+    if ((double)steps > budget) return TT_ERR_RANGE;
+    steps += 1;
+    double h = h_full;
+    drift(r, h);
+    f = forces(r, r->xn, r->vn, r->an);
+    size_t event_segment = SIZE_MAX;
+    if (f.crossing) {
+      const double theta = locate_crossing(r, h, &event_segment);
+      h = theta * h;
+      drift(r, h);
+      f = forces(r, r->xn, r->vn, r->an);
+    }
+    dissipated += f.damping_power_W * h; /* work done on the dashpots */
+    for (size_t i = 0; i < r->nodes; ++i) r->vn[i] += 0.5 * h * r->an[i];
+    t += h;
+    if (f.peak_N > s->peak_force_N) s->peak_force_N = f.peak_N;
+    /* swap in the new state */
+    double *tmp;
+    tmp = r->x, r->x = r->xn, r->xn = tmp;
+    tmp = r->v, r->v = r->vn, r->vn = tmp;
+    tmp = r->a, r->a = r->an, r->an = tmp;
+    int broke = 0, failed = 0;
+    while (event_segment != SIZE_MAX) {
+      const element *el = &l->elems[seg[event_segment].element];
+      dissipated += element_energy(l, seg, el, r->x);
+      for (size_t j = el->first; j < el->first + el->count; ++j) {
+        seg[j].stiffness_Npm = 0.0;
+        seg[j].load_N = INFINITY;
+        r->damping[j] = 0.0;
+      }
+      s->phases += 1;
+      if (el->fails) {
+        failed = 1;
+        break;
+      }
+      /* its secondary takes over: its inner nodes leave the primary's
+       * with their own mass at the shared position and velocity
+       * (momentum and kinetic energy unchanged) */
+      const element *partner = &l->elems[el->partner];
+      for (size_t j = partner->first; j < partner->first + partner->count; ++j) {
+        seg[j] = l->segs[j];
+        r->damping[j] = r->damping0[j];
+      }
+      for (size_t j = 0; j + 1 < partner->count; ++j) {
+        const size_t q = partner->inner + j, p = el->inner + j;
+        r->x[q] = r->x[p];
+        r->v[q] = r->v[p];
+        r->mass[q] = r->mass0[q];
+        r->inv_mass[q] = r->inv_mass0[q];
+        r->mass[p] -= r->mass0[q];
+        r->inv_mass[p] = 1.0 / r->mass[p];
+      }
+      s->broken_primaries += 1;
+      broke = 1;
+      /* the accelerations without it, and a cascade at the same instant */
+      f = forces(r, r->x, r->v, r->a);
+      event_segment = SIZE_MAX;
+      if (f.crossing) {
+        for (size_t j = 0; j < r->segments; ++j) {
+          if (seg[j].stiffness_Npm > 0 &&
+              tension_of(&seg[j], r->damping[j], r->x, r->v) >= seg[j].load_N) {
+            event_segment = j;
+            break;
+          }
+        }
+      }
+    }
+    const double d = r->x[l->top] - r->x[l->bottom] - l->length_m;
+    const double rate = r->v[l->top] - r->v[l->bottom];
+    if (d > s->max_elongation_m) s->max_elongation_m = d;
+    /* the energy balance */
+    double kin = 0.0;
+    for (size_t i = 0; i < r->nodes; ++i) kin += 0.5 * r->mass[i] * r->v[i] * r->v[i];
+    const double elastic = failed ? 0.0 : f.elastic_J;
+    if (kin + elastic > scale) scale = kin + elastic;
+    if (!failed) {
+      const double work = sys->airborne_force_N * (r->x[l->top] - x_top0) -
+                          (anchored ? 0.0 : sys->station_force_N * (r->x[l->bottom] - x_bottom0));
+      const double err = fabs(kin + elastic + dissipated - work - input);
+      if (scale > 0 && err / scale > residual) residual = err / scale;
+      if (!isfinite(err)) return TT_ERR_NONFINITE;
+    }
+    if (failed) {
+      s->outcome = TT_OUTCOME_FAILED;
+      s->release_velocity_mps = rate;
+      s->end_time_s = t;
+      s->max_elongation_m = d > s->max_elongation_m ? d : s->max_elongation_m;
+      EMIT(TT_EVENT_FAILURE, t);
+      break;
+    }
+    if (broke) {
+      EMIT(TT_EVENT_BREAK, t);
+      if (watching) {
+        /* a break after the arrest: the response goes on */
+        watching = 0;
+        if (!(rate > 0)) {
+          watching = 1;
+          s->end_time_s = t;
+          watch_end = t + watch;
+        }
+      }
+    }
+    if (prev_rate > 0 && !(rate > 0)) {
+      /* d' crosses 0: interpolate the top of d within the step */
+      const double frac = prev_rate / (prev_rate - rate);
+      const double top = d - rate * h * (1.0 - frac) * 0.5 + 0.0;
+      s->end_time_s = t - h * (1.0 - frac);
+      if (top > s->max_elongation_m) s->max_elongation_m = top;
+      watching = 1;
+      watch_end = s->end_time_s + watch;
+      EMIT(TT_EVENT_ARREST, s->end_time_s);
+    }
+    prev_rate = rate;
+    if (settings->sample && t >= next_sample) {
+      EMIT(-1, t);
+      while (next_sample <= t) next_sample += settings->sample_step_s;
+    }
+    if (watching && t >= watch_end) break;
+  }
+#undef EMIT
+  s->dissipated_energy_J = dissipated;
+  res->residual = residual;
+  res->steps = steps;
+  res->input_energy_J = input;
+  return tt_snap_summary_check(s);
+}
+
+/* Node masses, dashpots and the stable step for `setup`'s masses. */
+static double prepare_run(run_state *r, const tt_snap_setup *setup) {
+  const tt_lumped *l = r->l;
+  const tt_system *sys = &setup->system;
+  const int anchored = isinf(sys->station_mass_kg);
+  /* every node with its own mass: the smallest it has in a run, so the
+   * step below is stable whichever secondaries are engaged */
+  double *mass = r->mass0, *inv_mass = r->inv_mass0;
+  for (size_t i = 0; i < r->nodes; ++i) mass[i] = l->node_mass_kg[i];
+  mass[l->top] += sys->airborne_mass_kg;
+  if (!anchored) mass[l->bottom] += sys->station_mass_kg;
+  for (size_t i = 0; i < r->nodes; ++i) inv_mass[i] = 1.0 / mass[i];
+  if (anchored) inv_mass[l->bottom] = 0.0;
+  r->force_top = sys->airborne_force_N;
+  r->force_bottom = anchored ? 0.0 : -sys->station_force_N;
+  const double zeta = l->options.damping_ratio;
+  /* Gershgorin: omega^2 <= 2 sum k / m at every node */
+  double *ksum = r->an;
+  for (size_t i = 0; i < r->nodes; ++i) ksum[i] = 0.0;
+  for (size_t j = 0; j < r->segments; ++j) {
+    const segment *s = &l->segs[j];
+    ksum[s->upper] += s->stiffness_Npm;
+    ksum[s->lower] += s->stiffness_Npm;
+    /* c = 2 zeta sqrt(k mu) of the segment's two end masses */
+    const double mu = 1.0 / (inv_mass[s->upper] + inv_mass[s->lower]);
+    r->damping0[j] = 2.0 * zeta * sqrt(s->stiffness_Npm * mu);
+  }
+  double omega2 = 0.0;
+  for (size_t i = 0; i < r->nodes; ++i) {
+    const double w2 = 2.0 * ksum[i] * inv_mass[i];
+    if (w2 > omega2) omega2 = w2;
+  }
+  const double stable = 2.0 / sqrt(omega2) * (sqrt(1.0 + zeta * zeta) - zeta);
+  return 0.9 * stable;
+}
+
+#define LUMPED_HALVINGS_MAX 16
+
+static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *step_io,
+                         double sample_step_s, tt_lumped_sample_fn sample, void *user,
+                         run_result *res, size_t *runs) {
+  run_state r;
+  if (run_alloc(&r, l) != TT_OK) return TT_ERR_NOMEM;
+  segment *seg = malloc(l->segments * sizeof *seg);
+  if (seg == NULL) {
+    run_free(&r);
+    return TT_ERR_NOMEM;
+  }
+  const double stable = prepare_run(&r, setup);
+  double h = *step_io > 0 && *step_io <= stable ? *step_io : stable;
+  tt_status status = TT_ERR_RANGE;
+  *runs = 0;
+  run_settings plain = {h, 0.0, NULL, NULL};
+  for (int halving = 0; halving <= LUMPED_HALVINGS_MAX; ++halving) {
+    plain.step_s = h;
+    *runs += 1;
+    status = run_once(&r, seg, setup, &plain, res);
+    if (status != TT_OK) break;
+    if (res->residual <= l->options.tolerance) break;
+    status = TT_ERR_RANGE;
+    h *= 0.5;
+  }
+  if (status == TT_OK && sample != NULL) {
+    run_settings with = {h, sample_step_s, sample, user};
+    status = run_once(&r, seg, setup, &with, res);
+  }
+  *step_io = h;
+  free(seg);
+  run_free(&r);
+  return status;
+}
+
+tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup,
+                             double sample_step_s, tt_lumped_sample_fn sample, void *user,
+                             tt_snap_summary *out, tt_lumped_stats *stats) {
+  run_result res;
+  double step = 0.0;
+  size_t runs = 0;
+  if (sample != NULL && !(sample_step_s > 0 && isfinite(sample_step_s))) return TT_ERR_INVALID;
+  const tt_status status = respond(lumped, setup, &step, sample_step_s, sample, user, &res, &runs);
+  if (status != TT_OK) return status;
+  *out = res.summary;
+  if (stats != NULL) {
+    stats->step_s = step;
+    stats->steps = res.steps;
+    stats->runs = runs;
+    stats->energy_residual = res.residual;
+    stats->input_energy_J = res.input_energy_J;
+    stats->tether_mass_kg = lumped->tether_mass_kg;
+  }
+  return TT_OK;
+}
+
+/* The outcome at velocity u: 1 failed, 0 arrested, or a status < 0. */
+static int fails_at(const tt_lumped *l, const tt_snap_setup *base, double u, double *step) {
+  tt_snap_setup setup = *base;
+  setup.snap_velocity_mps = u;
+  setup.system.snap_velocity_mps = u;
+  run_result res;
+  size_t runs;
+  const tt_status status = respond(l, &setup, step, 0.0, NULL, NULL, &res, &runs);
+  if (status != TT_OK) return (int)status;
+  return res.summary.outcome == TT_OUTCOME_FAILED;
+}
+
+tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
+                                      double *critical_mps) {
+  double massless;
+  tt_model exact;
+  tt_status status = tt_model_prepare(&exact, &tt_model_exact, setup->chain, setup->strengths,
+                                      (double)setup->chain->cells);
+  if (status == TT_OK) status = tt_model_critical_velocity_for(&exact, setup, &massless);
+  tt_model_release(&exact);
+  if (status != TT_OK) return status;
+  *critical_mps = 0.0;
+  if (!(massless > 0)) return TT_OK; /* the steady forces alone fail it */
+  double step = 0.0;
+  double lo = 0.0, hi = 0.0;
+  int f = fails_at(lumped, setup, massless, &step);
+  if (f < 0) return (tt_status)f;
+  if (f) {
+    /* below the massless value: is there an arrest at all? */
+    hi = massless;
+    lo = 1e-6 * massless;
+    f = fails_at(lumped, setup, lo, &step);
+    if (f < 0) return (tt_status)f;
+    if (f) return TT_OK; /* the steady forces' step alone fails it: 0, as the massless model's */
+    /* geometric halving of the bracket down to a factor 1.25 */
+    while (hi / lo > 1.25) {
+      const double mid = sqrt(lo * hi);
+      f = fails_at(lumped, setup, mid, &step);
+      if (f < 0) return (tt_status)f;
+      if (f) hi = mid; else lo = mid;
+    }
+  } else {
+    lo = massless;
+    for (int i = 0; i < 200 && !(hi > 0); ++i) {
+      const double u = 1.25 * lo;
+      f = fails_at(lumped, setup, u, &step);
+      if (f < 0) return (tt_status)f;
+      if (f) hi = u; else lo = u;
+    }
+    if (!(hi > 0)) return TT_ERR_RANGE;
+  }
+  while (hi - lo > TT_LUMPED_CRITICAL_TOLERANCE * hi) {
+    const double mid = 0.5 * (lo + hi);
+    f = fails_at(lumped, setup, mid, &step);
+    if (f < 0) return (tt_status)f;
+    if (f) hi = mid; else lo = mid;
+  }
+  *critical_mps = 0.5 * (lo + hi);
+  return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
+}
+
+/* ---- the lumped model's entry in the model table (model.h) ---------------- */
+
+static tt_lumped *lumped_of(const tt_model *model) {
+  tt_lumped *l;
+  memcpy(&l, model->state.bytes, sizeof l);
+  return l;
+}
+
+static tt_status lumped_prepare(tt_model *model) {
+  tt_lumped *l = NULL;
+  tt_lumped_options defaults;
+  tt_lumped_options_default(&defaults);
+  const tt_status status = tt_lumped_create(model->chain, model->strengths,
+                                            model->lumped ? model->lumped : &defaults, &l, NULL);
+  memcpy(model->state.bytes, &l, sizeof l);
+  return status;
+}
+
+static void lumped_release(tt_model *model) {
+  tt_lumped_destroy(lumped_of(model));
+  tt_lumped *none = NULL;
+  memcpy(model->state.bytes, &none, sizeof none);
+}
+
+/* Quasi-static loading has no inertia: the lumped chain's capacity and
+ * curve are the exact model's. */
+static tt_status lumped_capacity(const tt_model *model, tt_model_capacity *out) {
+  return tt_model_exact.capacity(model, out);
+}
+
+static int lumped_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user) {
+  return tt_model_exact.quasi_static(model, point, user);
+}
+
+static tt_status lumped_critical(const tt_model *model, const tt_snap_setup *setup,
+                                 double *critical_mps) {
+  return tt_lumped_critical_velocity(lumped_of(model), setup, critical_mps);
+}
+
+static tt_status lumped_summary(const tt_model *model, const tt_snap_setup *setup,
+                                tt_snap_summary *out) {
+  return tt_lumped_response(lumped_of(model), setup, 0.0, NULL, NULL, out, NULL);
+}
+
+static tt_status lumped_sample(const tt_model *model, const tt_snap_setup *setup, double step_s,
+                               tt_lumped_sample_fn fn, void *user, tt_snap_summary *out) {
+  return tt_lumped_response(lumped_of(model), setup, step_s, fn, user, out, NULL);
+}
+
+const tt_model_type tt_model_lumped = {
+    "lumped", "lumped-mass model", "exact zig-zag", 0, lumped_prepare, lumped_release,
+    lumped_capacity, lumped_quasi_static, lumped_critical, lumped_summary, NULL, NULL,
+    lumped_sample, 1,
+};

@@ -1,0 +1,101 @@
+/* lumped.h: the lumped-mass tether: tether inertia and stress waves
+ * (MODEL.md section 13).
+ *
+ * The chain of chain.h with its mass: a node at every joint (and, with
+ * `segments_per_element` k, k - 1 more inside every element), each
+ * carrying half of the mass of every segment it ends; the airborne mass m
+ * at the top node, the station mass M at the bottom one (fixed for an
+ * anchor).  Every segment is a tension-only spring of stiffness EA / l
+ * with an optional dashpot (damping_ratio of its own axial mode).  A
+ * primary is removed the instant the tension of any of its segments
+ * reaches its breaking load; a secondary or connector reaching its
+ * breaking load is complete failure.  Velocity Verlet integrates the
+ * nodes; break instants are located inside the step; the step is halved
+ * until the energy balance holds to `tolerance`.
+ *
+ * Cells are numbered from the airborne end: cell 0 is loaded first.  With
+ * a strength realisation, cell i's primary and secondary take the loads
+ * the realisation drew for cell i; connectors keep their nominal load.
+ * Nothing here prints or exits. */
+#ifndef TT_LUMPED_H
+#define TT_LUMPED_H
+
+#include <stddef.h>
+
+#include "chain.h"
+#include "snap.h"
+#include "status.h"
+
+/* The problem file's lumped: section. */
+typedef struct tt_lumped_options {
+  size_t segments_per_element; /* k >= 1 */
+  double damping_ratio;        /* zeta in [0, 1] of every segment's axial mode */
+  double tolerance;            /* largest relative energy-balance residual, (0, 0.1] */
+} tt_lumped_options;
+
+#define TT_LUMPED_SEGMENTS_DEFAULT 1
+#define TT_LUMPED_DAMPING_DEFAULT 0.0
+#define TT_LUMPED_TOLERANCE_DEFAULT 1e-4
+#define TT_LUMPED_SEGMENTS_MAX 1000
+/* relative tolerance of the critical velocity's bracketing */
+#define TT_LUMPED_CRITICAL_TOLERANCE 1e-3
+
+void tt_lumped_options_default(tt_lumped_options *options);
+
+/* The prepared tether: nodes and segments (opaque). */
+typedef struct tt_lumped tt_lumped;
+
+/* Builds the lumped tether of `chain` (strengths may be NULL).  Returns
+ * TT_OK, TT_ERR_NOMEM, or TT_ERR_RANGE with the reason in `diag` (an
+ * element without mass, a zero-length connector, too many nodes). */
+tt_status tt_lumped_create(const tt_chain *chain, const tt_strengths *strengths,
+                           const tt_lumped_options *options, tt_lumped **out, tt_diag *diag);
+void tt_lumped_destroy(tt_lumped *lumped);
+
+/* One instant of a response, for histories and event lists. */
+typedef struct tt_lumped_sample {
+  double time_s;
+  double airborne_position_m, station_position_m;     /* x, X */
+  double airborne_velocity_mps, station_velocity_mps; /* v, V */
+  double elongation_m;       /* d = x - X - L */
+  double force_N;            /* tension at the airborne end */
+  double force_station_N;    /* tension at the station end */
+  size_t broken;             /* primaries broken so far */
+  int event;                 /* -1, or the tt_event_kind that happens here */
+} tt_lumped_sample;
+
+/* Receives samples; returns 0 to stop the run (an I/O error). */
+typedef int (*tt_lumped_sample_fn)(void *user, const tt_lumped_sample *sample);
+
+/* What a run measured beside its summary. */
+typedef struct {
+  double step_s;             /* the step used */
+  size_t steps;              /* of the final run */
+  size_t runs;               /* runs made (1 + halvings of the step) */
+  double energy_residual;    /* largest |balance - input| / scale, final run */
+  double input_energy_J;     /* kinetic + elastic at t = 0 */
+  double tether_mass_kg;
+} tt_lumped_stats;
+
+/* The response of `lumped` under `setup` (its system and start): the
+ * summary of snap.h.  With `sample` non-NULL it receives the state every
+ * `sample_step_s` (> 0) and at every event.  `stats` may be NULL.
+ * Returns TT_OK, TT_ERR_RANGE (the tolerance could not be met, or the
+ * response did not end within the step budget), TT_ERR_NONFINITE, or
+ * TT_ERR_IO when `sample` stopped it. */
+tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup,
+                             double sample_step_s, tt_lumped_sample_fn sample, void *user,
+                             tt_snap_summary *out, tt_lumped_stats *stats);
+
+/* The critical snap velocity under `setup` (its velocity is ignored): the
+ * massless critical velocity brackets the search, which bisects on the
+ * outcome to TT_LUMPED_CRITICAL_TOLERANCE relative; returns the midpoint
+ * of the last bracket. */
+tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
+                                      double *critical_mps);
+
+/* The time a tension wave takes along the primary path from the airborne
+ * end to the station, sum of l sqrt(linear density / EA) [s]. */
+double tt_lumped_transit_time(const tt_chain *chain);
+
+#endif
