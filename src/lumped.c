@@ -243,6 +243,7 @@ typedef struct {
   double *inv_mass;   /* 0 for a fixed station */
   double *mass;
   double *mass0, *inv_mass0; /* every node with its own mass only */
+  double *scratch;
   double *damping0;   /* per segment [N s/m], as built */
   double *damping;    /* the run's: 0 while inactive or broken */
   segment *seg;       /* the run's own copy: a broken element's have stiffness 0 */
@@ -257,13 +258,14 @@ static tt_status run_alloc(run_state *r, const tt_lumped *l) {
   r->l = l;
   r->nodes = l->nodes;
   r->segments = l->segments;
-  r->block = malloc((10 * l->nodes + 2 * l->segments) * sizeof(double));
+  r->block = malloc((11 * l->nodes + 2 * l->segments) * sizeof(double));
   if (r->block == NULL) return TT_ERR_NOMEM;
   double *p = r->block;
   r->inv_mass = p, p += l->nodes;
   r->mass = p, p += l->nodes;
   r->mass0 = p, p += l->nodes;
   r->inv_mass0 = p, p += l->nodes;
+  r->scratch = p, p += l->nodes;
   r->x = p, p += l->nodes;
   r->v = p, p += l->nodes;
   r->a = p, p += l->nodes;
@@ -405,7 +407,7 @@ static void end_tensions(const run_state *r, const segment *seg, const double *x
 }
 
 typedef struct {
-  double step_s;
+  double step_s;          /* the step as a fraction of the stability limit */
   double sample_step_s;
   tt_lumped_sample_fn sample;
   void *user;
@@ -415,6 +417,7 @@ typedef struct {
   tt_snap_summary summary;
   double residual;
   size_t steps;
+  double step_s;          /* the smallest step used */
   double input_energy_J;
 } run_result;
 
@@ -442,6 +445,25 @@ static void initial_state(run_state *r, segment *seg, const tt_snap_setup *setup
   }
   for (size_t i = 0; i < r->nodes; ++i) r->v[i] = 0.0;
   r->v[l->top] = setup->snap_velocity_mps;
+}
+
+/* The stability limit of the step for the masses and springs engaged now:
+ * Gershgorin, omega^2 <= 2 sum k / m at every node, and for the dashpots
+ * 2 (sqrt(1 + zeta^2) - zeta) / omega. */
+static double stable_step(const run_state *r) {
+  double *ksum = r->scratch;
+  for (size_t i = 0; i < r->nodes; ++i) ksum[i] = 0.0;
+  for (size_t j = 0; j < r->segments; ++j) {
+    ksum[r->seg[j].upper] += r->seg[j].stiffness_Npm;
+    ksum[r->seg[j].lower] += r->seg[j].stiffness_Npm;
+  }
+  double omega2 = 0.0;
+  for (size_t i = 0; i < r->nodes; ++i) {
+    const double w2 = 2.0 * ksum[i] * r->inv_mass[i];
+    if (w2 > omega2) omega2 = w2;
+  }
+  const double zeta = r->l->options.damping_ratio;
+  return 2.0 / sqrt(omega2) * (sqrt(1.0 + zeta * zeta) - zeta);
 }
 
 static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup,
@@ -478,7 +500,8 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
     }
   }
   initial_state(r, seg, setup, centre_acceleration);
-  const double h_full = settings->step_s;
+  double h_full = settings->step_s * stable_step(r);
+  double h_min = h_full;
   force_sums f = forces(r, r->x, r->v, r->a);
   const double x_top0 = r->x[l->top], x_bottom0 = r->x[l->bottom];
   double kinetic = 0.0;
@@ -497,8 +520,10 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   double prev_rate = setup->snap_velocity_mps;
   int watching = !(prev_rate > 0);
   double watch_end = watching ? watch : 0.0;
-  /* the step budget: about a minute of work */
-  const double budget = 4e10 / (double)(r->nodes + r->segments);
+  /* the step budget: at most 2e10 segment or node updates (about a
+   * minute) and 2e8 steps */
+  double budget = 2e10 / (double)(r->nodes + r->segments);
+  if (budget > 2e8) budget = 2e8;
   size_t steps = 0;
   tt_lumped_sample sm;
   const double V0 = sys->station_velocity_mps;
@@ -572,6 +597,9 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
         r->mass[p] -= r->mass0[q];
         r->inv_mass[p] = 1.0 / r->mass[p];
       }
+      /* the engaged secondary changes the stable step */
+      h_full = settings->step_s * stable_step(r);
+      if (h_full < h_min) h_min = h_full;
       s->broken_primaries += 1;
       broke = 1;
       /* the accelerations without it, and a cascade at the same instant */
@@ -643,12 +671,13 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   s->dissipated_energy_J = dissipated;
   res->residual = residual;
   res->steps = steps;
+  res->step_s = h_min;
   res->input_energy_J = input;
   return tt_snap_summary_check(s);
 }
 
 /* Node masses, dashpots and the stable step for `setup`'s masses. */
-static double prepare_run(run_state *r, const tt_snap_setup *setup) {
+static void prepare_run(run_state *r, const tt_snap_setup *setup) {
   const tt_lumped *l = r->l;
   const tt_system *sys = &setup->system;
   const int anchored = isinf(sys->station_mass_kg);
@@ -663,29 +692,24 @@ static double prepare_run(run_state *r, const tt_snap_setup *setup) {
   r->force_top = sys->airborne_force_N;
   r->force_bottom = anchored ? 0.0 : -sys->station_force_N;
   const double zeta = l->options.damping_ratio;
-  /* Gershgorin: omega^2 <= 2 sum k / m at every node */
-  double *ksum = r->an;
-  for (size_t i = 0; i < r->nodes; ++i) ksum[i] = 0.0;
   for (size_t j = 0; j < r->segments; ++j) {
     const segment *s = &l->segs[j];
-    ksum[s->upper] += s->stiffness_Npm;
-    ksum[s->lower] += s->stiffness_Npm;
     /* c = 2 zeta sqrt(k mu) of the segment's two end masses */
     const double mu = 1.0 / (inv_mass[s->upper] + inv_mass[s->lower]);
     r->damping0[j] = 2.0 * zeta * sqrt(s->stiffness_Npm * mu);
   }
-  double omega2 = 0.0;
-  for (size_t i = 0; i < r->nodes; ++i) {
-    const double w2 = 2.0 * ksum[i] * inv_mass[i];
-    if (w2 > omega2) omega2 = w2;
-  }
-  const double stable = 2.0 / sqrt(omega2) * (sqrt(1.0 + zeta * zeta) - zeta);
-  return 0.9 * stable;
 }
 
-#define LUMPED_HALVINGS_MAX 16
+/* The step is refined at most this many times: each by the factor that
+ * Verlet's h^2 error asks for (0.8 sqrt(tolerance / residual)), between
+ * 1/1000 and 1/2. */
+#define LUMPED_REFINEMENTS_MAX 16
+#define LUMPED_FIRST_FRACTION 0.9
 
-static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *step_io,
+/* The response with the step refined until the energy balance holds;
+ * *fraction_io: the step as a fraction of the stability limit to start
+ * from (0: LUMPED_FIRST_FRACTION), on return the one that held. */
+static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *fraction_io,
                          double sample_step_s, tt_lumped_sample_fn sample, void *user,
                          run_result *res, size_t *runs) {
   run_state r;
@@ -695,25 +719,29 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
     run_free(&r);
     return TT_ERR_NOMEM;
   }
-  const double stable = prepare_run(&r, setup);
-  double h = *step_io > 0 && *step_io <= stable ? *step_io : stable;
+  prepare_run(&r, setup);
+  double fraction = *fraction_io > 0 && *fraction_io <= LUMPED_FIRST_FRACTION
+                        ? *fraction_io
+                        : LUMPED_FIRST_FRACTION;
   tt_status status = TT_ERR_RANGE;
   *runs = 0;
-  run_settings plain = {h, 0.0, NULL, NULL};
-  for (int halving = 0; halving <= LUMPED_HALVINGS_MAX; ++halving) {
-    plain.step_s = h;
+  run_settings plain = {fraction, 0.0, NULL, NULL};
+  for (int refinement = 0; refinement <= LUMPED_REFINEMENTS_MAX; ++refinement) {
+    plain.step_s = fraction;
     *runs += 1;
     status = run_once(&r, seg, setup, &plain, res);
     if (status != TT_OK) break;
     if (res->residual <= l->options.tolerance) break;
     status = TT_ERR_RANGE;
-    h *= 0.5;
+    double factor = 0.8 * sqrt(l->options.tolerance / res->residual);
+    factor = factor < 1e-3 ? 1e-3 : factor > 0.5 ? 0.5 : factor;
+    fraction *= factor;
   }
   if (status == TT_OK && sample != NULL) {
-    run_settings with = {h, sample_step_s, sample, user};
+    run_settings with = {fraction, sample_step_s, sample, user};
     status = run_once(&r, seg, setup, &with, res);
   }
-  *step_io = h;
+  *fraction_io = fraction;
   free(seg);
   run_free(&r);
   return status;
@@ -723,14 +751,15 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
                              double sample_step_s, tt_lumped_sample_fn sample, void *user,
                              tt_snap_summary *out, tt_lumped_stats *stats) {
   run_result res;
-  double step = 0.0;
+  double fraction = 0.0;
   size_t runs = 0;
   if (sample != NULL && !(sample_step_s > 0 && isfinite(sample_step_s))) return TT_ERR_INVALID;
-  const tt_status status = respond(lumped, setup, &step, sample_step_s, sample, user, &res, &runs);
+  const tt_status status =
+      respond(lumped, setup, &fraction, sample_step_s, sample, user, &res, &runs);
   if (status != TT_OK) return status;
   *out = res.summary;
   if (stats != NULL) {
-    stats->step_s = step;
+    stats->step_s = res.step_s;
     stats->steps = res.steps;
     stats->runs = runs;
     stats->energy_residual = res.residual;

@@ -22,6 +22,7 @@ tether_test(test_pareto)
 tether_test(test_profile)
 tether_test(test_reliability)
 tether_test(test_design_reliability)
+tether_test(test_lumped)
 
 # Every header compiles on its own and twice in one unit: one generated
 # source per header, all linked into test_headers, which lists them.
