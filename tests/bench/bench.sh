@@ -120,3 +120,24 @@ rm -rf "$out"
 awk -v r="$rate" -v d="$det" 'BEGIN {
   printf "one realisation of 400 cells in the search: %.3g s; one approximate evaluation: %.3g s; ratio %.0f\n",
     1 / (200 * r), 1 / d, d / (200 * r) }'
+
+# The lumped-mass model (src/MODEL.md section 13): one response at the
+# lumped model's own critical velocity (the longest), by cells with one
+# segment per element, and by segments per element at 100 cells.
+echo
+printf '%-8s %10s %10s %10s %14s %22s\n' model cells segments steps step_s seconds_per_evaluation
+lumped_bench() {
+  "$tether" bench "$1" --model lumped --cells "$2" --repeat 1 |
+    awk -v k="$3" '$1 == "cells:" { c = $2 } $1 == "steps:" { n = $2 } $1 == "step:" { h = $2 }
+      $1 == "seconds_per_evaluation:" { s = $2 }
+      END { printf "%-8s %10s %10s %10s %14.4g %22s\n", "lumped", c, k, n, h, s }'
+}
+for cells in 10 100 1000; do
+  lumped_bench problems/ha2021-n1000.yaml "$cells" 1
+done
+for segments in 2 4 8; do
+  file=$(mktemp)
+  sed "/^tether:/i lumped: {segments_per_element: $segments}" problems/ha2021-n1000.yaml >"$file"
+  lumped_bench "$file" 100 "$segments"
+  rm -f "$file"
+done
