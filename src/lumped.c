@@ -503,6 +503,8 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   double h_full = settings->step_s * stable_step(r);
   double h_min = h_full;
   force_sums f = forces(r, r->x, r->v, r->a);
+  const int damped = l->options.damping_ratio > 0;
+  double power = f.damping_power_W; /* the dashpots' power at the step's start */
   const double x_top0 = r->x[l->top], x_bottom0 = r->x[l->bottom];
   double kinetic = 0.0;
   for (size_t i = 0; i < r->nodes; ++i) kinetic += 0.5 * r->mass[i] * r->v[i] * r->v[i];
@@ -557,7 +559,16 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       drift(r, h);
       f = forces(r, r->xn, r->vn, r->an);
     }
-    dissipated += f.damping_power_W * h; /* work done on the dashpots */
+    if (damped) {
+      /* the dashpots at the end of the step: a predicted end velocity,
+       * the forces again with it (second order), and the dashpots' work
+       * by the trapezoid rule */
+      double *predicted = r->scratch;
+      for (size_t i = 0; i < r->nodes; ++i) predicted[i] = r->vn[i] + 0.5 * h * r->an[i];
+      f = forces(r, r->xn, predicted, r->an);
+      dissipated += 0.5 * h * (power + f.damping_power_W);
+      power = f.damping_power_W;
+    }
     for (size_t i = 0; i < r->nodes; ++i) r->vn[i] += 0.5 * h * r->an[i];
     t += h;
     if (f.peak_N > s->peak_force_N) s->peak_force_N = f.peak_N;
@@ -604,6 +615,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       broke = 1;
       /* the accelerations without it, and a cascade at the same instant */
       f = forces(r, r->x, r->v, r->a);
+      power = f.damping_power_W;
       event_segment = SIZE_MAX;
       if (f.crossing) {
         for (size_t j = 0; j < r->segments; ++j) {

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# cli_lumped.sh TETHER: the lumped-mass model from the command line.
+#  - simulate --model lumped prints the summary keys and writes a history
+#    with force_station_N and an event list whose break rows match
+#    broken_primaries; its summary equals simulate's without --history;
+#  - critical --model lumped states its relative tolerance, and a snap 1 %
+#    below it is arrested, 1 % above it fails;
+#  - compare --model lumped names its columns _lumped; bench prints steps;
+#  - the lumped: section: its keys are read (more segments change the
+#    answer), bad values, unknown keys and a design.truth_model typo are
+#    located errors (exit 2, no output), and so is a tether without mass;
+#  - optimize writes lumped_recheck, and with truth_model: lumped a
+#    critical_velocity_min that only the massless model meets makes the
+#    job infeasible.
+# Run from the repository root.
+set -u
+. "$(dirname "$0")/lib.sh"
+tether=$(absolute "$1")
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+n15=problems/ha2021-n15.yaml
+
+# simulate with history and events
+"$tether" simulate "$n15" --model lumped --history "$scratch/h.csv" --events "$scratch/e.csv" \
+  >"$scratch/sim.out"
+code=$?
+[ "$code" -eq 0 ] && pass "simulate --model lumped runs" || fail "simulate exit $code"
+missing=""
+for key in model snap_velocity outcome broken_primaries peak_force max_elongation end_time \
+  dissipated_energy release_velocity; do
+  grep -q "^$key: " "$scratch/sim.out" || missing="$missing $key"
+done
+[ -z "$missing" ] && pass "the summary keys" || fail "missing keys:$missing"
+header=$(head -1 "$scratch/h.csv")
+[ "$header" = "t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,force_station_N,stage" ] &&
+  pass "history header with force_station_N" || fail "history header: $header"
+broken=$(awk '$1 == "broken_primaries:" { print $2 }' "$scratch/sim.out")
+breaks=$(grep -c ',break,' "$scratch/e.csv")
+[ "$broken" = "$breaks" ] && pass "one break row per broken primary ($breaks)" ||
+  fail "break rows $breaks, broken_primaries $broken"
+"$tether" simulate "$n15" --model lumped >"$scratch/plain.out"
+cmp -s "$scratch/sim.out" "$scratch/plain.out" && pass "the summary does not depend on --history" ||
+  fail "summary differs with --history"
+# the history's last elongation is the summary's max elongation at failure
+last=$(tail -1 "$scratch/h.csv" | cut -d, -f6)
+maxe=$(awk '$1 == "max_elongation:" { print $2 }' "$scratch/sim.out")
+awk -v a="$last" -v b="$maxe" 'BEGIN { exit !(a <= b * (1 + 1e-12) && a >= 0.9 * b) }' &&
+  pass "the history ends near max_elongation ($last, $maxe)" || fail "history end $last, max $maxe"
+
+# critical: the bracket holds at 1 % either side
+"$tether" critical "$n15" --model lumped >"$scratch/crit.out"
+grep -q '^relative_tolerance: 0.001$' "$scratch/crit.out" && pass "critical states its tolerance" ||
+  fail "no relative_tolerance"
+uc=$(awk '$1 == "critical_velocity:" { print $2 }' "$scratch/crit.out")
+below=$(awk -v u="$uc" 'BEGIN { printf "%.17g", 0.99 * u }')
+above=$(awk -v u="$uc" 'BEGIN { printf "%.17g", 1.01 * u }')
+"$tether" simulate "$n15" --model lumped --velocity "$below" | grep -q '^outcome: arrested$' &&
+  pass "arrested 1 % below the lumped critical velocity ($uc)" || fail "not arrested at $below"
+"$tether" simulate "$n15" --model lumped --velocity "$above" | grep -q '^outcome: failed$' &&
+  pass "failed 1 % above it" || fail "not failed at $above"
+
+# compare and bench
+"$tether" compare "$n15" --model lumped --out "$scratch/cmp" >/dev/null
+head -1 "$scratch/cmp.csv" | grep -q 'outcome_lumped,outcome_match,broken_primaries_exact,broken_primaries_lumped' &&
+  pass "compare --model lumped columns" || fail "compare header: $(head -1 "$scratch/cmp.csv")"
+"$tether" bench "$n15" --model lumped --repeat 1 | grep -q '^steps: [1-9]' && pass "bench prints steps" ||
+  fail "bench without steps"
+
+# the lumped: section
+sed '/^tether:/i lumped: {segments_per_element: 4, damping_ratio: 0.05, tolerance: 1e-5}' "$n15" \
+  >"$scratch/k4.yaml"
+a=$(awk '$1 == "critical_velocity:" { print $2 }' "$scratch/crit.out")
+b=$("$tether" critical "$scratch/k4.yaml" --model lumped | awk '$1 == "critical_velocity:" { print $2 }')
+[ -n "$b" ] && [ "$a" != "$b" ] && pass "the lumped: section is read ($a -> $b)" ||
+  fail "lumped: section ignored ($a, $b)"
+bad() {
+  sed "/^tether:/i lumped: $1" "$n15" >"$scratch/bad.yaml"
+  expect 2 "$2" "$tether" simulate "$scratch/bad.yaml" --model lumped
+}
+bad "{segments_per_element: 0}" 'bad.yaml:[0-9]+:[0-9]+: error: .*segments_per_element'
+bad "{segments_per_element: 1.5}" 'bad.yaml:[0-9]+:[0-9]+: error: .*segments_per_element'
+bad "{damping_ratio: 2}" 'bad.yaml:[0-9]+:[0-9]+: error: .*damping_ratio'
+bad "{tolerance: 0}" 'bad.yaml:[0-9]+:[0-9]+: error: .*tolerance'
+bad "{tolerance: .nan}" 'bad.yaml:[0-9]+:[0-9]+: error: .*tolerance'
+bad "{segments: 2}" "bad.yaml:[0-9]+:[0-9]+: error: unknown key 'segments'.*segments_per_element"
+expect 2 "large-slack.yaml: error: the lumped model needs the primaries' and secondaries' mass" \
+  "$tether" critical problems/large-slack.yaml --model lumped
+sed 's/^design:/design:\n  truth_model: lumpy/' problems/kite-100kw.yaml >"$scratch/truth.yaml"
+expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$tether" check "$scratch/truth.yaml"
+
+# optimize: lumped_recheck, and truth_model: lumped judging critical_velocity_min
+"$tether" optimize problems/kite-100kw.yaml --out "$scratch/opt" >/dev/null 2>&1
+grep -q '^lumped_recheck:' "$scratch/opt/optimize.yaml" && pass "optimize writes lumped_recheck" ||
+  fail "no lumped_recheck"
+# the reliability kite's optimum has a lumped critical velocity of about 30 m/s:
+# 100 m/s is met by the massless model (221 m/s), not by the lumped one
+sed -e 's/^design:/design:\n  truth_model: lumped/' \
+  -e 's/^    safety_factor: \(.*\)/    safety_factor: \1\n    critical_velocity_min: 100/' \
+  problems/kite-100kw-reliability.yaml >"$scratch/judged.yaml"
+"$tether" optimize "$scratch/judged.yaml" --out "$scratch/judged" >/dev/null 2>&1
+code=$?
+status=$(awk '$1 == "status:" { print $2; exit }' "$scratch/judged/optimize.yaml")
+met=$(awk '$1 == "critical_velocity_min_met:" { print $2 }' "$scratch/judged/optimize.yaml")
+[ "$code" -eq 1 ] && [ "$status" = infeasible ] && [ "$met" = false ] &&
+  pass "truth_model: lumped makes the job infeasible (exit $code, $status, met $met)" ||
+  fail "truth_model: exit $code, status $status, met $met"
+grep -q '^  truth_model: lumped$' "$scratch/judged/optimum.yaml" &&
+  pass "optimum.yaml keeps truth_model" || fail "optimum.yaml lost truth_model"
+report
