@@ -143,7 +143,7 @@ typedef struct {
   /* the lumped-mass truth check (lumped.h): its critical velocity and its
    * response at the snap velocity, or why it could not run */
   int has_lumped;
-  char lumped_reason[256];
+  char lumped_reason[TT_DIAG_MESSAGE_SIZE + 64];
   double critical_lumped;
   tt_snap_summary at_lumped;
   tt_lumped_stats lumped_stats;

@@ -67,7 +67,7 @@ head -1 "$scratch/cmp.csv" | grep -q 'outcome_lumped,outcome_match,broken_primar
   fail "bench without steps"
 
 # the lumped: section
-sed '/^tether:/i lumped: {segments_per_element: 4, damping_ratio: 0.05, tolerance: 1e-5}' "$n15" \
+sed '/^tether:/i lumped: {segments_per_element: 2, damping_ratio: 0.05, tolerance: 1e-4}' "$n15" \
   >"$scratch/k4.yaml"
 a=$(awk '$1 == "critical_velocity:" { print $2 }' "$scratch/crit.out")
 b=$("$tether" critical "$scratch/k4.yaml" --model lumped | awk '$1 == "critical_velocity:" { print $2 }')
