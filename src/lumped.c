@@ -289,7 +289,7 @@ typedef struct {
 static inline double tension_of(const segment *s, double damping, const double *x,
                                 const double *vh) {
   const double e = x[s->upper] - x[s->lower] - s->rest_m;
-  if (!(e > 0)) return 0.0;
+  if (!(e >= 0)) return 0.0;
   const double t = s->stiffness_Npm * e + damping * (vh[s->upper] - vh[s->lower]);
   return t > 0 ? t : 0.0;
 }
@@ -305,7 +305,8 @@ static force_sums forces(const run_state *r, const double *x, const double *vh, 
   for (size_t j = 0; j < r->segments; ++j) {
     const segment *s = &seg[j];
     const double e = x[s->upper] - x[s->lower] - s->rest_m;
-    if (e > 0) {
+    /* taut from e = 0 on: an engaging dashpot pulls at once */
+    if (e >= 0) {
       const double spring = s->stiffness_Npm * e;
       double t = spring;
       if (c[j] > 0) {
@@ -343,11 +344,12 @@ static double tension_after(const run_state *r, size_t j, double h) {
   const uint32_t ends[2] = {s->upper, s->lower};
   for (int e = 0; e < 2; ++e) {
     const double vh = r->v[ends[e]] + 0.5 * h * r->a[ends[e]];
-    vs[e] = vh;
+    /* the dashpot at the step's end, as the step predicts it */
+    vs[e] = r->v[ends[e]] + h * r->a[ends[e]];
     xs[e] = r->x[ends[e]] + h * vh;
   }
   const double ext = xs[0] - xs[1] - s->rest_m;
-  if (!(ext > 0)) return 0.0;
+  if (!(ext >= 0)) return 0.0;
   double t = s->stiffness_Npm * ext;
   if (r->damping[j] > 0) {
     t += r->damping[j] * (vs[0] - vs[1]);
@@ -466,6 +468,18 @@ static double stable_step(const run_state *r) {
   return 2.0 / sqrt(omega2) * (sqrt(1.0 + zeta * zeta) - zeta);
 }
 
+/* A step of h from (x, v, a): positions and the half-step velocity into
+ * (xn, vn), the forces at xn into an.  With dashpots their force is that
+ * of a predicted end velocity (second order), the same the crossing's
+ * location uses (tension_after). */
+static force_sums trial_step(const run_state *r, double h, int damped) {
+  drift(r, h);
+  if (!damped) return forces(r, r->xn, r->vn, r->an);
+  double *predicted = r->scratch;
+  for (size_t i = 0; i < r->nodes; ++i) predicted[i] = r->v[i] + h * r->a[i];
+  return forces(r, r->xn, predicted, r->an);
+}
+
 static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup,
                           const run_settings *settings, run_result *res) {
   const tt_lumped *l = r->l;
@@ -522,9 +536,9 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   double prev_rate = setup->snap_velocity_mps;
   int watching = !(prev_rate > 0);
   double watch_end = watching ? watch : 0.0;
-  /* the step budget: at most 2e10 segment or node updates (about a
-   * minute) and 2e8 steps */
-  double budget = 2e10 / (double)(r->nodes + r->segments);
+  /* the step budget: at most 4e9 segment or node updates (about ten
+   * seconds) and 2e8 steps */
+  double budget = 4e9 / (double)(r->nodes + r->segments);
   if (budget > 2e8) budget = 2e8;
   size_t steps = 0;
   tt_lumped_sample sm;
@@ -550,22 +564,15 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
     if ((double)steps > budget) return TT_ERR_RANGE;
     steps += 1;
     double h = h_full;
-    drift(r, h);
-    f = forces(r, r->xn, r->vn, r->an);
+    f = trial_step(r, h, damped);
     size_t event_segment = SIZE_MAX;
     if (f.crossing) {
       const double theta = locate_crossing(r, h, &event_segment);
       h = theta * h;
-      drift(r, h);
-      f = forces(r, r->xn, r->vn, r->an);
+      f = trial_step(r, h, damped);
     }
     if (damped) {
-      /* the dashpots at the end of the step: a predicted end velocity,
-       * the forces again with it (second order), and the dashpots' work
-       * by the trapezoid rule */
-      double *predicted = r->scratch;
-      for (size_t i = 0; i < r->nodes; ++i) predicted[i] = r->vn[i] + 0.5 * h * r->an[i];
-      f = forces(r, r->xn, predicted, r->an);
+      /* the dashpots' work by the trapezoid rule */
       dissipated += 0.5 * h * (power + f.damping_power_W);
       power = f.damping_power_W;
     }
@@ -579,7 +586,12 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
     tmp = r->a, r->a = r->an, r->an = tmp;
     int broke = 0, failed = 0;
     while (event_segment != SIZE_MAX) {
+      /* it broke because its tension reached its load */
+      if (seg[event_segment].load_N > s->peak_force_N) s->peak_force_N = seg[event_segment].load_N;
       const element *el = &l->elems[seg[event_segment].element];
+      /* the event row: the state at the instant, before the element goes
+       * (the stage it ends, the force it reached) */
+      EMIT(el->fails ? TT_EVENT_FAILURE : TT_EVENT_BREAK, t);
       dissipated += element_energy(l, seg, el, r->x);
       for (size_t j = el->first; j < el->first + el->count; ++j) {
         seg[j].stiffness_Npm = 0.0;
@@ -647,11 +659,9 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       s->release_velocity_mps = rate;
       s->end_time_s = t;
       s->max_elongation_m = d > s->max_elongation_m ? d : s->max_elongation_m;
-      EMIT(TT_EVENT_FAILURE, t);
       break;
     }
     if (broke) {
-      EMIT(TT_EVENT_BREAK, t);
       if (watching) {
         /* a break after the arrest: the response goes on */
         watching = 0;
@@ -793,6 +803,24 @@ static int fails_at(const tt_lumped *l, const tt_snap_setup *base, double u, dou
   return res.summary.outcome == TT_OUTCOME_FAILED;
 }
 
+/* The massless velocity of the first break, sqrt(2 (U_1 - U(d0)) / mu)
+ * with U = W - Feff d at the first stage's threshold (0 when the steady
+ * forces' step alone reaches it). */
+static double first_break_velocity(const tt_snap_setup *setup) {
+  tt_stage first;
+  tt_chain_stage(setup->chain, setup->strengths, 0, &first);
+  const double c0 = first.compliance_mpN, t0 = first.threshold_N, f = setup->effective_force_N;
+  const double d0 = setup->initial_elongation_m;
+  const double barrier = 0.5 * t0 * t0 * c0 - f * t0 * c0;
+  const double start = 0.5 * d0 * d0 / c0 - f * d0;
+  const double u = sqrt(2.0 * (barrier - start) / setup->reduced_mass_kg);
+  return u > 0 ? u : 0.0;
+}
+
+/* The grid of the upward scan: failing islands narrower than this
+ * factor can be missed (MODEL.md section 13). */
+#define LUMPED_SCAN_FACTOR 1.05
+
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps) {
   double massless;
@@ -804,33 +832,28 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
   if (status != TT_OK) return status;
   *critical_mps = 0.0;
   if (!(massless > 0)) return TT_OK; /* the steady forces alone fail it */
+  /* The outcome need not change once with the velocity (with damping it
+   * does not): scan upwards from a velocity that breaks nothing in the
+   * massless model, on a grid of factor 1.05, to the first failure, and
+   * bisect the last step.  Above 100 x the massless value: TT_ERR_RANGE. */
   double step = 0.0;
-  double lo = 0.0, hi = 0.0;
-  int f = fails_at(lumped, setup, massless, &step);
+  double lo = 0.5 * first_break_velocity(setup);
+  if (!(lo > 1e-6 * massless)) lo = 1e-6 * massless;
+  int f = fails_at(lumped, setup, lo, &step);
   if (f < 0) return (tt_status)f;
-  if (f) {
-    /* below the massless value: is there an arrest at all? */
-    hi = massless;
-    lo = 1e-6 * massless;
+  while (f && lo > 1e-6 * massless) {
+    lo *= 0.1;
     f = fails_at(lumped, setup, lo, &step);
     if (f < 0) return (tt_status)f;
-    if (f) return TT_OK; /* the steady forces' step alone fails it: 0, as the massless model's */
-    /* geometric halving of the bracket down to a factor 1.25 */
-    while (hi / lo > 1.25) {
-      const double mid = sqrt(lo * hi);
-      f = fails_at(lumped, setup, mid, &step);
-      if (f < 0) return (tt_status)f;
-      if (f) hi = mid; else lo = mid;
-    }
-  } else {
-    lo = massless;
-    for (int i = 0; i < 200 && !(hi > 0); ++i) {
-      const double u = 1.25 * lo;
-      f = fails_at(lumped, setup, u, &step);
-      if (f < 0) return (tt_status)f;
-      if (f) hi = u; else lo = u;
-    }
-    if (!(hi > 0)) return TT_ERR_RANGE;
+  }
+  if (f) return TT_OK; /* fails at 1e-6 of the massless value: the steady forces' step alone */
+  double hi = 0.0;
+  while (!(hi > 0)) {
+    const double u = LUMPED_SCAN_FACTOR * lo;
+    if (u > 100.0 * massless) return TT_ERR_RANGE;
+    f = fails_at(lumped, setup, u, &step);
+    if (f < 0) return (tt_status)f;
+    if (f) hi = u; else lo = u;
   }
   while (hi - lo > TT_LUMPED_CRITICAL_TOLERANCE * hi) {
     const double mid = 0.5 * (lo + hi);

@@ -1252,6 +1252,21 @@ static void lumped_recheck(const tt_problem *problem, const tt_design_spec *spec
   if (status == TT_OK) {
     status = tt_lumped_critical_velocity(lumped, &setup, &out->critical_velocity_mps);
   }
+  /* critical_velocity_min holds for every load case too (its own forces
+   * and start), as the exact model judges it */
+  out->critical_velocity_min_mps = out->critical_velocity_mps;
+  for (size_t k = 0; status == TT_OK && k < problem->load_case_count; ++k) {
+    const tt_load_case *c = &problem->load_cases[k];
+    tt_system system;
+    tt_load_case_system(problem, c, &system);
+    double critical = 0.0;
+    if (tt_snap_setup_init_state(&setup, &optimum->chain, strengths, &system, 1.0,
+                                 c->tensioned ? TT_START_TENSIONED : TT_START_SLACK,
+                                 NULL) == TT_OK) {
+      status = tt_lumped_critical_velocity(lumped, &setup, &critical);
+    }
+    if (critical < out->critical_velocity_min_mps) out->critical_velocity_min_mps = critical;
+  }
   tt_lumped_destroy(lumped);
   tt_strengths_destroy(strengths);
   out->status = status;
@@ -1259,7 +1274,7 @@ static void lumped_recheck(const tt_problem *problem, const tt_design_spec *spec
   if (out->judges) {
     const double limit = spec->limit[TT_CON_CRITICAL_VELOCITY_MIN];
     out->met = status == TT_OK &&
-               1.0 - out->critical_velocity_mps / limit <= spec->feasibility_tolerance;
+               1.0 - out->critical_velocity_min_mps / limit <= spec->feasibility_tolerance;
   }
 }
 

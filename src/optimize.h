@@ -186,7 +186,8 @@ typedef struct {
 typedef struct {
   int run;                     /* computed (the top-level job, or truth_model: lumped) */
   tt_status status;            /* TT_OK, or why the lumped model could not answer */
-  double critical_velocity_mps;
+  double critical_velocity_mps;      /* the system's case, just taut */
+  double critical_velocity_min_mps;  /* the least over it and every load case */
   double exact_critical_velocity_mps;
   int judges;                  /* truth_model: lumped with critical_velocity_min */
   int met;                     /* critical_velocity_min met by the lumped value (when judges) */

@@ -327,6 +327,9 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
     tt_yaml_out_double(&y, "tolerance", p->lumped.tolerance);
     if (r->lumped.status == TT_OK) {
       tt_yaml_out_double(&y, "critical_velocity", r->lumped.critical_velocity_mps);
+      if (p->load_case_count > 0) {
+        tt_yaml_out_double(&y, "critical_velocity_all_cases", r->lumped.critical_velocity_min_mps);
+      }
       tt_yaml_out_double(&y, "critical_velocity_relative_tolerance", TT_LUMPED_CRITICAL_TOLERANCE);
       tt_yaml_out_double(&y, "exact_critical_velocity", r->lumped.exact_critical_velocity_mps);
       tt_yaml_out_double(&y, "difference",

@@ -418,7 +418,7 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     s = tt_lumped_create(chain, r->strengths, &problem->lumped, &lumped, &local);
     if (s == TT_OK) {
       tt_snap_setup setup;
-      const double u = r->has_snap ? r->u0 : uc;
+      const double u = r->has_snap ? r->u0 : r->u_below;
       s = tt_snap_setup_init(&setup, chain, r->strengths, &problem->system, u, NULL);
       if (s == TT_OK) s = tt_lumped_critical_velocity(lumped, &setup, &r->critical_lumped);
       if (s == TT_OK) {
@@ -1428,7 +1428,9 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       }
       paragraph(d, "Lumped model settings: %zu segment(s) per element, damping ratio %.3g, energy "
                    "tolerance %.3g (step %.4g s, largest energy-balance residual %.2g); the "
-                   "critical velocity is bracketed on the outcome to %.0e relative. Undamped, the "
+                   "critical velocity is the lowest failing snap on a 5 %% grid scanned upwards "
+                   "from half the first break's velocity, refined to %.0e relative (the lumped "
+                   "outcome need not change only once with the velocity). Undamped, the "
                    "energy the massless model loses at a break stays in the chain, and its "
                    "impact on the engaging secondary can break it: the damping ratio of a real "
                    "tether decides how much of the massless answer survives.",

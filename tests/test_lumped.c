@@ -46,6 +46,16 @@ static tt_status lumped_summary(const tt_chain *c, const tt_strengths *st,
   return s;
 }
 
+typedef struct {
+  double first_break;
+} lumped_probe;
+
+static int first_break_sample(void *user, const tt_lumped_sample *s) {
+  lumped_probe *p = user;
+  if (s->event == TT_EVENT_BREAK && !(p->first_break > 0)) p->first_break = s->time_s;
+  return 1;
+}
+
 static double rel_error(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
 /* ---- 1. the massless limit ------------------------------------------------ */
@@ -179,7 +189,10 @@ static void test_break_impact(void) {
   for (int r = 0; r < 3; ++r) {
     set_mass_ratio(&c, ratios[r], 10);
     tt_snap_summary l;
-    lumped_summary(&c, NULL, &setup, &o, &l, NULL);
+    if (!check_true(lumped_summary(&c, NULL, &setup, &o, &l, NULL) == TT_OK, "ratio %g runs",
+                    ratios[r])) {
+      continue;
+    }
     printf("   ratio %g: peak force %.6g N against the massless %.6g N (%+.3g)\n", ratios[r],
            l.peak_force_N, exact.peak_force_N, l.peak_force_N / exact.peak_force_N - 1);
     check_true(l.peak_force_N > 1.3 * exact.peak_force_N && l.broken_primaries == 3,
@@ -284,7 +297,7 @@ static void test_convergence(void) {
   for (int i = 0; i < 6; ++i) {
     tt_lumped_options o = {ks[i], 0.0, 1e-7};
     tt_snap_summary out;
-    lumped_summary(&c, NULL, &setup, &o, &out, NULL);
+    check_true(lumped_summary(&c, NULL, &setup, &o, &out, NULL) == TT_OK, "k = %zu runs", ks[i]);
     q[i] = out.end_time_s;
     printf("   k = %2zu: end time %.12g s, max elongation %.9g m, outcome %s\n", ks[i],
            out.end_time_s, out.max_elongation_m, tt_outcome_str(out.outcome));
@@ -335,6 +348,69 @@ static void test_energy(void) {
   check_true(stats.energy_residual <= 1e-5 && out.dissipated_energy_J > 0,
              "damped (0.2): balance within 1e-5 (%.3g), dissipated %.6g J",
              stats.energy_residual, out.dissipated_energy_J);
+}
+
+/* The dashpot of the airborne mass's own spring: one element on an anchor
+ * with a negligible tether is a damped oscillator of ratio zeta, whose
+ * first peak is closed-form. */
+static void test_damping(void) {
+  printf("-- damping: one element on an anchor is an oscillator of the damping ratio\n");
+  const double k = 1e5, l = 1.0, m = 10.0, u0 = 2.0;
+  const double zetas[3] = {0.05, 0.2, 0.7};
+  for (int i = 0; i < 3; ++i) {
+    tt_chain c = {0};
+    c.cells = 1;
+    c.primary = (tt_element){k * l, 1e9, 1e-9, l};
+    c.secondary = (tt_element){k * l, 1e9, 1e-9, 2 * l};
+    tt_system sys = {m, INFINITY, 0, 0, u0, 1, 0};
+    tt_snap_setup setup;
+    tt_snap_setup_init(&setup, &c, NULL, &sys, u0, NULL);
+    tt_lumped_options o = {1, zetas[i], 1e-8};
+    tt_snap_summary out;
+    if (!check_true(lumped_summary(&c, NULL, &setup, &o, &out, NULL) == TT_OK, "zeta %g runs",
+                    zetas[i])) {
+      continue;
+    }
+    const double z = zetas[i], w = sqrt(k / (m + 0.5e-9 * (l + 2 * l)));
+    const double wd = w * sqrt(1 - z * z), top = atan(sqrt(1 - z * z) / z) / wd;
+    const double peak = u0 / wd * exp(-z * w * top) * sin(wd * top);
+    check_close("time of the first peak", out.end_time_s, top, 1e-5, 0);
+    check_close("the first peak", out.max_elongation_m, peak, 1e-5, 0);
+    /* the dashpot took the kinetic energy the spring does not hold */
+    check_close("dissipated by the dashpot", out.dissipated_energy_J,
+                0.5 * m * u0 * u0 - 0.5 * k * peak * peak, 1e-4, 0.5 * m * u0 * u0);
+  }
+}
+
+/* Scatter goes to the cell that drew it: with the weakest primary at the
+ * station end of a heavy tether, the first break waits for the wave. */
+static void test_scatter_cells(void) {
+  printf("-- scatter: each cell keeps its own strength\n");
+  const double E = 1e10, rho = 1000, A = 1e-5, lp = 10, pp = 1e4;
+  tt_chain c = {0};
+  c.cells = 4;
+  c.primary = (tt_element){E * A, pp, rho * A, lp};
+  c.secondary = (tt_element){2 * E * A, 3 * pp, 1e-3 * rho * A, lp * 1.05};
+  double primary[4] = {0.5 * pp, pp, pp, pp}, secondary[4] = {3 * pp, 3 * pp, 3 * pp, 3 * pp};
+  double minimum[4] = {3 * pp, 3 * pp, 3 * pp, 3 * pp};
+  size_t cells[4] = {3, 0, 1, 2}; /* the weakest primary is the station end's */
+  tt_strengths st = {4, primary, secondary, minimum, cells};
+  const double cw = sqrt(E / rho), transit = 4 * lp / cw;
+  const double u0 = 0.6 * pp / (rho * cw * A); /* the front's tension 0.6 Pp */
+  tt_system sys = {1000, INFINITY, 0, 0, u0, 1, 0};
+  tt_snap_setup setup;
+  tt_snap_setup_init(&setup, &c, &st, &sys, u0, NULL);
+  tt_lumped_options o = {8, 0.0, 1e-4};
+  tt_lumped *l = NULL;
+  tt_lumped_create(&c, &st, &o, &l, NULL);
+  lumped_probe probe = {0};
+  tt_snap_summary out;
+  const tt_status s = tt_lumped_response(l, &setup, transit / 100, first_break_sample, &probe,
+                                         &out, NULL);
+  tt_lumped_destroy(l);
+  check_true(s == TT_OK && probe.first_break > 0.6 * transit,
+             "the first break (%.4g s) comes after the front reaches the weak cell (L/c = %.4g s)",
+             probe.first_break, transit);
 }
 
 /* ---- 4. an independent integration: GSL odeiv2 ------------------------------ */
@@ -473,16 +549,6 @@ static ref_result ref_run(ref_chain *c, double u0, double L, double watch) {
   return r;
 }
 
-typedef struct {
-  double first_break;
-} lumped_probe;
-
-static int first_break_sample(void *user, const tt_lumped_sample *s) {
-  lumped_probe *p = user;
-  if (s->event == TT_EVENT_BREAK && !(p->first_break > 0)) p->first_break = s->time_s;
-  return 1;
-}
-
 static void test_gsl_reference(void) {
   printf("-- against GSL odeiv2 (rk8pd, events by bisection) on small chains\n");
   const double lambdas[2] = {0.05, 0.4};
@@ -529,6 +595,8 @@ int main(void) {
   test_conventional_bound();
   test_convergence();
   test_energy();
+  test_damping();
+  test_scatter_cells();
   test_gsl_reference();
   return check_report();
 }

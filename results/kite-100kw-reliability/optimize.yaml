@@ -107,10 +107,10 @@ lumped_recheck:
   segments_per_element: 1
   damping_ratio: 0
   tolerance: 0.0001
-  critical_velocity: 30.031421191103902
+  critical_velocity: 30.02152363872377
   critical_velocity_relative_tolerance: 0.001
   exact_critical_velocity: 220.69953937332275
-  difference: -0.8639262171711901
+  difference: -0.8639710634468472
   truth_model: exact
 start:
   variables:

@@ -97,6 +97,7 @@ lumped_recheck:
   damping_ratio: 0
   tolerance: 0.0001
   critical_velocity: 0
+  critical_velocity_all_cases: 0
   critical_velocity_relative_tolerance: 0.001
   exact_critical_velocity: 258.98096907967863
   difference: -1

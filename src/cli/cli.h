@@ -194,6 +194,11 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *model,
  * mass (prints the located reason; exit code, TT_EXIT_OK when it can). */
 int cli_model_check(const cli_case *c, const tt_model_type *type);
 
+/* Prints why a model's summary or critical velocity failed (a status of
+ * cli_case_summary_from / cli_case_critical_from): TT_ERR_INVALID, the
+ * model did not finish (the lumped model's budget or tolerance). */
+void cli_print_model_failure(const char *file, tt_status status);
+
 /* Critical velocity of one model. */
 tt_status cli_case_critical(const cli_case *c, const tt_model_type *model, double *critical);
 /* The same for `system` from `start`; TT_ERR_RANGE when a tensioned start

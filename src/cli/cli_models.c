@@ -15,7 +15,8 @@ int cli_model_check(const cli_case *c, const tt_model_type *type) {
       tt_lumped_create(&c->problem->chain, c->strengths, &c->problem->lumped, &l, &diag);
   tt_lumped_destroy(l);
   if (status == TT_OK) return TT_EXIT_OK;
-  fprintf(stderr, "%s: error: %s\n", c->problem->path, diag.message);
+  fprintf(stderr, "%s:%zu:%zu: error: %s\n", c->problem->path, c->problem->tether_mark.line,
+          c->problem->tether_mark.column, diag.message);
   return status == TT_ERR_NOMEM ? TT_EXIT_FAILED : TT_EXIT_INPUT;
 }
 
@@ -31,6 +32,8 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
   status = tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
                                  &c->problem->lumped);
   if (status == TT_OK) status = tt_model_summary(&model, &setup, out);
+  /* a model that could not finish, apart from a start without equilibrium */
+  if (status == TT_ERR_RANGE) status = TT_ERR_INVALID;
   tt_model_release(&model);
   return status;
 }
@@ -53,12 +56,26 @@ tt_status cli_case_critical_from(const cli_case *c, const tt_model_type *type,
   status = tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
                                  &c->problem->lumped);
   if (status == TT_OK) status = tt_model_critical_velocity_for(&model, &setup, critical);
+  if (status == TT_ERR_RANGE) status = TT_ERR_INVALID;
   tt_model_release(&model);
   return status;
 }
 
 tt_status cli_case_critical(const cli_case *c, const tt_model_type *type, double *critical) {
   return cli_case_critical_from(c, type, &c->problem->system, TT_START_SLACK, critical);
+}
+
+void cli_print_model_failure(const char *file, tt_status status) {
+  if (status == TT_ERR_INVALID) {
+    fprintf(stderr, "%s: error: the model did not finish: the lumped model's step budget "
+                    "(2e8 steps) or its energy tolerance cannot be met for this design (raise "
+                    "lumped.tolerance or lower lumped.segments_per_element)\n",
+            file);
+  } else if (status == TT_ERR_NOMEM) {
+    fprintf(stderr, "%s: error: out of memory\n", file);
+  } else {
+    fprintf(stderr, "%s: error: the response is not finite for this design\n", file);
+  }
 }
 
 void cli_write_summary(tt_yaml_out *y, const tt_snap_summary *s) {

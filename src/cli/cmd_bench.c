@@ -30,15 +30,15 @@ static const char *bench_help =
  * (for the approximate model preparing is computing its law, the part
  * that would be O(n) if done by a path walk; with identical cells it is
  * closed-form). */
-static void evaluate(const tt_model_type *type, const cli_case *c, const tt_snap_setup *setup,
-                     tt_snap_summary *summary) {
+static tt_status evaluate(const tt_model_type *type, const cli_case *c,
+                          const tt_snap_setup *setup, tt_snap_summary *summary) {
   const tt_chain *chain = &c->problem->chain;
   tt_model model;
-  if (tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
-                            &c->problem->lumped) == TT_OK) {
-    tt_model_summary(&model, setup, summary);
-  }
+  tt_status status = tt_model_prepare_with(&model, type, chain, c->strengths,
+                                           (double)chain->cells, &c->problem->lumped);
+  if (status == TT_OK) status = tt_model_summary(&model, setup, summary);
   tt_model_release(&model);
+  return status;
 }
 
 int tt_cmd_bench(int argc, char **argv) {
@@ -59,11 +59,8 @@ int tt_cmd_bench(int argc, char **argv) {
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
-  if ((code = cli_model_check(&c, model.model)) != TT_EXIT_OK) {
-    cli_case_release(&c);
-    return code;
-  }
-  if (cells > 0 && (code = cli_case_set_cells(&c, cells)) != TT_EXIT_OK) {
+  if ((cells > 0 && (code = cli_case_set_cells(&c, cells)) != TT_EXIT_OK) ||
+      (code = cli_model_check(&c, model.model)) != TT_EXIT_OK) {
     cli_case_release(&c);
     return code;
   }
@@ -74,21 +71,27 @@ int tt_cmd_bench(int argc, char **argv) {
     code = cli_snap_velocity("bench", &c, velocity_text, &velocity);
   } else {
     double critical = 0;
-    if (model.model == &tt_model_lumped) {
-      cli_case_critical(&c, &tt_model_lumped, &critical);
-      velocity = critical > 0 ? critical : 1.0;
-    } else {
-      cli_case_critical(&c, &tt_model_exact, &critical);
-      velocity = critical > 0 ? 1.05 * critical : 1.0;
+    const int lumped = model.model == &tt_model_lumped;
+    const tt_status status =
+        cli_case_critical(&c, lumped ? &tt_model_lumped : &tt_model_exact, &critical);
+    if (status != TT_OK) {
+      cli_print_model_failure(file, status);
+      code = TT_EXIT_FAILED;
     }
+    velocity = critical > 0 ? (lumped ? 1.0 : 1.05) * critical : 1.0;
   }
   if (code == TT_EXIT_OK) {
     tt_snap_setup setup;
     tt_snap_summary summary;
-    tt_snap_setup_init(&setup, chain, c.strengths, system, velocity, NULL);
     double start = cli_now_s();
-    evaluate(model.model, &c, &setup, &summary);
+    tt_status status = tt_snap_setup_init(&setup, chain, c.strengths, system, velocity, NULL);
+    if (status == TT_OK) status = evaluate(model.model, &c, &setup, &summary);
     double once = cli_now_s() - start;
+    if (status != TT_OK) {
+      cli_print_model_failure(file, status == TT_ERR_RANGE ? TT_ERR_INVALID : status);
+      cli_case_release(&c);
+      return TT_EXIT_FAILED;
+    }
     if (repeat == 0) {
       double target = 0.1 / (once > 1e-9 ? once : 1e-9);
       repeat = target < 1 ? 1 : target > 1e8 ? 100000000 : (size_t)target;

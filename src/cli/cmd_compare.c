@@ -248,10 +248,6 @@ int tt_cmd_compare(int argc, char **argv) {
     return cli_usage_error("compare", "--model exact: compare another model (approx or lumped) "
                                       "with the exact one");
   }
-  if ((code = cli_model_check(&c, other)) != TT_EXIT_OK) {
-    cli_case_release(&c);
-    return code;
-  }
   if (cells_count == 0) {
     cells_list[0] = (double)c.problem->chain.cells;
     cells_count = 1;
@@ -261,7 +257,10 @@ int tt_cmd_compare(int argc, char **argv) {
   size_t count = 0;
   if (rows == NULL) code = TT_EXIT_FAILED;
   for (int ci = 0; code == TT_EXIT_OK && ci < cells_count; ++ci) {
-    if ((code = cli_case_set_cells(&c, (size_t)cells_list[ci])) != TT_EXIT_OK) break;
+    if ((code = cli_case_set_cells(&c, (size_t)cells_list[ci])) != TT_EXIT_OK ||
+        (code = cli_model_check(&c, other)) != TT_EXIT_OK) {
+      break;
+    }
     double critical_exact = 0, critical_approx = 0;
     if (cli_case_critical(&c, &tt_model_exact, &critical_exact) != TT_OK ||
         cli_case_critical(&c, other, &critical_approx) != TT_OK) {

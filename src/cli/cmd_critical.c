@@ -90,7 +90,7 @@ int cli_critical(const char *file, cli_model model) {
     status = cli_case_critical(&c, model.model, &exact);
   }
   if (status != TT_OK) {
-    fprintf(stderr, "%s: error: the critical velocity is not finite for this design\n", file);
+    cli_print_model_failure(file, status);
     code = TT_EXIT_FAILED;
   } else {
     tt_yaml_out y;

@@ -161,10 +161,14 @@ static int simulate_cases(const cli_case *c, cli_model model) {
                                      &summary);
     }
     if (status != TT_OK) {
-      fprintf(stderr, "%s: error: load case '%s': %s\n", p->path, lc->name,
-              status == TT_ERR_RANGE ? "its steady forces alone break the tether: no tensioned "
-                                       "equilibrium"
-                                     : "the response is not finite for this design");
+      if (status == TT_ERR_RANGE) {
+        fprintf(stderr, "%s: error: load case '%s': its steady forces alone break the tether: no "
+                        "tensioned equilibrium\n",
+                p->path, lc->name);
+      } else {
+        fprintf(stderr, "%s: load case '%s':\n", p->path, lc->name);
+        cli_print_model_failure(p->path, status);
+      }
       code = TT_EXIT_FAILED;
       break;
     }
@@ -270,7 +274,7 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
       status = cli_case_summary_from(&c, model.model, &system, velocity, start, &summary);
     }
     if (status != TT_OK) {
-      fprintf(stderr, "%s: error: the response is not finite for this design\n", file);
+      cli_print_model_failure(file, status);
       code = TT_EXIT_FAILED;
     }
   }
