@@ -83,7 +83,7 @@ bad "{damping_ratio: 2}" 'bad.yaml:[0-9]+:[0-9]+: error: .*damping_ratio'
 bad "{tolerance: 0}" 'bad.yaml:[0-9]+:[0-9]+: error: .*tolerance'
 bad "{tolerance: .nan}" 'bad.yaml:[0-9]+:[0-9]+: error: .*tolerance'
 bad "{segments: 2}" "bad.yaml:[0-9]+:[0-9]+: error: unknown key 'segments'.*segments_per_element"
-expect 2 "large-slack.yaml: error: the lumped model needs the primaries' and secondaries' mass" \
+expect 2 "large-slack.yaml:[0-9]+:[0-9]+: error: the lumped model needs the primaries' and secondaries' mass" \
   "$tether" critical problems/large-slack.yaml --model lumped
 sed 's/^design:/design:\n  truth_model: lumpy/' problems/kite-100kw.yaml >"$scratch/truth.yaml"
 expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$tether" check "$scratch/truth.yaml"
