@@ -1019,7 +1019,7 @@ static void diagnose_infeasible(job *j) {
     relaxed.enabled[c] = 0;
     const goal sub = {kind, tt_constraint_upper(kind)};
     tt_optimize_options quiet = {j->options != NULL ? j->options->stop : NULL, NULL, NULL, 1.0,
-                                 threads_of(j)};
+                                 threads_of(j), 1};
     tt_optimize_result s;
     j->stage = "diagnosis";
     const tt_status status = run_job(j->problem, &relaxed, sub, &quiet, 0, &s, NULL);
@@ -1423,7 +1423,8 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   if (j.sampling) sampled_recheck(&j);
 
   /* 3c: the truth check with the tether's inertia */
-  if ((diagnose || spec->truth_lumped) && result->optimum.exact_ok && !j.stopped) {
+  if (((diagnose && !(options != NULL && options->skip_lumped_recheck)) || spec->truth_lumped) &&
+      result->optimum.exact_ok && !j.stopped) {
     lumped_recheck(problem, spec, &result->optimum, &result->lumped);
   }
   const int feasible = tt_design_point_feasible(&result->optimum) &&

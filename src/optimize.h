@@ -157,6 +157,8 @@ typedef struct {
   void *progress_user;
   double progress_interval_s;        /* e.g. 0.2 */
   int threads;                       /* for the Monte Carlo of a sampled design (0: 1) */
+  int skip_lumped_recheck;           /* 1: no lumped_recheck unless truth_model: lumped
+                                      * (a Pareto point; the review re-checks its design) */
 } tt_optimize_options;
 
 /* The re-check of a design for reliability (a sampled objective or

@@ -308,7 +308,9 @@ static tt_status run_point(const tt_problem *problem, const tt_study *study,
     point->resumed = 1;
     return TT_OK;
   }
-  tt_optimize_options opt = {options->stop, NULL, NULL, 1.0, 1};
+  /* a point's design is re-checked by the lumped model in its review, not
+   * in the sweep (unless truth_model: lumped judges it) */
+  tt_optimize_options opt = {options->stop, NULL, NULL, 1.0, 1, 1};
   tt_optimize_result r;
   tt_status status = tt_optimize_run(problem, &point_design, &opt, &r, diag);
   if (status == TT_OK) {

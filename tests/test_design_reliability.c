@@ -229,7 +229,7 @@ static void test_optimum(const variant *v) {
   tt_problem *p2 = make_problem(v, "energy_quantile", v->cells_max - 1, 7, &st2);
   tt_problem *pd = make_problem(v, "energy_to_failure", 10, 1, &det);
   if (p == NULL || p2 == NULL || pd == NULL) return;
-  tt_optimize_options options = {NULL, NULL, NULL, 1.0, 2};
+  tt_optimize_options options = {NULL, NULL, NULL, 1.0, 2, 1};
   tt_optimize_result r, r2, rd;
   tt_optimize_run(p, &st.design, &options, &r, NULL);
   tt_optimize_run(p2, &st2.design, &options, &r2, NULL);

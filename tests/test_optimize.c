@@ -21,6 +21,10 @@
 #include "problem.h"
 #include "study.h"
 
+/* The optimizer without its lumped-mass re-check (tests/test_lumped.c and
+ * cli_lumped.sh cover that), as a Pareto point runs it. */
+static const tt_optimize_options no_lumped = {NULL, NULL, NULL, 1.0, 1, 1};
+
 static tt_problem *load(const char *path, tt_study *study) {
   tt_problem *p = NULL;
   tt_diag diag;
@@ -38,7 +42,7 @@ static void test_closed_form(void) {
   tt_problem *p = load("data/good/optimize-slack.yaml", &st);
   if (!p) return;
   tt_optimize_result r;
-  tt_optimize_run(p, &st.design, NULL, &r, NULL);
+  tt_optimize_run(p, &st.design, &no_lumped, &r, NULL);
   const tt_chain *c = &p->chain;
   const double n = (double)c->cells, lp = c->primary.length_m, eas = c->secondary.axial_rigidity_N;
   const double t = fmin(c->secondary.breaking_load_N, c->connector.breaking_load_N);
@@ -75,7 +79,7 @@ static void test_grid(const char *path, int steps) {
   if (!p) return;
   const tt_design_spec *d = &st.design;
   tt_optimize_result r;
-  tt_optimize_run(p, &st.design, NULL, &r, NULL);
+  tt_optimize_run(p, &st.design, &no_lumped, &r, NULL);
   const double found = tt_design_objective_value(d, &r.optimum.exact);
   check_true(tt_design_point_feasible(&r.optimum), "%s: the optimum is feasible by the exact model",
              path);
@@ -117,8 +121,8 @@ static void test_reproducible(void) {
   tt_problem *p = load("../problems/kite-100kw.yaml", &st);
   if (!p) return;
   tt_optimize_result a, b;
-  tt_optimize_run(p, &st.design, NULL, &a, NULL);
-  tt_optimize_run(p, &st.design, NULL, &b, NULL);
+  tt_optimize_run(p, &st.design, &no_lumped, &a, NULL);
+  tt_optimize_run(p, &st.design, &no_lumped, &b, NULL);
   check_true(memcmp(a.optimum.x, b.optimum.x, sizeof a.optimum.x) == 0 &&
                  a.run.evaluations == b.run.evaluations && a.history_count == b.history_count,
              "kite-100kw: the same file and seed give the same optimum bit for bit (%zu evaluations)",
@@ -142,7 +146,7 @@ static void test_interrupt(void) {
   tt_problem *p = load("../problems/kite-100kw.yaml", &st);
   if (!p) return;
   static volatile sig_atomic_t stop = 1;
-  tt_optimize_options options = {&stop, NULL, NULL, 1.0, 1};
+  tt_optimize_options options = {&stop, NULL, NULL, 1.0, 1, 1};
   tt_optimize_result r;
   tt_optimize_run(p, &st.design, &options, &r, NULL);
   check_true(r.run.status == TT_RUN_INTERRUPTED && r.run.evaluations < 20,
@@ -159,7 +163,7 @@ static void test_failed_evaluations(void) {
   tt_problem *p = load("data/good/optimize-scatter.yaml", &st);
   if (!p) return;
   tt_optimize_result r;
-  tt_optimize_run(p, &st.design, NULL, &r, NULL);
+  tt_optimize_run(p, &st.design, &no_lumped, &r, NULL);
   size_t failed_in_history = 0;
   for (size_t i = 0; i < r.history_count; ++i) failed_in_history += r.history[i].failed ? 1u : 0u;
   check_true(r.run.exact_polished, "scatter: the exact re-check failed, so the design was polished");

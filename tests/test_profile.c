@@ -41,6 +41,10 @@
 #include "problem.h"
 #include "study.h"
 
+/* The optimizer without its lumped-mass re-check (tests/test_lumped.c and
+ * cli_lumped.sh cover that), as a Pareto point runs it. */
+static const tt_optimize_options no_lumped = {NULL, NULL, NULL, 1.0, 1, 1};
+
 /* ---- the test's own random numbers (splitmix64) ------------------------------ */
 
 static uint64_t rng_state;
@@ -327,7 +331,7 @@ static void test_generated(int count) {
         break;
       }
       tt_optimize_result r;
-      tt_optimize_run(p, &st.design, NULL, &r, NULL);
+      tt_optimize_run(p, &st.design, &no_lumped, &r, NULL);
       results[start] = tt_design_objective_value(&st.design, &r.optimum.exact);
       cells[start] = (double)r.optimum.chain.cells;
       if (start > 0 && (cells[start] != cells[0] ||
@@ -392,7 +396,7 @@ static double kite_many_cells(size_t lo, size_t hi, size_t *cells, int *brackete
   }
   p->chain.connector.length_m = 0.05;
   tt_optimize_result r;
-  tt_optimize_run(p, d, NULL, &r, NULL);
+  tt_optimize_run(p, d, &no_lumped, &r, NULL);
   const double value = r.run.status == TT_RUN_OPTIMIZED ? r.optimum.exact.energy_to_failure_J : (double)NAN;
   *cells = r.optimum.chain.cells;
   *bracketed = r.profile_bracketed;
@@ -460,7 +464,7 @@ static void test_at_limits(void) {
     p = load_problem_text(text, &st);
     if (p == NULL) return;
     tt_optimize_result r;
-    tt_optimize_run(p, &st.design, NULL, &r, NULL);
+    tt_optimize_run(p, &st.design, &no_lumped, &r, NULL);
     const double g_min = tt_design_constraint(&st.design, TT_CON_LENGTH_MIN, &r.optimum.exact);
     const double g_max = tt_design_constraint(&st.design, TT_CON_LENGTH_MAX, &r.optimum.exact);
     if (tolerance) {
@@ -485,7 +489,7 @@ static int optimized_at_mass(const tt_problem *problem, const tt_design_spec *ba
   tt_design_spec spec = *base;
   spec.limit[TT_CON_MASS_MAX] = mass_max;
   tt_optimize_result r;
-  tt_optimize_run(problem, &spec, NULL, &r, NULL);
+  tt_optimize_run(problem, &spec, &no_lumped, &r, NULL);
   const int ok = r.run.status == TT_RUN_OPTIMIZED;
   if (found != NULL) *found = r.optimum.exact.mass_kg;
   tt_optimize_result_release(&r);
@@ -503,7 +507,7 @@ static void test_infeasible(void) {
   }
   study.design.limit[TT_CON_MASS_MAX] = 12.0;
   tt_optimize_result r;
-  tt_optimize_run(p, &study.design, NULL, &r, NULL);
+  tt_optimize_run(p, &study.design, &no_lumped, &r, NULL);
   check_true(r.run.status == TT_RUN_INFEASIBLE && r.violated[TT_CON_MASS_MAX],
              "kite with mass_max 12 kg: %s, mass_max violated", tt_run_status_name(r.run.status));
   const tt_relaxation *x = NULL;

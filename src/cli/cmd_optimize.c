@@ -76,7 +76,7 @@ static int run_optimize(const char *file, const char *out, size_t threads, int *
   const int terminal = isatty(STDERR_FILENO);
   cli_interrupt guard;
   tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,
-                                 NULL, 0.2, (int)cli_threads(threads)};
+                                 NULL, 0.2, (int)cli_threads(threads), 0};
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
