@@ -386,14 +386,12 @@ static double locate_crossing(const run_state *r, double h, size_t *which) {
 }
 
 /* Elastic energy of an element's segments at positions x. */
-static double element_energy(const tt_lumped *l, const segment *seg, const element *el,
-                             const double *x) {
+static double element_energy(const segment *seg, const element *el, const double *x) {
   double w = 0.0;
   for (size_t j = el->first; j < el->first + el->count; ++j) {
     const double e = x[seg[j].upper] - x[seg[j].lower] - seg[j].rest_m;
     if (e > 0) w += 0.5 * seg[j].stiffness_Npm * e * e;
   }
-  (void)l;
   return w;
 }
 
@@ -409,7 +407,7 @@ static void end_tensions(const run_state *r, const segment *seg, const double *x
 }
 
 typedef struct {
-  double step_s;          /* the step as a fraction of the stability limit */
+  double fraction;        /* the step as a fraction of the stability limit */
   double sample_step_s;
   tt_lumped_sample_fn sample;
   void *user;
@@ -514,7 +512,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
     }
   }
   initial_state(r, seg, setup, centre_acceleration);
-  double h_full = settings->step_s * stable_step(r);
+  double h_full = settings->fraction * stable_step(r);
   double h_min = h_full;
   force_sums f = forces(r, r->x, r->v, r->a);
   const int damped = l->options.damping_ratio > 0;
@@ -576,7 +574,13 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       dissipated += 0.5 * h * (power + f.damping_power_W);
       power = f.damping_power_W;
     }
-    for (size_t i = 0; i < r->nodes; ++i) r->vn[i] += 0.5 * h * r->an[i];
+    /* the closing half kick, and the kinetic energy with it (a break's
+     * split of riding nodes below keeps it) */
+    double kin = 0.0;
+    for (size_t i = 0; i < r->nodes; ++i) {
+      r->vn[i] += 0.5 * h * r->an[i];
+      kin += 0.5 * r->mass[i] * r->vn[i] * r->vn[i];
+    }
     t += h;
     if (f.peak_N > s->peak_force_N) s->peak_force_N = f.peak_N;
     /* swap in the new state */
@@ -592,7 +596,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       /* the event row: the state at the instant, before the element goes
        * (the stage it ends, the force it reached) */
       EMIT(el->fails ? TT_EVENT_FAILURE : TT_EVENT_BREAK, t);
-      dissipated += element_energy(l, seg, el, r->x);
+      dissipated += element_energy(seg, el, r->x);
       for (size_t j = el->first; j < el->first + el->count; ++j) {
         seg[j].stiffness_Npm = 0.0;
         seg[j].load_N = INFINITY;
@@ -621,7 +625,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
         r->inv_mass[p] = 1.0 / r->mass[p];
       }
       /* the engaged secondary changes the stable step */
-      h_full = settings->step_s * stable_step(r);
+      h_full = settings->fraction * stable_step(r);
       if (h_full < h_min) h_min = h_full;
       s->broken_primaries += 1;
       broke = 1;
@@ -643,8 +647,6 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
     const double rate = r->v[l->top] - r->v[l->bottom];
     if (d > s->max_elongation_m) s->max_elongation_m = d;
     /* the energy balance */
-    double kin = 0.0;
-    for (size_t i = 0; i < r->nodes; ++i) kin += 0.5 * r->mass[i] * r->v[i] * r->v[i];
     const double elastic = failed ? 0.0 : f.elastic_J;
     if (kin + elastic > scale) scale = kin + elastic;
     if (!failed) {
@@ -749,7 +751,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
   *runs = 0;
   run_settings plain = {fraction, 0.0, NULL, NULL};
   for (int refinement = 0; refinement <= LUMPED_REFINEMENTS_MAX; ++refinement) {
-    plain.step_s = fraction;
+    plain.fraction = fraction;
     *runs += 1;
     status = run_once(&r, seg, setup, &plain, res);
     if (status != TT_OK) break;
