@@ -64,6 +64,7 @@ configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h 
 
 add_library(tethercore STATIC
   src/status.c
+  src/units.c
   src/numfmt.c
   src/rng.c
   src/chain.c
@@ -123,7 +124,8 @@ add_executable(tether
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c
   src/cli/cmd_critical.c
-  src/cli/cmd_bench.c)
+  src/cli/cmd_bench.c
+  src/cli/cli_cluster_single.c)
 target_link_libraries(tether PRIVATE tethercore tether_warnings tether_sanitizers)
 set_target_properties(tether PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

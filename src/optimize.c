@@ -1019,7 +1019,7 @@ static void diagnose_infeasible(job *j) {
     relaxed.enabled[c] = 0;
     const goal sub = {kind, tt_constraint_upper(kind)};
     tt_optimize_options quiet = {j->options != NULL ? j->options->stop : NULL, NULL, NULL, 1.0,
-                                 threads_of(j), 1};
+                                 threads_of(j), 1, NULL};
     tt_optimize_result s;
     j->stage = "diagnosis";
     const tt_status status = run_job(j->problem, &relaxed, sub, &quiet, 0, &s, NULL);
@@ -1071,7 +1071,8 @@ static int recheck_point(job *j, tt_design_point *p, tt_reliability_result *out)
   const double work = (double)j->spec->reliability.samples * (double)p->chain.cells;
   if (j->stopped && work > TT_RECHECK_AFTER_STOP) return 0;
   const tt_reliability_options o = {j->stopped || j->options == NULL ? NULL : j->options->stop,
-                                    threads_of(j), 0};
+                                    threads_of(j), 0, j->options != NULL ? j->options->runner : NULL,
+                                    NULL, 0, NULL, NULL};
   tt_diag diag;
   tt_diag_init(&diag);
   const tt_status status = tt_reliability_run(&copy, &study, &o, out, &diag);

@@ -77,6 +77,7 @@
 #include "design.h"
 #include "problem.h"
 #include "reliability.h"
+#include "units.h"
 #include "run.h"
 #include "status.h"
 
@@ -159,6 +160,7 @@ typedef struct {
   int threads;                       /* for the Monte Carlo of a sampled design (0: 1) */
   int skip_lumped_recheck;           /* 1: no lumped_recheck unless truth_model: lumped
                                       * (a Pareto point; the review re-checks its design) */
+  const tt_unit_runner *runner;      /* the reliability re-check's blocks (NULL: here) */
 } tt_optimize_options;
 
 /* The re-check of a design for reliability (a sampled objective or

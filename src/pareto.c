@@ -284,44 +284,89 @@ static int read_run_record(const tt_problem *problem, const tt_design_spec *spec
   return result;
 }
 
-/* ---- one point ---------------------------------------------------------------- */
+/* ---- one point: a unit ---------------------------------------------------------- */
 
-static tt_status run_point(const tt_problem *problem, const tt_study *study,
-                           const tt_pareto_options *options,
-                           tt_pareto_point *point, size_t count, tt_diag *diag) {
+static tt_status compute_point(void *user, size_t index, void *out, tt_diag *diag) {
+  const tt_pareto_job *job = user;
+  tt_pareto_point_result *r = out;
+  const tt_pareto_spec *spec = &job->study->pareto;
+  tt_pareto_point point;
+  memset(&point, 0, sizeof point);
+  point.index = index;
+  point.limit = tt_pareto_limit(spec, index);
+  tt_run_summary_init(&point.run);
   tt_design_spec point_design;
-  tt_pareto_point_design(study, point->limit, &point_design);
-  tt_diag bad;
-  tt_diag_init(&bad);
-  const int record = options->resume
-                         ? read_run_record(problem, &point_design, point, options->folder, count, &bad)
-                         : 0;
-  if (record < 0) {
-    /* a bad record: reported by the caller, the point recomputed */
-    point->bad_record = bad;
-  }
+  tt_pareto_point_design(job->study, point.limit, &point_design);
+  tt_diag_init(&r->bad);
+  const int record = job->resume ? read_run_record(job->problem, &point_design, &point,
+                                                   job->folder, spec->points, &r->bad)
+                                 : 0;
   if (record > 0) {
-    double x[TT_VAR_COUNT];
-    memcpy(x, point->optimum.x, sizeof x);
-    tt_design_point_assess(problem, &point_design, x, &point->optimum);
-    point->done = 1;
-    point->resumed = 1;
+    tt_design_point_assess(job->problem, &point_design, point.optimum.x, &r->optimum);
+    r->run = point.run;
+    r->resumed = 1;
     return TT_OK;
   }
+  if (record == 0) tt_diag_init(&r->bad);
   /* a point's design is re-checked by the lumped model in its review, not
    * in the sweep (unless truth_model: lumped judges it) */
-  tt_optimize_options opt = {options->stop, NULL, NULL, 1.0, 1, 1};
-  tt_optimize_result r;
-  tt_status status = tt_optimize_run(problem, &point_design, &opt, &r, diag);
+  tt_optimize_options opt = {job->stop, NULL, NULL, 1.0, job->threads, 1, NULL};
+  tt_optimize_result o;
+  tt_status status = tt_optimize_run(job->problem, &point_design, &opt, &o, diag);
   if (status == TT_OK) {
-    point->run = r.run;
-    point->optimum = r.optimum;
-    if (r.run.status != TT_RUN_INTERRUPTED) {
-      status = save_point(problem, study, &point_design, point, options->folder, count, diag);
-      point->done = status == TT_OK;
-    }
+    r->run = o.run;
+    r->optimum = o.optimum;
+    r->interrupted = o.run.status == TT_RUN_INTERRUPTED;
   }
-  tt_optimize_result_release(&r);
+  tt_optimize_result_release(&o);
+  return status;
+}
+
+void tt_pareto_work(tt_pareto_job *job, tt_unit_work *work) {
+  work->count = job->study->pareto.points;
+  work->result_size = sizeof(tt_pareto_point_result);
+  work->compute = compute_point;
+  work->user = job;
+}
+
+double tt_pareto_limit(const tt_pareto_spec *spec, size_t index) {
+  const size_t n = spec->points;
+  if (index == n - 1) return spec->range_max;
+  return spec->range_min + (spec->range_max - spec->range_min) * (double)index / (double)(n - 1);
+}
+
+/* What the owner does with a finished point. */
+typedef struct {
+  const tt_pareto_job *job;
+  tt_pareto_result *result;
+  size_t done;
+  double started;
+  const tt_pareto_options *options;
+} point_sink;
+
+static tt_status accept_point(void *user, size_t index, const void *data, tt_diag *diag) {
+  point_sink *s = user;
+  const tt_pareto_point_result *r = data;
+  tt_pareto_point *p = &s->result->points[index];
+  p->run = r->run;
+  p->optimum = r->optimum;
+  p->bad_record = r->bad;
+  tt_status status = TT_OK;
+  if (r->resumed) {
+    p->done = 1;
+    p->resumed = 1;
+  } else if (!r->interrupted) {
+    tt_design_spec point_design;
+    tt_pareto_point_design(s->job->study, p->limit, &point_design);
+    status = save_point(s->job->problem, s->job->study, &point_design, p, s->job->folder,
+                        s->result->count, diag);
+    p->done = status == TT_OK;
+  }
+  if (p->done) s->done += 1;
+  if (s->options->progress != NULL) {
+    tt_pareto_progress progress = {s->done, s->result->count, now_s() - s->started};
+    s->options->progress(&progress, s->options->progress_user);
+  }
   return status;
 }
 
@@ -473,8 +518,7 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
   for (size_t i = 0; i < n; ++i) {
     tt_pareto_point *p = &result->points[i];
     p->index = i;
-    p->limit = spec->range_min + (spec->range_max - spec->range_min) * (double)i / (double)(n - 1);
-    if (i == n - 1) p->limit = spec->range_max;
+    p->limit = tt_pareto_limit(spec, i);
     tt_run_summary_init(&p->run);
   }
   char *dir = malloc(strlen(options->folder) + 16);
@@ -484,33 +528,32 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
   free(dir);
   if (status != TT_OK) return status;
 
+  /* locally, points run side by side, one thread each; on a runner, one
+   * point at a time per process, on all of its threads */
+  const int threads = options->threads > 0 ? options->threads : 1;
+  tt_pareto_job job = {problem, study, options->folder, options->resume, options->stop,
+                       options->runner != NULL ? threads : 1};
+  tt_unit_work work;
+  tt_pareto_work(&job, &work);
+  point_sink sink_state = {&job, result, 0, started, options};
+  const tt_unit_sink sink = {accept_point, &sink_state, NULL, options->stop, threads, NULL, NULL};
+  tt_units_header header;
+  if (options->runner != NULL) {
+    memset(&header, 0, sizeof header);
+    header.kind = TT_UNITS_PARETO_POINTS;
+    snprintf(header.problem_path, sizeof header.problem_path, "%s", problem->path);
+    snprintf(header.problem_sha256, sizeof header.problem_sha256, "%s", problem->sha256);
+    header.threads = threads;
+    header.resume = options->resume;
+    snprintf(header.folder, sizeof header.folder, "%s", options->folder);
+  }
   tt_diag first_error;
   tt_diag_init(&first_error);
-  size_t done = 0;
-  const int threads = options->threads > 0 ? options->threads : 1;
-  (void)threads; /* without OpenMP the loop below runs on this thread */
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long i = 0; i < (long)n; ++i) {
-    int skip;
-#pragma omp atomic read
-    skip = first_error.code;
-    if (skip != TT_OK || (options->stop != NULL && *options->stop)) continue;
-    tt_diag local;
-    tt_diag_init(&local);
-    const tt_status s = run_point(problem, study, options, &result->points[i], n, &local);
-#pragma omp critical(tt_pareto_report)
-    {
-      if (s != TT_OK && first_error.code == TT_OK) first_error = local;
-      if (result->points[i].done) done += 1;
-      if (options->progress != NULL) {
-        tt_pareto_progress progress = {done, n, now_s() - started};
-        options->progress(&progress, options->progress_user);
-      }
-    }
-  }
-  if (first_error.code != TT_OK) {
+  status = tt_units_run(options->runner, options->runner != NULL ? &header : NULL, &work, &sink,
+                        &first_error);
+  if (status != TT_OK) {
     if (diag != NULL && diag->code == TT_OK) *diag = first_error;
-    return first_error.code;
+    return status;
   }
   for (size_t i = 0; i < n; ++i) {
     result->finished += result->points[i].done ? 1u : 0u;

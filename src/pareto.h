@@ -21,9 +21,10 @@
  * each point's own optimum; the repair is redone, in index order, on every
  * run, so resumed sweeps give the same front.
  *
- * Points run in parallel (OpenMP, `threads`); every point is computed from
- * the same seed regardless of which thread runs it, so the results do not
- * depend on the thread count.  Each finished point is saved at once in
+ * Points are units (units.h): locally they run in parallel (OpenMP,
+ * `threads`), on a runner (MPI) one per process; every point is computed
+ * from the same seed regardless of where it runs, so the results do not
+ * depend on the thread or process count.  Each finished point is saved at once in
  * FOLDER/pareto/ (point-NN.yaml, a loadable problem file, and
  * point-NN.run.yaml, its run record); with `resume` the points whose run
  * record matches this file and limit are read back instead of recomputed.
@@ -43,6 +44,7 @@
 #include "problem.h"
 #include "study.h"
 #include "status.h"
+#include "units.h"
 
 typedef struct {
   size_t index;               /* 0-based position in the sweep */
@@ -82,7 +84,35 @@ typedef struct {
   int threads;                                  /* >= 1 */
   int resume;                                   /* read finished points back */
   const char *folder;                           /* where points are saved */
+  const tt_unit_runner *runner;                 /* NULL: points on this process */
 } tt_pareto_options;
+
+/* The sweep's points as units of work (units.h): what any process
+ * computes.  Point i optimizes at tt_pareto_limit(i) (or reads its run
+ * record back, with `resume`); the owner saves it. */
+typedef struct {
+  const tt_problem *problem;
+  const tt_study *study;
+  const char *folder;          /* the sweep's results folder (records read from FOLDER/pareto) */
+  int resume;
+  const volatile sig_atomic_t *stop; /* may be NULL */
+  int threads;                 /* inside one point (its Monte Carlo) */
+} tt_pareto_job;
+
+/* One point's result, as it travels. */
+typedef struct {
+  int resumed;                 /* read back from its run record */
+  int interrupted;             /* the optimization was stopped: not saved */
+  tt_diag bad;                 /* its run record did not read back */
+  tt_run_summary run;
+  tt_design_point optimum;
+} tt_pareto_point_result;
+
+void tt_pareto_work(tt_pareto_job *job, tt_unit_work *work);
+
+/* The swept limit of point `index` (0-based): evenly spaced on the range,
+ * the last exactly its end. */
+double tt_pareto_limit(const tt_pareto_spec *spec, size_t index);
 
 /* The design space a sweep point optimizes: the study's design with the
  * swept limit set and the objective replaced by the maximised quantity. */

@@ -2,12 +2,17 @@
  * (reliability.h). */
 #include "reliability.h"
 
+#include <inttypes.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
+#include "atomic_file.h"
 #include "strength.h"
+#include "version.h"
 
 static double now_s(void) {
   struct timespec ts;
@@ -45,14 +50,285 @@ tt_probability tt_wilson(size_t successes, size_t count) {
   return p;
 }
 
-/* Realisations in blocks, so that a stop request ends the run at a block
- * boundary: the result then depends only on how many blocks finished. */
-#define TT_RELIABILITY_BLOCK 1024
+/* ---- a block saved to disk ------------------------------------------------------ */
+
+#define BLOCK_FOLDER "reliability-blocks"
+
+static char *block_path(const char *folder, size_t block) {
+  const size_t size = strlen(folder) + 32;
+  char *path = malloc(size);
+  if (path != NULL) snprintf(path, size, "%s/block-%06zu.txt", folder, block + 1);
+  return path;
+}
+
+/* The identity lines of a block file; a file whose lines differ belongs to
+ * another input, seed, tool version or block and is recomputed silently. */
+static void block_identity(const tt_realisation_job *job, size_t block, size_t count, char *out,
+                           size_t size) {
+  snprintf(out, size,
+           "# tether reliability block %zu: realisations %zu to %zu\n"
+           "tool_version %s\ninput_sha256 %s\nseed %" PRIu64 "\nfirst %zu\ncount %zu\n",
+           block + 1, block * TT_RELIABILITY_BLOCK, block * TT_RELIABILITY_BLOCK + count - 1,
+           TT_VERSION, job->sha256 != NULL ? job->sha256 : "", job->spec.seed,
+           block * TT_RELIABILITY_BLOCK, count);
+}
+
+static size_t block_count(const tt_realisation_job *job, size_t block) {
+  const size_t first = block * TT_RELIABILITY_BLOCK;
+  return job->samples - first < TT_RELIABILITY_BLOCK ? job->samples - first : TT_RELIABILITY_BLOCK;
+}
+
+static tt_status save_block(const tt_realisation_job *job, size_t block,
+                            const tt_realisation_block *b, tt_diag *diag) {
+  char *path = block_path(job->folder, block);
+  if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, job->folder, 0, 0, "out of memory");
+  tt_atomic_file out;
+  tt_status status = tt_atomic_file_open(&out, path, diag);
+  if (status == TT_OK) {
+    char identity[512];
+    block_identity(job, block, (size_t)b->count, identity, sizeof identity);
+    fputs(identity, out.stream);
+    for (size_t k = 0; k < b->count; ++k) {
+      const tt_realisation *r = &b->realisations[k];
+      fprintf(out.stream, "%a %a %a %a %d %d %zu %d %d\n", r->energy_to_failure_J,
+              r->elongation_at_failure_m, r->first_break_force_N, r->critical_velocity_mps,
+              r->arrested, r->full_progression, r->failure_stage, (int)r->failed_by,
+              r->untailored);
+    }
+    fputs("end\n", out.stream);
+    status = tt_atomic_file_commit(&out, diag);
+  }
+  free(path);
+  return status;
+}
+
+/* A number of a block line: the whole field must read, finite. */
+static int block_number(const char *field, double *out) {
+  char *end = NULL;
+  *out = strtod(field, &end);
+  return end != field && *end == '\0' && isfinite(*out);
+}
+
+static int block_flag(const char *field, long min, long max, long *out) {
+  char *end = NULL;
+  *out = strtol(field, &end, 10);
+  return end != field && *end == '\0' && *out >= min && *out <= max;
+}
+
+/* Reads block `block`'s file.  Returns 1 when it belongs to this job and
+ * reads (b filled), 0 when there is none or it belongs elsewhere, -1 when
+ * it is bad (`bad` says where). */
+static int read_block(const tt_realisation_job *job, size_t block, tt_realisation_block *b,
+                      tt_diag *bad) {
+  char *path = block_path(job->folder, block);
+  if (path == NULL) return 0;
+  FILE *f = fopen(path, "r");
+  if (f == NULL) {
+    free(path);
+    return 0;
+  }
+  const size_t count = block_count(job, block);
+  char identity[512], text[512] = "";
+  block_identity(job, block, count, identity, sizeof identity);
+  const size_t identity_size = strlen(identity);
+  const size_t got = fread(text, 1, identity_size, f);
+  int result = -1;
+  if (got != identity_size || memcmp(text, identity, identity_size) != 0) {
+    result = 0; /* another input, seed, version or size: recomputed */
+  } else {
+    size_t line = 7; /* the identity is six lines */
+    char buffer[512];
+    size_t k = 0;
+    result = 1;
+    for (;; ++line) {
+      if (fgets(buffer, sizeof buffer, f) == NULL) {
+        tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
+                    "the block ends after %zu of its %zu realisations (no 'end' line)", k, count);
+        result = -1;
+        break;
+      }
+      const size_t length = strlen(buffer);
+      if (length == 0 || buffer[length - 1] != '\n') {
+        tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1, "the line is cut or too long");
+        result = -1;
+        break;
+      }
+      buffer[length - 1] = '\0';
+      if (strcmp(buffer, "end") == 0) {
+        if (k != count) {
+          tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
+                      "'end' after %zu realisations: the block has %zu", k, count);
+          result = -1;
+        } else if (fgetc(f) != EOF) {
+          tt_diag_set(bad, TT_ERR_SCHEMA, path, line + 1, 1, "text after the 'end' line");
+          result = -1;
+        }
+        break;
+      }
+      if (k == count) {
+        tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
+                    "more than the block's %zu realisations", count);
+        result = -1;
+        break;
+      }
+      char *fields[9];
+      size_t n = 0, column = 1;
+      size_t columns[9];
+      for (char *p = buffer; n < 9;) {
+        fields[n] = p;
+        columns[n++] = column;
+        char *space = strchr(p, ' ');
+        if (space == NULL) break;
+        *space = '\0';
+        column += (size_t)(space - p) + 1;
+        p = space + 1;
+      }
+      if (n != 9 || strchr(fields[8], ' ') != NULL) {
+        tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
+                    "a realisation line has 9 fields separated by single spaces");
+        result = -1;
+        break;
+      }
+      tt_realisation *r = &b->realisations[k];
+      double *numbers[4] = {&r->energy_to_failure_J, &r->elongation_at_failure_m,
+                            &r->first_break_force_N, &r->critical_velocity_mps};
+      long flags[5];
+      const long flag_max[5] = {1, 1, (long)job->chain.cells, 2, 1};
+      size_t wrong = 9;
+      for (size_t i = 0; i < 4 && wrong == 9; ++i) {
+        if (!block_number(fields[i], numbers[i]) || *numbers[i] < 0) wrong = i;
+      }
+      for (size_t i = 0; i < 5 && wrong == 9; ++i) {
+        if (!block_flag(fields[4 + i], 0, flag_max[i], &flags[i])) wrong = 4 + i;
+      }
+      if (wrong != 9) {
+        tt_diag_set(bad, TT_ERR_RANGE, path, line, columns[wrong],
+                    "field %zu ('%s') is not %s", wrong + 1, fields[wrong],
+                    wrong < 4 ? "a finite number >= 0" : "a whole number in its range");
+        result = -1;
+        break;
+      }
+      r->arrested = (int)flags[0];
+      r->full_progression = (int)flags[1];
+      r->failure_stage = (size_t)flags[2];
+      r->failed_by = (tt_break_kind)flags[3];
+      r->untailored = (int)flags[4];
+      ++k;
+    }
+    if (result == 1) b->count = count;
+  }
+  if (ferror(f) && result >= 0) {
+    tt_diag_set(bad, TT_ERR_IO, path, 0, 0, "cannot read this file");
+    result = -1;
+  }
+  fclose(f);
+  free(path);
+  return result;
+}
+
+/* ---- the blocks as units ----------------------------------------------------------- */
+
+static tt_status compute_block(void *user, size_t block, void *out, tt_diag *diag) {
+  const tt_realisation_job *job = user;
+  tt_realisation_block *b = out;
+  if (job->resume && job->folder != NULL) {
+    tt_diag bad;
+    tt_diag_init(&bad);
+    const int read = read_block(job, block, b, &bad);
+    if (read > 0) {
+      b->resumed = 1;
+      return TT_OK;
+    }
+    if (read < 0) b->bad = bad;
+  }
+  const size_t first = block * TT_RELIABILITY_BLOCK, count = block_count(job, block);
+  int failed = 0;
+  const int threads = job->threads > 0 ? job->threads : 1;
+  (void)threads; /* without OpenMP the loop runs on this thread */
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(| : failed)
+  for (long k = 0; k < (long)count; ++k) {
+    if (tt_sample_realise(&job->chain, job->system, &job->spec, job->spec.seed,
+                          first + (size_t)k, &b->realisations[k]) != TT_OK) {
+      failed = 1;
+    }
+  }
+  if (failed) {
+    return tt_diag_set(diag, TT_ERR_NONFINITE, "", job->spec.mark.line, job->spec.mark.column,
+                       "a realisation could not be evaluated (out of memory or not finite)");
+  }
+  b->count = count;
+  return TT_OK;
+}
+
+void tt_realisation_work(tt_realisation_job *job, tt_unit_work *work) {
+  work->count = (job->samples + TT_RELIABILITY_BLOCK - 1) / TT_RELIABILITY_BLOCK;
+  work->result_size = sizeof(tt_realisation_block);
+  work->compute = compute_block;
+  work->user = job;
+}
+
+typedef struct {
+  tt_chain chain;
+  tt_reliability_spec spec;
+  uint64_t samples;
+} realisation_payload;
+
+void tt_realisation_payload_write(const tt_realisation_job *job, tt_units_header *header) {
+  realisation_payload p;
+  memset(&p, 0, sizeof p);
+  p.chain = job->chain;
+  p.spec = job->spec;
+  p.samples = job->samples;
+  _Static_assert(sizeof p <= sizeof header->payload, "the payload fits the header");
+  memcpy(header->payload, &p, sizeof p);
+  header->payload_size = sizeof p;
+}
+
+int tt_realisation_payload_read(const tt_units_header *header, tt_realisation_job *job) {
+  realisation_payload p;
+  if (header->payload_size != sizeof p) return 0;
+  memcpy(&p, header->payload, sizeof p);
+  job->chain = p.chain;
+  job->spec = p.spec;
+  job->samples = (size_t)p.samples;
+  return 1;
+}
+
+/* What the owner keeps of the blocks. */
+typedef struct {
+  tt_realisation_job *job;
+  tt_reliability_result *result;
+  unsigned char *finished;     /* [blocks] */
+} block_sink;
+
+static tt_status accept_block(void *user, size_t block, const void *data, tt_diag *diag) {
+  block_sink *s = user;
+  const tt_realisation_block *b = data;
+  tt_reliability_result *result = s->result;
+  memcpy(&result->realisations[block * TT_RELIABILITY_BLOCK], b->realisations,
+         (size_t)b->count * sizeof *b->realisations);
+  if (b->bad.code != TT_OK) {
+    if (result->bad_blocks == 0) result->first_bad_block = b->bad;
+    result->bad_blocks += 1;
+  }
+  if (b->resumed) {
+    result->blocks_resumed += 1;
+  } else {
+    result->blocks_computed += 1;
+    if (s->job->folder != NULL) {
+      const tt_status status = save_block(s->job, block, b, diag);
+      if (status != TT_OK) return status;
+    }
+  }
+  s->finished[block] = 1;
+  return TT_OK;
+}
 
 tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
                              const tt_reliability_options *options, tt_reliability_result *result,
                              tt_diag *diag) {
   memset(result, 0, sizeof *result);
+  tt_diag_init(&result->first_bad_block);
   const tt_reliability_spec *spec = &study->reliability;
   if (!spec->present) {
     return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
@@ -61,39 +337,70 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   const double started = now_s();
   const size_t samples = options != NULL && options->samples > 0 ? options->samples
                                                                  : (size_t)spec->samples;
-  const int threads = options != NULL && options->threads > 0 ? options->threads : 1;
   result->seed = spec->seed;
   result->quantile = spec->quantile;
+  char *folder = NULL;
+  if (options != NULL && options->folder != NULL) {
+    folder = tt_path_join(options->folder, BLOCK_FOLDER);
+    if (folder == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory");
+    const tt_status made = tt_make_directories(folder, diag);
+    if (made != TT_OK) {
+      free(folder);
+      return made;
+    }
+  }
+  tt_realisation_job job = {problem->chain, &problem->system, *spec, samples,
+                            options != NULL && options->threads > 0 ? options->threads : 1,
+                            options != NULL && options->resume, folder, problem->sha256};
+  tt_unit_work work;
+  tt_realisation_work(&job, &work);
+  result->blocks = work.count;
   result->realisations = calloc(samples, sizeof *result->realisations);
+  unsigned char *finished = calloc(work.count > 0 ? work.count : 1, 1);
   double *values = malloc(samples * sizeof *values);
-  if (result->realisations == NULL || values == NULL) {
+  if (result->realisations == NULL || values == NULL || finished == NULL) {
     free(values);
+    free(finished);
+    free(folder);
     return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
                        "out of memory for %zu realisations", samples);
   }
-  int failed = 0;
-  size_t done = 0;
-  (void)threads; /* without OpenMP the loop runs on this thread */
-  for (size_t block = 0; block < samples && !failed; block += TT_RELIABILITY_BLOCK) {
-    if (options != NULL && options->stop != NULL && *options->stop) {
-      result->interrupted = 1;
-      break;
-    }
-    const size_t end = block + TT_RELIABILITY_BLOCK < samples ? block + TT_RELIABILITY_BLOCK : samples;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(| : failed)
-    for (long k = (long)block; k < (long)end; ++k) {
-      if (tt_reliability_realise(problem, spec, (size_t)k, &result->realisations[k]) != TT_OK) {
-        failed = 1;
-      }
-    }
-    done = end;
+  block_sink sink_state = {&job, result, finished};
+  const tt_unit_sink sink = {accept_block, &sink_state, NULL,
+                             options != NULL ? options->stop : NULL, 1,
+                             options != NULL ? options->progress : NULL,
+                             options != NULL ? options->progress_user : NULL};
+  tt_units_header header;
+  const tt_unit_runner *runner = options != NULL ? options->runner : NULL;
+  if (runner != NULL) {
+    memset(&header, 0, sizeof header);
+    header.kind = TT_UNITS_REALISATIONS;
+    snprintf(header.problem_path, sizeof header.problem_path, "%s", problem->path);
+    snprintf(header.problem_sha256, sizeof header.problem_sha256, "%s", problem->sha256);
+    header.threads = job.threads;
+    header.resume = job.resume;
+    snprintf(header.folder, sizeof header.folder, "%s", folder != NULL ? folder : "");
+    tt_realisation_payload_write(&job, &header);
   }
-  if (failed) {
+  tt_diag failure;
+  tt_diag_init(&failure);
+  const tt_status status = tt_units_run(runner, runner != NULL ? &header : NULL, &work, &sink,
+                                        &failure);
+  free(folder);
+  if (status != TT_OK) {
     free(values);
-    return tt_diag_set(diag, TT_ERR_NONFINITE, problem->path, spec->mark.line, spec->mark.column,
-                       "a realisation could not be evaluated (out of memory or not finite)");
+    free(finished);
+    if (failure.file[0] == '\0') snprintf(failure.file, sizeof failure.file, "%s", problem->path);
+    if (diag != NULL && diag->code == TT_OK) *diag = failure;
+    return status;
   }
+  size_t prefix = 0;
+  while (prefix < work.count && finished[prefix]) ++prefix;
+  free(finished);
+  const size_t done = prefix == work.count ? samples : prefix * TT_RELIABILITY_BLOCK;
+  result->interrupted = prefix < work.count;
   result->samples = done;
+  result->has_arrest = problem->system.has_snap_velocity;
   const tt_realisation *r = result->realisations;
   size_t full = 0, arrested = 0, untailored = 0;
   for (size_t k = 0; k < done; ++k) {
@@ -104,7 +411,6 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   result->full_progression = tt_wilson(full, done);
   result->arrest = tt_wilson(arrested, done);
   result->untailored = tt_wilson(untailored, done);
-  result->has_arrest = problem->system.has_snap_velocity;
   for (int q = 0; q < 4; ++q) {
     for (size_t k = 0; k < done; ++k) {
       values[k] = q == 0 ? r[k].energy_to_failure_J
@@ -130,6 +436,19 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
                          (double)problem->chain.cells);
   }
   result->run_time_s = now_s() - started;
+  return TT_OK;
+}
+
+tt_status tt_reliability_forget_blocks(const char *folder, size_t blocks) {
+  char *dir = tt_path_join(folder, BLOCK_FOLDER);
+  if (dir == NULL) return TT_ERR_NOMEM;
+  for (size_t b = 0; b < blocks; ++b) {
+    char *path = block_path(dir, b);
+    if (path != NULL) remove(path);
+    free(path);
+  }
+  rmdir(dir); /* left when something else is in it */
+  free(dir);
   return TT_OK;
 }
 

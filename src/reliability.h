@@ -34,6 +34,7 @@
 #include "problem.h"
 #include "status.h"
 #include "study.h"
+#include "units.h"
 
 /* A quantity's distribution. */
 typedef struct {
@@ -60,12 +61,28 @@ typedef struct {
   tt_realisation *realisations;   /* [samples], by index (owned) */
   int interrupted;
   double run_time_s;
+  /* the run's blocks of TT_RELIABILITY_BLOCK realisations (not in any file:
+   * they say how this run went, not what it found) */
+  size_t blocks, blocks_computed, blocks_resumed;
+  size_t bad_blocks;           /* saved blocks that did not read back (recomputed) */
+  tt_diag first_bad_block;     /* where the first one went wrong */
 } tt_reliability_result;
+
+/* Realisations are drawn in blocks of this many: the units of a run (a
+ * stop request ends it at a block boundary; each block is saved). */
+#define TT_RELIABILITY_BLOCK 1024
 
 typedef struct {
   const volatile sig_atomic_t *stop; /* may be NULL */
-  int threads;                       /* >= 1 */
+  int threads;                       /* >= 1: realisations of a block in parallel */
   size_t samples;                    /* 0: the section's */
+  const tt_unit_runner *runner;      /* NULL: blocks on this process */
+  const char *folder;                /* NULL: blocks not saved; else each finished
+                                      * block is saved at once in
+                                      * FOLDER/reliability-blocks/ */
+  int resume;                        /* read the blocks saved there back */
+  void (*progress)(const tt_units_progress *, void *user); /* may be NULL */
+  void *progress_user;
 } tt_reliability_options;
 
 /* Draws realisation `index` of `problem`'s tether (the stream of the
@@ -75,14 +92,60 @@ tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability
                                  size_t index, tt_realisation *out);
 
 /* Runs the Monte Carlo of `study`'s reliability section (which must be
- * present) on `problem`.  Returns TT_OK with `result` filled, or
- * TT_ERR_NOMEM / TT_ERR_INVALID with `diag` set; release the result in
- * every case. */
+ * present) on `problem`, block by block through options->runner.  With
+ * options->folder each finished block is saved at once
+ * (FOLDER/reliability-blocks/block-NNNNNN.txt: the tool version, the
+ * input's sha256, seed, first index and count, then one line of hex
+ * floats per realisation); with options->resume the blocks whose file
+ * reads back and matches are taken from it instead of recomputed (a file
+ * that does not read is counted, its first error kept, and the block
+ * recomputed).  A stopped run keeps the longest run of finished blocks
+ * from the first (result->interrupted).  Returns TT_OK with `result`
+ * filled, or TT_ERR_NOMEM / TT_ERR_INVALID / TT_ERR_IO with `diag` set;
+ * release the result in every case. */
 tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
                              const tt_reliability_options *options, tt_reliability_result *result,
                              tt_diag *diag);
 
 void tt_reliability_result_release(tt_reliability_result *result);
+
+/* The work of drawing realisations of `chain` (with `system` and `spec`,
+ * `samples` of them, stream seed spec->seed) in blocks: what any process
+ * computes.  `folder` (may be NULL) and `resume` as in the options.  The
+ * context is caller-owned and must outlive the work; `sha256` names the
+ * input in saved blocks. */
+typedef struct {
+  tt_chain chain;
+  const tt_system *system;
+  tt_reliability_spec spec;
+  size_t samples;
+  int threads;
+  int resume;
+  const char *folder;          /* the blocks' folder (FOLDER/reliability-blocks), or NULL */
+  const char *sha256;
+} tt_realisation_job;
+
+/* One block's result: TT_RELIABILITY_BLOCK realisations at most. */
+typedef struct {
+  int resumed;                 /* read back from its saved file */
+  tt_diag bad;                 /* its saved file did not read back */
+  uint64_t count;
+  tt_realisation realisations[TT_RELIABILITY_BLOCK];
+} tt_realisation_block;
+
+/* Removes the blocks a complete run saved in FOLDER/reliability-blocks/
+ * (once its files are written), and the folder when nothing else is in
+ * it.  Returns TT_OK or TT_ERR_NOMEM. */
+tt_status tt_reliability_forget_blocks(const char *folder, size_t blocks);
+
+/* Fills `work` with the blocks of `job`. */
+void tt_realisation_work(tt_realisation_job *job, tt_unit_work *work);
+
+/* The header payload of a realisation job (chain, section, samples) and
+ * back; tt_realisation_payload_read returns 0 on a payload of the wrong
+ * size. */
+void tt_realisation_payload_write(const tt_realisation_job *job, tt_units_header *header);
+int tt_realisation_payload_read(const tt_units_header *header, tt_realisation_job *job);
 
 /* The distribution of values[count] (sorted in place) at quantile q. */
 void tt_distribution_of(double *values, size_t count, double q, tt_distribution *out);

@@ -484,7 +484,7 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     tt_study_init(&study);
     study.reliability = *options->reliability;
     if (r->has_design) study.design = *r->design;
-    tt_reliability_options mc = {NULL, 1, 0};
+    tt_reliability_options mc = {.threads = 1};
     if ((s = tt_reliability_run(problem, &study, &mc, &r->mc, diag)) != TT_OK) return s;
     r->has_reliability = 1;
     r->reliability = options->reliability;

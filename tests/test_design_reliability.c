@@ -181,7 +181,7 @@ static double quantile_of(const tt_problem *p, const tt_study *st, const tt_chai
   tt_problem copy = *p;
   copy.chain = *chain;
   tt_reliability_result r;
-  tt_reliability_options o = {NULL, 2, 0};
+  tt_reliability_options o = {.threads = 2};
   tt_reliability_run(&copy, st, &o, &r, NULL);
   const double q = r.energy_to_failure.quantile;
   tt_reliability_result_release(&r);
@@ -229,7 +229,7 @@ static void test_optimum(const variant *v) {
   tt_problem *p2 = make_problem(v, "energy_quantile", v->cells_max - 1, 7, &st2);
   tt_problem *pd = make_problem(v, "energy_to_failure", 10, 1, &det);
   if (p == NULL || p2 == NULL || pd == NULL) return;
-  tt_optimize_options options = {NULL, NULL, NULL, 1.0, 2, 1};
+  tt_optimize_options options = {NULL, NULL, NULL, 1.0, 2, 1, NULL};
   tt_optimize_result r, r2, rd;
   tt_optimize_run(p, &st.design, &options, &r, NULL);
   tt_optimize_run(p2, &st2.design, &options, &r2, NULL);

@@ -23,7 +23,7 @@
 
 /* The optimizer without its lumped-mass re-check (tests/test_lumped.c and
  * cli_lumped.sh cover that), as a Pareto point runs it. */
-static const tt_optimize_options no_lumped = {NULL, NULL, NULL, 1.0, 1, 1};
+static const tt_optimize_options no_lumped = {NULL, NULL, NULL, 1.0, 1, 1, NULL};
 
 static tt_problem *load(const char *path, tt_study *study) {
   tt_problem *p = NULL;
@@ -146,7 +146,7 @@ static void test_interrupt(void) {
   tt_problem *p = load("../problems/kite-100kw.yaml", &st);
   if (!p) return;
   static volatile sig_atomic_t stop = 1;
-  tt_optimize_options options = {&stop, NULL, NULL, 1.0, 1, 1};
+  tt_optimize_options options = {&stop, NULL, NULL, 1.0, 1, 1, NULL};
   tt_optimize_result r;
   tt_optimize_run(p, &st.design, &options, &r, NULL);
   check_true(r.run.status == TT_RUN_INTERRUPTED && r.run.evaluations < 20,

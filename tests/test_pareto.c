@@ -125,7 +125,7 @@ static void test_kite_front(void) {
   kite_study.pareto.points = 7;
   char folder[] = "/tmp/tether-pareto-kite-XXXXXX";
   if (mkdtemp(folder) == NULL) return;
-  tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder};
+  tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder, NULL};
   tt_pareto_result r;
   check_true(tt_pareto_run(problem, study, &options, &r, &diag) == TT_OK, "kite sweep runs");
   int monotone = 1, dominated = 0;
@@ -197,7 +197,7 @@ int main(void) {
   }
   char folder[] = "/tmp/tether-pareto-XXXXXX";
   if (mkdtemp(folder) == NULL) return 1;
-  tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder};
+  tt_pareto_options options = {NULL, NULL, NULL, 2, 0, folder, NULL};
   tt_pareto_result r;
   check_true(tt_pareto_run(problem, study, &options, &r, &diag) == TT_OK, "sweep runs (%s)", diag.message);
   check_true(r.finished == r.count && !r.interrupted && r.front_count >= 3,

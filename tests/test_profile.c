@@ -43,7 +43,7 @@
 
 /* The optimizer without its lumped-mass re-check (tests/test_lumped.c and
  * cli_lumped.sh cover that), as a Pareto point runs it. */
-static const tt_optimize_options no_lumped = {NULL, NULL, NULL, 1.0, 1, 1};
+static const tt_optimize_options no_lumped = {NULL, NULL, NULL, 1.0, 1, 1, NULL};
 
 /* ---- the test's own random numbers (splitmix64) ------------------------------ */
 

@@ -130,7 +130,7 @@ static void test_against_independent(void) {
     tt_problem *p = design(cases[c].cells, cases[c].ratio, cases[c].modulus, cases[c].connector,
                            samples, &study);
     if (p == NULL) continue;
-    tt_reliability_options options = {NULL, 2, 0};
+    tt_reliability_options options = {.threads = 2};
     tt_reliability_result r;
     tt_diag diag;
     tt_diag_init(&diag);
@@ -222,7 +222,7 @@ static void test_deterministic_limit(void) {
    * a near-cancelling W - Feff d */
   tt_problem *p = design_with_force(2, 1.4, 1000, 1, 2000, 0, &study);
   if (p == NULL) return;
-  tt_reliability_options options = {NULL, 1, 0};
+  tt_reliability_options options = {.threads = 1};
   tt_reliability_result r;
   tt_reliability_run(p, &study, &options, &r, NULL);
   tt_capacity cap;
@@ -266,7 +266,7 @@ static void test_one_cell(void) {
   tt_study study;
   tt_problem *p = load_problem_text(text, &study);
   if (p == NULL) return;
-  tt_reliability_options options = {NULL, 2, 0};
+  tt_reliability_options options = {.threads = 2};
   tt_reliability_result r;
   tt_reliability_run(p, &study, &options, &r, NULL);
   /* W = Pp^2 cp / 2 + Ps^2 cs / 2 with Ps (nearly) fixed: W <= w exactly when
@@ -296,7 +296,7 @@ static void test_reproducible(void) {
   tt_study study;
   tt_problem *p = design(120, 1.3, 15, 1, 3000, &study);
   if (p == NULL) return;
-  tt_reliability_options one = {NULL, 1, 0}, two = {NULL, 2, 0};
+  tt_reliability_options one = {.threads = 1}, two = {.threads = 2};
   tt_reliability_result a, b;
   tt_reliability_run(p, &study, &one, &a, NULL);
   tt_reliability_run(p, &study, &two, &b, NULL);

@@ -14,6 +14,7 @@
 #include "problem.h"
 #include "study.h"
 #include "status.h"
+#include "units.h"
 #include "yaml_out.h"
 
 enum { TT_EXIT_OK = 0, TT_EXIT_FAILED = 1, TT_EXIT_INPUT = 2 };
@@ -32,7 +33,12 @@ int tt_cmd_reliability(int argc, char **argv);
 
 /* `tether reliability FILE` with its options (samples 0: the section's;
  * threads 0: OpenMP's default). */
-int cli_reliability(const char *file, const char *out, size_t samples, size_t threads);
+int cli_reliability(const char *file, const char *out, size_t samples, size_t threads,
+                    int resume);
+
+/* Progress of a run's units on stderr, on one line: "COMMAND: 12 of 98
+ * WHAT, 3.4/s, 25 s left". */
+void cli_show_units(const char *command, const char *what, const tt_units_progress *p);
 
 /* `tether pareto FILE` with its options (threads 0: OpenMP's default);
  * *chosen (malloc'ed, or NULL) receives the point file a review of the
@@ -44,6 +50,42 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
  * none).  Returns an exit code. */
 int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
                    const char *date);
+
+/* ---- the MPI job this process may be one rank of ----------------------------
+ *
+ * Built with -DTETHER_MPI=ON (cli_cluster_mpi.c) and started by mpirun or
+ * srun on several processes, rank 0 runs the command and hands the units
+ * of its Pareto sweeps and Monte Carlo runs to every rank; the other ranks
+ * serve those units until rank 0 is done, print nothing and write no file.
+ * Otherwise (cli_cluster_single.c, or a process started alone) this is a
+ * single process and nothing changes.  The MPI state is the process's own
+ * (MPI_COMM_WORLD): it lives in that one file, set up once by main(). */
+
+/* Joins the MPI job when the process was started as one of its ranks.
+ * Returns TT_EXIT_OK or an exit code after printing why not. */
+int cli_cluster_start(int *argc, char ***argv);
+
+/* 1 on a rank other than 0 (then call cli_cluster_serve instead of the
+ * command). */
+int cli_cluster_is_worker(void);
+
+/* Serves rank 0's units until it is done; returns the exit code. */
+int cli_cluster_serve(void);
+
+/* The runner that spreads units over the ranks; NULL for a single
+ * process. */
+const tt_unit_runner *cli_cluster_runner(void);
+
+/* The ranks that compute units (1 for a single process). */
+size_t cli_cluster_processes(void);
+
+/* Processes sharing this machine with this one (1 for a single process):
+ * the default thread count is divided among them. */
+size_t cli_cluster_local_processes(void);
+
+/* Rank 0: ends the job on every rank (they return from
+ * cli_cluster_serve) with this exit code.  Returns the exit code. */
+int cli_cluster_finish(int code);
 
 /* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
 int cli_usage_error(const char *command, const char *format, ...)
@@ -116,7 +158,8 @@ int cli_results_folder(const char *command, const char *out, const char *name, c
                        size_t size);
 
 /* The threads to run on: `requested`, or when 0 OpenMP's default
- * (OMP_NUM_THREADS or the processor count; 1 in a build without OpenMP). */
+ * (OMP_NUM_THREADS, or the processor count shared among the ranks of an
+ * MPI job on this machine; 1 in a build without OpenMP). */
 size_t cli_threads(size_t requested);
 
 /* Finishes stdout: returns TT_EXIT_OK, or TT_EXIT_FAILED with a message

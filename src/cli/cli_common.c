@@ -217,10 +217,25 @@ int cli_results_folder(const char *command, const char *out, const char *name, c
   return TT_EXIT_OK;
 }
 
+void cli_show_units(const char *command, const char *what, const tt_units_progress *p) {
+  const double rate = p->elapsed_s > 0 ? (double)p->done / p->elapsed_s : 0;
+  fprintf(stderr, "\r%s: %zu of %zu %s, %.3g/s", command, p->done, p->total, what, rate);
+  if (rate > 0 && p->done < p->total) {
+    fprintf(stderr, ", %.0f s left ", (double)(p->total - p->done) / rate);
+  } else {
+    fprintf(stderr, ", %.1f s    ", p->elapsed_s);
+  }
+  fflush(stderr);
+}
+
 size_t cli_threads(size_t requested) {
   if (requested > 0) return requested;
 #ifdef _OPENMP
-  return (size_t)omp_get_max_threads();
+  /* the processors are shared by the ranks of an MPI job on this machine
+   * (unless OMP_NUM_THREADS says how many each takes) */
+  const size_t all = (size_t)omp_get_max_threads();
+  const size_t local = getenv("OMP_NUM_THREADS") != NULL ? 1 : cli_cluster_local_processes();
+  return all / local > 0 ? all / local : 1;
 #else
   return 1; /* built without OpenMP: one thread */
 #endif

@@ -76,7 +76,7 @@ static int run_optimize(const char *file, const char *out, size_t threads, int *
   const int terminal = isatty(STDERR_FILENO);
   cli_interrupt guard;
   tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,
-                                 NULL, 0.2, (int)cli_threads(threads), 0};
+                                 NULL, 0.2, (int)cli_threads(threads), 0, cli_cluster_runner()};
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
@@ -208,7 +208,7 @@ int tt_cmd_run(int argc, char **argv) {
       return cli_simulate(file, &defaults);
     }
     case TT_JOB_CRITICAL: return cli_critical(file, (cli_model){&tt_model_exact, 0});
-    case TT_JOB_RELIABILITY: return cli_reliability(file, NULL, 0, 0);
+    case TT_JOB_RELIABILITY: return cli_reliability(file, NULL, 0, 0, 0);
     case TT_JOB_NONE: break;
   }
   fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, pareto, "

@@ -22,7 +22,9 @@ static const char *pareto_help =
     "\n"
     "  --threads N   points run in parallel on N threads (default: OpenMP's\n"
     "                default, OMP_NUM_THREADS or the processor count); the\n"
-    "                files do not depend on N\n"
+    "                files do not depend on N.  Under mpirun (a build with\n"
+    "                -DTETHER_MPI=ON) the points are spread over the ranks,\n"
+    "                one at a time each, on N threads inside a point\n"
     "  --resume      reuse the points an earlier, interrupted sweep of the same\n"
     "                file finished in DIR\n"
     "\n"
@@ -32,9 +34,8 @@ static const char *pareto_help =
 
 static void show_progress(const tt_pareto_progress *p, void *user) {
   (void)user;
-  fprintf(stderr, "\rpareto: %zu of %zu points finished, %.1f s ", p->points_done,
-          p->points_total, p->elapsed_s);
-  fflush(stderr);
+  const tt_units_progress units = {p->points_done, p->points_total, p->elapsed_s};
+  cli_show_units("pareto", "points finished", &units);
 }
 
 int tt_cmd_pareto(int argc, char **argv) {
@@ -79,6 +80,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
   options.threads = (int)threads;
   options.resume = resume;
   options.folder = folder;
+  options.runner = cli_cluster_runner();
   tt_pareto_result result;
   tt_diag diag;
   tt_diag_init(&diag);
@@ -105,6 +107,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
     tt_yaml_out_uint(&y, "resumed", result.resumed_count);
     tt_yaml_out_uint(&y, "exported", result.front_count);
     tt_yaml_out_uint(&y, "rejected", result.count - result.front_count);
+    tt_yaml_out_uint(&y, "processes", cli_cluster_processes());
     tt_yaml_out_uint(&y, "threads", threads);
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
     tt_yaml_out_string(&y, "results", folder);

@@ -10,7 +10,7 @@
 #include "yaml_out.h"
 
 static const char *reliability_help =
-    "usage: tether reliability FILE [--samples N] [--threads N] [--out DIR]\n"
+    "usage: tether reliability FILE [--samples N] [--threads N] [--out DIR] [--resume]\n"
     "\n"
     "Monte Carlo of the tether under the strength scatter of the file's\n"
     "reliability: section (src/MODEL.md section 10): every primary, secondary\n"
@@ -32,27 +32,41 @@ static const char *reliability_help =
     "  --threads N   realisations in parallel on N threads (default: OpenMP's,\n"
     "                OMP_NUM_THREADS or the processor count); the results do\n"
     "                not depend on N\n"
+    "  --resume      reuse the blocks of realisations an earlier, interrupted\n"
+    "                run of the same file saved in DIR/reliability-blocks/\n"
     "\n"
-    "Ctrl-C stops at the next block of 1024 realisations and writes the\n"
-    "statistics of those finished (exit 1).\n";
+    "Realisations are drawn in blocks of 1024, each saved at once in\n"
+    "DIR/reliability-blocks/ (removed when the run completes).  On a terminal,\n"
+    "progress goes to stderr.  Ctrl-C stops at the next block and writes the\n"
+    "statistics of the first blocks finished (exit 1); --resume then finishes\n"
+    "the run with the files an uninterrupted one writes.  Under mpirun (a build\n"
+    "with -DTETHER_MPI=ON) the blocks are spread over the ranks.\n";
+
+static void show_progress(const tt_units_progress *p, void *user) {
+  (void)user;
+  cli_show_units("reliability", "blocks", p);
+}
 
 int tt_cmd_reliability(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
   size_t samples = 0, threads = 0;
+  int resume = 0;
   const cli_option_spec flags[] = {
       {"--samples", CLI_OPTION_SIZE, &samples, 10, 1000000000},
       {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
+      {"--resume", CLI_OPTION_FLAG, &resume, 0, 0},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("reliability", reliability_help, argc, argv, flags, sizeof flags / sizeof *flags,
                 &file, &code) != 0) {
     return code;
   }
-  return cli_reliability(file, out, samples, threads);
+  return cli_reliability(file, out, samples, threads, resume);
 }
 
-int cli_reliability(const char *file, const char *out, size_t samples, size_t threads) {
+int cli_reliability(const char *file, const char *out, size_t samples, size_t threads,
+                    int resume) {
   int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
   tt_study study;
@@ -68,13 +82,26 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
   }
   threads = cli_threads(threads);
   cli_interrupt guard;
-  tt_reliability_options options = {cli_interrupt_install(&guard), (int)threads, samples};
+  const int terminal = isatty(STDERR_FILENO);
+  tt_reliability_options options = {cli_interrupt_install(&guard), (int)threads, samples,
+                                    cli_cluster_runner(), folder, resume,
+                                    terminal ? show_progress : NULL, NULL};
   tt_reliability_result result;
   tt_diag diag;
   tt_diag_init(&diag);
   tt_status status = tt_reliability_run(problem, &study, &options, &result, &diag);
   cli_interrupt_restore(&guard);
+  if (terminal) fprintf(stderr, "\n");
   if (status == TT_OK) status = tt_reliability_write(problem, &study, &result, folder, &diag);
+  if (status == TT_OK && !result.interrupted) tt_reliability_forget_blocks(folder, result.blocks);
+  if (status == TT_OK && result.bad_blocks > 0) {
+    const tt_diag *b = &result.first_bad_block;
+    fprintf(stderr, "%s: warning: %zu saved block%s of realisations did not read back and %s "
+                    "recomputed; the first: %s:%zu:%zu: %s\n",
+            file, result.bad_blocks, result.bad_blocks == 1 ? "" : "s",
+            result.bad_blocks == 1 ? "it was" : "they were", b->file, b->line, b->column,
+            b->message);
+  }
   if (status != TT_OK) {
     cli_print_diag(&diag);
     code = TT_EXIT_FAILED;
@@ -83,6 +110,10 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "status", result.interrupted ? "interrupted" : "complete");
     tt_reliability_write_summary(&y, &result);
+    tt_yaml_out_uint(&y, "blocks", result.blocks);
+    tt_yaml_out_uint(&y, "blocks_computed", result.blocks_computed);
+    tt_yaml_out_uint(&y, "blocks_resumed", result.blocks_resumed);
+    tt_yaml_out_uint(&y, "processes", cli_cluster_processes());
     tt_yaml_out_uint(&y, "threads", threads);
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
     tt_yaml_out_string(&y, "results", folder);
@@ -96,8 +127,9 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
               file, 100 * result.untailored.value);
     }
     if (code == TT_EXIT_OK && result.interrupted) {
-      fprintf(stderr, "%s: interrupted: the statistics of the %zu finished realisations are "
-                      "written\n", file, result.samples);
+      fprintf(stderr, "%s: interrupted: the statistics of the first %zu realisations are "
+                      "written and every finished block is kept; run again with --resume to "
+                      "finish\n", file, result.samples);
       code = TT_EXIT_FAILED;
     }
   }

@@ -44,7 +44,7 @@ static void print_help(FILE *out) {
           "1 a run that failed, 2 bad input or usage.\n");
 }
 
-int main(int argc, char **argv) {
+static int run_command(int argc, char **argv) {
   if (argc < 2) {
     print_help(stderr);
     return TT_EXIT_INPUT;
@@ -67,4 +67,11 @@ int main(int argc, char **argv) {
   fprintf(stderr, "tether: error: unknown command '%s'\n\n", name);
   print_help(stderr);
   return TT_EXIT_INPUT;
+}
+
+int main(int argc, char **argv) {
+  const int started = cli_cluster_start(&argc, &argv);
+  if (started != TT_EXIT_OK) return started;
+  if (cli_cluster_is_worker()) return cli_cluster_serve();
+  return cli_cluster_finish(run_command(argc, argv));
 }
