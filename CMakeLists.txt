@@ -15,6 +15,7 @@ endif()
 option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TETHER_WERROR "Treat warnings as errors" OFF)
 option(TETHER_OPENMP "Run Pareto points in parallel with OpenMP" ON)
+option(TETHER_MPI "Spread Pareto sweeps and Monte Carlo runs over the ranks of an MPI job" OFF)
 
 # The code is POSIX.1-2008 (sigaction, clock_gettime, mkstemp, ...): one
 # definition for every unit, so that no header depends on what another
@@ -98,6 +99,7 @@ add_library(tethercore STATIC
   src/provenance.c
   src/review.c
   src/job.c
+  src/job_units.c
   src/history.c
   src/atomic_file.c
   src/yaml_out.c
@@ -111,7 +113,9 @@ if(TETHER_OPENMP)
   target_link_libraries(tethercore PUBLIC OpenMP::OpenMP_C)
 endif()
 
-add_executable(tether
+# The commands, compiled once; the program links them with one of the two
+# cluster layers (cli.h): a single process, or a rank of an MPI job.
+add_library(tethercli OBJECT
   src/cli/main.c
   src/cli/cli_common.c
   src/cli/cli_models.c
@@ -124,9 +128,27 @@ add_executable(tether
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c
   src/cli/cmd_critical.c
-  src/cli/cmd_bench.c
-  src/cli/cli_cluster_single.c)
-target_link_libraries(tether PRIVATE tethercore tether_warnings tether_sanitizers)
+  src/cli/cmd_bench.c)
+target_link_libraries(tethercli PRIVATE tethercore tether_warnings tether_sanitizers)
+
+if(TETHER_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_package(Threads REQUIRED)
+  # the MPI runner (src/farm.c) and the rank layer of the CLI
+  add_library(tethermpi STATIC src/farm.c)
+  target_link_libraries(tethermpi PUBLIC tethercore MPI::MPI_C Threads::Threads
+                        PRIVATE tether_warnings tether_sanitizers)
+  add_executable(tether $<TARGET_OBJECTS:tethercli> src/cli/cli_cluster_mpi.c)
+  target_link_libraries(tether PRIVATE tethermpi tethercore tether_warnings tether_sanitizers)
+  # the same commands as a single process, built alongside: the reference
+  # the MPI tests compare with, byte for byte
+  add_executable(tether-single $<TARGET_OBJECTS:tethercli> src/cli/cli_cluster_single.c)
+  target_link_libraries(tether-single PRIVATE tethercore tether_warnings tether_sanitizers)
+  set_target_properties(tether-single PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+else()
+  add_executable(tether $<TARGET_OBJECTS:tethercli> src/cli/cli_cluster_single.c)
+  target_link_libraries(tether PRIVATE tethercore tether_warnings tether_sanitizers)
+endif()
 set_target_properties(tether PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # `cmake --build build --target results` regenerates every committed result.

@@ -25,7 +25,7 @@ LAYERS = [
     ("jobs", ["optimize", "review", "reliability"]),
     ("job reports and sweeps", ["optimize_report", "pareto", "reliability_report"]),
     ("sweep reports", ["pareto_report"]),
-    ("file jobs", ["job"]),
+    ("file jobs", ["job", "job_units"]),
     ("cli", ["cli"]),
 ]
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}

@@ -1,0 +1,390 @@
+/* farm.c: a job's units over the ranks of an MPI job (farm.h). */
+#include "farm.h"
+
+#include <mpi.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* Messages.  Rank 0 sends JOB (a tt_units_header), UNIT (a uint64 index),
+ * END (the job is over) and QUIT (an int exit code); a serving rank sends
+ * RESULT (a result_head, then the unit's result bytes). */
+enum { TAG_JOB = 1, TAG_UNIT, TAG_END, TAG_QUIT, TAG_RESULT };
+
+typedef struct {
+  uint64_t index;
+  int32_t status;
+  tt_diag diag;
+} result_head;
+
+struct tt_farm {
+  MPI_Comm comm;
+  int rank, size;
+  tt_unit_runner runner;
+  tt_farm_counters counters;
+};
+
+/* ---- waiting without spinning ------------------------------------------------------ */
+
+/* Sleeps a little longer each time nothing happened: 20 us doubling to
+ * `cap_us`; reset after something did. */
+typedef struct {
+  long us;
+  long cap_us;
+} backoff;
+
+static void backoff_reset(backoff *b) { b->us = 20; }
+
+static void backoff_wait(backoff *b) {
+  struct timespec pause = {0, b->us * 1000};
+  nanosleep(&pause, NULL);
+  if (b->us < b->cap_us) b->us *= 2;
+  if (b->us > b->cap_us) b->us = b->cap_us;
+}
+
+/* ---- rank 0's own compute thread ---------------------------------------------------- */
+
+typedef struct {
+  pthread_t thread;
+  pthread_mutex_t lock;
+  pthread_cond_t wake;
+  const tt_unit_work *work;
+  int has_task, finished, quit;
+  size_t index;
+  tt_status status;
+  tt_diag diag;
+  unsigned char *result;
+} local_worker;
+
+static void *local_main(void *arg) {
+  local_worker *w = arg;
+  pthread_mutex_lock(&w->lock);
+  for (;;) {
+    while (!w->has_task && !w->quit) pthread_cond_wait(&w->wake, &w->lock);
+    if (w->quit) break;
+    const size_t index = w->index;
+    pthread_mutex_unlock(&w->lock);
+    tt_diag diag;
+    tt_diag_init(&diag);
+    memset(w->result, 0, w->work->result_size);
+    const tt_status status = w->work->compute(w->work->user, index, w->result, &diag);
+    pthread_mutex_lock(&w->lock);
+    w->status = status;
+    w->diag = diag;
+    w->has_task = 0;
+    w->finished = 1;
+  }
+  pthread_mutex_unlock(&w->lock);
+  return NULL;
+}
+
+static void local_give(local_worker *w, size_t index) {
+  pthread_mutex_lock(&w->lock);
+  w->index = index;
+  w->finished = 0;
+  w->has_task = 1;
+  pthread_cond_signal(&w->wake);
+  pthread_mutex_unlock(&w->lock);
+}
+
+static int local_finished(local_worker *w) {
+  pthread_mutex_lock(&w->lock);
+  const int finished = w->finished;
+  pthread_mutex_unlock(&w->lock);
+  return finished;
+}
+
+/* ---- rank 0: the scheduler ------------------------------------------------------------ */
+
+typedef struct {
+  const tt_unit_work *work;
+  const tt_unit_sink *sink;
+  size_t next;            /* the next unit to look at */
+  size_t accepted, total;
+  int stopping;
+  tt_diag first_error;
+  double started;
+} schedule;
+
+static int next_unit(schedule *s, size_t *index) {
+  if (s->stopping) return 0;
+  if (s->sink->stop != NULL && *s->sink->stop) {
+    s->stopping = 1;
+    return 0;
+  }
+  while (s->next < s->work->count && s->sink->todo != NULL && !s->sink->todo[s->next]) ++s->next;
+  if (s->next >= s->work->count) return 0;
+  *index = s->next++;
+  return 1;
+}
+
+static void take_result(tt_farm *farm, schedule *s, size_t index, tt_status status,
+                        const tt_diag *diag, const void *result) {
+  const double t0 = tt_units_clock();
+  tt_diag local = *diag;
+  if (status == TT_OK) status = s->sink->accept(s->sink->user, index, result, &local);
+  if (status != TT_OK && s->first_error.code == TT_OK) {
+    s->first_error = local;
+    if (s->first_error.code == TT_OK) s->first_error.code = status;
+  }
+  if (status != TT_OK) s->stopping = 1;
+  s->accepted += 1;
+  if (s->sink->progress != NULL) {
+    const tt_units_progress p = {s->accepted, s->total, tt_units_clock() - s->started};
+    s->sink->progress(&p, s->sink->progress_user);
+  }
+  farm->counters.accepting_s += tt_units_clock() - t0;
+}
+
+static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *header,
+                          const tt_unit_work *work, const tt_unit_sink *sink, tt_diag *diag) {
+  tt_farm *farm = self->state;
+  schedule s = {work, sink, 0, 0, 0, 0, {0}, tt_units_clock()};
+  tt_diag_init(&s.first_error);
+  for (size_t i = 0; i < work->count; ++i) s.total += sink->todo == NULL || sink->todo[i] ? 1u : 0u;
+  const int workers = farm->size - 1;
+  const size_t message_size = sizeof(result_head) + work->result_size;
+  unsigned char *message = malloc(message_size);
+  unsigned char *busy = calloc((size_t)farm->size, 1);
+  local_worker local;
+  memset(&local, 0, sizeof local);
+  local.work = work;
+  local.result = malloc(work->result_size > 0 ? work->result_size : 1);
+  if (message == NULL || busy == NULL || local.result == NULL) {
+    free(message);
+    free(busy);
+    free(local.result);
+    return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory for the units' messages");
+  }
+  pthread_mutex_init(&local.lock, NULL);
+  pthread_cond_init(&local.wake, NULL);
+  const int threaded = pthread_create(&local.thread, NULL, local_main, &local) == 0;
+
+  double t0 = tt_units_clock();
+  for (int w = 1; w <= workers; ++w) {
+    MPI_Send(header, (int)sizeof *header, MPI_BYTE, w, TAG_JOB, farm->comm);
+  }
+  size_t outstanding = 0, index = 0;
+  for (int w = 1; w <= workers; ++w) {
+    if (!next_unit(&s, &index)) break;
+    const uint64_t unit = index;
+    MPI_Send(&unit, 1, MPI_UINT64_T, w, TAG_UNIT, farm->comm);
+    busy[w] = 1;
+    ++outstanding;
+    farm->counters.units += 1;
+  }
+  farm->counters.messaging_s += tt_units_clock() - t0;
+  int local_busy = 0;
+  if (threaded && next_unit(&s, &index)) {
+    local_give(&local, index);
+    local_busy = 1;
+    farm->counters.units += 1;
+  }
+  backoff wait = {20, 500};
+  while (outstanding > 0 || local_busy) {
+    int progressed = 0, arrived = 0;
+    MPI_Status status;
+    t0 = tt_units_clock();
+    if (outstanding > 0) MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, farm->comm, &arrived, &status);
+    if (arrived) {
+      const int from = status.MPI_SOURCE;
+      MPI_Recv(message, (int)message_size, MPI_BYTE, from, TAG_RESULT, farm->comm,
+               MPI_STATUS_IGNORE);
+      farm->counters.messaging_s += tt_units_clock() - t0;
+      result_head head;
+      memcpy(&head, message, sizeof head);
+      --outstanding;
+      busy[from] = 0;
+      take_result(farm, &s, (size_t)head.index, (tt_status)head.status, &head.diag,
+                  message + sizeof head);
+      if (next_unit(&s, &index)) {
+        const uint64_t unit = index;
+        t0 = tt_units_clock();
+        MPI_Send(&unit, 1, MPI_UINT64_T, from, TAG_UNIT, farm->comm);
+        farm->counters.messaging_s += tt_units_clock() - t0;
+        busy[from] = 1;
+        ++outstanding;
+        farm->counters.units += 1;
+      }
+      progressed = 1;
+    } else {
+      farm->counters.messaging_s += tt_units_clock() - t0;
+    }
+    if (local_busy && local_finished(&local)) {
+      take_result(farm, &s, local.index, local.status, &local.diag, local.result);
+      local_busy = 0;
+      if (next_unit(&s, &index)) {
+        local_give(&local, index);
+        local_busy = 1;
+        farm->counters.units += 1;
+      }
+      progressed = 1;
+    }
+    if (progressed) {
+      backoff_reset(&wait);
+    } else {
+      backoff_wait(&wait);
+    }
+  }
+  /* no rank computed anything when the local thread could not start and
+   * there are no others: say so rather than report an empty success */
+  if (!threaded && workers == 0 && s.total > 0 && s.first_error.code == TT_OK) {
+    tt_diag_set(&s.first_error, TT_ERR_NOMEM, "", 0, 0, "cannot start a thread to compute units");
+  }
+  t0 = tt_units_clock();
+  for (int w = 1; w <= workers; ++w) MPI_Send(NULL, 0, MPI_BYTE, w, TAG_END, farm->comm);
+  farm->counters.messaging_s += tt_units_clock() - t0;
+  if (threaded) {
+    pthread_mutex_lock(&local.lock);
+    local.quit = 1;
+    pthread_cond_signal(&local.wake);
+    pthread_mutex_unlock(&local.lock);
+    pthread_join(local.thread, NULL);
+  }
+  pthread_cond_destroy(&local.wake);
+  pthread_mutex_destroy(&local.lock);
+  free(local.result);
+  free(message);
+  free(busy);
+  if (s.first_error.code != TT_OK) {
+    if (diag != NULL && diag->code == TT_OK) *diag = s.first_error;
+    return s.first_error.code;
+  }
+  return TT_OK;
+}
+
+/* ---- the other ranks ---------------------------------------------------------------- */
+
+int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, void *user) {
+  tt_units_header *header = malloc(sizeof *header);
+  unsigned char *message = NULL;
+  size_t message_size = 0;
+  tt_unit_work work;
+  memset(&work, 0, sizeof work);
+  tt_status opened = TT_ERR_INVALID;
+  tt_diag open_diag;
+  tt_diag_init(&open_diag);
+  int in_job = 0, exit_code = 0;
+  backoff wait = {20, 1000};
+  for (;;) {
+    int arrived = 0;
+    MPI_Status status;
+    MPI_Iprobe(0, MPI_ANY_TAG, farm->comm, &arrived, &status);
+    if (!arrived) {
+      backoff_wait(&wait);
+      continue;
+    }
+    backoff_reset(&wait);
+    if (status.MPI_TAG == TAG_QUIT) {
+      int code = 0;
+      MPI_Recv(&code, 1, MPI_INT, 0, TAG_QUIT, farm->comm, MPI_STATUS_IGNORE);
+      exit_code = code;
+      break;
+    }
+    if (status.MPI_TAG == TAG_JOB) {
+      if (header == NULL) {
+        /* cannot hold the header: every unit reports the shortage */
+        char scratch[sizeof(tt_units_header)];
+        MPI_Recv(scratch, (int)sizeof scratch, MPI_BYTE, 0, TAG_JOB, farm->comm,
+                 MPI_STATUS_IGNORE);
+        opened = tt_diag_set(&open_diag, TT_ERR_NOMEM, "", 0, 0, "out of memory on a rank");
+      } else {
+        MPI_Recv(header, (int)sizeof *header, MPI_BYTE, 0, TAG_JOB, farm->comm,
+                 MPI_STATUS_IGNORE);
+        tt_diag_init(&open_diag);
+        memset(&work, 0, sizeof work);
+        opened = open(user, header, &work, &open_diag);
+      }
+      in_job = 1;
+      const size_t need = sizeof(result_head) + (opened == TT_OK ? work.result_size : 0);
+      if (need > message_size) {
+        unsigned char *grown = realloc(message, need);
+        if (grown != NULL) {
+          message = grown;
+          message_size = need;
+        } else if (opened == TT_OK) {
+          opened = tt_diag_set(&open_diag, TT_ERR_NOMEM, "", 0, 0, "out of memory on a rank");
+        }
+      }
+      continue;
+    }
+    if (status.MPI_TAG == TAG_UNIT) {
+      uint64_t unit = 0;
+      MPI_Recv(&unit, 1, MPI_UINT64_T, 0, TAG_UNIT, farm->comm, MPI_STATUS_IGNORE);
+      result_head head;
+      memset(&head, 0, sizeof head);
+      head.index = unit;
+      tt_diag_init(&head.diag);
+      size_t size = sizeof head;
+      if (in_job && opened == TT_OK && message != NULL) {
+        memset(message + sizeof head, 0, work.result_size);
+        head.status = work.compute(work.user, (size_t)unit, message + sizeof head, &head.diag);
+        size += work.result_size;
+      } else {
+        head.status = opened != TT_OK ? opened : TT_ERR_INVALID;
+        head.diag = open_diag;
+        if (head.diag.code == TT_OK) {
+          tt_diag_set(&head.diag, head.status, "", 0, 0, "a rank could not set up the job");
+        }
+        size = sizeof head; /* rank 0 reads no result after an error */
+      }
+      if (message != NULL) {
+        memcpy(message, &head, sizeof head);
+        MPI_Send(message, (int)size, MPI_BYTE, 0, TAG_RESULT, farm->comm);
+      } else {
+        MPI_Send(&head, (int)sizeof head, MPI_BYTE, 0, TAG_RESULT, farm->comm);
+      }
+      continue;
+    }
+    if (status.MPI_TAG == TAG_END) {
+      MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_END, farm->comm, MPI_STATUS_IGNORE);
+      if (in_job && opened == TT_OK && close != NULL) close(user);
+      in_job = 0;
+      opened = TT_ERR_INVALID;
+      continue;
+    }
+    /* an unknown tag: take it off the queue */
+    MPI_Recv(NULL, 0, MPI_BYTE, 0, status.MPI_TAG, farm->comm, MPI_STATUS_IGNORE);
+  }
+  if (in_job && opened == TT_OK && close != NULL) close(user);
+  free(message);
+  free(header);
+  return exit_code;
+}
+
+/* ---- the farm ------------------------------------------------------------------------- */
+
+tt_status tt_farm_create(tt_farm **out, tt_diag *diag) {
+  *out = NULL;
+  tt_farm *farm = calloc(1, sizeof *farm);
+  if (farm == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory");
+  MPI_Comm_dup(MPI_COMM_WORLD, &farm->comm);
+  MPI_Comm_rank(farm->comm, &farm->rank);
+  MPI_Comm_size(farm->comm, &farm->size);
+  farm->runner.run = farm_run;
+  farm->runner.state = farm;
+  farm->runner.processes = farm->size;
+  *out = farm;
+  return TT_OK;
+}
+
+int tt_farm_rank(const tt_farm *farm) { return farm->rank; }
+
+int tt_farm_size(const tt_farm *farm) { return farm->size; }
+
+const tt_unit_runner *tt_farm_runner(tt_farm *farm) { return &farm->runner; }
+
+void tt_farm_finish(tt_farm *farm, int exit_code) {
+  if (farm->rank != 0) return;
+  for (int w = 1; w < farm->size; ++w) MPI_Send(&exit_code, 1, MPI_INT, w, TAG_QUIT, farm->comm);
+}
+
+tt_farm_counters tt_farm_counters_of(const tt_farm *farm) { return farm->counters; }
+
+void tt_farm_destroy(tt_farm *farm) {
+  if (farm == NULL) return;
+  MPI_Comm_free(&farm->comm);
+  free(farm);
+}
