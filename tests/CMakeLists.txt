@@ -76,3 +76,10 @@ add_test(NAME cli_review COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_review.sh 
 set_tests_properties(cli_review PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77)
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The build with MPI: files identical on any rank count, kill and resume.
+if(TETHER_MPI)
+  add_test(NAME cli_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:tether>
+           $<TARGET_FILE:tether-single>)
+  set_tests_properties(cli_mpi PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS mpi)
+endif()

@@ -1,0 +1,203 @@
+#!/usr/bin/env bash
+# cli_mpi.sh TETHER TETHER_SINGLE: the build with MPI (-DTETHER_MPI=ON).
+# TETHER is the MPI program, TETHER_SINGLE the same commands linked
+# without MPI (the reference).  Run from the repository root.
+#  - `tether pareto` and `tether reliability` on 1, 2 and 3 ranks (and on
+#    1 or 2 threads per rank) write files byte-identical to the single
+#    process's, and the bundled sweep's files are the committed ones (which
+#    the build without MPI regenerates byte for byte: results_regenerate);
+#  - `tether optimize` of a design for reliability (its re-check spread
+#    over the ranks) writes the single process's files;
+#  - a job killed by SIGKILL to mpirun mid-run leaves no rank behind, and
+#    --resume on another rank count gives the same files, computing only
+#    the units the killed run did not save (counted);
+#  - only rank 0 prints; errors keep their exit code under mpirun.
+set -u
+. "$(dirname "$0")/lib.sh"
+tether=$(absolute "$1")
+single=$(absolute "$2")
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+
+# Open MPI: more ranks than cores; as root when CI runs as root; no
+# single-copy shared memory (containers often forbid process_vm_readv)
+mpi=(mpirun --oversubscribe --bind-to none --mca btl_vader_single_copy_mechanism none)
+[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+ranks() { local n=$1; shift; "${mpi[@]}" -n "$n" "$@"; }
+
+same_files() { # REFERENCE DIR FILES...: each file identical
+  local ref=$1 dir=$2
+  shift 2
+  for f in "$@"; do cmp -s "$ref/$f" "$dir/$f" || { echo "$f"; return 1; }; done
+  return 0
+}
+
+# ---- Pareto sweeps: 1, 2, 3 ranks against the single process ----------------------
+small=tests/data/good/pareto-small.yaml
+"$single" pareto "$small" --out "$scratch/p-single" --threads 1 >/dev/null
+for n in 1 2 3; do
+  for t in 1 2; do
+    ranks "$n" "$tether" pareto "$small" --out "$scratch/p-$n-$t" --threads "$t" >"$scratch/p.out" 2>"$scratch/p.err"
+    code=$?
+    processes=$(awk '$1 == "processes:" { print $2 }' "$scratch/p.out")
+    if [ "$code" -eq 0 ] && [ "$processes" = "$n" ] && diff -r "$scratch/p-single" "$scratch/p-$n-$t" >/dev/null; then
+      pass "pareto on $n rank(s) x $t thread(s): files identical to the single process's"
+    else
+      fail "pareto on $n x $t: exit $code, processes '$processes': $(diff -r "$scratch/p-single" "$scratch/p-$n-$t" | head -3) $(head -c 300 "$scratch/p.err")"
+    fi
+  done
+done
+
+# the bundled sweep on 2 ranks: the committed files
+ranks 2 "$tether" pareto problems/kite-100kw.yaml --out "$scratch/kite" --threads 1 >/dev/null 2>&1
+if diff -r results/kite-100kw/pareto "$scratch/kite/pareto" >/dev/null &&
+  differ=$(same_files results/kite-100kw "$scratch/kite" pareto.csv pareto.md pareto.yaml pareto-rejected.csv); then
+  pass "the bundled sweep on 2 ranks writes the committed files ($(ls "$scratch/kite/pareto" | wc -l) point files)"
+else
+  fail "the bundled sweep on 2 ranks differs from results/kite-100kw: ${differ:-point files}"
+fi
+
+# ---- reliability: 1, 2, 3 ranks ----------------------------------------------------
+rel=problems/kite-100kw-reliability.yaml
+"$single" reliability "$rel" --samples 20000 --threads 1 --out "$scratch/r-single" >/dev/null
+for spec in 1:1 2:1 3:1 2:2; do
+  n=${spec%:*} t=${spec#*:}
+  ranks "$n" "$tether" reliability "$rel" --samples 20000 --threads "$t" --out "$scratch/r-$n-$t" >"$scratch/r.out" 2>"$scratch/r.err"
+  code=$?
+  if [ "$code" -eq 0 ] && differ=$(same_files "$scratch/r-single" "$scratch/r-$n-$t" reliability.csv reliability.yaml) &&
+    [ ! -e "$scratch/r-$n-$t/reliability-blocks" ]; then
+    pass "reliability on $n rank(s) x $t thread(s): 20000 realisations identical to the single process's, blocks removed"
+  else
+    fail "reliability on $n x $t: exit $code, differs: ${differ:-} $(head -c 300 "$scratch/r.err")"
+  fi
+done
+
+# ---- optimize: the re-check of a design for reliability over the ranks -------------
+"$single" optimize "$rel" --out "$scratch/o-single" --threads 1 >/dev/null
+ranks 3 "$tether" optimize "$rel" --out "$scratch/o-3" --threads 1 >/dev/null 2>"$scratch/o.err"
+code=$?
+if [ "$code" -eq 0 ] && differ=$(same_files "$scratch/o-single" "$scratch/o-3" optimum.yaml optimize.yaml optimize.md history.csv profile.csv); then
+  pass "optimize of a design for reliability on 3 ranks: the single process's files"
+else
+  fail "optimize on 3 ranks: exit $code, differs: ${differ:-} $(head -c 300 "$scratch/o.err")"
+fi
+
+# ---- SIGKILL to mpirun, then --resume on another rank count -----------------------
+# kill_when VICTIM DIR PATTERN COUNT RANKS COMMAND...: runs the command on
+# RANKS ranks under mpirun in the background and, once COUNT files
+# matching PATTERN are in DIR, SIGKILLs mpirun (VICTIM mpirun) or the rank
+# of that number (VICTIM 1: a run that loses a rank); then waits until no
+# process of the job is left.
+kill_when() {
+  local victim=$1 dir=$2 pattern=$3 count=$4 n=$5
+  shift 5
+  "${mpi[@]}" -n "$n" "$@" >/dev/null 2>&1 &
+  local pid=$! tries=0
+  while [ "$(ls "$dir" 2>/dev/null | grep -c -- "$pattern")" -lt "$count" ] && [ "$tries" -lt 600 ]; do
+    sleep 0.02
+    tries=$((tries + 1))
+  done
+  if [ "$victim" = mpirun ]; then
+    kill -9 "$pid" 2>/dev/null
+  else
+    for p in $(pgrep -f -- "$scratch/$(basename "$(dirname "$dir")")"); do
+      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$victim"; then
+        kill -9 "$p"
+      fi
+    done
+  fi
+  wait "$pid" 2>/dev/null
+  tries=0
+  while pgrep -f -- "$scratch/$(basename "$(dirname "$dir")")" >/dev/null && [ "$tries" -lt 250 ]; do
+    sleep 0.02
+    tries=$((tries + 1))
+  done
+  ! pgrep -f -- "$scratch/$(basename "$(dirname "$dir")")" >/dev/null
+}
+
+"$single" reliability "$rel" --samples 150000 --threads 1 --out "$scratch/big-single" >/dev/null
+if kill_when mpirun "$scratch/big/reliability-blocks" '^block-.*\.txt$' 20 \
+  2 "$tether" reliability "$rel" --samples 150000 --threads 1 --out "$scratch/big"; then
+  pass "SIGKILL to mpirun: no rank of the reliability run is left"
+else
+  fail "a rank outlived mpirun's SIGKILL"
+fi
+saved=$(ls "$scratch/big/reliability-blocks" | grep -c '^block-.*\.txt$')
+blocks=$(((150000 + 1023) / 1024))
+if [ -e "$scratch/big/reliability.csv" ] || [ "$saved" -ge "$blocks" ]; then
+  fail "the killed run finished before the kill ($saved of $blocks blocks): the test proves nothing"
+fi
+ranks 3 "$tether" reliability "$rel" --samples 150000 --threads 1 --out "$scratch/big" --resume >"$scratch/big.out" 2>"$scratch/big.err"
+code=$?
+resumed=$(awk '$1 == "blocks_resumed:" { print $2 }' "$scratch/big.out")
+computed=$(awk '$1 == "blocks_computed:" { print $2 }' "$scratch/big.out")
+if [ "$code" -eq 0 ] && [ "$resumed" = "$saved" ] && [ "$computed" = $((blocks - saved)) ] &&
+  differ=$(same_files "$scratch/big-single" "$scratch/big" reliability.csv reliability.yaml); then
+  pass "killed at $saved of $blocks blocks, --resume on 3 ranks: $resumed read back + $computed computed = $blocks, files identical"
+else
+  fail "reliability resume: exit $code, resumed '$resumed' of $saved saved, computed '$computed', differs: ${differ:-} $(head -c 300 "$scratch/big.err")"
+fi
+
+sed 's/optimizer: {max_evaluations: 4000, seed: 4}/optimizer: {max_evaluations: 400000, relative_tolerance: 1.0e-13, seed: 4}/; s/points: 6/points: 8/' \
+  "$small" >"$scratch/heavy.yaml"
+"$single" pareto "$scratch/heavy.yaml" --out "$scratch/heavy-single" --threads 2 >/dev/null
+if kill_when mpirun "$scratch/heavy/pareto" 'run\.yaml$' 2 \
+  2 "$tether" pareto "$scratch/heavy.yaml" --out "$scratch/heavy" --threads 1; then
+  pass "SIGKILL to mpirun: no rank of the sweep is left"
+else
+  fail "a rank of the sweep outlived mpirun's SIGKILL"
+fi
+kept=$(ls "$scratch/heavy/pareto" | grep -c 'run\.yaml$')
+[ "$kept" -lt 8 ] || fail "the killed sweep finished before the kill: the test proves nothing"
+ranks 1 "$tether" pareto "$scratch/heavy.yaml" --out "$scratch/heavy" --threads 2 --resume >"$scratch/heavy.out" 2>"$scratch/heavy.err"
+code=$?
+resumed=$(awk '$1 == "resumed:" { print $2 }' "$scratch/heavy.out")
+finished=$(awk '$1 == "finished:" { print $2 }' "$scratch/heavy.out")
+files=$(cd "$scratch/heavy-single" && find . -type f | sort)
+differ=""
+for f in $files; do cmp -s "$scratch/heavy-single/$f" "$scratch/heavy/$f" || differ="$differ $f"; done
+if [ "$code" -eq 0 ] && [ "$resumed" = "$kept" ] && [ "$finished" = 8 ] && [ -z "$differ" ]; then
+  pass "sweep killed with $kept of 8 points saved, --resume on 1 rank: $resumed read back + $((8 - resumed)) computed, files identical"
+else
+  fail "sweep resume: exit $code, resumed '$resumed' of $kept, finished '$finished', differs:$differ $(head -c 300 "$scratch/heavy.err")"
+fi
+
+# a run that loses a rank: MPI ends the job, the saved points survive
+if kill_when 1 "$scratch/lost/pareto" 'run\.yaml$' 2 \
+  3 "$tether" pareto "$scratch/heavy.yaml" --out "$scratch/lost" --threads 1; then
+  pass "SIGKILL to rank 1: MPI ends the whole job, no rank is left"
+else
+  fail "after rank 1 was killed, a rank of the job is still running"
+fi
+kept=$(ls "$scratch/lost/pareto" | grep -c 'run\.yaml$')
+[ "$kept" -lt 8 ] || fail "the sweep that lost a rank finished anyway: the test proves nothing"
+ranks 2 "$tether" pareto "$scratch/heavy.yaml" --out "$scratch/lost" --threads 1 --resume >"$scratch/lost.out" 2>"$scratch/lost.err"
+code=$?
+resumed=$(awk '$1 == "resumed:" { print $2 }' "$scratch/lost.out")
+differ=""
+for f in $files; do cmp -s "$scratch/heavy-single/$f" "$scratch/lost/$f" || differ="$differ $f"; done
+if [ "$code" -eq 0 ] && [ "$resumed" = "$kept" ] && [ -z "$differ" ]; then
+  pass "sweep that lost a rank with $kept of 8 points saved, --resume on 2 ranks: $resumed read back, files identical"
+else
+  fail "lost-rank resume: exit $code, resumed '$resumed' of $kept, differs:$differ $(head -c 300 "$scratch/lost.err")"
+fi
+
+# ---- only rank 0 speaks; errors keep their code ------------------------------------
+"$single" check "$small" >"$scratch/check-single.out"
+ranks 3 "$tether" check "$small" >"$scratch/check.out" 2>/dev/null
+if cmp -s "$scratch/check-single.out" "$scratch/check.out"; then
+  pass "tether check on 3 ranks prints once, what the single process prints"
+else
+  fail "tether check on 3 ranks printed $(wc -l <"$scratch/check.out") lines against $(wc -l <"$scratch/check-single.out")"
+fi
+printf 'name: x\nsystem: {airborne_mass: 1\n' >"$scratch/bad.yaml"
+ranks 2 "$tether" pareto "$scratch/bad.yaml" --out "$scratch/bad" >/dev/null 2>"$scratch/bad.err"
+code=$?
+lines=$(grep -c "bad.yaml:[0-9]*:[0-9]*: error" "$scratch/bad.err")
+if [ "$code" -eq 2 ] && [ "$lines" -eq 1 ] && [ ! -e "$scratch/bad" ]; then
+  pass "a malformed file under mpirun: exit 2, one located error, no output"
+else
+  fail "malformed file under mpirun: exit $code, $lines error lines, $(head -c 300 "$scratch/bad.err")"
+fi
+
+report
