@@ -16,6 +16,8 @@ enum { TAG_JOB = 1, TAG_UNIT, TAG_END, TAG_QUIT, TAG_RESULT };
 typedef struct {
   uint64_t index;
   int32_t status;
+  double compute_s;   /* how long the unit took */
+  double idle_s;      /* how long the rank waited for it */
   tt_diag diag;
 } result_head;
 
@@ -56,6 +58,7 @@ typedef struct {
   tt_status status;
   tt_diag diag;
   unsigned char *result;
+  double compute_s, finished_at;
 } local_worker;
 
 static void *local_main(void *arg) {
@@ -69,8 +72,12 @@ static void *local_main(void *arg) {
     tt_diag diag;
     tt_diag_init(&diag);
     memset(w->result, 0, w->work->result_size);
+    const double t0 = tt_units_clock();
     const tt_status status = w->work->compute(w->work->user, index, w->result, &diag);
+    const double t1 = tt_units_clock();
     pthread_mutex_lock(&w->lock);
+    w->compute_s = t1 - t0;
+    w->finished_at = t1;
     w->status = status;
     w->diag = diag;
     w->has_task = 0;
@@ -80,13 +87,16 @@ static void *local_main(void *arg) {
   return NULL;
 }
 
-static void local_give(local_worker *w, size_t index) {
+/* Gives the thread its next unit; returns how long it had been idle. */
+static double local_give(local_worker *w, size_t index) {
   pthread_mutex_lock(&w->lock);
+  const double idle = tt_units_clock() - w->finished_at;
   w->index = index;
   w->finished = 0;
   w->has_task = 1;
   pthread_cond_signal(&w->wake);
   pthread_mutex_unlock(&w->lock);
+  return idle;
 }
 
 static int local_finished(local_worker *w) {
@@ -106,6 +116,7 @@ typedef struct {
   int stopping;
   tt_diag first_error;
   double started;
+  tt_units_stats stats;
 } schedule;
 
 static int next_unit(schedule *s, size_t *index) {
@@ -121,8 +132,11 @@ static int next_unit(schedule *s, size_t *index) {
 }
 
 static void take_result(tt_farm *farm, schedule *s, size_t index, tt_status status,
-                        const tt_diag *diag, const void *result) {
+                        const tt_diag *diag, const void *result, double compute_s) {
   const double t0 = tt_units_clock();
+  s->stats.units += 1;
+  s->stats.compute_s += compute_s;
+  if (compute_s > s->stats.compute_max_s) s->stats.compute_max_s = compute_s;
   tt_diag local = *diag;
   if (status == TT_OK) status = s->sink->accept(s->sink->user, index, result, &local);
   if (status != TT_OK && s->first_error.code == TT_OK) {
@@ -136,12 +150,13 @@ static void take_result(tt_farm *farm, schedule *s, size_t index, tt_status stat
     s->sink->progress(&p, s->sink->progress_user);
   }
   farm->counters.accepting_s += tt_units_clock() - t0;
+  s->stats.owner_s += tt_units_clock() - t0;
 }
 
 static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *header,
                           const tt_unit_work *work, const tt_unit_sink *sink, tt_diag *diag) {
   tt_farm *farm = self->state;
-  schedule s = {work, sink, 0, 0, 0, 0, {0}, tt_units_clock()};
+  schedule s = {work, sink, 0, 0, 0, 0, {0}, tt_units_clock(), {0, 0, 0, 0, 0}};
   tt_diag_init(&s.first_error);
   for (size_t i = 0; i < work->count; ++i) s.total += sink->todo == NULL || sink->todo[i] ? 1u : 0u;
   const int workers = farm->size - 1;
@@ -152,6 +167,7 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   memset(&local, 0, sizeof local);
   local.work = work;
   local.result = malloc(work->result_size > 0 ? work->result_size : 1);
+  local.finished_at = s.started;
   if (message == NULL || busy == NULL || local.result == NULL) {
     free(message);
     free(busy);
@@ -161,6 +177,7 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   pthread_mutex_init(&local.lock, NULL);
   pthread_cond_init(&local.wake, NULL);
   const int threaded = pthread_create(&local.thread, NULL, local_main, &local) == 0;
+  const double messaging_before = farm->counters.messaging_s;
 
   double t0 = tt_units_clock();
   for (int w = 1; w <= workers; ++w) {
@@ -178,7 +195,7 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   farm->counters.messaging_s += tt_units_clock() - t0;
   int local_busy = 0;
   if (threaded && next_unit(&s, &index)) {
-    local_give(&local, index);
+    s.stats.idle_s += local_give(&local, index);
     local_busy = 1;
     farm->counters.units += 1;
   }
@@ -197,8 +214,9 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
       memcpy(&head, message, sizeof head);
       --outstanding;
       busy[from] = 0;
+      s.stats.idle_s += head.idle_s;
       take_result(farm, &s, (size_t)head.index, (tt_status)head.status, &head.diag,
-                  message + sizeof head);
+                  message + sizeof head, head.compute_s);
       if (next_unit(&s, &index)) {
         const uint64_t unit = index;
         t0 = tt_units_clock();
@@ -209,14 +227,13 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
         farm->counters.units += 1;
       }
       progressed = 1;
-    } else {
-      farm->counters.messaging_s += tt_units_clock() - t0;
     }
     if (local_busy && local_finished(&local)) {
-      take_result(farm, &s, local.index, local.status, &local.diag, local.result);
+      take_result(farm, &s, local.index, local.status, &local.diag, local.result,
+                  local.compute_s);
       local_busy = 0;
       if (next_unit(&s, &index)) {
-        local_give(&local, index);
+        s.stats.idle_s += local_give(&local, index);
         local_busy = 1;
         farm->counters.units += 1;
       }
@@ -248,6 +265,8 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   free(local.result);
   free(message);
   free(busy);
+  s.stats.owner_s = farm->counters.messaging_s - messaging_before + s.stats.owner_s;
+  if (sink->stats != NULL) *sink->stats = s.stats;
   if (s.first_error.code != TT_OK) {
     if (diag != NULL && diag->code == TT_OK) *diag = s.first_error;
     return s.first_error.code;
@@ -268,6 +287,7 @@ int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, v
   tt_diag_init(&open_diag);
   int in_job = 0, exit_code = 0;
   backoff wait = {20, 1000};
+  double free_since = tt_units_clock(); /* when this rank last became free */
   for (;;) {
     int arrived = 0;
     MPI_Status status;
@@ -297,6 +317,7 @@ int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, v
         memset(&work, 0, sizeof work);
         opened = open(user, header, &work, &open_diag);
       }
+      free_since = tt_units_clock(); /* waiting between jobs is not idling on units */
       in_job = 1;
       const size_t need = sizeof(result_head) + (opened == TT_OK ? work.result_size : 0);
       if (need > message_size) {
@@ -316,11 +337,14 @@ int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, v
       result_head head;
       memset(&head, 0, sizeof head);
       head.index = unit;
+      const double t0 = tt_units_clock();
+      head.idle_s = t0 - free_since;
       tt_diag_init(&head.diag);
       size_t size = sizeof head;
       if (in_job && opened == TT_OK && message != NULL) {
         memset(message + sizeof head, 0, work.result_size);
         head.status = work.compute(work.user, (size_t)unit, message + sizeof head, &head.diag);
+        head.compute_s = tt_units_clock() - t0;
         size += work.result_size;
       } else {
         head.status = opened != TT_OK ? opened : TT_ERR_INVALID;
@@ -336,6 +360,7 @@ int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, v
       } else {
         MPI_Send(&head, (int)sizeof head, MPI_BYTE, 0, TAG_RESULT, farm->comm);
       }
+      free_since = tt_units_clock();
       continue;
     }
     if (status.MPI_TAG == TAG_END) {

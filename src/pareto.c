@@ -536,7 +536,8 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
   tt_unit_work work;
   tt_pareto_work(&job, &work);
   point_sink sink_state = {&job, result, 0, started, options};
-  const tt_unit_sink sink = {accept_point, &sink_state, NULL, options->stop, threads, NULL, NULL};
+  const tt_unit_sink sink = {accept_point, &sink_state, NULL, options->stop, threads, NULL, NULL,
+                             &result->units};
   tt_units_header header;
   if (options->runner != NULL) {
     memset(&header, 0, sizeof header);

@@ -70,6 +70,7 @@ typedef struct {
   tt_diag first_bad_record;   /* where the first one went wrong */
   int interrupted;
   double run_time_s;
+  tt_units_stats units;       /* how the points' units went (timings: not in any file) */
 } tt_pareto_result;
 
 typedef struct {

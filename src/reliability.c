@@ -369,7 +369,7 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   const tt_unit_sink sink = {accept_block, &sink_state, NULL,
                              options != NULL ? options->stop : NULL, 1,
                              options != NULL ? options->progress : NULL,
-                             options != NULL ? options->progress_user : NULL};
+                             options != NULL ? options->progress_user : NULL, &result->units};
   tt_units_header header;
   const tt_unit_runner *runner = options != NULL ? options->runner : NULL;
   if (runner != NULL) {

@@ -66,6 +66,7 @@ typedef struct {
   size_t blocks, blocks_computed, blocks_resumed;
   size_t bad_blocks;           /* saved blocks that did not read back (recomputed) */
   tt_diag first_bad_block;     /* where the first one went wrong */
+  tt_units_stats units;        /* how the blocks' units went (timings) */
 } tt_reliability_result;
 
 /* Realisations are drawn in blocks of this many: the units of a run (a

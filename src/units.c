@@ -25,6 +25,7 @@ static tt_status run_local(const tt_unit_work *work, const tt_unit_sink *sink, t
   tt_diag_init(&first_error);
   size_t done = 0;
   int out_of_memory = 0, halted = 0; /* halted: a unit or an accept failed */
+  tt_units_stats stats = {0, 0, 0, 0, 0};
   (void)parallel; /* without OpenMP the loop below runs on this thread */
 #pragma omp parallel num_threads(parallel)
   {
@@ -49,10 +50,17 @@ static tt_status run_local(const tt_unit_work *work, const tt_unit_sink *sink, t
       memset(result, 0, work->result_size);
       tt_diag local;
       tt_diag_init(&local);
+      const double t0 = tt_units_clock();
       tt_status s = work->compute(work->user, i, result, &local);
+      const double t1 = tt_units_clock();
 #pragma omp critical(tt_units_accept)
       {
+        const double t2 = tt_units_clock();
         if (s == TT_OK) s = sink->accept(sink->user, i, result, &local);
+        stats.units += 1;
+        stats.compute_s += t1 - t0;
+        if (t1 - t0 > stats.compute_max_s) stats.compute_max_s = t1 - t0;
+        stats.owner_s += tt_units_clock() - t2;
         if (s != TT_OK && first_error.code == TT_OK) {
           first_error = local;
           if (first_error.code == TT_OK) first_error.code = s;
@@ -68,6 +76,7 @@ static tt_status run_local(const tt_unit_work *work, const tt_unit_sink *sink, t
     }
     free(result);
   }
+  if (sink->stats != NULL) *sink->stats = stats;
   if (first_error.code != TT_OK) {
     if (diag != NULL && diag->code == TT_OK) *diag = first_error;
     return first_error.code;

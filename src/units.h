@@ -46,6 +46,16 @@ typedef struct {
   double elapsed_s;
 } tt_units_progress;
 
+/* How a run's units went, for the user judging its scaling (printed on
+ * standard output, never written to a result file: they are timings). */
+typedef struct {
+  size_t units;             /* units computed and accepted */
+  double compute_s;         /* their compute times, summed */
+  double compute_max_s;     /* the longest one */
+  double owner_s;           /* the owner's own time on them: handing out, messages, accepting */
+  double idle_s;            /* time computing ranks waited for their next unit, summed */
+} tt_units_stats;
+
 /* What the owner does with results. */
 typedef struct {
   /* Takes unit `index`'s result (one call at a time, on the owner's
@@ -57,6 +67,7 @@ typedef struct {
   int parallel;                       /* local runner: units at once (>= 1) */
   void (*progress)(const tt_units_progress *, void *user); /* may be NULL */
   void *progress_user;
+  tt_units_stats *stats;              /* may be NULL: filled by the run */
 } tt_unit_sink;
 
 /* What a process other than the owner needs to rebuild a job's work: the

@@ -23,6 +23,14 @@ tether_test(test_profile)
 tether_test(test_reliability)
 tether_test(test_design_reliability)
 tether_test(test_lumped)
+# Under the sanitizers every run is about ten times slower: the two
+# property tests with the largest searches run smaller ones there (8 of
+# the 24 generated problems, a 150-design random search); the Release
+# builds run them whole.
+if(TETHER_SANITIZE)
+  set_tests_properties(test_profile PROPERTIES ENVIRONMENT TETHER_TEST_PROBLEMS=8)
+  set_tests_properties(test_design_reliability PROPERTIES ENVIRONMENT TETHER_TEST_RANDOM_DESIGNS=150)
+endif()
 
 # Every header compiles on its own and twice in one unit: one generated
 # source per header, all linked into test_headers, which lists them.
@@ -79,7 +87,11 @@ set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
 
 # The build with MPI: files identical on any rank count, kill and resume.
 if(TETHER_MPI)
+  # under the sanitizers every run is ten times slower: the light test
+  if(TETHER_SANITIZE)
+    set(mpi_light --light)
+  endif()
   add_test(NAME cli_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:tether>
-           $<TARGET_FILE:tether-single>)
+           $<TARGET_FILE:tether-single> ${mpi_light})
   set_tests_properties(cli_mpi PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS mpi)
 endif()

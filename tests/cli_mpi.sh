@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# cli_mpi.sh TETHER TETHER_SINGLE: the build with MPI (-DTETHER_MPI=ON).
-# TETHER is the MPI program, TETHER_SINGLE the same commands linked
-# without MPI (the reference).  Run from the repository root.
+# cli_mpi.sh TETHER TETHER_SINGLE [--light]: the build with MPI
+# (-DTETHER_MPI=ON).  TETHER is the MPI program, TETHER_SINGLE the same
+# commands linked without MPI (the reference).  Run from the repository
+# root.  --light (the sanitizer build, where every run is ten times
+# slower): fewer rank and thread combinations, a smaller killed run, no
+# bundled sweep, optimize or killed sweeps; everything it runs is checked
+# as in the full test.
 #  - `tether pareto` and `tether reliability` on 1, 2 and 3 ranks (and on
 #    1 or 2 threads per rank) write files byte-identical to the single
 #    process's, and the bundled sweep's files are the committed ones (which
@@ -16,6 +20,8 @@ set -u
 . "$(dirname "$0")/lib.sh"
 tether=$(absolute "$1")
 single=$(absolute "$2")
+light=0
+[ "${3:-}" = --light ] && light=1
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
@@ -24,6 +30,14 @@ trap 'rm -rf "$scratch"' EXIT
 mpi=(mpirun --oversubscribe --bind-to none --mca btl_vader_single_copy_mechanism none)
 [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
 ranks() { local n=$1; shift; "${mpi[@]}" -n "$n" "$@"; }
+
+# Under the sanitizer build: Open MPI keeps allocations to the end by
+# design; tests/lsan-openmpi.supp names its libraries, found in the leaks'
+# stacks by the full unwinder, with its plugins kept loaded so that their
+# frames have names.  (No effect on other builds.)
+export OMPI_MCA_mca_base_component_disable_dlclose=1
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0"
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$(absolute "$(dirname "$0")/lsan-openmpi.supp"):print_suppressions=0"
 
 same_files() { # REFERENCE DIR FILES...: each file identical
   local ref=$1 dir=$2
@@ -37,6 +51,7 @@ small=tests/data/good/pareto-small.yaml
 "$single" pareto "$small" --out "$scratch/p-single" --threads 1 >/dev/null
 for n in 1 2 3; do
   for t in 1 2; do
+    [ "$light" = 1 ] && [ "$n$t" != 21 ] && [ "$n$t" != 32 ] && continue
     ranks "$n" "$tether" pareto "$small" --out "$scratch/p-$n-$t" --threads "$t" >"$scratch/p.out" 2>"$scratch/p.err"
     code=$?
     processes=$(awk '$1 == "processes:" { print $2 }' "$scratch/p.out")
@@ -49,8 +64,10 @@ for n in 1 2 3; do
 done
 
 # the bundled sweep on 2 ranks: the committed files
-ranks 2 "$tether" pareto problems/kite-100kw.yaml --out "$scratch/kite" --threads 1 >/dev/null 2>&1
-if diff -r results/kite-100kw/pareto "$scratch/kite/pareto" >/dev/null &&
+[ "$light" = 0 ] && ranks 2 "$tether" pareto problems/kite-100kw.yaml --out "$scratch/kite" --threads 1 >/dev/null 2>&1
+if [ "$light" = 1 ]; then
+  :
+elif diff -r results/kite-100kw/pareto "$scratch/kite/pareto" >/dev/null &&
   differ=$(same_files results/kite-100kw "$scratch/kite" pareto.csv pareto.md pareto.yaml pareto-rejected.csv); then
   pass "the bundled sweep on 2 ranks writes the committed files ($(ls "$scratch/kite/pareto" | wc -l) point files)"
 else
@@ -60,7 +77,9 @@ fi
 # ---- reliability: 1, 2, 3 ranks ----------------------------------------------------
 rel=problems/kite-100kw-reliability.yaml
 "$single" reliability "$rel" --samples 20000 --threads 1 --out "$scratch/r-single" >/dev/null
-for spec in 1:1 2:1 3:1 2:2; do
+specs="1:1 2:1 3:1 2:2"
+[ "$light" = 1 ] && specs="3:1 2:2"
+for spec in $specs; do
   n=${spec%:*} t=${spec#*:}
   ranks "$n" "$tether" reliability "$rel" --samples 20000 --threads "$t" --out "$scratch/r-$n-$t" >"$scratch/r.out" 2>"$scratch/r.err"
   code=$?
@@ -73,6 +92,7 @@ for spec in 1:1 2:1 3:1 2:2; do
 done
 
 # ---- optimize: the re-check of a design for reliability over the ranks -------------
+if [ "$light" = 0 ]; then
 "$single" optimize "$rel" --out "$scratch/o-single" --threads 1 >/dev/null
 ranks 3 "$tether" optimize "$rel" --out "$scratch/o-3" --threads 1 >/dev/null 2>"$scratch/o.err"
 code=$?
@@ -80,6 +100,7 @@ if [ "$code" -eq 0 ] && differ=$(same_files "$scratch/o-single" "$scratch/o-3" o
   pass "optimize of a design for reliability on 3 ranks: the single process's files"
 else
   fail "optimize on 3 ranks: exit $code, differs: ${differ:-} $(head -c 300 "$scratch/o.err")"
+fi
 fi
 
 # ---- SIGKILL to mpirun, then --resume on another rank count -----------------------
@@ -115,19 +136,21 @@ kill_when() {
   ! pgrep -f -- "$scratch/$(basename "$(dirname "$dir")")" >/dev/null
 }
 
-"$single" reliability "$rel" --samples 150000 --threads 1 --out "$scratch/big-single" >/dev/null
-if kill_when mpirun "$scratch/big/reliability-blocks" '^block-.*\.txt$' 20 \
-  2 "$tether" reliability "$rel" --samples 150000 --threads 1 --out "$scratch/big"; then
+big=150000 at=20
+[ "$light" = 1 ] && big=30000 at=5
+"$single" reliability "$rel" --samples "$big" --threads 1 --out "$scratch/big-single" >/dev/null
+if kill_when mpirun "$scratch/big/reliability-blocks" '^block-.*\.txt$' "$at" \
+  2 "$tether" reliability "$rel" --samples "$big" --threads 1 --out "$scratch/big"; then
   pass "SIGKILL to mpirun: no rank of the reliability run is left"
 else
   fail "a rank outlived mpirun's SIGKILL"
 fi
 saved=$(ls "$scratch/big/reliability-blocks" | grep -c '^block-.*\.txt$')
-blocks=$(((150000 + 1023) / 1024))
+blocks=$(((big + 1023) / 1024))
 if [ -e "$scratch/big/reliability.csv" ] || [ "$saved" -ge "$blocks" ]; then
   fail "the killed run finished before the kill ($saved of $blocks blocks): the test proves nothing"
 fi
-ranks 3 "$tether" reliability "$rel" --samples 150000 --threads 1 --out "$scratch/big" --resume >"$scratch/big.out" 2>"$scratch/big.err"
+ranks 3 "$tether" reliability "$rel" --samples "$big" --threads 1 --out "$scratch/big" --resume >"$scratch/big.out" 2>"$scratch/big.err"
 code=$?
 resumed=$(awk '$1 == "blocks_resumed:" { print $2 }' "$scratch/big.out")
 computed=$(awk '$1 == "blocks_computed:" { print $2 }' "$scratch/big.out")
@@ -138,6 +161,7 @@ else
   fail "reliability resume: exit $code, resumed '$resumed' of $saved saved, computed '$computed', differs: ${differ:-} $(head -c 300 "$scratch/big.err")"
 fi
 
+if [ "$light" = 0 ]; then
 sed 's/optimizer: {max_evaluations: 4000, seed: 4}/optimizer: {max_evaluations: 400000, relative_tolerance: 1.0e-13, seed: 4}/; s/points: 6/points: 8/' \
   "$small" >"$scratch/heavy.yaml"
 "$single" pareto "$scratch/heavy.yaml" --out "$scratch/heavy-single" --threads 2 >/dev/null
@@ -180,6 +204,7 @@ if [ "$code" -eq 0 ] && [ "$resumed" = "$kept" ] && [ -z "$differ" ]; then
   pass "sweep that lost a rank with $kept of 8 points saved, --resume on 2 ranks: $resumed read back, files identical"
 else
   fail "lost-rank resume: exit $code, resumed '$resumed' of $kept, differs:$differ $(head -c 300 "$scratch/lost.err")"
+fi
 fi
 
 # ---- only rank 0 speaks; errors keep their code ------------------------------------

@@ -133,4 +133,43 @@ for f in pareto.csv pareto.yaml pareto-rejected.csv pareto.md; do
 done
 [ "$same" = 1 ] && pass "a resumed sweep of energy_quantile gives the fresh run's files" ||
   fail "a resumed sweep of energy_quantile differs: $(diff "$scratch/rp/pareto.csv" "$scratch/rp-resume/pareto.csv" | head -3 | tr '\n' ' ')"
+# Ctrl-C keeps the finished blocks of realisations; --resume reads them
+# back (a bad one is reported, located, and recomputed; one of another
+# seed is recomputed without a word) and writes the uninterrupted run's files
+big=$scratch/big.yaml
+sed 's/samples: 2000, seed: 7/samples: 40000, seed: 7/' "$problem" >"$big"
+"$tether" reliability "$big" --out "$scratch/big-full" --threads 1 >/dev/null
+"$tether" reliability "$big" --out "$scratch/big" --threads 1 >/dev/null 2>"$scratch/big.err" &
+pid=$!
+tries=0
+while [ "$(ls "$scratch/big/reliability-blocks" 2>/dev/null | grep -c '^block-.*\.txt$')" -lt 6 ] && [ "$tries" -lt 1500 ]; do
+  sleep 0.02
+  tries=$((tries + 1))
+done
+kill -INT "$pid"
+wait "$pid"
+code=$?
+saved=$(ls "$scratch/big/reliability-blocks" | grep -c '^block-.*\.txt$')
+status=$(awk '$1 == "status:" { print $2; exit }' "$scratch/big/reliability.yaml" 2>/dev/null)
+if [ "$code" -eq 1 ] && [ "$status" = interrupted ] && [ "$saved" -ge 6 ] && [ "$saved" -lt 40 ] &&
+  grep -q -- "--resume" "$scratch/big.err"; then
+  pass "SIGINT: exit 1, status interrupted, $saved of 40 blocks kept"
+else
+  fail "SIGINT: exit $code, status '$status', $saved blocks kept: $(head -c 300 "$scratch/big.err")"
+fi
+sed -i '7s/^[^ ]*/nan/' "$scratch/big/reliability-blocks/block-000002.txt"
+sed -i 's/^seed 7$/seed 8/' "$scratch/big/reliability-blocks/block-000003.txt"
+"$tether" reliability "$big" --out "$scratch/big" --threads 2 --resume >"$scratch/resume.out" 2>"$scratch/resume.err"
+code=$?
+resumed=$(awk '$1 == "blocks_resumed:" { print $2 }' "$scratch/resume.out")
+computed=$(awk '$1 == "blocks_computed:" { print $2 }' "$scratch/resume.out")
+if [ "$code" -eq 0 ] && [ "$resumed" = $((saved - 2)) ] && [ "$computed" = $((40 - saved + 2)) ] &&
+  grep -Eq "warning: 1 saved block of realisations did not read back.*block-000002\.txt:7:1: field 1 \('nan'\)" "$scratch/resume.err" &&
+  cmp -s "$scratch/big-full/reliability.csv" "$scratch/big/reliability.csv" &&
+  cmp -s "$scratch/big-full/reliability.yaml" "$scratch/big/reliability.yaml" &&
+  [ ! -e "$scratch/big/reliability-blocks" ]; then
+  pass "--resume: $resumed blocks read back, the bad and the foreign one recomputed ($computed), the uninterrupted run's files, blocks removed"
+else
+  fail "--resume: exit $code, resumed '$resumed' computed '$computed' of $saved saved: $(head -c 400 "$scratch/resume.err")"
+fi
 report

@@ -223,6 +223,14 @@ static double random_search(const tt_problem *p, const tt_study *st, const doubl
   return best;
 }
 
+/* The random search's size: 600, or TETHER_TEST_RANDOM_DESIGNS (the
+ * sanitizer build runs 150, each run being ten times slower there). */
+static int random_designs(void) {
+  const char *env = getenv("TETHER_TEST_RANDOM_DESIGNS");
+  const int n = env != NULL ? atoi(env) : 600;
+  return n >= 60 ? n : 600;
+}
+
 static void test_optimum(const variant *v) {
   tt_study st, st2, det;
   tt_problem *p = make_problem(v, "energy_quantile", 10, 1, &st);
@@ -263,10 +271,11 @@ static void test_optimum(const variant *v) {
              "interval's half-width %.3g J)",
              v->name, v->cells_max - 1, r2.optimum.exact.energy_quantile_J, recheck, half);
   int feasible = 0;
-  const double random = random_search(p, &st, r.optimum.x, 600, &feasible);
-  check_true(feasible >= 10 && random <= recheck * 1.01,
-             "%s: the best of %d feasible random designs (of 600, most near the optimum), %.6g J, "
-             "is no better than the optimum's %.6g J", v->name, feasible, random, recheck);
+  const int designs = random_designs();
+  const double random = random_search(p, &st, r.optimum.x, designs, &feasible);
+  check_true(feasible >= designs / 60 && random <= recheck * 1.01,
+             "%s: the best of %d feasible random designs (of %d, most near the optimum), %.6g J, "
+             "is no better than the optimum's %.6g J", v->name, feasible, designs, random, recheck);
   tt_optimize_result_release(&r);
   tt_optimize_result_release(&r2);
   tt_optimize_result_release(&rd);

@@ -34,7 +34,15 @@ int tt_cmd_reliability(int argc, char **argv);
 /* `tether reliability FILE` with its options (samples 0: the section's;
  * threads 0: OpenMP's default). */
 int cli_reliability(const char *file, const char *out, size_t samples, size_t threads,
-                    int resume);
+                    int resume, int progress);
+
+/* Whether to show progress on stderr: `forced` (--progress: under mpirun
+ * a rank's stderr is a pipe), or stderr is a terminal. */
+int cli_progress_wanted(int forced);
+
+/* `units: {computed, compute_mean, compute_max, owner_per_unit,
+ * idle_per_unit}` [s]: how a run's units went (standard output only). */
+void cli_write_units(tt_yaml_out *y, const tt_units_stats *stats);
 
 /* Progress of a run's units on stderr, on one line: "COMMAND: 12 of 98
  * WHAT, 3.4/s, 25 s left". */
@@ -43,7 +51,8 @@ void cli_show_units(const char *command, const char *what, const tt_units_progre
 /* `tether pareto FILE` with its options (threads 0: OpenMP's default);
  * *chosen (malloc'ed, or NULL) receives the point file a review of the
  * sweep shows.  Returns an exit code; free *chosen in every case. */
-int cli_pareto(const char *file, const char *out, int resume, size_t threads, char **chosen);
+int cli_pareto(const char *file, const char *out, int resume, size_t threads, int progress,
+               char **chosen);
 
 /* The review of FILE into OUT (NULL: results/<name>/review), with a
  * Pareto table (NULL: the default one if it exists) and a date line (NULL:

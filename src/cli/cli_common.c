@@ -12,6 +12,7 @@
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <unistd.h>
 #include <string.h>
 #include <time.h>
 
@@ -215,6 +216,19 @@ int cli_results_folder(const char *command, const char *out, const char *name, c
     return cli_usage_error(command, "--out: the path is longer than %zu bytes", size - 1);
   }
   return TT_EXIT_OK;
+}
+
+int cli_progress_wanted(int forced) { return forced || isatty(STDERR_FILENO); }
+
+void cli_write_units(tt_yaml_out *y, const tt_units_stats *stats) {
+  const double n = stats->units > 0 ? (double)stats->units : 1;
+  tt_yaml_out_begin_map(y, "units");
+  tt_yaml_out_uint(y, "computed", stats->units);
+  tt_yaml_out_double(y, "compute_mean", stats->compute_s / n);
+  tt_yaml_out_double(y, "compute_max", stats->compute_max_s);
+  tt_yaml_out_double(y, "owner_per_unit", stats->owner_s / n);
+  tt_yaml_out_double(y, "idle_per_unit", stats->idle_s / n);
+  tt_yaml_out_end_map(y);
 }
 
 void cli_show_units(const char *command, const char *what, const tt_units_progress *p) {

@@ -14,7 +14,7 @@
 #include "yaml_out.h"
 
 static const char *optimize_help =
-    "usage: tether optimize FILE [--out DIR] [--threads N]\n"
+    "usage: tether optimize FILE [--out DIR] [--threads N] [--progress]\n"
     "\n"
     "Optimizes the tether of FILE over its design: section (README: Optimization):\n"
     "a global search and a local polish with the approximate model, whole cell\n"
@@ -26,7 +26,10 @@ static const char *optimize_help =
     "was found, 1 when none was (infeasible) or the run was interrupted.  A design\n"
     "for reliability (energy_quantile, critical_velocity_quantile, arrest_probability_min,\n"
     "...) runs its Monte Carlo on N threads (default: all); results are identical\n"
-    "for any N.\n";
+    "for any N; under mpirun (a build with -DTETHER_MPI=ON) its re-check's blocks\n"
+    "of realisations are spread over the ranks.  --progress shows progress on\n"
+    "stderr even when it is not a terminal (under mpirun, whose ranks write to a\n"
+    "pipe).\n";
 
 static const char *run_help =
     "usage: tether run FILE\n"
@@ -51,7 +54,8 @@ static void show_progress(const tt_optimize_progress *p, void *user) {
 /* Runs the job and writes its files; *written says whether they were
  * written (so that a review can follow even when the job was infeasible
  * or interrupted). */
-static int run_optimize(const char *file, const char *out, size_t threads, int *written) {
+static int run_optimize(const char *file, const char *out, size_t threads, int progress,
+                        int *written) {
   tt_problem *problem = NULL;
   tt_study study;
   int code = cli_load_problem(file, &problem, &study);
@@ -73,7 +77,7 @@ static int run_optimize(const char *file, const char *out, size_t threads, int *
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
-  const int terminal = isatty(STDERR_FILENO);
+  const int terminal = cli_progress_wanted(progress);
   cli_interrupt guard;
   tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,
                                  NULL, 0.2, (int)cli_threads(threads), 0, cli_cluster_runner()};
@@ -132,25 +136,27 @@ static int run_optimize(const char *file, const char *out, size_t threads, int *
   return code;
 }
 
-int cli_run_optimize(const char *file, const char *out, size_t threads);
-int cli_run_optimize(const char *file, const char *out, size_t threads) {
+int cli_run_optimize(const char *file, const char *out, size_t threads, int progress);
+int cli_run_optimize(const char *file, const char *out, size_t threads, int progress) {
   int written = 0;
-  return run_optimize(file, out, threads, &written);
+  return run_optimize(file, out, threads, progress, &written);
 }
 
 int tt_cmd_optimize(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
   size_t threads = 0;
+  int progress = 0;
   const cli_option_spec flags[] = {
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
       {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
+      {"--progress", CLI_OPTION_FLAG, &progress, 0, 0},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("optimize", optimize_help, argc, argv, flags, sizeof flags / sizeof *flags,
                 &file, &code) != 0) {
     return code;
   }
-  return cli_run_optimize(file, out, threads);
+  return cli_run_optimize(file, out, threads, progress);
 }
 
 int tt_cmd_run(int argc, char **argv) {
@@ -170,7 +176,7 @@ int tt_cmd_run(int argc, char **argv) {
       /* the optimum, then its review (also of an infeasible or interrupted
        * job's least violating design, which its verdict marks) */
       int written = 0;
-      code = run_optimize(file, NULL, 0, &written);
+      code = run_optimize(file, NULL, 0, 0, &written);
       if (!written) return code;
       char optimum[1024], review[1024], profile[1024];
       snprintf(optimum, sizeof optimum, "results/%s/optimum.yaml", name);
@@ -184,7 +190,7 @@ int tt_cmd_run(int argc, char **argv) {
       /* the front, then the review of its best point within the file's
        * own limit, with the front beside it */
       char *chosen = NULL;
-      code = cli_pareto(file, NULL, 0, 0, &chosen);
+      code = cli_pareto(file, NULL, 0, 0, 0, &chosen);
       if (code != TT_EXIT_OK) {
         free(chosen);
         return code;
@@ -208,7 +214,7 @@ int tt_cmd_run(int argc, char **argv) {
       return cli_simulate(file, &defaults);
     }
     case TT_JOB_CRITICAL: return cli_critical(file, (cli_model){&tt_model_exact, 0});
-    case TT_JOB_RELIABILITY: return cli_reliability(file, NULL, 0, 0, 0);
+    case TT_JOB_RELIABILITY: return cli_reliability(file, NULL, 0, 0, 0, 0);
     case TT_JOB_NONE: break;
   }
   fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, pareto, "

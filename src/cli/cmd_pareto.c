@@ -12,7 +12,7 @@
 #include "yaml_out.h"
 
 static const char *pareto_help =
-    "usage: tether pareto FILE [--out DIR] [--resume] [--threads N]\n"
+    "usage: tether pareto FILE [--out DIR] [--resume] [--threads N] [--progress]\n"
     "\n"
     "Sweeps the limit of the pareto: section's minimised quantity over its range\n"
     "and, at each of its points, optimizes the maximised quantity as `tether\n"
@@ -27,6 +27,8 @@ static const char *pareto_help =
     "                one at a time each, on N threads inside a point\n"
     "  --resume      reuse the points an earlier, interrupted sweep of the same\n"
     "                file finished in DIR\n"
+    "  --progress    progress on stderr even when it is not a terminal (under\n"
+    "                mpirun, whose ranks write to a pipe)\n"
     "\n"
     "On a terminal, progress goes to stderr.  Ctrl-C keeps every finished point\n"
     "and writes the tables of those; --resume then finishes the sweep.  Exit\n"
@@ -40,12 +42,13 @@ static void show_progress(const tt_pareto_progress *p, void *user) {
 
 int tt_cmd_pareto(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
-  int resume = 0;
+  int resume = 0, progress = 0;
   size_t threads = 0;
   const cli_option_spec flags[] = {
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
       {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
       {"--resume", CLI_OPTION_FLAG, &resume, 0, 0},
+      {"--progress", CLI_OPTION_FLAG, &progress, 0, 0},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("pareto", pareto_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
@@ -53,12 +56,13 @@ int tt_cmd_pareto(int argc, char **argv) {
     return code;
   }
   char *chosen = NULL;
-  code = cli_pareto(file, out, resume, threads, &chosen);
+  code = cli_pareto(file, out, resume, threads, progress, &chosen);
   free(chosen);
   return code;
 }
 
-int cli_pareto(const char *file, const char *out, int resume, size_t threads, char **chosen) {
+int cli_pareto(const char *file, const char *out, int resume, size_t threads, int progress,
+               char **chosen) {
   tt_problem *problem = NULL;
   tt_study study;
   int code = cli_load_problem(file, &problem, &study);
@@ -75,7 +79,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
   cli_interrupt guard;
   tt_pareto_options options;
   options.stop = cli_interrupt_install(&guard);
-  options.progress = isatty(STDERR_FILENO) ? show_progress : NULL;
+  options.progress = cli_progress_wanted(progress) ? show_progress : NULL;
   options.progress_user = NULL;
   options.threads = (int)threads;
   options.resume = resume;
@@ -110,6 +114,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, ch
     tt_yaml_out_uint(&y, "processes", cli_cluster_processes());
     tt_yaml_out_uint(&y, "threads", threads);
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    cli_write_units(&y, &result.units);
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();

@@ -11,6 +11,7 @@
 
 static const char *reliability_help =
     "usage: tether reliability FILE [--samples N] [--threads N] [--out DIR] [--resume]\n"
+    "                          [--progress]\n"
     "\n"
     "Monte Carlo of the tether under the strength scatter of the file's\n"
     "reliability: section (src/MODEL.md section 10): every primary, secondary\n"
@@ -34,6 +35,8 @@ static const char *reliability_help =
     "                not depend on N\n"
     "  --resume      reuse the blocks of realisations an earlier, interrupted\n"
     "                run of the same file saved in DIR/reliability-blocks/\n"
+    "  --progress    progress on stderr even when it is not a terminal (under\n"
+    "                mpirun, whose ranks write to a pipe)\n"
     "\n"
     "Realisations are drawn in blocks of 1024, each saved at once in\n"
     "DIR/reliability-blocks/ (removed when the run completes).  On a terminal,\n"
@@ -50,23 +53,24 @@ static void show_progress(const tt_units_progress *p, void *user) {
 int tt_cmd_reliability(int argc, char **argv) {
   const char *file = NULL, *out = NULL;
   size_t samples = 0, threads = 0;
-  int resume = 0;
+  int resume = 0, progress = 0;
   const cli_option_spec flags[] = {
       {"--samples", CLI_OPTION_SIZE, &samples, 10, 1000000000},
       {"--threads", CLI_OPTION_SIZE, &threads, 1, 1024},
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
       {"--resume", CLI_OPTION_FLAG, &resume, 0, 0},
+      {"--progress", CLI_OPTION_FLAG, &progress, 0, 0},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("reliability", reliability_help, argc, argv, flags, sizeof flags / sizeof *flags,
                 &file, &code) != 0) {
     return code;
   }
-  return cli_reliability(file, out, samples, threads, resume);
+  return cli_reliability(file, out, samples, threads, resume, progress);
 }
 
 int cli_reliability(const char *file, const char *out, size_t samples, size_t threads,
-                    int resume) {
+                    int resume, int progress) {
   int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
   tt_study study;
@@ -82,7 +86,7 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
   }
   threads = cli_threads(threads);
   cli_interrupt guard;
-  const int terminal = isatty(STDERR_FILENO);
+  const int terminal = cli_progress_wanted(progress);
   tt_reliability_options options = {cli_interrupt_install(&guard), (int)threads, samples,
                                     cli_cluster_runner(), folder, resume,
                                     terminal ? show_progress : NULL, NULL};
@@ -116,6 +120,7 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
     tt_yaml_out_uint(&y, "processes", cli_cluster_processes());
     tt_yaml_out_uint(&y, "threads", threads);
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
+    cli_write_units(&y, &result.units);
     tt_yaml_out_string(&y, "results", folder);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
