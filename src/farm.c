@@ -48,62 +48,106 @@ static void backoff_wait(backoff *b) {
 
 /* ---- rank 0's own compute thread ---------------------------------------------------- */
 
+/* A rank holds at most two units: the one it computes and the next, so
+ * that it never waits for a message between them.  It takes a second one
+ * only while more units wait than there are ranks: at the end of a job no
+ * rank keeps a unit another, idle rank could run. */
+#define HOLD 2
+
+typedef enum { SLOT_EMPTY, SLOT_QUEUED, SLOT_COMPUTING, SLOT_FINISHED } slot_state;
+
+typedef struct {
+  slot_state state;
+  size_t index, order;      /* order: the units run in the order given */
+  tt_status status;
+  tt_diag diag;
+  unsigned char *result;
+  double compute_s;
+} local_slot;
+
 typedef struct {
   pthread_t thread;
   pthread_mutex_t lock;
   pthread_cond_t wake;
   const tt_unit_work *work;
-  int has_task, finished, quit;
-  size_t index;
-  tt_status status;
-  tt_diag diag;
-  unsigned char *result;
-  double compute_s, finished_at;
+  int quit;
+  local_slot slot[HOLD];
+  size_t given;             /* units given so far (the next order) */
+  double idle_s;            /* time the thread waited with nothing to compute */
 } local_worker;
+
+static local_slot *queued_slot(local_worker *w) {
+  local_slot *first = NULL;
+  for (int k = 0; k < HOLD; ++k) {
+    local_slot *s = &w->slot[k];
+    if (s->state == SLOT_QUEUED && (first == NULL || s->order < first->order)) first = s;
+  }
+  return first;
+}
 
 static void *local_main(void *arg) {
   local_worker *w = arg;
   pthread_mutex_lock(&w->lock);
   for (;;) {
-    while (!w->has_task && !w->quit) pthread_cond_wait(&w->wake, &w->lock);
+    local_slot *s = queued_slot(w);
+    if (s == NULL && !w->quit) {
+      const double t0 = tt_units_clock();
+      while ((s = queued_slot(w)) == NULL && !w->quit) pthread_cond_wait(&w->wake, &w->lock);
+      if (!w->quit) w->idle_s += tt_units_clock() - t0;
+    }
     if (w->quit) break;
-    const size_t index = w->index;
+    s->state = SLOT_COMPUTING;
+    const size_t index = s->index;
+    unsigned char *result = s->result;
     pthread_mutex_unlock(&w->lock);
     tt_diag diag;
     tt_diag_init(&diag);
-    memset(w->result, 0, w->work->result_size);
+    memset(result, 0, w->work->result_size);
     const double t0 = tt_units_clock();
-    const tt_status status = w->work->compute(w->work->user, index, w->result, &diag);
+    const tt_status status = w->work->compute(w->work->user, index, result, &diag);
     const double t1 = tt_units_clock();
     pthread_mutex_lock(&w->lock);
-    w->compute_s = t1 - t0;
-    w->finished_at = t1;
-    w->status = status;
-    w->diag = diag;
-    w->has_task = 0;
-    w->finished = 1;
+    s->compute_s = t1 - t0;
+    s->status = status;
+    s->diag = diag;
+    s->state = SLOT_FINISHED;
   }
   pthread_mutex_unlock(&w->lock);
   return NULL;
 }
 
-/* Gives the thread its next unit; returns how long it had been idle. */
-static double local_give(local_worker *w, size_t index) {
+/* Queues a unit for the thread; returns 0 when it holds HOLD already. */
+static int local_give(local_worker *w, size_t index) {
+  int given = 0;
   pthread_mutex_lock(&w->lock);
-  const double idle = tt_units_clock() - w->finished_at;
-  w->index = index;
-  w->finished = 0;
-  w->has_task = 1;
-  pthread_cond_signal(&w->wake);
+  for (int k = 0; k < HOLD && !given; ++k) {
+    local_slot *s = &w->slot[k];
+    if (s->state != SLOT_EMPTY) continue;
+    s->state = SLOT_QUEUED;
+    s->index = index;
+    s->order = w->given++;
+    given = 1;
+  }
+  if (given) pthread_cond_signal(&w->wake);
   pthread_mutex_unlock(&w->lock);
-  return idle;
+  return given;
 }
 
-static int local_finished(local_worker *w) {
+/* A finished slot (its result stays put until local_release), or NULL. */
+static local_slot *local_finished(local_worker *w) {
+  local_slot *found = NULL;
   pthread_mutex_lock(&w->lock);
-  const int finished = w->finished;
+  for (int k = 0; k < HOLD && found == NULL; ++k) {
+    if (w->slot[k].state == SLOT_FINISHED) found = &w->slot[k];
+  }
   pthread_mutex_unlock(&w->lock);
-  return finished;
+  return found;
+}
+
+static void local_release(local_worker *w, local_slot *s) {
+  pthread_mutex_lock(&w->lock);
+  s->state = SLOT_EMPTY;
+  pthread_mutex_unlock(&w->lock);
 }
 
 /* ---- rank 0: the scheduler ------------------------------------------------------------ */
@@ -153,6 +197,12 @@ static void take_result(tt_farm *farm, schedule *s, size_t index, tt_status stat
   s->stats.owner_s += tt_units_clock() - t0;
 }
 
+/* Units not yet handed out (an upper bound: the todo list is scanned as
+ * units are taken). */
+static size_t units_waiting(const schedule *s) {
+  return s->stopping ? 0 : s->work->count - s->next;
+}
+
 static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *header,
                           const tt_unit_work *work, const tt_unit_sink *sink, tt_diag *diag) {
   tt_farm *farm = self->state;
@@ -162,16 +212,19 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   const int workers = farm->size - 1;
   const size_t message_size = sizeof(result_head) + work->result_size;
   unsigned char *message = malloc(message_size);
-  unsigned char *busy = calloc((size_t)farm->size, 1);
+  int *held = calloc((size_t)farm->size, sizeof *held); /* units each rank holds */
   local_worker local;
   memset(&local, 0, sizeof local);
   local.work = work;
-  local.result = malloc(work->result_size > 0 ? work->result_size : 1);
-  local.finished_at = s.started;
-  if (message == NULL || busy == NULL || local.result == NULL) {
+  int buffers = 1;
+  for (int k = 0; k < HOLD; ++k) {
+    local.slot[k].result = malloc(work->result_size > 0 ? work->result_size : 1);
+    if (local.slot[k].result == NULL) buffers = 0;
+  }
+  if (message == NULL || held == NULL || !buffers) {
     free(message);
-    free(busy);
-    free(local.result);
+    free(held);
+    for (int k = 0; k < HOLD; ++k) free(local.slot[k].result);
     return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory for the units' messages");
   }
   pthread_mutex_init(&local.lock, NULL);
@@ -183,24 +236,34 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   for (int w = 1; w <= workers; ++w) {
     MPI_Send(header, (int)sizeof *header, MPI_BYTE, w, TAG_JOB, farm->comm);
   }
-  size_t outstanding = 0, index = 0;
-  for (int w = 1; w <= workers; ++w) {
-    if (!next_unit(&s, &index)) break;
-    const uint64_t unit = index;
-    MPI_Send(&unit, 1, MPI_UINT64_T, w, TAG_UNIT, farm->comm);
-    busy[w] = 1;
-    ++outstanding;
-    farm->counters.units += 1;
-  }
   farm->counters.messaging_s += tt_units_clock() - t0;
-  int local_busy = 0;
-  if (threaded && next_unit(&s, &index)) {
-    s.stats.idle_s += local_give(&local, index);
-    local_busy = 1;
-    farm->counters.units += 1;
-  }
-  backoff wait = {20, 500};
-  while (outstanding > 0 || local_busy) {
+  const size_t ranks = (size_t)farm->size;
+  size_t outstanding = 0; /* units held by the other ranks */
+  backoff wait = {20, 200};
+  for (;;) {
+    /* hand out: one unit to every rank that holds none, a second while
+     * more units wait than there are ranks */
+    size_t index;
+    for (int depth = 1; depth <= HOLD; ++depth) {
+      if (depth > 1 && units_waiting(&s) <= ranks) break;
+      if (threaded && held[0] < depth && next_unit(&s, &index)) {
+        if (local_give(&local, index)) {
+          held[0] += 1;
+          farm->counters.units += 1;
+        }
+      }
+      for (int w = 1; w <= workers; ++w) {
+        if (held[w] >= depth || !next_unit(&s, &index)) continue;
+        const uint64_t unit = index;
+        t0 = tt_units_clock();
+        MPI_Send(&unit, 1, MPI_UINT64_T, w, TAG_UNIT, farm->comm);
+        farm->counters.messaging_s += tt_units_clock() - t0;
+        held[w] += 1;
+        ++outstanding;
+        farm->counters.units += 1;
+      }
+    }
+    if (outstanding == 0 && held[0] == 0) break;
     int progressed = 0, arrived = 0;
     MPI_Status status;
     t0 = tt_units_clock();
@@ -213,30 +276,18 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
       result_head head;
       memcpy(&head, message, sizeof head);
       --outstanding;
-      busy[from] = 0;
+      held[from] -= 1;
       s.stats.idle_s += head.idle_s;
       take_result(farm, &s, (size_t)head.index, (tt_status)head.status, &head.diag,
                   message + sizeof head, head.compute_s);
-      if (next_unit(&s, &index)) {
-        const uint64_t unit = index;
-        t0 = tt_units_clock();
-        MPI_Send(&unit, 1, MPI_UINT64_T, from, TAG_UNIT, farm->comm);
-        farm->counters.messaging_s += tt_units_clock() - t0;
-        busy[from] = 1;
-        ++outstanding;
-        farm->counters.units += 1;
-      }
       progressed = 1;
     }
-    if (local_busy && local_finished(&local)) {
-      take_result(farm, &s, local.index, local.status, &local.diag, local.result,
-                  local.compute_s);
-      local_busy = 0;
-      if (next_unit(&s, &index)) {
-        s.stats.idle_s += local_give(&local, index);
-        local_busy = 1;
-        farm->counters.units += 1;
-      }
+    local_slot *done;
+    while ((done = local_finished(&local)) != NULL) {
+      take_result(farm, &s, done->index, done->status, &done->diag, done->result,
+                  done->compute_s);
+      local_release(&local, done);
+      held[0] -= 1;
       progressed = 1;
     }
     if (progressed) {
@@ -259,12 +310,13 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
     pthread_cond_signal(&local.wake);
     pthread_mutex_unlock(&local.lock);
     pthread_join(local.thread, NULL);
+    s.stats.idle_s += local.idle_s;
   }
   pthread_cond_destroy(&local.wake);
   pthread_mutex_destroy(&local.lock);
-  free(local.result);
+  for (int k = 0; k < HOLD; ++k) free(local.slot[k].result);
   free(message);
-  free(busy);
+  free(held);
   s.stats.owner_s = farm->counters.messaging_s - messaging_before + s.stats.owner_s;
   if (sink->stats != NULL) *sink->stats = s.stats;
   if (s.first_error.code != TT_OK) {

@@ -78,6 +78,37 @@ static size_t block_count(const tt_realisation_job *job, size_t block) {
   return job->samples - first < TT_RELIABILITY_BLOCK ? job->samples - first : TT_RELIABILITY_BLOCK;
 }
 
+/* A number of a block line: the 16 hexadecimal digits of its IEEE 754
+ * binary64 bits (exact, and far cheaper to write than any decimal or %a
+ * form: rank 0 saves every block of a run). */
+static char *put_bits(char *out, double value) {
+  static const char digits[] = "0123456789abcdef";
+  uint64_t bits;
+  memcpy(&bits, &value, sizeof bits);
+  for (int k = 15; k >= 0; --k) {
+    out[k] = digits[bits & 0xf];
+    bits >>= 4;
+  }
+  out[16] = ' ';
+  return out + 17;
+}
+
+static char *put_small(char *out, size_t value, char after) {
+  char reversed[24];
+  int n = 0;
+  do {
+    reversed[n++] = (char)('0' + value % 10);
+    value /= 10;
+  } while (value > 0);
+  while (n > 0) *out++ = reversed[--n];
+  *out++ = after;
+  return out;
+}
+
+/* The longest realisation line: 4 x 17 + 5 numbers of up to 20 digits
+ * and their separators. */
+#define BLOCK_LINE_MAX (4 * 17 + 5 * 21 + 1)
+
 static tt_status save_block(const tt_realisation_job *job, size_t block,
                             const tt_realisation_block *b, tt_diag *diag) {
   char *path = block_path(job->folder, block);
@@ -88,12 +119,19 @@ static tt_status save_block(const tt_realisation_job *job, size_t block,
     char identity[512];
     block_identity(job, block, (size_t)b->count, identity, sizeof identity);
     fputs(identity, out.stream);
+    char line[BLOCK_LINE_MAX];
     for (size_t k = 0; k < b->count; ++k) {
       const tt_realisation *r = &b->realisations[k];
-      fprintf(out.stream, "%a %a %a %a %d %d %zu %d %d\n", r->energy_to_failure_J,
-              r->elongation_at_failure_m, r->first_break_force_N, r->critical_velocity_mps,
-              r->arrested, r->full_progression, r->failure_stage, (int)r->failed_by,
-              r->untailored);
+      char *p = put_bits(line, r->energy_to_failure_J);
+      p = put_bits(p, r->elongation_at_failure_m);
+      p = put_bits(p, r->first_break_force_N);
+      p = put_bits(p, r->critical_velocity_mps);
+      p = put_small(p, r->arrested ? 1u : 0u, ' ');
+      p = put_small(p, r->full_progression ? 1u : 0u, ' ');
+      p = put_small(p, r->failure_stage, ' ');
+      p = put_small(p, (size_t)r->failed_by, ' ');
+      p = put_small(p, r->untailored ? 1u : 0u, '\n');
+      fwrite(line, 1, (size_t)(p - line), out.stream);
     }
     fputs("end\n", out.stream);
     status = tt_atomic_file_commit(&out, diag);
@@ -102,11 +140,18 @@ static tt_status save_block(const tt_realisation_job *job, size_t block,
   return status;
 }
 
-/* A number of a block line: the whole field must read, finite. */
+/* A number of a block line: exactly 16 hexadecimal digits, finite. */
 static int block_number(const char *field, double *out) {
-  char *end = NULL;
-  *out = strtod(field, &end);
-  return end != field && *end == '\0' && isfinite(*out);
+  uint64_t bits = 0;
+  size_t n = 0;
+  for (; field[n] != '\0'; ++n) {
+    const char c = field[n];
+    const int digit = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+    if (digit < 0 || n >= 16) return 0;
+    bits = bits << 4 | (uint64_t)digit;
+  }
+  memcpy(out, &bits, sizeof *out);
+  return n == 16 && isfinite(*out);
 }
 
 static int block_flag(const char *field, long min, long max, long *out) {
@@ -204,7 +249,8 @@ static int read_block(const tt_realisation_job *job, size_t block, tt_realisatio
       if (wrong != 9) {
         tt_diag_set(bad, TT_ERR_RANGE, path, line, columns[wrong],
                     "field %zu ('%s') is not %s", wrong + 1, fields[wrong],
-                    wrong < 4 ? "a finite number >= 0" : "a whole number in its range");
+                    wrong < 4 ? "16 hexadecimal digits of a finite number >= 0"
+                              : "a whole number in its range");
         result = -1;
         break;
       }

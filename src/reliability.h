@@ -96,8 +96,9 @@ tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability
  * present) on `problem`, block by block through options->runner.  With
  * options->folder each finished block is saved at once
  * (FOLDER/reliability-blocks/block-NNNNNN.txt: the tool version, the
- * input's sha256, seed, first index and count, then one line of hex
- * floats per realisation); with options->resume the blocks whose file
+ * input's sha256, seed, first index and count, then one line per
+ * realisation, its numbers as the 16 hexadecimal digits of their IEEE 754
+ * bits); with options->resume the blocks whose file
  * reads back and matches are taken from it instead of recomputed (a file
  * that does not read is counted, its first error kept, and the block
  * recomputed).  A stopped run keeps the longest run of finished blocks
