@@ -2,13 +2,13 @@
 #define _POSIX_C_SOURCE 200809L
 #include "figure.h"
 
-#include <errno.h>
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
+
+#include "atomic_file.h"
 
 /* Colour map 0 entries: 0 background, black for axes and text, then the
  * Okabe-Ito colours the lines use (Okabe and Ito 2008, "Color Universal
@@ -154,24 +154,20 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
                          ok < 0 ? "figure data is not finite" : "a panel has nothing to draw");
     }
   }
-  const size_t size = strlen(path) + 16;
-  char *temp = malloc(size);
-  if (temp == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
-  snprintf(temp, size, "%s.tmp.%ld", path, (long)getpid());
-  /* Check the folder is writable before PLplot tries (it would abort). */
-  FILE *probe = fopen(temp, "w");
-  if (probe == NULL) {
-    const int err = errno;
-    free(temp);
-    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s", strerror(err));
-  }
-  fclose(probe);
+  /* PLplot draws into memory (it closes the stream at plend1), and the
+   * figure reaches its file through the one atomic writer: no temporary
+   * file of PLplot's own, every write and the close checked, the previous
+   * file left in place on failure */
+  char *svg = NULL;
+  size_t svg_size = 0;
+  FILE *memory = open_memstream(&svg, &svg_size);
+  if (memory == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
 
   PLINT previous = 0, stream = 0;
   plgstrm(&previous);
   plmkstrm(&stream);
   plsdev("svg");
-  plsfnam(temp);
+  plsfile(memory);
   plspage(0.0, 0.0, 800, (PLINT)(320 * panel_count), 0, 0);
   plscolbg(255, 255, 255);
   plscol0(COLOR_BACKGROUND, 255, 255, 255);
@@ -191,11 +187,16 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
   plsstrm(previous);
 
   tt_status status = TT_OK;
-  if (rename(temp, path) != 0) {
-    const int err = errno;
-    unlink(temp);
-    status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s", strerror(err));
+  if (svg == NULL || svg_size == 0) {
+    status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "PLplot drew nothing for this figure");
+  } else {
+    tt_atomic_file out;
+    status = tt_atomic_file_open(&out, path, diag);
+    if (status == TT_OK) {
+      fwrite(svg, 1, svg_size, out.stream);
+      status = tt_atomic_file_commit(&out, diag);
+    }
   }
-  free(temp);
+  free(svg);
   return status;
 }

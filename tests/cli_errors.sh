@@ -150,4 +150,47 @@ rows=$("$tether" simulate "$good" --history - 2>/dev/null | grep -c '^[0-9]')
 [ "$rows" -gt 10 ] && pass "--history - writes the history to standard output ($rows rows)" ||
   fail "--history -: $rows rows on standard output"
 
+# issue 16, item 2: an output that is the input file (by device and inode:
+# the same name, another spelling, a symbolic link) is refused, exit 2,
+# and the problem file is left as it was
+cp "$good" "$scratch/m.yaml"
+ln -s m.yaml "$scratch/link.yaml"
+sum=$(sha256sum "$scratch/m.yaml" | cut -d' ' -f1)
+expect 2 "--curve .*m.yaml is the input file" -- "$tether" capacity "$scratch/m.yaml" --curve "$scratch/m.yaml"
+expect 2 "--curve .*m.yaml is the input file" -- "$tether" capacity "$scratch/link.yaml" --curve "$scratch/m.yaml"
+expect 2 "--history .*is the input file" -- "$tether" simulate "$scratch/m.yaml" --history "$scratch/./m.yaml"
+expect 2 "--events .*is the input file" -- "$tether" simulate "$scratch/m.yaml" --events "$scratch/link.yaml"
+mkdir -p "$scratch/opt"
+cp data/good/optimize-slack.yaml "$scratch/opt/optimum.yaml"
+osum=$(sha256sum "$scratch/opt/optimum.yaml" | cut -d' ' -f1)
+expect 2 "would write .*optimum.yaml over the input file" -- "$tether" optimize "$scratch/opt/optimum.yaml" --out "$scratch/opt"
+[ "$(sha256sum "$scratch/m.yaml" | cut -d' ' -f1)" = "$sum" ] &&
+  [ "$(sha256sum "$scratch/opt/optimum.yaml" | cut -d' ' -f1)" = "$osum" ] &&
+  [ "$(ls "$scratch/opt")" = optimum.yaml ] &&
+  pass "the refused inputs are unchanged and nothing was written beside them" ||
+  fail "an input was changed or files were written: $(ls "$scratch/opt")"
+
+# issue 16, items 3 and 4: figures go through the one atomic writer.  On a
+# full disk (a file size limit: writes fail with EFBIG) the review fails,
+# exit 1, and leaves the previous review's files as they were, with no
+# temporary file; a symbolic link planted where PLplot's temporary file
+# used to be (<figure>.tmp.<pid>) is never followed
+"$tether" review "$good" --out "$scratch/rev" >/dev/null 2>&1
+before=$(cd "$scratch/rev" && sha256sum * | sha256sum)
+(ulimit -f 8; trap '' XFSZ; "$tether" review "$good" --out "$scratch/rev") >/dev/null 2>"$scratch/stderr"
+code=$?
+after=$(cd "$scratch/rev" && sha256sum * | sha256sum)
+if [ "$code" -eq 1 ] && grep -q "error writing this file: File too large" "$scratch/stderr" &&
+  [ "$before" = "$after" ] && ! ls "$scratch/rev" | grep -q tmp; then
+  pass "review on a full disk: exit 1, the previous files untouched, no temporary file"
+else
+  fail "review on a full disk: exit $code, files changed: $([ "$before" = "$after" ] && echo no || echo yes), $(head -c 200 "$scratch/stderr") $(ls "$scratch/rev")"
+fi
+echo precious >"$scratch/target"
+for pid in $(seq $$ $(($$ + 400))); do ln -sf "$scratch/target" "$scratch/rev/quasi-static.svg.tmp.$pid"; done
+"$tether" review "$good" --out "$scratch/rev" >/dev/null 2>&1
+[ "$(cat "$scratch/target")" = precious ] && pass "a planted symbolic link at a figure's old temporary name is not followed" ||
+  fail "a planted symbolic link was followed: the target now holds $(head -c 60 "$scratch/target")"
+rm -f "$scratch"/rev/*.tmp.*
+
 report

@@ -96,6 +96,21 @@ size_t cli_cluster_local_processes(void);
  * cli_cluster_serve) with this exit code.  Returns the exit code. */
 int cli_cluster_finish(int code);
 
+/* Refuses an output that is the input file itself, by device and inode
+ * (so ./m.yaml, a hard link or a symbolic link to the input count too):
+ * prints "tether COMMAND: error: OPTION OUTPUT is the input file FILE ..."
+ * and returns TT_EXIT_INPUT; TT_EXIT_OK otherwise, also when the output
+ * does not exist yet. */
+int cli_refuse_input_as_output(const char *command, const char *input, const char *option,
+                               const char *output);
+
+/* The same for the files a command writes into FOLDER: `names` (NULL
+ * ended) are file names or shell patterns, with a folder part relative to
+ * FOLDER ("optimum.yaml", "*.svg", "pareto/point-*"); the input is refused
+ * when it lies in that folder and its name matches. */
+int cli_refuse_input_in_folder(const char *command, const char *input, const char *option,
+                               const char *folder, const char *const *names);
+
 /* Prints "tether COMMAND: error: ..." and returns TT_EXIT_INPUT. */
 int cli_usage_error(const char *command, const char *format, ...)
 #if defined(__GNUC__)

@@ -11,7 +11,9 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
+#include <fnmatch.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <string.h>
 #include <time.h>
@@ -214,6 +216,59 @@ int cli_results_folder(const char *command, const char *out, const char *name, c
                             : snprintf(folder, size, "results/%s", name);
   if (w < 0 || (size_t)w >= size) {
     return cli_usage_error(command, "--out: the path is longer than %zu bytes", size - 1);
+  }
+  return TT_EXIT_OK;
+}
+
+int cli_refuse_input_as_output(const char *command, const char *input, const char *option,
+                               const char *output) {
+  struct stat in, out;
+  if (output == NULL || strcmp(output, "-") == 0 || stat(input, &in) != 0 ||
+      stat(output, &out) != 0 || in.st_dev != out.st_dev || in.st_ino != out.st_ino) {
+    return TT_EXIT_OK;
+  }
+  return cli_usage_error(command, "%s %s is the input file %s: writing it would destroy the "
+                                  "problem; choose another %s",
+                         option, output, input, option);
+}
+
+/* The folder part of `path` ("." when it has none), into `out`. */
+static void folder_of(const char *path, char *out, size_t size) {
+  const char *slash = strrchr(path, '/');
+  if (slash == NULL) {
+    snprintf(out, size, ".");
+  } else if (slash == path) {
+    snprintf(out, size, "/");
+  } else {
+    snprintf(out, size, "%.*s", (int)(slash - path), path);
+  }
+}
+
+int cli_refuse_input_in_folder(const char *command, const char *input, const char *option,
+                               const char *folder, const char *const *names) {
+  char input_folder[4096], name_folder[8192];
+  folder_of(input, input_folder, sizeof input_folder);
+  const char *slash = strrchr(input, '/');
+  const char *base = slash != NULL ? slash + 1 : input;
+  struct stat in;
+  if (stat(input_folder, &in) != 0) return TT_EXIT_OK;
+  for (size_t k = 0; names[k] != NULL; ++k) {
+    const char *name_slash = strrchr(names[k], '/');
+    const char *pattern = name_slash != NULL ? name_slash + 1 : names[k];
+    if (name_slash != NULL) {
+      snprintf(name_folder, sizeof name_folder, "%s/%.*s", folder, (int)(name_slash - names[k]),
+               names[k]);
+    } else {
+      snprintf(name_folder, sizeof name_folder, "%s", folder);
+    }
+    struct stat out;
+    if (stat(name_folder, &out) != 0 || in.st_dev != out.st_dev || in.st_ino != out.st_ino ||
+        fnmatch(pattern, base, 0) != 0) {
+      continue;
+    }
+    return cli_usage_error(command, "%s %s would write %s/%s over the input file %s: choose "
+                                    "another %s, or copy the input elsewhere first",
+                           option, folder, name_folder, base, input, option);
   }
   return TT_EXIT_OK;
 }

@@ -60,6 +60,8 @@ int tt_cmd_capacity(int argc, char **argv) {
 int cli_capacity(const char *file, const char *curve) {
   int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
+  code = cli_refuse_input_as_output("capacity", file, "--curve", curve);
+  if (code != TT_EXIT_OK) return code;
   code = cli_load_problem(file, &problem, NULL);
   if (code != TT_EXIT_OK) return code;
 

@@ -239,6 +239,15 @@ int tt_cmd_compare(int argc, char **argv) {
     return cli_usage_error("compare", "--cells '%s': give up to %d whole numbers from 1 to "
                            "1e7, separated by commas", cells_text, MAX_LIST);
   }
+  if (out != NULL) {
+    char csv[4200], md[4200];
+    snprintf(csv, sizeof csv, "%s.csv", out);
+    snprintf(md, sizeof md, "%s.md", out);
+    if ((code = cli_refuse_input_as_output("compare", file, "--out", csv)) != TT_EXIT_OK ||
+        (code = cli_refuse_input_as_output("compare", file, "--out", md)) != TT_EXIT_OK) {
+      return code;
+    }
+  }
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;

@@ -77,6 +77,12 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
+  static const char *const outputs[] = {"optimum.yaml", "optimize.yaml", "history.csv",
+                                        "profile.csv", "optimize.md", "review/*", NULL};
+  if (cli_refuse_input_in_folder("optimize", file, "--out", folder, outputs) != TT_EXIT_OK) {
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
   const int terminal = cli_progress_wanted(progress);
   cli_interrupt guard;
   tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,

@@ -75,6 +75,12 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, in
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
+  static const char *const written[] = {"pareto.csv", "pareto.md", "pareto.yaml",
+                                        "pareto-rejected.csv", "pareto/point-*", NULL};
+  if (cli_refuse_input_in_folder("pareto", file, "--out", folder, written) != TT_EXIT_OK) {
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
   threads = cli_threads(threads);
   cli_interrupt guard;
   tt_pareto_options options;

@@ -84,6 +84,12 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
+  static const char *const written[] = {"reliability.csv", "reliability.yaml",
+                                        "reliability-blocks/*", NULL};
+  if (cli_refuse_input_in_folder("reliability", file, "--out", folder, written) != TT_EXIT_OK) {
+    tt_problem_destroy(problem);
+    return TT_EXIT_INPUT;
+  }
   threads = cli_threads(threads);
   cli_interrupt guard;
   const int terminal = cli_progress_wanted(progress);

@@ -31,6 +31,10 @@ static const char *review_help =
 
 int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
                    const char *date) {
+  static const char *const written[] = {"review.html", "review.md", "*.svg", NULL};
+  if (out != NULL && cli_refuse_input_in_folder("review", file, "--out", out, written) != TT_EXIT_OK) {
+    return TT_EXIT_INPUT;
+  }
   tt_job_review_options options = {out, pareto, profile, date};
   tt_job_review_result result;
   tt_diag diag;

@@ -216,6 +216,10 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
   if (history != NULL && events != NULL && strcmp(history, events) == 0) {
     return cli_usage_error("simulate", "--history and --events name the same file");
   }
+  if ((code = cli_refuse_input_as_output("simulate", file, "--history", history)) != TT_EXIT_OK ||
+      (code = cli_refuse_input_as_output("simulate", file, "--events", events)) != TT_EXIT_OK) {
+    return code;
+  }
   cli_case c;
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
