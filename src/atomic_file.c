@@ -3,12 +3,42 @@
 #include "atomic_file.h"
 
 #include <errno.h>
+#include <stdatomic.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* The temporary files open now, for tt_atomic_file_remove_temporaries:
+ * a slot holds a path while its file is being written (more files at
+ * once than slots are simply not listed). */
+#define TEMPORARY_SLOTS 64
+static _Atomic(char *) temporaries[TEMPORARY_SLOTS];
+
+static void list_temporary(char *path) {
+  for (int k = 0; k < TEMPORARY_SLOTS; ++k) {
+    char *expected = NULL;
+    if (atomic_compare_exchange_strong(&temporaries[k], &expected, path)) return;
+  }
+}
+
+static void unlist_temporary(const char *path) {
+  for (int k = 0; k < TEMPORARY_SLOTS; ++k) {
+    char *expected = (char *)(uintptr_t)path;
+    if (atomic_compare_exchange_strong(&temporaries[k], &expected, NULL)) return;
+  }
+}
+
+void tt_atomic_file_remove_temporaries(void) {
+  for (int k = 0; k < TEMPORARY_SLOTS; ++k) {
+    char *path = atomic_load(&temporaries[k]);
+    if (path != NULL) unlink(path);
+  }
+}
+
 static void release(tt_atomic_file *file) {
+  if (file->temp_path != NULL) unlist_temporary(file->temp_path);
   free(file->final_path);
   free(file->temp_path);
   file->final_path = NULL;
@@ -73,6 +103,7 @@ tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *d
     return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot write this file: %s",
                        strerror(err));
   }
+  list_temporary(file->temp_path);
   (void)fchmod(fd, 0644);
   file->stream = fdopen(fd, "w");
   if (file->stream == NULL) {

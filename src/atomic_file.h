@@ -36,6 +36,13 @@ tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag);
  * Safe on a file that was never opened successfully. */
 void tt_atomic_file_abort(tt_atomic_file *file);
 
+/* Removes every temporary file this process has open (async-signal-safe:
+ * for a signal handler, before the signal's default action ends the
+ * process).  The temporary files are listed in the one process-wide
+ * table of this module, because a handler has no other way to reach
+ * them; opening and committing a file update it lock-free. */
+void tt_atomic_file_remove_temporaries(void);
+
 /* "FOLDER/NAME" (malloc'ed; NULL when out of memory). */
 char *tt_path_join(const char *folder, const char *name);
 

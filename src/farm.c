@@ -213,6 +213,14 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   const size_t message_size = sizeof(result_head) + work->result_size;
   unsigned char *message = malloc(message_size);
   int *held = calloc((size_t)farm->size, sizeof *held); /* units each rank holds */
+  /* a unit's message is sent without waiting (MPI_Isend): rank 0 never
+   * blocks in a send to a rank that is itself sending a result.  A
+   * request completes once its rank received the unit, which it has done
+   * by the time the unit's result arrives: it is waited for then. */
+  const size_t slots = (size_t)farm->size * HOLD;
+  uint64_t *unit_value = calloc(slots, sizeof *unit_value);
+  MPI_Request *unit_request = malloc(slots * sizeof *unit_request);
+  unsigned char *unit_used = calloc(slots, 1);
   local_worker local;
   memset(&local, 0, sizeof local);
   local.work = work;
@@ -221,12 +229,17 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
     local.slot[k].result = malloc(work->result_size > 0 ? work->result_size : 1);
     if (local.slot[k].result == NULL) buffers = 0;
   }
-  if (message == NULL || held == NULL || !buffers) {
+  if (message == NULL || held == NULL || !buffers || unit_value == NULL || unit_request == NULL ||
+      unit_used == NULL) {
     free(message);
     free(held);
+    free(unit_value);
+    free(unit_request);
+    free(unit_used);
     for (int k = 0; k < HOLD; ++k) free(local.slot[k].result);
     return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory for the units' messages");
   }
+  for (size_t k = 0; k < slots; ++k) unit_request[k] = MPI_REQUEST_NULL;
   pthread_mutex_init(&local.lock, NULL);
   pthread_cond_init(&local.wake, NULL);
   const int threaded = pthread_create(&local.thread, NULL, local_main, &local) == 0;
@@ -253,10 +266,15 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
         }
       }
       for (int w = 1; w <= workers; ++w) {
-        if (held[w] >= depth || !next_unit(&s, &index)) continue;
-        const uint64_t unit = index;
+        if (held[w] >= depth) continue;
+        if (depth > 1 && units_waiting(&s) <= ranks) break;
+        if (!next_unit(&s, &index)) continue;
+        size_t k = (size_t)w * HOLD;
+        while (unit_used[k]) ++k; /* held[w] < HOLD: a slot is free */
+        unit_value[k] = index;
+        unit_used[k] = 1;
         t0 = tt_units_clock();
-        MPI_Send(&unit, 1, MPI_UINT64_T, w, TAG_UNIT, farm->comm);
+        MPI_Isend(&unit_value[k], 1, MPI_UINT64_T, w, TAG_UNIT, farm->comm, &unit_request[k]);
         farm->counters.messaging_s += tt_units_clock() - t0;
         held[w] += 1;
         ++outstanding;
@@ -277,6 +295,13 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
       memcpy(&head, message, sizeof head);
       --outstanding;
       held[from] -= 1;
+      for (size_t k = (size_t)from * HOLD; k < (size_t)from * HOLD + HOLD; ++k) {
+        if (unit_used[k] && unit_value[k] == head.index) {
+          MPI_Wait(&unit_request[k], MPI_STATUS_IGNORE);
+          unit_used[k] = 0;
+          break;
+        }
+      }
       s.stats.idle_s += head.idle_s;
       take_result(farm, &s, (size_t)head.index, (tt_status)head.status, &head.diag,
                   message + sizeof head, head.compute_s);
@@ -317,6 +342,9 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   for (int k = 0; k < HOLD; ++k) free(local.slot[k].result);
   free(message);
   free(held);
+  free(unit_value);
+  free(unit_request);
+  free(unit_used);
   s.stats.owner_s = farm->counters.messaging_s - messaging_before + s.stats.owner_s;
   if (sink->stats != NULL) *sink->stats = s.stats;
   if (s.first_error.code != TT_OK) {
@@ -336,6 +364,7 @@ int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, v
   memset(&work, 0, sizeof work);
   tt_status opened = TT_ERR_INVALID;
   tt_diag open_diag;
+  memset(&open_diag, 0, sizeof open_diag); /* all of it travels to rank 0 */
   tt_diag_init(&open_diag);
   int in_job = 0, exit_code = 0;
   backoff wait = {20, 1000};

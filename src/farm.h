@@ -2,8 +2,9 @@
  * job (built with -DTETHER_MPI=ON only).
  *
  * Rank 0 owns every job: it announces the job to the other ranks (its
- * tt_units_header), hands out units one at a time as each rank becomes
- * free (dynamic scheduling, so units of unequal cost leave no rank idle),
+ * tt_units_header), hands out units as ranks become free (dynamic
+ * scheduling, so units of unequal cost leave no rank idle; a rank holds
+ * its next unit too while more units wait than there are ranks),
  * takes the results back and accepts them itself, in arrival order.  Rank
  * 0 computes units too, on a thread of its own, while its main thread
  * schedules; only the main thread calls MPI (MPI_THREAD_FUNNELED).  The
@@ -14,8 +15,8 @@
  * Waiting ranks poll with short sleeps rather than spin, so that a rank
  * idle while rank 0 optimizes takes no processor from it.
  *
- * A rank that dies takes the MPI job with it (MPI's default error handler
- * aborts every rank); what rank 0 accepted and saved before survives.
+ * A rank that dies takes the MPI job with it (the runtime ends every
+ * rank); what rank 0 accepted and saved before survives.
  *
  * The caller initialises MPI (at least MPI_THREAD_FUNNELED) before
  * tt_farm_create and finalizes it after tt_farm_destroy.  Nothing here

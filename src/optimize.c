@@ -1075,7 +1075,18 @@ static int recheck_point(job *j, tt_design_point *p, tt_reliability_result *out)
                                     NULL, 0, NULL, NULL};
   tt_diag diag;
   tt_diag_init(&diag);
-  const tt_status status = tt_reliability_run(&copy, &study, &o, out, &diag);
+  tt_status status = tt_reliability_run(&copy, &study, &o, out, &diag);
+  if (status != TT_OK && o.runner != NULL) {
+    /* the ranks could not (a file they cannot read, memory): the
+     * re-check runs here alone, and the caller hears why */
+    tt_sampling_check *c = &j->result->sampling;
+    if (c->ranks_failed.code == TT_OK) c->ranks_failed = diag;
+    tt_reliability_result_release(out);
+    tt_reliability_options alone = o;
+    alone.runner = NULL;
+    tt_diag_init(&diag);
+    status = tt_reliability_run(&copy, &study, &alone, out, &diag);
+  }
   free(out->realisations);
   out->realisations = NULL;
   if (status != TT_OK || out->interrupted) {

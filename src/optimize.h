@@ -182,6 +182,8 @@ typedef struct {
                                 * h the half-widths */
   size_t polish_rounds;        /* back-off polishes run (see optimize.h) */
   double backoff[TT_CON_COUNT]; /* the limit factor each sampled constraint was polished at */
+  tt_diag ranks_failed;        /* the MPI ranks could not run a re-check (why): it then ran
+                                * on this process alone, with the same result */
 } tt_sampling_check;
 
 /* The lumped-mass truth check of the optimum (lumped.h): its critical

@@ -540,13 +540,8 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
                              &result->units};
   tt_units_header header;
   if (options->runner != NULL) {
-    memset(&header, 0, sizeof header);
-    header.kind = TT_UNITS_PARETO_POINTS;
-    snprintf(header.problem_path, sizeof header.problem_path, "%s", problem->path);
-    snprintf(header.problem_sha256, sizeof header.problem_sha256, "%s", problem->sha256);
-    header.threads = threads;
-    header.resume = options->resume;
-    snprintf(header.folder, sizeof header.folder, "%s", options->folder);
+    tt_units_header_init(&header, TT_UNITS_PARETO_POINTS, problem->path, problem->sha256, threads,
+                         options->resume, options->folder);
   }
   tt_diag first_error;
   tt_diag_init(&first_error);

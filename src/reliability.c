@@ -2,6 +2,7 @@
  * (reliability.h). */
 #include "reliability.h"
 
+#include <dirent.h>
 #include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
@@ -154,10 +155,76 @@ static int block_number(const char *field, double *out) {
   return n == 16 && isfinite(*out);
 }
 
+/* A whole number of a block line: decimal digits only, in [min, max]. */
 static int block_flag(const char *field, long min, long max, long *out) {
-  char *end = NULL;
-  *out = strtol(field, &end, 10);
-  return end != field && *end == '\0' && *out >= min && *out <= max;
+  long value = 0;
+  size_t n = 0;
+  for (; field[n] >= '0' && field[n] <= '9'; ++n) {
+    if (n >= 18) return 0;
+    value = value * 10 + (field[n] - '0');
+  }
+  *out = value;
+  return n > 0 && field[n] == '\0' && value >= min && value <= max;
+}
+
+/* Reads one line of a block file into `buffer` without its newline.
+ * Returns 1, or 0 with `bad` set (the file ends, the line is cut or too
+ * long, or it ends in a carriage return). */
+static int block_line(FILE *f, const char *path, size_t line, char *buffer, size_t size,
+                      tt_diag *bad) {
+  if (fgets(buffer, (int)size, f) == NULL) {
+    tt_diag_set(bad, TT_ERR_SCHEMA, path, line > 1 ? line - 1 : 1, 1,
+                ferror(f) ? "cannot read this file" : "the file ends here, before its 'end' line");
+    return 0;
+  }
+  size_t length = strlen(buffer);
+  if (length == 0 || buffer[length - 1] != '\n') {
+    tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1, "the line is cut or too long");
+    return 0;
+  }
+  buffer[--length] = '\0';
+  if (length > 0 && buffer[length - 1] == '\r') {
+    tt_diag_set(bad, TT_ERR_SCHEMA, path, line, length,
+                "the line ends in a carriage return: block files have Unix line ends");
+    return 0;
+  }
+  return 1;
+}
+
+/* The six identity lines.  Returns 1 when they are this block's, 0 when
+ * they are well formed but name another input, seed, tool version or
+ * block (recomputed without a word), -1 when malformed (`bad` says
+ * where). */
+static int read_identity(FILE *f, const char *path, const char *identity, tt_diag *bad) {
+  static const char *const keys[6] = {"#", "tool_version", "input_sha256", "seed", "first",
+                                      "count"};
+  int same = 1;
+  const char *expected = identity;
+  for (size_t i = 0; i < 6; ++i) {
+    char buffer[512];
+    if (!block_line(f, path, i + 1, buffer, sizeof buffer, bad)) return -1;
+    const char *end = strchr(expected, '\n');
+    const size_t expected_length = end != NULL ? (size_t)(end - expected) : strlen(expected);
+    if (strlen(buffer) != expected_length || memcmp(buffer, expected, expected_length) != 0) {
+      same = 0;
+    }
+    expected = end != NULL ? end + 1 : expected + expected_length;
+    const size_t key_length = strlen(keys[i]);
+    if (strncmp(buffer, keys[i], key_length) != 0 || buffer[key_length] != ' ' ||
+        buffer[key_length + 1] == '\0') {
+      tt_diag_set(bad, TT_ERR_SCHEMA, path, i + 1, 1,
+                  "expected '%s' and a value: the block file's identity lines are the tool "
+                  "version, input_sha256, seed, first and count", keys[i]);
+      return -1;
+    }
+    const char *value = buffer + key_length + 1;
+    if (i >= 3 && (strspn(value, "0123456789") != strlen(value) || strlen(value) > 20)) {
+      tt_diag_set(bad, TT_ERR_SCHEMA, path, i + 1, key_length + 2,
+                  "'%s' is not a whole number", value);
+      return -1;
+    }
+  }
+  return same;
 }
 
 /* Reads block `block`'s file.  Returns 1 when it belongs to this job and
@@ -173,32 +240,18 @@ static int read_block(const tt_realisation_job *job, size_t block, tt_realisatio
     return 0;
   }
   const size_t count = block_count(job, block);
-  char identity[512], text[512] = "";
+  char identity[512];
   block_identity(job, block, count, identity, sizeof identity);
-  const size_t identity_size = strlen(identity);
-  const size_t got = fread(text, 1, identity_size, f);
-  int result = -1;
-  if (got != identity_size || memcmp(text, identity, identity_size) != 0) {
-    result = 0; /* another input, seed, version or size: recomputed */
-  } else {
+  int result = read_identity(f, path, identity, bad);
+  if (result == 1) {
     size_t line = 7; /* the identity is six lines */
     char buffer[512];
     size_t k = 0;
-    result = 1;
     for (;; ++line) {
-      if (fgets(buffer, sizeof buffer, f) == NULL) {
-        tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
-                    "the block ends after %zu of its %zu realisations (no 'end' line)", k, count);
+      if (!block_line(f, path, line, buffer, sizeof buffer, bad)) {
         result = -1;
         break;
       }
-      const size_t length = strlen(buffer);
-      if (length == 0 || buffer[length - 1] != '\n') {
-        tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1, "the line is cut or too long");
-        result = -1;
-        break;
-      }
-      buffer[length - 1] = '\0';
       if (strcmp(buffer, "end") == 0) {
         if (k != count) {
           tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
@@ -279,6 +332,7 @@ static tt_status compute_block(void *user, size_t block, void *out, tt_diag *dia
   tt_realisation_block *b = out;
   if (job->resume && job->folder != NULL) {
     tt_diag bad;
+    memset(&bad, 0, sizeof bad); /* all of it travels between ranks */
     tt_diag_init(&bad);
     const int read = read_block(job, block, b, &bad);
     if (read > 0) {
@@ -345,6 +399,7 @@ typedef struct {
   tt_realisation_job *job;
   tt_reliability_result *result;
   unsigned char *finished;     /* [blocks] */
+  size_t first_bad;            /* the block of result->first_bad_block */
 } block_sink;
 
 static tt_status accept_block(void *user, size_t block, const void *data, tt_diag *diag) {
@@ -354,7 +409,11 @@ static tt_status accept_block(void *user, size_t block, const void *data, tt_dia
   memcpy(&result->realisations[block * TT_RELIABILITY_BLOCK], b->realisations,
          (size_t)b->count * sizeof *b->realisations);
   if (b->bad.code != TT_OK) {
-    if (result->bad_blocks == 0) result->first_bad_block = b->bad;
+    /* the first by index, so that the warning is the same on any rank count */
+    if (result->bad_blocks == 0 || block < s->first_bad) {
+      result->first_bad_block = b->bad;
+      s->first_bad = block;
+    }
     result->bad_blocks += 1;
   }
   if (b->resumed) {
@@ -411,7 +470,7 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
     return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
                        "out of memory for %zu realisations", samples);
   }
-  block_sink sink_state = {&job, result, finished};
+  block_sink sink_state = {&job, result, finished, 0};
   const tt_unit_sink sink = {accept_block, &sink_state, NULL,
                              options != NULL ? options->stop : NULL, 1,
                              options != NULL ? options->progress : NULL,
@@ -419,13 +478,8 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   tt_units_header header;
   const tt_unit_runner *runner = options != NULL ? options->runner : NULL;
   if (runner != NULL) {
-    memset(&header, 0, sizeof header);
-    header.kind = TT_UNITS_REALISATIONS;
-    snprintf(header.problem_path, sizeof header.problem_path, "%s", problem->path);
-    snprintf(header.problem_sha256, sizeof header.problem_sha256, "%s", problem->sha256);
-    header.threads = job.threads;
-    header.resume = job.resume;
-    snprintf(header.folder, sizeof header.folder, "%s", folder != NULL ? folder : "");
+    tt_units_header_init(&header, TT_UNITS_REALISATIONS, problem->path, problem->sha256,
+                         job.threads, job.resume, folder);
     tt_realisation_payload_write(&job, &header);
   }
   tt_diag failure;
@@ -486,12 +540,21 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
 }
 
 tt_status tt_reliability_forget_blocks(const char *folder, size_t blocks) {
+  (void)blocks;
   char *dir = tt_path_join(folder, BLOCK_FOLDER);
   if (dir == NULL) return TT_ERR_NOMEM;
-  for (size_t b = 0; b < blocks; ++b) {
-    char *path = block_path(dir, b);
-    if (path != NULL) remove(path);
-    free(path);
+  /* every block file, also those of a longer earlier run and the
+   * temporary files a killed run left */
+  DIR *listing = opendir(dir);
+  if (listing != NULL) {
+    struct dirent *entry;
+    while ((entry = readdir(listing)) != NULL) {
+      if (strncmp(entry->d_name, "block-", 6) != 0) continue;
+      char *path = tt_path_join(dir, entry->d_name);
+      if (path != NULL) remove(path);
+      free(path);
+    }
+    closedir(listing);
   }
   rmdir(dir); /* left when something else is in it */
   free(dir);

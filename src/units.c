@@ -1,7 +1,10 @@
 /* units.c: the local runner: units on this process's OpenMP threads
  * (units.h). */
+/* realpath: XSI, beside the POSIX.1-2008 the build defines */
+#define _XOPEN_SOURCE 700
 #include "units.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -10,6 +13,23 @@ double tt_units_clock(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void absolute_path(const char *path, char *out, size_t size) {
+  char *resolved = path != NULL && path[0] != '\0' ? realpath(path, NULL) : NULL;
+  snprintf(out, size, "%s", resolved != NULL ? resolved : path != NULL ? path : "");
+  free(resolved);
+}
+
+void tt_units_header_init(tt_units_header *header, tt_units_kind kind, const char *problem_path,
+                          const char *sha256, int threads, int resume, const char *folder) {
+  memset(header, 0, sizeof *header);
+  header->kind = (uint32_t)kind;
+  absolute_path(problem_path, header->problem_path, sizeof header->problem_path);
+  snprintf(header->problem_sha256, sizeof header->problem_sha256, "%s", sha256);
+  header->threads = threads;
+  header->resume = resume;
+  absolute_path(folder, header->folder, sizeof header->folder);
 }
 
 static int stop_requested(const tt_unit_sink *sink) {

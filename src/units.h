@@ -16,7 +16,7 @@
  * runner (runner NULL) computes them in this process, `parallel` units at
  * once on OpenMP threads.  The MPI runner (farm.h, built with
  * -DTETHER_MPI=ON) sends them to the ranks of an MPI job, rank 0 included,
- * one at a time as each rank becomes free; the ranks other than 0 rebuild
+ * as each rank becomes free; the ranks other than 0 rebuild
  * the work from the job's tt_units_header.  Because results depend only on
  * their index, the owner's files are the same for any runner, rank count
  * and thread count.
@@ -92,6 +92,12 @@ typedef struct {
   unsigned char payload[1024];
   size_t payload_size;
 } tt_units_header;
+
+/* Fills a header: the problem's and the folder's paths made absolute
+ * (realpath), so that a rank started in another directory finds the same
+ * files; `folder` may be NULL (none). */
+void tt_units_header_init(tt_units_header *header, tt_units_kind kind, const char *problem_path,
+                          const char *sha256, int threads, int resume, const char *folder);
 
 /* A runner (farm.h builds the MPI one). */
 typedef struct tt_unit_runner tt_unit_runner;

@@ -193,4 +193,28 @@ for pid in $(seq $$ $(($$ + 400))); do ln -sf "$scratch/target" "$scratch/rev/qu
   fail "a planted symbolic link was followed: the target now holds $(head -c 60 "$scratch/target")"
 rm -f "$scratch"/rev/*.tmp.*
 
+# issue 16, item 8: SIGTERM or SIGHUP while a large history is being
+# written (its temporary file seen): the command ends by that signal and
+# leaves no file.  (SIGINT takes the same handler; a background job of a
+# script ignores SIGINT, and the handler leaves an ignored signal ignored.)
+for sig in TERM HUP; do
+  mkdir -p "$scratch/sig-$sig"
+  "$tether" simulate ../problems/ha2021-n1000.yaml --history "$scratch/sig-$sig/h.csv" \
+    --samples 50000000 >/dev/null 2>&1 &
+  pid=$!
+  tries=0
+  while ! ls "$scratch/sig-$sig" | grep -q '\.tmp\.' && [ "$tries" -lt 1000 ]; do
+    sleep 0.01
+    tries=$((tries + 1))
+  done
+  seen=$(ls "$scratch/sig-$sig" | grep -c '\.tmp\.')
+  kill -s "$sig" "$pid"
+  wait "$pid"
+  code=$?
+  left=$(ls "$scratch/sig-$sig" | wc -l)
+  [ "$seen" -eq 1 ] && [ "$code" -gt 128 ] && [ "$left" -eq 0 ] &&
+    pass "SIG$sig while simulate --history writes: ended by the signal ($code), its temporary file removed" ||
+    fail "SIG$sig during simulate --history: temporary file seen $seen, exit $code, left $(ls "$scratch/sig-$sig")"
+done
+
 report

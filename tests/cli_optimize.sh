@@ -106,6 +106,19 @@ if [ "$code" -eq 1 ] && [ "$(get "$scratch/long/optimize.yaml" - status)" = inte
 else
   fail "SIGINT: exit $code, status $(get "$scratch/long/optimize.yaml" - status)"
 fi
+# issue 16, item 8: SIGTERM (what timeout and schedulers send) and SIGHUP
+# stop a job as Ctrl-C does: its best design kept, no temporary file
+for sig in TERM HUP; do
+  rm -rf "$scratch/long-$sig"
+  timeout --preserve-status -s "$sig" 1 "$tether" optimize "$scratch/long.yaml" --out "$scratch/long-$sig" >/dev/null 2>"$scratch/stderr"
+  code=$?
+  if [ "$code" -eq 1 ] && [ "$(get "$scratch/long-$sig/optimize.yaml" - status)" = interrupted ] &&
+    "$tether" check "$scratch/long-$sig/optimum.yaml" >/dev/null && ! ls "$scratch/long-$sig" | grep -q '\.tmp\.'; then
+    pass "SIG$sig: exit 1, status interrupted, the best design so far written, no temporary file"
+  else
+    fail "SIG$sig: exit $code, status $(get "$scratch/long-$sig/optimize.yaml" - status)"
+  fi
+done
 
 expect 2 "no design: section" "$tether" optimize tests/data/good/material.yaml --out "$scratch/none"
 [ -e "$scratch/none" ] && fail "a folder was made for a bad input" || pass "no folder made for a bad input"

@@ -134,8 +134,9 @@ done
 [ "$same" = 1 ] && pass "a resumed sweep of energy_quantile gives the fresh run's files" ||
   fail "a resumed sweep of energy_quantile differs: $(diff "$scratch/rp/pareto.csv" "$scratch/rp-resume/pareto.csv" | head -3 | tr '\n' ' ')"
 # Ctrl-C keeps the finished blocks of realisations; --resume reads them
-# back (a bad one is reported, located, and recomputed; one of another
-# seed is recomputed without a word) and writes the uninterrupted run's files
+# back (bad ones: a number not in its form, an empty file, CRLF line ends,
+# are reported, the first located, and recomputed; one of another seed is
+# recomputed without a word) and writes the uninterrupted run's files
 big=$scratch/big.yaml
 sed 's/samples: 2000, seed: 7/samples: 40000, seed: 7/' "$problem" >"$big"
 "$tether" reliability "$big" --out "$scratch/big-full" --threads 1 >/dev/null
@@ -159,16 +160,18 @@ else
 fi
 sed -i '7s/^[^ ]*/nan/' "$scratch/big/reliability-blocks/block-000002.txt"
 sed -i 's/^seed 7$/seed 8/' "$scratch/big/reliability-blocks/block-000003.txt"
+: >"$scratch/big/reliability-blocks/block-000004.txt"
+sed -i 's/$/\r/' "$scratch/big/reliability-blocks/block-000005.txt"
 "$tether" reliability "$big" --out "$scratch/big" --threads 2 --resume >"$scratch/resume.out" 2>"$scratch/resume.err"
 code=$?
 resumed=$(awk '$1 == "blocks_resumed:" { print $2 }' "$scratch/resume.out")
 computed=$(awk '$1 == "blocks_computed:" { print $2 }' "$scratch/resume.out")
-if [ "$code" -eq 0 ] && [ "$resumed" = $((saved - 2)) ] && [ "$computed" = $((40 - saved + 2)) ] &&
-  grep -Eq "warning: 1 saved block of realisations did not read back.*block-000002\.txt:7:1: field 1 \('nan'\)" "$scratch/resume.err" &&
+if [ "$code" -eq 0 ] && [ "$resumed" = $((saved - 4)) ] && [ "$computed" = $((40 - saved + 4)) ] &&
+  grep -Eq "warning: 3 saved blocks of realisations did not read back.*block-000002\.txt:7:1: field 1 \('nan'\)" "$scratch/resume.err" &&
   cmp -s "$scratch/big-full/reliability.csv" "$scratch/big/reliability.csv" &&
   cmp -s "$scratch/big-full/reliability.yaml" "$scratch/big/reliability.yaml" &&
   [ ! -e "$scratch/big/reliability-blocks" ]; then
-  pass "--resume: $resumed blocks read back, the bad and the foreign one recomputed ($computed), the uninterrupted run's files, blocks removed"
+  pass "--resume: $resumed blocks read back, 3 bad and 1 foreign recomputed ($computed), the uninterrupted run's files, blocks removed"
 else
   fail "--resume: exit $code, resumed '$resumed' computed '$computed' of $saved saved: $(head -c 400 "$scratch/resume.err")"
 fi

@@ -285,12 +285,19 @@ void cli_write_difference(tt_yaml_out *y, const tt_snap_summary *approx,
 /* (a - b) / |b|; 0 when both are 0, +-inf when only b is. */
 double cli_relative_difference(double a, double b);
 
-/* Ctrl-C handling for long jobs: install returns the flag SIGINT sets
- * (the one piece of process state, read by the library through its stop
- * options); restore puts the previous handler back. */
+/* Ctrl-C handling for long jobs: install returns the flag that SIGINT,
+ * SIGTERM and SIGHUP set (the one piece of process state, read by the
+ * library through its stop options), so that a job stopped by any of them
+ * keeps its best result; restore puts the previous handlers back. */
+#define CLI_ENDING_SIGNALS 3
 typedef struct {
-  struct sigaction previous;
+  struct sigaction previous[CLI_ENDING_SIGNALS];
 } cli_interrupt;
+
+/* Every command: SIGINT, SIGTERM and SIGHUP remove the temporary files of
+ * outputs being written before they end the process (jobs override this
+ * with cli_interrupt_install while they run). */
+void cli_clean_up_on_signals(void);
 
 const volatile sig_atomic_t *cli_interrupt_install(cli_interrupt *guard);
 void cli_interrupt_restore(cli_interrupt *guard);

@@ -41,7 +41,9 @@ static int launched_by_mpi(void) {
  * MPI's own clean-up covers the orderly cases elsewhere. */
 static void die_with_launcher(void) {
 #if defined(__linux__)
-  if (prctl(PR_SET_PDEATHSIG, SIGKILL) == 0 && getppid() == 1) raise(SIGKILL); /* already gone */
+  const pid_t launcher = getppid();
+  /* gone between our start and here: the parent changed */
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) == 0 && getppid() != launcher) raise(SIGKILL);
 #endif
 }
 
@@ -62,6 +64,19 @@ int cli_cluster_start(int *argc, char ***argv) {
       fprintf(stderr, "tether: error: this MPI library gives no thread support "
                       "(MPI_THREAD_FUNNELED); run on one process\n");
     }
+    MPI_Finalize();
+    cluster.joined = 0;
+    return TT_EXIT_FAILED;
+  }
+  /* a launcher whose MPI this build does not speak starts N processes
+   * that each see a job of one: they would all be rank 0 and all write */
+  const char *launched = getenv("OMPI_COMM_WORLD_SIZE");
+  if (launched == NULL) launched = getenv("PMI_SIZE");
+  if (launched != NULL && atoi(launched) > 1 && size != atoi(launched)) {
+    fprintf(stderr, "tether: error: the launcher started %s processes but MPI sees a job of %d: "
+                    "this build's MPI does not match the launcher (use its mpirun, or srun with "
+                    "the matching --mpi= plugin)\n",
+            launched, size);
     MPI_Finalize();
     cluster.joined = 0;
     return TT_EXIT_FAILED;

@@ -1,6 +1,8 @@
 /* cli_common.c: option parsing, diagnostics and loading for the commands. */
 #define _POSIX_C_SOURCE 200809L
 #include "cli.h"
+
+#include "atomic_file.h"
 #include "plausibility.h"
 
 #ifdef _OPENMP
@@ -302,8 +304,11 @@ size_t cli_threads(size_t requested) {
 #ifdef _OPENMP
   /* the processors are shared by the ranks of an MPI job on this machine
    * (unless OMP_NUM_THREADS says how many each takes) */
+  /* ... and unless the launcher bound each rank to its own processors,
+   * which OpenMP's default already counts */
   const size_t all = (size_t)omp_get_max_threads();
-  const size_t local = getenv("OMP_NUM_THREADS") != NULL ? 1 : cli_cluster_local_processes();
+  const int bound = (long)omp_get_num_procs() < sysconf(_SC_NPROCESSORS_ONLN);
+  const size_t local = getenv("OMP_NUM_THREADS") != NULL || bound ? 1 : cli_cluster_local_processes();
   return all / local > 0 ? all / local : 1;
 #else
   return 1; /* built without OpenMP: one thread */
@@ -399,17 +404,50 @@ static void on_interrupt(int signal_number) {
   interrupted = 1;
 }
 
+/* The signals that end a run: Ctrl-C, what `timeout`, `kill` and batch
+ * schedulers send, and a closed terminal. */
+static const int ending_signals[CLI_ENDING_SIGNALS] = {SIGINT, SIGTERM, SIGHUP};
+
 const volatile sig_atomic_t *cli_interrupt_install(cli_interrupt *guard) {
   struct sigaction action;
   memset(&action, 0, sizeof action);
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
   interrupted = 0;
-  sigaction(SIGINT, &action, &guard->previous);
+  for (int k = 0; k < CLI_ENDING_SIGNALS; ++k) {
+    sigaction(ending_signals[k], &action, &guard->previous[k]);
+  }
   return &interrupted;
 }
 
-void cli_interrupt_restore(cli_interrupt *guard) { sigaction(SIGINT, &guard->previous, NULL); }
+void cli_interrupt_restore(cli_interrupt *guard) {
+  for (int k = 0; k < CLI_ENDING_SIGNALS; ++k) {
+    sigaction(ending_signals[k], &guard->previous[k], NULL);
+  }
+}
+
+/* Removes the temporary files, then lets the signal end the process as
+ * it would have (its exit status says which signal). */
+static void on_ending_signal(int signal_number) {
+  tt_atomic_file_remove_temporaries();
+  signal(signal_number, SIG_DFL);
+  raise(signal_number);
+}
+
+void cli_clean_up_on_signals(void) {
+  struct sigaction action;
+  memset(&action, 0, sizeof action);
+  action.sa_handler = on_ending_signal;
+  sigemptyset(&action.sa_mask);
+  for (int k = 0; k < CLI_ENDING_SIGNALS; ++k) {
+    struct sigaction previous;
+    /* a signal the caller ignores (nohup) stays ignored */
+    if (sigaction(ending_signals[k], NULL, &previous) == 0 && previous.sa_handler == SIG_IGN) {
+      continue;
+    }
+    sigaction(ending_signals[k], &action, NULL);
+  }
+}
 
 double cli_now_s(void) {
   struct timespec ts;

@@ -94,6 +94,12 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
   cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
   *written = status == TT_OK;
+  if (status == TT_OK && result.sampling.ranks_failed.code != TT_OK) {
+    const tt_diag *d = &result.sampling.ranks_failed;
+    fprintf(stderr, "%s: warning: the MPI ranks could not run the reliability re-check, so rank "
+                    "0 ran it alone (same result, slower): %s%s%s\n",
+            file, d->file[0] ? d->file : "", d->file[0] ? ": " : "", d->message);
+  }
   if (status != TT_OK) {
     cli_print_diag(&diag);
     code = TT_EXIT_FAILED;

@@ -73,5 +73,6 @@ int main(int argc, char **argv) {
   const int started = cli_cluster_start(&argc, &argv);
   if (started != TT_EXIT_OK) return started;
   if (cli_cluster_is_worker()) return cli_cluster_serve();
+  cli_clean_up_on_signals();
   return cli_cluster_finish(run_command(argc, argv));
 }
