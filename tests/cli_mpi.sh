@@ -162,6 +162,31 @@ else
 fi
 
 if [ "$light" = 0 ]; then
+# SIGINT to rank 0 alone (Ctrl-C there): it stops handing out blocks, takes
+# the results of those already out, writes the statistics of the first
+# blocks finished and ends every rank (exit 1); --resume finishes the run
+"${mpi[@]}" -n 3 "$tether" reliability "$rel" --samples "$big" --threads 1 --out "$scratch/stop" \
+  >/dev/null 2>"$scratch/stop.err" &
+pid=$!
+tries=0
+while [ "$(ls "$scratch/stop/reliability-blocks" 2>/dev/null | grep -c '^block-.*\.txt$')" -lt 10 ] && [ "$tries" -lt 600 ]; do
+  sleep 0.02
+  tries=$((tries + 1))
+done
+for p in $(pgrep -f -- "$scratch/stop"); do
+  if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0"; then kill -INT "$p"; fi
+done
+wait "$pid"
+code=$?
+status=$(awk '$1 == "status:" { print $2; exit }' "$scratch/stop/reliability.yaml" 2>/dev/null)
+ranks 2 "$tether" reliability "$rel" --samples "$big" --threads 1 --out "$scratch/stop" --resume >/dev/null 2>&1
+if [ "$code" -eq 1 ] && [ "$status" = interrupted ] &&
+  differ=$(same_files "$scratch/big-single" "$scratch/stop" reliability.csv reliability.yaml); then
+  pass "SIGINT to rank 0: every rank ends, exit 1, status interrupted; --resume on 2 ranks gives the same files"
+else
+  fail "SIGINT to rank 0: exit $code, status '$status', differs: ${differ:-} $(head -c 300 "$scratch/stop.err")"
+fi
+
 sed 's/optimizer: {max_evaluations: 4000, seed: 4}/optimizer: {max_evaluations: 400000, relative_tolerance: 1.0e-13, seed: 4}/; s/points: 6/points: 8/' \
   "$small" >"$scratch/heavy.yaml"
 "$single" pareto "$scratch/heavy.yaml" --out "$scratch/heavy-single" --threads 2 >/dev/null
