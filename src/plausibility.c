@@ -2,10 +2,12 @@
  * (plausibility.h). */
 #include "plausibility.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 
 #include "chain.h"
+#include "system.h"
 
 /* The bounds a tether's values plausibly lie in. */
 #define MODULUS_MIN 1e9
@@ -96,6 +98,15 @@ static void check_area(warnings *w, const tt_element_spec *spec, const char *nam
   unit_hint(hint, sizeof hint, spec->area_m2, 1e-9, AREA_MAX, units, factors, 2);
   warn(w, spec->mark, "tether.%s.area is %g m^2, above 0.01 m^2 (a rope of 113 mm diameter)%s",
        name, spec->area_m2, hint[0] ? hint : " (the area is in m^2)");
+}
+
+int tt_approx_outside_validated(const tt_problem *problem, double *slack_ratio,
+                                double *traction_ratio) {
+  const tt_chain *chain = &problem->chain;
+  *slack_ratio = tt_chain_slack(chain) / chain->primary.length_m;
+  *traction_ratio = fmax(0.0, tt_system_effective_force(&problem->system)) /
+                    chain->primary.breaking_load_N;
+  return *slack_ratio > TT_APPROX_SLACK_RATIO_MAX || *traction_ratio > TT_APPROX_TRACTION_MAX;
 }
 
 size_t tt_problem_warnings(const tt_problem *problem, tt_warning *out, size_t max) {

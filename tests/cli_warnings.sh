@@ -39,4 +39,23 @@ CASES
 "$tether" check problems/kite-100kw.yaml >"$scratch/out" 2>"$scratch/err"
 [ ! -s "$scratch/err" ] && grep -q "^warnings: \[\]" "$scratch/out" &&
   pass "the bundled kite has no warning (warnings: [])" || fail "the bundled kite warns: $(cat "$scratch/err")"
+# issue 16, item 12: the approximate model alone, outside its validated
+# domain and off there, says so with the exact model's answer; inside it,
+# or outside but right (the bundled kite's optimum, slack ratio over 10 %,
+# agrees to 1e-9), it says nothing
+for cmd in "critical problems/large-slack.yaml --model approx" "simulate problems/large-slack.yaml --model approx --velocity 5"; do
+  # shellcheck disable=SC2086
+  "$tether" $cmd >/dev/null 2>"$scratch/err"
+  code=$?
+  if [ "$code" -eq 0 ] && grep -Eq "large-slack.yaml: warning: this tether lies outside the approximate model's validated domain \(slack ratio 20 % against at most 10 %, steady traction 0.6 x P_p.*against the exact model's 4.735[0-9]* m/s \(\+45.4 %\): use --model exact" "$scratch/err"; then
+    pass "$cmd: exit 0 and the warning, with the exact model's critical velocity"
+  else
+    fail "$cmd: exit $code, $(cat "$scratch/err")"
+  fi
+done
+for cmd in "critical problems/ha2021-n15.yaml --model approx" "critical results/kite-100kw/optimum.yaml --model approx" "critical problems/large-slack.yaml --model exact" "critical problems/large-slack.yaml --model both"; do
+  # shellcheck disable=SC2086
+  "$tether" $cmd >/dev/null 2>"$scratch/err"
+  [ ! -s "$scratch/err" ] && pass "$cmd: no warning" || fail "$cmd warns: $(cat "$scratch/err")"
+done
 report

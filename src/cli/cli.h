@@ -240,6 +240,14 @@ void cli_case_release(cli_case *c);
  * Returns TT_EXIT_OK, or an exit code after printing the error. */
 int cli_case_set_cells(cli_case *c, size_t cells);
 
+/* With --model approx on a tether outside the approximate model's
+ * validated domain (plausibility.h) whose approximate critical velocity
+ * is more than 2 % off the exact one: a warning on stderr with the two
+ * ratios, the bounds and both critical velocities (`approx_critical`
+ * when known, else NAN: computed here). */
+void cli_warn_approx_domain(const char *file, const cli_case *c, double approx_critical);
+
+
 /* The snap velocity to use: --velocity's text when given (must be a finite
  * number > 0), else system.snap_velocity (an error pointing at the system
  * section when the file has none).  Returns TT_EXIT_OK or an exit code. */

@@ -4,6 +4,7 @@
 #include <stdio.h>
 
 #include "cli.h"
+#include "plausibility.h"
 #include "model.h"
 
 int cli_model_check(const cli_case *c, const tt_model_type *type) {
@@ -108,4 +109,28 @@ void cli_write_difference(tt_yaml_out *y, const tt_snap_summary *a, const tt_sna
                      cli_relative_difference(a->dissipated_energy_J, e->dissipated_energy_J));
   tt_yaml_out_double(y, "release_velocity",
                      cli_relative_difference(a->release_velocity_mps, e->release_velocity_mps));
+}
+
+void cli_warn_approx_domain(const char *file, const cli_case *c, double approx_critical) {
+  double slack_ratio = 0, traction_ratio = 0;
+  if (!tt_approx_outside_validated(c->problem, &slack_ratio, &traction_ratio)) return;
+  double exact = NAN;
+  if (isnan(approx_critical) && cli_case_critical(c, &tt_model_approx, &approx_critical) != TT_OK) {
+    approx_critical = NAN;
+  }
+  if (cli_case_critical(c, &tt_model_exact, &exact) != TT_OK) exact = NAN;
+  /* outside the domain the model can still be right for a given design
+   * (the bundled kite's optimum agrees to 1e-9): warn when it is not */
+  if (!(fabs(approx_critical - exact) > 0.02 * fabs(exact)) && !isnan(approx_critical) &&
+      !isnan(exact)) {
+    return;
+  }
+  fprintf(stderr,
+          "%s: warning: this tether lies outside the approximate model's validated domain "
+          "(slack ratio %.3g %% against at most %.3g %%, steady traction %.3g x P_p against at "
+          "most %.3g), and here the model is off: its critical velocity is %.6g m/s against the "
+          "exact model's %.6g m/s (%+.3g %%): use --model exact\n",
+          file, 100 * slack_ratio, 100 * TT_APPROX_SLACK_RATIO_MAX, traction_ratio,
+          TT_APPROX_TRACTION_MAX, approx_critical, exact,
+          100 * cli_relative_difference(approx_critical, exact));
 }

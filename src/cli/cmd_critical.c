@@ -124,6 +124,9 @@ int cli_critical(const char *file, cli_model model) {
     }
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && !model.both && model.model == &tt_model_approx) {
+      cli_warn_approx_domain(file, &c, exact);
+    }
   }
   cli_case_release(&c);
   return code;

@@ -1,4 +1,5 @@
 /* cmd_simulate.c: `tether simulate FILE`: the snap response. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -309,6 +310,9 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     write_response(&y, model, &summary, &exact);
     if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
     if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    if (code == TT_EXIT_OK && !model.both && model.model == &tt_model_approx) {
+      cli_warn_approx_domain(file, &c, (double)NAN);
+    }
   }
   cli_case_release(&c);
   return code;
