@@ -838,20 +838,99 @@ typedef struct {
   const char *folder;
 } doc;
 
+/* The length of the well-formed UTF-8 sequence at `p` (1 to 4 bytes), or
+ * 0 when the bytes there are not one (a stray continuation byte, an
+ * overlong form, a surrogate, a cut sequence). */
+static size_t utf8_sequence(const unsigned char *p) {
+  if (p[0] < 0x80) return 1;
+  size_t n;
+  unsigned min;
+  unsigned code;
+  if ((p[0] & 0xe0) == 0xc0) {
+    n = 2, min = 0x80, code = p[0] & 0x1fu;
+  } else if ((p[0] & 0xf0) == 0xe0) {
+    n = 3, min = 0x800, code = p[0] & 0x0fu;
+  } else if ((p[0] & 0xf8) == 0xf0) {
+    n = 4, min = 0x10000, code = p[0] & 0x07u;
+  } else {
+    return 0;
+  }
+  for (size_t k = 1; k < n; ++k) {
+    if ((p[k] & 0xc0) != 0x80) return 0;
+    code = code << 6 | (p[k] & 0x3fu);
+  }
+  if (code < min || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return 0;
+  return n;
+}
+
+#define REPLACEMENT_CHARACTER "\xef\xbf\xbd"
+
+/* Text for the HTML page (an XML document): the five markup characters
+ * as entities; control characters (which XML 1.0 forbids) and bytes that
+ * are not UTF-8 as U+FFFD. */
 static void html_text(FILE *f, const char *text) {
-  for (const char *p = text; *p; ++p) {
+  const unsigned char *p = (const unsigned char *)text;
+  while (*p) {
+    const size_t n = utf8_sequence(p);
+    if (n == 0 || (*p < 0x20 && *p != '\t' && *p != '\n') || *p == 0x7f) {
+      fputs(REPLACEMENT_CHARACTER, f);
+      p += n > 0 ? n : 1;
+      continue;
+    }
     switch (*p) {
       case '&': fputs("&amp;", f); break;
       case '<': fputs("&lt;", f); break;
       case '>': fputs("&gt;", f); break;
       case '"': fputs("&quot;", f); break;
-      default: fputc(*p, f);
+      default: fwrite(p, 1, n, f);
     }
+    p += n;
   }
 }
 
+/* Text for the Markdown file: <, > and & as entities (no raw HTML such as
+ * <script> passes through a Markdown renderer), | escaped (it would end a
+ * table cell), control characters and non-UTF-8 bytes as U+FFFD, and in a
+ * table cell or a heading (`one_line`) line ends as spaces. */
+static void md_text(FILE *f, const char *text, int one_line) {
+  const unsigned char *p = (const unsigned char *)text;
+  while (*p) {
+    const size_t n = utf8_sequence(p);
+    if (*p == '\n' || *p == '\t') {
+      fputc(one_line ? ' ' : *p, f);
+      p += 1;
+      continue;
+    }
+    if (n == 0 || *p < 0x20 || *p == 0x7f) {
+      fputs(REPLACEMENT_CHARACTER, f);
+      p += n > 0 ? n : 1;
+      continue;
+    }
+    switch (*p) {
+      case '&': fputs("&amp;", f); break;
+      case '<': fputs("&lt;", f); break;
+      case '>': fputs("&gt;", f); break;
+      case '|': fputs("\\|", f); break;
+      default: fwrite(p, 1, n, f);
+    }
+    p += n;
+  }
+}
+
+/* Cuts `text` (of size bytes, NUL-terminated) back to a whole UTF-8
+ * character when vsnprintf truncated it. */
+static void utf8_trim(char *text, size_t size) {
+  size_t length = strnlen(text, size);
+  if (length + 1 < size) return; /* not truncated */
+  while (length > 0 && ((unsigned char)text[length - 1] & 0xc0) == 0x80) --length;
+  if (length > 0 && (unsigned char)text[length - 1] >= 0xc0) --length;
+  text[length] = '\0';
+}
+
 static void heading(doc *d, int level, const char *id, const char *text) {
-  fprintf(d->md, "\n%.*s %s\n\n", level, "####", text);
+  fprintf(d->md, "\n%.*s ", level, "####");
+  md_text(d->md, text, 1);
+  fprintf(d->md, "\n\n");
   fprintf(d->html, "<h%d id=\"%s\">", level, id);
   html_text(d->html, text);
   fprintf(d->html, "</h%d>\n", level);
@@ -866,7 +945,9 @@ static void paragraph(doc *d, const char *format, ...) {
   va_start(args, format);
   vsnprintf(text, sizeof text, format, args);
   va_end(args);
-  fprintf(d->md, "%s\n\n", text);
+  utf8_trim(text, sizeof text);
+  md_text(d->md, text, 0);
+  fprintf(d->md, "\n\n");
   fprintf(d->html, "<p>");
   html_text(d->html, text);
   fprintf(d->html, "</p>\n");
@@ -874,7 +955,11 @@ static void paragraph(doc *d, const char *format, ...) {
 
 static void table_start(doc *d, const char *id, const char *const *headers, size_t n) {
   fprintf(d->md, "|");
-  for (size_t i = 0; i < n; ++i) fprintf(d->md, " %s |", headers[i]);
+  for (size_t i = 0; i < n; ++i) {
+    fputc(' ', d->md);
+    md_text(d->md, headers[i], 1);
+    fputs(" |", d->md);
+  }
   fprintf(d->md, "\n|");
   for (size_t i = 0; i < n; ++i) fprintf(d->md, i == 0 ? "---|" : "---:|");
   fprintf(d->md, "\n");
@@ -889,7 +974,11 @@ static void table_start(doc *d, const char *id, const char *const *headers, size
 
 static void table_row(doc *d, const char *const *cells, size_t n) {
   fprintf(d->md, "|");
-  for (size_t i = 0; i < n; ++i) fprintf(d->md, " %s |", cells[i]);
+  for (size_t i = 0; i < n; ++i) {
+    fputc(' ', d->md);
+    md_text(d->md, cells[i], 1);
+    fputs(" |", d->md);
+  }
   fprintf(d->md, "\n");
   fprintf(d->html, "<tr>");
   for (size_t i = 0; i < n; ++i) {
@@ -993,7 +1082,9 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   const tt_system *s = &p->system;
   char title[256];
   snprintf(title, sizeof title, "Design review: %s", p->name);
-  fprintf(d->md, "# %s\n\n", title);
+  fprintf(d->md, "# ");
+  md_text(d->md, title, 1);
+  fprintf(d->md, "\n\n");
   fprintf(d->html,
           "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>");
   html_text(d->html, title);
@@ -1006,7 +1097,14 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
           "padding-left: 1em; }\n</style>\n</head>\n<body>\n<h1>");
   html_text(d->html, title);
   fprintf(d->html, "</h1>\n");
-  if (p->description != NULL) paragraph(d, "%s", p->description);
+  if (p->description != NULL) {
+    /* whole, however long: the user's text */
+    md_text(d->md, p->description, 0);
+    fprintf(d->md, "\n\n");
+    fprintf(d->html, "<p>");
+    html_text(d->html, p->description);
+    fprintf(d->html, "</p>\n");
+  }
   /* the revision line: what exactly is reviewed, by what */
   paragraph(d, "Revision: %s, SHA-256 %.16s, reviewed with tether %s%s%s.", p->path, p->sha256,
             TT_VERSION, options->date != NULL ? " on " : "",

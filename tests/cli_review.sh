@@ -104,6 +104,32 @@ fi
 "$tether" review "$problem" --out "$scratch/dated" --date 2026-12-13 >/dev/null
 grep -q "^Revision: problems/kite-100kw.yaml, SHA-256 [0-9a-f]\{16\}, reviewed with tether [0-9.]* on 2026-12-13\.$" "$scratch/dated/review.md" && pass "--date goes into the revision line" || fail "no date in the revision line"
 
+# issue 16, item 11: the user's text, escaped for each format and never
+# cut: control characters, a table's |, raw HTML, a 3000-byte description
+# of two-byte characters (the old 2047-byte buffer cut one in half), and
+# a --date with markup
+python3 - "$scratch/hostile.yaml" <<'PY'
+import sys
+src = open("problems/ha2021-n15.yaml", encoding="utf-8").read()
+desc = "tab\there, bell \\a, pipe | cell, <script>alert(1)</script> & " + "\u00e9" * 1490 + " END"
+src = src.replace("description: seed paper case, 15 cells, glass-fibre/elastomer tailored tether",
+                  'description: "' + desc + '"')
+open(sys.argv[1], "w", encoding="utf-8").write(src)
+PY
+"$tether" review "$scratch/hostile.yaml" --out "$scratch/hostile" --date '<b>13 | Dec</b>' >/dev/null 2>"$scratch/stderr"
+code=$?
+hmd=$scratch/hostile/review.md
+hhtml=$scratch/hostile/review.html
+if [ "$code" -eq 0 ] && xmllint --noout "$hhtml" 2>/dev/null &&
+  python3 -c 'import sys; [open(f, encoding="utf-8", errors="strict").read() for f in sys.argv[1:]]' "$hmd" "$hhtml" &&
+  ! grep -q "<script>\|<b>" "$hmd" && grep -q "&lt;script&gt;" "$hmd" && grep -qF 'pipe \| cell' "$hmd" &&
+  grep -qF '&lt;b&gt;13 \| Dec&lt;/b&gt;' "$hmd" && grep -q "é END" "$hmd" && grep -q "é END" "$hhtml" &&
+  [ "$(grep -o "é" "$hmd" | wc -l)" -ge 1490 ] && ! grep -q "$(printf '\a')" "$hmd" "$hhtml"; then
+  pass "hostile description and date: review.html well-formed, both files UTF-8, no raw HTML or bare | in review.md, the description whole"
+else
+  fail "hostile text: exit $code, $(xmllint --noout "$hhtml" 2>&1 | head -2) $(grep -c "<script>" "$hmd") raw script tags"
+fi
+
 expect 2 "^tests/data/bad/tailoring.yaml:8:55: error:" "$tether" review tests/data/bad/tailoring.yaml --out "$scratch/bad"
 [ -e "$scratch/bad" ] && fail "a folder was made for a bad input" || pass "nothing written for a bad input"
 expect 1 "cannot" "$tether" review "$problem" --out /proc/forbidden/review
