@@ -865,39 +865,25 @@ static size_t utf8_sequence(const unsigned char *p) {
 
 #define REPLACEMENT_CHARACTER "\xef\xbf\xbd"
 
-/* Text for the HTML page (an XML document): the five markup characters
- * as entities; control characters (which XML 1.0 forbids) and bytes that
- * are not UTF-8 as U+FFFD. */
-static void html_text(FILE *f, const char *text) {
-  const unsigned char *p = (const unsigned char *)text;
-  while (*p) {
-    const size_t n = utf8_sequence(p);
-    if (n == 0 || (*p < 0x20 && *p != '\t' && *p != '\n') || *p == 0x7f) {
-      fputs(REPLACEMENT_CHARACTER, f);
-      p += n > 0 ? n : 1;
-      continue;
-    }
-    switch (*p) {
-      case '&': fputs("&amp;", f); break;
-      case '<': fputs("&lt;", f); break;
-      case '>': fputs("&gt;", f); break;
-      case '"': fputs("&quot;", f); break;
-      default: fwrite(p, 1, n, f);
-    }
-    p += n;
-  }
-}
+/* User text escaped for one of the two reports:
+ *   TEXT_HTML     the HTML page (an XML document): the markup characters
+ *                 as entities; control characters (which XML 1.0 forbids)
+ *                 as U+FFFD;
+ *   TEXT_MD       the Markdown file: <, > and & as entities (no raw HTML
+ *                 such as <script> passes through a Markdown renderer), |
+ *                 escaped (it would end a table cell), control characters
+ *                 as U+FFFD;
+ *   TEXT_MD_LINE  the same in a table cell or a heading: line ends and
+ *                 tabs as spaces.
+ * Bytes that are not UTF-8 become U+FFFD in all three. */
+typedef enum { TEXT_HTML, TEXT_MD, TEXT_MD_LINE } text_format;
 
-/* Text for the Markdown file: <, > and & as entities (no raw HTML such as
- * <script> passes through a Markdown renderer), | escaped (it would end a
- * table cell), control characters and non-UTF-8 bytes as U+FFFD, and in a
- * table cell or a heading (`one_line`) line ends as spaces. */
-static void md_text(FILE *f, const char *text, int one_line) {
+static void escaped_text(FILE *f, const char *text, text_format format) {
   const unsigned char *p = (const unsigned char *)text;
   while (*p) {
     const size_t n = utf8_sequence(p);
     if (*p == '\n' || *p == '\t') {
-      fputc(one_line ? ' ' : *p, f);
+      fputc(format == TEXT_MD_LINE ? ' ' : *p, f);
       p += 1;
       continue;
     }
@@ -910,11 +896,18 @@ static void md_text(FILE *f, const char *text, int one_line) {
       case '&': fputs("&amp;", f); break;
       case '<': fputs("&lt;", f); break;
       case '>': fputs("&gt;", f); break;
-      case '|': fputs("\\|", f); break;
+      case '"': fputs(format == TEXT_HTML ? "&quot;" : "\"", f); break;
+      case '|': fputs(format == TEXT_HTML ? "|" : "\\|", f); break;
       default: fwrite(p, 1, n, f);
     }
     p += n;
   }
+}
+
+static void html_text(FILE *f, const char *text) { escaped_text(f, text, TEXT_HTML); }
+
+static void md_text(FILE *f, const char *text, int one_line) {
+  escaped_text(f, text, one_line ? TEXT_MD_LINE : TEXT_MD);
 }
 
 /* Cuts `text` (of size bytes, NUL-terminated) back to a whole UTF-8
