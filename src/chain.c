@@ -142,5 +142,6 @@ tt_status tt_chain_validate(const tt_chain *chain, tt_diag *diag) {
 
 double tt_conventional_energy(double modulus_Pa, double strength_Pa,
                               double density_kgpm3, double mass_kg) {
-  return strength_Pa * strength_Pa * mass_kg / (2.0 * modulus_Pa * density_kgpm3);
+  /* the strength divided before it is squared: no overflow of strength^2 */
+  return 0.5 * mass_kg * (strength_Pa / modulus_Pa) * (strength_Pa / density_kgpm3);
 }

@@ -18,6 +18,7 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "path.h"
 #include "schema.h"
 #include "study.h"
 #include "study_load.h"
@@ -427,6 +428,50 @@ static tt_status check_tailoring(tt_schema *ctx, const tt_problem *problem) {
       tt_chain_slack(chain), stretch, -margin, chain->primary.length_m + stretch);
 }
 
+/* Every quantity the commands derive from the tether must be a finite
+ * number although each input is in range on its own (a connector length
+ * of 1e307 overflows the length, a strength of 3e-296 underflows the
+ * conventional energy to 0): otherwise the file is refused here, at the
+ * tether, naming the keys involved, so that `check`, `capacity` and every
+ * other command agree. */
+static tt_status check_derived(tt_schema *ctx, yaml_node_t *map, const tt_problem *problem) {
+  const tt_chain *chain = &problem->chain;
+  const double length = tt_chain_length(chain), mass = tt_chain_mass(chain);
+  if (!isfinite(length)) {
+    return tt_schema_fail(ctx, map, TT_ERR_RANGE,
+                          "the tether's length, cells x primary length + (cells + 1) x connector "
+                          "length, is not a representable number: reduce tether.cells, "
+                          "tether.primary.length or tether.connector.length");
+  }
+  if (!isfinite(mass)) {
+    return tt_schema_fail(ctx, map, TT_ERR_RANGE,
+                          "the tether's mass (linear densities x lengths) is not a representable "
+                          "number: check the elements' areas, densities and lengths");
+  }
+  tt_capacity capacity;
+  if (tt_chain_capacity(chain, NULL, &capacity) != TT_OK ||
+      !isfinite(capacity.energy_to_failure_J) || !isfinite(capacity.elongation_at_failure_m)) {
+    return tt_schema_fail(ctx, map, TT_ERR_RANGE,
+                          "the tether's energy to failure (breaking loads x elongations) is not a "
+                          "representable number: check the elements' breaking loads, stiffnesses "
+                          "and lengths");
+  }
+  const tt_material *m = tt_problem_element_material(problem, &problem->primary_spec);
+  if (m != NULL) {
+    const double conventional =
+        tt_conventional_energy(m->modulus_Pa, m->strength_Pa, m->density_kgpm3, mass);
+    if (!isfinite(conventional) || !(conventional > 0) ||
+        !isfinite(capacity.energy_to_failure_J / conventional)) {
+      return tt_schema_fail(ctx, map, TT_ERR_RANGE,
+                            "the conventional tether's energy (strength^2 x mass / (2 modulus x "
+                            "density) of the primary's material) or the gain over it is not a "
+                            "representable number: check the material's strength, modulus and "
+                            "density");
+    }
+  }
+  return TT_OK;
+}
+
 static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
   uint64_t cells = 0;
@@ -460,7 +505,7 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
   if (tt_chain_validate(chain, &local) != TT_OK) {
     return tt_schema_fail(ctx, map, local.code, "%s", local.message);
   }
-  return TT_OK;
+  return check_derived(ctx, map, problem);
 }
 
 

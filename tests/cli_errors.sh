@@ -217,4 +217,17 @@ for sig in TERM HUP; do
     fail "SIG$sig during simulate --history: temporary file seen $seen, exit $code, left $(ls "$scratch/sig-$sig")"
 done
 
+# issue 16, item 6: derived quantities that overflow or underflow though
+# every input is in range are refused at the tether, by check and capacity
+# alike, naming the keys involved
+sed 's/length: 0.1}/length: 1.0e308}/' data/good/material.yaml >"$scratch/long-connector.yaml"
+sed 's/uhmwpe: {modulus: 1.1e11, strength: 3.0e9/uhmwpe: {modulus: 1.1e11, strength: 3.0e-296/' \
+  data/good/material.yaml >"$scratch/weak-material.yaml"
+for cmd in check capacity; do
+  expect 2 "long-connector.yaml:[0-9]+:[0-9]+: error: the tether's length, .* is not a representable number: reduce tether.cells, tether.primary.length or tether.connector.length" \
+    -- "$tether" "$cmd" "$scratch/long-connector.yaml"
+  expect 2 "weak-material.yaml:[0-9]+:[0-9]+: error: the conventional tether's energy .* check the material's strength, modulus and density" \
+    -- "$tether" "$cmd" "$scratch/weak-material.yaml"
+done
+
 report

@@ -158,7 +158,7 @@ front:
     gap: -6.26235013218154e-16
     marginal: 267866.57015958923
     feasible: true
-    energy_gain: 5.907399217147342
+    energy_gain: 5.907399217147343
     variables:
       cells: 400
       primary.length: 1.09975
@@ -333,7 +333,7 @@ front:
     gap: 5.445253709083394e-16
     marginal: 267743.8671613613
     feasible: true
-    energy_gain: 5.965326121282959
+    energy_gain: 5.96532612128296
     variables:
       cells: 400
       primary.length: 1.09975
@@ -403,7 +403,7 @@ front:
     gap: -5.175239390408142e-16
     marginal: 267694.6089241796
     feasible: true
-    energy_gain: 5.984629489700493
+    energy_gain: 5.984629489700492
     variables:
       cells: 400
       primary.length: 1.09975
@@ -473,7 +473,7 @@ front:
     gap: -1.6435937747031335e-16
     marginal: 267645.2475281213
     feasible: true
-    energy_gain: 6.002164742296046
+    energy_gain: 6.002164742296045
     variables:
       cells: 400
       primary.length: 1.09975
@@ -508,7 +508,7 @@ front:
     gap: 3.211352194577634e-16
     marginal: 267620.5279851931
     feasible: true
-    energy_gain: 6.010341362036377
+    energy_gain: 6.010341362036376
     variables:
       cells: 400
       primary.length: 1.09975
