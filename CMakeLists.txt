@@ -16,6 +16,7 @@ option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(TETHER_WERROR "Treat warnings as errors" OFF)
 option(TETHER_OPENMP "Run Pareto points in parallel with OpenMP" ON)
 option(TETHER_MPI "Spread Pareto sweeps and Monte Carlo runs over the ranks of an MPI job" OFF)
+option(TETHER_FUZZ "Build the libFuzzer harness tests/fuzz/fuzz_problem (clang)" OFF)
 
 # The code is POSIX.1-2008 (sigaction, clock_gettime, mkstemp, ...): one
 # definition for every unit, so that no header depends on what another
@@ -55,7 +56,16 @@ if(NOT TETHER_OPENMP)
 endif()
 
 add_library(tether_sanitizers INTERFACE)
-if(TETHER_SANITIZE)
+if(TETHER_FUZZ)
+  # the library instrumented for coverage and checked by the sanitizers;
+  # the harness links libFuzzer's main
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TETHER_FUZZ needs clang (CC=clang)")
+  endif()
+  target_compile_options(tether_sanitizers INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(tether_sanitizers INTERFACE -fsanitize=address,undefined)
+elseif(TETHER_SANITIZE)
   target_compile_options(tether_sanitizers INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(tether_sanitizers INTERFACE -fsanitize=address,undefined)
@@ -150,6 +160,13 @@ else()
   target_link_libraries(tether PRIVATE tethercore tether_warnings tether_sanitizers)
 endif()
 set_target_properties(tether PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(TETHER_FUZZ)
+  add_executable(fuzz_problem tests/fuzz/fuzz_problem.c)
+  target_link_libraries(fuzz_problem PRIVATE tethercore tether_warnings tether_sanitizers)
+  target_link_options(fuzz_problem PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_problem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 # `cmake --build build --target results` regenerates every committed result.
 add_custom_target(results
