@@ -25,7 +25,6 @@ struct tt_farm {
   MPI_Comm comm;
   int rank, size;
   tt_unit_runner runner;
-  tt_farm_counters counters;
 };
 
 /* ---- waiting without spinning ------------------------------------------------------ */
@@ -175,7 +174,7 @@ static int next_unit(schedule *s, size_t *index) {
   return 1;
 }
 
-static void take_result(tt_farm *farm, schedule *s, size_t index, tt_status status,
+static void take_result(schedule *s, size_t index, tt_status status,
                         const tt_diag *diag, const void *result, double compute_s) {
   const double t0 = tt_units_clock();
   s->stats.units += 1;
@@ -193,7 +192,6 @@ static void take_result(tt_farm *farm, schedule *s, size_t index, tt_status stat
     const tt_units_progress p = {s->accepted, s->total, tt_units_clock() - s->started};
     s->sink->progress(&p, s->sink->progress_user);
   }
-  farm->counters.accepting_s += tt_units_clock() - t0;
   s->stats.owner_s += tt_units_clock() - t0;
 }
 
@@ -243,13 +241,12 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   pthread_mutex_init(&local.lock, NULL);
   pthread_cond_init(&local.wake, NULL);
   const int threaded = pthread_create(&local.thread, NULL, local_main, &local) == 0;
-  const double messaging_before = farm->counters.messaging_s;
 
   double t0 = tt_units_clock();
   for (int w = 1; w <= workers; ++w) {
     MPI_Send(header, (int)sizeof *header, MPI_BYTE, w, TAG_JOB, farm->comm);
   }
-  farm->counters.messaging_s += tt_units_clock() - t0;
+  s.stats.owner_s += tt_units_clock() - t0;
   const size_t ranks = (size_t)farm->size;
   size_t outstanding = 0; /* units held by the other ranks */
   backoff wait = {20, 200};
@@ -262,7 +259,6 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
       if (threaded && held[0] < depth && next_unit(&s, &index)) {
         if (local_give(&local, index)) {
           held[0] += 1;
-          farm->counters.units += 1;
         }
       }
       for (int w = 1; w <= workers; ++w) {
@@ -275,10 +271,9 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
         unit_used[k] = 1;
         t0 = tt_units_clock();
         MPI_Isend(&unit_value[k], 1, MPI_UINT64_T, w, TAG_UNIT, farm->comm, &unit_request[k]);
-        farm->counters.messaging_s += tt_units_clock() - t0;
+        s.stats.owner_s += tt_units_clock() - t0;
         held[w] += 1;
         ++outstanding;
-        farm->counters.units += 1;
       }
     }
     if (outstanding == 0 && held[0] == 0) break;
@@ -290,7 +285,7 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
       const int from = status.MPI_SOURCE;
       MPI_Recv(message, (int)message_size, MPI_BYTE, from, TAG_RESULT, farm->comm,
                MPI_STATUS_IGNORE);
-      farm->counters.messaging_s += tt_units_clock() - t0;
+      s.stats.owner_s += tt_units_clock() - t0;
       result_head head;
       memcpy(&head, message, sizeof head);
       --outstanding;
@@ -303,13 +298,13 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
         }
       }
       s.stats.idle_s += head.idle_s;
-      take_result(farm, &s, (size_t)head.index, (tt_status)head.status, &head.diag,
+      take_result(&s, (size_t)head.index, (tt_status)head.status, &head.diag,
                   message + sizeof head, head.compute_s);
       progressed = 1;
     }
     local_slot *done;
     while ((done = local_finished(&local)) != NULL) {
-      take_result(farm, &s, done->index, done->status, &done->diag, done->result,
+      take_result(&s, done->index, done->status, &done->diag, done->result,
                   done->compute_s);
       local_release(&local, done);
       held[0] -= 1;
@@ -328,7 +323,7 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   }
   t0 = tt_units_clock();
   for (int w = 1; w <= workers; ++w) MPI_Send(NULL, 0, MPI_BYTE, w, TAG_END, farm->comm);
-  farm->counters.messaging_s += tt_units_clock() - t0;
+  s.stats.owner_s += tt_units_clock() - t0;
   if (threaded) {
     pthread_mutex_lock(&local.lock);
     local.quit = 1;
@@ -345,7 +340,6 @@ static tt_status farm_run(const tt_unit_runner *self, const tt_units_header *hea
   free(unit_value);
   free(unit_request);
   free(unit_used);
-  s.stats.owner_s = farm->counters.messaging_s - messaging_before + s.stats.owner_s;
   if (sink->stats != NULL) *sink->stats = s.stats;
   if (s.first_error.code != TT_OK) {
     if (diag != NULL && diag->code == TT_OK) *diag = s.first_error;
@@ -486,8 +480,6 @@ void tt_farm_finish(tt_farm *farm, int exit_code) {
   if (farm->rank != 0) return;
   for (int w = 1; w < farm->size; ++w) MPI_Send(&exit_code, 1, MPI_INT, w, TAG_QUIT, farm->comm);
 }
-
-tt_farm_counters tt_farm_counters_of(const tt_farm *farm) { return farm->counters; }
 
 void tt_farm_destroy(tt_farm *farm) {
   if (farm == NULL) return;

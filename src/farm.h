@@ -54,16 +54,6 @@ int tt_farm_serve(tt_farm *farm, tt_farm_open_fn open, tt_farm_close_fn close, v
 /* Rank 0: ends every other rank's tt_farm_serve with `exit_code`. */
 void tt_farm_finish(tt_farm *farm, int exit_code);
 
-/* Counters of rank 0's scheduling, for the benchmark: units handed out,
- * and the seconds its main thread spent in MPI calls and accepting. */
-typedef struct {
-  size_t units;
-  double messaging_s;
-  double accepting_s;
-} tt_farm_counters;
-
-tt_farm_counters tt_farm_counters_of(const tt_farm *farm);
-
 void tt_farm_destroy(tt_farm *farm);
 
 #endif

@@ -539,8 +539,7 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   return TT_OK;
 }
 
-tt_status tt_reliability_forget_blocks(const char *folder, size_t blocks) {
-  (void)blocks;
+tt_status tt_reliability_forget_blocks(const char *folder) {
   char *dir = tt_path_join(folder, BLOCK_FOLDER);
   if (dir == NULL) return TT_ERR_NOMEM;
   /* every block file, also those of a longer earlier run and the

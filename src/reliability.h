@@ -138,7 +138,7 @@ typedef struct {
 /* Removes the blocks a complete run saved in FOLDER/reliability-blocks/
  * (once its files are written), and the folder when nothing else is in
  * it.  Returns TT_OK or TT_ERR_NOMEM. */
-tt_status tt_reliability_forget_blocks(const char *folder, size_t blocks);
+tt_status tt_reliability_forget_blocks(const char *folder);
 
 /* Fills `work` with the blocks of `job`. */
 void tt_realisation_work(tt_realisation_job *job, tt_unit_work *work);

@@ -39,6 +39,14 @@ export OMPI_MCA_mca_base_component_disable_dlclose=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0"
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$(absolute "$(dirname "$0")/lsan-openmpi.supp"):print_suppressions=0"
 
+# differing_files REFERENCE DIR: every file of REFERENCE (recursively)
+# that DIR does not hold byte for byte, space-separated
+differing_files() {
+  local f list=""
+  for f in $(cd "$1" && find . -type f | sort); do cmp -s "$1/$f" "$2/$f" || list="$list $f"; done
+  echo "$list"
+}
+
 same_files() { # REFERENCE DIR FILES...: each file identical
   local ref=$1 dir=$2
   shift 2
@@ -114,10 +122,7 @@ kill_when() {
   shift 5
   "${mpi[@]}" -n "$n" "$@" >/dev/null 2>&1 &
   local pid=$! tries=0
-  while [ "$(ls "$dir" 2>/dev/null | grep -c -- "$pattern")" -lt "$count" ] && [ "$tries" -lt 600 ]; do
-    sleep 0.02
-    tries=$((tries + 1))
-  done
+  wait_for_files "$dir" "$pattern" "$count"
   if [ "$victim" = mpirun ]; then
     kill -9 "$pid" 2>/dev/null
   else
@@ -168,11 +173,7 @@ if [ "$light" = 0 ]; then
 "${mpi[@]}" -n 3 "$tether" reliability "$rel" --samples "$big" --threads 1 --out "$scratch/stop" \
   >/dev/null 2>"$scratch/stop.err" &
 pid=$!
-tries=0
-while [ "$(ls "$scratch/stop/reliability-blocks" 2>/dev/null | grep -c '^block-.*\.txt$')" -lt 10 ] && [ "$tries" -lt 600 ]; do
-  sleep 0.02
-  tries=$((tries + 1))
-done
+wait_for_files "$scratch/stop/reliability-blocks" '^block-.*\.txt$' 10
 for p in $(pgrep -f -- "$scratch/stop"); do
   if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0"; then kill -INT "$p"; fi
 done
@@ -202,9 +203,7 @@ ranks 1 "$tether" pareto "$scratch/heavy.yaml" --out "$scratch/heavy" --threads 
 code=$?
 resumed=$(awk '$1 == "resumed:" { print $2 }' "$scratch/heavy.out")
 finished=$(awk '$1 == "finished:" { print $2 }' "$scratch/heavy.out")
-files=$(cd "$scratch/heavy-single" && find . -type f | sort)
-differ=""
-for f in $files; do cmp -s "$scratch/heavy-single/$f" "$scratch/heavy/$f" || differ="$differ $f"; done
+differ=$(differing_files "$scratch/heavy-single" "$scratch/heavy")
 if [ "$code" -eq 0 ] && [ "$resumed" = "$kept" ] && [ "$finished" = 8 ] && [ -z "$differ" ]; then
   pass "sweep killed with $kept of 8 points saved, --resume on 1 rank: $resumed read back + $((8 - resumed)) computed, files identical"
 else
@@ -223,8 +222,7 @@ kept=$(ls "$scratch/lost/pareto" | grep -c 'run\.yaml$')
 ranks 2 "$tether" pareto "$scratch/heavy.yaml" --out "$scratch/lost" --threads 1 --resume >"$scratch/lost.out" 2>"$scratch/lost.err"
 code=$?
 resumed=$(awk '$1 == "resumed:" { print $2 }' "$scratch/lost.out")
-differ=""
-for f in $files; do cmp -s "$scratch/heavy-single/$f" "$scratch/lost/$f" || differ="$differ $f"; done
+differ=$(differing_files "$scratch/heavy-single" "$scratch/lost")
 if [ "$code" -eq 0 ] && [ "$resumed" = "$kept" ] && [ -z "$differ" ]; then
   pass "sweep that lost a rank with $kept of 8 points saved, --resume on 2 ranks: $resumed read back, files identical"
 else

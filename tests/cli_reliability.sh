@@ -142,11 +142,7 @@ sed 's/samples: 2000, seed: 7/samples: 40000, seed: 7/' "$problem" >"$big"
 "$tether" reliability "$big" --out "$scratch/big-full" --threads 1 >/dev/null
 "$tether" reliability "$big" --out "$scratch/big" --threads 1 >/dev/null 2>"$scratch/big.err" &
 pid=$!
-tries=0
-while [ "$(ls "$scratch/big/reliability-blocks" 2>/dev/null | grep -c '^block-.*\.txt$')" -lt 6 ] && [ "$tries" -lt 1500 ]; do
-  sleep 0.02
-  tries=$((tries + 1))
-done
+wait_for_files "$scratch/big/reliability-blocks" '^block-.*\.txt$' 6
 kill -INT "$pid"
 wait "$pid"
 code=$?

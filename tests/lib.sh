@@ -22,6 +22,16 @@ expect() {
   fi
 }
 
+# wait_for_files DIR PATTERN COUNT: waits (at most 12 s) until COUNT
+# entries of DIR match the extended regular expression PATTERN.
+wait_for_files() {
+  local tries=0
+  while [ "$(ls "$1" 2>/dev/null | grep -Ec -- "$2")" -lt "$3" ] && [ "$tries" -lt 600 ]; do
+    sleep 0.02
+    tries=$((tries + 1))
+  done
+}
+
 report() {
   echo "$passed passed, $failed failed"
   [ "$failed" -eq 0 ]
