@@ -161,6 +161,20 @@ else()
 endif()
 set_target_properties(tether PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The same commands with allocation-failure injection (tests/alloc_fail):
+# a test program, never installed.  Its allocator replaces the C
+# library's, which AddressSanitizer's own replacement excludes.
+if(NOT TETHER_SANITIZE AND NOT TETHER_FUZZ)
+  add_executable(tether-allocfail $<TARGET_OBJECTS:tethercli> src/cli/cli_cluster_single.c
+                 tests/alloc_fail/alloc_fail.c tests/alloc_fail/alloc_sweep.c)
+  target_link_libraries(tether-allocfail PRIVATE tethercore tether_warnings ${CMAKE_DL_LIBS})
+  set_target_properties(tether-allocfail PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  # a program with planted defects: the sweep's checks can fail
+  add_executable(alloc_fail_selftest tests/alloc_fail/selftest.c tests/alloc_fail/alloc_fail.c
+                 tests/alloc_fail/alloc_sweep.c)
+  target_link_libraries(alloc_fail_selftest PRIVATE tether_warnings ${CMAKE_DL_LIBS})
+endif()
+
 if(TETHER_FUZZ)
   add_executable(fuzz_problem tests/fuzz/fuzz_problem.c)
   target_link_libraries(fuzz_problem PRIVATE tethercore tether_warnings tether_sanitizers)

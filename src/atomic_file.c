@@ -157,16 +157,17 @@ tt_status tt_atomic_write(const char *folder, const char *name, tt_atomic_fill f
   if (path == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
   tt_atomic_file out;
   tt_status status = tt_atomic_file_open(&out, path, diag);
-  if (status == TT_OK) {
-    if (fill(out.stream, context)) {
-      status = tt_atomic_file_commit(&out, diag);
-    } else {
-      tt_atomic_file_abort(&out);
-      status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "error writing this file");
-    }
-  }
+  if (status == TT_OK) status = tt_atomic_file_finish(&out, fill(out.stream, context), diag);
   free(path);
   return status;
+}
+
+tt_status tt_atomic_file_finish(tt_atomic_file *file, tt_status filled, tt_diag *diag) {
+  if (filled == TT_OK) return tt_atomic_file_commit(file, diag);
+  tt_diag_set(diag, filled, file->final_path, 0, 0, "%s writing this file",
+              filled == TT_ERR_NOMEM ? "out of memory" : "error");
+  tt_atomic_file_abort(file);
+  return filled;
 }
 
 void tt_atomic_file_abort(tt_atomic_file *file) {

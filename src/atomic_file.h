@@ -32,6 +32,12 @@ tt_status tt_atomic_file_open(tt_atomic_file *file, const char *path, tt_diag *d
  * untouched.  Either way `file` is released. */
 tt_status tt_atomic_file_commit(tt_atomic_file *file, tt_diag *diag);
 
+/* Ends a file whose content was written with status `filled`: commits it
+ * when that is TT_OK, else aborts it and records in `diag` that the file
+ * could not be written and why ("out of memory writing this file").
+ * Returns TT_OK or the error. */
+tt_status tt_atomic_file_finish(tt_atomic_file *file, tt_status filled, tt_diag *diag);
+
 /* Closes and removes the temporary file; the destination is untouched.
  * Safe on a file that was never opened successfully. */
 void tt_atomic_file_abort(tt_atomic_file *file);
@@ -46,9 +52,10 @@ void tt_atomic_file_remove_temporaries(void);
 /* "FOLDER/NAME" (malloc'ed; NULL when out of memory). */
 char *tt_path_join(const char *folder, const char *name);
 
-/* Fills a stream with one file's content; returns 0 when it could not
- * write all of it. */
-typedef int (*tt_atomic_fill)(FILE *stream, const void *context);
+/* Fills a stream with one file's content.  Returns TT_OK, or what kept it
+ * from writing all of it (TT_ERR_NOMEM, TT_ERR_IO); errors of the stream
+ * itself need not be returned: committing checks them. */
+typedef tt_status (*tt_atomic_fill)(FILE *stream, const void *context);
 
 /* Writes FOLDER/NAME whole or not at all: opens it (tt_atomic_file_open),
  * lets `fill` write it, commits, or aborts when `fill` failed.  Returns

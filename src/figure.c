@@ -47,6 +47,22 @@ static size_t drawable(const tt_series *series) {
   return is_marker(series->style) ? 1 : 2;
 }
 
+/* Widens a range too narrow to draw: PLplot's axis labelling does not end
+ * on a span of a few ulps (values equal but for rounding, such as a
+ * profile whose objective is the same at every cell count).  An empty
+ * span gets 1 (or a thousandth of the values' size, when 1 would be lost
+ * in rounding). */
+static void widen_degenerate(double *lo, double *hi) {
+  const double size = fmax(fabs(*lo), fabs(*hi));
+  if (*hi - *lo > 1e-9 * size) return;
+  const double span = fmax(1.0, 1e-3 * size);
+  if (isfinite(*lo + span)) {
+    *hi = *lo + span;
+  } else {
+    *lo = *hi - span;
+  }
+}
+
 static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, double *y1) {
   *x0 = *y0 = HUGE_VAL;
   *x1 = *y1 = -HUGE_VAL;
@@ -64,7 +80,7 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
     any = 1;
   }
   if (!any) return 0;
-  if (*x1 <= *x0) *x1 = *x0 + 1.0;
+  widen_degenerate(x0, x1);
   for (size_t s = 0; s < p->series_count; ++s) {
     if (is_marker(p->series[s].style)) {
       /* room for a marker at the edge */
@@ -74,7 +90,7 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
       break;
     }
   }
-  if (*y1 <= *y0) *y1 = *y0 + 1.0;
+  widen_degenerate(y0, y1);
   const double dy = 0.05 * (*y1 - *y0);
   *y1 += dy;
   if (*y0 != 0.0) *y0 -= dy;

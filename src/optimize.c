@@ -125,9 +125,11 @@ static const tt_sample_set *sample_set(job *j, size_t cells) {
 static int sample_design(job *j, const tt_chain *chain, tt_design_metrics *m) {
   const tt_sample_set *set = sample_set(j, chain->cells);
   tt_sample_summary summary;
-  if (set == NULL || tt_sample_set_evaluate(set, chain, &j->problem->system, &j->spec->reliability,
-                                            threads_of(j), j->energies, j->velocities,
-                                            &summary) != TT_OK) {
+  if (set == NULL) return 0;
+  const tt_status status = tt_sample_set_evaluate(set, chain, &j->problem->system, &j->spec->reliability,
+                                                  threads_of(j), j->energies, j->velocities, &summary);
+  if (status != TT_OK) {
+    if (status == TT_ERR_NOMEM) j->out_of_memory = 1;
     return 0;
   }
   m->energy_quantile_J = summary.energy_quantile_J;
@@ -232,8 +234,12 @@ static int evaluate(job *j, const tt_model_type *model, const double *x, tt_desi
   tt_design_apply(j->problem, j->spec, x, &chain, &cells);
   tt_status status = tt_design_evaluate_for(j->problem, j->spec, model, &chain, cells, m);
   if ((status == TT_OK || status == TT_ERR_TAILORING) && j->sampling && !sample_design(j, &chain, m)) {
-    status = TT_ERR_NONFINITE;
+    status = j->out_of_memory ? TT_ERR_NOMEM : TT_ERR_NONFINITE;
   }
+  /* memory running out is no property of the design: it stops the job
+   * (stop_requested), which then fails, instead of counting as a design
+   * the model failed on */
+  if (status == TT_ERR_NOMEM) j->out_of_memory = 1;
   const double spent = now_s() - t0;
   tt_optimize_result *r = j->result;
   const int search = model->real_cells;
@@ -388,9 +394,11 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
     return;
   }
   const nlopt_algorithm algorithm = nlopt_algorithm_from_string(algorithm_name);
-  nlopt_opt opt = nlopt_create(algorithm, (unsigned)j->free_count);
+  nlopt_opt opt = (int)algorithm < 0 ? NULL : nlopt_create(algorithm, (unsigned)j->free_count);
   if (opt == NULL) {
-    *stop = TT_STOP_NO_ALGORITHM;
+    /* a known algorithm that cannot be created: NLopt ran out of memory */
+    if ((int)algorithm >= 0) j->out_of_memory = j->stopped = 1;
+    *stop = (int)algorithm < 0 ? TT_STOP_NO_ALGORITHM : TT_STOP_SKIPPED;
     return;
   }
   double lower[TT_VAR_COUNT], upper[TT_VAR_COUNT], u[TT_VAR_COUNT], tolerances[TT_CON_COUNT];
@@ -399,21 +407,32 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
     upper[i] = 1.0;
   }
   for (size_t c = 0; c < j->constraint_count; ++c) tolerances[c] = 1e-9;
-  nlopt_set_lower_bounds(opt, lower);
-  nlopt_set_upper_bounds(opt, upper);
-  nlopt_set_min_objective(opt, objective_callback, j);
-  nlopt_add_inequality_mconstraint(opt, (unsigned)j->constraint_count, constraints_callback, j,
-                                   tolerances);
-  nlopt_set_maxeval(opt, (int)(budget > 2000000000u ? 2000000000u : budget));
-  nlopt_set_xtol_rel(opt, j->spec->relative_tolerance);
-  nlopt_set_ftol_rel(opt, j->spec->relative_tolerance * 1e-2);
-  if (step > 0) nlopt_set_initial_step1(opt, step);
+  /* every setting is checked: one that NLopt could not store (out of
+   * memory) would leave a different problem, such as one without its
+   * constraints, to be solved without a word */
+  const int set =
+      nlopt_set_lower_bounds(opt, lower) == NLOPT_SUCCESS &&
+      nlopt_set_upper_bounds(opt, upper) == NLOPT_SUCCESS &&
+      nlopt_set_min_objective(opt, objective_callback, j) == NLOPT_SUCCESS &&
+      nlopt_add_inequality_mconstraint(opt, (unsigned)j->constraint_count, constraints_callback, j,
+                                       tolerances) == NLOPT_SUCCESS &&
+      nlopt_set_maxeval(opt, (int)(budget > 2000000000u ? 2000000000u : budget)) == NLOPT_SUCCESS &&
+      nlopt_set_xtol_rel(opt, j->spec->relative_tolerance) == NLOPT_SUCCESS &&
+      nlopt_set_ftol_rel(opt, j->spec->relative_tolerance * 1e-2) == NLOPT_SUCCESS &&
+      (step <= 0 || nlopt_set_initial_step1(opt, step) == NLOPT_SUCCESS);
+  if (!set) {
+    j->out_of_memory = j->stopped = 1;
+    *stop = TT_STOP_SKIPPED;
+    nlopt_destroy(opt);
+    return;
+  }
   to_normalised(j, x, u);
   j->opt = opt;
   j->have_last = 0;
   nlopt_srand((unsigned long)j->spec->seed);
   double best = 0;
   const nlopt_result status = nlopt_optimize(opt, u, &best);
+  if (status == NLOPT_OUT_OF_MEMORY) j->out_of_memory = j->stopped = 1;
   *stop = j->stopped ? TT_STOP_INTERRUPTED : (tt_stop)status;
   to_physical(j, u, x);
   j->opt = NULL;
@@ -486,15 +505,18 @@ static void assess_with(const tt_problem *problem, const tt_design_spec *spec, c
 typedef struct {
   const tt_problem *problem;
   const tt_design_spec *spec;
+  int out_of_memory;
 } plain_evaluation;
 
 static int evaluate_plain(void *user, const tt_model_type *model, const double *x,
                           tt_design_metrics *m, double *violation) {
-  const plain_evaluation *e = user;
+  plain_evaluation *e = user;
   tt_chain chain;
   double cells;
   tt_design_apply(e->problem, e->spec, x, &chain, &cells);
-  if (tt_design_evaluate_for(e->problem, e->spec, model, &chain, cells, m) != TT_OK) return 0;
+  const tt_status evaluated = tt_design_evaluate_for(e->problem, e->spec, model, &chain, cells, m);
+  if (evaluated == TT_ERR_NOMEM) e->out_of_memory = 1;
+  if (evaluated != TT_OK) return 0;
   if (tt_design_needs_sampling(e->spec)) {
     /* the search model on the polish sample, the re-check model on the
      * section's samples: what the optimization job reports for its optimum
@@ -510,6 +532,7 @@ static int evaluate_plain(void *user, const tt_model_type *model, const double *
       status = tt_sample_stream_evaluate(&chain, &e->problem->system, r, r->seed,
                                          (size_t)r->samples, 1, &summary);
     }
+    if (status == TT_ERR_NOMEM) e->out_of_memory = 1;
     if (status != TT_OK) return 0;
     m->energy_quantile_J = summary.energy_quantile_J;
     m->critical_velocity_quantile_mps = summary.critical_velocity_quantile_mps;
@@ -519,10 +542,11 @@ static int evaluate_plain(void *user, const tt_model_type *model, const double *
   return 1;
 }
 
-void tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
-                            const double *x, tt_design_point *p) {
-  plain_evaluation e = {problem, spec};
+tt_status tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
+                                 const double *x, tt_design_point *p) {
+  plain_evaluation e = {problem, spec, 0};
   assess_with(problem, spec, x, evaluate_plain, &e, p);
+  return e.out_of_memory ? TT_ERR_NOMEM : TT_OK;
 }
 
 static int evaluate_counted(void *user, const tt_model_type *model, const double *x,
@@ -1023,6 +1047,7 @@ static void diagnose_infeasible(job *j) {
     tt_optimize_result s;
     j->stage = "diagnosis";
     const tt_status status = run_job(j->problem, &relaxed, sub, &quiet, 0, &s, NULL);
+    if (status == TT_ERR_NOMEM) j->out_of_memory = j->stopped = 1;
     r->run.evaluations += s.run.evaluations;
     r->diagnosis_evaluations += s.run.evaluations;
     r->run.approx_evaluations += s.run.approx_evaluations;
@@ -1091,6 +1116,7 @@ static int recheck_point(job *j, tt_design_point *p, tt_reliability_result *out)
   out->realisations = NULL;
   if (status != TT_OK || out->interrupted) {
     if (out->interrupted) j->stopped = 1;
+    if (status == TT_ERR_NOMEM) j->out_of_memory = j->stopped = 1;
     return 0;
   }
   p->exact.energy_quantile_J = out->energy_to_failure.quantile;
@@ -1438,6 +1464,9 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   if (((diagnose && !(options != NULL && options->skip_lumped_recheck)) || spec->truth_lumped) &&
       result->optimum.exact_ok && !j.stopped) {
     lumped_recheck(problem, spec, &result->optimum, &result->lumped);
+    /* a truth check that could not run for want of memory is no verdict
+     * on the design: the job fails rather than report it */
+    if (result->lumped.status == TT_ERR_NOMEM) j.out_of_memory = 1;
   }
   const int feasible = tt_design_point_feasible(&result->optimum) &&
                        !(result->lumped.judges && !result->lumped.met);
@@ -1460,8 +1489,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   result->run_time_s = now_s() - j.started_s;
   sampling_release(&j);
   if (j.out_of_memory) {
-    return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
-                       "out of memory recording the evaluation history");
+    return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory optimizing");
   }
   return TT_OK;
 }

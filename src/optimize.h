@@ -242,8 +242,11 @@ void tt_optimize_result_release(tt_optimize_result *result);
 int tt_design_point_feasible(const tt_design_point *point);
 
 /* Both models' view of design x of `problem`'s design section at its whole
- * cell count (the point's violations by tt_design_violation).  Pure. */
-void tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
-                            const double *x, tt_design_point *point);
+ * cell count (the point's violations by tt_design_violation).  Pure.
+ * Returns TT_OK, or TT_ERR_NOMEM when an evaluation ran out of memory:
+ * the point then says nothing about the design (a model that fails on the
+ * design is TT_OK with approx_ok or exact_ok 0). */
+tt_status tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
+                                 const double *x, tt_design_point *point);
 
 #endif

@@ -13,7 +13,7 @@
 #include "versions.h"
 #include "yaml_out.h"
 
-typedef void (*writer_fn)(FILE *stream, const tt_problem *p, const tt_optimize_result *r);
+typedef tt_status (*writer_fn)(FILE *stream, const tt_problem *p, const tt_optimize_result *r);
 
 typedef struct {
   writer_fn writer;
@@ -21,10 +21,9 @@ typedef struct {
   const tt_optimize_result *result;
 } one_file;
 
-static int fill(FILE *f, const void *context) {
+static tt_status fill(FILE *f, const void *context) {
   const one_file *c = context;
-  c->writer(f, c->problem, c->result);
-  return 1;
+  return c->writer(f, c->problem, c->result);
 }
 
 static tt_status write_one(const char *folder, const char *file, writer_fn writer,
@@ -43,8 +42,8 @@ static double conventional_energy(const tt_problem *p, double mass) {
 
 /* ---- optimum.yaml --------------------------------------------------------- */
 
-static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result *r,
-                          const tt_reliability_spec *reliability) {
+static tt_status write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result *r,
+                               const tt_reliability_spec *reliability) {
   tt_tether_values values;
   values.chain = r->optimum.chain;
   tt_design_areas(p, r->spec, r->optimum.x, values.area_m2);
@@ -53,7 +52,7 @@ static void write_optimum(FILE *f, const tt_problem *p, const tt_optimize_result
            TT_VERSION, tt_run_status_name(r->run.status), (unsigned long long)r->spec->seed);
   snprintf(line2, sizeof line2, "input sha256 %s", p->sha256);
   const char *header[] = {line1, line2};
-  tt_problem_write(f, p, r->spec, reliability, &values, header, 2);
+  return tt_problem_write(f, p, r->spec, reliability, &values, header, 2);
 }
 
 typedef struct {
@@ -62,10 +61,9 @@ typedef struct {
   const tt_reliability_spec *reliability;
 } optimum_file;
 
-static int fill_optimum(FILE *f, const void *context) {
+static tt_status fill_optimum(FILE *f, const void *context) {
   const optimum_file *c = context;
-  write_optimum(f, c->problem, c->result, c->reliability);
-  return 1;
+  return write_optimum(f, c->problem, c->result, c->reliability);
 }
 
 /* ---- optimize.yaml -------------------------------------------------------- */
@@ -258,7 +256,7 @@ static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
   tt_yaml_out_end_map(y);
 }
 
-static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum;
   tt_yaml_out y;
@@ -375,7 +373,7 @@ static void write_summary(FILE *f, const tt_problem *p, const tt_optimize_result
   write_sampling(&y, r);
   write_infeasibility(&y, r);
   tt_provenance_write(&y, spec, p);
-  tt_yaml_out_finish(&y);
+  return tt_yaml_out_finish(&y);
 }
 
 /* ---- history.csv ------------------------------------------------------------ */
@@ -392,7 +390,7 @@ static int first_of_quantity(const tt_design_spec *spec, int c) {
   return 1;
 }
 
-static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+static tt_status write_history(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   (void)p;
   const tt_design_spec *spec = r->spec;
   char text[TT_NUMFMT_SIZE];
@@ -417,11 +415,12 @@ static void write_history(FILE *f, const tt_problem *p, const tt_optimize_result
     }
     fprintf(f, ",%s\n", h->feasible ? "true" : "false");
   }
+  return TT_OK;
 }
 
 /* ---- profile.csv ------------------------------------------------------------ */
 
-static void write_profile(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+static tt_status write_profile(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   (void)p;
   const tt_design_spec *spec = r->spec;
   char text[TT_NUMFMT_SIZE];
@@ -457,11 +456,12 @@ static void write_profile(FILE *f, const tt_problem *p, const tt_optimize_result
     fprintf(f, ",%s,%s\n", e->approx_ok && e->approx_violation <= 0 ? "true" : "false",
             !e->exact_evaluated ? "" : exact && e->exact_violation <= 0 ? "true" : "false");
   }
+  return TT_OK;
 }
 
 /* ---- optimize.md -------------------------------------------------------------- */
 
-static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
+static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum, *s = &r->start;
   fprintf(f, "# Optimization of %s\n\n", p->name);
@@ -608,6 +608,7 @@ static void write_markdown(FILE *f, const tt_problem *p, const tt_optimize_resul
           r->run.evaluations, r->run.approx_evaluations, r->run.exact_evaluations, r->run.failed_evaluations,
           r->profile_evaluations, spec->feasibility_tolerance, (unsigned long long)spec->seed,
           TT_VERSION, p->sha256);
+  return TT_OK;
 }
 
 tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result *result,

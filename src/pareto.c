@@ -82,8 +82,9 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
              tt_run_status_name(point->run.status));
     snprintf(line2, sizeof line2, "input sha256 %s", problem->sha256);
     const char *header[] = {line1, line2};
-    tt_problem_write(out.stream, problem, spec, &study->reliability, &values, header, 2);
-    status = tt_atomic_file_commit(&out, diag);
+    status = tt_atomic_file_finish(
+        &out, tt_problem_write(out.stream, problem, spec, &study->reliability, &values, header, 2),
+        diag);
   }
   if (status == TT_OK && (status = tt_atomic_file_open(&out, run_path, diag)) == TT_OK) {
     tt_yaml_out y;
@@ -99,12 +100,7 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
       tt_yaml_out_double(&y, tt_var_name(spec->variables[k].kind), point->optimum.x[k]);
     }
     tt_yaml_out_end_map(&y);
-    if (tt_yaml_out_finish(&y) != TT_OK) {
-      tt_atomic_file_abort(&out);
-      status = tt_diag_set(diag, TT_ERR_IO, run_path, 0, 0, "error writing this file");
-    } else {
-      status = tt_atomic_file_commit(&out, diag);
-    }
+    status = tt_atomic_file_finish(&out, tt_yaml_out_finish(&y), diag);
   }
   free(yaml_path);
   free(run_path);
@@ -302,7 +298,12 @@ static tt_status compute_point(void *user, size_t index, void *out, tt_diag *dia
                                                    job->folder, spec->points, &r->bad)
                                  : 0;
   if (record > 0) {
-    tt_design_point_assess(job->problem, &point_design, point.optimum.x, &r->optimum);
+    const tt_status assessed =
+        tt_design_point_assess(job->problem, &point_design, point.optimum.x, &r->optimum);
+    if (assessed != TT_OK) {
+      return tt_diag_set(diag, assessed, job->problem->path, 0, 0, "out of memory assessing point %zu",
+                         index + 1);
+    }
     r->run = point.run;
     r->resumed = 1;
     return TT_OK;
@@ -373,9 +374,10 @@ static tt_status accept_point(void *user, size_t index, const void *data, tt_dia
 /* ---- the front ---------------------------------------------------------------- */
 
 /* A point takes the better design of a point with a tighter limit (see
- * pareto.h).  Points are in ascending limit order. */
-static void repair_points(const tt_problem *problem, const tt_study *study,
-                          tt_pareto_result *result) {
+ * pareto.h).  Points are in ascending limit order.  Returns TT_OK or
+ * TT_ERR_NOMEM. */
+static tt_status repair_points(const tt_problem *problem, const tt_study *study,
+                               tt_pareto_result *result) {
   tt_design_spec spec = study->design;
   spec.objective = study->pareto.maximize;
   for (size_t i = 0; i < result->count; ++i) {
@@ -400,11 +402,14 @@ static void repair_points(const tt_problem *problem, const tt_study *study,
     tt_design_spec point_design;
     tt_pareto_point_design(study, p->limit, &point_design);
     tt_design_point taken;
-    tt_design_point_assess(problem, &point_design, result->points[best].optimum.x, &taken);
+    if (tt_design_point_assess(problem, &point_design, result->points[best].optimum.x, &taken) != TT_OK) {
+      return TT_ERR_NOMEM;
+    }
     if (!tt_design_point_feasible(&taken)) continue;
     p->optimum = taken;
     p->repaired_from = best + 1;
   }
+  return TT_OK;
 }
 
 static void select_front(const tt_study *study, tt_pareto_result *result) {
@@ -560,7 +565,9 @@ tt_status tt_pareto_run(const tt_problem *problem, const tt_study *study,
     }
   }
   result->interrupted = result->finished < n;
-  repair_points(problem, study, result);
+  if (repair_points(problem, study, result) != TT_OK) {
+    return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory repairing the front");
+  }
   select_front(study, result);
   result->run_time_s = now_s() - started;
   return TT_OK;

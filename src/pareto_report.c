@@ -63,17 +63,16 @@ static void number(FILE *f, double v) {
   }
 }
 
-typedef void (*writer_fn)(FILE *f, const report *r);
+typedef tt_status (*writer_fn)(FILE *f, const report *r);
 
 typedef struct {
   writer_fn writer;
   const report *r;
 } one_file;
 
-static int fill(FILE *f, const void *context) {
+static tt_status fill(FILE *f, const void *context) {
   const one_file *c = context;
-  c->writer(f, c->r);
-  return 1;
+  return c->writer(f, c->r);
 }
 
 static tt_status write_one(const char *folder, const char *file, writer_fn writer, const report *r,
@@ -94,7 +93,7 @@ static double marginal(const report *r, size_t i) {
   return dmin != 0 ? dmax / dmin : (double)NAN;
 }
 
-static void write_csv(FILE *f, const report *r) {
+static tt_status write_csv(FILE *f, const report *r) {
   const tt_design_spec *d = &r->point_design;
   fprintf(f, "point,%s,%s,%s_approx,gap,marginal", min_name(r), max_name(r), max_name(r));
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, ",%s", tt_var_name(d->variables[k].kind));
@@ -117,9 +116,10 @@ static void write_csv(FILE *f, const report *r) {
     number(f, energy_gain(r, p));
     fprintf(f, ",%s\n", tt_design_point_feasible(&p->optimum) ? "true" : "false");
   }
+  return TT_OK;
 }
 
-static void write_rejected(FILE *f, const report *r) {
+static tt_status write_rejected(FILE *f, const report *r) {
   fprintf(f, "point,sweep_limit,%s,%s,status,reason\n", min_name(r), max_name(r));
   for (size_t i = 0; i < r->result->count; ++i) {
     const tt_pareto_point *p = &r->result->points[i];
@@ -130,9 +130,10 @@ static void write_rejected(FILE *f, const report *r) {
     number(f, p->done ? tt_pareto_maximized(r->study, p) : (double)NAN);
     fprintf(f, ",%s,\"%s\"\n", tt_run_status_name(p->run.status), p->rejection);
   }
+  return TT_OK;
 }
 
-static void write_markdown(FILE *f, const report *r) {
+static tt_status write_markdown(FILE *f, const report *r) {
   const tt_problem *pr = r->problem;
   const tt_pareto_spec *s = &r->study->pareto;
   const tt_design_spec *d = &r->point_design;
@@ -186,6 +187,7 @@ static void write_markdown(FILE *f, const report *r) {
           max_name(r), min_name(r));
   fprintf(f, "\nSeed %llu; tether %s; input SHA-256 `%s`.\n", (unsigned long long)d->seed,
           TT_VERSION, pr->sha256);
+  return TT_OK;
 }
 
 static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_point *p,
@@ -230,7 +232,7 @@ static void write_point_yaml(tt_yaml_out *y, const report *r, const tt_pareto_po
   if (!p->exported) tt_yaml_out_string(y, "rejected", p->rejection);
 }
 
-static void write_yaml(FILE *f, const report *r) {
+static tt_status write_yaml(FILE *f, const report *r) {
   const tt_problem *pr = r->problem;
   const tt_pareto_spec *s = &r->study->pareto;
   tt_yaml_out y;
@@ -271,7 +273,7 @@ static void write_yaml(FILE *f, const report *r) {
   }
   tt_yaml_out_end_map(&y);
   tt_provenance_write(&y, &r->point_design, pr);
-  tt_yaml_out_finish(&y);
+  return tt_yaml_out_finish(&y);
 }
 
 tt_status tt_pareto_write(const tt_problem *problem, const tt_study *study,

@@ -90,7 +90,7 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
                            size_t header_lines) {
   for (size_t i = 0; i < header_lines; ++i) fprintf(stream, "# %s\n", header[i]);
   tt_yaml_out y;
-  if (tt_yaml_out_start(&y, stream) != TT_OK) return TT_ERR_IO;
+  if (tt_yaml_out_start(&y, stream) != TT_OK) return TT_ERR_NOMEM;
   tt_yaml_out_string(&y, "name", problem->name);
   if (problem->description != NULL) tt_yaml_out_string(&y, "description", problem->description);
   if (problem->material_count > 0) {

@@ -342,19 +342,21 @@ static tt_status compute_block(void *user, size_t block, void *out, tt_diag *dia
     if (read < 0) b->bad = bad;
   }
   const size_t first = block * TT_RELIABILITY_BLOCK, count = block_count(job, block);
-  int failed = 0;
+  int failed = 0; /* bit 1: out of memory, bit 0: anything else */
   const int threads = job->threads > 0 ? job->threads : 1;
   (void)threads; /* without OpenMP the loop runs on this thread */
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(| : failed)
   for (long k = 0; k < (long)count; ++k) {
-    if (tt_sample_realise(&job->chain, job->system, &job->spec, job->spec.seed,
-                          first + (size_t)k, &b->realisations[k]) != TT_OK) {
-      failed = 1;
-    }
+    const tt_status status = tt_sample_realise(&job->chain, job->system, &job->spec, job->spec.seed,
+                                               first + (size_t)k, &b->realisations[k]);
+    if (status != TT_OK) failed |= status == TT_ERR_NOMEM ? 2 : 1;
+  }
+  if (failed & 2) {
+    return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory drawing a realisation");
   }
   if (failed) {
     return tt_diag_set(diag, TT_ERR_NONFINITE, "", job->spec.mark.line, job->spec.mark.column,
-                       "a realisation could not be evaluated (out of memory or not finite)");
+                       "a realisation could not be evaluated (not finite)");
   }
   b->count = count;
   return TT_OK;

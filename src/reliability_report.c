@@ -57,7 +57,7 @@ typedef struct {
   const tt_reliability_result *result;
 } files;
 
-static int write_csv(FILE *f, const void *context) {
+static tt_status write_csv(FILE *f, const void *context) {
   const tt_reliability_result *r = ((const files *)context)->result;
   char a[TT_NUMFMT_SIZE], b[TT_NUMFMT_SIZE], c[TT_NUMFMT_SIZE], d[TT_NUMFMT_SIZE];
   fprintf(f, "index,energy_to_failure,elongation_at_failure,first_break_force,critical_velocity,"
@@ -72,10 +72,10 @@ static int write_csv(FILE *f, const void *context) {
             x->full_progression ? "true" : "false", x->failure_stage, break_name(x->failed_by),
             x->untailored ? "false" : "true");
   }
-  return 1;
+  return TT_OK;
 }
 
-static int write_yaml(FILE *f, const void *context) {
+static tt_status write_yaml(FILE *f, const void *context) {
   const files *c = context;
   const tt_reliability_result *r = c->result;
   const tt_reliability_spec *spec = &c->study->reliability;
@@ -93,7 +93,7 @@ static int write_yaml(FILE *f, const void *context) {
   tt_yaml_out_string(&y, "tool_version", TT_VERSION);
   tt_yaml_out_string(&y, "input", c->problem->path);
   tt_yaml_out_string(&y, "input_sha256", c->problem->sha256);
-  return tt_yaml_out_finish(&y) == TT_OK;
+  return tt_yaml_out_finish(&y);
 }
 
 tt_status tt_reliability_write(const tt_problem *problem, const tt_study *study,

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "review.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -14,6 +15,7 @@
 #include "model.h"
 #include "optimize.h"
 #include "path.h"
+#include "plausibility.h"
 #include "reliability.h"
 #include "schema.h"
 #include "strength.h"
@@ -270,8 +272,10 @@ static tt_status read_job(review_data *r, const char *path, tt_diag *diag) {
   }
   yaml_parser_set_input_string(&parser, data, length);
   if (!yaml_parser_load(&parser, &doc)) {
+    const int out_of_memory = tt_schema_parser_out_of_memory(&parser);
     yaml_parser_delete(&parser);
     free(data);
+    if (out_of_memory) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory reading the YAML");
     return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0, "not an optimize.yaml: it does not parse");
   }
   yaml_node_t *root = yaml_document_get_root_node(&doc);
@@ -304,13 +308,14 @@ static tt_status read_job(review_data *r, const char *path, tt_diag *diag) {
       if (text != NULL && end != text && *end == '\0' && isfinite(x[k])) ++found;
     }
     if (found == spec->variable_count) {
-      tt_design_point_assess(r->problem, spec, x, &r->start);
-      r->has_start = r->start.exact_ok;
+      status = tt_design_point_assess(r->problem, spec, x, &r->start);
+      r->has_start = status == TT_OK && r->start.exact_ok;
     }
   }
   yaml_document_delete(&doc);
   yaml_parser_delete(&parser);
   free(data);
+  if (status != TT_OK) return tt_diag_set(diag, status, path, 0, 0, "out of memory assessing its start");
   return TT_OK;
 }
 
@@ -472,7 +477,9 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     double x[TT_VAR_COUNT] = {0};
     tt_design_values(problem, r->design, x);
     tt_design_point point;
-    tt_design_point_assess(problem, r->design, x, &point);
+    if ((s = tt_design_point_assess(problem, r->design, x, &point)) != TT_OK) {
+      return tt_diag_set(diag, s, problem->path, 0, 0, "out of memory assessing the design");
+    }
     r->design_approx = point.approx;
     r->design_exact = point.exact;
   }
@@ -836,6 +843,8 @@ static tt_status figure_reliability(const review_data *r, const char *folder, tt
 typedef struct {
   FILE *md, *html;
   const char *folder;
+  tt_status status; /* TT_OK, or the first failure, said in diag */
+  tt_diag *diag;
 } doc;
 
 /* The length of the well-formed UTF-8 sequence at `p` (1 to 4 bytes), or
@@ -1003,6 +1012,13 @@ static void figure(doc *d, const char *id, const char *file, const char *caption
   fprintf(d->html, "<figure id=\"%s\">\n", id);
   char *path = tt_path_join(d->folder, file);
   FILE *svg = path ? fopen(path, "r") : NULL;
+  if (svg == NULL && d->status == TT_OK) {
+    /* the page would lack the figure just written: the review fails */
+    d->status = path == NULL ? tt_diag_set(d->diag, TT_ERR_NOMEM, d->folder, 0, 0, "out of memory")
+                             : tt_diag_set(d->diag, TT_ERR_IO, path, 0, 0,
+                                           "cannot read the figure back into review.html: %s",
+                                           strerror(errno));
+  }
   free(path);
   if (svg != NULL) {
     /* the SVG element itself: drop the XML declaration and the DOCTYPE
@@ -1032,6 +1048,10 @@ static void figure(doc *d, const char *id, const char *file, const char *caption
           fputc(*q, d->html);
         }
       }
+    }
+    if (ferror(svg) && d->status == TT_OK) {
+      d->status = tt_diag_set(d->diag, TT_ERR_IO, d->folder, 0, 0,
+                              "cannot read the figure %s back into review.html", file);
     }
     fclose(svg);
   }
@@ -1128,7 +1148,16 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
     gap_response = fmax(fabs(rel(r->at_approx.max_elongation_m, r->at_exact.max_elongation_m)),
                         fabs(rel(r->at_approx.end_time_s, r->at_exact.end_time_s)));
   }
-  const int weak_regime = slack_ratio > 0.1 && r->feff > 0 && c->cells < 100;
+  /* the validated domain of the approximate model, and the 2 % the
+   * command line's --model approx warning allows outside it */
+  double domain_slack = 0, domain_traction = 0;
+  const int outside = tt_approx_outside_validated(r->problem, &domain_slack, &domain_traction);
+  const int off = !(fabs(gap_critical) <= 0.02);
+  char domain[200];
+  snprintf(domain, sizeof domain,
+           "This tether lies outside the approximate model's validated domain (slack ratio "
+           "%.3g %% against at most %.3g %%, steady traction %.3g x P_p against at most %.3g)",
+           100 * domain_slack, 100 * TT_APPROX_SLACK_RATIO_MAX, domain_traction, TT_APPROX_TRACTION_MAX);
   char agreement[128];
   if (fabs(gap_critical) < 1e-9) {
     snprintf(agreement, sizeof agreement, "agrees with the exact one (both put the energy "
@@ -1138,20 +1167,18 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
              100 * gap_critical);
   }
   const int close = fabs(gap_critical) <= 0.01 && gap_response <= 0.05;
-  paragraph(d, "The approximate model's critical velocity %s. %s", agreement,
-            weak_regime && close
-                ? "This short chain with a large slack ratio under steady traction lies in the "
-                  "approximate model's weak regime (a straight yield line can misplace the energy "
-                  "barrier there); for this design the two models agree, but the numbers to use "
-                  "are the exact model's."
-            : weak_regime
-                ? "This is a short chain with a large slack ratio under steady traction, the "
-                  "regime where a straight yield line misplaces the energy barrier: trust the "
-                  "exact model here, not the approximate one."
-            : close ? "The approximate model can be trusted for this design's critical velocity "
+  if (outside) {
+    paragraph(d, "The approximate model's critical velocity %s. %s%s", agreement, domain,
+              off ? ", and here the model is off: trust the exact model, not the approximate one."
+                  : "; for this design the two models agree, but the numbers to use are the exact "
+                    "model's.");
+  } else {
+    paragraph(d, "The approximate model's critical velocity %s. %s", agreement,
+              close ? "The approximate model can be trusted for this design's critical velocity "
                       "and response (its elongation and end time at the snap velocity within 5 % "
                       "of the exact ones); any other quantity beyond 5 % is named below."
                     : "Use the exact model's numbers for this design.");
+  }
   if (r->has_snap) {
     paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
                  "within %.2g %% of the exact model's.", 100 * gap_response);
@@ -1766,11 +1793,13 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       paragraph(d, "Strength: deterministic, every primary breaking at exactly its nominal load; "
                    "real sub-ropes scatter (a reliability: section says by how much that costs).");
     }
-    paragraph(d, "The approximate model is the seed's three stages of equal work; its known weak "
-                 "regime is a short chain (under 100 cells) with a slack ratio above 10 %% under "
-                 "steady traction, where a straight yield line can misplace the energy barrier: "
-                 "this design is %s it (%zu cells, slack ratio %.3g %%, effective force %.6g N).",
-              weak_regime ? "IN" : "not in", c->cells, 100 * slack_ratio, r->feff);
+    paragraph(d, "The approximate model is the seed's three stages of equal work, validated "
+                 "against the exact model for slack ratios up to %.3g %% under a steady traction "
+                 "up to %.3g x P_p (beyond, it has been measured 45 %% off on the critical "
+                 "velocity at 20 %% and 0.6 P_p): this design lies %s that domain (slack ratio "
+                 "%.3g %%, steady traction %.3g x P_p).",
+              100 * TT_APPROX_SLACK_RATIO_MAX, TT_APPROX_TRACTION_MAX,
+              outside ? "OUTSIDE" : "inside", 100 * domain_slack, domain_traction);
   }
 
   heading(d, 2, "provenance", "Provenance");
@@ -1814,9 +1843,9 @@ tt_status tt_review_write(const tt_problem *problem, const tt_review_options *op
     tt_atomic_file md, html;
     if ((status = tt_atomic_file_open(&md, md_path, diag)) == TT_OK) {
       if ((status = tt_atomic_file_open(&html, html_path, diag)) == TT_OK) {
-        doc d = {md.stream, html.stream, options->folder};
+        doc d = {md.stream, html.stream, options->folder, TT_OK, diag};
         write_documents(&d, &r, options);
-        status = tt_atomic_file_commit(&md, diag);
+        status = tt_atomic_file_finish(&md, d.status, diag);
         if (status == TT_OK) status = tt_atomic_file_commit(&html, diag);
         else tt_atomic_file_abort(&html);
       } else {

@@ -319,8 +319,16 @@ tt_status tt_schema_copy_string(tt_schema *ctx, const yaml_node_t *node, char **
 }
 
 
+int tt_schema_parser_out_of_memory(const yaml_parser_t *parser) {
+  return parser->error == YAML_MEMORY_ERROR || parser->error == YAML_NO_ERROR;
+}
+
 tt_status tt_schema_syntax_error(tt_schema *ctx, const yaml_parser_t *parser) {
   const yaml_mark_t *mark = &parser->problem_mark;
+  if (tt_schema_parser_out_of_memory(parser)) {
+    /* not the file's fault: libyaml ran out of memory reading it */
+    return tt_diag_set(ctx->diag, TT_ERR_NOMEM, ctx->path, 0, 0, "out of memory reading the YAML");
+  }
   if (parser->context != NULL) {
     return tt_diag_set(ctx->diag, TT_ERR_SYNTAX, ctx->path, mark->line + 1, mark->column + 1,
                        "malformed YAML: %s %s (line %zu)", parser->problem,
@@ -398,7 +406,11 @@ tt_status tt_schema_check_depth(tt_schema *ctx, const unsigned char *data, size_
   size_t depth = 0;
   for (;;) {
     yaml_event_t event;
-    if (!yaml_parser_parse(&parser, &event)) break; /* the loader reports the syntax error */
+    if (!yaml_parser_parse(&parser, &event)) {
+      /* the loader reports a syntax error; memory running out is said here */
+      if (tt_schema_parser_out_of_memory(&parser)) status = tt_schema_syntax_error(ctx, &parser);
+      break;
+    }
     const yaml_event_type_t type = event.type;
     if (type == YAML_MAPPING_START_EVENT || type == YAML_SEQUENCE_START_EVENT) {
       if (++depth > TT_SCHEMA_MAX_DEPTH) {

@@ -135,6 +135,11 @@ tt_status tt_schema_read_file(const char *path, unsigned char **data, size_t *le
  * TT_ERR_NOMEM with ctx->diag set. */
 tt_status tt_schema_check_depth(tt_schema *ctx, const unsigned char *data, size_t length);
 
+/* Whether a failed libyaml parse ran out of memory rather than met bad
+ * YAML (some of libyaml's failed allocations, such as a tag's copy, leave
+ * no error set at all). */
+int tt_schema_parser_out_of_memory(const yaml_parser_t *parser);
+
 /* Sets the walker's error from a libyaml parser failure (TT_ERR_SYNTAX or
  * TT_ERR_NOMEM, at the parser's mark). */
 tt_status tt_schema_syntax_error(tt_schema *ctx, const yaml_parser_t *parser);

@@ -29,7 +29,10 @@ static void scalar(tt_yaml_out *out, const char *text, int plain) {
 tt_status tt_yaml_out_start(tt_yaml_out *out, FILE *stream) {
   out->failed = 0;
   out->started = 0;
-  if (!yaml_emitter_initialize(&out->emitter)) return TT_ERR_NOMEM;
+  if (!yaml_emitter_initialize(&out->emitter)) {
+    out->failed = 1; /* every later call does nothing */
+    return TT_ERR_NOMEM;
+  }
   out->started = 1;
   yaml_emitter_set_output_file(&out->emitter, stream);
   yaml_emitter_set_unicode(&out->emitter, 1);
@@ -126,7 +129,7 @@ void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *cons
 }
 
 tt_status tt_yaml_out_finish(tt_yaml_out *out) {
-  if (!out->started) return TT_ERR_IO;
+  if (!out->started) return TT_ERR_NOMEM;
   yaml_event_t event;
   yaml_mapping_end_event_initialize(&event);
   emit(out, &event);
@@ -135,7 +138,12 @@ tt_status tt_yaml_out_finish(tt_yaml_out *out) {
   yaml_stream_end_event_initialize(&event);
   emit(out, &event);
   if (!out->failed && !yaml_emitter_flush(&out->emitter)) out->failed = 1;
+  /* an event that could not be made (out of memory) leaves no error in
+   * the emitter */
+  const yaml_error_type_t error = out->emitter.error;
   yaml_emitter_delete(&out->emitter);
   out->started = 0;
-  return out->failed ? TT_ERR_IO : TT_OK;
+  if (!out->failed) return TT_OK;
+  if (error == YAML_WRITER_ERROR) return TT_ERR_IO;
+  return error == YAML_EMITTER_ERROR ? TT_ERR_INVALID : TT_ERR_NOMEM;
 }

@@ -21,7 +21,9 @@ typedef struct {
 } tt_yaml_out;
 
 /* Starts a document whose root is a block mapping, written to `stream`
- * (not closed by the writer).  Returns TT_OK or TT_ERR_NOMEM. */
+ * (not closed by the writer).  Returns TT_OK or TT_ERR_NOMEM; after a
+ * failure the other calls do nothing and tt_yaml_out_finish() reports
+ * it, so a caller may check either. */
 tt_status tt_yaml_out_start(tt_yaml_out *out, FILE *stream);
 
 void tt_yaml_out_double(tt_yaml_out *out, const char *key, double value);
@@ -53,7 +55,8 @@ void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *cons
                              size_t count);
 
 /* Closes the root mapping and the document, flushes, and releases the
- * emitter.  Returns TT_OK, or TT_ERR_IO if anything failed. */
+ * emitter.  Returns TT_OK, or what failed first: TT_ERR_IO (a write),
+ * TT_ERR_NOMEM (memory), TT_ERR_INVALID (events out of order: a bug). */
 tt_status tt_yaml_out_finish(tt_yaml_out *out);
 
 #endif

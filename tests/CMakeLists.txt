@@ -25,7 +25,8 @@ tether_test(test_design_reliability)
 tether_test(test_lumped)
 # Under the sanitizers every run is about ten times slower: the two
 # property tests with the largest searches run smaller ones there (8 of
-# the 24 generated problems, a 150-design random search); the Release
+# the 24 generated problems, a 150-design random search), and cli_optimize
+# optimizes the kite once instead of twice; the Release
 # builds run them whole.
 if(TETHER_SANITIZE)
   set_tests_properties(test_profile PROPERTIES ENVIRONMENT TETHER_TEST_PROBLEMS=8)
@@ -68,6 +69,10 @@ set_tests_properties(cli_consistency PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE
 
 add_test(NAME cli_optimize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_optimize PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+if(TETHER_SANITIZE)
+  # the command-line optimization once, not twice for its bytes
+  set_tests_properties(cli_optimize PROPERTIES ENVIRONMENT TETHER_TEST_LIGHT=1)
+endif()
 
 add_test(NAME cli_pareto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_pareto.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_pareto PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -84,6 +89,14 @@ add_test(NAME cli_review COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_review.sh 
 set_tests_properties(cli_review PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77)
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# Allocation-failure injection (not with the sanitizers, whose allocator
+# the injection cannot replace): every run labelled alloc.
+if(TARGET tether-allocfail)
+  add_test(NAME cli_alloc_fail COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_alloc_fail.sh
+           $<TARGET_FILE:tether-allocfail> $<TARGET_FILE:alloc_fail_selftest> $<TARGET_FILE:tether>)
+  set_tests_properties(cli_alloc_fail PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS alloc)
+endif()
 
 # The build with MPI: files identical on any rank count, kill and resume.
 if(TETHER_MPI)

@@ -113,6 +113,7 @@ if ls "$scratch"/*.tmp.* >/dev/null 2>&1; then fail "temporary files left"; else
 long=$(printf 'x%.0s' $(seq 1 5000))
 expect 2 "--out: the path is longer than" -- "$tether" optimize ../problems/kite-100kw.yaml --out "$scratch/$long"
 expect 2 "--out: the path is longer than" -- "$tether" pareto data/good/pareto-small.yaml --out "$scratch/$long"
+expect 2 "--out: the path is longer than" -- "$tether" review ../problems/kite-100kw.yaml --out "$scratch/$long"
 
 # regressions of a fresh-eyes review
 expect 2 "--out: give a value" -- "$tether" optimize ../problems/kite-100kw.yaml --out=

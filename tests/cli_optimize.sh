@@ -76,18 +76,24 @@ sha=$(sha256sum "$problem" | cut -d' ' -f1)
 [ "$(get "$out/optimize.yaml" - input_sha256)" = "$sha" ] && pass "input_sha256 matches sha256sum" || fail "input_sha256 differs from $sha"
 [ "$(get "$out/optimize.yaml" - seed)" = 1 ] && pass "seed recorded" || fail "seed not recorded"
 
-"$tether" optimize "$problem" --out "$scratch/run2" >/dev/null
-if cmp -s "$out/optimum.yaml" "$scratch/run2/optimum.yaml" && cmp -s "$out/history.csv" "$scratch/run2/history.csv"; then
-  pass "a second run gives byte-identical optimum.yaml and history.csv"
-else
-  fail "a second run differs"
+# (TETHER_TEST_LIGHT, the sanitizer build: the run above already took
+# this code path under the sanitizers; the Release builds check the bytes)
+if [ -z "${TETHER_TEST_LIGHT:-}" ]; then
+  "$tether" optimize "$problem" --out "$scratch/run2" >/dev/null
+  if cmp -s "$out/optimum.yaml" "$scratch/run2/optimum.yaml" && cmp -s "$out/history.csv" "$scratch/run2/history.csv"; then
+    pass "a second run gives byte-identical optimum.yaml and history.csv"
+  else
+    fail "a second run differs"
+  fi
 fi
 
 # On a terminal the job shows its progress on stderr (script gives it one)
 if command -v script >/dev/null; then
   sed 's/max_evaluations: 20000/max_evaluations: 200000/; s/relative_tolerance: 1.0e-6/relative_tolerance: 1.0e-13/' \
     "$problem" >"$scratch/slow.yaml"
-  script -qec "$tether optimize $scratch/slow.yaml --out $scratch/tty" "$scratch/typescript" >/dev/null 2>&1
+  # (killed after 5 s: the progress is what is looked at)
+  script -qec "timeout -s KILL 5 $tether optimize $scratch/slow.yaml --out $scratch/tty" \
+    "$scratch/typescript" >/dev/null 2>&1
   if tr '\r' '\n' <"$scratch/typescript" | grep -Eq '^(profile|global|local) +[0-9]+ evaluations .* best feasible'; then
     pass "progress is shown on a terminal"
   else

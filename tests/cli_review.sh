@@ -14,7 +14,10 @@
 #  - with three load cases (slack, tensioned, tensioned with other forces)
 #    every case's row of the requirements table matches `critical` (its
 #    critical velocity) and `simulate --case` (outcome, primaries broken,
-#    peak force) for that case, and the verdict counts them.
+#    peak force) for that case, and the verdict counts them;
+#  - a figure whose values are equal but for rounding (a profile of one
+#    cell count, its approximate and exact objective an ulp apart) is drawn:
+#    PLplot's axis labelling did not end on a span of a few ulps.
 # Run from the repository root.
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -182,5 +185,14 @@ done
 [ "$good" = 3 ] && pass "three load cases: each requirements row matches critical and simulate --case"
 grep -q "Of its 3 load cases the tether arrests" "$scratch/cases/review.md" &&
   pass "the verdict counts the load cases" || fail "no load-case sentence in the verdict"
+
+# A design whose only cell count gives a profile of two values an ulp apart.
+"$tether" optimize tests/data/alloc/small.yaml --out "$scratch/small" --threads 1 >/dev/null
+if timeout 60 "$tether" review "$scratch/small/optimum.yaml" --out "$scratch/small-review" >/dev/null &&
+  grep -q 'id="figure-profile"' "$scratch/small-review/review.html"; then
+  pass "a profile whose values differ by an ulp is drawn (no endless axis labelling)"
+else
+  fail "the review of a one-count profile did not finish within 60 s"
+fi
 
 report

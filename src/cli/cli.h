@@ -126,6 +126,11 @@ void cli_print_diag(const tt_diag *diag);
  * TT_EXIT_FAILED otherwise. */
 int cli_exit_code(tt_status status);
 
+/* Exit code for a problem file that did not load: as cli_exit_code, and
+ * TT_EXIT_INPUT also for a file that cannot be read (TT_ERR_IO); running
+ * out of memory stays a failed run. */
+int cli_load_exit_code(tt_status status);
+
 /* A command's options, one table per command:
  *   const cli_option_spec options[] = {
  *       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
@@ -189,6 +194,11 @@ size_t cli_threads(size_t requested);
 /* Finishes stdout: returns TT_EXIT_OK, or TT_EXIT_FAILED with a message
  * when it could not be written. */
 int cli_finish_stdout(void);
+
+/* Finishes a YAML summary written to standard output (tt_yaml_out_finish,
+ * which also releases it), then flushes standard output: TT_EXIT_OK, or
+ * TT_EXIT_FAILED with what failed said on stderr. */
+int cli_finish_summary(tt_yaml_out *summary);
 
 /* A --model choice: one registered model (model.h), or with `both` the
  * approximate model against the exact one. */

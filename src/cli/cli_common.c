@@ -56,6 +56,10 @@ int cli_exit_code(tt_status status) {
   }
 }
 
+int cli_load_exit_code(tt_status status) {
+  return status == TT_ERR_IO ? TT_EXIT_INPUT : cli_exit_code(status);
+}
+
 /* Option matching: if argv[*i] is `--name VALUE` or `--name=VALUE`, sets
  * *value, advances *i past it and returns 1; returns -1 when the option is
  * given without a value (error printed); 0 when argv[*i] is not it. */
@@ -194,7 +198,7 @@ int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   tt_status status = tt_problem_load(path, problem, study, &diag);
   if (status != TT_OK) {
     cli_print_diag(&diag);
-    return status == TT_ERR_IO || status == TT_ERR_NOMEM ? TT_EXIT_INPUT : cli_exit_code(status);
+    return cli_load_exit_code(status);
   }
   /* valid but implausible values: said, never fatal */
   tt_warning warnings[TT_WARNINGS_MAX];
@@ -321,6 +325,16 @@ int cli_finish_stdout(void) {
     return TT_EXIT_FAILED;
   }
   return TT_EXIT_OK;
+}
+
+int cli_finish_summary(tt_yaml_out *summary) {
+  const tt_status status = tt_yaml_out_finish(summary);
+  if (status != TT_OK) {
+    fprintf(stderr, "tether: error: cannot write the summary to standard output: %s\n",
+            status == TT_ERR_IO ? strerror(errno) : tt_status_str(status));
+    return TT_EXIT_FAILED;
+  }
+  return cli_finish_stdout();
 }
 
 int cli_parse_model(const char *command, const char *value, int allow_both, cli_model *model) {

@@ -142,8 +142,8 @@ int tt_cmd_bench(int argc, char **argv) {
       }
       tt_lumped_destroy(l);
     }
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
   }
   cli_case_release(&c);
   return code;

@@ -107,8 +107,8 @@ int cli_capacity(const char *file, const char *curve) {
       tt_yaml_out_double(&y, "conventional_energy", conventional);
       tt_yaml_out_double(&y, "energy_gain", cap.energy_to_failure_J / conventional);
     }
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
   }
   tt_strengths_destroy(strengths);
   tt_problem_destroy(problem);

@@ -74,7 +74,13 @@ int tt_cmd_check(int argc, char **argv) {
     double x[TT_VAR_COUNT] = {0};
     tt_design_values(problem, spec, x);
     tt_design_point point;
-    tt_design_point_assess(problem, spec, x, &point);
+    if (tt_design_point_assess(problem, spec, x, &point) != TT_OK) {
+      fprintf(stderr, "%s: error: out of memory assessing the design\n", file);
+      tt_yaml_out_finish(&out);
+      tt_strengths_destroy(strengths);
+      tt_problem_destroy(problem);
+      return TT_EXIT_FAILED;
+    }
     tt_yaml_out_begin_map(&out, "design_constraints");
     tt_yaml_out_bool(&out, "feasible", tt_design_point_feasible(&point));
     for (int c = 0; c < TT_CON_COUNT && point.exact_ok; ++c) {
@@ -97,9 +103,8 @@ int tt_cmd_check(int argc, char **argv) {
   const size_t count = tt_problem_warnings(problem, warnings, TT_WARNINGS_MAX);
   for (size_t i = 0; i < count; ++i) texts[i] = warnings[i].message;
   tt_yaml_out_string_list(&out, "warnings", texts, count);
-  tt_status status = tt_yaml_out_finish(&out);
+  code = cli_finish_summary(&out);
   tt_strengths_destroy(strengths);
   tt_problem_destroy(problem);
-  if (status != TT_OK) return TT_EXIT_FAILED;
-  return cli_finish_stdout();
+  return code;
 }

@@ -122,8 +122,8 @@ int cli_critical(const char *file, cli_model model) {
       fprintf(stderr, "%s: error: a load case's critical velocity is not finite\n", file);
       code = TT_EXIT_FAILED;
     }
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
     if (code == TT_EXIT_OK && !model.both && model.model == &tt_model_approx) {
       cli_warn_approx_domain(file, &c, exact);
     }

@@ -127,8 +127,8 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
                                         : 0.0);
     tt_yaml_out_end_map(&y);
     tt_yaml_out_string(&y, "results", folder);
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
     if (code == TT_EXIT_OK && result.run.status != TT_RUN_OPTIMIZED) {
       fprintf(stderr, "%s: %s: %s\n", file, tt_run_status_name(result.run.status),
               result.run.status == TT_RUN_INTERRUPTED

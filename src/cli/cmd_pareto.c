@@ -122,8 +122,8 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, in
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
     cli_write_units(&y, &result.units);
     tt_yaml_out_string(&y, "results", folder);
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
     if (code == TT_EXIT_OK && !result.interrupted && result.front_count == 0) {
       fprintf(stderr, "%s: no point of the sweep is feasible by the exact model "
                       "(pareto-rejected.csv says why)\n", file);

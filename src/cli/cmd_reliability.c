@@ -128,8 +128,8 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
     tt_yaml_out_double(&y, "run_time", result.run_time_s);
     cli_write_units(&y, &result.units);
     tt_yaml_out_string(&y, "results", folder);
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
     if (code == TT_EXIT_OK && result.untailored.value > 0) {
       fprintf(stderr, "%s: warning: in %.3g %% of the realisations the strongest primary stretches "
                       "past the slack before it breaks, so its secondary takes load first and the "

@@ -37,6 +37,10 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
   }
   tt_job_review_options options = {out, pareto, profile, date};
   tt_job_review_result result;
+  char checked[sizeof result.folder]; /* a folder path too long: a usage error, as elsewhere */
+  if (out != NULL && cli_results_folder("review", out, "", checked, sizeof checked) != TT_EXIT_OK) {
+    return TT_EXIT_INPUT;
+  }
   tt_diag diag;
   tt_diag_init(&diag);
   const tt_status status = tt_job_review(file, &options, &result, &diag);
@@ -45,7 +49,7 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
     /* a file that does not load is bad input; a review that cannot be
      * written or computed is a failed run */
     if (!result.loaded) {
-      return status == TT_ERR_IO || status == TT_ERR_NOMEM ? TT_EXIT_INPUT : cli_exit_code(status);
+      return cli_load_exit_code(status);
     }
     return cli_exit_code(status) == TT_EXIT_INPUT && status != TT_ERR_TAILORING
                ? TT_EXIT_FAILED
@@ -58,8 +62,7 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
   tt_yaml_out_string(&y, "markdown", "review.md");
   if (result.pareto_csv[0]) tt_yaml_out_string(&y, "pareto", result.pareto_csv);
   if (result.profile_csv[0]) tt_yaml_out_string(&y, "profile", result.profile_csv);
-  if (tt_yaml_out_finish(&y) != TT_OK) return TT_EXIT_FAILED;
-  return cli_finish_stdout();
+  return cli_finish_summary(&y);
 }
 
 int tt_cmd_review(int argc, char **argv) {

@@ -87,9 +87,10 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
     }
     if (files.events != NULL) tt_events_begin(files.events);
     tt_snap_summary ignored;
-    if (model->type->sample(model, setup, step, sampled_row, &files, &ignored) != TT_OK) {
-      tt_diag_set(&diag, TT_ERR_RANGE, NULL, 0, 0, "the %s's response failed to complete",
-                  model->type->title);
+    const tt_status sampled = model->type->sample(model, setup, step, sampled_row, &files, &ignored);
+    if (sampled != TT_OK) {
+      tt_diag_set(&diag, sampled, NULL, 0, 0, "the %s's response failed to complete%s",
+                  model->type->title, sampled == TT_ERR_NOMEM ? ": out of memory" : "");
       code = TT_EXIT_FAILED;
     }
   } else {
@@ -180,8 +181,8 @@ static int simulate_cases(const cli_case *c, cli_model model) {
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
-  if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-  if (code == TT_EXIT_OK) code = cli_finish_stdout();
+  const int finished = cli_finish_summary(&y);
+  if (code == TT_EXIT_OK) code = finished;
   return code;
 }
 
@@ -288,12 +289,13 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     tt_snap_setup setup;
     tt_model prepared;
     tt_snap_setup_init_state(&setup, chain, c.strengths, &system, velocity, start, NULL);
-    if (tt_model_prepare_with(&prepared, model.model, chain, c.strengths, (double)chain->cells,
-                              &problem->lumped) == TT_OK) {
+    const tt_status prepared_status = tt_model_prepare_with(
+        &prepared, model.model, chain, c.strengths, (double)chain->cells, &problem->lumped);
+    if (prepared_status == TT_OK) {
       code = write_files(&setup, &prepared, summary.end_time_s, history, events, samples);
     } else {
-      fprintf(stderr, "%s: error: the %s cannot be prepared for this design\n", file,
-              model.model->title);
+      fprintf(stderr, "%s: error: the %s cannot be prepared for this design%s\n", file,
+              model.model->title, prepared_status == TT_ERR_NOMEM ? ": out of memory" : "");
       code = TT_EXIT_FAILED;
     }
     tt_model_release(&prepared);
@@ -308,8 +310,8 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     }
     tt_yaml_out_double(&y, "snap_velocity", velocity);
     write_response(&y, model, &summary, &exact);
-    if (tt_yaml_out_finish(&y) != TT_OK) code = TT_EXIT_FAILED;
-    if (code == TT_EXIT_OK) code = cli_finish_stdout();
+    const int finished = cli_finish_summary(&y);
+    if (code == TT_EXIT_OK) code = finished;
     if (code == TT_EXIT_OK && !model.both && model.model == &tt_model_approx) {
       cli_warn_approx_domain(file, &c, (double)NAN);
     }
