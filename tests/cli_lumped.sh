@@ -89,9 +89,11 @@ sed 's/^design:/design:\n  truth_model: lumpy/' problems/kite-100kw.yaml >"$scra
 expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$tether" check "$scratch/truth.yaml"
 
 # optimize: lumped_recheck, and truth_model: lumped judging critical_velocity_min
-"$tether" optimize problems/kite-100kw.yaml --out "$scratch/opt" >/dev/null 2>&1
-grep -q '^lumped_recheck:' "$scratch/opt/optimize.yaml" && pass "optimize writes lumped_recheck" ||
-  fail "no lumped_recheck"
+# (a small problem: cli_optimize already optimizes the kite, lumped re-check included)
+"$tether" optimize tests/data/alloc/small.yaml --out "$scratch/opt" --threads 1 >/dev/null 2>&1
+awk '/^lumped_recheck:/ { b = 1; next } /^[^ ]/ { b = 0 }
+  b && $1 == "critical_velocity:" && $2 + 0 > 0 { ok = 1 } END { exit !ok }' "$scratch/opt/optimize.yaml" &&
+  pass "optimize writes lumped_recheck, with its critical velocity" || fail "no lumped_recheck"
 # the reliability kite's optimum has a lumped critical velocity of about 30 m/s:
 # 100 m/s is met by the massless model (221 m/s), not by the lumped one
 sed -e 's/^design:/design:\n  truth_model: lumped/' \

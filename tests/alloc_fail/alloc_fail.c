@@ -227,13 +227,14 @@ static int should_fail_unlocked(uintptr_t site, int is_realloc) {
 static void *shim_allocate(uintptr_t caller, void *old, size_t count, size_t size, int zeroed) {
   const int tracked = shim_ready && is_counted_caller(caller);
   if (!tracked) {
-    if (old != NULL) {
+    if (old != NULL && shim_ready) {
       pthread_mutex_lock(&shim_lock);
       void *moved = __libc_realloc(old, size);
       if (moved != NULL || size == 0) live_remove_unlocked((uintptr_t)old);
       pthread_mutex_unlock(&shim_lock);
       return moved;
     }
+    if (old != NULL) return __libc_realloc(old, size);
     return zeroed ? __libc_calloc(count, size) : __libc_malloc(size);
   }
   pthread_mutex_lock(&shim_lock);
@@ -331,8 +332,8 @@ static int in_libyaml(uintptr_t site) {
   return dladdr((void *)site, &info) && info.dli_fname != NULL && strstr(info.dli_fname, "libyaml") != NULL;
 }
 
-/* The one leak libyaml makes itself (see the top of this file); the lock
- * is held. */
+/* The one leak libyaml makes itself (see the top of this file); called
+ * once tracking is off, when the tables no longer change. */
 static int is_libyaml_leak_unlocked(void) {
   if (live_count != 1 || !failed_one || !failed_realloc || !in_libyaml(failed_site)) return 0;
   for (size_t i = 0; i < live_capacity; ++i) {
@@ -342,7 +343,11 @@ static int is_libyaml_leak_unlocked(void) {
 }
 
 __attribute__((destructor)) static void shim_finish(void) {
+  /* from here on nothing is tracked or locked: what follows may allocate
+   * and free (stdio) without coming back into the tables */
   pthread_mutex_lock(&shim_lock);
+  shim_ready = 0;
+  pthread_mutex_unlock(&shim_lock);
   char text[4200], where[4096];
   if (fail_at == 0) {
     snprintf(text, sizeof text, "counted %lu\n", counted);
@@ -380,5 +385,4 @@ __attribute__((destructor)) static void shim_finish(void) {
     fflush(stderr);
     _exit(ALLOC_FAIL_LEAK_STATUS);
   }
-  pthread_mutex_unlock(&shim_lock);
 }

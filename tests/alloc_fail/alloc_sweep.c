@@ -140,7 +140,21 @@ static int same_entry(const entry *a, const entry *b) {
          (a->size == 0 || memcmp(a->data, b->data, a->size) == 0);
 }
 
-/* Empties root/relative, folders included. */
+/* Creates path and its missing parents (mkdir -p). */
+static void make_folders(const char *path) {
+  char partial[8192];
+  snprintf(partial, sizeof partial, "%s", path);
+  for (char *p = partial + 1;; ++p) {
+    if (*p != '/' && *p != '\0') continue;
+    const char saved = *p;
+    *p = '\0';
+    if (mkdir(partial, 0755) != 0 && errno != EEXIST) fail_setup(partial);
+    *p = saved;
+    if (saved == '\0') return;
+  }
+}
+
+/* Empties root, folders included. */
 static void remove_contents(const char *root) {
   snapshot now = snapshot_take(root);
   for (size_t i = now.count; i-- > 0;) { /* children after their folder */
@@ -450,9 +464,7 @@ int alloc_sweep_drive(int persistently) {
     if (folder != NULL) {
       if (in_slot_dir) {
         snprintf(s->folder, sizeof s->folder, "%s/%s", s->dir, folder);
-        char command[8400];
-        snprintf(command, sizeof command, "mkdir -p '%s'", s->folder);
-        if (system(command) != 0) fail_setup(s->folder);
+        make_folders(s->folder);
       } else {
         snprintf(s->folder, sizeof s->folder, "%s", folder);
       }
@@ -513,8 +525,7 @@ int alloc_sweep_drive(int persistently) {
   clock_gettime(CLOCK_MONOTONIC, &ended);
   report(&w, persistently, jobs, reached_sites, sites_path,
          (double)(ended.tv_sec - started.tv_sec) + 1e-9 * (double)(ended.tv_nsec - started.tv_nsec));
-  char command[200];
-  snprintf(command, sizeof command, "rm -rf '%s'", scratch);
-  if (system(command) != 0) fprintf(stderr, "alloc-fail sweep: could not remove %s\n", scratch);
+  remove_contents(scratch);
+  if (rmdir(scratch) != 0) fprintf(stderr, "alloc-fail sweep: could not remove %s\n", scratch);
   return w.defects == 0 ? 0 : 1;
 }
