@@ -77,6 +77,7 @@ add_library(tethercore STATIC
   src/status.c
   src/units.c
   src/numfmt.c
+  src/utf8.c
   src/rng.c
   src/chain.c
   src/path.c
@@ -168,6 +169,8 @@ if(NOT TETHER_SANITIZE AND NOT TETHER_FUZZ)
   add_executable(tether-allocfail $<TARGET_OBJECTS:tethercli> src/cli/cli_cluster_single.c
                  tests/alloc_fail/alloc_fail.c tests/alloc_fail/alloc_sweep.c)
   target_link_libraries(tether-allocfail PRIVATE tethercore tether_warnings ${CMAKE_DL_LIBS})
+  # outside link-time optimisation: no caller may absorb the replacements
+  set_source_files_properties(tests/alloc_fail/alloc_fail.c PROPERTIES COMPILE_OPTIONS -fno-lto)
   set_target_properties(tether-allocfail PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   # a program with planted defects: the sweep's checks can fail
   add_executable(alloc_fail_selftest tests/alloc_fail/selftest.c tests/alloc_fail/alloc_fail.c

@@ -54,7 +54,9 @@ static size_t drawable(const tt_series *series) {
  * in rounding). */
 static void widen_degenerate(double *lo, double *hi) {
   const double size = fmax(fabs(*lo), fabs(*hi));
-  if (*hi - *lo > 1e-9 * size) return;
+  /* (the second bound: a span of subnormal numbers, where 1e-9 x size
+   * rounds to 0) */
+  if (*hi - *lo > 1e-9 * size && *hi - *lo > 1e-300) return;
   const double span = fmax(1.0, 1e-3 * size);
   if (isfinite(*lo + span)) {
     *hi = *lo + span;

@@ -410,19 +410,22 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
   /* every setting is checked: one that NLopt could not store (out of
    * memory) would leave a different problem, such as one without its
    * constraints, to be solved without a word */
-  const int set =
-      nlopt_set_lower_bounds(opt, lower) == NLOPT_SUCCESS &&
-      nlopt_set_upper_bounds(opt, upper) == NLOPT_SUCCESS &&
-      nlopt_set_min_objective(opt, objective_callback, j) == NLOPT_SUCCESS &&
-      nlopt_add_inequality_mconstraint(opt, (unsigned)j->constraint_count, constraints_callback, j,
-                                       tolerances) == NLOPT_SUCCESS &&
-      nlopt_set_maxeval(opt, (int)(budget > 2000000000u ? 2000000000u : budget)) == NLOPT_SUCCESS &&
-      nlopt_set_xtol_rel(opt, j->spec->relative_tolerance) == NLOPT_SUCCESS &&
-      nlopt_set_ftol_rel(opt, j->spec->relative_tolerance * 1e-2) == NLOPT_SUCCESS &&
-      (step <= 0 || nlopt_set_initial_step1(opt, step) == NLOPT_SUCCESS);
-  if (!set) {
-    j->out_of_memory = j->stopped = 1;
-    *stop = TT_STOP_SKIPPED;
+  nlopt_result set = nlopt_set_lower_bounds(opt, lower);
+  if (set == NLOPT_SUCCESS) set = nlopt_set_upper_bounds(opt, upper);
+  if (set == NLOPT_SUCCESS) set = nlopt_set_min_objective(opt, objective_callback, j);
+  if (set == NLOPT_SUCCESS) {
+    set = nlopt_add_inequality_mconstraint(opt, (unsigned)j->constraint_count, constraints_callback,
+                                           j, tolerances);
+  }
+  if (set == NLOPT_SUCCESS) set = nlopt_set_maxeval(opt, (int)(budget > 2000000000u ? 2000000000u : budget));
+  if (set == NLOPT_SUCCESS) set = nlopt_set_xtol_rel(opt, j->spec->relative_tolerance);
+  if (set == NLOPT_SUCCESS) set = nlopt_set_ftol_rel(opt, j->spec->relative_tolerance * 1e-2);
+  if (set == NLOPT_SUCCESS && step > 0) set = nlopt_set_initial_step1(opt, step);
+  if (set != NLOPT_SUCCESS) {
+    /* out of memory stops the job; anything else is this stage's failure,
+     * recorded as NLopt's reason */
+    if (set == NLOPT_OUT_OF_MEMORY) j->out_of_memory = j->stopped = 1;
+    *stop = set == NLOPT_OUT_OF_MEMORY ? TT_STOP_SKIPPED : (tt_stop)set;
     nlopt_destroy(opt);
     return;
   }

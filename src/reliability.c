@@ -431,6 +431,13 @@ static tt_status accept_block(void *user, size_t block, const void *data, tt_dia
   return TT_OK;
 }
 
+/* A run that failed leaves its block folder (malloc'ed; NULL when none)
+ * only when blocks were saved in it for --resume: an empty one goes. */
+static void leave_block_folder(char *folder) {
+  if (folder != NULL) rmdir(folder);
+  free(folder);
+}
+
 tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
                              const tt_reliability_options *options, tt_reliability_result *result,
                              tt_diag *diag) {
@@ -468,7 +475,7 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   if (result->realisations == NULL || values == NULL || finished == NULL) {
     free(values);
     free(finished);
-    free(folder);
+    leave_block_folder(folder);
     return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0,
                        "out of memory for %zu realisations", samples);
   }
@@ -488,7 +495,11 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   tt_diag_init(&failure);
   const tt_status status = tt_units_run(runner, runner != NULL ? &header : NULL, &work, &sink,
                                         &failure);
-  free(folder);
+  if (status != TT_OK) {
+    leave_block_folder(folder);
+  } else {
+    free(folder);
+  }
   if (status != TT_OK) {
     free(values);
     free(finished);
@@ -550,10 +561,8 @@ tt_status tt_reliability_forget_blocks(const char *folder) {
   if (listing != NULL) {
     struct dirent *entry;
     while ((entry = readdir(listing)) != NULL) {
-      if (strncmp(entry->d_name, "block-", 6) != 0) continue;
-      char *path = tt_path_join(dir, entry->d_name);
-      if (path != NULL) remove(path);
-      free(path);
+      /* relative to the open folder: no path to build for each */
+      if (strncmp(entry->d_name, "block-", 6) == 0) unlinkat(dirfd(listing), entry->d_name, 0);
     }
     closedir(listing);
   }

@@ -19,6 +19,7 @@
 #include "reliability.h"
 #include "schema.h"
 #include "strength.h"
+#include "utf8.h"
 #include "versions.h"
 
 /* ---- time histories as arrays ------------------------------------------ */
@@ -847,32 +848,7 @@ typedef struct {
   tt_diag *diag;
 } doc;
 
-/* The length of the well-formed UTF-8 sequence at `p` (1 to 4 bytes), or
- * 0 when the bytes there are not one (a stray continuation byte, an
- * overlong form, a surrogate, a cut sequence). */
-static size_t utf8_sequence(const unsigned char *p) {
-  if (p[0] < 0x80) return 1;
-  size_t n;
-  unsigned min;
-  unsigned code;
-  if ((p[0] & 0xe0) == 0xc0) {
-    n = 2, min = 0x80, code = p[0] & 0x1fu;
-  } else if ((p[0] & 0xf0) == 0xe0) {
-    n = 3, min = 0x800, code = p[0] & 0x0fu;
-  } else if ((p[0] & 0xf8) == 0xf0) {
-    n = 4, min = 0x10000, code = p[0] & 0x07u;
-  } else {
-    return 0;
-  }
-  for (size_t k = 1; k < n; ++k) {
-    if ((p[k] & 0xc0) != 0x80) return 0;
-    code = code << 6 | (p[k] & 0x3fu);
-  }
-  if (code < min || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return 0;
-  return n;
-}
-
-#define REPLACEMENT_CHARACTER "\xef\xbf\xbd"
+#define REPLACEMENT_CHARACTER TT_UTF8_REPLACEMENT
 
 /* User text escaped for one of the two reports:
  *   TEXT_HTML     the HTML page (an XML document): the markup characters
@@ -890,7 +866,7 @@ typedef enum { TEXT_HTML, TEXT_MD, TEXT_MD_LINE } text_format;
 static void escaped_text(FILE *f, const char *text, text_format format) {
   const unsigned char *p = (const unsigned char *)text;
   while (*p) {
-    const size_t n = utf8_sequence(p);
+    const size_t n = tt_utf8_sequence(p);
     if (*p == '\n' || *p == '\t') {
       fputc(format == TEXT_MD_LINE ? ' ' : *p, f);
       p += 1;

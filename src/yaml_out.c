@@ -2,9 +2,11 @@
 #include "yaml_out.h"
 
 #include <inttypes.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "numfmt.h"
+#include "utf8.h"
 
 static void emit(tt_yaml_out *out, yaml_event_t *event) {
   if (out->failed) {
@@ -17,10 +19,22 @@ static void emit(tt_yaml_out *out, yaml_event_t *event) {
 static void scalar(tt_yaml_out *out, const char *text, int plain) {
   yaml_event_t event;
   if (out->failed) return;
-  if (!yaml_scalar_event_initialize(&event, NULL, NULL, (yaml_char_t *)(uintptr_t)text,
-                                    (int)strlen(text), 1, 1,
-                                    plain ? YAML_PLAIN_SCALAR_STYLE : YAML_ANY_SCALAR_STYLE)) {
-    out->failed = 1;
+  /* libyaml refuses text that is not UTF-8 (a Latin-1 file name): its
+   * bytes are written as U+FFFD rather than the file failing */
+  char *repaired = NULL;
+  if (!tt_utf8_valid(text)) {
+    if ((repaired = tt_utf8_repaired(text)) == NULL) {
+      out->failed = 1;
+      return;
+    }
+    text = repaired;
+  }
+  const int made = yaml_scalar_event_initialize(&event, NULL, NULL, (yaml_char_t *)(uintptr_t)text,
+                                                (int)strlen(text), 1, 1,
+                                                plain ? YAML_PLAIN_SCALAR_STYLE : YAML_ANY_SCALAR_STYLE);
+  free(repaired);
+  if (!made) {
+    out->failed = 1; /* the text is UTF-8 here: out of memory */
     return;
   }
   emit(out, &event);

@@ -95,7 +95,8 @@ set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
 if(TARGET tether-allocfail)
   add_test(NAME cli_alloc_fail COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_alloc_fail.sh
            $<TARGET_FILE:tether-allocfail> $<TARGET_FILE:alloc_fail_selftest> $<TARGET_FILE:tether>)
-  set_tests_properties(cli_alloc_fail PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS alloc)
+  set_tests_properties(cli_alloc_fail PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS alloc
+                       TIMEOUT 1200)
 endif()
 
 # The build with MPI: files identical on any rank count, kill and resume.

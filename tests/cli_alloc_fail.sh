@@ -3,16 +3,16 @@
 # in the style of SQLite's (tests/alloc_fail/).  ALLOCFAIL is tether linked
 # with the injection: run with TETHER_ALLOC_FAIL=sweep it runs its command
 # once for every n, the n-th of the allocations made by tether, libyaml and
-# NLopt failing, and checks every run: no crash, no leak, exit 1 or 2 with
-# an error on stderr (or exit 0 with the reference's output), and every
+# NLopt failing, and checks every run: no crash, no hang, no leak, exit 1
+# saying "out of memory" (or exit 0 with the reference's output), and every
 # file of the output folder either as it was before or whole as the
 # reference run wrote it, nothing beside.
 #  - the sweep finds each kind of planted defect in SELFTEST (a leak, a
-#    crash, a silent failure, a half-written file, a failure passed over)
-#    and none in its clean mode: the checks can fail;
+#    crash, a silent failure, a half-written file, a stray file, exit 2, a
+#    failure passed over) and none in its clean mode: the checks can fail;
 #  - sweeps over loading (the bundled kite: every section of a problem
 #    file), capacity --curve, simulate --history --events (exact and
-#    lumped), optimize (a design for reliability) and review (with a
+#    lumped), reliability, optimize (a design for reliability) and review (with a
 #    Pareto front, a profile, load cases and reliability), each output
 #    folder holding an earlier run's files; loading and capacity also with
 #    every allocation from the n-th on failing;
@@ -75,9 +75,9 @@ if sweep self-clean sweep out "" "$selftest" clean; then
 else
   fail "selftest clean: $(grep DEFECT "$scratch/self-clean.log" | head -3)"
 fi
-for planted in "leak:leaked" "crash:killed by signal" "silent:without an error message" \
-    "partial:is neither the previous file nor the reference" \
-    "ignored:succeeded with other standard output"; do
+for planted in "leak:leaked" "crash:killed by signal" "silent:without saying 'out of memory'" \
+  "partial:is neither the previous file nor the reference" "stray:stray.tmp is a stray file" \
+  "usage:exit status 2 (bad input)" "ignored:succeeded with other standard output"; do
   mode=${planted%%:*}
   found=${planted#*:}
   if ! sweep "self-$mode" sweep out "" "$selftest" "$mode" &&
@@ -104,6 +104,12 @@ mkdir lumped && echo previous >lumped/history.csv
 check_sweep simulate-lumped sweep lumped "" \
   "$allocfail" simulate "$small" --model lumped --case snap --history lumped/history.csv --samples 50
 
+# reliability over an earlier run's files
+"$tether" reliability "$kite" --out rel >/dev/null || fail "setup: the kite's reliability run failed"
+# (a run that fails once its block is saved keeps it for --resume)
+TETHER_ALLOC_FAIL_KEEP=reliability-blocks check_sweep reliability sweep rel run_time,units \
+  "$allocfail" reliability "$small" --out rel --threads 1
+
 # optimize into a folder that holds another problem's optimum
 "$tether" optimize "$root/tests/data/good/optimize-grid2.yaml" --out opt --threads 1 >/dev/null
 check_sweep optimize sweep opt run_time,profile_time,evaluations_per_second \
@@ -118,7 +124,7 @@ check_sweep review sweep review "" \
   "$allocfail" review "$scratch/made/opt/optimum.yaml" --out review --pareto "$scratch/made/pareto/pareto.csv"
 
 # --- what was exercised ------------------------------------------------------------
-sites=$(cat loading*.sites capacity*.sites simulate*.sites optimize.sites review.sites 2>/dev/null | sort -u)
+sites=$(cat loading*.sites capacity*.sites simulate*.sites reliability.sites optimize.sites review.sites 2>/dev/null | sort -u)
 in_tether=$(grep -c 'tether-allocfail+' <<<"$sites")
 in_yaml=$(grep -c 'libyaml' <<<"$sites")
 in_nlopt=$(grep -c 'libnlopt' <<<"$sites")

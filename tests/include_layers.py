@@ -16,7 +16,7 @@ import sys
 
 LAYERS = [
     ("status", ["status", "numfmt", "sha256", "rng", "special", "arc", "versions", "atomic_file",
-                "version", "units", "farm"]),
+                "version", "units", "farm", "utf8"]),
     ("chain and output", ["chain", "system", "yaml_out", "figure", "schema"]),
     ("quasi-static path", ["path", "strength", "snap"]),
     ("models and physics", ["model", "exact", "approx", "lumped", "history", "problem", "plausibility"]),

@@ -103,7 +103,11 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
   cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
   if (status == TT_OK) status = tt_reliability_write(problem, &study, &result, folder, &diag);
-  if (status == TT_OK && !result.interrupted) tt_reliability_forget_blocks(folder);
+  if (status == TT_OK && !result.interrupted && tt_reliability_forget_blocks(folder) != TT_OK) {
+    fprintf(stderr, "%s: warning: out of memory removing the saved blocks in %s/reliability-blocks/: "
+                    "the results are complete; the blocks are whole and --resume would reuse them\n",
+            file, folder);
+  }
   if (status == TT_OK && result.bad_blocks > 0) {
     const tt_diag *b = &result.first_bad_block;
     fprintf(stderr, "%s: warning: %zu saved block%s of realisations did not read back and %s "

@@ -56,6 +56,12 @@
 
 #include "alloc_fail.h"
 
+/* The replacements must stay functions of their own: inlined into a
+ * caller (link-time optimisation sees both), __builtin_return_address(0)
+ * would name the caller's caller, and an allocation in an OpenMP-outlined
+ * function would seem to come from the OpenMP runtime and go uncounted. */
+#define NOT_INLINED __attribute__((noinline))
+
 extern void *__libc_malloc(size_t size);
 extern void *__libc_calloc(size_t count, size_t size);
 extern void *__libc_realloc(void *block, size_t size);
@@ -199,7 +205,9 @@ static void log_line(const char *line) {
   close(fd);
 }
 
-/* Decides whether this counted allocation fails; the lock is held. */
+/* Decides whether this counted allocation fails (1), and is the armed one
+ * (2: to be logged once the lock is released, since naming its site takes
+ * the dynamic loader's lock); the lock is held. */
 static int should_fail_unlocked(uintptr_t site, int is_realloc) {
   ++counted;
   if (fail_at == 0) {
@@ -212,11 +220,8 @@ static int should_fail_unlocked(uintptr_t site, int is_realloc) {
     if (outcome != NULL) outcome->failed_site = site;
     failed_site = site;
     failed_realloc = is_realloc;
-    char text[4200], where[4096];
-    alloc_fail_describe_site(site, where, sizeof where);
-    snprintf(text, sizeof text, "failed %lu %s\n", counted, where);
-    log_line(text);
     failed_one = 1;
+    return 2;
   }
   return 1;
 }
@@ -238,8 +243,16 @@ static void *shim_allocate(uintptr_t caller, void *old, size_t count, size_t siz
     return zeroed ? __libc_calloc(count, size) : __libc_malloc(size);
   }
   pthread_mutex_lock(&shim_lock);
-  if (should_fail_unlocked(caller, old != NULL)) {
+  const int fails = should_fail_unlocked(caller, old != NULL);
+  if (fails) {
+    const unsigned long serial = counted;
     pthread_mutex_unlock(&shim_lock);
+    if (fails == 2) {
+      char text[4200], where[4096];
+      alloc_fail_describe_site(caller, where, sizeof where);
+      snprintf(text, sizeof text, "failed %lu %s\n", serial, where);
+      log_line(text);
+    }
     errno = ENOMEM;
     return NULL;
   }
@@ -255,20 +268,20 @@ static void *shim_allocate(uintptr_t caller, void *old, size_t count, size_t siz
   return block;
 }
 
-void *malloc(size_t size) {
+NOT_INLINED void *malloc(size_t size) {
   return shim_allocate((uintptr_t)__builtin_return_address(0), NULL, 1, size, 0);
 }
 
-void *calloc(size_t count, size_t size) {
+NOT_INLINED void *calloc(size_t count, size_t size) {
   return shim_allocate((uintptr_t)__builtin_return_address(0), NULL, count, size, 1);
 }
 
-void *realloc(void *block, size_t size) {
+NOT_INLINED void *realloc(void *block, size_t size) {
   if (block == NULL) return shim_allocate((uintptr_t)__builtin_return_address(0), NULL, 1, size, 0);
   return shim_allocate((uintptr_t)__builtin_return_address(0), block, 1, size, 0);
 }
 
-void free(void *block) {
+NOT_INLINED void free(void *block) {
   if (block == NULL) return;
   if (shim_ready) {
     pthread_mutex_lock(&shim_lock);
@@ -288,11 +301,11 @@ static char *duplicate(uintptr_t caller, const char *text, size_t length) {
   return copy;
 }
 
-char *strdup(const char *text) {
+NOT_INLINED char *strdup(const char *text) {
   return duplicate((uintptr_t)__builtin_return_address(0), text, strlen(text));
 }
 
-char *strndup(const char *text, size_t limit) {
+NOT_INLINED char *strndup(const char *text, size_t limit) {
   return duplicate((uintptr_t)__builtin_return_address(0), text, strnlen(text, limit));
 }
 

@@ -7,9 +7,10 @@
  * Each run starts from the same state of the output folder and is
  * checked:
  *
- *   - it ends by exit, with status 0, 1 or 2: no signal, no leak (the
- *     shim's status 70), no other status;
- *   - a run that fails says "error" on stderr;
+ *   - it ends by exit within the time limit, with status 0 or 1: no
+ *     signal, no leak (the shim's status 70), no other status (an
+ *     allocation that fails is no bad input: exit 2 is a defect);
+ *   - a run that fails says "out of memory" on stderr;
  *   - a run that fails leaves every file of the folder either as it was
  *     before or as the reference run wrote it, with nothing else beside
  *     (no temporary file, no file cut short);
@@ -27,7 +28,14 @@
  *                              before the sweep is each run's start); an
  *                              absolute D is used in place, one run at a
  *                              time
+ *   TETHER_ALLOC_FAIL_KEEP=P   a path within D where a run may leave what
+ *                              it saved for --resume (reliability blocks:
+ *                              whole files by the atomic writer, read back
+ *                              by tests/cli_reliability.sh), when it fails
+ *                              or cannot remove them
  *   TETHER_ALLOC_FAIL_JOBS=J   runs at a time (default: the processors)
+ *   TETHER_ALLOC_FAIL_TIMEOUT=S  seconds a run may take (default 120):
+ *                              one that hangs is killed and reported
  *   TETHER_ALLOC_FAIL_SITES=F  write the distinct call sites that failed,
  *                              one OBJECT+0xOFFSET per line
  *   TETHER_ALLOC_FAIL_VOLATILE=K1,K2,...
@@ -40,6 +48,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,7 +199,7 @@ static void restore(const char *root, const snapshot *s) {
 /* Checks the folder after a run: NULL when it is as it should be, else a
  * description of the first difference, into text. */
 static const char *check_folder(const char *root, const snapshot *before, const snapshot *after,
-                                int succeeded, char *text, size_t size) {
+                                int succeeded, const char *keep, char *text, size_t size) {
   if (root == NULL) return NULL;
   snapshot now = snapshot_take(root);
   const char *problem = NULL;
@@ -199,6 +208,7 @@ static const char *check_folder(const char *root, const snapshot *before, const 
     const entry *was = snapshot_find(before, e->path), *reference = snapshot_find(after, e->path);
     if (same_entry(e, reference)) continue;
     if (!succeeded && same_entry(e, was)) continue;
+    if (keep != NULL && strncmp(e->path, keep, strlen(keep)) == 0) continue;
     snprintf(text, size, "%s %s", e->path,
              reference == NULL && was == NULL ? "is a stray file"
              : succeeded                       ? "differs from the reference run's"
@@ -296,6 +306,7 @@ typedef struct {
 /* What the sweep found. */
 typedef struct {
   const char *volatile_keys;
+  const char *keep; /* TETHER_ALLOC_FAIL_KEEP */
   const snapshot *before, *after;
   const char *reference_out;
   size_t reference_out_size;
@@ -308,7 +319,7 @@ typedef struct {
 
 /* Starts run n in slot s; returns 1 in the run itself (armed, in its
  * folder, its output redirected, to go on to main), 0 in the driver. */
-static int start_run(slot *s, unsigned long n, int persistently, int in_slot_dir) {
+static int start_run(slot *s, unsigned long n, int persistently, int in_slot_dir, unsigned timeout) {
   memset(s->outcome, 0, sizeof *s->outcome);
   s->n = n;
   fflush(NULL);
@@ -321,6 +332,7 @@ static int start_run(slot *s, unsigned long n, int persistently, int in_slot_dir
     if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(3);
     close(out);
     close(err);
+    alarm(timeout); /* SIGALRM's default action ends a run that hangs */
     alloc_fail_arm(n, persistently, s->outcome);
     return 1;
   }
@@ -355,27 +367,28 @@ static void check_run(sweep *w, const slot *s, int status, const char *folder) {
   const char *defect = NULL;
   const int exited = WIFEXITED(status), code = exited ? WEXITSTATUS(status) : -1;
   if (!exited) {
-    snprintf(detail, sizeof detail, "killed by signal %d", WTERMSIG(status));
+    snprintf(detail, sizeof detail, "killed by signal %d%s", WTERMSIG(status),
+             WTERMSIG(status) == SIGALRM ? " (it ran out of time: a hang?)" : "");
     defect = detail;
   } else if (code == ALLOC_FAIL_LEAK_STATUS) {
     snprintf(detail, sizeof detail, "leaked %zu blocks", outcome->leaked_blocks);
     defect = detail;
-  } else if (code > 2) {
-    snprintf(detail, sizeof detail, "exit status %d", code);
+  } else if (code > 1) {
+    snprintf(detail, sizeof detail, "exit status %d%s", code, code == 2 ? " (bad input) for a failed allocation" : "");
     defect = detail;
   } else if (!outcome->failed) {
     snprintf(detail, sizeof detail, "made only %lu counted allocations (the reference %lu)",
              outcome->counted, w->total);
     defect = detail;
-  } else if (code != 0 && memmem(err, err_size, "error", 5) == NULL) {
-    snprintf(detail, sizeof detail, "exit %d without an error message", code);
+  } else if (code != 0 && memmem(err, err_size, "out of memory", 13) == NULL) {
+    snprintf(detail, sizeof detail, "exit %d without saying 'out of memory'", code);
     defect = detail;
   } else if (code == 0 && (out_size != w->reference_out_size ||
                            memcmp(out, w->reference_out, out_size) != 0)) {
     snprintf(detail, sizeof detail, "succeeded with other standard output");
     defect = detail;
   } else {
-    defect = check_folder(folder, w->before, w->after, code == 0, detail, sizeof detail);
+    defect = check_folder(folder, w->before, w->after, code == 0, w->keep, detail, sizeof detail);
   }
   if (exited && code <= 2) ++w->exits[code];
   if (outcome->libyaml_leak) ++w->libyaml_leaks;
@@ -444,6 +457,8 @@ int alloc_sweep_drive(int persistently) {
   const char *folder = getenv("TETHER_ALLOC_FAIL_DIR");
   const char *sites_path = getenv("TETHER_ALLOC_FAIL_SITES");
   const size_t jobs = jobs_wanted(folder);
+  const char *timeout_setting = getenv("TETHER_ALLOC_FAIL_TIMEOUT");
+  const unsigned timeout = timeout_setting != NULL ? (unsigned)strtoul(timeout_setting, NULL, 10) : 120u;
   const int in_slot_dir = folder == NULL || folder[0] != '/';
   char scratch[] = "/tmp/tether-allocfail.XXXXXX";
   if (mkdtemp(scratch) == NULL) fail_setup("mkdtemp");
@@ -476,7 +491,7 @@ int alloc_sweep_drive(int persistently) {
   slot *first = &slots[0];
   const char *first_folder = folder != NULL ? first->folder : NULL;
   restore(first_folder, &before);
-  if (start_run(first, 0, 0, in_slot_dir)) return -1;
+  if (start_run(first, 0, 0, in_slot_dir, timeout)) return -1;
   int status;
   while (waitpid(first->pid, &status, 0) < 0) {
     if (errno != EINTR) fail_setup("waitpid");
@@ -492,6 +507,7 @@ int alloc_sweep_drive(int persistently) {
   }
   const snapshot after = snapshot_take(first_folder);
   w.volatile_keys = getenv("TETHER_ALLOC_FAIL_VOLATILE");
+  w.keep = getenv("TETHER_ALLOC_FAIL_KEEP");
   w.reference_out_size = drop_volatile(reference_out, reference_out_size, w.volatile_keys);
   w.reference_out = reference_out;
   w.before = &before;
@@ -506,7 +522,7 @@ int alloc_sweep_drive(int persistently) {
       slot *s = &slots[k];
       if (s->pid != 0) continue;
       restore(folder != NULL ? s->folder : NULL, &before);
-      if (start_run(s, next++, persistently, in_slot_dir)) return -1;
+      if (start_run(s, next++, persistently, in_slot_dir, timeout)) return -1;
       ++busy;
     }
     const pid_t ended_pid = waitpid(-1, &status, 0);

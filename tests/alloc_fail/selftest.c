@@ -10,6 +10,8 @@
  *   silent   a failure ends the program with exit 1 but no message
  *   partial  out/result.txt is written in two halves with an allocation
  *            between them, and left half-written when it fails
+ *   stray    a failure leaves out/stray.tmp behind
+ *   usage    a failure is reported as bad input: exit 2
  *   ignored  a failure is passed over: exit 0, other output */
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,6 +39,15 @@ int main(int argc, char **argv) {
     return fclose(out) == 0 ? 0 : 1;
   }
   char *first = malloc(32);
+  if (first == NULL && strcmp(mode, "stray") == 0) {
+    FILE *stray = fopen("out/stray.tmp", "w");
+    if (stray != NULL) fclose(stray);
+    return out_of_memory();
+  }
+  if (first == NULL && strcmp(mode, "usage") == 0) {
+    out_of_memory();
+    return 2;
+  }
   if (strcmp(mode, "crash") == 0) {
     memset(first, 1, 32); /* the planted defect: NULL is written to */
   } else if (first == NULL) {
