@@ -231,4 +231,17 @@ for cmd in check capacity; do
     -- "$tether" "$cmd" "$scratch/weak-material.yaml"
 done
 
+# a problem file whose name is not UTF-8 (Latin-1): the results name it
+# with U+FFFD, and the run succeeds (libyaml refuses such text; the file
+# used to fail as "out of memory")
+latin=$(printf '%s/caf\351.yaml' "$scratch")
+cp data/alloc/small.yaml "$latin"
+if "$tether" reliability "$latin" --out "$scratch/latin" --threads 1 >/dev/null 2>"$scratch/stderr" &&
+  grep -q "^input: .*caf$(printf '\357\277\275').yaml$" "$scratch/latin/reliability.yaml" &&
+  iconv -f UTF-8 -t UTF-8 "$scratch/latin/reliability.yaml" >/dev/null 2>&1; then
+  pass "a Latin-1 file name is written as U+FFFD into well-formed UTF-8 YAML, exit 0"
+else
+  fail "a Latin-1 file name: $(cat "$scratch/stderr")"
+fi
+
 report
