@@ -137,6 +137,14 @@ static snapshot snapshot_take(const char *root) {
   return s;
 }
 
+static void snapshot_release(snapshot *s) {
+  for (size_t i = 0; i < s->count; ++i) {
+    free(s->entries[i].path);
+    free(s->entries[i].data);
+  }
+  free(s->entries);
+}
+
 static const entry *snapshot_find(const snapshot *s, const char *path) {
   for (size_t i = 0; i < s->count; ++i) {
     if (strcmp(s->entries[i].path, path) == 0) return &s->entries[i];
@@ -171,11 +179,7 @@ static void remove_contents(const char *root) {
     snprintf(full, sizeof full, "%s/%s", root, now.entries[i].path);
     if ((now.entries[i].is_folder ? rmdir(full) : unlink(full)) != 0) fail_setup(full);
   }
-  for (size_t i = 0; i < now.count; ++i) {
-    free(now.entries[i].path);
-    free(now.entries[i].data);
-  }
-  free(now.entries);
+  snapshot_release(&now);
 }
 
 static void restore(const char *root, const snapshot *s) {
@@ -224,11 +228,7 @@ static const char *check_folder(const char *root, const snapshot *before, const 
       problem = text;
     }
   }
-  for (size_t i = 0; i < now.count; ++i) {
-    free(now.entries[i].path);
-    free(now.entries[i].data);
-  }
-  free(now.entries);
+  snapshot_release(&now);
   return problem;
 }
 
