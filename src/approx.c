@@ -3,11 +3,13 @@
 #include "approx.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "arc.h"
 #include "model.h"
 #include "path.h"
 #include "special.h"
+#include "system.h"
 
 /* Fixes the yield line's end (d2, F2) from the equal-work condition, once
  * everything else of the law is set. */
@@ -390,7 +392,8 @@ static const tt_approx_law *law_of(const tt_model *model) {
 
 /* The law: in closed form for identical cells at the model's (real) cell
  * count, as the optimizer uses it; from the exact path with scatter. */
-static tt_status approx_prepare(tt_model *model) {
+static tt_status approx_prepare(tt_model *model, tt_diag *diag) {
+  (void)diag;
   tt_approx_law *law = &((approx_state *)(void *)model->state.bytes)->law;
   return model->strengths != NULL ? tt_approx_law_from_path(model->chain, model->strengths, law)
                                   : tt_approx_law_uniform(model->chain, model->cells, law);
@@ -423,9 +426,36 @@ static tt_status approx_critical(const tt_model *model, const tt_snap_setup *set
                                           critical_mps);
 }
 
-static tt_status approx_summary_op(const tt_model *model, const tt_snap_setup *setup,
-                                   tt_snap_summary *out) {
+static tt_status approx_response(const tt_model *model, const tt_snap_setup *setup,
+                                 double step_s, tt_model_sample_fn fn, void *user,
+                                 tt_snap_summary *out, tt_model_stats *stats) {
+  (void)stats;
+  if (fn != NULL) {
+    const tt_status status = tt_model_phase_samples(model, setup, step_s, fn, user);
+    if (status != TT_OK) return status;
+  }
   return tt_approx_summary(setup, law_of(model), out);
+}
+
+/* The validated domain (README: The approximate model; tests/test_approx.c):
+ * outside it the model has been measured far off (45 % on the critical
+ * velocity at D / l_p = 20 % and 0.6 P_p, results/compare/large-slack.md,
+ * and more beyond). */
+static void approx_domain(const tt_chain *chain, const tt_system *system, tt_model_domain *out) {
+  const double slack_ratio = tt_chain_slack(chain) / chain->primary.length_m;
+  const double traction_ratio =
+      fmax(0.0, tt_system_effective_force(system)) / chain->primary.breaking_load_N;
+  out->outside = slack_ratio > TT_APPROX_SLACK_RATIO_MAX || traction_ratio > TT_APPROX_TRACTION_MAX;
+  snprintf(out->why, sizeof out->why,
+           "slack ratio %.3g %% against at most %.3g %%, steady traction %.3g x P_p against at "
+           "most %.3g",
+           100 * slack_ratio, 100 * TT_APPROX_SLACK_RATIO_MAX, traction_ratio,
+           TT_APPROX_TRACTION_MAX);
+  snprintf(out->measured, sizeof out->measured, "slack ratio %.3g %%, steady traction %.3g x P_p",
+           100 * slack_ratio, traction_ratio);
+  snprintf(out->limits, sizeof out->limits,
+           "slack ratios up to %.3g %% under a steady traction up to %.3g x P_p",
+           100 * TT_APPROX_SLACK_RATIO_MAX, TT_APPROX_TRACTION_MAX);
 }
 
 static void approx_sim_start(tt_model_sim *sim, const tt_model *model, const tt_snap_setup *setup) {
@@ -436,8 +466,25 @@ static int approx_sim_next(tt_model_sim *sim, tt_phase *phase) {
   return tt_approx_next(&((approx_sim_state *)(void *)sim->state.bytes)->sim, phase);
 }
 
+extern const tt_model_type tt_model_approx; /* listed in model.c's table */
 const tt_model_type tt_model_approx = {
-    "approx", "approximate model", "approximate, 3 stages", 1, approx_prepare, NULL,
-    approx_capacity, approx_quasi_static, approx_critical,
-    approx_summary_op, approx_sim_start, approx_sim_next, NULL, 0,
+    .name = "approx",
+    .title = "approximate model",
+    .curve_label = "approximate, 3 stages",
+    .roles = TT_ROLE_SEARCH,
+    .real_cells = 1,
+    .needs_system = 0,
+    .two_end_forces = 0,
+    .critical_tolerance = 0.0,
+    .options = NULL,
+    .prepare = approx_prepare,
+    .release = NULL,
+    .capacity = approx_capacity,
+    .quasi_static = approx_quasi_static,
+    .critical_velocity = approx_critical,
+    .response = approx_response,
+    .sim_start = approx_sim_start,
+    .sim_next = approx_sim_next,
+    .domain = approx_domain,
+    .describe_critical = NULL,
 };

@@ -49,6 +49,13 @@
 #include "snap.h"
 #include "status.h"
 
+/* The approximate model's validated domain (its record's domain
+ * operation): chains whose slack ratio D / l_p is at most
+ * TT_APPROX_SLACK_RATIO_MAX under a steady traction of at most
+ * TT_APPROX_TRACTION_MAX x P_p. */
+#define TT_APPROX_SLACK_RATIO_MAX 0.10
+#define TT_APPROX_TRACTION_MAX (1.0 / 1.5)
+
 typedef struct {
   double cells;                    /* n, possibly real */
   int has_yield;                   /* 0: the first break is complete failure */

@@ -145,3 +145,13 @@ double tt_conventional_energy(double modulus_Pa, double strength_Pa,
   /* the strength divided before it is squared: no overflow of strength^2 */
   return 0.5 * mass_kg * (strength_Pa / modulus_Pa) * (strength_Pa / density_kgpm3);
 }
+
+double tt_chain_transit_time(const tt_chain *chain) {
+  const tt_element *p = &chain->primary, *c = &chain->connector;
+  double t = (double)chain->cells * p->length_m * sqrt(p->linear_density_kgpm / p->axial_rigidity_N);
+  if (chain->has_connector) {
+    t += (double)(chain->cells + 1) * c->length_m *
+         sqrt(c->linear_density_kgpm / c->axial_rigidity_N);
+  }
+  return t;
+}

@@ -126,4 +126,8 @@ tt_status tt_chain_validate(const tt_chain *chain, tt_diag *diag);
 double tt_conventional_energy(double modulus_Pa, double strength_Pa,
                               double density_kgpm3, double mass_kg);
 
+/* The time a tension wave takes along the primary path from the airborne
+ * end to the station, sum of l sqrt(linear density / EA) [s]. */
+double tt_chain_transit_time(const tt_chain *chain);
+
 #endif

@@ -445,7 +445,8 @@ tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *typ
   }
   tt_model model;
   tt_model_capacity cap;
-  tt_status status = tt_model_prepare(&model, type, chain, strengths, cells);
+  tt_status status =
+      tt_model_prepare(&model, type, chain, strengths, cells, &problem->models, NULL);
   if (status == TT_OK) status = tt_model_capacity_of(&model, &cap);
   if (status == TT_OK) {
     m->energy_to_failure_J = cap.energy_to_failure_J;
@@ -467,12 +468,18 @@ tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *typ
 
 tt_status tt_design_evaluate_approx(const tt_problem *problem, const tt_chain *chain, double cells,
                                     tt_design_metrics *m) {
-  return tt_design_evaluate(problem, &tt_model_approx, chain, cells, m);
+  return tt_design_evaluate(problem, tt_model_for_role(TT_ROLE_SEARCH), chain, cells, m);
 }
 
 tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *chain,
                                    tt_design_metrics *m) {
-  return tt_design_evaluate(problem, &tt_model_exact, chain, (double)chain->cells, m);
+  return tt_design_evaluate(problem, tt_model_for_role(TT_ROLE_REFERENCE), chain,
+                            (double)chain->cells, m);
+}
+
+const tt_model_type *tt_design_model(const tt_design_spec *spec, tt_model_role role) {
+  if (role == TT_ROLE_TRUTH && spec != NULL && spec->truth_model != NULL) return spec->truth_model;
+  return tt_model_for_role(role);
 }
 
 int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *problem) {
@@ -491,7 +498,8 @@ tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_mode
     if (status != TT_OK) return status;
   }
   tt_model model;
-  tt_status status = tt_model_prepare(&model, type, chain, strengths, cells);
+  tt_status status =
+      tt_model_prepare(&model, type, chain, strengths, cells, &problem->models, NULL);
   if (status == TT_OK) status = load_case_margin(problem, &model, chain, strengths, cells, m);
   tt_model_release(&model);
   tt_strengths_destroy(strengths);

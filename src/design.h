@@ -186,7 +186,10 @@ typedef struct {
   double feasibility_tolerance;   /* a constraint is met when g <= this */
   tt_mark constraint_mark[TT_CON_COUNT]; /* where the file sets each one (0: not given) */
   tt_reliability_spec reliability; /* a copy of the study's (present: the file has one) */
-  int truth_lumped;               /* design.truth_model: lumped */
+  /* design.truth_model: a model with the truth role (model.h) that
+   * judges critical_velocity_min; NULL: the reference model judges every
+   * constraint (truth_model: exact, the default) */
+  const tt_model_type *truth_model;
   tt_mark truth_mark;
 } tt_design_spec;
 
@@ -347,6 +350,12 @@ void tt_design_areas(const tt_problem *problem, const tt_design_spec *spec,
 /* The variable values of the problem's own tether, each clamped into its
  * bounds (or the variable's start when given). */
 void tt_design_start(const tt_problem *problem, const tt_design_spec *spec, double *x);
+
+/* The study's model of `role` (model.h): the search model the optimizer
+ * steers by, the reference model that re-checks every optimum, the truth
+ * model (design.truth_model, else the table's default truth model).
+ * `spec` may be NULL (the table's defaults). */
+const tt_model_type *tt_design_model(const tt_design_spec *spec, tt_model_role role);
 
 /* Evaluates a design point by model `type` (model.h): a model with
  * real_cells (the search model) at the real cell count `cells` with

@@ -121,7 +121,8 @@ tt_status tt_exact_critical_velocity_from(const tt_chain *chain, const tt_streng
 
 _Static_assert(sizeof(tt_exact_sim) <= TT_MODEL_SIM_SIZE, "tt_exact_sim fits a tt_model_sim");
 
-static tt_status exact_prepare(tt_model *model) {
+static tt_status exact_prepare(tt_model *model, tt_diag *diag) {
+  (void)diag;
   (void)model; /* nothing to derive: every answer walks the chain */
   return TT_OK;
 }
@@ -157,9 +158,14 @@ static tt_status exact_critical(const tt_model *model, const tt_snap_setup *setu
                                          critical_mps);
 }
 
-static tt_status exact_summary_op(const tt_model *model, const tt_snap_setup *setup,
-                                  tt_snap_summary *out) {
-  (void)model;
+static tt_status exact_response(const tt_model *model, const tt_snap_setup *setup, double step_s,
+                                tt_model_sample_fn fn, void *user, tt_snap_summary *out,
+                                tt_model_stats *stats) {
+  (void)stats;
+  if (fn != NULL) {
+    const tt_status status = tt_model_phase_samples(model, setup, step_s, fn, user);
+    if (status != TT_OK) return status;
+  }
   return tt_exact_summary(setup, out);
 }
 
@@ -172,8 +178,25 @@ static int exact_sim_next(tt_model_sim *sim, tt_phase *phase) {
   return tt_exact_next((tt_exact_sim *)(void *)sim->state.bytes, phase);
 }
 
+extern const tt_model_type tt_model_exact; /* listed in model.c's table */
 const tt_model_type tt_model_exact = {
-    "exact", "exact model", "exact zig-zag", 0, exact_prepare, NULL, exact_capacity,
-    exact_quasi_static, exact_critical,
-    exact_summary_op, exact_sim_start, exact_sim_next, NULL, 0,
+    .name = "exact",
+    .title = "exact model",
+    .curve_label = "exact zig-zag",
+    .roles = TT_ROLE_REFERENCE,
+    .real_cells = 0,
+    .needs_system = 0,
+    .two_end_forces = 0,
+    .critical_tolerance = 0.0,
+    .options = NULL,
+    .prepare = exact_prepare,
+    .release = NULL,
+    .capacity = exact_capacity,
+    .quasi_static = exact_quasi_static,
+    .critical_velocity = exact_critical,
+    .response = exact_response,
+    .sim_start = exact_sim_start,
+    .sim_next = exact_sim_next,
+    .domain = NULL,
+    .describe_critical = NULL,
 };

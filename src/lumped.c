@@ -2,11 +2,13 @@
 #include "lumped.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "model.h"
+#include "schema.h"
 #include "system.h"
 
 typedef enum { ROLE_PRIMARY = 0, ROLE_SECONDARY = 1 } element_role;
@@ -38,7 +40,7 @@ struct tt_lumped {
   size_t path_segments;     /* the primary path: segments 0 .. path_segments - 1, top down */
   double length_m;          /* L */
   double tether_mass_kg;
-  double transit_s;         /* tt_lumped_transit_time */
+  double transit_s;         /* tt_chain_transit_time */
   double *node_mass_kg;     /* the tether's share of every node */
   double *position_m;       /* just taut, the station node at 0 */
   segment *segs;
@@ -49,16 +51,6 @@ void tt_lumped_options_default(tt_lumped_options *options) {
   options->segments_per_element = TT_LUMPED_SEGMENTS_DEFAULT;
   options->damping_ratio = TT_LUMPED_DAMPING_DEFAULT;
   options->tolerance = TT_LUMPED_TOLERANCE_DEFAULT;
-}
-
-double tt_lumped_transit_time(const tt_chain *chain) {
-  const tt_element *p = &chain->primary, *c = &chain->connector;
-  double t = (double)chain->cells * p->length_m * sqrt(p->linear_density_kgpm / p->axial_rigidity_N);
-  if (chain->has_connector) {
-    t += (double)(chain->cells + 1) * c->length_m *
-         sqrt(c->linear_density_kgpm / c->axial_rigidity_N);
-  }
-  return t;
 }
 
 void tt_lumped_destroy(tt_lumped *lumped) {
@@ -179,7 +171,7 @@ tt_status tt_lumped_create(const tt_chain *chain, const tt_strengths *strengths,
   }
   l->length_m = tt_chain_length(chain);
   l->tether_mass_kg = tt_chain_mass(chain);
-  l->transit_s = tt_lumped_transit_time(chain);
+  l->transit_s = tt_chain_transit_time(chain);
   /* Two passes: the primaries first (segments 0 .. path - 1, top down,
    * so that the tensioned start can walk them), then the secondaries
    * between the same joints.  A connector's mass sits at its joint; its
@@ -409,7 +401,7 @@ static void end_tensions(const run_state *r, const segment *seg, const double *x
 typedef struct {
   double fraction;        /* the step as a fraction of the stability limit */
   double sample_step_s;
-  tt_lumped_sample_fn sample;
+  tt_model_sample_fn sample;
   void *user;
 } run_settings;
 
@@ -534,12 +526,12 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   double prev_rate = setup->snap_velocity_mps;
   int watching = !(prev_rate > 0);
   double watch_end = watching ? watch : 0.0;
-  /* the step budget: at most 4e9 segment or node updates (about ten
-   * seconds) and 2e8 steps */
-  double budget = 4e9 / (double)(r->nodes + r->segments);
-  if (budget > 2e8) budget = 2e8;
+  /* the step budget: at most TT_LUMPED_UPDATES_MAX segment or node
+   * updates (about ten seconds) and TT_LUMPED_STEPS_MAX steps */
+  double budget = TT_LUMPED_UPDATES_MAX / (double)(r->nodes + r->segments);
+  if (budget > TT_LUMPED_STEPS_MAX) budget = TT_LUMPED_STEPS_MAX;
   size_t steps = 0;
-  tt_lumped_sample sm;
+  tt_model_sample sm;
   const double V0 = sys->station_velocity_mps;
 #define EMIT(kind, time)                                                            \
   do {                                                                              \
@@ -549,9 +541,11 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       sm.station_position_m = r->x[l->bottom] + V0 * sm.time_s;                     \
       sm.airborne_velocity_mps = r->v[l->top] + V0;                                 \
       sm.station_velocity_mps = r->v[l->bottom] + V0;                               \
+      sm.relative_velocity_mps = r->v[l->top] - r->v[l->bottom];                    \
       sm.elongation_m = r->x[l->top] - r->x[l->bottom] - l->length_m;               \
       end_tensions(r, seg, r->x, r->v, &sm.force_N, &sm.force_station_N);           \
-      sm.broken = s->broken_primaries;                                              \
+      sm.stage = s->broken_primaries;                                               \
+      sm.row = 1;                                                                   \
       sm.event = (kind);                                                            \
       if (!settings->sample(settings->user, &sm)) return TT_ERR_IO;                 \
     }                                                                               \
@@ -559,7 +553,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   EMIT(-1, 0.0);
   next_sample = settings->sample_step_s;
   for (;;) {
-    if ((double)steps > budget) return TT_ERR_RANGE;
+    if ((double)steps > budget) return TT_ERR_BUDGET;
     steps += 1;
     double h = h_full;
     f = trial_step(r, h, damped);
@@ -734,7 +728,7 @@ static void prepare_run(run_state *r, const tt_snap_setup *setup) {
  * *fraction_io: the step as a fraction of the stability limit to start
  * from (0: LUMPED_FIRST_FRACTION), on return the one that held. */
 static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *fraction_io,
-                         double sample_step_s, tt_lumped_sample_fn sample, void *user,
+                         double sample_step_s, tt_model_sample_fn sample, void *user,
                          run_result *res, size_t *runs) {
   run_state r;
   if (run_alloc(&r, l) != TT_OK) return TT_ERR_NOMEM;
@@ -747,7 +741,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
   double fraction = *fraction_io > 0 && *fraction_io <= LUMPED_FIRST_FRACTION
                         ? *fraction_io
                         : LUMPED_FIRST_FRACTION;
-  tt_status status = TT_ERR_RANGE;
+  tt_status status = TT_ERR_BUDGET;
   *runs = 0;
   run_settings plain = {fraction, 0.0, NULL, NULL};
   for (int refinement = 0; refinement <= LUMPED_REFINEMENTS_MAX; ++refinement) {
@@ -756,7 +750,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
     status = run_once(&r, seg, setup, &plain, res);
     if (status != TT_OK) break;
     if (res->residual <= l->options.tolerance) break;
-    status = TT_ERR_RANGE;
+    status = TT_ERR_BUDGET; /* the tolerance is not met within the refinements */
     double factor = 0.8 * sqrt(l->options.tolerance / res->residual);
     factor = factor < 1e-3 ? 1e-3 : factor > 0.5 ? 0.5 : factor;
     fraction *= factor;
@@ -772,8 +766,8 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
 }
 
 tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup,
-                             double sample_step_s, tt_lumped_sample_fn sample, void *user,
-                             tt_snap_summary *out, tt_lumped_stats *stats) {
+                             double sample_step_s, tt_model_sample_fn sample, void *user,
+                             tt_snap_summary *out, tt_model_stats *stats) {
   run_result res;
   double fraction = 0.0;
   size_t runs = 0;
@@ -783,6 +777,7 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
   if (status != TT_OK) return status;
   *out = res.summary;
   if (stats != NULL) {
+    stats->integrated = 1;
     stats->step_s = res.step_s;
     stats->steps = res.steps;
     stats->runs = runs;
@@ -819,16 +814,13 @@ static double first_break_velocity(const tt_snap_setup *setup) {
   return u > 0 ? u : 0.0;
 }
 
-/* The grid of the upward scan: failing islands narrower than this
- * factor can be missed (MODEL.md section 13). */
-#define LUMPED_SCAN_FACTOR 1.05
 
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps) {
   double massless;
   tt_model exact;
-  tt_status status = tt_model_prepare(&exact, &tt_model_exact, setup->chain, setup->strengths,
-                                      (double)setup->chain->cells);
+  tt_status status = tt_model_prepare(&exact, tt_model_for_role(TT_ROLE_REFERENCE), setup->chain,
+                                      setup->strengths, (double)setup->chain->cells, NULL, NULL);
   if (status == TT_OK) status = tt_model_critical_velocity_for(&exact, setup, &massless);
   tt_model_release(&exact);
   if (status != TT_OK) return status;
@@ -836,10 +828,11 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
   if (!(massless > 0)) return TT_OK; /* the steady forces alone fail it */
   /* The outcome need not change once with the velocity (with damping it
    * does not): scan upwards from a velocity that breaks nothing in the
-   * massless model, on a grid of factor 1.05, to the first failure, and
-   * bisect the last step.  Above 100 x the massless value: TT_ERR_RANGE. */
+   * massless model, on a grid of factor TT_LUMPED_SCAN_FACTOR, to the first failure, and
+   * bisect the last step.  Above TT_LUMPED_SCAN_LIMIT x the massless
+   * value: TT_ERR_BUDGET. */
   double step = 0.0;
-  double lo = 0.5 * first_break_velocity(setup);
+  double lo = TT_LUMPED_SCAN_START * first_break_velocity(setup);
   if (!(lo > 1e-6 * massless)) lo = 1e-6 * massless;
   int f = fails_at(lumped, setup, lo, &step);
   if (f < 0) return (tt_status)f;
@@ -851,8 +844,8 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
   if (f) return TT_OK; /* fails at 1e-6 of the massless value: the steady forces' step alone */
   double hi = 0.0;
   while (!(hi > 0)) {
-    const double u = LUMPED_SCAN_FACTOR * lo;
-    if (u > 100.0 * massless) return TT_ERR_RANGE;
+    const double u = TT_LUMPED_SCAN_FACTOR * lo;
+    if (u > TT_LUMPED_SCAN_LIMIT * massless) return TT_ERR_BUDGET;
     f = fails_at(lumped, setup, u, &step);
     if (f < 0) return (tt_status)f;
     if (f) hi = u; else lo = u;
@@ -867,6 +860,68 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
   return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
 }
 
+/* ---- the lumped model's settings: its lumped: section ---------------------- */
+
+#define LUMPED_KEYS(X)                                                                       \
+  X(LUMP_SEGMENTS, "segments_per_element", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 1,         \
+    TT_LUMPED_SEGMENTS_MAX, 0, TT_LUMPED_SEGMENTS_DEFAULT, "")                               \
+  X(LUMP_DAMPING, "damping_ratio", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1, 0,            \
+    TT_LUMPED_DAMPING_DEFAULT, "")                                                           \
+  X(LUMP_TOLERANCE, "tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1e-12, 0.1, 0,        \
+    TT_LUMPED_TOLERANCE_DEFAULT, "")
+enum { LUMPED_KEYS(TT_KEY_ID) };
+static const tt_key_spec lumped_keys[] = {LUMPED_KEYS(TT_KEY_ROW)};
+
+_Static_assert(sizeof(tt_lumped_options) <= TT_MODEL_OPTIONS_SIZE,
+               "the lumped settings do not fit a model's room");
+
+static void lumped_set_defaults(void *options) { tt_lumped_options_default(options); }
+
+static tt_status lumped_load(tt_schema *ctx, const yaml_node_t *map, void *options) {
+  tt_lumped_options *o = options;
+  yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
+  const char *prefix = "lumped";
+  uint64_t segments = TT_LUMPED_SEGMENTS_DEFAULT;
+  tt_lumped_options_default(o);
+  if (tt_schema_match(ctx, map, prefix, lumped_keys, TT_KEY_COUNT(lumped_keys), found, NULL) !=
+          TT_OK ||
+      (found[LUMP_SEGMENTS] != NULL &&
+       tt_schema_integer(ctx, found[LUMP_SEGMENTS], "lumped.segments_per_element",
+                         &lumped_keys[LUMP_SEGMENTS], &segments) != TT_OK) ||
+      tt_schema_read_number(ctx, found[LUMP_DAMPING], prefix, &lumped_keys[LUMP_DAMPING],
+                            &o->damping_ratio) != TT_OK ||
+      tt_schema_read_number(ctx, found[LUMP_TOLERANCE], prefix, &lumped_keys[LUMP_TOLERANCE],
+                            &o->tolerance) != TT_OK) {
+    return ctx->diag->code;
+  }
+  o->segments_per_element = (size_t)segments;
+  return TT_OK;
+}
+
+static void lumped_write(tt_yaml_out *y, const void *options) {
+  const tt_lumped_options *o = options;
+  tt_yaml_out_uint(y, lumped_keys[LUMP_SEGMENTS].key, o->segments_per_element);
+  tt_yaml_out_double(y, lumped_keys[LUMP_DAMPING].key, o->damping_ratio);
+  tt_yaml_out_double(y, lumped_keys[LUMP_TOLERANCE].key, o->tolerance);
+}
+
+static int lumped_describe(char *out, size_t size, const void *options) {
+  const tt_lumped_options *o = options;
+  return snprintf(out, size, "%zu segment(s) per element, damping ratio %.3g, energy tolerance %.3g",
+                  o->segments_per_element, o->damping_ratio, o->tolerance);
+}
+
+static const tt_model_options_type lumped_options_type = {
+    "lumped",
+    sizeof(tt_lumped_options),
+    lumped_keys,
+    TT_KEY_COUNT(lumped_keys),
+    lumped_set_defaults,
+    lumped_load,
+    lumped_write,
+    lumped_describe,
+};
+
 /* ---- the lumped model's entry in the model table (model.h) ---------------- */
 
 static tt_lumped *lumped_of(const tt_model *model) {
@@ -875,12 +930,12 @@ static tt_lumped *lumped_of(const tt_model *model) {
   return l;
 }
 
-static tt_status lumped_prepare(tt_model *model) {
+static tt_status lumped_prepare(tt_model *model, tt_diag *diag) {
   tt_lumped *l = NULL;
   tt_lumped_options defaults;
   tt_lumped_options_default(&defaults);
   const tt_status status = tt_lumped_create(model->chain, model->strengths,
-                                            model->lumped ? model->lumped : &defaults, &l, NULL);
+                                            model->options ? model->options : &defaults, &l, diag);
   memcpy(model->state.bytes, &l, sizeof l);
   return status;
 }
@@ -892,13 +947,13 @@ static void lumped_release(tt_model *model) {
 }
 
 /* Quasi-static loading has no inertia: the lumped chain's capacity and
- * curve are the exact model's. */
+ * curve are the massless reference model's. */
 static tt_status lumped_capacity(const tt_model *model, tt_model_capacity *out) {
-  return tt_model_exact.capacity(model, out);
+  return tt_model_for_role(TT_ROLE_REFERENCE)->capacity(model, out);
 }
 
 static int lumped_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user) {
-  return tt_model_exact.quasi_static(model, point, user);
+  return tt_model_for_role(TT_ROLE_REFERENCE)->quasi_static(model, point, user);
 }
 
 static tt_status lumped_critical(const tt_model *model, const tt_snap_setup *setup,
@@ -906,18 +961,53 @@ static tt_status lumped_critical(const tt_model *model, const tt_snap_setup *set
   return tt_lumped_critical_velocity(lumped_of(model), setup, critical_mps);
 }
 
-static tt_status lumped_summary(const tt_model *model, const tt_snap_setup *setup,
-                                tt_snap_summary *out) {
-  return tt_lumped_response(lumped_of(model), setup, 0.0, NULL, NULL, out, NULL);
+static tt_status lumped_response_op(const tt_model *model, const tt_snap_setup *setup,
+                                    double step_s, tt_model_sample_fn fn, void *user,
+                                    tt_snap_summary *out, tt_model_stats *stats) {
+  return tt_lumped_response(lumped_of(model), setup, step_s, fn, user, out, stats);
 }
 
-static tt_status lumped_sample(const tt_model *model, const tt_snap_setup *setup, double step_s,
-                               tt_lumped_sample_fn fn, void *user, tt_snap_summary *out) {
-  return tt_lumped_response(lumped_of(model), setup, step_s, fn, user, out, NULL);
+int tt_lumped_describe_critical(char *out, size_t size) {
+  char start[32];
+  if (TT_LUMPED_SCAN_START == 0.5) {
+    snprintf(start, sizeof start, "half");
+  } else {
+    snprintf(start, sizeof start, "%.3g x", TT_LUMPED_SCAN_START);
+  }
+  return snprintf(out, size,
+                  "the lowest failing snap on a %.3g %% grid scanned upwards from %s the first "
+                  "break's velocity, refined to %.0e relative",
+                  100 * (TT_LUMPED_SCAN_FACTOR - 1), start, TT_LUMPED_CRITICAL_TOLERANCE);
 }
 
+static int lumped_describe_budget(char *out, size_t size) {
+  return snprintf(out, size,
+                  "the lumped model's step budget (%.0e steps, %.0e node and segment updates) "
+                  "or its energy tolerance cannot be met for this design (raise "
+                  "lumped.tolerance or lower lumped.segments_per_element)",
+                  TT_LUMPED_STEPS_MAX, TT_LUMPED_UPDATES_MAX);
+}
+
+extern const tt_model_type tt_model_lumped; /* listed in model.c's table */
 const tt_model_type tt_model_lumped = {
-    "lumped", "lumped-mass model", "exact zig-zag", 0, lumped_prepare, lumped_release,
-    lumped_capacity, lumped_quasi_static, lumped_critical, lumped_summary, NULL, NULL,
-    lumped_sample, 1,
+    .name = "lumped",
+    .title = "lumped-mass model",
+    .curve_label = "exact zig-zag",
+    .roles = TT_ROLE_TRUTH,
+    .real_cells = 0,
+    .needs_system = 1,
+    .two_end_forces = 1,
+    .critical_tolerance = TT_LUMPED_CRITICAL_TOLERANCE,
+    .options = &lumped_options_type,
+    .prepare = lumped_prepare,
+    .release = lumped_release,
+    .capacity = lumped_capacity,
+    .quasi_static = lumped_quasi_static,
+    .critical_velocity = lumped_critical,
+    .response = lumped_response_op,
+    .sim_start = NULL,
+    .sim_next = NULL,
+    .domain = NULL,
+    .describe_critical = tt_lumped_describe_critical,
+    .describe_budget = lumped_describe_budget,
 };

@@ -23,6 +23,7 @@
 #include <stddef.h>
 
 #include "chain.h"
+#include "model.h"
 #include "snap.h"
 #include "status.h"
 
@@ -39,6 +40,17 @@ typedef struct tt_lumped_options {
 #define TT_LUMPED_SEGMENTS_MAX 1000
 /* relative tolerance of the critical velocity's bracketing */
 #define TT_LUMPED_CRITICAL_TOLERANCE 1e-3
+/* The critical velocity's upward scan (MODEL.md section 13): it starts at
+ * TT_LUMPED_SCAN_START x the massless velocity of the first break and
+ * steps by the factor TT_LUMPED_SCAN_FACTOR (failing islands narrower
+ * than that can be missed) up to TT_LUMPED_SCAN_LIMIT x the massless
+ * critical velocity. */
+#define TT_LUMPED_SCAN_START 0.5
+#define TT_LUMPED_SCAN_FACTOR 1.05
+#define TT_LUMPED_SCAN_LIMIT 100.0
+/* A run's budget: at most this many steps, and node or segment updates. */
+#define TT_LUMPED_STEPS_MAX 2e8
+#define TT_LUMPED_UPDATES_MAX 4e9
 
 void tt_lumped_options_default(tt_lumped_options *options);
 
@@ -52,40 +64,15 @@ tt_status tt_lumped_create(const tt_chain *chain, const tt_strengths *strengths,
                            const tt_lumped_options *options, tt_lumped **out, tt_diag *diag);
 void tt_lumped_destroy(tt_lumped *lumped);
 
-/* One instant of a response, for histories and event lists. */
-typedef struct tt_lumped_sample {
-  double time_s;
-  double airborne_position_m, station_position_m;     /* x, X */
-  double airborne_velocity_mps, station_velocity_mps; /* v, V */
-  double elongation_m;       /* d = x - X - L */
-  double force_N;            /* tension at the airborne end */
-  double force_station_N;    /* tension at the station end */
-  size_t broken;             /* primaries broken so far */
-  int event;                 /* -1, or the tt_event_kind that happens here */
-} tt_lumped_sample;
-
-/* Receives samples; returns 0 to stop the run (an I/O error). */
-typedef int (*tt_lumped_sample_fn)(void *user, const tt_lumped_sample *sample);
-
-/* What a run measured beside its summary. */
-typedef struct {
-  double step_s;             /* the step used */
-  size_t steps;              /* of the final run */
-  size_t runs;               /* runs made (1 + halvings of the step) */
-  double energy_residual;    /* largest |balance - input| / scale, final run */
-  double input_energy_J;     /* kinetic + elastic at t = 0 */
-  double tether_mass_kg;
-} tt_lumped_stats;
-
 /* The response of `lumped` under `setup` (its system and start): the
  * summary of snap.h.  With `sample` non-NULL it receives the state every
  * `sample_step_s` (> 0) and at every event.  `stats` may be NULL.
- * Returns TT_OK, TT_ERR_RANGE (the tolerance could not be met, or the
+ * Returns TT_OK, TT_ERR_BUDGET (the tolerance could not be met, or the
  * response did not end within the step budget), TT_ERR_NONFINITE, or
  * TT_ERR_IO when `sample` stopped it. */
 tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup,
-                             double sample_step_s, tt_lumped_sample_fn sample, void *user,
-                             tt_snap_summary *out, tt_lumped_stats *stats);
+                             double sample_step_s, tt_model_sample_fn sample, void *user,
+                             tt_snap_summary *out, tt_model_stats *stats);
 
 /* The critical snap velocity under `setup` (its velocity is ignored): the
  * massless critical velocity brackets the search, which bisects on the
@@ -94,8 +81,9 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps);
 
-/* The time a tension wave takes along the primary path from the airborne
- * end to the station, sum of l sqrt(linear density / EA) [s]. */
-double tt_lumped_transit_time(const tt_chain *chain);
+/* How the critical velocity is found, one clause from the constants
+ * above ("the lowest failing snap on a 5 % grid ..."); returns what
+ * snprintf does. */
+int tt_lumped_describe_critical(char *out, size_t size);
 
 #endif

@@ -9,7 +9,6 @@
 #include <string.h>
 #include <time.h>
 
-#include "lumped.h"
 #include "sampling.h"
 
 static double now_s(void) {
@@ -498,9 +497,11 @@ static void assess_with(const tt_problem *problem, const tt_design_spec *spec, c
                         point_evaluator eval, void *user, tt_design_point *p) {
   memset(p, 0, sizeof *p);
   whole_cells(problem, spec, x, p->x, &p->chain);
-  p->approx_ok = eval(user, &tt_model_approx, p->x, &p->approx, &p->approx_violation);
+  p->approx_ok = eval(user, tt_design_model(spec, TT_ROLE_SEARCH), p->x, &p->approx,
+                      &p->approx_violation);
   if (!p->approx_ok) p->approx_violation = 1.0;
-  p->exact_ok = eval(user, &tt_model_exact, p->x, &p->exact, &p->exact_violation);
+  p->exact_ok = eval(user, tt_design_model(spec, TT_ROLE_REFERENCE), p->x, &p->exact,
+                     &p->exact_violation);
   if (!p->exact_ok) p->exact_violation = 1.0;
   p->gap = objective_gap(spec, p);
 }
@@ -933,7 +934,7 @@ static void profile_exact(job *j, profile *p) {
     if (!e->approx_ok) continue;
     double g[TT_CON_COUNT];
     e->exact_evaluated = 1;
-    e->exact_ok = evaluate(j, &tt_model_exact, e->x, &e->exact, g);
+    e->exact_ok = evaluate(j, tt_design_model(j->spec, TT_ROLE_REFERENCE), e->x, &e->exact, g);
     e->exact_violation = e->exact_ok ? violation_of(j, g) : 1.0;
     if (stop_requested(j)) j->stopped = 1;
   }
@@ -1158,7 +1159,7 @@ static void sampled_polish(job *j) {
   r->optimum = start;
   if (c->polish_samples == c->search_samples || j->stopped) return;
   const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
-  j->model = &tt_model_approx;
+  j->model = tt_design_model(j->spec, TT_ROLE_SEARCH);
   j->stage = "sample polish";
   choose_free(j, start.x, 1);
   stage_reset(j);
@@ -1215,7 +1216,7 @@ static void sampled_recheck(job *j) {
     }
     if (!violated) break;
     j->spec = &backed;
-    j->model = &tt_model_approx;
+    j->model = tt_design_model(j->spec, TT_ROLE_SEARCH);
     j->stage = "reliability polish";
     choose_free(j, r->optimum.x, 1);
     stage_reset(j);
@@ -1267,14 +1268,15 @@ static void sampled_recheck(job *j) {
   }
 }
 
-/* The lumped model's critical velocity of the optimum (its whole cells,
+/* The truth model's critical velocity of the optimum (its whole cells,
  * the problem's strength realisation, the system's masses and forces, a
- * just-taut start) and, with truth_model: lumped, its verdict on
+ * just-taut start) and, with truth_model naming it, its verdict on
  * critical_velocity_min. */
 static void lumped_recheck(const tt_problem *problem, const tt_design_spec *spec,
-                           const tt_design_point *optimum, tt_lumped_check *out) {
+                           const tt_design_point *optimum, tt_truth_check *out) {
   memset(out, 0, sizeof *out);
   out->run = 1;
+  out->model = tt_design_model(spec, TT_ROLE_TRUTH);
   out->exact_critical_velocity_mps = optimum->exact.critical_velocity_mps;
   out->critical_velocity_mps = NAN;
   tt_strengths *strengths = NULL;
@@ -1282,16 +1284,18 @@ static void lumped_recheck(const tt_problem *problem, const tt_design_spec *spec
   if (problem->scatter.enabled) {
     status = tt_strengths_draw(&optimum->chain, &problem->scatter, &strengths, NULL);
   }
-  tt_lumped *lumped = NULL;
+  tt_model truth;
+  truth.type = NULL;
   if (status == TT_OK) {
-    status = tt_lumped_create(&optimum->chain, strengths, &problem->lumped, &lumped, NULL);
+    status = tt_model_prepare(&truth, out->model, &optimum->chain, strengths,
+                              (double)optimum->chain.cells, &problem->models, NULL);
   }
   tt_snap_setup setup;
   if (status == TT_OK) {
     status = tt_snap_setup_init(&setup, &optimum->chain, strengths, &problem->system, 1.0, NULL);
   }
   if (status == TT_OK) {
-    status = tt_lumped_critical_velocity(lumped, &setup, &out->critical_velocity_mps);
+    status = tt_model_critical_velocity_for(&truth, &setup, &out->critical_velocity_mps);
   }
   /* critical_velocity_min holds for every load case too (its own forces
    * and start), as the exact model judges it */
@@ -1304,14 +1308,14 @@ static void lumped_recheck(const tt_problem *problem, const tt_design_spec *spec
     if (tt_snap_setup_init_state(&setup, &optimum->chain, strengths, &system, 1.0,
                                  c->tensioned ? TT_START_TENSIONED : TT_START_SLACK,
                                  NULL) == TT_OK) {
-      status = tt_lumped_critical_velocity(lumped, &setup, &critical);
+      status = tt_model_critical_velocity_for(&truth, &setup, &critical);
     }
     if (critical < out->critical_velocity_min_mps) out->critical_velocity_min_mps = critical;
   }
-  tt_lumped_destroy(lumped);
+  tt_model_release(&truth);
   tt_strengths_destroy(strengths);
   out->status = status;
-  out->judges = spec->truth_lumped && spec->enabled[TT_CON_CRITICAL_VELOCITY_MIN];
+  out->judges = spec->truth_model != NULL && spec->enabled[TT_CON_CRITICAL_VELOCITY_MIN];
   if (out->judges) {
     const double limit = spec->limit[TT_CON_CRITICAL_VELOCITY_MIN];
     out->met = status == TT_OK &&
@@ -1332,7 +1336,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   j.options = options;
   j.result = result;
   j.goal = g;
-  j.model = &tt_model_approx;
+  j.model = tt_design_model(spec, TT_ROLE_SEARCH);
   j.recording = 1;
   j.started_s = now_s();
   j.last_progress_s = j.started_s;
@@ -1365,7 +1369,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     double xc[TT_VAR_COUNT] = {0}, gc[TT_CON_COUNT];
     tt_design_metrics m;
     centre(&j, xc);
-    if (evaluate(&j, &tt_model_approx, xc, &m, gc)) {
+    if (evaluate(&j, tt_design_model(spec, TT_ROLE_SEARCH), xc, &m, gc)) {
       const double v = fabs(goal_value(&j, &m));
       if (v > 0 && isfinite(v)) j.objective_scale = v;
     }
@@ -1437,7 +1441,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
                              !(fabs(best.gap) <= spec->recheck_tolerance);
   if (recheck_failed && !j.stopped) {
     const int has_local = strcmp(spec->local_algorithm, "none") != 0;
-    j.model = &tt_model_exact;
+    j.model = tt_design_model(spec, TT_ROLE_REFERENCE);
     j.stage = "exact polish";
     choose_free(&j, best.x, 1);
     stage_reset(&j);
@@ -1447,7 +1451,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
            &result->run.stop[TT_STAGE_EXACT_POLISH]);
     double xe[TT_VAR_COUNT];
     const int have = stage_best(&j, xe, NULL);
-    j.model = &tt_model_approx;
+    j.model = tt_design_model(spec, TT_ROLE_SEARCH);
     if (have) {
       tt_design_point polished;
       assess(&j, xe, &polished);
@@ -1464,7 +1468,7 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   if (j.sampling) sampled_recheck(&j);
 
   /* 3c: the truth check with the tether's inertia */
-  if (((diagnose && !(options != NULL && options->skip_lumped_recheck)) || spec->truth_lumped) &&
+  if (((diagnose && !(options != NULL && options->skip_lumped_recheck)) || spec->truth_model != NULL) &&
       result->optimum.exact_ok && !j.stopped) {
     lumped_recheck(problem, spec, &result->optimum, &result->lumped);
     /* a truth check that could not run for want of memory is no verdict

@@ -84,7 +84,7 @@
 /* One evaluation, as history.csv holds it. */
 typedef struct {
   size_t evaluation;           /* 1-based, in order */
-  const tt_model_type *model;  /* tt_model_approx (search) or tt_model_exact (re-check) */
+  const tt_model_type *model;  /* the search model (approx) or the reference (exact re-check) */
   double x[TT_VAR_COUNT];      /* variable values (physical units) */
   double objective;            /* in its own units */
   double quantity[TT_CON_COUNT]; /* each constrained quantity */
@@ -186,18 +186,20 @@ typedef struct {
                                 * on this process alone, with the same result */
 } tt_sampling_check;
 
-/* The lumped-mass truth check of the optimum (lumped.h): its critical
- * velocity with the tether's inertia, beside the exact model's; with
- * design.truth_model: lumped it judges critical_velocity_min. */
+/* The truth check of the optimum by the truth model (model.h: the
+ * lumped-mass model, with the tether's inertia): its critical velocity
+ * beside the reference model's; with design.truth_model naming it, it
+ * judges critical_velocity_min. */
 typedef struct {
   int run;                     /* computed (the top-level job, or truth_model: lumped) */
-  tt_status status;            /* TT_OK, or why the lumped model could not answer */
+  const tt_model_type *model;  /* the truth model that ran */
+  tt_status status;            /* TT_OK, or why the truth model could not answer */
   double critical_velocity_mps;      /* the system's case, just taut */
   double critical_velocity_min_mps;  /* the least over it and every load case */
   double exact_critical_velocity_mps;
   int judges;                  /* truth_model: lumped with critical_velocity_min */
-  int met;                     /* critical_velocity_min met by the lumped value (when judges) */
-} tt_lumped_check;
+  int met;                     /* critical_velocity_min met by the truth value (when judges) */
+} tt_truth_check;
 
 typedef struct {
   const tt_design_spec *spec;  /* the design space optimized (not owned: must outlive the result) */
@@ -223,7 +225,7 @@ typedef struct {
   size_t relaxation_count;
   tt_sampling_check sampling;  /* designs for reliability only (sampling.run) */
   int profile_sampled;         /* 1: the grid and bisection of a sampled goal */
-  tt_lumped_check lumped;      /* the truth check with the tether's inertia */
+  tt_truth_check lumped;       /* the truth check with the tether's inertia */
 } tt_optimize_result;
 
 /* Runs the optimization of `problem` over the design space `spec` (a

@@ -320,15 +320,14 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
   if (r->lumped.run) {
     /* the truth check with the tether's inertia (src/MODEL.md section 13) */
     tt_yaml_out_begin_map(&y, "lumped_recheck");
-    tt_yaml_out_uint(&y, "segments_per_element", p->lumped.segments_per_element);
-    tt_yaml_out_double(&y, "damping_ratio", p->lumped.damping_ratio);
-    tt_yaml_out_double(&y, "tolerance", p->lumped.tolerance);
+    const tt_model_type *truth = r->lumped.model;
+    if (truth->options != NULL) truth->options->write(&y, tt_model_settings_of(&p->models, truth));
     if (r->lumped.status == TT_OK) {
       tt_yaml_out_double(&y, "critical_velocity", r->lumped.critical_velocity_mps);
       if (p->load_case_count > 0) {
         tt_yaml_out_double(&y, "critical_velocity_all_cases", r->lumped.critical_velocity_min_mps);
       }
-      tt_yaml_out_double(&y, "critical_velocity_relative_tolerance", TT_LUMPED_CRITICAL_TOLERANCE);
+      tt_yaml_out_double(&y, "critical_velocity_relative_tolerance", truth->critical_tolerance);
       tt_yaml_out_double(&y, "exact_critical_velocity", r->lumped.exact_critical_velocity_mps);
       tt_yaml_out_double(&y, "difference",
                          r->lumped.exact_critical_velocity_mps > 0
@@ -339,7 +338,9 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
     } else {
       tt_yaml_out_string(&y, "error", tt_status_str(r->lumped.status));
     }
-    tt_yaml_out_string(&y, "truth_model", spec->truth_lumped ? "lumped" : "exact");
+    tt_yaml_out_string(&y, "truth_model", spec->truth_model != NULL
+                                              ? spec->truth_model->name
+                                              : tt_model_for_role(TT_ROLE_REFERENCE)->name);
     if (r->lumped.judges) {
       tt_yaml_out_double(&y, "critical_velocity_min", spec->limit[TT_CON_CRITICAL_VELOCITY_MIN]);
       tt_yaml_out_bool(&y, "critical_velocity_min_met", r->lumped.met);

@@ -100,15 +100,6 @@ static void check_area(warnings *w, const tt_element_spec *spec, const char *nam
        name, spec->area_m2, hint[0] ? hint : " (the area is in m^2)");
 }
 
-int tt_approx_outside_validated(const tt_problem *problem, double *slack_ratio,
-                                double *traction_ratio) {
-  const tt_chain *chain = &problem->chain;
-  *slack_ratio = tt_chain_slack(chain) / chain->primary.length_m;
-  *traction_ratio = fmax(0.0, tt_system_effective_force(&problem->system)) /
-                    chain->primary.breaking_load_N;
-  return *slack_ratio > TT_APPROX_SLACK_RATIO_MAX || *traction_ratio > TT_APPROX_TRACTION_MAX;
-}
-
 size_t tt_problem_warnings(const tt_problem *problem, tt_warning *out, size_t max) {
   warnings w = {out, max, 0};
   for (size_t i = 0; i < problem->material_count; ++i) check_material(&w, &problem->materials[i]);

@@ -31,16 +31,4 @@ typedef struct {
  * checks above; returns how many there are (at most max). */
 size_t tt_problem_warnings(const tt_problem *problem, tt_warning *out, size_t max);
 
-/* The approximate model's validated domain (README: The approximate
- * model; tests/test_approx.c): chains whose slack ratio D / l_p is at
- * most TT_APPROX_SLACK_RATIO_MAX under a steady traction of at most
- * TT_APPROX_TRACTION_MAX x P_p.  Outside it the model has been measured
- * far off (45 % on the critical velocity at D / l_p = 20 % and 0.6 P_p,
- * results/compare/large-slack.md, and more beyond).  Returns 1 when the
- * problem's tether lies outside, with its two ratios filled; 0 inside. */
-#define TT_APPROX_SLACK_RATIO_MAX 0.10
-#define TT_APPROX_TRACTION_MAX (1.0 / 1.5)
-int tt_approx_outside_validated(const tt_problem *problem, double *slack_ratio,
-                                double *traction_ratio);
-
 #endif

@@ -14,7 +14,7 @@
 #include <stddef.h>
 
 #include "chain.h"
-#include "lumped.h"
+#include "model.h"
 #include "sha256.h"
 #include "status.h"
 #include "strength.h"
@@ -72,8 +72,7 @@ typedef struct tt_problem_s {
   tt_mark system_mark, tether_mark, cells_mark;
   tt_load_case *load_cases;  /* [load_case_count], in file order (owned) */
   size_t load_case_count;
-  tt_lumped_options lumped;  /* lumped: (the defaults when absent) */
-  int has_lumped;
+  tt_model_settings models;  /* every model's section (model.h; its defaults when absent) */
 } tt_problem;
 
 /* The system of load case `c`: the problem's masses and station velocity,

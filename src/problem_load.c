@@ -11,6 +11,7 @@
 #include "problem.h"
 #include "snap.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -35,8 +36,7 @@
   X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
   X(TOP_LOAD_CASES, "load_cases", TT_KIND_SEQUENCE, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_LUMPED, "lumped", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
+  X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
 enum { TOP_KEYS(TT_KEY_ID) };
 static const tt_key_spec top_keys[] = {TOP_KEYS(TT_KEY_ROW)};
 
@@ -364,34 +364,16 @@ static tt_status load_element(tt_schema *ctx, yaml_node_t *map, const char *pref
   return TT_OK;
 }
 
-/* lumped: the lumped-mass model's settings (lumped.h, MODEL.md section 13). */
-#define LUMPED_KEYS(X)                                                                       \
-  X(LUMP_SEGMENTS, "segments_per_element", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 1,         \
-    TT_LUMPED_SEGMENTS_MAX, 0, TT_LUMPED_SEGMENTS_DEFAULT, "")                               \
-  X(LUMP_DAMPING, "damping_ratio", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1, 0,            \
-    TT_LUMPED_DAMPING_DEFAULT, "")                                                           \
-  X(LUMP_TOLERANCE, "tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1e-12, 0.1, 0,        \
-    TT_LUMPED_TOLERANCE_DEFAULT, "")
-enum { LUMPED_KEYS(TT_KEY_ID) };
-static const tt_key_spec lumped_keys[] = {LUMPED_KEYS(TT_KEY_ROW)};
-
-static tt_status load_lumped(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
-  yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-  const char *prefix = "lumped";
-  uint64_t segments = TT_LUMPED_SEGMENTS_DEFAULT;
-  if (tt_schema_match(ctx, map, prefix, lumped_keys, TT_KEY_COUNT(lumped_keys), found, NULL) !=
-          TT_OK ||
-      (found[LUMP_SEGMENTS] != NULL &&
-       tt_schema_integer(ctx, found[LUMP_SEGMENTS], "lumped.segments_per_element",
-                         &lumped_keys[LUMP_SEGMENTS], &segments) != TT_OK) ||
-      tt_schema_read_number(ctx, found[LUMP_DAMPING], prefix, &lumped_keys[LUMP_DAMPING],
-                            &problem->lumped.damping_ratio) != TT_OK ||
-      tt_schema_read_number(ctx, found[LUMP_TOLERANCE], prefix, &lumped_keys[LUMP_TOLERANCE],
-                            &problem->lumped.tolerance) != TT_OK) {
+/* A model's own section (model.h): read by the model's record. */
+static tt_status load_model_section(tt_schema *ctx, yaml_node_t *map, const tt_model_type *type,
+                                    tt_problem *problem) {
+  const int i = tt_model_index(type);
+  assert(i >= 0);
+  if (type->options->load(ctx, map, problem->models.options[i].bytes) != TT_OK) {
     return ctx->diag->code;
   }
-  problem->lumped.segments_per_element = (size_t)segments;
-  problem->has_lumped = 1;
+  problem->models.present[i] = 1;
+  problem->models.mark[i] = tt_schema_mark(map);
   return TT_OK;
 }
 
@@ -523,8 +505,21 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
                    "found %s",
                    tt_schema_kind_name(root));
   }
+  /* the top level: the keys above, then every model's own section */
+  tt_key_spec keys[TT_SCHEMA_MAX_KEYS];
+  const tt_model_type *section_model[TT_SCHEMA_MAX_KEYS];
+  size_t key_count = TT_KEY_COUNT(top_keys);
+  memcpy(keys, top_keys, sizeof top_keys);
+  for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
+    const tt_model_options_type *o = tt_model_types[i]->options;
+    if (o == NULL) continue;
+    assert(key_count < TT_SCHEMA_MAX_KEYS);
+    const tt_key_spec row = {o->section, TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, ""};
+    section_model[key_count] = tt_model_types[i];
+    keys[key_count++] = row;
+  }
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-  if (tt_schema_match(ctx, root, "", top_keys, TT_KEY_COUNT(top_keys), found, NULL) != TT_OK ||
+  if (tt_schema_match(ctx, root, "", keys, key_count, found, NULL) != TT_OK ||
       load_name(ctx, found[TOP_NAME], problem) != TT_OK) {
     return ctx->diag->code;
   }
@@ -539,9 +534,11 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
       load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
     return ctx->diag->code;
   }
-  tt_lumped_options_default(&problem->lumped);
-  if (found[TOP_LUMPED] != NULL && load_lumped(ctx, found[TOP_LUMPED], problem) != TT_OK) {
-    return ctx->diag->code;
+  tt_model_settings_init(&problem->models);
+  for (size_t k = TT_KEY_COUNT(top_keys); k < key_count; ++k) {
+    if (found[k] != NULL && load_model_section(ctx, found[k], section_model[k], problem) != TT_OK) {
+      return ctx->diag->code;
+    }
   }
   if (found[TOP_LOAD_CASES] != NULL && load_cases(ctx, found[TOP_LOAD_CASES], problem) != TT_OK) {
     return ctx->diag->code;

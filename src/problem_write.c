@@ -31,7 +31,7 @@ static void write_element(tt_yaml_out *y, const char *key, const tt_problem *pro
 static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   tt_yaml_out_begin_map(y, "design");
   tt_yaml_out_string(y, "objective", tt_objective_name(d->objective));
-  if (d->truth_lumped) tt_yaml_out_string(y, "truth_model", "lumped");
+  if (d->truth_model != NULL) tt_yaml_out_string(y, "truth_model", d->truth_model->name);
   tt_yaml_out_begin_map(y, "variables");
   for (size_t k = 0; k < d->variable_count; ++k) {
     const tt_variable *v = &d->variables[k];
@@ -145,11 +145,12 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
-  if (problem->has_lumped) {
-    tt_yaml_out_begin_map(&y, "lumped");
-    tt_yaml_out_uint(&y, "segments_per_element", problem->lumped.segments_per_element);
-    tt_yaml_out_double(&y, "damping_ratio", problem->lumped.damping_ratio);
-    tt_yaml_out_double(&y, "tolerance", problem->lumped.tolerance);
+  /* every model section the file gave, written by its model's record */
+  for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
+    const tt_model_options_type *o = tt_model_types[i]->options;
+    if (o == NULL || !problem->models.present[i]) continue;
+    tt_yaml_out_begin_map(&y, o->section);
+    o->write(&y, problem->models.options[i].bytes);
     tt_yaml_out_end_map(&y);
   }
   if (design != NULL && design->present) write_design(&y, design);

@@ -149,7 +149,7 @@ typedef struct {
   char lumped_reason[TT_DIAG_MESSAGE_SIZE + 64];
   double critical_lumped;
   tt_snap_summary at_lumped;
-  tt_lumped_stats lumped_stats;
+  tt_model_stats lumped_stats;
   double transit_s;
   size_t case_count;
   struct {
@@ -380,10 +380,10 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
   r->mu = tt_system_reduced_mass(&problem->system);
   r->feff = tt_system_effective_force(&problem->system);
   r->models_prepared = 1;
-  if ((s = tt_model_prepare(&r->models[REVIEW_EXACT], &tt_model_exact, chain, r->strengths,
-                            (double)chain->cells)) != TT_OK ||
-      (s = tt_model_prepare(&r->models[REVIEW_APPROX], &tt_model_approx, chain, r->strengths,
-                            (double)chain->cells)) != TT_OK ||
+  if ((s = tt_model_prepare(&r->models[REVIEW_EXACT], tt_model_for_role(TT_ROLE_REFERENCE), chain,
+                            r->strengths, (double)chain->cells, &problem->models, NULL)) != TT_OK ||
+      (s = tt_model_prepare(&r->models[REVIEW_APPROX], tt_model_for_role(TT_ROLE_SEARCH), chain,
+                            r->strengths, (double)chain->cells, &problem->models, NULL)) != TT_OK ||
       (s = tt_model_critical_velocity(&r->models[REVIEW_EXACT], r->mu, r->feff,
                                       &r->critical_exact)) != TT_OK ||
       (s = tt_model_critical_velocity(&r->models[REVIEW_APPROX], r->mu, r->feff,
@@ -416,19 +416,21 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     }
   }
   /* the truth check with the tether's inertia */
-  r->transit_s = tt_lumped_transit_time(chain);
+  r->transit_s = tt_chain_transit_time(chain);
   {
-    tt_lumped *lumped = NULL;
+    const tt_model_type *truth = tt_design_model(options->design, TT_ROLE_TRUTH);
+    tt_model lumped;
     tt_diag local;
     tt_diag_init(&local);
-    s = tt_lumped_create(chain, r->strengths, &problem->lumped, &lumped, &local);
+    s = tt_model_prepare(&lumped, truth, chain, r->strengths, (double)chain->cells,
+                         &problem->models, &local);
     if (s == TT_OK) {
       tt_snap_setup setup;
       const double u = r->has_snap ? r->u0 : r->u_below;
       s = tt_snap_setup_init(&setup, chain, r->strengths, &problem->system, u, NULL);
-      if (s == TT_OK) s = tt_lumped_critical_velocity(lumped, &setup, &r->critical_lumped);
+      if (s == TT_OK) s = tt_model_critical_velocity_for(&lumped, &setup, &r->critical_lumped);
       if (s == TT_OK) {
-        s = tt_lumped_response(lumped, &setup, 0.0, NULL, NULL, &r->at_lumped, &r->lumped_stats);
+        s = tt_model_response(&lumped, &setup, 0.0, NULL, NULL, &r->at_lumped, &r->lumped_stats);
       }
       if (s == TT_OK) {
         r->has_lumped = 1;
@@ -439,7 +441,7 @@ static tt_status gather(review_data *r, const tt_problem *problem, const tt_revi
     } else {
       snprintf(r->lumped_reason, sizeof r->lumped_reason, "%s", local.message);
     }
-    tt_lumped_destroy(lumped);
+    tt_model_release(&lumped);
     if (s == TT_ERR_NOMEM) return s;
     s = TT_OK;
   }
@@ -539,9 +541,10 @@ static tt_status figure_quasi_static(const review_data *r, const char *folder, t
            tt_model_quasi_static(&r->models[REVIEW_APPROX], trace_point, &approx);
   char label_exact[96], label_approx[96], label_conv[96];
   snprintf(label_exact, sizeof label_exact, "%s, W = %.4g kJ",
-           tt_model_exact.curve_label, r->capacity.energy_to_failure_J / 1e3);
+           tt_model_for_role(TT_ROLE_REFERENCE)->curve_label, r->capacity.energy_to_failure_J / 1e3);
   snprintf(label_approx, sizeof label_approx, "%s, W = %.4g kJ",
-           tt_model_approx.curve_label, r->approx_capacity.energy_to_failure_J / 1e3);
+           tt_model_for_role(TT_ROLE_SEARCH)->curve_label,
+           r->approx_capacity.energy_to_failure_J / 1e3);
   tt_series series[3] = {{zig.d, zig.p, zig.count, label_exact, TT_LINE_FIRST},
                          {approx.d, approx.p, approx.count, label_approx, TT_LINE_SECOND},
                          {NULL, NULL, 0, label_conv, TT_LINE_THIRD}};
@@ -1126,14 +1129,14 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
   }
   /* the validated domain of the approximate model, and the 2 % the
    * command line's --model approx warning allows outside it */
-  double domain_slack = 0, domain_traction = 0;
-  const int outside = tt_approx_outside_validated(r->problem, &domain_slack, &domain_traction);
-  const int off = !(fabs(gap_critical) <= 0.02);
-  char domain[200];
+  tt_model_domain validity;
+  tt_model_domain_of(tt_model_for_role(TT_ROLE_SEARCH), &r->problem->chain, &r->problem->system,
+                     &validity);
+  const int outside = validity.outside;
+  const int off = !(fabs(gap_critical) <= TT_DOMAIN_WARNING_GAP);
+  char domain[300];
   snprintf(domain, sizeof domain,
-           "This tether lies outside the approximate model's validated domain (slack ratio "
-           "%.3g %% against at most %.3g %%, steady traction %.3g x P_p against at most %.3g)",
-           100 * domain_slack, 100 * TT_APPROX_SLACK_RATIO_MAX, domain_traction, TT_APPROX_TRACTION_MAX);
+           "This tether lies outside the approximate model's validated domain (%s)", validity.why);
   char agreement[128];
   if (fabs(gap_critical) < 1e-9) {
     snprintf(agreement, sizeof agreement, "agrees with the exact one (both put the energy "
@@ -1520,17 +1523,20 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                                                : "; the snap the massless model fails is arrested",
                   100 * dp);
       }
-      paragraph(d, "Lumped model settings: %zu segment(s) per element, damping ratio %.3g, energy "
-                   "tolerance %.3g (step %.4g s, largest energy-balance residual %.2g); the "
-                   "critical velocity is the lowest failing snap on a 5 %% grid scanned upwards "
-                   "from half the first break's velocity, refined to %.0e relative (the lumped "
-                   "outcome need not change only once with the velocity). Undamped, the "
-                   "energy the massless model loses at a break stays in the chain, and its "
-                   "impact on the engaging secondary can break it: the damping ratio of a real "
-                   "tether decides how much of the massless answer survives.",
-                p->lumped.segments_per_element, p->lumped.damping_ratio, p->lumped.tolerance,
-                r->lumped_stats.step_s, r->lumped_stats.energy_residual,
-                TT_LUMPED_CRITICAL_TOLERANCE);
+      const tt_model_type *truth = tt_design_model(options->design, TT_ROLE_TRUTH);
+      char settings[256] = "", method[256] = "";
+      if (truth->options != NULL) {
+        truth->options->describe(settings, sizeof settings,
+                                 tt_model_settings_of(&p->models, truth));
+      }
+      if (truth->describe_critical != NULL) truth->describe_critical(method, sizeof method);
+      paragraph(d, "Lumped model settings: %s (step %.4g s, largest energy-balance residual "
+                   "%.2g); the critical velocity is %s (the lumped outcome need not change only "
+                   "once with the velocity). Undamped, the energy the massless model loses at a "
+                   "break stays in the chain, and its impact on the engaging secondary can break "
+                   "it: the damping ratio of a real tether decides how much of the massless "
+                   "answer survives.",
+                settings, r->lumped_stats.step_s, r->lumped_stats.energy_residual, method);
     }
   }
 
@@ -1770,12 +1776,9 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
                    "real sub-ropes scatter (a reliability: section says by how much that costs).");
     }
     paragraph(d, "The approximate model is the seed's three stages of equal work, validated "
-                 "against the exact model for slack ratios up to %.3g %% under a steady traction "
-                 "up to %.3g x P_p (beyond, it has been measured 45 %% off on the critical "
-                 "velocity at 20 %% and 0.6 P_p): this design lies %s that domain (slack ratio "
-                 "%.3g %%, steady traction %.3g x P_p).",
-              100 * TT_APPROX_SLACK_RATIO_MAX, TT_APPROX_TRACTION_MAX,
-              outside ? "OUTSIDE" : "inside", 100 * domain_slack, domain_traction);
+                 "against the exact model for %s (beyond, it has been measured 45 %% off on the "
+                 "critical velocity at 20 %% and 0.6 P_p): this design lies %s that domain (%s).",
+              validity.limits, outside ? "OUTSIDE" : "inside", validity.measured);
   }
 
   heading(d, 2, "provenance", "Provenance");

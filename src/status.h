@@ -1,7 +1,10 @@
 /* status.h: the one list of status codes, and the diagnostic record that
  * carries an error's message and its place in an input file.
  *
- * Conventions: TT_OK is 0, errors are negative.  Outcomes of a computation
+ * Conventions: TT_OK is 0, errors are negative.  Bad input (TT_ERR_SYNTAX,
+ * TT_ERR_SCHEMA, TT_ERR_RANGE, TT_ERR_TAILORING) is the user's to fix;
+ * TT_ERR_BUDGET is a computation that did not converge or ran out of its
+ * step or evaluation budget on valid input (a failed run, not bad input).  Outcomes of a computation
  * (a response that is arrested, an optimizer that stops at its evaluation
  * limit) are data in the result structs, never status codes.
  *
@@ -26,7 +29,8 @@
   X(TT_ERR_TAILORING, -6, "tailoring condition violated")                    \
   X(TT_ERR_INVALID, -7, "invalid argument")                                  \
   X(TT_ERR_NONFINITE, -8, "non-finite result")                               \
-  X(TT_ERR_USAGE, -9, "usage error")
+  X(TT_ERR_USAGE, -9, "usage error")                                         \
+  X(TT_ERR_BUDGET, -10, "did not converge within its budget")
 
 typedef enum {
 #define TT_STATUS_ENUM(code, value, text) code = value,

@@ -243,9 +243,10 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
   }
   if (found[DES_TRUTH] != NULL) {
     const char *truth = tt_schema_text(found[DES_TRUTH]);
-    if (strcmp(truth, "lumped") == 0) {
-      design->truth_lumped = 1;
-    } else if (strcmp(truth, "exact") != 0) {
+    const tt_model_type *named = tt_model_find(truth);
+    if (named != NULL && (named->roles & TT_ROLE_TRUTH)) {
+      design->truth_model = named;
+    } else if (named == NULL || !(named->roles & TT_ROLE_REFERENCE)) {
       return tt_schema_fail(ctx, found[DES_TRUTH], TT_ERR_SCHEMA,
                             "'design.truth_model' is '%s'; allowed: exact (the default: the "
                             "re-check judges every constraint), lumped (critical_velocity_min "

@@ -31,7 +31,7 @@
 /* The exact model, through the model table (the reference here). */
 static void exact_critical(const tt_chain *chain, double mu, double feff, double *out) {
   tt_model model;
-  if (tt_model_prepare(&model, &tt_model_exact, chain, NULL, (double)chain->cells) == TT_OK) {
+  if (tt_model_prepare(&model, tt_model_find("exact"), chain, NULL, (double)chain->cells, NULL, NULL) == TT_OK) {
     tt_model_critical_velocity(&model, mu, feff, out);
   }
   tt_model_release(&model);
@@ -39,8 +39,8 @@ static void exact_critical(const tt_chain *chain, double mu, double feff, double
 
 static void exact_summary(const tt_snap_setup *setup, tt_snap_summary *out) {
   tt_model model;
-  if (tt_model_prepare(&model, &tt_model_exact, setup->chain, setup->strengths,
-                       (double)setup->chain->cells) == TT_OK) {
+  if (tt_model_prepare(&model, tt_model_find("exact"), setup->chain, setup->strengths,
+                       (double)setup->chain->cells, NULL, NULL) == TT_OK) {
     tt_model_summary(&model, setup, out);
   }
   tt_model_release(&model);

@@ -517,7 +517,7 @@ static void test_tensioned(void) {
     /* the approximate model from the same start: one cell is the exact
      * model, and at rest it stays at rest */
     tt_model approx;
-    tt_model_prepare(&approx, &tt_model_approx, &chain, NULL, (double)chain.cells);
+    tt_model_prepare(&approx, tt_model_find("approx"), &chain, NULL, (double)chain.cells, NULL, NULL);
     double approx_critical;
     tt_model_critical_velocity_from(&approx, mu, feff, d0, &approx_critical);
     tt_snap_summary a;

@@ -38,7 +38,7 @@ static void set_mass_ratio(tt_chain *c, double ratio, double m) {
 
 static tt_status lumped_summary(const tt_chain *c, const tt_strengths *st,
                                 const tt_snap_setup *setup, const tt_lumped_options *o,
-                                tt_snap_summary *out, tt_lumped_stats *stats) {
+                                tt_snap_summary *out, tt_model_stats *stats) {
   tt_lumped *l = NULL;
   tt_status s = tt_lumped_create(c, st, o, &l, NULL);
   if (s == TT_OK) s = tt_lumped_response(l, setup, 0.0, NULL, NULL, out, stats);
@@ -50,7 +50,7 @@ typedef struct {
   double first_break;
 } lumped_probe;
 
-static int first_break_sample(void *user, const tt_lumped_sample *s) {
+static int first_break_sample(void *user, const tt_model_sample *s) {
   lumped_probe *p = user;
   if (s->event == TT_EVENT_BREAK && !(p->first_break > 0)) p->first_break = s->time_s;
   return 1;
@@ -211,7 +211,7 @@ typedef struct {
   double arrival;           /* first time the station end reaches rho c A v */
 } wave_probe;
 
-static int wave_sample(void *user, const tt_lumped_sample *s) {
+static int wave_sample(void *user, const tt_model_sample *s) {
   wave_probe *w = user;
   if (s->time_s > 0.2 * w->transit && s->time_s < 1.8 * w->transit) {
     w->sum += s->force_N;
@@ -242,7 +242,7 @@ static void test_waves(void) {
   const double cw = sqrt(E / rho);
   w.transit = L / cw;
   w.impedance_force = rho * cw * A * v;
-  check_close("transit time L/c", tt_lumped_transit_time(&c), w.transit, 1e-12, 0);
+  check_close("transit time L/c", tt_chain_transit_time(&c), w.transit, 1e-12, 0);
   tt_snap_summary out;
   const tt_status s = tt_lumped_response(l, &setup, w.transit / 2000, wave_sample, &w, &out, NULL);
   check_true(s == TT_OK || s == TT_ERR_IO, "the response ran (%d)", (int)s);
@@ -330,7 +330,7 @@ static void test_energy(void) {
   tt_snap_setup_init(&setup, &c, NULL, &sys, 0.9 * uc, NULL);
   tt_lumped_options o = {1, 0.0, 1e-6};
   tt_snap_summary out;
-  tt_lumped_stats stats;
+  tt_model_stats stats;
   lumped_summary(&c, NULL, &setup, &o, &out, &stats);
   const double fragment = 0.5 * 2000.0 * 2000.0 * (0.5 / 1e5);
   const double final = out.outcome == TT_OUTCOME_FAILED ? 0.5 * 1e5 * 1e5 * (0.6 / 2e5) : 0.0;
@@ -567,7 +567,7 @@ static void test_gsl_reference(void) {
     tt_lumped_create(&c, NULL, &o, &l, NULL);
     lumped_probe probe = {0};
     tt_snap_summary out;
-    tt_lumped_stats stats;
+    tt_model_stats stats;
     const tt_status status =
         tt_lumped_response(l, &setup, 1.0, first_break_sample, &probe, &out, &stats);
     tt_lumped_destroy(l);
@@ -575,7 +575,7 @@ static void test_gsl_reference(void) {
     /* the same equations: node masses from the elements' halves */
     const double half = 0.5 * lambdas[k] * (0.5 + 0.55);
     ref_chain rc = {m + half, 2 * half, F1, 0.5, 0.55, 1e5 / 0.5, 2e5 / 0.55, 2000, 20000, {0, 0}};
-    const ref_result ref = ref_run(&rc, velocities[k], 1.0, 2 * tt_lumped_transit_time(&c));
+    const ref_result ref = ref_run(&rc, velocities[k], 1.0, 2 * tt_chain_transit_time(&c));
     printf("   tether/airborne mass %.3g: %zu broken, steps %zu (step %.3g s)\n",
            2 * 2 * half / m, out.broken_primaries, stats.steps, stats.step_s);
     check_true((int)out.broken_primaries == ref.broken && out.outcome == TT_OUTCOME_ARRESTED &&

@@ -230,7 +230,7 @@ static void test_deterministic_limit(void) {
   tt_model exact;
   double critical = 0;
   const double mu = tt_system_reduced_mass(&p->system), feff = tt_system_effective_force(&p->system);
-  tt_model_prepare(&exact, &tt_model_exact, &p->chain, NULL, 2);
+  tt_model_prepare(&exact, tt_model_find("exact"), &p->chain, NULL, 2, NULL, NULL);
   tt_model_critical_velocity(&exact, mu, feff, &critical);
   tt_model_release(&exact);
   const struct {

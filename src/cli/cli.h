@@ -201,7 +201,7 @@ int cli_finish_stdout(void);
 int cli_finish_summary(tt_yaml_out *summary);
 
 /* A --model choice: one registered model (model.h), or with `both` the
- * approximate model against the exact one. */
+ * search model (approx) against the reference model (exact). */
 typedef struct {
   const tt_model_type *model; /* NULL with both */
   int both;
@@ -214,6 +214,9 @@ int cli_parse_model(const char *command, const char *value, int allow_both, cli_
 
 /* The model's name, or "both". */
 const char *cli_model_name(cli_model model);
+
+/* The default choice: the reference model (exact). */
+cli_model cli_model_reference(void);
 
 /* `tether capacity FILE [--curve PATH]` (curve may be NULL). */
 int cli_capacity(const char *file, const char *curve);
@@ -229,7 +232,8 @@ typedef struct {
   const char *history, *events; /* NULL: none */
   size_t samples;
 } cli_simulate_settings;
-#define CLI_SIMULATE_DEFAULTS {{&tt_model_exact, 0}, NULL, NULL, NULL, NULL, 2000}
+/* model {NULL, 0}: the reference model */
+#define CLI_SIMULATE_DEFAULTS {{NULL, 0}, NULL, NULL, NULL, NULL, 2000}
 
 /* `tether simulate FILE` with its settings. */
 int cli_simulate(const char *file, const cli_simulate_settings *settings);
@@ -250,12 +254,14 @@ void cli_case_release(cli_case *c);
  * Returns TT_EXIT_OK, or an exit code after printing the error. */
 int cli_case_set_cells(cli_case *c, size_t cells);
 
-/* With --model approx on a tether outside the approximate model's
- * validated domain (plausibility.h) whose approximate critical velocity
- * is more than 2 % off the exact one: a warning on stderr with the two
- * ratios, the bounds and both critical velocities (`approx_critical`
- * when known, else NAN: computed here). */
-void cli_warn_approx_domain(const char *file, const cli_case *c, double approx_critical);
+/* With a --model whose tether lies outside the model's validated domain
+ * (its record's domain operation) and whose critical velocity is more
+ * than TT_DOMAIN_WARNING_GAP off the reference model's: a warning on
+ * stderr with the measured ratios, the bounds and both critical
+ * velocities (`critical`, the model's, when known, else NAN: computed
+ * here). */
+void cli_warn_domain(const char *file, const cli_case *c, const tt_model_type *type,
+                     double critical);
 
 
 /* The snap velocity to use: --velocity's text when given (must be a finite
@@ -265,8 +271,8 @@ int cli_snap_velocity(const char *command, const cli_case *c, const char *overri
                       double *velocity);
 
 /* Summary of one model at `velocity` (the model prepared for the case's
- * chain and strengths, at its whole cell count); TT_OK or
- * TT_ERR_NONFINITE. */
+ * chain, strengths and model settings, at its whole cell count); TT_OK,
+ * TT_ERR_BUDGET, TT_ERR_NOMEM or TT_ERR_NONFINITE. */
 tt_status cli_case_summary(const cli_case *c, const tt_model_type *model, double velocity,
                            tt_snap_summary *out);
 /* The same for the system `system` (a load case's) from start state
@@ -275,19 +281,21 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *model,
                                 const tt_system *system, double velocity, tt_start_state start,
                                 tt_snap_summary *out);
 
-/* Whether `type` can run the case: the lumped model needs the elements'
- * mass (prints the located reason; exit code, TT_EXIT_OK when it can). */
+/* Whether `type` can be prepared for the case (the lumped model needs the
+ * elements' mass): prints the located reason the model gives; exit code
+ * (2 for a tether the model cannot take), TT_EXIT_OK when it can. */
 int cli_model_check(const cli_case *c, const tt_model_type *type);
 
-/* Prints why a model's summary or critical velocity failed (a status of
- * cli_case_summary_from / cli_case_critical_from): TT_ERR_INVALID, the
- * model did not finish (the lumped model's budget or tolerance). */
-void cli_print_model_failure(const char *file, tt_status status);
+/* Prints why model `type`'s summary or critical velocity failed (a
+ * status of cli_case_summary_from / cli_case_critical_from):
+ * TT_ERR_BUDGET, the model did not finish (which budget, and what to
+ * change, from the model's record), out of memory, or not finite. */
+void cli_print_model_failure(const char *file, const tt_model_type *type, tt_status status);
 
 /* Critical velocity of one model. */
 tt_status cli_case_critical(const cli_case *c, const tt_model_type *model, double *critical);
 /* The same for `system` from `start`; TT_ERR_RANGE when a tensioned start
- * has no equilibrium. */
+ * has no equilibrium (the setup's only failure). */
 tt_status cli_case_critical_from(const cli_case *c, const tt_model_type *model,
                                  const tt_system *system, tt_start_state start,
                                  double *critical);

@@ -4,21 +4,30 @@
 #include <stdio.h>
 
 #include "cli.h"
-#include "plausibility.h"
 #include "model.h"
 
 int cli_model_check(const cli_case *c, const tt_model_type *type) {
-  if (type != &tt_model_lumped) return TT_EXIT_OK;
+  const tt_chain *chain = &c->problem->chain;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_lumped *l = NULL;
-  const tt_status status =
-      tt_lumped_create(&c->problem->chain, c->strengths, &c->problem->lumped, &l, &diag);
-  tt_lumped_destroy(l);
+  tt_model model;
+  const tt_status status = tt_model_prepare(&model, type, chain, c->strengths,
+                                            (double)chain->cells, &c->problem->models, &diag);
+  tt_model_release(&model);
   if (status == TT_OK) return TT_EXIT_OK;
+  if (status == TT_ERR_NOMEM) {
+    fprintf(stderr, "%s: error: out of memory\n", c->problem->path);
+    return TT_EXIT_FAILED;
+  }
   fprintf(stderr, "%s:%zu:%zu: error: %s\n", c->problem->path, c->problem->tether_mark.line,
-          c->problem->tether_mark.column, diag.message);
-  return status == TT_ERR_NOMEM ? TT_EXIT_FAILED : TT_EXIT_INPUT;
+          c->problem->tether_mark.column,
+          diag.code != TT_OK ? diag.message : "the model cannot be prepared for this design");
+  return status == TT_ERR_RANGE ? TT_EXIT_INPUT : TT_EXIT_FAILED;
+}
+
+cli_model cli_model_reference(void) {
+  const cli_model model = {tt_model_for_role(TT_ROLE_REFERENCE), 0};
+  return model;
 }
 
 tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
@@ -30,11 +39,9 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
                                               NULL);
   if (status != TT_OK) return status;
   tt_model model;
-  status = tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
-                                 &c->problem->lumped);
+  status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells,
+                            &c->problem->models, NULL);
   if (status == TT_OK) status = tt_model_summary(&model, &setup, out);
-  /* a model that could not finish, apart from a start without equilibrium */
-  if (status == TT_ERR_RANGE) status = TT_ERR_INVALID;
   tt_model_release(&model);
   return status;
 }
@@ -54,10 +61,9 @@ tt_status cli_case_critical_from(const cli_case *c, const tt_model_type *type,
       tt_snap_setup_init_state(&setup, chain, c->strengths, system, 1.0, start, NULL);
   if (status != TT_OK) return status;
   tt_model model;
-  status = tt_model_prepare_with(&model, type, chain, c->strengths, (double)chain->cells,
-                                 &c->problem->lumped);
+  status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells,
+                            &c->problem->models, NULL);
   if (status == TT_OK) status = tt_model_critical_velocity_for(&model, &setup, critical);
-  if (status == TT_ERR_RANGE) status = TT_ERR_INVALID;
   tt_model_release(&model);
   return status;
 }
@@ -66,12 +72,11 @@ tt_status cli_case_critical(const cli_case *c, const tt_model_type *type, double
   return cli_case_critical_from(c, type, &c->problem->system, TT_START_SLACK, critical);
 }
 
-void cli_print_model_failure(const char *file, tt_status status) {
-  if (status == TT_ERR_INVALID) {
-    fprintf(stderr, "%s: error: the model did not finish: the lumped model's step budget "
-                    "(2e8 steps) or its energy tolerance cannot be met for this design (raise "
-                    "lumped.tolerance or lower lumped.segments_per_element)\n",
-            file);
+void cli_print_model_failure(const char *file, const tt_model_type *type, tt_status status) {
+  if (status == TT_ERR_BUDGET) {
+    char budget[320] = "its budget cannot be met for this design";
+    if (type->describe_budget != NULL) type->describe_budget(budget, sizeof budget);
+    fprintf(stderr, "%s: error: the %s did not finish: %s\n", file, type->title, budget);
   } else if (status == TT_ERR_NOMEM) {
     fprintf(stderr, "%s: error: out of memory\n", file);
   } else {
@@ -111,26 +116,25 @@ void cli_write_difference(tt_yaml_out *y, const tt_snap_summary *a, const tt_sna
                      cli_relative_difference(a->release_velocity_mps, e->release_velocity_mps));
 }
 
-void cli_warn_approx_domain(const char *file, const cli_case *c, double approx_critical) {
-  double slack_ratio = 0, traction_ratio = 0;
-  if (!tt_approx_outside_validated(c->problem, &slack_ratio, &traction_ratio)) return;
+void cli_warn_domain(const char *file, const cli_case *c, const tt_model_type *type,
+                     double critical) {
+  tt_model_domain domain;
+  tt_model_domain_of(type, &c->problem->chain, &c->problem->system, &domain);
+  if (!domain.outside) return;
+  const tt_model_type *reference = tt_model_for_role(TT_ROLE_REFERENCE);
   double exact = NAN;
-  if (isnan(approx_critical) && cli_case_critical(c, &tt_model_approx, &approx_critical) != TT_OK) {
-    approx_critical = NAN;
-  }
-  if (cli_case_critical(c, &tt_model_exact, &exact) != TT_OK) exact = NAN;
+  if (isnan(critical) && cli_case_critical(c, type, &critical) != TT_OK) critical = NAN;
+  if (cli_case_critical(c, reference, &exact) != TT_OK) exact = NAN;
   /* outside the domain the model can still be right for a given design
    * (the bundled kite's optimum agrees to 1e-9): warn when it is not */
-  if (!(fabs(approx_critical - exact) > 0.02 * fabs(exact)) && !isnan(approx_critical) &&
+  if (!(fabs(critical - exact) > TT_DOMAIN_WARNING_GAP * fabs(exact)) && !isnan(critical) &&
       !isnan(exact)) {
     return;
   }
   fprintf(stderr,
-          "%s: warning: this tether lies outside the approximate model's validated domain "
-          "(slack ratio %.3g %% against at most %.3g %%, steady traction %.3g x P_p against at "
-          "most %.3g), and here the model is off: its critical velocity is %.6g m/s against the "
-          "exact model's %.6g m/s (%+.3g %%): use --model exact\n",
-          file, 100 * slack_ratio, 100 * TT_APPROX_SLACK_RATIO_MAX, traction_ratio,
-          TT_APPROX_TRACTION_MAX, approx_critical, exact,
-          100 * cli_relative_difference(approx_critical, exact));
+          "%s: warning: this tether lies outside the %s's validated domain (%s), and here the "
+          "model is off: its critical velocity is %.6g m/s against the %s's %.6g m/s (%+.3g %%): "
+          "use --model %s\n",
+          file, type->title, domain.why, critical, reference->title, exact,
+          100 * cli_relative_difference(critical, exact), reference->name);
 }

@@ -34,8 +34,8 @@ static tt_status evaluate(const tt_model_type *type, const cli_case *c,
                           const tt_snap_setup *setup, tt_snap_summary *summary) {
   const tt_chain *chain = &c->problem->chain;
   tt_model model;
-  tt_status status = tt_model_prepare_with(&model, type, chain, c->strengths,
-                                           (double)chain->cells, &c->problem->lumped);
+  tt_status status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells,
+                                      &c->problem->models, NULL);
   if (status == TT_OK) status = tt_model_summary(&model, setup, summary);
   tt_model_release(&model);
   return status;
@@ -43,7 +43,7 @@ static tt_status evaluate(const tt_model_type *type, const cli_case *c,
 
 int tt_cmd_bench(int argc, char **argv) {
   const char *file = NULL, *velocity_text = NULL;
-  cli_model model = {&tt_model_exact, 0};
+  cli_model model = cli_model_reference();
   size_t repeat = 0, cells = 0;
   const cli_option_spec flags[] = {
       {"--model", CLI_OPTION_MODEL, &model, 0, 0},
@@ -70,15 +70,18 @@ int tt_cmd_bench(int argc, char **argv) {
   if (velocity_text != NULL) {
     code = cli_snap_velocity("bench", &c, velocity_text, &velocity);
   } else {
+    /* a model whose critical velocity is a search (an integrated one)
+     * at its own, the longest response; a closed-form one 5 % above the
+     * reference model's, a failing snap that walks every stage */
     double critical = 0;
-    const int lumped = model.model == &tt_model_lumped;
-    const tt_status status =
-        cli_case_critical(&c, lumped ? &tt_model_lumped : &tt_model_exact, &critical);
+    const int searched = model.model->critical_tolerance > 0;
+    const tt_model_type *judge = searched ? model.model : tt_model_for_role(TT_ROLE_REFERENCE);
+    const tt_status status = cli_case_critical(&c, judge, &critical);
     if (status != TT_OK) {
-      cli_print_model_failure(file, status);
+      cli_print_model_failure(file, judge, status);
       code = TT_EXIT_FAILED;
     }
-    velocity = critical > 0 ? (lumped ? 1.0 : 1.05) * critical : 1.0;
+    velocity = critical > 0 ? (searched ? 1.0 : 1.05) * critical : 1.0;
   }
   if (code == TT_EXIT_OK) {
     tt_snap_setup setup;
@@ -88,7 +91,7 @@ int tt_cmd_bench(int argc, char **argv) {
     if (status == TT_OK) status = evaluate(model.model, &c, &setup, &summary);
     double once = cli_now_s() - start;
     if (status != TT_OK) {
-      cli_print_model_failure(file, status == TT_ERR_RANGE ? TT_ERR_INVALID : status);
+      cli_print_model_failure(file, model.model, status);
       cli_case_release(&c);
       return TT_EXIT_FAILED;
     }
@@ -129,19 +132,21 @@ int tt_cmd_bench(int argc, char **argv) {
     tt_yaml_out_uint(&y, "evaluations", (uint64_t)repeat * BATCHES);
     tt_yaml_out_double(&y, "seconds_per_evaluation", batch[0]);
     tt_yaml_out_double(&y, "seconds_per_evaluation_median", batch[BATCHES / 2]);
-    if (model.model == &tt_model_lumped) {
-      tt_lumped *l = NULL;
-      tt_lumped_stats stats;
-      if (tt_lumped_create(chain, c.strengths, &c.problem->lumped, &l, NULL) == TT_OK &&
-          tt_lumped_response(l, &setup, 0.0, NULL, NULL, &summary, &stats) == TT_OK) {
-        tt_yaml_out_uint(&y, "segments_per_element", c.problem->lumped.segments_per_element);
-        tt_yaml_out_uint(&y, "steps", stats.steps);
-        tt_yaml_out_double(&y, "step", stats.step_s);
-        tt_yaml_out_uint(&y, "runs", stats.runs);
-        tt_yaml_out_double(&y, "energy_residual", stats.energy_residual);
-      }
-      tt_lumped_destroy(l);
+    /* an integrated model: its settings and what the run measured */
+    tt_model prepared;
+    tt_model_stats stats;
+    if (tt_model_prepare(&prepared, model.model, chain, c.strengths, (double)chain->cells,
+                         &c.problem->models, NULL) == TT_OK &&
+        tt_model_response(&prepared, &setup, 0.0, NULL, NULL, &summary, &stats) == TT_OK &&
+        stats.integrated) {
+      const tt_model_options_type *o = model.model->options;
+      if (o != NULL) o->write(&y, tt_model_settings_of(&c.problem->models, model.model));
+      tt_yaml_out_uint(&y, "steps", stats.steps);
+      tt_yaml_out_double(&y, "step", stats.step_s);
+      tt_yaml_out_uint(&y, "runs", stats.runs);
+      tt_yaml_out_double(&y, "energy_residual", stats.energy_residual);
     }
+    tt_model_release(&prepared);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
   }

@@ -62,6 +62,12 @@ typedef struct {
   int approx_stage;
 } compare_row;
 
+/* Whether `other` is the three-stage search model, whose table names the
+ * stage its response ends in. */
+static int staged(const tt_model_type *other) {
+  return (other->roles & TT_ROLE_SEARCH) != 0 && other->sim_start != NULL;
+}
+
 static const char *stage_name(int stage) {
   return stage == 0 ? "I" : stage == 1 ? "II" : "III";
 }
@@ -74,7 +80,7 @@ static void csv_number(FILE *f, double x, int last) {
 static void write_csv(FILE *f, const tt_model_type *other, const compare_row *rows,
                       size_t count) {
   const char *o = other->name;
-  const int approx = other == &tt_model_approx;
+  const int approx = staged(other);
   fprintf(f, "cells,velocity_mps,velocity_ratio,outcome_exact,outcome_%s,outcome_match,%s", o,
           approx ? "approx_stage," : "");
   fprintf(f, "broken_primaries_exact,broken_primaries_%s,", o);
@@ -112,7 +118,7 @@ static void write_csv(FILE *f, const tt_model_type *other, const compare_row *ro
 static void write_markdown(FILE *f, const tt_model_type *other, const char *name,
                            const compare_row *rows, size_t count) {
   const char *o = other->name;
-  const int approx = other == &tt_model_approx;
+  const int approx = staged(other);
   if (approx) {
     fprintf(f, "# Approximate against exact model: %s\n\n", name);
     fprintf(f,
@@ -155,8 +161,8 @@ static void write_markdown(FILE *f, const tt_model_type *other, const char *name
   }
 }
 
-/* The stage in which the approximate response ends. */
-static int approx_end_stage(const cli_case *c, double velocity) {
+/* The stage in which the response of the staged model `other` ends. */
+static int approx_end_stage(const cli_case *c, const tt_model_type *other, double velocity) {
   const tt_chain *chain = &c->problem->chain;
   tt_snap_setup setup;
   tt_model model;
@@ -164,8 +170,8 @@ static int approx_end_stage(const cli_case *c, double velocity) {
   tt_phase phase;
   int stage = 0;
   tt_snap_setup_init(&setup, chain, c->strengths, &c->problem->system, velocity, NULL);
-  if (tt_model_prepare(&model, &tt_model_approx, chain, c->strengths, (double)chain->cells) ==
-      TT_OK) {
+  if (tt_model_prepare(&model, other, chain, c->strengths, (double)chain->cells,
+                       &c->problem->models, NULL) == TT_OK) {
     tt_model_sim_start(&sim, &model, &setup);
     while (tt_model_sim_next(&sim, &phase)) stage = (int)phase.stage;
   }
@@ -219,7 +225,8 @@ int tt_cmd_compare(int argc, char **argv) {
   double velocities[MAX_LIST], cells_list[MAX_LIST];
   int velocity_count = 0, cells_count = 0;
   const char *velocities_text = NULL, *cells_text = NULL;
-  cli_model model = {&tt_model_approx, 0};
+  const cli_model search = {tt_model_for_role(TT_ROLE_SEARCH), 0};
+  cli_model model = search;
   const cli_option_spec flags[] = {
       {"--model", CLI_OPTION_MODEL, &model, 0, 0},
       {"--velocities", CLI_OPTION_TEXT, &velocities_text, 0, 0},
@@ -252,7 +259,8 @@ int tt_cmd_compare(int argc, char **argv) {
   code = cli_case_load(file, &c);
   if (code != TT_EXIT_OK) return code;
   const tt_model_type *other = model.model;
-  if (other == &tt_model_exact) {
+  const tt_model_type *reference = tt_model_for_role(TT_ROLE_REFERENCE);
+  if (other == reference) {
     cli_case_release(&c);
     return cli_usage_error("compare", "--model exact: compare another model (approx or lumped) "
                                       "with the exact one");
@@ -271,7 +279,7 @@ int tt_cmd_compare(int argc, char **argv) {
       break;
     }
     double critical_exact = 0, critical_approx = 0;
-    if (cli_case_critical(&c, &tt_model_exact, &critical_exact) != TT_OK ||
+    if (cli_case_critical(&c, reference, &critical_exact) != TT_OK ||
         cli_case_critical(&c, other, &critical_approx) != TT_OK) {
       fprintf(stderr, "%s: error: a critical velocity is not finite for %zu cells\n", file,
               c.problem->chain.cells);
@@ -295,13 +303,13 @@ int tt_cmd_compare(int argc, char **argv) {
       r->velocity = list[k];
       r->critical_exact = critical_exact;
       r->critical_approx = critical_approx;
-      if (cli_case_summary(&c, &tt_model_exact, list[k], &r->exact) != TT_OK ||
+      if (cli_case_summary(&c, reference, list[k], &r->exact) != TT_OK ||
           cli_case_summary(&c, other, list[k], &r->approx) != TT_OK) {
         fprintf(stderr, "%s: error: a response is not finite (%zu cells, %.17g m/s)\n", file,
                 r->cells, list[k]);
         code = TT_EXIT_FAILED;
       }
-      if (other == &tt_model_approx) r->approx_stage = approx_end_stage(&c, list[k]);
+      if (staged(other)) r->approx_stage = approx_end_stage(&c, other, list[k]);
     }
   }
   if (code == TT_EXIT_OK) code = write_outputs(out, other, c.problem->name, rows, count);

@@ -21,7 +21,7 @@ static const char *critical_help =
 
 int tt_cmd_critical(int argc, char **argv) {
   const char *file = NULL;
-  cli_model model = {&tt_model_exact, 0};
+  cli_model model = cli_model_reference();
   const cli_option_spec flags[] = {
       {"--model", CLI_OPTION_MODEL_OR_BOTH, &model, 0, 0},
   };
@@ -33,8 +33,28 @@ int tt_cmd_critical(int argc, char **argv) {
   return cli_critical(file, model);
 }
 
+/* The critical velocity of the chosen model, or with both the search
+ * model's in *approx and the reference model's in *exact; *failed names
+ * the model that failed. */
+static tt_status critical_of(const cli_case *c, cli_model model, const tt_system *system,
+                             tt_start_state start, double *approx, double *exact,
+                             const tt_model_type **failed) {
+  if (!model.both) {
+    *failed = model.model;
+    return cli_case_critical_from(c, model.model, system, start, exact);
+  }
+  *failed = tt_model_for_role(TT_ROLE_SEARCH);
+  tt_status status = cli_case_critical_from(c, *failed, system, start, approx);
+  if (status == TT_OK) {
+    *failed = tt_model_for_role(TT_ROLE_REFERENCE);
+    status = cli_case_critical_from(c, *failed, system, start, exact);
+  }
+  return status;
+}
+
 /* load_cases: every case's critical velocity by the chosen model (or both). */
-static tt_status write_load_cases(tt_yaml_out *y, const cli_case *c, cli_model model) {
+static tt_status write_load_cases(tt_yaml_out *y, const cli_case *c, cli_model model,
+                                  const tt_model_type **failed) {
   const tt_problem *p = c->problem;
   tt_yaml_out_begin_map(y, "load_cases");
   for (size_t k = 0; k < p->load_case_count; ++k) {
@@ -43,13 +63,7 @@ static tt_status write_load_cases(tt_yaml_out *y, const cli_case *c, cli_model m
     tt_load_case_system(p, lc, &system);
     const tt_start_state start = lc->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
     double approx = 0, exact = 0;
-    tt_status status = TT_OK;
-    if (model.both) {
-      status = cli_case_critical_from(c, &tt_model_approx, &system, start, &approx);
-      if (status == TT_OK) status = cli_case_critical_from(c, &tt_model_exact, &system, start, &exact);
-    } else {
-      status = cli_case_critical_from(c, model.model, &system, start, &exact);
-    }
+    const tt_status status = critical_of(c, model, &system, start, &approx, &exact, failed);
     if (status != TT_OK) return status;
     tt_yaml_out_begin_map(y, lc->name);
     tt_yaml_out_string(y, "initial_state", tt_start_state_str(start));
@@ -82,15 +96,11 @@ int cli_critical(const char *file, cli_model model) {
   }
   const tt_system *system = &c.problem->system;
   double approx = 0, exact = 0;
-  tt_status status = TT_OK;
-  if (model.both) {
-    status = cli_case_critical(&c, &tt_model_approx, &approx);
-    if (status == TT_OK) status = cli_case_critical(&c, &tt_model_exact, &exact);
-  } else {
-    status = cli_case_critical(&c, model.model, &exact);
-  }
+  const tt_model_type *failed = NULL;
+  const tt_status status =
+      critical_of(&c, model, system, TT_START_SLACK, &approx, &exact, &failed);
   if (status != TT_OK) {
-    cli_print_model_failure(file, status);
+    cli_print_model_failure(file, failed, status);
     code = TT_EXIT_FAILED;
   } else {
     tt_yaml_out y;
@@ -109,24 +119,29 @@ int cli_critical(const char *file, cli_model model) {
     } else {
       const double critical = exact; /* the chosen model's */
       tt_yaml_out_double(&y, "critical_velocity", critical);
-      if (model.model == &tt_model_lumped) {
-        /* found by bracketing on the outcome */
-        tt_yaml_out_double(&y, "relative_tolerance", TT_LUMPED_CRITICAL_TOLERANCE);
+      if (model.model->critical_tolerance > 0) {
+        /* found by a search on the outcome, to this tolerance */
+        tt_yaml_out_double(&y, "relative_tolerance", model.model->critical_tolerance);
       }
       if (system->has_snap_velocity) {
         tt_yaml_out_double(&y, "snap_velocity", system->snap_velocity_mps);
         tt_yaml_out_double(&y, "velocity_margin", critical / system->snap_velocity_mps);
       }
     }
-    if (c.problem->load_case_count > 0 && write_load_cases(&y, &c, model) != TT_OK) {
-      fprintf(stderr, "%s: error: a load case's critical velocity is not finite\n", file);
+    const tt_status cases = c.problem->load_case_count > 0
+                                ? write_load_cases(&y, &c, model, &failed)
+                                : TT_OK;
+    if (cases != TT_OK) {
+      if (cases == TT_ERR_BUDGET || cases == TT_ERR_NOMEM) {
+        cli_print_model_failure(file, failed, cases);
+      } else {
+        fprintf(stderr, "%s: error: a load case's critical velocity is not finite\n", file);
+      }
       code = TT_EXIT_FAILED;
     }
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
-    if (code == TT_EXIT_OK && !model.both && model.model == &tt_model_approx) {
-      cli_warn_approx_domain(file, &c, exact);
-    }
+    if (code == TT_EXIT_OK && !model.both) cli_warn_domain(file, &c, model.model, exact);
   }
   cli_case_release(&c);
   return code;

@@ -38,24 +38,18 @@ static const char *simulate_help =
     "                    one row per event (taut, break, failure, arrest)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
-/* The files of a sampled model (lumped): every sample a history row, every
- * event an event row. */
+/* The open files of one response: every row sample a history row, every
+ * event sample an event row. */
 typedef struct {
-  FILE *history, *events;
-} sampled_files;
+  tt_history_writer history;
+  int has_history;
+  FILE *events;
+} response_files;
 
-static int sampled_row(void *user, const tt_lumped_sample *s) {
-  const sampled_files *f = user;
-  if (f->history != NULL) {
-    fprintf(f->history, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%zu\n", s->time_s,
-            s->airborne_position_m, s->station_position_m, s->airborne_velocity_mps,
-            s->station_velocity_mps, s->elongation_m, s->force_N, s->force_station_N, s->broken);
-  }
-  if (f->events != NULL && s->event >= 0) {
-    fprintf(f->events, "%.17g,%s,%zu,%.17g,%.17g,%.17g\n", s->time_s,
-            tt_event_kind_str((tt_event_kind)s->event), s->broken, s->elongation_m,
-            s->airborne_velocity_mps - s->station_velocity_mps, s->force_N);
-  }
+static int write_sample(void *user, const tt_model_sample *sample) {
+  response_files *f = user;
+  if (f->has_history) tt_history_sample(&f->history, sample);
+  if (f->events != NULL) tt_events_sample(f->events, sample);
   return 1;
 }
 
@@ -73,42 +67,22 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
     if (history != NULL) tt_atomic_file_abort(&hfile);
     return TT_EXIT_FAILED;
   }
-  tt_history_writer writer;
   double step = end_time_s / (double)(samples - 1);
   if (!(step > 0)) step = 1.0;
   int code = TT_EXIT_OK;
-  if (model->type->sim_start == NULL) {
-    /* a sampled model: its own rows, with the tension at both ends */
-    sampled_files files = {history != NULL ? hfile.stream : NULL,
-                           events != NULL ? efile.stream : NULL};
-    if (files.history != NULL) {
-      fputs("t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,force_station_N,stage\n",
-            files.history);
-    }
-    if (files.events != NULL) tt_events_begin(files.events);
-    tt_snap_summary ignored;
-    const tt_status sampled = model->type->sample(model, setup, step, sampled_row, &files, &ignored);
-    if (sampled != TT_OK) {
-      tt_diag_set(&diag, sampled, NULL, 0, 0, "the %s's response failed to complete%s",
-                  model->type->title, sampled == TT_ERR_NOMEM ? ": out of memory" : "");
-      code = TT_EXIT_FAILED;
-    }
-  } else {
-    if (history != NULL) tt_history_begin(&writer, hfile.stream, setup, step);
-    if (events != NULL) tt_events_begin(efile.stream);
-    tt_model_sim sim;
-    tt_phase phase;
-    tt_model_sim_start(&sim, model, setup);
-    while (tt_model_sim_next(&sim, &phase)) {
-      if (history != NULL) tt_history_phase(&writer, &phase);
-      if (events != NULL) tt_events_phase(efile.stream, &phase);
-    }
-  }
-  if (code != TT_EXIT_OK) {
+  response_files files = {{0}, history != NULL, events != NULL ? efile.stream : NULL};
+  if (files.has_history) tt_history_begin(&files.history, hfile.stream, model->type);
+  if (files.events != NULL) tt_events_begin(files.events);
+  tt_snap_summary ignored;
+  const tt_status status =
+      tt_model_response(model, setup, step, write_sample, &files, &ignored, NULL);
+  if (status != TT_OK) {
+    tt_diag_set(&diag, status, NULL, 0, 0, "the %s's response failed to complete%s",
+                model->type->title, status == TT_ERR_NOMEM ? ": out of memory" : "");
     cli_print_diag(&diag);
     if (history != NULL) tt_atomic_file_abort(&hfile);
     if (events != NULL) tt_atomic_file_abort(&efile);
-    return code;
+    return TT_EXIT_FAILED;
   }
   if (history != NULL && tt_atomic_file_commit(&hfile, &diag) != TT_OK) code = TT_EXIT_FAILED;
   if (events != NULL && tt_atomic_file_commit(&efile, &diag) != TT_OK) code = TT_EXIT_FAILED;
@@ -135,6 +109,22 @@ static void write_response(tt_yaml_out *y, cli_model model, const tt_snap_summar
   }
 }
 
+/* The summary of the chosen model, or with both the search model's in
+ * `summary` and the reference model's in `exact`; *failed names the model
+ * that failed. */
+static tt_status response_of(const cli_case *c, cli_model model, const tt_system *system,
+                             double velocity, tt_start_state start, tt_snap_summary *summary,
+                             tt_snap_summary *exact, const tt_model_type **failed) {
+  const tt_model_type *first = model.both ? tt_model_for_role(TT_ROLE_SEARCH) : model.model;
+  *failed = first;
+  tt_status status = cli_case_summary_from(c, first, system, velocity, start, summary);
+  if (status == TT_OK && model.both) {
+    *failed = tt_model_for_role(TT_ROLE_REFERENCE);
+    status = cli_case_summary_from(c, *failed, system, velocity, start, exact);
+  }
+  return status;
+}
+
 /* Every load case of the file: load_cases: name -> its start, velocity and
  * response. */
 static int simulate_cases(const cli_case *c, cli_model model) {
@@ -150,18 +140,9 @@ static int simulate_cases(const cli_case *c, cli_model model) {
     tt_load_case_system(p, lc, &system);
     const tt_start_state start = lc->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
     tt_snap_summary summary, exact;
-    tt_status status;
-    if (model.both) {
-      status = cli_case_summary_from(c, &tt_model_approx, &system, lc->snap_velocity_mps, start,
-                                     &summary);
-      if (status == TT_OK) {
-        status = cli_case_summary_from(c, &tt_model_exact, &system, lc->snap_velocity_mps, start,
-                                       &exact);
-      }
-    } else {
-      status = cli_case_summary_from(c, model.model, &system, lc->snap_velocity_mps, start,
-                                     &summary);
-    }
+    const tt_model_type *failed = NULL;
+    const tt_status status =
+        response_of(c, model, &system, lc->snap_velocity_mps, start, &summary, &exact, &failed);
     if (status != TT_OK) {
       if (status == TT_ERR_RANGE) {
         fprintf(stderr, "%s: error: load case '%s': its steady forces alone break the tether: no "
@@ -169,7 +150,7 @@ static int simulate_cases(const cli_case *c, cli_model model) {
                 p->path, lc->name);
       } else {
         fprintf(stderr, "%s: load case '%s':\n", p->path, lc->name);
-        cli_print_model_failure(p->path, status);
+        cli_print_model_failure(p->path, failed, status);
       }
       code = TT_EXIT_FAILED;
       break;
@@ -206,7 +187,8 @@ int tt_cmd_simulate(int argc, char **argv) {
 }
 
 int cli_simulate(const char *file, const cli_simulate_settings *settings) {
-  const cli_model model = settings->model;
+  cli_model model = settings->model;
+  if (!model.both && model.model == NULL) model = cli_model_reference();
   const char *history = settings->history, *events = settings->events;
   const char *velocity_text = settings->velocity_text;
   const size_t samples = settings->samples;
@@ -270,17 +252,11 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
   }
   tt_snap_summary summary, exact;
   if (code == TT_EXIT_OK) {
-    tt_status status = TT_OK;
-    if (model.both) {
-      status = cli_case_summary_from(&c, &tt_model_approx, &system, velocity, start, &summary);
-      if (status == TT_OK) {
-        status = cli_case_summary_from(&c, &tt_model_exact, &system, velocity, start, &exact);
-      }
-    } else {
-      status = cli_case_summary_from(&c, model.model, &system, velocity, start, &summary);
-    }
+    const tt_model_type *failed = NULL;
+    const tt_status status =
+        response_of(&c, model, &system, velocity, start, &summary, &exact, &failed);
     if (status != TT_OK) {
-      cli_print_model_failure(file, status);
+      cli_print_model_failure(file, failed, status);
       code = TT_EXIT_FAILED;
     }
   }
@@ -289,8 +265,8 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     tt_snap_setup setup;
     tt_model prepared;
     tt_snap_setup_init_state(&setup, chain, c.strengths, &system, velocity, start, NULL);
-    const tt_status prepared_status = tt_model_prepare_with(
-        &prepared, model.model, chain, c.strengths, (double)chain->cells, &problem->lumped);
+    const tt_status prepared_status = tt_model_prepare(
+        &prepared, model.model, chain, c.strengths, (double)chain->cells, &problem->models, NULL);
     if (prepared_status == TT_OK) {
       code = write_files(&setup, &prepared, summary.end_time_s, history, events, samples);
     } else {
@@ -312,9 +288,7 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     write_response(&y, model, &summary, &exact);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
-    if (code == TT_EXIT_OK && !model.both && model.model == &tt_model_approx) {
-      cli_warn_approx_domain(file, &c, (double)NAN);
-    }
+    if (code == TT_EXIT_OK && !model.both) cli_warn_domain(file, &c, model.model, (double)NAN);
   }
   cli_case_release(&c);
   return code;

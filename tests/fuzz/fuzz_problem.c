@@ -31,10 +31,10 @@ static void run_models(const tt_problem *problem, const tt_strengths *strengths)
       problem->system.has_snap_velocity ? problem->system.snap_velocity_mps : 10.0;
   for (size_t k = 0; tt_model_types[k] != NULL; ++k) {
     const tt_model_type *type = tt_model_types[k];
-    if (type == &tt_model_lumped) continue;
+    if (type->needs_system) continue; /* an integrated model: seconds per input */
     tt_model model;
-    if (tt_model_prepare_with(&model, type, chain, strengths, (double)chain->cells,
-                              &problem->lumped) == TT_OK) {
+    if (tt_model_prepare(&model, type, chain, strengths, (double)chain->cells, &problem->models,
+                         NULL) == TT_OK) {
       tt_model_capacity capacity;
       (void)tt_model_capacity_of(&model, &capacity);
       tt_snap_setup setup;
