@@ -73,6 +73,17 @@ endif()
 
 configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
 
+# The models: one source file per line X(name) of the table in
+# src/model.c, so that a new model is its file and its table line.
+file(READ src/model.c tether_model_table)
+string(REGEX MATCHALL "\n  X\\([a-z0-9_]+\\)" tether_model_lines "${tether_model_table}")
+set(tether_model_sources "")
+foreach(line ${tether_model_lines})
+  string(REGEX REPLACE "^\n  X\\(([a-z0-9_]+)\\)$" "\\1" model_name "${line}")
+  list(APPEND tether_model_sources src/${model_name}.c)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/model.c)
+
 add_library(tethercore STATIC
   src/status.c
   src/units.c
@@ -91,10 +102,8 @@ add_library(tethercore STATIC
   src/plausibility.c
   src/study.c
   src/study_load.c
-  src/exact.c
-  src/lumped.c
+  ${tether_model_sources}
   src/special.c
-  src/approx.c
   src/sha256.c
   src/run.c
   src/design.c

@@ -398,6 +398,13 @@ static void end_tensions(const run_state *r, const segment *seg, const double *x
   }
 }
 
+/* The most steps one run may take: TT_LUMPED_STEPS_MAX, and
+ * TT_LUMPED_UPDATES_MAX node and segment updates. */
+static double step_budget(const tt_lumped *l) {
+  const double budget = TT_LUMPED_UPDATES_MAX / (double)(l->nodes + l->segments);
+  return budget < TT_LUMPED_STEPS_MAX ? budget : TT_LUMPED_STEPS_MAX;
+}
+
 typedef struct {
   double fraction;        /* the step as a fraction of the stability limit */
   double sample_step_s;
@@ -528,8 +535,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   double watch_end = watching ? watch : 0.0;
   /* the step budget: at most TT_LUMPED_UPDATES_MAX segment or node
    * updates (about ten seconds) and TT_LUMPED_STEPS_MAX steps */
-  double budget = TT_LUMPED_UPDATES_MAX / (double)(r->nodes + r->segments);
-  if (budget > TT_LUMPED_STEPS_MAX) budget = TT_LUMPED_STEPS_MAX;
+  const double budget = step_budget(l);
   size_t steps = 0;
   tt_model_sample sm;
   const double V0 = sys->station_velocity_mps;
@@ -723,6 +729,7 @@ static void prepare_run(run_state *r, const tt_snap_setup *setup) {
  * 1/1000 and 1/2. */
 #define LUMPED_REFINEMENTS_MAX 16
 #define LUMPED_FIRST_FRACTION 0.9
+#define LUMPED_ROUNDING_RESIDUAL 1e-8
 
 /* The response with the step refined until the energy balance holds;
  * *fraction_io: the step as a fraction of the stability limit to start
@@ -744,6 +751,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
   tt_status status = TT_ERR_BUDGET;
   *runs = 0;
   run_settings plain = {fraction, 0.0, NULL, NULL};
+  double previous = HUGE_VAL; /* the residual of the run before */
   for (int refinement = 0; refinement <= LUMPED_REFINEMENTS_MAX; ++refinement) {
     plain.fraction = fraction;
     *runs += 1;
@@ -754,6 +762,15 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
     double factor = 0.8 * sqrt(l->options.tolerance / res->residual);
     factor = factor < 1e-3 ? 1e-3 : factor > 0.5 ? 0.5 : factor;
     fraction *= factor;
+    /* the steps go as 1 / step: a refined run that would need more than
+     * the budget cannot finish, so it is not started; a residual near
+     * rounding (below LUMPED_ROUNDING_RESIDUAL) that no longer falls with
+     * the step is rounding's, which no step can cure */
+    if ((double)res->steps / factor > step_budget(l) ||
+        (!(res->residual < previous) && res->residual < LUMPED_ROUNDING_RESIDUAL)) {
+      break;
+    }
+    previous = res->residual;
   }
   if (status == TT_OK && sample != NULL) {
     run_settings with = {fraction, sample_step_s, sample, user};

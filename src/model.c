@@ -7,18 +7,21 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The records, each defined in its model's own file. */
-extern const tt_model_type tt_model_exact;
-extern const tt_model_type tt_model_approx;
-extern const tt_model_type tt_model_lumped;
+/* The table: one line X(name) per model, whose record tt_model_<name>
+ * is defined in src/<name>.c (CMakeLists.txt compiles the files this
+ * table names).  In this order in help texts; the first model of a role
+ * is its default. */
+#define TT_MODEL_TABLE(X) \
+  X(exact)                \
+  X(approx)               \
+  X(lumped)               \
+  /* end of the table */
 
-/* One line per model; the first model of a role is its default. */
-const tt_model_type *const tt_model_types[] = {
-    &tt_model_exact,
-    &tt_model_approx,
-    &tt_model_lumped,
-    NULL,
-};
+#define TT_MODEL_DECLARE(name) extern const tt_model_type tt_model_##name;
+#define TT_MODEL_ENTRY(name) &tt_model_##name,
+TT_MODEL_TABLE(TT_MODEL_DECLARE)
+
+const tt_model_type *const tt_model_types[] = {TT_MODEL_TABLE(TT_MODEL_ENTRY) NULL};
 
 /* The table fits its settings (a model's own file checks its size). */
 _Static_assert(sizeof tt_model_types / sizeof tt_model_types[0] <= TT_MODELS_MAX + 1,

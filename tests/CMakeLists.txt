@@ -60,6 +60,9 @@ add_test(NAME test_headers COMMAND test_headers)
 # The include graph of src/: no cycle, no include against the layering.
 add_test(NAME include_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py
          ${CMAKE_SOURCE_DIR}/src)
+# ... and it catches what it is for, planted in a copy
+add_test(NAME include_layers_planted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/include_layers_planted.sh
+         ${CMAKE_SOURCE_DIR})
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -87,6 +90,11 @@ set_tests_properties(results_regenerate PROPERTIES WORKING_DIRECTORY ${CMAKE_SOU
 
 add_test(NAME cli_review COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_review.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_review PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77)
+# A model added as one file plus one table line reaches every command (a
+# copy of the tree, built apart).
+add_test(NAME model_added_as_one_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_added_as_one_file.sh
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(model_added_as_one_file PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 

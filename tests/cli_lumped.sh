@@ -85,6 +85,12 @@ bad "{tolerance: .nan}" 'bad.yaml:[0-9]+:[0-9]+: error: .*tolerance'
 bad "{segments: 2}" "bad.yaml:[0-9]+:[0-9]+: error: unknown key 'segments'.*segments_per_element"
 expect 2 "large-slack.yaml:[0-9]+:[0-9]+: error: the lumped model needs the primaries' and secondaries' mass" \
   "$tether" critical problems/large-slack.yaml --model lumped
+# a run that cannot meet its budget is a failed run (exit 1) that names the
+# budget and what to change, not bad input: a tolerance below rounding
+sed -e '/^tether:/i lumped: {tolerance: 1e-12}' -e 's/^  cells: 15/  cells: 1/' -e '/connector:/d' \
+  "$n15" >"$scratch/budget.yaml"
+expect 1 "budget.yaml: error: the lumped-mass model did not finish: the lumped model's step budget \(2e\+08 steps, 4e\+09 node and segment updates\) or its energy tolerance cannot be met for this design \(raise lumped.tolerance" \
+  "$tether" critical "$scratch/budget.yaml" --model lumped
 sed 's/^design:/design:\n  truth_model: lumpy/' problems/kite-100kw.yaml >"$scratch/truth.yaml"
 expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$tether" check "$scratch/truth.yaml"
 

@@ -6,8 +6,11 @@ Checks, and prints one line per check, ending with "N passed, N failed":
   modules of its own layer or below:
     cli -> jobs -> study/review -> design -> models -> chain/output -> status;
 - the module graph has no cycle;
-- exact.h and approx.h are included only by their own model (model.h is
+- a model's own header (exact.h, approx.h, lumped.h: every module named in
+  the table of src/model.c) is included only by its own model (model.h is
   how everything else reaches a model);
+- no `&tt_model_<name>` of a registered model outside src/model.c (models
+  are chosen by role or by name through the table, never by identity);
 - no second model enum or name table survives (model.c's table is the one).
 """
 import os
@@ -96,12 +99,26 @@ def main():
             visit(u, [])
     check(not cycles, "the module graph has no cycle%s" %
           ("" if not cycles else ": " + "; ".join(" -> ".join(c) for c in cycles)))
-    # the models' own headers
-    for header, owner in (("exact.h", "exact.c"), ("approx.h", "approx.c")):
+    # the models' own headers, and no model by identity
+    table = open(os.path.join(src, "model.c"), encoding="utf-8").read()
+    models = re.findall(r"^  X\(([a-z0-9_]+)\)", table, re.M)
+    check(len(models) >= 3, "the model table names %d models (%s)" % (len(models), ", ".join(models)))
+    for name in models:
+        header, owner = name + ".h", name + ".c"
         users = sorted(os.path.relpath(f, src) for f, incs in includes.items()
                        if header in incs and os.path.basename(f) not in (header, owner))
         check(not users, "%s is included only by %s%s" % (
             header, owner, "" if not users else " (also by " + ", ".join(users) + ")"))
+    identity = re.compile(r"&\s*tt_model_(%s)\b" % "|".join(models))
+    by_identity = []
+    for f in sorted(files):
+        if os.path.relpath(f, src) == "model.c":
+            continue
+        for number, line in enumerate(open(f, encoding="utf-8"), 1):
+            if identity.search(line):
+                by_identity.append("%s:%d" % (os.path.relpath(f, src), number))
+    check(not by_identity, "no &tt_model_<name> outside model.c%s" %
+          ("" if not by_identity else ": " + ", ".join(by_identity)))
     # one model table
     stray = []
     for f in files:
