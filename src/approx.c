@@ -2,6 +2,7 @@
  * response (derivation in approx.h). */
 #include "approx.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -113,6 +114,7 @@ static double intermediate_work(double c0, double delta, double g, double pp, do
 }
 
 tt_status tt_approx_law_uniform(const tt_chain *chain, double cells, tt_approx_law *law) {
+  assert(chain != NULL && law != NULL && cells >= 1);
   if (!(isfinite(cells) && cells >= 1.0)) return TT_ERR_RANGE;
   const double n = cells;
   const double cp = chain->primary.length_m / chain->primary.axial_rigidity_N;
@@ -212,6 +214,7 @@ static double stored_energy(const tt_approx_law *law, double d, double force) {
 }
 
 void tt_approx_start(tt_approx_sim *sim, const tt_snap_setup *setup, const tt_approx_law *law) {
+  assert(sim != NULL && setup != NULL && law != NULL);
   sim->setup = setup;
   sim->law = law;
   sim->next = 0;
@@ -311,6 +314,7 @@ int tt_approx_next(tt_approx_sim *sim, tt_phase *p) {
 
 tt_status tt_approx_summary(const tt_snap_setup *setup, const tt_approx_law *law,
                             tt_snap_summary *out) {
+  assert(setup != NULL && law != NULL && out != NULL);
   tt_approx_sim sim;
   tt_phase p;
   tt_approx_start(&sim, setup, law);

@@ -2,6 +2,7 @@
  * tether. */
 #include "chain.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -52,6 +53,7 @@ double tt_chain_tailoring_margin(const tt_chain *chain, double primary_load_N) {
 /* Fills everything of stage b but its stiffness and compliance. */
 void tt_chain_stage_threshold(const tt_chain *chain, const tt_strengths *strengths, size_t b,
                               double slack_m, tt_stage *stage) {
+  assert(chain != NULL && stage != NULL && b <= chain->cells);
   const size_t n = chain->cells;
   stage->broken = b;
   stage->slack_offset_m = (double)b * slack_m;
@@ -83,6 +85,7 @@ void tt_chain_stage_threshold(const tt_chain *chain, const tt_strengths *strengt
 
 void tt_chain_stage(const tt_chain *chain, const tt_strengths *strengths, size_t b,
                     tt_stage *stage) {
+  assert(chain != NULL && stage != NULL && b <= chain->cells);
   stage->compliance_mpN = tt_chain_compliance(chain, b);
   stage->stiffness_Npm = 1.0 / stage->compliance_mpN;
   tt_chain_stage_threshold(chain, strengths, b, tt_chain_slack(chain), stage);
@@ -115,6 +118,7 @@ static int check_element(const tt_element *e, const char *name, int may_be_zero,
 }
 
 tt_status tt_chain_validate(const tt_chain *chain, tt_diag *diag) {
+  assert(chain != NULL);
   if (chain->cells < 1) {
     return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
                        "cells = %zu: must be an integer >= 1", chain->cells);

@@ -1,12 +1,14 @@
 /* exact.c: event-driven closed-form snap response (MODEL.md section 4). */
 #include "exact.h"
 
+#include <assert.h>
 #include <math.h>
 
 #include "arc.h"
 #include "model.h"
 
 void tt_exact_start(tt_exact_sim *sim, const tt_snap_setup *setup) {
+  assert(sim != NULL && setup != NULL && setup->chain != NULL);
   sim->setup = setup;
   tt_path_init(&sim->path, setup->chain, setup->strengths);
   sim->have_segment = 0;
@@ -69,6 +71,7 @@ static inline int exact_step(tt_exact_sim *sim, tt_phase *p) {
 int tt_exact_next(tt_exact_sim *sim, tt_phase *phase) { return exact_step(sim, phase); }
 
 tt_status tt_exact_summary(const tt_snap_setup *setup, tt_snap_summary *out) {
+  assert(setup != NULL && out != NULL);
   tt_exact_sim sim;
   tt_phase phase;
   tt_exact_start(&sim, setup);

@@ -1,9 +1,12 @@
 /* history.c: CSV time histories and event lists from model samples. */
 #include "history.h"
 
+#include <assert.h>
+
 #include "numfmt.h"
 
 void tt_history_begin(tt_history_writer *writer, FILE *stream, const tt_model_type *type) {
+  assert(writer != NULL && stream != NULL && type != NULL);
   writer->stream = stream;
   writer->two_end_forces = type->two_end_forces;
   writer->rows = 0;
@@ -12,6 +15,7 @@ void tt_history_begin(tt_history_writer *writer, FILE *stream, const tt_model_ty
 }
 
 void tt_history_sample(tt_history_writer *w, const tt_model_sample *s) {
+  assert(w != NULL && s != NULL);
   if (!s->row) return;
   char a[TT_NUMFMT_SIZE], b[TT_NUMFMT_SIZE], c[TT_NUMFMT_SIZE], d[TT_NUMFMT_SIZE];
   char e[TT_NUMFMT_SIZE], f[TT_NUMFMT_SIZE], g[TT_NUMFMT_SIZE], h[TT_NUMFMT_SIZE];
@@ -30,6 +34,7 @@ void tt_events_begin(FILE *stream) {
 }
 
 void tt_events_sample(FILE *stream, const tt_model_sample *s) {
+  assert(stream != NULL && s != NULL);
   if (s->event < 0) return;
   char a[TT_NUMFMT_SIZE], b[TT_NUMFMT_SIZE], c[TT_NUMFMT_SIZE], d[TT_NUMFMT_SIZE];
   fprintf(stream, "%s,%s,%zu,%s,%s,%s\n", tt_numfmt_double(a, s->time_s),

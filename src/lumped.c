@@ -1,6 +1,7 @@
 /* lumped.c: the lumped-mass tether (lumped.h, MODEL.md section 13). */
 #include "lumped.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdint.h>
@@ -118,6 +119,7 @@ static size_t add_element(builder *b, element_role role, double rest, double com
 
 tt_status tt_lumped_create(const tt_chain *chain, const tt_strengths *strengths,
                            const tt_lumped_options *options, tt_lumped **out, tt_diag *diag) {
+  assert(chain != NULL && options != NULL && out != NULL);
   *out = NULL;
   const size_t n = chain->cells, k = options->segments_per_element;
   const int conn = chain->has_connector;
@@ -785,6 +787,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
 tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup,
                              double sample_step_s, tt_model_sample_fn sample, void *user,
                              tt_snap_summary *out, tt_model_stats *stats) {
+  assert(lumped != NULL && setup != NULL && out != NULL);
   run_result res;
   double fraction = 0.0;
   size_t runs = 0;
@@ -834,6 +837,7 @@ static double first_break_velocity(const tt_snap_setup *setup) {
 
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps) {
+  assert(lumped != NULL && setup != NULL && critical_mps != NULL);
   double massless;
   tt_model exact;
   tt_status status = tt_model_prepare(&exact, tt_model_for_role(TT_ROLE_REFERENCE), setup->chain,

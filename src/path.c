@@ -2,9 +2,11 @@
  * (path.h). */
 #include "path.h"
 
+#include <assert.h>
 #include <math.h>
 
 void tt_path_init(tt_path *path, const tt_chain *chain, const tt_strengths *strengths) {
+  assert(path != NULL && chain != NULL && chain->cells >= 1);
   path->chain = chain;
   path->strengths = strengths;
   path->next_stage = 0;
@@ -21,6 +23,7 @@ void tt_path_init(tt_path *path, const tt_chain *chain, const tt_strengths *stre
 
 tt_status tt_chain_capacity(const tt_chain *chain,
                             const tt_strengths *strengths, tt_capacity *out) {
+  assert(chain != NULL && out != NULL);
   tt_path path;
   tt_path_segment s;
   tt_path_init(&path, chain, strengths);

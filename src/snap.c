@@ -2,6 +2,7 @@
  * motion through a phase, shared by every model (snap.h). */
 #include "snap.h"
 
+#include <assert.h>
 #include <math.h>
 
 #include "arc.h"
@@ -37,6 +38,7 @@ double tt_snap_equilibrium(const tt_chain *chain, const tt_strengths *strengths,
 tt_status tt_snap_setup_init_state(tt_snap_setup *setup, const tt_chain *chain,
                                    const tt_strengths *strengths, const tt_system *system,
                                    double snap_velocity_mps, tt_start_state state, tt_diag *diag) {
+  assert(setup != NULL && chain != NULL && system != NULL);
   const int tensioned = state == TT_START_TENSIONED;
   if (!(isfinite(snap_velocity_mps) && (tensioned ? snap_velocity_mps >= 0 : snap_velocity_mps > 0))) {
     return tt_diag_set(diag, TT_ERR_RANGE, NULL, 0, 0,
@@ -90,6 +92,7 @@ tt_status tt_snap_setup_init(tt_snap_setup *setup, const tt_chain *chain,
 
 void tt_phase_state(const tt_snap_setup *setup, const tt_phase *phase, double time_s,
                     tt_snap_state *state) {
+  assert(setup != NULL && phase != NULL && state != NULL);
   double t = time_s;
   if (t < phase->start_s) t = phase->start_s;
   if (t > phase->end_s) t = phase->end_s;
@@ -158,6 +161,7 @@ int tt_phase_follow(const tt_snap_setup *setup, tt_motion *m, tt_phase *p, tt_ph
 }
 
 tt_status tt_snap_summary_check(const tt_snap_summary *s) {
+  assert(s != NULL);
   const double sum = s->peak_force_N + s->max_elongation_m + s->end_time_s +
                      s->dissipated_energy_J + s->release_velocity_mps;
   return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;

@@ -1,6 +1,7 @@
 /* strength.c: Weibull strength realisations in break order. */
 #include "strength.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -84,6 +85,7 @@ tt_status tt_strengths_draw_from(const tt_chain *chain, const double means[2],
 
 tt_status tt_strengths_draw(const tt_chain *chain, const tt_scatter *scatter,
                             tt_strengths **out, tt_diag *diag) {
+  assert(chain != NULL && scatter != NULL && out != NULL);
   *out = NULL;
   if (!scatter->enabled || !isfinite(scatter->weibull_modulus) ||
       !(scatter->weibull_modulus > 0)) {
