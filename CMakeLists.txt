@@ -98,6 +98,7 @@ add_library(tethercore STATIC
   src/sha256.c
   src/run.c
   src/design.c
+  src/design_point.c
   src/sampling.c
   src/optimize.c
   src/reliability.c

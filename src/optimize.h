@@ -75,6 +75,7 @@
 #include <stddef.h>
 
 #include "design.h"
+#include "design_point.h"
 #include "problem.h"
 #include "reliability.h"
 #include "units.h"
@@ -92,17 +93,6 @@ typedef struct {
   int feasible;
   int failed;                  /* the model could not evaluate it */
 } tt_evaluation_record;
-
-/* A design point with both models' view of it. */
-typedef struct {
-  double x[TT_VAR_COUNT];
-  tt_chain chain;              /* cells = the whole number evaluated exactly */
-  tt_design_metrics approx;
-  tt_design_metrics exact;
-  int approx_ok, exact_ok;     /* the model could evaluate it */
-  double approx_violation, exact_violation; /* worst scaled g */
-  double gap;                  /* (approx - exact) / |exact| of the objective */
-} tt_design_point;
 
 typedef struct {
   size_t evaluations;
@@ -236,17 +226,5 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
                           tt_diag *diag);
 
 void tt_optimize_result_release(tt_optimize_result *result);
-
-/* Whether the point is feasible by the exact model (within the
- * feasibility tolerance its violation was computed with). */
-int tt_design_point_feasible(const tt_design_point *point);
-
-/* Both models' view of design x of `problem`'s design section at its whole
- * cell count (the point's violations by tt_design_violation).  Pure.
- * Returns TT_OK, or TT_ERR_NOMEM when an evaluation ran out of memory:
- * the point then says nothing about the design (a model that fails on the
- * design is TT_OK with approx_ok or exact_ok 0). */
-tt_status tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
-                                 const double *x, tt_design_point *point);
 
 #endif
