@@ -99,6 +99,7 @@ add_library(tethercore STATIC
   src/run.c
   src/design.c
   src/design_point.c
+  src/algorithm.c
   src/sampling.c
   src/optimize.c
   src/reliability.c

@@ -93,8 +93,8 @@ void tt_design_spec_defaults(tt_design_spec *spec) {
   spec->enabled[TT_CON_TAILORING] = 1;
   spec->limit[TT_CON_TAILORING] = 0.0;
   spec->safety_factor = TT_DEFAULT_SAFETY_FACTOR;
-  snprintf(spec->algorithm, sizeof spec->algorithm, "%s", TT_DEFAULT_ALGORITHM);
-  snprintf(spec->local_algorithm, sizeof spec->local_algorithm, "%s", TT_DEFAULT_LOCAL_ALGORITHM);
+  spec->algorithm = TT_DEFAULT_ALGORITHM;
+  spec->local_algorithm = TT_DEFAULT_LOCAL_ALGORITHM;
   spec->max_evaluations = TT_DEFAULT_MAX_EVALUATIONS;
   spec->relative_tolerance = TT_DEFAULT_RELATIVE_TOLERANCE;
   spec->seed = TT_DEFAULT_SEED;

@@ -17,6 +17,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "algorithm.h"
 #include "chain.h"
 #include "model.h"
 #include "problem.h"
@@ -135,8 +136,8 @@ typedef enum {
 
 /* Defaults of the design section (README, Optimization). */
 #define TT_DEFAULT_SAFETY_FACTOR 1.0
-#define TT_DEFAULT_ALGORITHM "GN_ISRES"
-#define TT_DEFAULT_LOCAL_ALGORITHM "LN_COBYLA"
+#define TT_DEFAULT_ALGORITHM TT_ALGORITHM_GN_ISRES
+#define TT_DEFAULT_LOCAL_ALGORITHM TT_ALGORITHM_LN_COBYLA
 #define TT_DEFAULT_MAX_EVALUATIONS 20000
 #define TT_DEFAULT_RELATIVE_TOLERANCE 1e-6
 #define TT_DEFAULT_SEED 1
@@ -177,8 +178,8 @@ typedef struct {
   double limit[TT_CON_COUNT];     /* their limits (working load: sf * load) */
   double working_load_N, safety_factor;
   /* optimizer settings */
-  char algorithm[32];             /* NLopt name of the global stage */
-  char local_algorithm[32];       /* NLopt name of the local polish, or "none" */
+  tt_algorithm algorithm;         /* of the global stage (algorithm.h) */
+  tt_algorithm local_algorithm;   /* of the local polish, or TT_ALGORITHM_NONE */
   uint64_t max_evaluations;
   double relative_tolerance;
   uint64_t seed;

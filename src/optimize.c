@@ -381,7 +381,7 @@ static int stage_best(const job *j, double *x, tt_design_metrics *m) {
 /* Runs one NLopt stage from x (physical) with `budget` evaluations and
  * initial step `step` in normalised units (0: NLopt's default); x is
  * replaced by the point NLopt returns.  Writes NLopt's stop reason. */
-static void run_stage(job *j, const char *algorithm_name, size_t budget, double *x, double step,
+static void run_stage(job *j, tt_algorithm algorithm_id, size_t budget, double *x, double step,
                       tt_stop *stop) {
   if (j->stopped) {
     *stop = TT_STOP_SKIPPED;
@@ -393,12 +393,12 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
     *stop = TT_STOP_NOTHING_TO_VARY;
     return;
   }
-  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(algorithm_name);
-  nlopt_opt opt = (int)algorithm < 0 ? NULL : nlopt_create(algorithm, (unsigned)j->free_count);
+  const int algorithm = tt_algorithm_nlopt(algorithm_id); /* -1: none */
+  nlopt_opt opt = algorithm < 0 ? NULL : nlopt_create((nlopt_algorithm)algorithm, (unsigned)j->free_count);
   if (opt == NULL) {
     /* a known algorithm that cannot be created: NLopt ran out of memory */
-    if ((int)algorithm >= 0) j->out_of_memory = j->stopped = 1;
-    *stop = (int)algorithm < 0 ? TT_STOP_NO_ALGORITHM : TT_STOP_SKIPPED;
+    if (algorithm >= 0) j->out_of_memory = j->stopped = 1;
+    *stop = algorithm < 0 ? TT_STOP_NO_ALGORITHM : TT_STOP_SKIPPED;
     return;
   }
   double lower[TT_VAR_COUNT], upper[TT_VAR_COUNT], u[TT_VAR_COUNT], tolerances[TT_CON_COUNT];
@@ -442,11 +442,18 @@ static void run_stage(job *j, const char *algorithm_name, size_t budget, double 
   nlopt_destroy(opt);
 }
 
+/* The algorithm of a local polish: the section's local one, LN_COBYLA
+ * when it names none. */
+static tt_algorithm polish_algorithm(const tt_design_spec *spec) {
+  return spec->local_algorithm != TT_ALGORITHM_NONE ? spec->local_algorithm
+                                                    : TT_ALGORITHM_LN_COBYLA;
+}
+
 /* A local polish from x: the local algorithm restarted from its own best
  * point (a fresh trust region) while that still improves the stage's best
  * feasible value by more than the relative tolerance, at most four runs
  * within `budget`.  The stage's best is left in the job. */
-static void polish(job *j, const char *algorithm_name, size_t budget, const double *x0,
+static void polish(job *j, tt_algorithm algorithm, size_t budget, const double *x0,
                    tt_stop *stop) {
   const size_t before_total = j->result->run.evaluations;
   double x[TT_VAR_COUNT];
@@ -456,7 +463,7 @@ static void polish(job *j, const char *algorithm_name, size_t budget, const doub
     const size_t used = j->result->run.evaluations - before_total;
     if (used >= budget) break;
     choose_free(j, x, 1);
-    run_stage(j, algorithm_name, budget - used, x, 0.0, stop);
+    run_stage(j, algorithm, budget - used, x, 0.0, stop);
     if (!j->have_feasible) break;
     memcpy(x, j->best_x, sizeof x);
     const double best = j->best_value;
@@ -553,8 +560,7 @@ static int solve_count(job *j, size_t cells, const double *x0, double step, tt_p
   stage_reset(j);
   tt_stop stop;
   const size_t budget = 60 * (j->free_count + 2);
-  const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
-  run_stage(j, has_local ? j->spec->local_algorithm : "LN_COBYLA", budget, x, step, &stop);
+  run_stage(j, polish_algorithm(j->spec), budget, x, step, &stop);
   memset(out, 0, sizeof *out);
   out->cells = cells;
   if (!stage_best(j, out->x, &out->approx)) return 0;
@@ -671,7 +677,7 @@ static int relax_interval(job *j, const tt_profile_entry *a, const tt_profile_en
     double x[TT_VAR_COUNT];
     memcpy(x, ends[s]->x, sizeof x);
     tt_stop stop;
-    run_stage(j, "LN_COBYLA", 60 * (j->free_count + 2), x, 0.02, &stop);
+    run_stage(j, TT_ALGORITHM_LN_COBYLA, 60 * (j->free_count + 2), x, 0.02, &stop);
     tt_profile_entry c;
     memset(&c, 0, sizeof c);
     if (!stage_best(j, c.x, &c.approx)) continue;
@@ -894,8 +900,8 @@ static void refine(job *j, const tt_profile_entry *e, size_t global_budget, size
                    tt_design_point *point) {
   const tt_design_spec *spec = j->spec;
   tt_optimize_result *r = j->result;
-  const int has_local = strcmp(spec->local_algorithm, "none") != 0;
-  const int has_global = strcmp(spec->algorithm, "LN_COBYLA") != 0 || !has_local;
+  const int has_local = spec->local_algorithm != TT_ALGORITHM_NONE;
+  const int has_global = spec->algorithm != TT_ALGORITHM_LN_COBYLA || !has_local;
   double starts[2][TT_VAR_COUNT];
   int count = 0;
   memcpy(starts[count++], e->x, sizeof starts[0]);
@@ -1070,13 +1076,12 @@ static void sampled_polish(job *j) {
   assess(j, r->optimum.x, &start);
   r->optimum = start;
   if (c->polish_samples == c->search_samples || j->stopped) return;
-  const int has_local = strcmp(j->spec->local_algorithm, "none") != 0;
   j->model = &tt_model_approx;
   j->stage = "sample polish";
   choose_free(j, start.x, 1);
   stage_reset(j);
   tt_stop stop;
-  polish(j, has_local ? j->spec->local_algorithm : "LN_COBYLA", 60 * (j->free_count + 2), start.x,
+  polish(j, polish_algorithm(j->spec), 60 * (j->free_count + 2), start.x,
          &stop);
   double x[TT_VAR_COUNT];
   if (!stage_best(j, x, NULL)) return;
@@ -1112,7 +1117,6 @@ static void sampled_recheck(job *j) {
   c->recheck = full;
   c->recheck_ok = 1;
   tt_design_spec backed = *spec;
-  const int has_local = strcmp(spec->local_algorithm, "none") != 0;
   for (size_t round = 0; round < TT_BACKOFF_ROUNDS && !j->stopped; ++round) {
     int violated = 0;
     for (int k = 0; k < TT_CON_COUNT; ++k) {
@@ -1135,7 +1139,7 @@ static void sampled_recheck(job *j) {
     size_t budget = share((size_t)spec->max_evaluations, 0.1);
     if (budget < 200) budget = 200;
     tt_stop stop;
-    polish(j, has_local ? spec->local_algorithm : "LN_COBYLA", budget, r->optimum.x, &stop);
+    polish(j, polish_algorithm(spec), budget, r->optimum.x, &stop);
     double x[TT_VAR_COUNT];
     const int have = stage_best(j, x, NULL);
     j->spec = spec;
@@ -1349,14 +1353,13 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   const int recheck_failed = !tt_design_point_feasible(&best) ||
                              !(fabs(best.gap) <= spec->recheck_tolerance);
   if (recheck_failed && !j.stopped) {
-    const int has_local = strcmp(spec->local_algorithm, "none") != 0;
     j.model = &tt_model_exact;
     j.stage = "exact polish";
     choose_free(&j, best.x, 1);
     stage_reset(&j);
     size_t budget = share(total, 0.1);
     if (budget < 200) budget = 200;
-    polish(&j, has_local ? spec->local_algorithm : "LN_COBYLA", budget, best.x,
+    polish(&j, polish_algorithm(spec), budget, best.x,
            &result->run.stop[TT_STAGE_EXACT_POLISH]);
     double xe[TT_VAR_COUNT];
     const int have = stage_best(&j, xe, NULL);

@@ -472,7 +472,7 @@ static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_
   fprintf(f,
           "Profiled over every whole cell count with the approximate model (%s refinement, %s "
           "polish at the best counts), then re-checked with the exact model%s.\n\n",
-          spec->algorithm, spec->local_algorithm,
+          tt_algorithm_name(spec->algorithm), tt_algorithm_name(spec->local_algorithm),
           r->run.exact_polished ? "; the re-check failed, so the design was polished with the exact "
                               "model as objective"
                             : "");

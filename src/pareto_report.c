@@ -151,7 +151,7 @@ static tt_status write_markdown(FILE *f, const report *r) {
           sampled ? "a grid of cell counts bisected around the best, every design on a common "
                     "sample of Weibull realisations"
                   : "every whole cell count profiled",
-          d->algorithm, d->local_algorithm,
+          tt_algorithm_name(d->algorithm), tt_algorithm_name(d->local_algorithm),
           sampled ? " and polished on a larger sample, then re-checked on the reliability "
                     "section's own samples"
                   : "",

@@ -55,8 +55,8 @@ static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   }
   tt_yaml_out_end_map(y);
   tt_yaml_out_begin_map(y, "optimizer");
-  tt_yaml_out_string(y, "algorithm", d->algorithm);
-  tt_yaml_out_string(y, "local_algorithm", d->local_algorithm);
+  tt_yaml_out_string(y, "algorithm", tt_algorithm_name(d->algorithm));
+  tt_yaml_out_string(y, "local_algorithm", tt_algorithm_name(d->local_algorithm));
   tt_yaml_out_uint(y, "max_evaluations", d->max_evaluations);
   tt_yaml_out_double(y, "relative_tolerance", d->relative_tolerance);
   tt_yaml_out_uint(y, "seed", d->seed);

@@ -6,8 +6,8 @@
 #include "versions.h"
 
 void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_problem *problem) {
-  tt_yaml_out_string(y, "algorithm", spec->algorithm);
-  tt_yaml_out_string(y, "local_algorithm", spec->local_algorithm);
+  tt_yaml_out_string(y, "algorithm", tt_algorithm_name(spec->algorithm));
+  tt_yaml_out_string(y, "local_algorithm", tt_algorithm_name(spec->local_algorithm));
   tt_yaml_out_uint(y, "max_evaluations", spec->max_evaluations);
   tt_yaml_out_double(y, "relative_tolerance", spec->relative_tolerance);
   tt_yaml_out_uint(y, "seed", spec->seed);

@@ -61,27 +61,20 @@ static const tt_key_spec optimizer_keys[] = {OPTIMIZER_KEYS(TT_KEY_ROW)};
 
 /* ---- the design section --------------------------------------------------- */
 
-/* NLopt algorithms that take nonlinear inequality constraints without
- * derivatives, which is what the objective offers. */
-static const char *const global_algorithms[] = {"GN_ISRES", "GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L",
-                                                "LN_COBYLA"};
-static const char *const local_algorithms[] = {"LN_COBYLA", "none"};
-
-static int in_list(const char *name, const char *const *list, size_t count) {
-  for (size_t i = 0; i < count; ++i) {
-    if (strcmp(name, list[i]) == 0) return 1;
-  }
-  return 0;
-}
-
+/* The algorithm a setting names, parsed once into its enum (algorithm.h:
+ * those NLopt algorithms that take nonlinear inequality constraints
+ * without derivatives, which is what the objective offers). */
 static tt_status check_algorithm(tt_schema *ctx, const yaml_node_t *node, const char *key,
-                                 const char *const *list, size_t count, char *out, size_t size) {
+                                 tt_algorithm_use use, tt_algorithm *out) {
   const char *name = tt_schema_text(node);
-  if (!in_list(name, list, count)) {
+  tt_algorithm algorithm;
+  if (!tt_algorithm_from_name(name, &algorithm) || !tt_algorithm_offered(algorithm, use)) {
     char allowed[256] = "";
     size_t used = 0;
-    for (size_t i = 0; i < count; ++i) {
-      int w = snprintf(allowed + used, sizeof allowed - used, "%s%s", i ? ", " : "", list[i]);
+    for (int a = 0; a < TT_ALGORITHM_COUNT; ++a) {
+      if (!tt_algorithm_offered((tt_algorithm)a, use)) continue;
+      int w = snprintf(allowed + used, sizeof allowed - used, "%s%s", used ? ", " : "",
+                       tt_algorithm_name((tt_algorithm)a));
       if (w > 0) used += (size_t)w;
     }
     const int known = (int)nlopt_algorithm_from_string(name) >= 0;
@@ -94,7 +87,7 @@ static tt_status check_algorithm(tt_schema *ctx, const yaml_node_t *node, const 
                          : "not an NLopt algorithm this tool offers",
                    allowed);
   }
-  snprintf(out, size, "%s", name);
+  *out = algorithm;
   return TT_OK;
 }
 
@@ -339,13 +332,11 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
     if (tt_schema_match(ctx, found[DES_OPTIMIZER], prefix, optimizer_keys, TT_KEY_COUNT(optimizer_keys),
                    o, NULL) != TT_OK ||
         (o[OPT_ALGORITHM] != NULL &&
-         check_algorithm(ctx, o[OPT_ALGORITHM], "algorithm", global_algorithms,
-                         TT_KEY_COUNT(global_algorithms), design->algorithm,
-                         sizeof design->algorithm) != TT_OK) ||
+         check_algorithm(ctx, o[OPT_ALGORITHM], "algorithm", TT_ALGORITHM_FOR_GLOBAL,
+                         &design->algorithm) != TT_OK) ||
         (o[OPT_LOCAL] != NULL &&
-         check_algorithm(ctx, o[OPT_LOCAL], "local_algorithm", local_algorithms,
-                         TT_KEY_COUNT(local_algorithms), design->local_algorithm,
-                         sizeof design->local_algorithm) != TT_OK) ||
+         check_algorithm(ctx, o[OPT_LOCAL], "local_algorithm", TT_ALGORITHM_FOR_LOCAL,
+                         &design->local_algorithm) != TT_OK) ||
         (o[OPT_MAX_EVALUATIONS] != NULL &&
          tt_schema_integer(ctx, o[OPT_MAX_EVALUATIONS], "design.optimizer.max_evaluations",
                        &optimizer_keys[OPT_MAX_EVALUATIONS], &evaluations) != TT_OK) ||

@@ -20,7 +20,7 @@ LAYERS = [
     ("chain and output", ["chain", "system", "yaml_out", "figure", "schema"]),
     ("quasi-static path", ["path", "strength", "snap"]),
     ("models and physics", ["model", "exact", "approx", "lumped", "history", "problem", "plausibility"]),
-    ("design", ["design", "design_point", "run", "sampling"]),
+    ("design", ["algorithm", "design", "design_point", "run", "sampling"]),
     ("study", ["study", "study_load", "problem_write", "provenance", "problem_load"]),
     ("jobs", ["optimize", "review", "reliability"]),
     ("job reports and sweeps", ["optimize_report", "pareto", "reliability_report"]),

@@ -75,7 +75,7 @@ static void test_good_design(void) {
   check_close("working load with its safety factor", d->limit[TT_CON_WORKING_LOAD], 45000, 1e-15, 0);
   check_close("strength_ratio_min", d->limit[TT_CON_STRENGTH_RATIO_MIN], 1.2, 0, 0);
   check_true(!d->enabled[TT_CON_ENERGY_MIN] && d->enabled[TT_CON_TAILORING], "tailoring always on");
-  check_true(strcmp(d->algorithm, "GN_ISRES") == 0 && strcmp(d->local_algorithm, "LN_COBYLA") == 0 &&
+  check_true(d->algorithm == TT_ALGORITHM_GN_ISRES && d->local_algorithm == TT_ALGORITHM_LN_COBYLA &&
                  d->max_evaluations == 20000 && d->seed == 1 && d->recheck_tolerance == 0.01,
              "optimizer settings");
   check_true(study.job == TT_JOB_OPTIMIZE, "job: optimize");
