@@ -102,6 +102,10 @@ add_library(tethercore STATIC
   src/algorithm.c
   src/sampling.c
   src/optimize.c
+  src/optimize_job.c
+  src/optimize_lumped.c
+  src/optimize_profile.c
+  src/optimize_recheck.c
   src/reliability.c
   src/reliability_report.c
   src/optimize_report.c

@@ -2,7 +2,8 @@
 """include_layers.py SRC: the include graph of the library and the CLI.
 
 Checks, and prints one line per check, ending with "N passed, N failed":
-- every module (a .h/.c pair) sits in one layer, and includes only
+- every module (a .h/.c pair, or the files of one split by concern:
+  PARTS) sits in one layer, and includes only
   modules of its own layer or below:
     cli -> jobs -> study/review -> design -> models -> chain/output -> status;
 - the module graph has no cycle;
@@ -43,11 +44,18 @@ def check(ok, text):
         print("FAIL " + text)
 
 
+# the files of one module split by concern (their headers are internal to it)
+PARTS = {"optimize_job": "optimize", "optimize_profile": "optimize", "optimize_recheck": "optimize",
+         "optimize_lumped": "optimize"}
+
+
 def module_of(path):
-    """src/cli/* is one module, "cli"; elsewhere the file's stem."""
+    """src/cli/* is one module, "cli"; the PARTS are their module; elsewhere
+    the file's stem."""
     if os.sep + "cli" + os.sep in path:
         return "cli"
-    return os.path.splitext(os.path.basename(path))[0]
+    stem = os.path.splitext(os.path.basename(path))[0]
+    return PARTS.get(stem, stem)
 
 
 def main():
