@@ -60,6 +60,12 @@ add_test(NAME test_headers COMMAND test_headers)
 # The include graph of src/: no cycle, no include against the layering.
 add_test(NAME include_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py
          ${CMAKE_SOURCE_DIR}/src)
+# no function over 150 lines in src/ (its allow-list of files still being
+# split must shrink to empty); the self-test plants one that is too long
+add_test(NAME function_length COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py
+         ${CMAKE_SOURCE_DIR}/src)
+add_test(NAME function_length_self_test COMMAND python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py --self-test)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
