@@ -13,6 +13,7 @@
 #include <yaml.h>
 
 #include "atomic_file.h"
+#include "design_point.h"
 #include "problem_write.h"
 #include "provenance.h"
 #include "schema.h"

@@ -2,9 +2,11 @@
  * on one bad file per error class, each with its expected status,
  * file:line:column and message. */
 #include <math.h>
+#include <nlopt.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "algorithm.h"
 #include "check.h"
 #include "problem.h"
 #include "study.h"
@@ -158,6 +160,32 @@ static const bad_case bad_cases[] = {
     {"job_pareto_without_section", TT_ERR_SCHEMA, 12, 6, "'job: pareto' needs a pareto: section"},
 };
 
+/* The algorithm table: every name parses back to its enum, and is the name
+ * NLopt gives the algorithm the stage driver creates. */
+static void test_algorithm_table(void) {
+  for (int a = 0; a < TT_ALGORITHM_COUNT; ++a) {
+    const tt_algorithm algorithm = (tt_algorithm)a;
+    const char *name = tt_algorithm_name(algorithm);
+    tt_algorithm back = TT_ALGORITHM_COUNT;
+    check_true(tt_algorithm_from_name(name, &back) && back == algorithm, "%s parses back", name);
+    const int nlopt = tt_algorithm_nlopt(algorithm);
+    if (algorithm == TT_ALGORITHM_NONE) {
+      check_true(nlopt < 0 && !tt_algorithm_offered(algorithm, TT_ALGORITHM_FOR_GLOBAL) &&
+                     tt_algorithm_offered(algorithm, TT_ALGORITHM_FOR_LOCAL),
+                 "none: no NLopt algorithm, a local setting only");
+    } else {
+      check_true(nlopt >= 0 && strcmp(nlopt_algorithm_to_string((nlopt_algorithm)nlopt), name) == 0,
+                 "%s is NLopt's own name of its algorithm", name);
+    }
+  }
+  tt_algorithm unknown;
+  check_true(!tt_algorithm_from_name("LN_BOBYQA", &unknown) &&
+                 !tt_algorithm_from_name("ln_cobyla", &unknown),
+             "names outside the table (or in another case) do not parse");
+  check_true(strcmp(tt_algorithm_name(TT_ALGORITHM_COUNT), "?") == 0,
+             "a value outside the table is named ?");
+}
+
 static void test_bad_files(void) {
   for (size_t i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; ++i) {
     const bad_case *c = &bad_cases[i];
@@ -189,6 +217,7 @@ int main(void) {
   test_good_direct();
   test_good_scatter();
   test_good_design();
+  test_algorithm_table();
   test_bad_files();
   return check_report();
 }
