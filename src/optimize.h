@@ -104,7 +104,7 @@ typedef struct {
   size_t counts_done, counts_total; /* profile: cell counts solved, of (0: not profiling) */
 } tt_optimize_progress;
 
-/* The profile scan's parameters (optimize.c documents their use). */
+/* The profile scan's parameters (optimize_profile.c documents their use). */
 #define TT_PROFILE_FULL 4096
 #define TT_PROFILE_ANCHORS 8
 #define TT_PROFILE_STARTS 5
