@@ -107,8 +107,14 @@ add_library(tethercore STATIC
   src/sha256.c
   src/run.c
   src/design.c
+  src/design_point.c
+  src/algorithm.c
   src/sampling.c
   src/optimize.c
+  src/optimize_job.c
+  src/optimize_truth.c
+  src/optimize_profile.c
+  src/optimize_recheck.c
   src/reliability.c
   src/reliability_report.c
   src/optimize_report.c

@@ -75,6 +75,7 @@
 #include <stddef.h>
 
 #include "design.h"
+#include "design_point.h"
 #include "problem.h"
 #include "reliability.h"
 #include "units.h"
@@ -93,17 +94,6 @@ typedef struct {
   int failed;                  /* the model could not evaluate it */
 } tt_evaluation_record;
 
-/* A design point with both models' view of it. */
-typedef struct {
-  double x[TT_VAR_COUNT];
-  tt_chain chain;              /* cells = the whole number evaluated exactly */
-  tt_design_metrics approx;
-  tt_design_metrics exact;
-  int approx_ok, exact_ok;     /* the model could evaluate it */
-  double approx_violation, exact_violation; /* worst scaled g */
-  double gap;                  /* (approx - exact) / |exact| of the objective */
-} tt_design_point;
-
 typedef struct {
   size_t evaluations;
   size_t approx_evaluations, exact_evaluations, failed_evaluations;
@@ -114,7 +104,7 @@ typedef struct {
   size_t counts_done, counts_total; /* profile: cell counts solved, of (0: not profiling) */
 } tt_optimize_progress;
 
-/* The profile scan's parameters (optimize.c documents their use). */
+/* The profile scan's parameters (optimize_profile.c documents their use). */
 #define TT_PROFILE_FULL 4096
 #define TT_PROFILE_ANCHORS 8
 #define TT_PROFILE_STARTS 5
@@ -238,17 +228,5 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
                           tt_diag *diag);
 
 void tt_optimize_result_release(tt_optimize_result *result);
-
-/* Whether the point is feasible by the exact model (within the
- * feasibility tolerance its violation was computed with). */
-int tt_design_point_feasible(const tt_design_point *point);
-
-/* Both models' view of design x of `problem`'s design section at its whole
- * cell count (the point's violations by tt_design_violation).  Pure.
- * Returns TT_OK, or TT_ERR_NOMEM when an evaluation ran out of memory:
- * the point then says nothing about the design (a model that fails on the
- * design is TT_OK with approx_ok or exact_ok 0). */
-tt_status tt_design_point_assess(const tt_problem *problem, const tt_design_spec *spec,
-                                 const double *x, tt_design_point *point);
 
 #endif
