@@ -87,12 +87,14 @@ add_library(tethercore STATIC
   src/snap.c
   src/model.c
   src/schema.c
+  src/key_rows.c
   src/problem_load.c
   src/plausibility.c
   src/study.c
   src/study_load.c
   src/exact.c
   src/lumped.c
+  src/lumped_keys.c
   src/special.c
   src/approx.c
   src/sha256.c

@@ -45,11 +45,7 @@ struct tt_lumped {
   element *elems;
 };
 
-void tt_lumped_options_default(tt_lumped_options *options) {
-  options->segments_per_element = TT_LUMPED_SEGMENTS_DEFAULT;
-  options->damping_ratio = TT_LUMPED_DAMPING_DEFAULT;
-  options->tolerance = TT_LUMPED_TOLERANCE_DEFAULT;
-}
+/* tt_lumped_options_default(): from the lumped: key rows, lumped_keys.c. */
 
 double tt_lumped_transit_time(const tt_chain *chain) {
   const tt_element *p = &chain->primary, *c = &chain->connector;

@@ -40,6 +40,7 @@ typedef struct tt_lumped_options {
 /* relative tolerance of the critical velocity's bracketing */
 #define TT_LUMPED_CRITICAL_TOLERANCE 1e-3
 
+/* The defaults: those of the lumped: key rows (lumped_keys.c). */
 void tt_lumped_options_default(tt_lumped_options *options);
 
 /* The prepared tether: nodes and segments (opaque). */

@@ -112,30 +112,42 @@ static tt_status save_point(const tt_problem *problem, const tt_study *study,
 /* The run record's keys (what save_point writes), read by the strict
  * walker like every other file. */
 #define RECORD_KEYS(X)                                                                       \
-  X(REC_SHA, "input_sha256", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")               \
-  X(REC_POINT, "point", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 1, 1000, 0, 0, "")            \
-  X(REC_LIMIT, "limit", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "")         \
-  X(REC_STATUS, "status", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")                  \
-  X(REC_POLISHED, "exact_polished", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")        \
-  X(REC_STOPS, "stop_reason", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")             \
-  X(REC_EVALUATIONS, "evaluations", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")       \
-  X(REC_VARIABLES, "variables", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")
+  X(REC_SHA, "input_sha256", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_POINT, "point", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 1, 1000, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_LIMIT, "limit", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_STATUS, "status", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_POLISHED, "exact_polished", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_STOPS, "stop_reason", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_EVALUATIONS, "evaluations", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(REC_VARIABLES, "variables", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "", "",  \
+    TT_NOT_STORED)
 enum { RECORD_KEYS(TT_KEY_ID) };
 static const tt_key_spec record_keys[] = {RECORD_KEYS(TT_KEY_ROW)};
 
 #define COUNT_KEYS(X)                                                                        \
-  X(CNT_TOTAL, "total", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")            \
-  X(CNT_APPROX, "approx", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")          \
-  X(CNT_EXACT, "exact", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")            \
-  X(CNT_FAILED, "failed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "")
+  X(CNT_TOTAL, "total", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(CNT_APPROX, "approx", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(CNT_EXACT, "exact", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "", "",  \
+    TT_NOT_STORED) \
+  X(CNT_FAILED, "failed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 1e15, 0, 0, "", "",  \
+    TT_NOT_STORED)
 enum { COUNT_KEYS(TT_KEY_ID) };
 static const tt_key_spec count_keys[] = {COUNT_KEYS(TT_KEY_ROW)};
 
 static const tt_key_spec stop_keys[TT_STAGE_COUNT] = {
-    {"global", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
-    {"local", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
-    {"integer", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
-    {"exact_polish", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, ""},
+    {.key = "global", .kind = TT_KIND_STRING, .required = 1, .unit = ""},
+    {.key = "local", .kind = TT_KIND_STRING, .required = 1, .unit = ""},
+    {.key = "integer", .kind = TT_KIND_STRING, .required = 1, .unit = ""},
+    {.key = "exact_polish", .kind = TT_KIND_STRING, .required = 1, .unit = ""},
 };
 
 /* The variables of a record: one key per design variable, each a number
@@ -145,8 +157,9 @@ static tt_status read_record_variables(tt_schema *ctx, yaml_node_t *map, const t
   tt_key_spec keys[TT_VAR_COUNT];
   for (size_t k = 0; k < spec->variable_count; ++k) {
     const tt_variable *v = &spec->variables[k];
-    keys[k] = (tt_key_spec){tt_var_name(v->kind), TT_KIND_NUMBER, 1, TT_LOWER_AT_LEAST, v->min,
-                            v->max, 0, 0, tt_var_unit(v->kind)};
+    keys[k] = (tt_key_spec){.key = tt_var_name(v->kind), .kind = TT_KIND_NUMBER, .required = 1,
+                            .lower = TT_LOWER_AT_LEAST, .min = v->min, .max = v->max,
+                            .unit = tt_var_unit(v->kind)};
   }
   yaml_node_t *found[TT_VAR_COUNT];
   if (tt_schema_match(ctx, map, "variables", keys, spec->variable_count, found, NULL) != TT_OK) {

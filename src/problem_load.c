@@ -18,71 +18,191 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "lumped_keys.h"
 #include "path.h"
+#include "problem_load.h"
 #include "schema.h"
 #include "study.h"
 #include "study_load.h"
 
 /* ---- key tables ------------------------------------------------------- */
 
-#define TOP_KEYS(X) \
-  X(TOP_NAME, "name", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_DESCRIPTION, "description", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_MATERIALS, "materials", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_SYSTEM, "system", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_TETHER, "tether", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_DESIGN, "design", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_LOAD_CASES, "load_cases", TT_KIND_SEQUENCE, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TOP_LUMPED, "lumped", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
+/* Built bottom up: a mapping row names the table its value is walked by. */
+
+#define MATERIAL_KEYS(X)                                                                    \
+  X(MAT_MODULUS, "modulus", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "Pa", \
+    "Young's modulus E", TT_STORED(TT_STORE_DOUBLE, tt_material, modulus_Pa))              \
+  X(MAT_STRENGTH, "strength", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "Pa", \
+    "tensile strength su", TT_STORED(TT_STORE_DOUBLE, tt_material, strength_Pa))           \
+  X(MAT_DENSITY, "density", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0,        \
+    "kg/m^3", "density rho", TT_STORED(TT_STORE_DOUBLE, tt_material, density_kgpm3))
+enum { MATERIAL_KEYS(TT_KEY_ID) };
+static const tt_key_spec material_keys[] = {MATERIAL_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_material_keys = {
+    "materials.<name>",
+    "A named material; an element given by `material` + `area` takes EA = E A, breaking load "
+    "su A and linear density rho A.",
+    material_keys, TT_KEY_COUNT(material_keys), 1};
+
+#define SYSTEM_KEYS(X)                                                                        \
+  X(SYS_M, "airborne_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg",    \
+    "m: the airborne mass (kite, aircraft)", TT_STORED(TT_STORE_DOUBLE, tt_system,           \
+                                                       airborne_mass_kg))                    \
+  X(SYS_MSTATION, "station_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 1, 0,    \
+    "kg", "M: the station mass; .inf for a fixed anchor",                                    \
+    TT_STORED(TT_STORE_DOUBLE, tt_system, station_mass_kg))                                  \
+  X(SYS_F1, "airborne_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N",   \
+    "F1: steady traction on m, away from the station",                                       \
+    TT_STORED(TT_STORE_DOUBLE, tt_system, airborne_force_N))                                 \
+  X(SYS_F2, "station_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N",    \
+    "F2: steady brake on M, away from m", TT_STORED(TT_STORE_DOUBLE, tt_system,             \
+                                                    station_force_N))                        \
+  X(SYS_U0, "snap_velocity", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m/s",  \
+    "u0: the snap velocity of m relative to M, with the tether just taut; needed by "        \
+    "`simulate` (or its --velocity)",                                                        \
+    TT_STORED(TT_STORE_DOUBLE, tt_system, snap_velocity_mps),                                \
+    TT_GIVEN(tt_system, has_snap_velocity))                                                  \
+  X(SYS_V0, "station_velocity", TT_KIND_NUMBER, 0, TT_LOWER_NONE, 0, INFINITY, 0, 0, "m/s",   \
+    "V0: the station's velocity at the start",                                               \
+    TT_STORED(TT_STORE_DOUBLE, tt_system, station_velocity_mps))
+enum { SYSTEM_KEYS(TT_KEY_ID) };
+static const tt_key_spec system_keys[] = {SYSTEM_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_system_keys = {
+    "system", "Required: the two masses, the steady forces and the snap (src/MODEL.md section 1).",
+    system_keys, TT_KEY_COUNT(system_keys), 0};
+
+/* An element's values go to its tt_element; its area, to its
+ * tt_element_spec (load_element). */
+#define ELEMENT_KEYS(X)                                                                       \
+  X(EL_MATERIAL, "material", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "a name under `materials`; with `area`, instead of the three direct values",             \
+    TT_NOT_STORED)                                                                           \
+  X(EL_AREA, "area", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m^2",          \
+    "cross-section of an element given by `material`",                                       \
+    TT_STORED(TT_STORE_DOUBLE, tt_element_spec, area_m2))                                    \
+  X(EL_RIGIDITY, "axial_rigidity", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0,   \
+    "N", "EA, given directly (with breaking_load)",                                          \
+    TT_STORED(TT_STORE_DOUBLE, tt_element, axial_rigidity_N))                                \
+  X(EL_LOAD, "breaking_load", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "N",   \
+    "the breaking load, given directly (with axial_rigidity)",                               \
+    TT_STORED(TT_STORE_DOUBLE, tt_element, breaking_load_N))                                 \
+  X(EL_DENSITY, "linear_density", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0,    \
+    "kg/m", "mass per length, given directly (optional, with axial_rigidity)",               \
+    TT_STORED(TT_STORE_DOUBLE, tt_element, linear_density_kgpm))                             \
+  X(EL_LENGTH, "length", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m",        \
+    "unstretched length (a connector's may be 0)",                                           \
+    TT_STORED(TT_STORE_DOUBLE, tt_element, length_m))
+enum { ELEMENT_KEYS(TT_KEY_ID) };
+_Static_assert((int)EL_MATERIAL == (int)TT_ELEMENT_KEY_MATERIAL && (int)EL_AREA == (int)TT_ELEMENT_KEY_AREA &&
+                   (int)EL_LENGTH == (int)TT_ELEMENT_KEY_LENGTH,
+               "problem_load.h names the element rows");
+static const tt_key_spec element_keys[] = {ELEMENT_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_element_keys = {
+    "tether.primary, tether.secondary, tether.connector",
+    "An element: either `material` + `area`, or `axial_rigidity` + `breaking_load` (+ "
+    "`linear_density`, default 0); mixing the two forms is an error.  `length` is required: "
+    "> 0, or >= 0 for a connector.",
+    element_keys, TT_KEY_COUNT(element_keys), 0};
+
+#define SCATTER_KEYS(X)                                                                        \
+  X(SC_MODULUS, "weibull_modulus", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",    \
+    "the Weibull shape of every primary's and secondary's strength factor (mean 1)",          \
+    TT_STORED(TT_STORE_DOUBLE, tt_scatter, weibull_modulus))                                  \
+  X(SC_SEED, "seed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 0, "",   \
+    "the draws' seed (xoshiro256**: cell 0's primary, cell 0's secondary, ...)",              \
+    TT_STORED(TT_STORE_UINT64, tt_scatter, seed))
+enum { SCATTER_KEYS(TT_KEY_ID) };
+static const tt_key_spec scatter_keys[] = {SCATTER_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_scatter_keys = {
+    "tether.scatter",
+    "Optional: strength scatter of this one tether, one realisation (README, Problem files).",
+    scatter_keys, TT_KEY_COUNT(scatter_keys), 0};
+
+#define TETHER_KEYS(X)                                                                        \
+  X(TET_CELLS, "cells", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 1, TT_CELLS_MAX, 0, 0, "",     \
+    "n: cells in series", TT_STORED(TT_STORE_SIZE, tt_chain, cells))                         \
+  X(TET_PRIMARY, "primary", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "the primary of every cell", .table = &tt_element_keys)                                    \
+  X(TET_SECONDARY, "secondary", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
+    "the secondary of every cell, longer than the primary", .table = &tt_element_keys)         \
+  X(TET_CONNECTOR, "connector", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
+    "the n + 1 connectors; without it they are rigid, unbreakable, massless and of zero "    \
+    "length",                                                                                \
+    .table = &tt_element_keys)                                                                 \
+  X(TET_SCATTER, "scatter", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "strength scatter of this tether", .table = &tt_scatter_keys)
+enum { TETHER_KEYS(TT_KEY_ID) };
+static const tt_key_spec tether_keys[] = {TETHER_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_tether_keys = {
+    "tether",
+    "Required: the tailored tether (src/MODEL.md section 2); it must meet the tailoring "
+    "condition D = secondary.length - primary.length > Pp / kp.",
+    tether_keys, TT_KEY_COUNT(tether_keys), 0};
+
+static const tt_key_choice initial_states[] = {
+    {"slack", 0, "just taut at the snap velocity"},
+    {"tensioned", 1, "in the steady forces' equilibrium, the snap velocity on top"},
+};
+
+#define CASE_KEYS(X)                                                                          \
+  X(CASE_NAME, "name", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                      \
+    "1 to 64 letters, digits, '-', '_' or '.', unique", TT_NOT_STORED)                       \
+  X(CASE_U0, "snap_velocity", TT_KIND_NUMBER, 1, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "m/s", \
+    "the case's snap velocity (> 0 for a slack start)",                                      \
+    TT_STORED(TT_STORE_DOUBLE, tt_load_case, snap_velocity_mps))                             \
+  X(CASE_F1, "airborne_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N",  \
+    "the case's traction on m (default: the system's)",                                      \
+    TT_STORED(TT_STORE_DOUBLE, tt_load_case, airborne_force_N),                              \
+    TT_GIVEN(tt_load_case, has_airborne_force))                                              \
+  X(CASE_F2, "station_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N",   \
+    "the case's brake on M (default: the system's)",                                         \
+    TT_STORED(TT_STORE_DOUBLE, tt_load_case, station_force_N),                               \
+    TT_GIVEN(tt_load_case, has_station_force))                                               \
+  X(CASE_STATE, "initial_state", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
+    "how the snap starts (a tensioned case needs steady forces below the first break)",      \
+    TT_STORED(TT_STORE_CHOICE, tt_load_case, tensioned), TT_CHOICES(initial_states))
+enum { CASE_KEYS(TT_KEY_ID) };
+static const tt_key_spec case_keys[] = {CASE_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_load_case_keys = {
+    "load_cases[]", "A scenario a review asks about (README, Load cases); 1 to 64 of them.",
+    case_keys, TT_KEY_COUNT(case_keys), 0};
+
+#define TOP_KEYS(X)                                                                           \
+  X(TOP_NAME, "name", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                       \
+    "1 to 100 letters, digits, '-', '_' or '.', not starting with '.' or '-'; results go to " \
+    "results/<name>/",                                                                       \
+    TT_NOT_STORED)                                                                           \
+  X(TOP_DESCRIPTION, "description", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",         \
+    "free text", TT_NOT_STORED)                                                              \
+  X(TOP_MATERIALS, "materials", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
+    "named materials", .table = &tt_material_keys)                                             \
+  X(TOP_SYSTEM, "system", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
+    "the two-mass system", .table = &tt_system_keys)                                           \
+  X(TOP_TETHER, "tether", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
+    "the tailored tether", .table = &tt_tether_keys)                                           \
+  X(TOP_DESIGN, "design", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
+    "the design space and optimizer settings (README, Optimization)",                        \
+    .table = &tt_design_keys)                                                                \
+  X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
+    "a Pareto sweep; needs design (README, Pareto fronts)", .table = &tt_pareto_keys)        \
+  X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",        \
+    "strength scatter as a design criterion (README, Reliability under strength scatter)",   \
+    .table = &tt_reliability_keys)                                                           \
+  X(TOP_LOAD_CASES, "load_cases", TT_KIND_SEQUENCE, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",         \
+    "a list of scenarios", .table = &tt_load_case_keys)                                             \
+  X(TOP_JOB, "job", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                         \
+    "what `tether run` does: optimize (needs design), pareto (needs pareto), review, "       \
+    "capacity, simulate, critical, reliability (needs reliability); not written into an "    \
+    "optimum or a point file",                                                               \
+    TT_NOT_STORED, TT_CHOICES(tt_job_choices))                                                                           \
+  X(TOP_LUMPED, "lumped", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
+    "the lumped-mass model's settings", .table = &tt_lumped_keys)
 enum { TOP_KEYS(TT_KEY_ID) };
 static const tt_key_spec top_keys[] = {TOP_KEYS(TT_KEY_ROW)};
 
-#define MATERIAL_KEYS(X) \
-  X(MAT_MODULUS, "modulus", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "Pa") \
-  X(MAT_STRENGTH, "strength", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "Pa") \
-  X(MAT_DENSITY, "density", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg/m^3")
-enum { MATERIAL_KEYS(TT_KEY_ID) };
-static const tt_key_spec material_keys[] = {MATERIAL_KEYS(TT_KEY_ROW)};
-
-#define SYSTEM_KEYS(X) \
-  X(SYS_M, "airborne_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg") \
-  X(SYS_MSTATION, "station_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 1, 0, "kg") \
-  X(SYS_F1, "airborne_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N") \
-  X(SYS_F2, "station_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N") \
-  X(SYS_U0, "snap_velocity", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m/s") \
-  X(SYS_V0, "station_velocity", TT_KIND_NUMBER, 0, TT_LOWER_NONE, 0, INFINITY, 0, 0, "m/s")
-enum { SYSTEM_KEYS(TT_KEY_ID) };
-static const tt_key_spec system_keys[] = {SYSTEM_KEYS(TT_KEY_ROW)};
-
-
-#define TETHER_KEYS(X) \
-  X(TET_CELLS, "cells", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 1, TT_CELLS_MAX, 0, 0, "") \
-  X(TET_PRIMARY, "primary", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TET_SECONDARY, "secondary", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TET_CONNECTOR, "connector", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(TET_SCATTER, "scatter", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
-enum { TETHER_KEYS(TT_KEY_ID) };
-static const tt_key_spec tether_keys[] = {TETHER_KEYS(TT_KEY_ROW)};
-
-#define ELEMENT_KEYS(X) \
-  X(EL_MATERIAL, "material", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(EL_AREA, "area", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m^2") \
-  X(EL_RIGIDITY, "axial_rigidity", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "N") \
-  X(EL_LOAD, "breaking_load", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "N") \
-  X(EL_DENSITY, "linear_density", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "kg/m") \
-  X(EL_LENGTH, "length", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m")
-enum { ELEMENT_KEYS(TT_KEY_ID) };
-static const tt_key_spec element_keys[] = {ELEMENT_KEYS(TT_KEY_ROW)};
-
-#define SCATTER_KEYS(X) \
-  X(SC_MODULUS, "weibull_modulus", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "") \
-  X(SC_SEED, "seed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 0, "")
-enum { SCATTER_KEYS(TT_KEY_ID) };
-static const tt_key_spec scatter_keys[] = {SCATTER_KEYS(TT_KEY_ROW)};
-
+const tt_key_table tt_problem_keys = {
+    "", "A problem file is one YAML document, a mapping of these keys.", top_keys,
+    TT_KEY_COUNT(top_keys), 0};
 
 /* ---- sections ----------------------------------------------------------- */
 
@@ -136,14 +256,8 @@ static tt_status load_materials(tt_schema *ctx, yaml_node_t *map, tt_problem *pr
                      prefix, tt_schema_kind_name(value));
     }
     yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-    if (tt_schema_match(ctx, value, prefix, material_keys, TT_KEY_COUNT(material_keys), found,
-                   NULL) != TT_OK ||
-        tt_schema_read_number(ctx, found[MAT_MODULUS], prefix, &material_keys[MAT_MODULUS],
-                    &material->modulus_Pa) != TT_OK ||
-        tt_schema_read_number(ctx, found[MAT_STRENGTH], prefix, &material_keys[MAT_STRENGTH],
-                    &material->strength_Pa) != TT_OK ||
-        tt_schema_read_number(ctx, found[MAT_DENSITY], prefix, &material_keys[MAT_DENSITY],
-                    &material->density_kgpm3) != TT_OK) {
+    if (tt_schema_read_rows(ctx, value, prefix, material_keys, TT_KEY_COUNT(material_keys),
+                            material, found, NULL) != TT_OK) {
       return ctx->diag->code;
     }
   }
@@ -155,29 +269,11 @@ static tt_status load_system(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
   tt_system *s = &problem->system;
   const char *prefix = "system";
   problem->system_mark = tt_schema_mark(map);
-  if (tt_schema_match(ctx, map, prefix, system_keys, TT_KEY_COUNT(system_keys), found, NULL) != TT_OK ||
-      tt_schema_read_number(ctx, found[SYS_M], prefix, &system_keys[SYS_M], &s->airborne_mass_kg) != TT_OK ||
-      tt_schema_read_number(ctx, found[SYS_MSTATION], prefix, &system_keys[SYS_MSTATION],
-                  &s->station_mass_kg) != TT_OK ||
-      tt_schema_read_number(ctx, found[SYS_F1], prefix, &system_keys[SYS_F1], &s->airborne_force_N) != TT_OK ||
-      tt_schema_read_number(ctx, found[SYS_F2], prefix, &system_keys[SYS_F2], &s->station_force_N) != TT_OK ||
-      tt_schema_read_number(ctx, found[SYS_U0], prefix, &system_keys[SYS_U0], &s->snap_velocity_mps) != TT_OK ||
-      tt_schema_read_number(ctx, found[SYS_V0], prefix, &system_keys[SYS_V0],
-                  &s->station_velocity_mps) != TT_OK) {
-    return ctx->diag->code;
-  }
-  s->has_snap_velocity = found[SYS_U0] != NULL;
-  return TT_OK;
+  /* has_snap_velocity: whether the file gives snap_velocity (its row's TT_GIVEN) */
+  return tt_schema_read_rows(ctx, map, prefix, system_keys, TT_KEY_COUNT(system_keys), s, found,
+                             NULL);
 }
 
-#define CASE_KEYS(X) \
-  X(CASE_NAME, "name", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(CASE_U0, "snap_velocity", TT_KIND_NUMBER, 1, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "m/s") \
-  X(CASE_F1, "airborne_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N") \
-  X(CASE_F2, "station_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N") \
-  X(CASE_STATE, "initial_state", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
-enum { CASE_KEYS(TT_KEY_ID) };
-static const tt_key_spec case_keys[] = {CASE_KEYS(TT_KEY_ROW)};
 
 /* The load_cases: list (problem.h), checked against the tether once it is
  * loaded: a tensioned case needs the steady forces below the first
@@ -204,14 +300,16 @@ static tt_status load_cases(tt_schema *ctx, yaml_node_t *list, tt_problem *probl
     tt_load_case *c = &problem->load_cases[i];
     yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
     c->mark = tt_schema_mark(item);
-    if (tt_schema_match(ctx, item, prefix, case_keys, TT_KEY_COUNT(case_keys), found, NULL) != TT_OK ||
-        tt_schema_read_number(ctx, found[CASE_U0], prefix, &case_keys[CASE_U0],
-                              &c->snap_velocity_mps) != TT_OK ||
-        tt_schema_read_number(ctx, found[CASE_F1], prefix, &case_keys[CASE_F1],
-                              &c->airborne_force_N) != TT_OK ||
-        tt_schema_read_number(ctx, found[CASE_F2], prefix, &case_keys[CASE_F2],
-                              &c->station_force_N) != TT_OK) {
+    /* the numbers first (rows up to initial_state; the name is checked here), the
+     * initial state after the name */
+    if (tt_schema_match(ctx, item, prefix, case_keys, TT_KEY_COUNT(case_keys), found, NULL) !=
+        TT_OK) {
       return ctx->diag->code;
+    }
+    for (size_t k = 0; k < CASE_STATE; ++k) {
+      if (tt_schema_read_row(ctx, found[k], prefix, &case_keys[k], c) != TT_OK) {
+        return ctx->diag->code;
+      }
     }
     const char *name = tt_schema_text(found[CASE_NAME]);
     const size_t length = strlen(name);
@@ -235,19 +333,8 @@ static tt_status load_cases(tt_schema *ctx, yaml_node_t *list, tt_problem *probl
       }
     }
     memcpy(c->name, name, length + 1);
-    c->has_airborne_force = found[CASE_F1] != NULL;
-    c->has_station_force = found[CASE_F2] != NULL;
-    if (found[CASE_STATE] != NULL) {
-      const char *state = tt_schema_text(found[CASE_STATE]);
-      if (strcmp(state, "tensioned") == 0) {
-        c->tensioned = 1;
-      } else if (strcmp(state, "slack") != 0) {
-        return tt_schema_fail(ctx, found[CASE_STATE], TT_ERR_SCHEMA,
-                              "'%s.initial_state' is '%s'; allowed: slack (just taut at the "
-                              "snap velocity), tensioned (in the steady forces' equilibrium, "
-                              "the snap velocity on top)",
-                              prefix, state);
-      }
+    if (tt_schema_read_row(ctx, found[CASE_STATE], prefix, &case_keys[CASE_STATE], c) != TT_OK) {
+      return ctx->diag->code;
     }
     if (!c->tensioned && !(c->snap_velocity_mps > 0)) {
       return tt_schema_fail(ctx, found[CASE_U0], TT_ERR_RANGE,
@@ -288,7 +375,7 @@ static tt_status load_element(tt_schema *ctx, yaml_node_t *map, const char *pref
   }
   tt_key_spec length_spec = element_keys[EL_LENGTH];
   if (is_connector) length_spec.lower = TT_LOWER_AT_LEAST;
-  if (tt_schema_read_number(ctx, found[EL_LENGTH], prefix, &length_spec, &element->length_m) != TT_OK) {
+  if (tt_schema_read_row(ctx, found[EL_LENGTH], prefix, &length_spec, element) != TT_OK) {
     return ctx->diag->code;
   }
   spec->length_mark = tt_schema_mark(found[EL_LENGTH]);
@@ -331,7 +418,7 @@ static tt_status load_element(tt_schema *ctx, yaml_node_t *map, const char *pref
                      "'%s.material' names unknown material '%s'; defined materials: %s",
                      prefix, name, defined);
     }
-    if (tt_schema_read_number(ctx, found[EL_AREA], prefix, &element_keys[EL_AREA], &spec->area_m2) != TT_OK) {
+    if (tt_schema_read_row(ctx, found[EL_AREA], prefix, &element_keys[EL_AREA], spec) != TT_OK) {
       return ctx->diag->code;
     }
     const tt_material *m = &problem->materials[spec->material_index];
@@ -353,44 +440,22 @@ static tt_status load_element(tt_schema *ctx, yaml_node_t *map, const char *pref
                    "breaking_load [N] (+ optional linear_density [kg/m])",
                    prefix);
   }
-  if (tt_schema_read_number(ctx, found[EL_RIGIDITY], prefix, &element_keys[EL_RIGIDITY],
-                  &element->axial_rigidity_N) != TT_OK ||
-      tt_schema_read_number(ctx, found[EL_LOAD], prefix, &element_keys[EL_LOAD],
-                  &element->breaking_load_N) != TT_OK ||
-      tt_schema_read_number(ctx, found[EL_DENSITY], prefix, &element_keys[EL_DENSITY],
-                  &element->linear_density_kgpm) != TT_OK) {
-    return ctx->diag->code;
+  for (int k = EL_RIGIDITY; k <= EL_DENSITY; ++k) {
+    if (tt_schema_read_row(ctx, found[k], prefix, &element_keys[k], element) != TT_OK) {
+      return ctx->diag->code;
+    }
   }
   return TT_OK;
 }
 
-/* lumped: the lumped-mass model's settings (lumped.h, MODEL.md section 13). */
-#define LUMPED_KEYS(X)                                                                       \
-  X(LUMP_SEGMENTS, "segments_per_element", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 1,         \
-    TT_LUMPED_SEGMENTS_MAX, 0, TT_LUMPED_SEGMENTS_DEFAULT, "")                               \
-  X(LUMP_DAMPING, "damping_ratio", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1, 0,            \
-    TT_LUMPED_DAMPING_DEFAULT, "")                                                           \
-  X(LUMP_TOLERANCE, "tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1e-12, 0.1, 0,        \
-    TT_LUMPED_TOLERANCE_DEFAULT, "")
-enum { LUMPED_KEYS(TT_KEY_ID) };
-static const tt_key_spec lumped_keys[] = {LUMPED_KEYS(TT_KEY_ROW)};
 
+/* lumped: the lumped-mass model's settings (lumped_keys.h). */
 static tt_status load_lumped(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-  const char *prefix = "lumped";
-  uint64_t segments = TT_LUMPED_SEGMENTS_DEFAULT;
-  if (tt_schema_match(ctx, map, prefix, lumped_keys, TT_KEY_COUNT(lumped_keys), found, NULL) !=
-          TT_OK ||
-      (found[LUMP_SEGMENTS] != NULL &&
-       tt_schema_integer(ctx, found[LUMP_SEGMENTS], "lumped.segments_per_element",
-                         &lumped_keys[LUMP_SEGMENTS], &segments) != TT_OK) ||
-      tt_schema_read_number(ctx, found[LUMP_DAMPING], prefix, &lumped_keys[LUMP_DAMPING],
-                            &problem->lumped.damping_ratio) != TT_OK ||
-      tt_schema_read_number(ctx, found[LUMP_TOLERANCE], prefix, &lumped_keys[LUMP_TOLERANCE],
-                            &problem->lumped.tolerance) != TT_OK) {
+  if (tt_schema_read_rows(ctx, map, tt_lumped_keys.path, tt_lumped_keys.rows,
+                          tt_lumped_keys.count, &problem->lumped, found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
-  problem->lumped.segments_per_element = (size_t)segments;
   problem->has_lumped = 1;
   return TT_OK;
 }
@@ -398,16 +463,12 @@ static tt_status load_lumped(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
 static tt_status load_scatter(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
   const char *prefix = "tether.scatter";
-  uint64_t seed = 0;
   problem->scatter_mark = tt_schema_mark(map);
-  if (tt_schema_match(ctx, map, prefix, scatter_keys, TT_KEY_COUNT(scatter_keys), found, NULL) != TT_OK ||
-      tt_schema_read_number(ctx, found[SC_MODULUS], prefix, &scatter_keys[SC_MODULUS],
-                  &problem->scatter.weibull_modulus) != TT_OK ||
-      tt_schema_integer(ctx, found[SC_SEED], "tether.scatter.seed", &scatter_keys[SC_SEED], &seed) != TT_OK) {
+  if (tt_schema_read_rows(ctx, map, prefix, scatter_keys, TT_KEY_COUNT(scatter_keys),
+                          &problem->scatter, found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
   problem->scatter.enabled = 1;
-  problem->scatter.seed = seed;
   return TT_OK;
 }
 
@@ -474,15 +535,13 @@ static tt_status check_derived(tt_schema *ctx, yaml_node_t *map, const tt_proble
 
 static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-  uint64_t cells = 0;
   problem->tether_mark = tt_schema_mark(map);
-  if (tt_schema_match(ctx, map, "tether", tether_keys, TT_KEY_COUNT(tether_keys), found, NULL) != TT_OK ||
-      tt_schema_integer(ctx, found[TET_CELLS], "tether.cells", &tether_keys[TET_CELLS], &cells) != TT_OK) {
+  tt_chain *chain = &problem->chain;
+  if (tt_schema_read_rows(ctx, map, "tether", tether_keys, TT_KEY_COUNT(tether_keys), chain,
+                          found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
   problem->cells_mark = tt_schema_mark(found[TET_CELLS]);
-  tt_chain *chain = &problem->chain;
-  chain->cells = (size_t)cells;
   if (load_element(ctx, found[TET_PRIMARY], "tether.primary", 0, problem, &chain->primary,
                    &problem->primary_spec) != TT_OK ||
       load_element(ctx, found[TET_SECONDARY], "tether.secondary", 0, problem,

@@ -312,6 +312,104 @@ tt_status tt_schema_read_number(tt_schema *ctx, yaml_node_t *node, const char *p
   return tt_schema_number(ctx, node, where, spec, out);
 }
 
+/* ---- stored rows ---------------------------------------------------------- */
+
+void tt_schema_list_choices(char *out, size_t size, const tt_key_spec *row) {
+  size_t used = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < row->choice_count && used < size; ++i) {
+    const tt_key_choice *c = &row->choices[i];
+    int written = c->note != NULL
+                      ? snprintf(out + used, size - used, "%s%s (%s)", i ? ", " : "", c->name, c->note)
+                      : snprintf(out + used, size - used, "%s%s", i ? ", " : "", c->name);
+    if (written < 0) break;
+    used += (size_t)written;
+  }
+}
+
+void tt_schema_rows_defaults(const tt_key_spec *rows, size_t count, void *base) {
+  unsigned char *bytes = base;
+  for (size_t i = 0; i < count; ++i) {
+    const tt_key_spec *row = &rows[i];
+    if (row->required) continue;
+    void *field = bytes + row->offset;
+    switch (row->store) {
+      case TT_STORE_DOUBLE: *(double *)field = row->fallback; break;
+      case TT_STORE_SIZE: *(size_t *)field = (size_t)row->fallback; break;
+      case TT_STORE_UINT64: *(uint64_t *)field = (uint64_t)row->fallback; break;
+      case TT_STORE_CHOICE: *(int *)field = (int)row->fallback; break;
+      case TT_STORE_TEXT:
+        /* the first choice is the default */
+        if (row->choice_count > 0) snprintf(field, row->text_size, "%s", row->choices[0].name);
+        break;
+      case TT_STORE_NONE: break;
+    }
+    if (row->write == TT_WRITE_IF_GIVEN) *(int *)(bytes + row->given_offset) = 0;
+  }
+}
+
+static tt_status read_choice(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                             const tt_key_spec *row, int *out) {
+  const char *text = tt_schema_text(node);
+  for (size_t i = 0; i < row->choice_count; ++i) {
+    if (strcmp(text, row->choices[i].name) == 0) {
+      *out = row->choices[i].value;
+      return TT_OK;
+    }
+  }
+  char allowed[512];
+  tt_schema_list_choices(allowed, sizeof allowed, row);
+  return tt_schema_fail(ctx, node, TT_ERR_SCHEMA, "'%s' is '%s'; allowed: %s", where, text,
+                        allowed);
+}
+
+tt_status tt_schema_read_row(tt_schema *ctx, const yaml_node_t *node, const char *prefix,
+                             const tt_key_spec *row, void *base) {
+  unsigned char *bytes = base;
+  void *field = bytes + row->offset;
+  if (row->store == TT_STORE_NONE) return TT_OK;
+  if (row->write == TT_WRITE_IF_GIVEN) *(int *)(bytes + row->given_offset) = node != NULL;
+  if (node == NULL) {
+    if (!row->required) tt_schema_rows_defaults(row, 1, base);
+    return TT_OK;
+  }
+  char where[256];
+  tt_schema_join_key(where, sizeof where, prefix, row->key);
+  switch (row->store) {
+    case TT_STORE_DOUBLE: return tt_schema_number(ctx, node, where, row, field);
+    case TT_STORE_SIZE:
+    case TT_STORE_UINT64: {
+      uint64_t value = 0;
+      if (tt_schema_integer(ctx, node, where, row, &value) != TT_OK) return ctx->diag->code;
+      if (row->store == TT_STORE_SIZE) {
+        *(size_t *)field = (size_t)value;
+      } else {
+        *(uint64_t *)field = value;
+      }
+      return TT_OK;
+    }
+    case TT_STORE_CHOICE: return read_choice(ctx, node, where, row, field);
+    case TT_STORE_TEXT:
+      if (row->check != NULL) return row->check(ctx, node, where, row, field);
+      snprintf(field, row->text_size, "%s", tt_schema_text(node));
+      return TT_OK;
+    case TT_STORE_NONE: break;
+  }
+  return TT_OK;
+}
+
+tt_status tt_schema_read_rows(tt_schema *ctx, const yaml_node_t *map, const char *prefix,
+                              const tt_key_spec *rows, size_t count, void *base,
+                              yaml_node_t **found, yaml_node_t **found_keys) {
+  if (tt_schema_match(ctx, map, prefix, rows, count, found, found_keys) != TT_OK) {
+    return ctx->diag->code;
+  }
+  for (size_t i = 0; i < count; ++i) {
+    if (tt_schema_read_row(ctx, found[i], prefix, &rows[i], base) != TT_OK) return ctx->diag->code;
+  }
+  return TT_OK;
+}
+
 tt_status tt_schema_copy_string(tt_schema *ctx, const yaml_node_t *node, char **out) {
   *out = strdup(tt_schema_text(node));
   if (*out == NULL) return tt_schema_fail(ctx, node, TT_ERR_NOMEM, "out of memory");

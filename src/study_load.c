@@ -9,92 +9,208 @@
 
 /* ---- key tables ------------------------------------------------------- */
 
-#define PARETO_KEYS(X) \
-  X(PAR_MINIMIZE, "minimize", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(PAR_MAXIMIZE, "maximize", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(PAR_POINTS, "points", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 2, 1000, 0, 0, "") \
-  X(PAR_RANGE, "range", TT_KIND_SEQUENCE, 1, TT_LOWER_NONE, 0, 0, 0, 0, "")
+/* Built bottom up: a mapping row names the table its value is walked by. */
+
+static const tt_key_choice sweep_choices[] = {
+    {"mass", TT_SWEEP_MASS, NULL},
+    {"length", TT_SWEEP_LENGTH, NULL},
+    {"elongation_at_failure", TT_SWEEP_ELONGATION, NULL},
+};
+static const tt_key_choice maximizable_choices[] = {
+    {"energy_to_failure", TT_OBJECTIVE_ENERGY, NULL},
+    {"critical_velocity", TT_OBJECTIVE_CRITICAL_VELOCITY, NULL},
+    {"energy_quantile", TT_OBJECTIVE_ENERGY_QUANTILE, NULL},
+    {"critical_velocity_quantile", TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE, NULL},
+};
+/* choices are stored as int */
+_Static_assert(sizeof(tt_objective) == sizeof(int) && sizeof(tt_sweep_quantity) == sizeof(int) &&
+                   sizeof(tt_job) == sizeof(int),
+               "enums stored by choice rows are ints");
+
+#define PARETO_KEYS(X)                                                                         \
+  X(PAR_MINIMIZE, "minimize", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "the swept quantity, minimised across the front (its limit replaces mass_max, length_max " \
+    "or elongation_max)",                                                                     \
+    TT_STORED(TT_STORE_CHOICE, tt_pareto_spec, minimize), TT_CHOICES(sweep_choices))          \
+  X(PAR_MAXIMIZE, "maximize", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "the objective maximised at every point",                                                 \
+    TT_STORED(TT_STORE_CHOICE, tt_pareto_spec, maximize), TT_CHOICES(maximizable_choices))    \
+  X(PAR_POINTS, "points", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 2, 1000, 0, 0, "",            \
+    "points on the front", TT_STORED(TT_STORE_SIZE, tt_pareto_spec, points))                  \
+  X(PAR_RANGE, "range", TT_KIND_SEQUENCE, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                    \
+    "[low, high]: the swept limit's range, 0 < low < high, in the unit of the swept quantity", \
+    TT_NOT_STORED)
 enum { PARETO_KEYS(TT_KEY_ID) };
 static const tt_key_spec pareto_keys[] = {PARETO_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_pareto_keys = {
+    "pareto",
+    "Optional, needs design: an epsilon-constraint sweep; every point is optimized with the "
+    "design section's variables, constraints and optimizer (README, Pareto fronts).  Not "
+    "written into an optimum or a point file: they are one design each.",
+    pareto_keys, TT_KEY_COUNT(pareto_keys), 0};
 
-#define DESIGN_KEYS(X) \
-  X(DES_OBJECTIVE, "objective", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(DES_VARIABLES, "variables", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(DES_CONSTRAINTS, "constraints", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(DES_OPTIMIZER, "optimizer", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(DES_TRUTH, "truth_model", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "")
-enum { DESIGN_KEYS(TT_KEY_ID) };
-static const tt_key_spec design_keys[] = {DESIGN_KEYS(TT_KEY_ROW)};
-
-#define BOUND_KEYS(X) \
-  X(BOUND_MIN, "min", TT_KIND_NUMBER, 1, TT_LOWER_NONE, 0, INFINITY, 0, 0, "") \
-  X(BOUND_MAX, "max", TT_KIND_NUMBER, 1, TT_LOWER_NONE, 0, INFINITY, 0, 0, "") \
-  X(BOUND_START, "start", TT_KIND_NUMBER, 0, TT_LOWER_NONE, 0, INFINITY, 0, 0, "")
+#define BOUND_KEYS(X)                                                                         \
+  X(BOUND_MIN, "min", TT_KIND_NUMBER, 1, TT_LOWER_NONE, 0, INFINITY, 0, 0, "",                \
+    "the lower bound (cells: a whole number; lengths and loads > 0)",                        \
+    TT_STORED(TT_STORE_DOUBLE, tt_variable, min))                                            \
+  X(BOUND_MAX, "max", TT_KIND_NUMBER, 1, TT_LOWER_NONE, 0, INFINITY, 0, 0, "",                \
+    "the upper bound, >= min", TT_STORED(TT_STORE_DOUBLE, tt_variable, max))                 \
+  X(BOUND_START, "start", TT_KIND_NUMBER, 0, TT_LOWER_NONE, 0, INFINITY, 0, 0, "",            \
+    "the starting value, within the bounds (default: the tether's own, clamped)",           \
+    TT_STORED(TT_STORE_DOUBLE, tt_variable, start), TT_GIVEN(tt_variable, has_start))
 enum { BOUND_KEYS(TT_KEY_ID) };
 static const tt_key_spec bound_keys[] = {BOUND_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_bound_keys = {
+    "design.variables.<variable>",
+    "The bounds of a free design variable, in its own unit (the variable's element must be "
+    "given in the matching form: areas need material + area, loads and rigidities the direct "
+    "form).",
+    bound_keys, TT_KEY_COUNT(bound_keys), 1};
 
 /* The constraints' keys, from TT_CONSTRAINT_TABLE (row k is constraint k),
- * then safety_factor. */
+ * then safety_factor and arrest_all_load_cases.  The section loader reads
+ * them (a constraint given is enabled, the working load scaled by the
+ * safety factor) and problem_write.c writes them back. */
 static const tt_key_spec constraint_keys[] = {
-#define ROW(id, key, quantity, unit, sense, lowest, inclusive, highest, default_limit) \
-  {key, TT_KIND_NUMBER, 0, inclusive ? TT_LOWER_AT_LEAST : TT_LOWER_POSITIVE, lowest, highest, 0, \
-   default_limit, unit},
+#define ROW(id, key, quantity, unit, sense, lowest, inclusive, highest, default_limit)     \
+  {key, TT_KIND_NUMBER, 0, inclusive ? TT_LOWER_AT_LEAST : TT_LOWER_POSITIVE, lowest,     \
+   highest, 0, default_limit, unit, "limit on the design's " quantity, .store = TT_STORE_NONE},
     TT_CONSTRAINT_TABLE(ROW)
 #undef ROW
-    {"safety_factor", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1, 100, 0, TT_DEFAULT_SAFETY_FACTOR, ""},
-    {"arrest_all_load_cases", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, ""},
+    {"safety_factor", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1, 100, 0, TT_DEFAULT_SAFETY_FACTOR,
+     "", "needs working_load: the first break must be at least safety_factor x working_load",
+     TT_STORED(TT_STORE_DOUBLE, tt_design_spec, safety_factor)},
+    {"arrest_all_load_cases", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",
+     "true: every load case must be arrested (load_case_margin >= 1); needs load_cases",
+     .store = TT_STORE_NONE},
 };
 enum { CON_SAFETY_FACTOR = TT_CON_KEYED, CON_ARREST_ALL };
+const tt_key_table tt_constraint_keys = {
+    "design.constraints",
+    "Optional: the limits a design must meet, each off unless given (strength_ratio_min: 1.1 "
+    "unless given); the tailoring condition always applies.",
+    constraint_keys, TT_KEY_COUNT(constraint_keys), 0};
 
+/* NLopt algorithms that take nonlinear inequality constraints without
+ * derivatives, which is what the objective offers; the first is the
+ * default. */
+static const tt_key_choice global_algorithms[] = {
+    {TT_DEFAULT_ALGORITHM, 0, NULL},
+    {"GN_ORIG_DIRECT", 0, NULL},
+    {"GN_ORIG_DIRECT_L", 0, NULL},
+    {"LN_COBYLA", 0, NULL},
+};
+static const tt_key_choice local_algorithms[] = {
+    {TT_DEFAULT_LOCAL_ALGORITHM, 0, NULL},
+    {"none", 0, NULL},
+};
+static tt_status check_algorithm(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                                 const tt_key_spec *row, char *out);
 
-#define OPTIMIZER_KEYS(X) \
-  X(OPT_ALGORITHM, "algorithm", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(OPT_LOCAL, "local_algorithm", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "") \
-  X(OPT_MAX_EVALUATIONS, "max_evaluations", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 10, 100000000, 0, TT_DEFAULT_MAX_EVALUATIONS, "") \
-  X(OPT_TOLERANCE, "relative_tolerance", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 0.1, 0, TT_DEFAULT_RELATIVE_TOLERANCE, "") \
-  X(OPT_SEED, "seed", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, TT_DEFAULT_SEED, "") \
-  X(OPT_RECHECK, "recheck_tolerance", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 1, 0, TT_DEFAULT_RECHECK_TOLERANCE, "") \
-  X(OPT_FEASIBILITY, "feasibility_tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1e-3, 0, TT_DEFAULT_FEASIBILITY_TOLERANCE, "")
+#define OPTIMIZER_KEYS(X)                                                                     \
+  X(OPT_ALGORITHM, "algorithm", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",             \
+    "the NLopt algorithm of the global stage",                                               \
+    TT_STORED(TT_STORE_TEXT, tt_design_spec, algorithm),                                     \
+    .text_size = sizeof(((tt_design_spec *)0)->algorithm), TT_CHOICES(global_algorithms),    \
+    .check = check_algorithm)                                                                \
+  X(OPT_LOCAL, "local_algorithm", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",           \
+    "the NLopt algorithm of the local polish, or none",                                      \
+    TT_STORED(TT_STORE_TEXT, tt_design_spec, local_algorithm),                               \
+    .text_size = sizeof(((tt_design_spec *)0)->local_algorithm), TT_CHOICES(local_algorithms), \
+    .check = check_algorithm)                                                                \
+  X(OPT_MAX_EVALUATIONS, "max_evaluations", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 10,        \
+    100000000, 0, TT_DEFAULT_MAX_EVALUATIONS, "", "evaluations of the global stage",         \
+    TT_STORED(TT_STORE_UINT64, tt_design_spec, max_evaluations))                             \
+  X(OPT_TOLERANCE, "relative_tolerance", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 0.1, 0,     \
+    TT_DEFAULT_RELATIVE_TOLERANCE, "", "the polish's relative tolerance on the variables",   \
+    TT_STORED(TT_STORE_DOUBLE, tt_design_spec, relative_tolerance))                          \
+  X(OPT_SEED, "seed", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0,        \
+    TT_DEFAULT_SEED, "", "the seed of the stochastic global algorithms",                     \
+    TT_STORED(TT_STORE_UINT64, tt_design_spec, seed))                                        \
+  X(OPT_RECHECK, "recheck_tolerance", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 1, 0,          \
+    TT_DEFAULT_RECHECK_TOLERANCE, "",                                                        \
+    "the largest relative gap between the approximate optimum and its exact re-check",       \
+    TT_STORED(TT_STORE_DOUBLE, tt_design_spec, recheck_tolerance))                           \
+  X(OPT_FEASIBILITY, "feasibility_tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1e-3,  \
+    0, TT_DEFAULT_FEASIBILITY_TOLERANCE, "", "a constraint is met when g <= this",           \
+    TT_STORED(TT_STORE_DOUBLE, tt_design_spec, feasibility_tolerance))
 enum { OPTIMIZER_KEYS(TT_KEY_ID) };
 static const tt_key_spec optimizer_keys[] = {OPTIMIZER_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_optimizer_keys = {
+    "design.optimizer", "Optional: the optimizer's settings (README, Optimization).",
+    optimizer_keys, TT_KEY_COUNT(optimizer_keys), 0};
 
+static const tt_key_choice objective_choices[] = {
+#define CHOICE(id, key, minimised) {key, id, &"maximise\0minimise"[9 * (minimised)]},
+    TT_OBJECTIVE_TABLE(CHOICE)
+#undef CHOICE
+};
+static const tt_key_choice variable_choices[] = {
+#define CHOICE(id, key, unit) {key, id, NULL},
+    TT_VARIABLE_TABLE(CHOICE)
+#undef CHOICE
+};
+static const tt_key_choice truth_choices[] = {
+    {"exact", 0, "the default: the re-check judges every constraint"},
+    {"lumped", 1, "critical_velocity_min judged by the lumped-mass model, src/MODEL.md section 13"},
+};
+
+#define DESIGN_KEYS(X)                                                                        \
+  X(DES_OBJECTIVE, "objective", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",             \
+    "the quantity optimized", TT_STORED(TT_STORE_CHOICE, tt_design_spec, objective),         \
+    TT_CHOICES(objective_choices))                                                           \
+  X(DES_VARIABLES, "variables", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
+    "the free variables, each {min, max, start}; slack_ratio and secondary.length exclude "  \
+    "each other",                                                                            \
+    TT_CHOICES(variable_choices), .table = &tt_bound_keys)                                     \
+  X(DES_CONSTRAINTS, "constraints", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",        \
+    "the limits a design must meet", .table = &tt_constraint_keys)                             \
+  X(DES_OPTIMIZER, "optimizer", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
+    "the optimizer's settings", .table = &tt_optimizer_keys)                                 \
+  X(DES_TRUTH, "truth_model", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",               \
+    "the model that judges critical_velocity_min in the re-check",                           \
+    TT_STORED(TT_STORE_CHOICE, tt_design_spec, truth_lumped), TT_CHOICES(truth_choices),     \
+    .write = TT_WRITE_UNLESS_DEFAULT)
+enum { DESIGN_KEYS(TT_KEY_ID) };
+_Static_assert((int)DES_OBJECTIVE == (int)TT_DESIGN_KEY_OBJECTIVE && (int)DES_TRUTH == (int)TT_DESIGN_KEY_TRUTH,
+               "study_load.h names the design rows");
+static const tt_key_spec design_keys[] = {DESIGN_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_design_keys = {
+    "design",
+    "Optional: the design space, its constraints and the optimizer (README, Optimization).",
+    design_keys, TT_KEY_COUNT(design_keys), 0};
+
+const tt_key_choice tt_job_choices[TT_JOB_CHOICES] = {
+    {"optimize", TT_JOB_OPTIMIZE, NULL}, {"pareto", TT_JOB_PARETO, NULL},
+    {"review", TT_JOB_REVIEW, NULL},     {"capacity", TT_JOB_CAPACITY, NULL},
+    {"simulate", TT_JOB_SIMULATE, NULL}, {"critical", TT_JOB_CRITICAL, NULL},
+    {"reliability", TT_JOB_RELIABILITY, NULL},
+};
 
 /* ---- the design section --------------------------------------------------- */
 
-/* NLopt algorithms that take nonlinear inequality constraints without
- * derivatives, which is what the objective offers. */
-static const char *const global_algorithms[] = {"GN_ISRES", "GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L",
-                                                "LN_COBYLA"};
-static const char *const local_algorithms[] = {"LN_COBYLA", "none"};
-
-static int in_list(const char *name, const char *const *list, size_t count) {
-  for (size_t i = 0; i < count; ++i) {
-    if (strcmp(name, list[i]) == 0) return 1;
-  }
-  return 0;
-}
-
-static tt_status check_algorithm(tt_schema *ctx, const yaml_node_t *node, const char *key,
-                                 const char *const *list, size_t count, char *out, size_t size) {
+/* The check of an algorithm row: one of its choices, copied into `out`. */
+static tt_status check_algorithm(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                                 const tt_key_spec *row, char *out) {
   const char *name = tt_schema_text(node);
-  if (!in_list(name, list, count)) {
-    char allowed[256] = "";
-    size_t used = 0;
-    for (size_t i = 0; i < count; ++i) {
-      int w = snprintf(allowed + used, sizeof allowed - used, "%s%s", i ? ", " : "", list[i]);
-      if (w > 0) used += (size_t)w;
-    }
+  int listed = 0;
+  for (size_t i = 0; i < row->choice_count; ++i) {
+    if (strcmp(name, row->choices[i].name) == 0) listed = 1;
+  }
+  if (!listed) {
+    char allowed[256];
+    tt_schema_list_choices(allowed, sizeof allowed, row);
     const int known = (int)nlopt_algorithm_from_string(name) >= 0;
     return tt_schema_fail(ctx, node, TT_ERR_SCHEMA,
-                   "'design.optimizer.%s' is '%s', %s; algorithms that can take this problem's "
+                   "'%s' is '%s', %s; algorithms that can take this problem's "
                    "inequality constraints without derivatives: %s",
-                   key, name,
+                   where, name,
                    known ? "which cannot take nonlinear inequality constraints without "
                            "derivatives (the objective gives none)"
                          : "not an NLopt algorithm this tool offers",
                    allowed);
   }
-  snprintf(out, size, "%s", name);
+  snprintf(out, row->text_size, "%s", name);
   return TT_OK;
 }
 
@@ -192,10 +308,13 @@ static tt_status load_variables(tt_schema *ctx, yaml_node_t *map, const tt_probl
     bound.unit = tt_var_unit(kind);
     tt_variable *v = &design->variables[design->variable_count];
     v->kind = kind;
-    bound.key = "min";
-    if (tt_schema_read_number(ctx, found[BOUND_MIN], prefix, &bound, &v->min) != TT_OK) return ctx->diag->code;
-    bound.key = "max";
-    if (tt_schema_read_number(ctx, found[BOUND_MAX], prefix, &bound, &v->max) != TT_OK) return ctx->diag->code;
+    /* the rows' storage, with the variable's own bounds */
+    tt_key_spec row = bound;
+    row.key = "min";
+    if (tt_schema_read_row(ctx, found[BOUND_MIN], prefix, &row, v) != TT_OK) return ctx->diag->code;
+    row = bound_keys[BOUND_MAX];
+    row.lower = bound.lower, row.min = bound.min, row.max = bound.max, row.unit = bound.unit;
+    if (tt_schema_read_row(ctx, found[BOUND_MAX], prefix, &row, v) != TT_OK) return ctx->diag->code;
     if (kind == TT_VAR_CELLS && (v->min != floor(v->min) || v->max != floor(v->max))) {
       return tt_schema_fail(ctx, v->min != floor(v->min) ? found[BOUND_MIN] : found[BOUND_MAX],
                      TT_ERR_RANGE, "'%s' bounds must be whole numbers of cells", prefix);
@@ -205,9 +324,10 @@ static tt_status load_variables(tt_schema *ctx, yaml_node_t *map, const tt_probl
                      "'%s.max' is %s, below its min %s: give min <= max", prefix,
                      tt_schema_text(found[BOUND_MAX]), tt_schema_text(found[BOUND_MIN]));
     }
+    row = bound_keys[BOUND_START];
+    row.lower = bound.lower, row.min = bound.min, row.max = bound.max, row.unit = bound.unit;
     if (found[BOUND_START] != NULL) {
-      bound.key = "start";
-      if (tt_schema_read_number(ctx, found[BOUND_START], prefix, &bound, &v->start) != TT_OK) {
+      if (tt_schema_read_row(ctx, found[BOUND_START], prefix, &row, v) != TT_OK) {
         return ctx->diag->code;
       }
       if (v->start < v->min || v->start > v->max) {
@@ -216,7 +336,6 @@ static tt_status load_variables(tt_schema *ctx, yaml_node_t *map, const tt_probl
                        tt_schema_text(found[BOUND_START]), tt_schema_text(found[BOUND_MIN]),
                        tt_schema_text(found[BOUND_MAX]));
       }
-      v->has_start = 1;
     }
     design->variable_count += 1;
   }
@@ -241,39 +360,13 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
   if (tt_schema_match(ctx, map, "design", design_keys, TT_KEY_COUNT(design_keys), found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
-  if (found[DES_TRUTH] != NULL) {
-    const char *truth = tt_schema_text(found[DES_TRUTH]);
-    if (strcmp(truth, "lumped") == 0) {
-      design->truth_lumped = 1;
-    } else if (strcmp(truth, "exact") != 0) {
-      return tt_schema_fail(ctx, found[DES_TRUTH], TT_ERR_SCHEMA,
-                            "'design.truth_model' is '%s'; allowed: exact (the default: the "
-                            "re-check judges every constraint), lumped (critical_velocity_min "
-                            "judged by the lumped-mass model, src/MODEL.md section 13)",
-                            truth);
-    }
-    design->truth_mark = tt_schema_mark(found[DES_TRUTH]);
+  if (tt_schema_read_row(ctx, found[DES_TRUTH], "design", &design_keys[DES_TRUTH], design) !=
+          TT_OK ||
+      tt_schema_read_row(ctx, found[DES_OBJECTIVE], "design", &design_keys[DES_OBJECTIVE],
+                         design) != TT_OK) {
+    return ctx->diag->code;
   }
-  const char *objective = tt_schema_text(found[DES_OBJECTIVE]);
-  int matched = 0;
-  for (int k = 0; k < TT_OBJECTIVE_COUNT; ++k) {
-    if (strcmp(objective, tt_objective_name((tt_objective)k)) == 0) {
-      design->objective = (tt_objective)k;
-      matched = 1;
-    }
-  }
-  if (!matched) {
-    char allowed[256] = "";
-    size_t used = 0;
-    for (int k = 0; k < TT_OBJECTIVE_COUNT; ++k) {
-      const int w = snprintf(allowed + used, sizeof allowed - used, "%s%s (%s)", k ? ", " : "",
-                             tt_objective_name((tt_objective)k),
-                             tt_objective_minimised((tt_objective)k) ? "minimise" : "maximise");
-      if (w > 0 && (size_t)w < sizeof allowed - used) used += (size_t)w;
-    }
-    return tt_schema_fail(ctx, found[DES_OBJECTIVE], TT_ERR_SCHEMA,
-                          "'design.objective' is '%s'; allowed: %s", objective, allowed);
-  }
+  if (found[DES_TRUTH] != NULL) design->truth_mark = tt_schema_mark(found[DES_TRUTH]);
   if (load_variables(ctx, found[DES_VARIABLES], problem, study) != TT_OK) return ctx->diag->code;
 
   if (found[DES_CONSTRAINTS] != NULL) {
@@ -296,8 +389,8 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
         return tt_schema_fail(ctx, c[CON_SAFETY_FACTOR], TT_ERR_SCHEMA,
                        "'design.constraints.safety_factor' needs a working_load to apply to");
       }
-      if (tt_schema_read_number(ctx, c[CON_SAFETY_FACTOR], prefix, &constraint_keys[CON_SAFETY_FACTOR],
-                      &design->safety_factor) != TT_OK) {
+      if (tt_schema_read_row(ctx, c[CON_SAFETY_FACTOR], prefix, &constraint_keys[CON_SAFETY_FACTOR],
+                             design) != TT_OK) {
         return ctx->diag->code;
       }
     }
@@ -334,36 +427,10 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
   design->objective_mark = tt_schema_mark(found[DES_OBJECTIVE]);
   if (found[DES_OPTIMIZER] != NULL) {
     yaml_node_t *o[TT_SCHEMA_MAX_KEYS];
-    const char *prefix = "design.optimizer";
-    uint64_t evaluations = design->max_evaluations, seed = design->seed;
-    if (tt_schema_match(ctx, found[DES_OPTIMIZER], prefix, optimizer_keys, TT_KEY_COUNT(optimizer_keys),
-                   o, NULL) != TT_OK ||
-        (o[OPT_ALGORITHM] != NULL &&
-         check_algorithm(ctx, o[OPT_ALGORITHM], "algorithm", global_algorithms,
-                         TT_KEY_COUNT(global_algorithms), design->algorithm,
-                         sizeof design->algorithm) != TT_OK) ||
-        (o[OPT_LOCAL] != NULL &&
-         check_algorithm(ctx, o[OPT_LOCAL], "local_algorithm", local_algorithms,
-                         TT_KEY_COUNT(local_algorithms), design->local_algorithm,
-                         sizeof design->local_algorithm) != TT_OK) ||
-        (o[OPT_MAX_EVALUATIONS] != NULL &&
-         tt_schema_integer(ctx, o[OPT_MAX_EVALUATIONS], "design.optimizer.max_evaluations",
-                       &optimizer_keys[OPT_MAX_EVALUATIONS], &evaluations) != TT_OK) ||
-        (o[OPT_TOLERANCE] != NULL &&
-         tt_schema_read_number(ctx, o[OPT_TOLERANCE], prefix, &optimizer_keys[OPT_TOLERANCE],
-                     &design->relative_tolerance) != TT_OK) ||
-        (o[OPT_SEED] != NULL && tt_schema_integer(ctx, o[OPT_SEED], "design.optimizer.seed",
-                                              &optimizer_keys[OPT_SEED], &seed) != TT_OK) ||
-        (o[OPT_RECHECK] != NULL &&
-         tt_schema_read_number(ctx, o[OPT_RECHECK], prefix, &optimizer_keys[OPT_RECHECK],
-                     &design->recheck_tolerance) != TT_OK) ||
-        (o[OPT_FEASIBILITY] != NULL &&
-         tt_schema_read_number(ctx, o[OPT_FEASIBILITY], prefix, &optimizer_keys[OPT_FEASIBILITY],
-                     &design->feasibility_tolerance) != TT_OK)) {
+    if (tt_schema_read_rows(ctx, found[DES_OPTIMIZER], tt_optimizer_keys.path, optimizer_keys,
+                            TT_KEY_COUNT(optimizer_keys), design, o, NULL) != TT_OK) {
       return ctx->diag->code;
     }
-    design->max_evaluations = evaluations;
-    design->seed = seed;
   }
   return TT_OK;
 }
@@ -371,7 +438,6 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
 tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study) {
   tt_pareto_spec *pareto = &study->pareto;
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-  uint64_t points = 0;
   study->pareto_mark = tt_schema_mark(map);
   if (tt_schema_match(ctx, map, "pareto", pareto_keys, TT_KEY_COUNT(pareto_keys), found, NULL) != TT_OK) {
     return ctx->diag->code;
@@ -381,40 +447,12 @@ tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study
                    "a pareto: section needs a design: section (its variables, constraints and "
                    "optimizer settings are used at every point)");
   }
+  for (int k = PAR_MINIMIZE; k <= PAR_POINTS; ++k) {
+    if (tt_schema_read_row(ctx, found[k], "pareto", &pareto_keys[k], pareto) != TT_OK) {
+      return ctx->diag->code;
+    }
+  }
   const char *minimize = tt_schema_text(found[PAR_MINIMIZE]);
-  int matched = 0;
-  for (int k = TT_SWEEP_MASS; k <= TT_SWEEP_ELONGATION; ++k) {
-    if (strcmp(minimize, tt_sweep_name((tt_sweep_quantity)k)) == 0) {
-      pareto->minimize = (tt_sweep_quantity)k;
-      matched = 1;
-    }
-  }
-  if (!matched) {
-    return tt_schema_fail(ctx, found[PAR_MINIMIZE], TT_ERR_SCHEMA,
-                   "'pareto.minimize' is '%s'; allowed: mass, length, elongation_at_failure",
-                   minimize);
-  }
-  const char *maximize = tt_schema_text(found[PAR_MAXIMIZE]);
-  static const tt_objective maximizable[] = {TT_OBJECTIVE_ENERGY, TT_OBJECTIVE_CRITICAL_VELOCITY,
-                                             TT_OBJECTIVE_ENERGY_QUANTILE,
-                                             TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE};
-  int known = 0;
-  for (size_t k = 0; k < sizeof maximizable / sizeof *maximizable; ++k) {
-    if (strcmp(maximize, tt_objective_name(maximizable[k])) == 0) {
-      pareto->maximize = maximizable[k];
-      known = 1;
-    }
-  }
-  if (!known) {
-    return tt_schema_fail(ctx, found[PAR_MAXIMIZE], TT_ERR_SCHEMA,
-                   "'pareto.maximize' is '%s'; allowed: energy_to_failure, critical_velocity, "
-                   "energy_quantile, critical_velocity_quantile",
-                   maximize);
-  }
-  if (tt_schema_integer(ctx, found[PAR_POINTS], "pareto.points", &pareto_keys[PAR_POINTS], &points) != TT_OK) {
-    return ctx->diag->code;
-  }
-  pareto->points = (size_t)points;
   yaml_node_t *range = found[PAR_RANGE];
   const size_t items = (size_t)(range->data.sequence.items.top - range->data.sequence.items.start);
   if (items != 2) {
@@ -422,7 +460,8 @@ tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study
                    "'pareto.range' has %zu items: give two, [low, high], in the unit of %s",
                    items, minimize);
   }
-  tt_key_spec bound = {"range", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, ""};
+  const tt_key_spec bound = {.key = "range", .kind = TT_KIND_NUMBER, .required = 1,
+                             .lower = TT_LOWER_POSITIVE, .min = 0, .max = INFINITY, .unit = ""};
   double limits[2];
   for (size_t i = 0; i < 2; ++i) {
     yaml_node_t *item = yaml_document_get_node(ctx->doc, range->data.sequence.items.start[i]);
@@ -444,16 +483,11 @@ tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study
 }
 
 tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study) {
-  const char *text = tt_schema_text(node);
+  const tt_key_spec row = {.key = "job", .kind = TT_KIND_STRING, .unit = "",
+                           TT_STORED(TT_STORE_CHOICE, tt_study, job),
+                           TT_CHOICES(tt_job_choices)};
   study->job_mark = tt_schema_mark(node);
-  for (int k = TT_JOB_OPTIMIZE; k <= TT_JOB_RELIABILITY; ++k) {
-    if (strcmp(text, tt_job_name((tt_job)k)) == 0) study->job = (tt_job)k;
-  }
-  if (study->job == TT_JOB_NONE) {
-    return tt_schema_fail(ctx, node, TT_ERR_SCHEMA,
-                   "'job' is '%s'; allowed: optimize, pareto, review, capacity, simulate, critical, "
-                   "reliability", text);
-  }
+  if (tt_schema_read_row(ctx, node, "", &row, study) != TT_OK) return ctx->diag->code;
   if (study->job == TT_JOB_RELIABILITY && !study->reliability.present) {
     return tt_schema_fail(ctx, node, TT_ERR_SCHEMA,
                    "'job: reliability' needs a reliability: section (weibull_modulus, seed)");
@@ -472,24 +506,47 @@ tt_status tt_study_load_job(tt_schema *ctx, yaml_node_t *node, tt_study *study) 
 
 /* ---- the reliability section ------------------------------------------------ */
 
-#define RELIABILITY_KEYS(X)                                                                   \
-  X(REL_MODULUS, "weibull_modulus", TT_KIND_ANY, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")     \
-  X(REL_REFERENCE, "reference_length", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0,  \
-    0, "m")                                                                                   \
-  X(REL_SAMPLES, "samples", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 10, 1000000000, 0,         \
-    TT_DEFAULT_RELIABILITY_SAMPLES, "")                                                       \
-  X(REL_SEED, "seed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 0, "") \
-  X(REL_QUANTILE, "quantile", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 0.5, 0,                \
-    TT_DEFAULT_RELIABILITY_QUANTILE, "")
-enum { RELIABILITY_KEYS(TT_KEY_ID) };
-static const tt_key_spec reliability_keys[] = {RELIABILITY_KEYS(TT_KEY_ROW)};
-
 #define MODULUS_KEYS(X)                                                                       \
-  X(MOD_PRIMARY, "primary", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")          \
-  X(MOD_SECONDARY, "secondary", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")      \
-  X(MOD_CONNECTOR, "connector", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "")
+  X(MOD_PRIMARY, "primary", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",          \
+    "the primaries' Weibull modulus", TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, modulus[0])) \
+  X(MOD_SECONDARY, "secondary", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",      \
+    "the secondaries' Weibull modulus",                                                       \
+    TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, modulus[1]))                              \
+  X(MOD_CONNECTOR, "connector", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",      \
+    "the connectors' Weibull modulus",                                                        \
+    TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, modulus[2]))
 enum { MODULUS_KEYS(TT_KEY_ID) };
 static const tt_key_spec modulus_keys[] = {MODULUS_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_reliability_modulus_keys = {
+    "reliability.weibull_modulus",
+    "The Weibull moduli per element, when they differ (one number: the same for all three).",
+    modulus_keys, TT_KEY_COUNT(modulus_keys), 0};
+
+#define RELIABILITY_KEYS(X)                                                                   \
+  X(REL_MODULUS, "weibull_modulus", TT_KIND_ANY, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",     \
+    "the Weibull shape of the strength factors (mean 1): one number, or a mapping per "      \
+    "element",                                                                               \
+    .table = &tt_reliability_modulus_keys)                                                                 \
+  X(REL_REFERENCE, "reference_length", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0,  \
+    0, "m",                                                                                  \
+    "the length the strengths are quoted for (weakest-link size effect); absent: none",      \
+    TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, reference_length_m),                     \
+    .write = TT_WRITE_UNLESS_DEFAULT)                                                        \
+  X(REL_SAMPLES, "samples", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 10, 1000000000, 0,         \
+    TT_DEFAULT_RELIABILITY_SAMPLES, "", "realisations of a run and of every re-check",       \
+    TT_STORED(TT_STORE_UINT64, tt_reliability_spec, samples))                                \
+  X(REL_SEED, "seed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 0, "", \
+    "the realisations' seed", TT_STORED(TT_STORE_UINT64, tt_reliability_spec, seed))        \
+  X(REL_QUANTILE, "quantile", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 0.5, 0,                \
+    TT_DEFAULT_RELIABILITY_QUANTILE, "", "the lower quantile quoted and optimized",          \
+    TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, quantile))
+enum { RELIABILITY_KEYS(TT_KEY_ID) };
+static const tt_key_spec reliability_keys[] = {RELIABILITY_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_reliability_keys = {
+    "reliability",
+    "Optional: strength scatter as the design criterion, sampled by Monte Carlo (README, "
+    "Reliability under strength scatter); needed by a design for reliability.",
+    reliability_keys, TT_KEY_COUNT(reliability_keys), 0};
 
 tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *study) {
   tt_reliability_spec *r = &study->reliability;
@@ -497,22 +554,11 @@ tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *
   const char *prefix = "reliability";
   r->mark = tt_schema_mark(map);
   r->present = 1;
-  uint64_t samples = r->samples, seed = 0;
-  if (tt_schema_match(ctx, map, prefix, reliability_keys, TT_KEY_COUNT(reliability_keys), found,
-                      NULL) != TT_OK ||
-      tt_schema_read_number(ctx, found[REL_REFERENCE], prefix, &reliability_keys[REL_REFERENCE],
-                            &r->reference_length_m) != TT_OK ||
-      (found[REL_SAMPLES] != NULL &&
-       tt_schema_integer(ctx, found[REL_SAMPLES], "reliability.samples",
-                         &reliability_keys[REL_SAMPLES], &samples) != TT_OK) ||
-      tt_schema_integer(ctx, found[REL_SEED], "reliability.seed", &reliability_keys[REL_SEED],
-                        &seed) != TT_OK ||
-      tt_schema_read_number(ctx, found[REL_QUANTILE], prefix, &reliability_keys[REL_QUANTILE],
-                            &r->quantile) != TT_OK) {
+  /* weibull_modulus (a number or a mapping) is read below, the rest by the rows */
+  if (tt_schema_read_rows(ctx, map, prefix, reliability_keys, TT_KEY_COUNT(reliability_keys), r,
+                          found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
-  r->samples = samples;
-  r->seed = seed;
   yaml_node_t *m = found[REL_MODULUS];
   if (m->type == YAML_SCALAR_NODE) {
     double modulus;
@@ -522,15 +568,9 @@ tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *
     r->modulus[0] = r->modulus[1] = r->modulus[2] = modulus;
   } else if (m->type == YAML_MAPPING_NODE) {
     yaml_node_t *per[TT_SCHEMA_MAX_KEYS];
-    const char *where = "reliability.weibull_modulus";
-    if (tt_schema_match(ctx, m, where, modulus_keys, TT_KEY_COUNT(modulus_keys), per, NULL) !=
-        TT_OK) {
+    if (tt_schema_read_rows(ctx, m, tt_reliability_modulus_keys.path, modulus_keys, TT_KEY_COUNT(modulus_keys),
+                            r, per, NULL) != TT_OK) {
       return ctx->diag->code;
-    }
-    for (int k = 0; k < 3; ++k) {
-      if (tt_schema_read_number(ctx, per[k], where, &modulus_keys[k], &r->modulus[k]) != TT_OK) {
-        return ctx->diag->code;
-      }
     }
   } else {
     return tt_schema_fail(ctx, m, TT_ERR_SCHEMA,

@@ -12,6 +12,20 @@
 #include "status.h"
 #include "study.h"
 
+/* The key rows of the study's sections (schema.h, key_rows.h), reached
+ * from the top of the problem file's (problem_load.h): design and its
+ * optimizer, variables' bounds (over a tt_variable) and constraints (read
+ * and written by their section's code), pareto, reliability and its
+ * per-element Weibull moduli (over a tt_reliability_spec); the choices of
+ * job:. */
+extern const tt_key_table tt_design_keys, tt_optimizer_keys, tt_bound_keys, tt_constraint_keys;
+extern const tt_key_table tt_pareto_keys, tt_reliability_keys, tt_reliability_modulus_keys;
+#define TT_JOB_CHOICES 7
+extern const tt_key_choice tt_job_choices[TT_JOB_CHOICES];
+
+/* The rows of tt_design_keys a writer addresses: objective and truth_model. */
+enum { TT_DESIGN_KEY_OBJECTIVE = 0, TT_DESIGN_KEY_TRUTH = 4 };
+
 tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_problem *problem,
                                tt_study *study);
 tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study);

@@ -17,9 +17,10 @@ import sys
 LAYERS = [
     ("status", ["status", "numfmt", "sha256", "rng", "special", "arc", "versions", "atomic_file",
                 "version", "units", "farm", "utf8"]),
-    ("chain and output", ["chain", "system", "yaml_out", "figure", "schema"]),
+    ("chain and output", ["chain", "system", "yaml_out", "figure", "schema", "key_rows"]),
     ("quasi-static path", ["path", "strength", "snap"]),
-    ("models and physics", ["model", "exact", "approx", "lumped", "history", "problem", "plausibility"]),
+    ("models and physics", ["model", "exact", "approx", "lumped", "lumped_keys", "history", "problem",
+                            "plausibility"]),
     ("design", ["design", "run", "sampling"]),
     ("study", ["study", "study_load", "problem_write", "provenance", "problem_load"]),
     ("jobs", ["optimize", "review", "reliability"]),

@@ -1,0 +1,212 @@
+/* key_rows.c: writing and documenting key rows (key_rows.h). */
+#include "key_rows.h"
+
+#include <inttypes.h>
+#include <math.h>
+#include <string.h>
+
+static const char *choice_name(const tt_key_spec *row, int value) {
+  for (size_t i = 0; i < row->choice_count; ++i) {
+    if (row->choices[i].value == value) return row->choices[i].name;
+  }
+  return "";
+}
+
+/* Whether the row's value is its default (rows that can say so). */
+static int at_default(const tt_key_spec *row, const unsigned char *field) {
+  switch (row->store) {
+    case TT_STORE_DOUBLE: return *(const double *)field == row->fallback;
+    case TT_STORE_SIZE: return *(const size_t *)field == (size_t)row->fallback;
+    case TT_STORE_UINT64: return *(const uint64_t *)field == (uint64_t)row->fallback;
+    case TT_STORE_CHOICE: return *(const int *)field == (int)row->fallback;
+    case TT_STORE_TEXT:
+      return row->choice_count > 0 && strcmp((const char *)field, row->choices[0].name) == 0;
+    case TT_STORE_NONE: break;
+  }
+  return 0;
+}
+
+void tt_key_rows_write_one(tt_yaml_out *y, const tt_key_spec *row, const void *base) {
+  const unsigned char *bytes = base;
+  const unsigned char *field = bytes + row->offset;
+  if (row->store == TT_STORE_NONE) return;
+  if (row->write == TT_WRITE_IF_GIVEN && !*(const int *)(bytes + row->given_offset)) return;
+  if (row->write == TT_WRITE_UNLESS_DEFAULT && at_default(row, field)) return;
+  switch (row->store) {
+    case TT_STORE_DOUBLE: tt_yaml_out_double(y, row->key, *(const double *)field); break;
+    case TT_STORE_SIZE: tt_yaml_out_uint(y, row->key, *(const size_t *)field); break;
+    case TT_STORE_UINT64: tt_yaml_out_uint(y, row->key, *(const uint64_t *)field); break;
+    case TT_STORE_CHOICE:
+      tt_yaml_out_string(y, row->key, choice_name(row, *(const int *)field));
+      break;
+    case TT_STORE_TEXT: tt_yaml_out_string(y, row->key, (const char *)field); break;
+    case TT_STORE_NONE: break;
+  }
+}
+
+void tt_key_rows_write(tt_yaml_out *y, const tt_key_spec *rows, size_t count, const void *base) {
+  for (size_t i = 0; i < count; ++i) tt_key_rows_write_one(y, &rows[i], base);
+}
+
+void tt_key_rows_phrase(char *out, size_t size, const tt_key_spec *rows, size_t count,
+                        const void *base) {
+  const unsigned char *bytes = base;
+  size_t used = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < count && used < size; ++i) {
+    const tt_key_spec *row = &rows[i];
+    if (row->phrase == NULL || row->store == TT_STORE_NONE) continue;
+    const unsigned char *field = bytes + row->offset;
+    char value[64];
+    switch (row->store) {
+      case TT_STORE_DOUBLE: snprintf(value, sizeof value, "%.3g", *(const double *)field); break;
+      case TT_STORE_SIZE: snprintf(value, sizeof value, "%zu", *(const size_t *)field); break;
+      case TT_STORE_UINT64:
+        snprintf(value, sizeof value, "%" PRIu64, *(const uint64_t *)field);
+        break;
+      case TT_STORE_CHOICE:
+        snprintf(value, sizeof value, "%s", choice_name(row, *(const int *)field));
+        break;
+      case TT_STORE_TEXT: snprintf(value, sizeof value, "%s", (const char *)field); break;
+      case TT_STORE_NONE: value[0] = '\0'; break;
+    }
+    const char *mark = strstr(row->phrase, "%s");
+    const int before = mark != NULL ? (int)(mark - row->phrase) : (int)strlen(row->phrase);
+    const int written = snprintf(out + used, size - used, "%s%.*s%s%s", used ? ", " : "", before,
+                                 row->phrase, mark != NULL ? value : "",
+                                 mark != NULL ? mark + 2 : "");
+    if (written < 0) break;
+    used += (size_t)written;
+  }
+}
+
+/* ---- the documentation ------------------------------------------------------ */
+
+enum { TABLES_MAX = 64 };
+
+typedef struct {
+  const tt_key_table *tables[TABLES_MAX];
+  size_t count;
+} table_list;
+
+static int listed(const table_list *list, const tt_key_table *table) {
+  for (size_t i = 0; i < list->count; ++i) {
+    if (list->tables[i] == table) return 1;
+  }
+  return 0;
+}
+
+/* Breadth first: a section, then the sections its keys hold. */
+static void collect(table_list *list, const tt_key_table *top) {
+  list->count = 0;
+  list->tables[list->count++] = top;
+  for (size_t next = 0; next < list->count; ++next) {
+    const tt_key_table *t = list->tables[next];
+    for (size_t i = 0; i < t->count; ++i) {
+      const tt_key_table *sub = t->rows[i].table;
+      if (sub != NULL && !listed(list, sub) && list->count < TABLES_MAX) {
+        list->tables[list->count++] = sub;
+      }
+    }
+  }
+}
+
+int tt_key_rows_walk(const tt_key_table *top, int (*visit)(void *user, const tt_key_table *table),
+                     void *user) {
+  table_list list;
+  collect(&list, top);
+  for (size_t i = 0; i < list.count; ++i) {
+    if (visit(user, list.tables[i])) return 1;
+  }
+  return 0;
+}
+
+static const char *type_name(const tt_key_spec *row) {
+  switch (row->kind) {
+    case TT_KIND_SEQUENCE: return "list";
+    case TT_KIND_NUMBER: return "number";
+    case TT_KIND_INTEGER: return "whole number";
+    case TT_KIND_STRING: return row->choice_count > 0 ? "name" : "string";
+    case TT_KIND_MAPPING: return "mapping";
+    case TT_KIND_ANY: return row->table != NULL ? "number or mapping" : "any";
+  }
+  return "";
+}
+
+/* A table cell's text: '|' would end the cell. */
+static void cell(FILE *f, const char *text) {
+  fputc(' ', f);
+  for (const char *p = text; *p; ++p) {
+    if (*p == '|') fputc('\\', f);
+    fputc(*p, f);
+  }
+  fputs(" |", f);
+}
+
+static void allowed_text(char *out, size_t size, const tt_key_spec *row) {
+  out[0] = '\0';
+  if (row->choice_count > 0) {
+    tt_schema_list_choices(out, size, row);
+  } else if (row->kind == TT_KIND_NUMBER || row->kind == TT_KIND_INTEGER ||
+             (row->kind == TT_KIND_ANY && row->max > row->min)) {
+    tt_schema_describe_bounds(out, size, row);
+  } else if (row->table != NULL) {
+    snprintf(out, size, "see `%s`", row->table->path);
+  }
+}
+
+static void default_text(char *out, size_t size, const tt_key_spec *row) {
+  out[0] = '\0';
+  if (row->required) return;
+  switch (row->store) {
+    case TT_STORE_DOUBLE:
+    case TT_STORE_SIZE:
+    case TT_STORE_UINT64:
+      if (isinf(row->fallback)) {
+        snprintf(out, size, ".inf");
+      } else {
+        snprintf(out, size, "%.17g", row->fallback);
+      }
+      break;
+    case TT_STORE_CHOICE: snprintf(out, size, "%s", choice_name(row, (int)row->fallback)); break;
+    case TT_STORE_TEXT:
+      if (row->choice_count > 0) snprintf(out, size, "%s", row->choices[0].name);
+      break;
+    case TT_STORE_NONE: snprintf(out, size, "none"); break;
+  }
+}
+
+int tt_key_rows_markdown(FILE *f, const tt_key_table *top) {
+  table_list list;
+  collect(&list, top);
+  fputs("# Problem-file keys\n\n"
+        "Generated by `tether keys` from the key rows the loader reads (src/schema.h);\n"
+        "do not edit: `ctest -R problem_file_docs` checks that this file matches them.\n"
+        "Paths join keys with `.`; `<name>` is a name of the file's choosing, `[]` an\n"
+        "item of a list.  Numbers are plain decimals; `.inf` only where allowed says so.\n",
+        f);
+  for (size_t t = 0; t < list.count; ++t) {
+    const tt_key_table *table = list.tables[t];
+    fprintf(f, "\n## `%s`\n\n%s\n\n", table->path[0] ? table->path : "(top level)", table->help);
+    fputs("| key | type | required | allowed | default | unit | help |\n"
+          "| --- | --- | --- | --- | --- | --- | --- |\n",
+          f);
+    for (size_t i = 0; i < table->count; ++i) {
+      const tt_key_spec *row = &table->rows[i];
+      char key[128], allowed[512], fallback[64];
+      snprintf(key, sizeof key, "`%s`", row->key);
+      allowed_text(allowed, sizeof allowed, row);
+      default_text(fallback, sizeof fallback, row);
+      fputc('|', f);
+      cell(f, key);
+      cell(f, type_name(row));
+      cell(f, row->required ? "yes" : "no");
+      cell(f, allowed);
+      cell(f, fallback);
+      cell(f, row->unit);
+      cell(f, row->help != NULL ? row->help : "");
+      fputc('\n', f);
+    }
+  }
+  return ferror(f) ? -1 : 0;
+}

@@ -1,0 +1,33 @@
+/* problem_load.h: the key rows of a problem file (tt_problem_load() itself
+ * is declared in problem.h).
+ *
+ * tt_problem_keys is the top of the tree of key tables the loader walks:
+ * every section's rows are reached from it through its mapping rows
+ * (key_rows.h documents and walks them: `tether keys`,
+ * docs/problem-file.md, the keys_documented test). */
+#ifndef TT_PROBLEM_LOAD_H
+#define TT_PROBLEM_LOAD_H
+
+#include "schema.h"
+
+/* The top level of a problem file. */
+extern const tt_key_table tt_problem_keys;
+
+/* Its sections' rows: materials.<name> (over a tt_material), system (a
+ * tt_system), tether (its cells: a tt_chain), an element (area: over a
+ * tt_element_spec, the rest over a tt_element), tether.scatter (a
+ * tt_scatter) and a load case (a tt_load_case). */
+extern const tt_key_table tt_material_keys, tt_system_keys, tt_tether_keys, tt_element_keys;
+extern const tt_key_table tt_scatter_keys, tt_load_case_keys;
+
+/* The element rows: material and area (the material form), then
+ * axial_rigidity, breaking_load, linear_density (the direct form), length. */
+enum {
+  TT_ELEMENT_KEY_MATERIAL = 0,
+  TT_ELEMENT_KEY_AREA = 1,
+  TT_ELEMENT_KEY_RIGIDITY = 2,
+  TT_ELEMENT_KEY_DENSITY = 4,
+  TT_ELEMENT_KEY_LENGTH = 5
+};
+
+#endif
