@@ -7,6 +7,8 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "key_rows.h"
+#include "lumped_keys.h"
 #include "numfmt.h"
 #include "problem_write.h"
 #include "provenance.h"
@@ -320,9 +322,8 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
   if (r->lumped.run) {
     /* the truth check with the tether's inertia (src/MODEL.md section 13) */
     tt_yaml_out_begin_map(&y, "lumped_recheck");
-    tt_yaml_out_uint(&y, "segments_per_element", p->lumped.segments_per_element);
-    tt_yaml_out_double(&y, "damping_ratio", p->lumped.damping_ratio);
-    tt_yaml_out_double(&y, "tolerance", p->lumped.tolerance);
+    /* the settings, by the lumped: rows */
+    tt_key_rows_write(&y, tt_lumped_keys.rows, tt_lumped_keys.count, &p->lumped);
     if (r->lumped.status == TT_OK) {
       tt_yaml_out_double(&y, "critical_velocity", r->lumped.critical_velocity_mps);
       if (p->load_case_count > 0) {

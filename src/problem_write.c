@@ -1,8 +1,21 @@
-/* problem_write.c: a problem as a YAML problem file. */
+/* problem_write.c: a problem as a YAML problem file.
+ *
+ * Every section is written by walking the key rows the loader reads
+ * (problem_load.h, study_load.h, lumped_keys.h), in their order.  Written
+ * by hand, and said where: the element's form (a material by its name and
+ * an area, or the direct values), the design's constraints (a constraint
+ * given is enabled; working_load is written unscaled, with its safety
+ * factor), the variables' names, and a single Weibull modulus when the
+ * three are equal.  Not written: job: and pareto: (an optimum and a Pareto
+ * point are one design each). */
 #include "problem_write.h"
 
 #include <math.h>
 
+#include "key_rows.h"
+#include "lumped_keys.h"
+#include "problem_load.h"
+#include "study_load.h"
 #include "yaml_out.h"
 
 void tt_tether_values_of(const tt_problem *problem, tt_tether_values *values) {
@@ -12,33 +25,40 @@ void tt_tether_values_of(const tt_problem *problem, tt_tether_values *values) {
   values->area_m2[2] = problem->connector_spec.area_m2;
 }
 
+/* Hand-written in part: an element given by material is written as the
+ * material's name and the element's area, one given directly as its three
+ * values; the length either way. */
 static void write_element(tt_yaml_out *y, const char *key, const tt_problem *problem,
                           const tt_element_spec *spec, const tt_element *e, double area) {
+  const tt_key_spec *rows = tt_element_keys.rows;
   tt_yaml_out_begin_map(y, key);
   const tt_material *m = tt_problem_element_material(problem, spec);
   if (m != NULL) {
-    tt_yaml_out_string(y, "material", m->name);
-    tt_yaml_out_double(y, "area", area);
+    tt_element_spec written = *spec;
+    written.area_m2 = area;
+    tt_yaml_out_string(y, rows[TT_ELEMENT_KEY_MATERIAL].key, m->name);
+    tt_key_rows_write_one(y, &rows[TT_ELEMENT_KEY_AREA], &written);
   } else {
-    tt_yaml_out_double(y, "axial_rigidity", e->axial_rigidity_N);
-    tt_yaml_out_double(y, "breaking_load", e->breaking_load_N);
-    tt_yaml_out_double(y, "linear_density", e->linear_density_kgpm);
+    tt_key_rows_write(y, &rows[TT_ELEMENT_KEY_RIGIDITY],
+                      TT_ELEMENT_KEY_DENSITY - TT_ELEMENT_KEY_RIGIDITY + 1, e);
   }
-  tt_yaml_out_double(y, "length", e->length_m);
+  tt_key_rows_write_one(y, &rows[TT_ELEMENT_KEY_LENGTH], e);
   tt_yaml_out_end_map(y);
 }
 
+/* Hand-written in part: the variables by name, the constraints (see the
+ * top of the file); the objective, truth_model, bounds and optimizer by
+ * their rows. */
 static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
-  tt_yaml_out_begin_map(y, "design");
-  tt_yaml_out_string(y, "objective", tt_objective_name(d->objective));
-  if (d->truth_lumped) tt_yaml_out_string(y, "truth_model", "lumped");
+  const tt_key_spec *rows = tt_design_keys.rows;
+  tt_yaml_out_begin_map(y, tt_design_keys.path);
+  tt_key_rows_write_one(y, &rows[TT_DESIGN_KEY_OBJECTIVE], d);
+  tt_key_rows_write_one(y, &rows[TT_DESIGN_KEY_TRUTH], d);
   tt_yaml_out_begin_map(y, "variables");
   for (size_t k = 0; k < d->variable_count; ++k) {
     const tt_variable *v = &d->variables[k];
     tt_yaml_out_begin_map(y, tt_var_name(v->kind));
-    tt_yaml_out_double(y, "min", v->min);
-    tt_yaml_out_double(y, "max", v->max);
-    if (v->has_start) tt_yaml_out_double(y, "start", v->start);
+    tt_key_rows_write(y, tt_bound_keys.rows, tt_bound_keys.count, v);
     tt_yaml_out_end_map(y);
   }
   tt_yaml_out_end_map(y);
@@ -55,32 +75,23 @@ static void write_design(tt_yaml_out *y, const tt_design_spec *d) {
   }
   tt_yaml_out_end_map(y);
   tt_yaml_out_begin_map(y, "optimizer");
-  tt_yaml_out_string(y, "algorithm", d->algorithm);
-  tt_yaml_out_string(y, "local_algorithm", d->local_algorithm);
-  tt_yaml_out_uint(y, "max_evaluations", d->max_evaluations);
-  tt_yaml_out_double(y, "relative_tolerance", d->relative_tolerance);
-  tt_yaml_out_uint(y, "seed", d->seed);
-  tt_yaml_out_double(y, "recheck_tolerance", d->recheck_tolerance);
-  tt_yaml_out_double(y, "feasibility_tolerance", d->feasibility_tolerance);
+  tt_key_rows_write(y, tt_optimizer_keys.rows, tt_optimizer_keys.count, d);
   tt_yaml_out_end_map(y);
   tt_yaml_out_end_map(y);
 }
 
+/* Hand-written in part: one weibull_modulus when the three are equal. */
 static void write_reliability(tt_yaml_out *y, const tt_reliability_spec *r) {
-  tt_yaml_out_begin_map(y, "reliability");
+  const tt_key_table *moduli = &tt_reliability_modulus_keys;
+  tt_yaml_out_begin_map(y, tt_reliability_keys.path);
   if (r->modulus[0] == r->modulus[1] && r->modulus[1] == r->modulus[2]) {
     tt_yaml_out_double(y, "weibull_modulus", r->modulus[0]);
   } else {
     tt_yaml_out_begin_map(y, "weibull_modulus");
-    tt_yaml_out_double(y, "primary", r->modulus[0]);
-    tt_yaml_out_double(y, "secondary", r->modulus[1]);
-    tt_yaml_out_double(y, "connector", r->modulus[2]);
+    tt_key_rows_write(y, moduli->rows, moduli->count, r);
     tt_yaml_out_end_map(y);
   }
-  if (r->reference_length_m > 0) tt_yaml_out_double(y, "reference_length", r->reference_length_m);
-  tt_yaml_out_uint(y, "samples", r->samples);
-  tt_yaml_out_uint(y, "seed", r->seed);
-  tt_yaml_out_double(y, "quantile", r->quantile);
+  tt_key_rows_write(y, tt_reliability_keys.rows, tt_reliability_keys.count, r);
   tt_yaml_out_end_map(y);
 }
 
@@ -98,39 +109,29 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
     for (size_t i = 0; i < problem->material_count; ++i) {
       const tt_material *m = &problem->materials[i];
       tt_yaml_out_begin_map(&y, m->name);
-      tt_yaml_out_double(&y, "modulus", m->modulus_Pa);
-      tt_yaml_out_double(&y, "strength", m->strength_Pa);
-      tt_yaml_out_double(&y, "density", m->density_kgpm3);
+      tt_key_rows_write(&y, tt_material_keys.rows, tt_material_keys.count, m);
       tt_yaml_out_end_map(&y);
     }
     tt_yaml_out_end_map(&y);
   }
-  const tt_system *s = &problem->system;
-  tt_yaml_out_begin_map(&y, "system");
-  tt_yaml_out_double(&y, "airborne_mass", s->airborne_mass_kg);
-  tt_yaml_out_double(&y, "station_mass", s->station_mass_kg);
-  tt_yaml_out_double(&y, "airborne_force", s->airborne_force_N);
-  tt_yaml_out_double(&y, "station_force", s->station_force_N);
-  if (s->has_snap_velocity) tt_yaml_out_double(&y, "snap_velocity", s->snap_velocity_mps);
-  tt_yaml_out_double(&y, "station_velocity", s->station_velocity_mps);
+  tt_yaml_out_begin_map(&y, tt_system_keys.path);
+  tt_key_rows_write(&y, tt_system_keys.rows, tt_system_keys.count, &problem->system);
   tt_yaml_out_end_map(&y);
   if (problem->load_case_count > 0) {
+    /* a case's name is a row without storage: its char array is written here */
     tt_yaml_out_begin_block_list(&y, "load_cases");
     for (size_t i = 0; i < problem->load_case_count; ++i) {
       const tt_load_case *lc = &problem->load_cases[i];
       tt_yaml_out_begin_item(&y);
-      tt_yaml_out_string(&y, "name", lc->name);
-      tt_yaml_out_double(&y, "snap_velocity", lc->snap_velocity_mps);
-      if (lc->has_airborne_force) tt_yaml_out_double(&y, "airborne_force", lc->airborne_force_N);
-      if (lc->has_station_force) tt_yaml_out_double(&y, "station_force", lc->station_force_N);
-      tt_yaml_out_string(&y, "initial_state", lc->tensioned ? "tensioned" : "slack");
+      tt_yaml_out_string(&y, tt_load_case_keys.rows[0].key, lc->name);
+      tt_key_rows_write(&y, tt_load_case_keys.rows, tt_load_case_keys.count, lc);
       tt_yaml_out_end_map(&y);
     }
     tt_yaml_out_end_list(&y);
   }
   const tt_chain *c = &tether->chain;
-  tt_yaml_out_begin_map(&y, "tether");
-  tt_yaml_out_uint(&y, "cells", c->cells);
+  tt_yaml_out_begin_map(&y, tt_tether_keys.path);
+  tt_key_rows_write(&y, tt_tether_keys.rows, tt_tether_keys.count, c);
   write_element(&y, "primary", problem, &problem->primary_spec, &c->primary, tether->area_m2[0]);
   write_element(&y, "secondary", problem, &problem->secondary_spec, &c->secondary,
                 tether->area_m2[1]);
@@ -140,16 +141,13 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
   }
   if (problem->scatter.enabled) {
     tt_yaml_out_begin_map(&y, "scatter");
-    tt_yaml_out_double(&y, "weibull_modulus", problem->scatter.weibull_modulus);
-    tt_yaml_out_uint(&y, "seed", problem->scatter.seed);
+    tt_key_rows_write(&y, tt_scatter_keys.rows, tt_scatter_keys.count, &problem->scatter);
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
   if (problem->has_lumped) {
-    tt_yaml_out_begin_map(&y, "lumped");
-    tt_yaml_out_uint(&y, "segments_per_element", problem->lumped.segments_per_element);
-    tt_yaml_out_double(&y, "damping_ratio", problem->lumped.damping_ratio);
-    tt_yaml_out_double(&y, "tolerance", problem->lumped.tolerance);
+    tt_yaml_out_begin_map(&y, tt_lumped_keys.path);
+    tt_key_rows_write(&y, tt_lumped_keys.rows, tt_lumped_keys.count, &problem->lumped);
     tt_yaml_out_end_map(&y);
   }
   if (design != NULL && design->present) write_design(&y, design);

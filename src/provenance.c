@@ -1,17 +1,23 @@
 /* provenance.c: settings, versions and the input's hash in result files. */
 #include "provenance.h"
 
+#include <stddef.h>
 #include <stdio.h>
+
+#include "key_rows.h"
+#include "study_load.h"
 
 #include "versions.h"
 
 void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_problem *problem) {
-  tt_yaml_out_string(y, "algorithm", spec->algorithm);
-  tt_yaml_out_string(y, "local_algorithm", spec->local_algorithm);
-  tt_yaml_out_uint(y, "max_evaluations", spec->max_evaluations);
-  tt_yaml_out_double(y, "relative_tolerance", spec->relative_tolerance);
-  tt_yaml_out_uint(y, "seed", spec->seed);
-  tt_yaml_out_double(y, "feasibility_tolerance", spec->feasibility_tolerance);
+  /* the optimizer's settings by its rows, but recheck_tolerance: a result
+   * file states it beside the re-check it decides */
+  for (size_t i = 0; i < tt_optimizer_keys.count; ++i) {
+    const tt_key_spec *row = &tt_optimizer_keys.rows[i];
+    if (row->offset != offsetof(tt_design_spec, recheck_tolerance)) {
+      tt_key_rows_write_one(y, row, spec);
+    }
+  }
   int major, minor, bugfix;
   tt_version_nlopt(&major, &minor, &bugfix);
   char nlopt[32];
