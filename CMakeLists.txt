@@ -141,7 +141,8 @@ add_library(tethercli OBJECT
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c
   src/cli/cmd_critical.c
-  src/cli/cmd_bench.c)
+  src/cli/cmd_bench.c
+  src/cli/cmd_keys.c)
 target_link_libraries(tethercli PRIVATE tethercore tether_warnings tether_sanitizers)
 
 if(TETHER_MPI)

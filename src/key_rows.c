@@ -5,6 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "numfmt.h"
+
 static const char *choice_name(const tt_key_spec *row, int value) {
   for (size_t i = 0; i < row->choice_count; ++i) {
     if (row->choices[i].value == value) return row->choices[i].name;
@@ -96,19 +98,19 @@ static int listed(const table_list *list, const tt_key_table *table) {
   return 0;
 }
 
-/* Breadth first: a section, then the sections its keys hold. */
+/* Depth first, in the order of the rows: a section, then each section its
+ * keys hold (a shared one once, where it first appears). */
+static void add(table_list *list, const tt_key_table *table) {
+  if (listed(list, table) || list->count == TABLES_MAX) return;
+  list->tables[list->count++] = table;
+  for (size_t i = 0; i < table->count; ++i) {
+    if (table->rows[i].table != NULL) add(list, table->rows[i].table);
+  }
+}
+
 static void collect(table_list *list, const tt_key_table *top) {
   list->count = 0;
-  list->tables[list->count++] = top;
-  for (size_t next = 0; next < list->count; ++next) {
-    const tt_key_table *t = list->tables[next];
-    for (size_t i = 0; i < t->count; ++i) {
-      const tt_key_table *sub = t->rows[i].table;
-      if (sub != NULL && !listed(list, sub) && list->count < TABLES_MAX) {
-        list->tables[list->count++] = sub;
-      }
-    }
-  }
+  add(list, top);
 }
 
 int tt_key_rows_walk(const tt_key_table *top, int (*visit)(void *user, const tt_key_table *table),
@@ -158,21 +160,34 @@ static void allowed_text(char *out, size_t size, const tt_key_spec *row) {
 static void default_text(char *out, size_t size, const tt_key_spec *row) {
   out[0] = '\0';
   if (row->required) return;
+  if (row->default_text != NULL) {
+    snprintf(out, size, "%s", row->default_text);
+    return;
+  }
+  char number[TT_NUMFMT_SIZE];
   switch (row->store) {
     case TT_STORE_DOUBLE:
     case TT_STORE_SIZE:
     case TT_STORE_UINT64:
-      if (isinf(row->fallback)) {
-        snprintf(out, size, ".inf");
+      if (row->write == TT_WRITE_IF_GIVEN) {
+        snprintf(out, size, "none");
       } else {
-        snprintf(out, size, "%.17g", row->fallback);
+        snprintf(out, size, "%s", isinf(row->fallback) ? ".inf"
+                                                       : tt_numfmt_double(number, row->fallback));
       }
       break;
     case TT_STORE_CHOICE: snprintf(out, size, "%s", choice_name(row, (int)row->fallback)); break;
     case TT_STORE_TEXT:
       if (row->choice_count > 0) snprintf(out, size, "%s", row->choices[0].name);
       break;
-    case TT_STORE_NONE: snprintf(out, size, "none"); break;
+    case TT_STORE_NONE:
+      /* a number the section loader reads: off unless given, or its default */
+      if (row->kind == TT_KIND_NUMBER && !isnan(row->fallback)) {
+        snprintf(out, size, "%s", tt_numfmt_double(number, row->fallback));
+      } else {
+        snprintf(out, size, row->kind == TT_KIND_NUMBER ? "off" : "none");
+      }
+      break;
   }
 }
 

@@ -73,19 +73,20 @@ const tt_key_table tt_system_keys = {
 
 /* An element's values go to its tt_element; its area, to its
  * tt_element_spec (load_element). */
+#define FORM_DEFAULT "none: needed by its form"
 #define ELEMENT_KEYS(X)                                                                       \
   X(EL_MATERIAL, "material", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
     "a name under `materials`; with `area`, instead of the three direct values",             \
     TT_NOT_STORED)                                                                           \
   X(EL_AREA, "area", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m^2",          \
     "cross-section of an element given by `material`",                                       \
-    TT_STORED(TT_STORE_DOUBLE, tt_element_spec, area_m2))                                    \
+    TT_STORED(TT_STORE_DOUBLE, tt_element_spec, area_m2), .default_text = FORM_DEFAULT)                                    \
   X(EL_RIGIDITY, "axial_rigidity", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0,   \
     "N", "EA, given directly (with breaking_load)",                                          \
-    TT_STORED(TT_STORE_DOUBLE, tt_element, axial_rigidity_N))                                \
+    TT_STORED(TT_STORE_DOUBLE, tt_element, axial_rigidity_N), .default_text = FORM_DEFAULT)                                \
   X(EL_LOAD, "breaking_load", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "N",   \
     "the breaking load, given directly (with axial_rigidity)",                               \
-    TT_STORED(TT_STORE_DOUBLE, tt_element, breaking_load_N))                                 \
+    TT_STORED(TT_STORE_DOUBLE, tt_element, breaking_load_N), .default_text = FORM_DEFAULT)                                 \
   X(EL_DENSITY, "linear_density", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0,    \
     "kg/m", "mass per length, given directly (optional, with axial_rigidity)",               \
     TT_STORED(TT_STORE_DOUBLE, tt_element, linear_density_kgpm))                             \
@@ -153,11 +154,11 @@ static const tt_key_choice initial_states[] = {
   X(CASE_F1, "airborne_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N",  \
     "the case's traction on m (default: the system's)",                                      \
     TT_STORED(TT_STORE_DOUBLE, tt_load_case, airborne_force_N),                              \
-    TT_GIVEN(tt_load_case, has_airborne_force))                                              \
+    TT_GIVEN(tt_load_case, has_airborne_force), .default_text = "the system's")                                              \
   X(CASE_F2, "station_force", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, INFINITY, 0, 0, "N",   \
     "the case's brake on M (default: the system's)",                                         \
     TT_STORED(TT_STORE_DOUBLE, tt_load_case, station_force_N),                               \
-    TT_GIVEN(tt_load_case, has_station_force))                                               \
+    TT_GIVEN(tt_load_case, has_station_force), .default_text = "the system's")                                               \
   X(CASE_STATE, "initial_state", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
     "how the snap starts (a tensioned case needs steady forces below the first break)",      \
     TT_STORED(TT_STORE_CHOICE, tt_load_case, tensioned), TT_CHOICES(initial_states))
@@ -170,7 +171,7 @@ const tt_key_table tt_load_case_keys = {
 #define TOP_KEYS(X)                                                                           \
   X(TOP_NAME, "name", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                       \
     "1 to 100 letters, digits, '-', '_' or '.', not starting with '.' or '-'; results go to " \
-    "results/<name>/",                                                                       \
+    "`results/<name>/`",                                                                       \
     TT_NOT_STORED)                                                                           \
   X(TOP_DESCRIPTION, "description", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",         \
     "free text", TT_NOT_STORED)                                                              \

@@ -97,6 +97,8 @@ typedef struct tt_key_spec {
   tt_status (*check)(struct tt_schema_s *ctx, const yaml_node_t *node, const char *where,
                      const struct tt_key_spec *row, char *field);
   const char *phrase;  /* for prose (tt_key_rows_phrase): "damping ratio %s"; may be NULL */
+  const char *default_text; /* the default in words where it is not `fallback` ("the
+                               system's"), for the documentation; may be NULL */
   /* a mapping (or list, or TT_KIND_ANY) row: the table its value is walked by */
   const struct tt_key_table *table;
 } tt_key_spec;

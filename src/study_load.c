@@ -56,8 +56,9 @@ const tt_key_table tt_pareto_keys = {
   X(BOUND_MAX, "max", TT_KIND_NUMBER, 1, TT_LOWER_NONE, 0, INFINITY, 0, 0, "",                \
     "the upper bound, >= min", TT_STORED(TT_STORE_DOUBLE, tt_variable, max))                 \
   X(BOUND_START, "start", TT_KIND_NUMBER, 0, TT_LOWER_NONE, 0, INFINITY, 0, 0, "",            \
-    "the starting value, within the bounds (default: the tether's own, clamped)",           \
-    TT_STORED(TT_STORE_DOUBLE, tt_variable, start), TT_GIVEN(tt_variable, has_start))
+    "the starting value, within the bounds",                                                 \
+    TT_STORED(TT_STORE_DOUBLE, tt_variable, start), TT_GIVEN(tt_variable, has_start),        \
+    .default_text = "the tether's own, clamped")
 enum { BOUND_KEYS(TT_KEY_ID) };
 static const tt_key_spec bound_keys[] = {BOUND_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_bound_keys = {
@@ -66,6 +67,8 @@ const tt_key_table tt_bound_keys = {
     "given in the matching form: areas need material + area, loads and rigidities the direct "
     "form).",
     bound_keys, TT_KEY_COUNT(bound_keys), 1};
+
+static const tt_key_choice true_false[] = {{"true", 1, NULL}, {"false", 0, NULL}};
 
 /* The constraints' keys, from TT_CONSTRAINT_TABLE (row k is constraint k),
  * then safety_factor and arrest_all_load_cases.  The section loader reads
@@ -82,7 +85,7 @@ static const tt_key_spec constraint_keys[] = {
      TT_STORED(TT_STORE_DOUBLE, tt_design_spec, safety_factor)},
     {"arrest_all_load_cases", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",
      "true: every load case must be arrested (load_case_margin >= 1); needs load_cases",
-     .store = TT_STORE_NONE},
+     .store = TT_STORE_NONE, TT_CHOICES(true_false), .default_text = "false"},
 };
 enum { CON_SAFETY_FACTOR = TT_CON_KEYED, CON_ARREST_ALL };
 const tt_key_table tt_constraint_keys = {
@@ -529,9 +532,9 @@ const tt_key_table tt_reliability_modulus_keys = {
     .table = &tt_reliability_modulus_keys)                                                                 \
   X(REL_REFERENCE, "reference_length", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, INFINITY, 0,  \
     0, "m",                                                                                  \
-    "the length the strengths are quoted for (weakest-link size effect); absent: none",      \
+    "the length the strengths are quoted for (weakest-link size effect)",                    \
     TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, reference_length_m),                     \
-    .write = TT_WRITE_UNLESS_DEFAULT)                                                        \
+    .write = TT_WRITE_UNLESS_DEFAULT, .default_text = "none: no size effect")                \
   X(REL_SAMPLES, "samples", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 10, 1000000000, 0,         \
     TT_DEFAULT_RELIABILITY_SAMPLES, "", "realisations of a run and of every re-check",       \
     TT_STORED(TT_STORE_UINT64, tt_reliability_spec, samples))                                \

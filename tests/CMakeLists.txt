@@ -14,6 +14,12 @@ endfunction()
 tether_test(test_chain)
 tether_test(test_arc)
 tether_test(test_loader)
+# One description per key: every key the loader accepts has help text, is
+# in docs/problem-file.md and is written back by the optimum writer.
+add_executable(test_keys test_keys.c)
+target_link_libraries(test_keys PRIVATE tethercore PkgConfig::YAML tether_warnings tether_sanitizers)
+add_test(NAME keys_documented COMMAND test_keys)
+set_tests_properties(keys_documented PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 tether_test(test_exact)
 tether_test(test_approx)
 tether_test(test_sha256)
@@ -60,6 +66,11 @@ add_test(NAME test_headers COMMAND test_headers)
 # The include graph of src/: no cycle, no include against the layering.
 add_test(NAME include_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py
          ${CMAKE_SOURCE_DIR}/src)
+
+# docs/problem-file.md is what `tether keys` prints (regenerate it with
+# `tether keys > docs/problem-file.md`).
+add_test(NAME problem_file_docs COMMAND bash -c "\"$1\" keys | diff -u \"$2\" -" problem_file_docs
+         $<TARGET_FILE:tether> ${CMAKE_SOURCE_DIR}/docs/problem-file.md)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

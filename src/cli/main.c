@@ -23,6 +23,7 @@ static const command_entry commands[] = {
     {"critical", tt_cmd_critical, "critical snap velocity: the smallest that breaks the tether"},
     {"compare", tt_cmd_compare, "approximate against exact model over cells and velocities"},
     {"bench", tt_cmd_bench, "time repeated summary evaluations of a model"},
+    {"keys", tt_cmd_keys, "the reference of every problem-file key (Markdown)"},
 };
 
 static void print_help(FILE *out) {
