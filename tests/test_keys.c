@@ -13,8 +13,10 @@
  * Also: the defaults the rows give agree with tt_design_spec_defaults()
  * and tt_study_init(), the choice rows' names with design.c's, and the
  * lumped rows' phrase with the review's settings line. */
+#define _POSIX_C_SOURCE 200809L
 #include <inttypes.h>
 #include <stdlib.h>
+#include <unistd.h>
 #include <string.h>
 #include <yaml.h>
 
@@ -329,8 +331,9 @@ static void check_written_back(row_set *set) {
   }
 
   /* the written file loads, and writes back the same text */
-  const char *again_path = "every-key-written.yaml";
-  FILE *f = fopen(again_path, "wb");
+  char again_path[] = "/tmp/tether-every-key-XXXXXX";
+  const int fd = mkstemp(again_path);
+  FILE *f = fd >= 0 ? fdopen(fd, "wb") : NULL;
   if (f != NULL) {
     fwrite(written, 1, written_length, f);
     fclose(f);
