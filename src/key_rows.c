@@ -61,7 +61,10 @@ void tt_key_rows_phrase(char *out, size_t size, const tt_key_spec *rows, size_t 
     const unsigned char *field = bytes + row->offset;
     char value[64];
     switch (row->store) {
-      case TT_STORE_DOUBLE: snprintf(value, sizeof value, "%.3g", *(const double *)field); break;
+      case TT_STORE_DOUBLE:
+        snprintf(value, sizeof value, "%.*g", row->phrase_digits > 0 ? row->phrase_digits : 3,
+                 *(const double *)field);
+        break;
       case TT_STORE_SIZE: snprintf(value, sizeof value, "%zu", *(const size_t *)field); break;
       case TT_STORE_UINT64:
         snprintf(value, sizeof value, "%" PRIu64, *(const uint64_t *)field);

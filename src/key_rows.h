@@ -24,9 +24,10 @@ void tt_key_rows_write(tt_yaml_out *y, const tt_key_spec *rows, size_t count, co
 void tt_key_rows_write_one(tt_yaml_out *y, const tt_key_spec *row, const void *base);
 
 /* The phrases of the rows that have one, joined by ", ", each with its
- * value (numbers "%.3g", whole numbers in full, a choice by name) for
- * "%s": "1 segment(s) per element, damping ratio 0.02, energy tolerance
- * 0.0001".  For a report's settings line. */
+ * value for "%s" (numbers to the row's phrase_digits, default 3
+ * significant digits; whole numbers in full; a choice by name): "1
+ * segment(s) per element, damping ratio 0.02, energy tolerance 0.0001".
+ * For a report's settings line. */
 void tt_key_rows_phrase(char *out, size_t size, const tt_key_spec *rows, size_t count,
                         const void *base);
 

@@ -108,10 +108,11 @@ const tt_key_table tt_element_keys = {
 #define SCATTER_KEYS(X)                                                                        \
   X(SC_MODULUS, "weibull_modulus", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",    \
     "the Weibull shape of every primary's and secondary's strength factor (mean 1)",          \
-    TT_STORED(TT_STORE_DOUBLE, tt_scatter, weibull_modulus))                                  \
+    TT_STORED(TT_STORE_DOUBLE, tt_scatter, weibull_modulus), .phrase = "Weibull modulus %s",  \
+    .phrase_digits = 6)                                                                       \
   X(SC_SEED, "seed", TT_KIND_INTEGER, 1, TT_LOWER_AT_LEAST, 0, 9007199254740992.0, 0, 0, "",   \
     "the draws' seed (xoshiro256**: cell 0's primary, cell 0's secondary, ...)",              \
-    TT_STORED(TT_STORE_UINT64, tt_scatter, seed))
+    TT_STORED(TT_STORE_UINT64, tt_scatter, seed), .phrase = "seed %s")
 enum { SCATTER_KEYS(TT_KEY_ID) };
 static const tt_key_spec scatter_keys[] = {SCATTER_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_scatter_keys = {

@@ -4,7 +4,11 @@
  * A table row (tt_key_spec) gives a key, the kind of node its value must be,
  * whether it is required, its bounds, whether .inf is allowed, its default
  * and its unit; the "allowed: ..." text of every message is generated from
- * the same row.  tt_schema_match() checks a mapping against a table
+ * the same row, which also says where the value is stored in the
+ * section's struct, when it is written back and what it means (its help
+ * text): tt_schema_read_rows() reads a section into its struct, key_rows.h
+ * writes the same rows back and documents them, so a key is described
+ * once.  tt_schema_match() checks a mapping against a table
  * (unknown, duplicate and missing keys, wrong node kinds), the scalar
  * readers check numbers (plain decimals only, finite, within bounds).
  * Every error is set once, in the walker's diagnostic, at the offending
@@ -97,6 +101,7 @@ typedef struct tt_key_spec {
   tt_status (*check)(struct tt_schema_s *ctx, const yaml_node_t *node, const char *where,
                      const struct tt_key_spec *row, char *field);
   const char *phrase;  /* for prose (tt_key_rows_phrase): "damping ratio %s"; may be NULL */
+  int phrase_digits;   /* significant digits of a number in the phrase (0: 3) */
   const char *default_text; /* the default in words where it is not `fallback` ("the
                                system's"), for the documentation; may be NULL */
   /* a mapping (or list, or TT_KIND_ANY) row: the table its value is walked by */

@@ -439,6 +439,13 @@ static void check_phrase(void) {
     check_true(strcmp(phrase, expected) == 0, "lumped settings phrase '%s' (the review's '%s')",
                phrase, expected);
   }
+  const tt_scatter scatter = {.enabled = 1, .weibull_modulus = 12.345678, .seed = 9007199254740992u};
+  char phrase[256], expected[256];
+  tt_key_rows_phrase(phrase, sizeof phrase, tt_scatter_keys.rows, tt_scatter_keys.count, &scatter);
+  snprintf(expected, sizeof expected, "Weibull modulus %.6g, seed %llu", scatter.weibull_modulus,
+           (unsigned long long)scatter.seed);
+  check_true(strcmp(phrase, expected) == 0, "scatter settings phrase '%s' (the review's '%s')",
+             phrase, expected);
 }
 
 int main(void) {
