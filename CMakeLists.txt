@@ -98,6 +98,7 @@ add_library(tethercore STATIC
   src/snap.c
   src/model.c
   src/schema.c
+  src/key_rows.c
   src/problem_load.c
   src/plausibility.c
   src/study.c
@@ -154,7 +155,8 @@ add_library(tethercli OBJECT
   src/cli/cmd_capacity.c
   src/cli/cmd_simulate.c
   src/cli/cmd_critical.c
-  src/cli/cmd_bench.c)
+  src/cli/cmd_bench.c
+  src/cli/cmd_keys.c)
 target_link_libraries(tethercli PRIVATE tethercore tether_warnings tether_sanitizers)
 
 if(TETHER_MPI)

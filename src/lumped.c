@@ -3,6 +3,7 @@
 
 #include <assert.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -47,12 +48,6 @@ struct tt_lumped {
   segment *segs;
   element *elems;
 };
-
-void tt_lumped_options_default(tt_lumped_options *options) {
-  options->segments_per_element = TT_LUMPED_SEGMENTS_DEFAULT;
-  options->damping_ratio = TT_LUMPED_DAMPING_DEFAULT;
-  options->tolerance = TT_LUMPED_TOLERANCE_DEFAULT;
-}
 
 void tt_lumped_destroy(tt_lumped *lumped) {
   if (lumped == NULL) return;
@@ -885,62 +880,38 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
 
 #define LUMPED_KEYS(X)                                                                       \
   X(LUMP_SEGMENTS, "segments_per_element", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 1,         \
-    TT_LUMPED_SEGMENTS_MAX, 0, TT_LUMPED_SEGMENTS_DEFAULT, "")                               \
+    TT_LUMPED_SEGMENTS_MAX, 0, TT_LUMPED_SEGMENTS_DEFAULT, "",                               \
+    "k: springs per primary and per secondary of the lumped tether",                         \
+    TT_STORED(TT_STORE_SIZE, tt_lumped_options, segments_per_element),                       \
+    .phrase = "%s segment(s) per element")                                                   \
   X(LUMP_DAMPING, "damping_ratio", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 0, 1, 0,            \
-    TT_LUMPED_DAMPING_DEFAULT, "")                                                           \
+    TT_LUMPED_DAMPING_DEFAULT, "", "zeta: every segment's axial-mode damping ratio",         \
+    TT_STORED(TT_STORE_DOUBLE, tt_lumped_options, damping_ratio),                            \
+    .phrase = "damping ratio %s")                                                            \
   X(LUMP_TOLERANCE, "tolerance", TT_KIND_NUMBER, 0, TT_LOWER_AT_LEAST, 1e-12, 0.1, 0,        \
-    TT_LUMPED_TOLERANCE_DEFAULT, "")
-enum { LUMPED_KEYS(TT_KEY_ID) };
-static const tt_key_spec lumped_keys[] = {LUMPED_KEYS(TT_KEY_ROW)};
+    TT_LUMPED_TOLERANCE_DEFAULT, "",                                                         \
+    "the largest relative energy-balance residual of the lumped model's integration",       \
+    TT_STORED(TT_STORE_DOUBLE, tt_lumped_options, tolerance), .phrase = "energy tolerance %s")
+static const tt_key_spec lumped_rows[] = {LUMPED_KEYS(TT_KEY_ROW)};
+
+static const tt_key_table lumped_keys = {
+    "lumped",
+    "Optional: the settings of the lumped-mass model (`--model lumped`, `design.truth_model: "
+    "lumped`; README, Tether inertia).",
+    lumped_rows, TT_KEY_COUNT(lumped_rows), 0};
 
 _Static_assert(sizeof(tt_lumped_options) <= TT_MODEL_OPTIONS_SIZE,
                "the lumped settings do not fit a model's room");
 
-static void lumped_set_defaults(void *options) { tt_lumped_options_default(options); }
-
-static tt_status lumped_load(tt_schema *ctx, const yaml_node_t *map, void *options) {
-  tt_lumped_options *o = options;
-  yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
-  const char *prefix = "lumped";
-  uint64_t segments = TT_LUMPED_SEGMENTS_DEFAULT;
-  tt_lumped_options_default(o);
-  if (tt_schema_match(ctx, map, prefix, lumped_keys, TT_KEY_COUNT(lumped_keys), found, NULL) !=
-          TT_OK ||
-      (found[LUMP_SEGMENTS] != NULL &&
-       tt_schema_integer(ctx, found[LUMP_SEGMENTS], "lumped.segments_per_element",
-                         &lumped_keys[LUMP_SEGMENTS], &segments) != TT_OK) ||
-      tt_schema_read_number(ctx, found[LUMP_DAMPING], prefix, &lumped_keys[LUMP_DAMPING],
-                            &o->damping_ratio) != TT_OK ||
-      tt_schema_read_number(ctx, found[LUMP_TOLERANCE], prefix, &lumped_keys[LUMP_TOLERANCE],
-                            &o->tolerance) != TT_OK) {
-    return ctx->diag->code;
-  }
-  o->segments_per_element = (size_t)segments;
-  return TT_OK;
-}
-
-static void lumped_write(tt_yaml_out *y, const void *options) {
-  const tt_lumped_options *o = options;
-  tt_yaml_out_uint(y, lumped_keys[LUMP_SEGMENTS].key, o->segments_per_element);
-  tt_yaml_out_double(y, lumped_keys[LUMP_DAMPING].key, o->damping_ratio);
-  tt_yaml_out_double(y, lumped_keys[LUMP_TOLERANCE].key, o->tolerance);
-}
-
-static int lumped_describe(char *out, size_t size, const void *options) {
-  const tt_lumped_options *o = options;
-  return snprintf(out, size, "%zu segment(s) per element, damping ratio %.3g, energy tolerance %.3g",
-                  o->segments_per_element, o->damping_ratio, o->tolerance);
+/* The defaults are the rows'. */
+void tt_lumped_options_default(tt_lumped_options *options) {
+  tt_schema_rows_defaults(lumped_keys.rows, lumped_keys.count, options);
 }
 
 static const tt_model_options_type lumped_options_type = {
-    "lumped",
+    &lumped_keys,
+    "the lumped-mass model's settings",
     sizeof(tt_lumped_options),
-    lumped_keys,
-    TT_KEY_COUNT(lumped_keys),
-    lumped_set_defaults,
-    lumped_load,
-    lumped_write,
-    lumped_describe,
 };
 
 /* ---- the lumped model's entry in the model table (model.h) ---------------- */

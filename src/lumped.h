@@ -52,6 +52,7 @@ typedef struct tt_lumped_options {
 #define TT_LUMPED_STEPS_MAX 2e8
 #define TT_LUMPED_UPDATES_MAX 4e9
 
+/* The defaults: those of the lumped: key rows (lumped.c). */
 void tt_lumped_options_default(tt_lumped_options *options);
 
 /* The prepared tether: nodes and segments (opaque). */

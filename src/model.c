@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "key_rows.h"
+
 /* The table: one line X(name) per model, whose record tt_model_<name>
  * is defined in src/<name>.c (CMakeLists.txt compiles the files this
  * table names).  In this order in help texts; the first model of a role
@@ -69,9 +71,29 @@ void tt_model_settings_init(tt_model_settings *settings) {
     const tt_model_options_type *o = tt_model_types[i]->options;
     if (o != NULL) {
       assert(o->size <= TT_MODEL_OPTIONS_SIZE);
-      o->set_defaults(settings->options[i].bytes);
+      tt_schema_rows_defaults(o->table->rows, o->table->count, settings->options[i].bytes);
     }
   }
+}
+
+tt_status tt_model_options_load(tt_schema *ctx, const yaml_node_t *map, const tt_model_type *type,
+                                void *options) {
+  const tt_key_table *t = type->options->table;
+  yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
+  assert(t->count <= TT_SCHEMA_MAX_KEYS);
+  tt_schema_rows_defaults(t->rows, t->count, options);
+  return tt_schema_read_rows(ctx, map, t->path, t->rows, t->count, options, found, NULL);
+}
+
+void tt_model_options_write(tt_yaml_out *y, const tt_model_type *type, const void *options) {
+  const tt_key_table *t = type->options->table;
+  tt_key_rows_write(y, t->rows, t->count, options);
+}
+
+void tt_model_options_describe(char *out, size_t size, const tt_model_type *type,
+                               const void *options) {
+  const tt_key_table *t = type->options->table;
+  tt_key_rows_phrase(out, size, t->rows, t->count, options);
 }
 
 const void *tt_model_settings_of(const tt_model_settings *settings, const tt_model_type *type) {
@@ -85,7 +107,7 @@ const void *tt_model_settings_of(const tt_model_settings *settings, const tt_mod
 const tt_model_type *tt_model_for_section(const char *key) {
   for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
     const tt_model_options_type *o = tt_model_types[i]->options;
-    if (o != NULL && strcmp(o->section, key) == 0) return tt_model_types[i];
+    if (o != NULL && strcmp(o->table->path, key) == 0) return tt_model_types[i];
   }
   return NULL;
 }

@@ -60,21 +60,14 @@ typedef struct {
   tt_mark mark[TT_MODELS_MAX]; /* of the section's mapping */
 } tt_model_settings;
 
-/* A model's settings: its own section of the problem file. */
+/* A model's settings: its own section of the problem file, as key rows
+ * (schema.h) over its settings struct, which give their defaults, bounds,
+ * units and help; the loader, the writers, the reports' settings lines
+ * and the documentation walk them (tt_model_options_*). */
 typedef struct {
-  const char *section;       /* the problem file's key: "lumped" */
+  const tt_key_table *table; /* table->path is the problem file's key ("lumped") */
+  const char *summary;       /* the section in a few words, for the top level's documentation */
   size_t size;               /* of the settings struct, <= TT_MODEL_OPTIONS_SIZE */
-  const tt_key_spec *keys;   /* the section's key rows */
-  size_t key_count;
-  void (*set_defaults)(void *options);
-  /* Reads the section's mapping `map` into `options` (set to the
-   * defaults first); errors at their node through ctx. */
-  tt_status (*load)(tt_schema *ctx, const yaml_node_t *map, void *options);
-  /* Writes the settings as the section's keys (into an open mapping). */
-  void (*write)(tt_yaml_out *y, const void *options);
-  /* One line of the settings for a report, e.g. "segments_per_element 1,
-   * damping_ratio 0, tolerance 0.0001"; returns what snprintf does. */
-  int (*describe)(char *out, size_t size, const void *options);
 } tt_model_options_type;
 
 /* In-place storage for a model's prepared state and for a response
@@ -255,6 +248,17 @@ void tt_model_settings_init(tt_model_settings *settings);
 const void *tt_model_settings_of(const tt_model_settings *settings, const tt_model_type *type);
 /* The model whose section of the problem file is `key`, or NULL. */
 const tt_model_type *tt_model_for_section(const char *key);
+
+/* The settings of `type` (which has options) from its section's mapping
+ * `map`, into `options` (its defaults first); errors at their node. */
+tt_status tt_model_options_load(tt_schema *ctx, const yaml_node_t *map, const tt_model_type *type,
+                                void *options);
+/* Writes the settings as the section's keys into an open mapping. */
+void tt_model_options_write(tt_yaml_out *y, const tt_model_type *type, const void *options);
+/* The settings in words for a report ("1 segment(s) per element, damping
+ * ratio 0, energy tolerance 0.0001"). */
+void tt_model_options_describe(char *out, size_t size, const tt_model_type *type,
+                               const void *options);
 
 /* Prepares `type` for `chain` with `strengths` (NULL: identical cells) at
  * `cells` (used by models with real_cells when strengths is NULL; others

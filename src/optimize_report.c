@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "key_rows.h"
 #include "numfmt.h"
 #include "problem_write.h"
 #include "provenance.h"
@@ -321,7 +322,9 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
     /* the truth check with the tether's inertia (src/MODEL.md section 13) */
     tt_yaml_out_begin_map(&y, "lumped_recheck");
     const tt_model_type *truth = r->lumped.model;
-    if (truth->options != NULL) truth->options->write(&y, tt_model_settings_of(&p->models, truth));
+    if (truth->options != NULL) {
+      tt_model_options_write(&y, truth, tt_model_settings_of(&p->models, truth));
+    }
     if (r->lumped.status == TT_OK) {
       tt_yaml_out_double(&y, "critical_velocity", r->lumped.critical_velocity_mps);
       if (p->load_case_count > 0) {

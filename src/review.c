@@ -1526,8 +1526,8 @@ static void write_documents(doc *d, const review_data *r, const tt_review_option
       const tt_model_type *truth = tt_design_model(options->design, TT_ROLE_TRUTH);
       char settings[256] = "", method[256] = "";
       if (truth->options != NULL) {
-        truth->options->describe(settings, sizeof settings,
-                                 tt_model_settings_of(&p->models, truth));
+        tt_model_options_describe(settings, sizeof settings, truth,
+                                  tt_model_settings_of(&p->models, truth));
       }
       if (truth->describe_critical != NULL) truth->describe_critical(method, sizeof method);
       paragraph(d, "Lumped model settings: %s (step %.4g s, largest energy-balance residual "

@@ -139,8 +139,9 @@ int tt_cmd_bench(int argc, char **argv) {
                          &c.problem->models, NULL) == TT_OK &&
         tt_model_response(&prepared, &setup, 0.0, NULL, NULL, &summary, &stats) == TT_OK &&
         stats.integrated) {
-      const tt_model_options_type *o = model.model->options;
-      if (o != NULL) o->write(&y, tt_model_settings_of(&c.problem->models, model.model));
+      if (model.model->options != NULL) {
+        tt_model_options_write(&y, model.model, tt_model_settings_of(&c.problem->models, model.model));
+      }
       tt_yaml_out_uint(&y, "steps", stats.steps);
       tt_yaml_out_double(&y, "step", stats.step_s);
       tt_yaml_out_uint(&y, "runs", stats.runs);
