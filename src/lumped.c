@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -819,10 +820,6 @@ static double first_break_velocity(const tt_snap_setup *setup) {
   return u > 0 ? u : 0.0;
 }
 
-/* The grid of the upward scan: failing islands narrower than this
- * factor can be missed (MODEL.md section 13). */
-#define LUMPED_SCAN_FACTOR 1.05
-
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps) {
   double massless;
@@ -839,7 +836,7 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
    * massless model, on a grid of factor 1.05, to the first failure, and
    * bisect the last step.  Above 100 x the massless value: TT_ERR_RANGE. */
   double step = 0.0;
-  double lo = 0.5 * first_break_velocity(setup);
+  double lo = TT_LUMPED_SCAN_START * first_break_velocity(setup);
   if (!(lo > 1e-6 * massless)) lo = 1e-6 * massless;
   int f = fails_at(lumped, setup, lo, &step);
   if (f < 0) return (tt_status)f;
@@ -851,7 +848,7 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
   if (f) return TT_OK; /* fails at 1e-6 of the massless value: the steady forces' step alone */
   double hi = 0.0;
   while (!(hi > 0)) {
-    const double u = LUMPED_SCAN_FACTOR * lo;
+    const double u = TT_LUMPED_SCAN_FACTOR * lo;
     if (u > 100.0 * massless) return TT_ERR_RANGE;
     f = fails_at(lumped, setup, u, &step);
     if (f < 0) return (tt_status)f;
@@ -865,6 +862,20 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
   }
   *critical_mps = 0.5 * (lo + hi);
   return isfinite(*critical_mps) ? TT_OK : TT_ERR_NONFINITE;
+}
+
+size_t tt_lumped_describe_critical(char *out, size_t size) {
+  char start[32];
+  if (TT_LUMPED_SCAN_START == 0.5) {
+    snprintf(start, sizeof start, "half");
+  } else {
+    snprintf(start, sizeof start, "%.3g x", TT_LUMPED_SCAN_START);
+  }
+  const int w = snprintf(out, size,
+                         "the lowest failing snap on a %.3g %% grid scanned upwards from %s the "
+                         "first break's velocity, refined to %.0e relative",
+                         100 * (TT_LUMPED_SCAN_FACTOR - 1), start, TT_LUMPED_CRITICAL_TOLERANCE);
+  return w > 0 ? (size_t)w : 0;
 }
 
 /* ---- the lumped model's entry in the model table (model.h) ---------------- */

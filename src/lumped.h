@@ -39,6 +39,12 @@ typedef struct tt_lumped_options {
 #define TT_LUMPED_SEGMENTS_MAX 1000
 /* relative tolerance of the critical velocity's bracketing */
 #define TT_LUMPED_CRITICAL_TOLERANCE 1e-3
+/* the critical velocity's upward scan: it starts at TT_LUMPED_SCAN_START x
+ * the massless velocity of the first break and steps by the factor
+ * TT_LUMPED_SCAN_FACTOR (failing islands narrower than that step can be
+ * missed, MODEL.md section 13) */
+#define TT_LUMPED_SCAN_START 0.5
+#define TT_LUMPED_SCAN_FACTOR 1.05
 
 void tt_lumped_options_default(tt_lumped_options *options);
 
@@ -93,6 +99,12 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
  * of the last bracket. */
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps);
+
+/* How tt_lumped_critical_velocity finds it, in words from the constants
+ * above ("the lowest failing snap on a 5 % grid ..."), for a report.
+ * Writes at most `size` bytes (NUL-terminated); returns the length the
+ * whole text needs, as snprintf. */
+size_t tt_lumped_describe_critical(char *out, size_t size);
 
 /* The time a tension wave takes along the primary path from the airborne
  * end to the station, sum of l sqrt(linear density / EA) [s]. */

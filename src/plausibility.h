@@ -40,6 +40,15 @@ size_t tt_problem_warnings(const tt_problem *problem, tt_warning *out, size_t ma
  * problem's tether lies outside, with its two ratios filled; 0 inside. */
 #define TT_APPROX_SLACK_RATIO_MAX 0.10
 #define TT_APPROX_TRACTION_MAX (1.0 / 1.5)
+/* The approximate model's stated accuracy: the relative difference from
+ * the exact model beyond which a review names a quantity (README: The
+ * approximate model). */
+#define TT_APPROX_ACCURACY 0.05
+/* Outside the validated domain, the relative difference of the critical
+ * velocity from the exact model's beyond which the model is "off": the
+ * command line's --model approx warns, and a review says to trust the
+ * exact model. */
+#define TT_APPROX_WARN_GAP 0.02
 int tt_approx_outside_validated(const tt_problem *problem, double *slack_ratio,
                                 double *traction_ratio);
 

@@ -121,7 +121,7 @@ void cli_warn_approx_domain(const char *file, const cli_case *c, double approx_c
   if (cli_case_critical(c, &tt_model_exact, &exact) != TT_OK) exact = NAN;
   /* outside the domain the model can still be right for a given design
    * (the bundled kite's optimum agrees to 1e-9): warn when it is not */
-  if (!(fabs(approx_critical - exact) > 0.02 * fabs(exact)) && !isnan(approx_critical) &&
+  if (!(fabs(approx_critical - exact) > TT_APPROX_WARN_GAP * fabs(exact)) && !isnan(approx_critical) &&
       !isnan(exact)) {
     return;
   }
