@@ -78,6 +78,7 @@ add_library(tethercore STATIC
   src/units.c
   src/numfmt.c
   src/utf8.c
+  src/csv.c
   src/rng.c
   src/chain.c
   src/path.c
@@ -109,6 +110,9 @@ add_library(tethercore STATIC
   src/figure.c
   src/provenance.c
   src/review.c
+  src/review_assess.c
+  src/review_doc.c
+  src/review_figures.c
   src/job.c
   src/job_units.c
   src/history.c

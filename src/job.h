@@ -10,39 +10,61 @@
  *   tt_job_review    loads a problem file (with its study) and writes its
  *                    design review, with the profile.csv beside an
  *                    optimum.yaml by default.
+ * A job that a review follows (`tether run`) hands its results to it in
+ * memory (tt_job_handoff): the same numbers as the files it wrote, which
+ * a review on its own reads back (optimize_report.h, pareto_report.h).
  * Nothing here prints or exits. */
 #ifndef TT_JOB_H
 #define TT_JOB_H
 
 #include "optimize.h"
+#include "optimize_report.h"
 #include "pareto.h"
+#include "pareto_report.h"
 #include "problem.h"
 #include "status.h"
 #include "study.h"
 
+/* What a job hands to the review of its design, in memory: what its
+ * optimize.yaml and profile.csv say (has_job), or its pareto.csv
+ * (has_pareto).  Zero it before a job fills it; release it in every case. */
+typedef struct {
+  int has_job;
+  tt_optimize_summary job;
+  tt_profile_table profile;
+  int has_pareto;
+  tt_pareto_table pareto;
+} tt_job_handoff;
+
+void tt_job_handoff_release(tt_job_handoff *handoff);
+
 /* Runs the optimization of `problem` over `study`'s design into `folder`
- * (optimum.yaml, optimize.yaml, history.csv, profile.csv, optimize.md).
- * Returns TT_OK when the files are written (whatever the run's status:
+ * (optimum.yaml, optimize.yaml, history.csv, profile.csv, optimize.md),
+ * and with `handoff` non-NULL fills its job and profile.  Returns TT_OK
+ * when the files are written (whatever the run's status:
  * result->run.status says it), else an error with `diag` set; release
  * the result in every case. */
 tt_status tt_job_optimize(const tt_problem *problem, const tt_study *study, const char *folder,
                           const tt_optimize_options *options, tt_optimize_result *result,
-                          tt_diag *diag);
+                          tt_job_handoff *handoff, tt_diag *diag);
 
 /* Runs the sweep of `study` on `problem` into options->folder and writes
- * its tables.  *chosen (malloc'ed, may be NULL: no exported point meets
- * the file's limit) is the point file a review of the sweep shows.
- * Returns TT_OK or an error with `diag` set; release the result and free
- * *chosen in every case. */
+ * its tables, and with `handoff` non-NULL fills its pareto table.
+ * *chosen (malloc'ed, may be NULL: no exported point meets the file's
+ * limit) is the point file a review of the sweep shows.  Returns TT_OK or
+ * an error with `diag` set; release the result and free *chosen in every
+ * case. */
 tt_status tt_job_pareto(const tt_problem *problem, const tt_study *study,
                         const tt_pareto_options *options, tt_pareto_result *result,
-                        char **chosen, tt_diag *diag);
+                        char **chosen, tt_job_handoff *handoff, tt_diag *diag);
 
 typedef struct {
   const char *folder;      /* NULL: results/<name>/review */
   const char *pareto_csv;  /* NULL: results/<name>/pareto.csv when the file sweeps and it exists */
   const char *profile_csv; /* NULL: the profile.csv beside an optimum.yaml, if any */
   const char *date;        /* NULL: no date line */
+  const tt_job_handoff *handoff; /* NULL, or the job's results in memory: its parts are
+                                  * shown instead of reading the files named above */
 } tt_job_review_options;
 
 /* What a review wrote, for the caller to report. */

@@ -1,5 +1,6 @@
-/* optimize_report.c: optimum.yaml, optimize.yaml, history.csv and
- * optimize.md of an optimization job. */
+/* optimize_report.c: optimum.yaml, optimize.yaml, history.csv,
+ * profile.csv and optimize.md of an optimization job; and the readers of
+ * optimize.yaml and profile.csv for a review, beside their writers. */
 #include "optimize_report.h"
 
 #include <math.h>
@@ -7,9 +8,11 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "csv.h"
 #include "numfmt.h"
 #include "problem_write.h"
 #include "provenance.h"
+#include "schema.h"
 #include "versions.h"
 #include "yaml_out.h"
 
@@ -420,6 +423,18 @@ static tt_status write_history(FILE *f, const tt_problem *p, const tt_optimize_r
 
 /* ---- profile.csv ------------------------------------------------------------ */
 
+/* A count's feasible_approx and feasible_exact columns (-1: the exact
+ * model did not evaluate it, the column is empty); the profile table of a
+ * review reads the same. */
+static int feasible_approx(const tt_profile_entry *e) {
+  return e->approx_ok && e->approx_violation <= 0;
+}
+
+static int feasible_exact(const tt_profile_entry *e) {
+  if (!e->exact_evaluated) return -1;
+  return e->exact_ok && e->exact_violation <= 0;
+}
+
 static tt_status write_profile(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   (void)p;
   const tt_design_spec *spec = r->spec;
@@ -453,8 +468,9 @@ static tt_status write_profile(FILE *f, const tt_problem *p, const tt_optimize_r
     for (size_t k = 0; k < spec->variable_count; ++k) {
       if (spec->variables[k].kind != TT_VAR_CELLS) fprintf(f, ",%s", tt_numfmt_double(text, e->x[k]));
     }
-    fprintf(f, ",%s,%s\n", e->approx_ok && e->approx_violation <= 0 ? "true" : "false",
-            !e->exact_evaluated ? "" : exact && e->exact_violation <= 0 ? "true" : "false");
+    const int by_exact = feasible_exact(e);
+    fprintf(f, ",%s,%s\n", feasible_approx(e) ? "true" : "false",
+            by_exact < 0 ? "" : by_exact ? "true" : "false");
   }
   return TT_OK;
 }
@@ -625,4 +641,197 @@ tt_status tt_optimize_write(const tt_problem *problem, const tt_optimize_result 
     return status;
   }
   return TT_OK;
+}
+
+/* ---- what a review reads of a job: optimize.yaml and profile.csv ------------- */
+
+void tt_optimize_summary_of(const tt_optimize_result *result, tt_optimize_summary *out) {
+  memset(out, 0, sizeof *out);
+  out->has_status = 1;
+  snprintf(out->status, sizeof out->status, "%s", tt_run_status_name(result->run.status));
+  /* the messages of optimize.yaml's infeasibility: section (write_infeasibility) */
+  int any = 0;
+  for (int c = 0; c < TT_CON_COUNT; ++c) any |= result->violated[c];
+  for (size_t i = 0; any && i < result->relaxation_count && i < TT_OPTIMIZE_MESSAGES_MAX; ++i) {
+    char text[1024];
+    tt_optimize_relaxation_text(text, sizeof text, result->spec, &result->relaxations[i]);
+    snprintf(out->messages[out->message_count++], sizeof out->messages[0], "%s", text);
+  }
+  const tt_design_spec *spec = result->spec;
+  for (size_t k = 0; k < spec->variable_count; ++k) {
+    const tt_var_kind kind = spec->variables[k].kind;
+    out->start[kind] = result->start.x[k];
+    out->start_known[kind] = isfinite(result->start.x[k]);
+  }
+}
+
+/* A value of mapping `map` by key, or NULL. */
+static yaml_node_t *yaml_value(yaml_document_t *doc, yaml_node_t *map, const char *key) {
+  if (map == NULL || map->type != YAML_MAPPING_NODE) return NULL;
+  for (yaml_node_pair_t *pair = map->data.mapping.pairs.start; pair < map->data.mapping.pairs.top;
+       ++pair) {
+    yaml_node_t *k = yaml_document_get_node(doc, pair->key);
+    if (k != NULL && k->type == YAML_SCALAR_NODE && strcmp((const char *)k->data.scalar.value, key) == 0) {
+      return yaml_document_get_node(doc, pair->value);
+    }
+  }
+  return NULL;
+}
+
+static const char *yaml_text(const yaml_node_t *node) {
+  return node != NULL && node->type == YAML_SCALAR_NODE ? tt_schema_text(node) : NULL;
+}
+
+/* The parts of a parsed optimize.yaml the summary holds. */
+static void summary_from(yaml_document_t *doc, tt_optimize_summary *out) {
+  yaml_node_t *root = yaml_document_get_root_node(doc);
+  const char *status = yaml_text(yaml_value(doc, root, "status"));
+  if (status != NULL) {
+    out->has_status = 1;
+    snprintf(out->status, sizeof out->status, "%s", status);
+  }
+  yaml_node_t *infeasibility = yaml_value(doc, root, "infeasibility");
+  if (infeasibility != NULL && infeasibility->type == YAML_MAPPING_NODE) {
+    for (yaml_node_pair_t *pair = infeasibility->data.mapping.pairs.start;
+         pair < infeasibility->data.mapping.pairs.top &&
+         out->message_count < TT_OPTIMIZE_MESSAGES_MAX;
+         ++pair) {
+      const char *message =
+          yaml_text(yaml_value(doc, yaml_document_get_node(doc, pair->value), "message"));
+      if (message != NULL) {
+        snprintf(out->messages[out->message_count++], sizeof out->messages[0], "%s", message);
+      }
+    }
+  }
+  yaml_node_t *vars = yaml_value(doc, yaml_value(doc, root, "start"), "variables");
+  for (int kind = 0; vars != NULL && kind < TT_VAR_COUNT; ++kind) {
+    const char *text = yaml_text(yaml_value(doc, vars, tt_var_name((tt_var_kind)kind)));
+    char *end = NULL;
+    if (text == NULL) continue;
+    out->start[kind] = strtod(text, &end);
+    out->start_known[kind] = end != text && *end == '\0' && isfinite(out->start[kind]);
+  }
+}
+
+tt_status tt_optimize_summary_read(const char *path, tt_optimize_summary *out, tt_diag *diag) {
+  memset(out, 0, sizeof *out);
+  unsigned char *data = NULL;
+  size_t length = 0;
+  tt_status status = tt_schema_read_file(path, &data, &length, diag);
+  if (status != TT_OK) return status;
+  yaml_parser_t parser;
+  yaml_document_t doc;
+  if (!yaml_parser_initialize(&parser)) {
+    free(data);
+    return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  }
+  yaml_parser_set_input_string(&parser, data, length);
+  if (!yaml_parser_load(&parser, &doc)) {
+    const int out_of_memory = tt_schema_parser_out_of_memory(&parser);
+    yaml_parser_delete(&parser);
+    free(data);
+    if (out_of_memory) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory reading the YAML");
+    return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0, "not an optimize.yaml: it does not parse");
+  }
+  summary_from(&doc, out);
+  yaml_document_delete(&doc);
+  yaml_parser_delete(&parser);
+  free(data);
+  return TT_OK;
+}
+
+/* Appends a row; 0 when memory runs out (the table is left as it was). */
+static int profile_append(tt_profile_table *t, size_t *capacity, const tt_profile_row *row) {
+  if (t->row_count == *capacity) {
+    const size_t grown = *capacity ? 2 * *capacity : 64;
+    tt_profile_row *bigger = realloc(t->rows, grown * sizeof *bigger);
+    if (bigger == NULL) return 0;
+    t->rows = bigger;
+    *capacity = grown;
+  }
+  t->rows[t->row_count++] = *row;
+  return 1;
+}
+
+/* Counts one profiled count of `cells`. */
+static void profile_count(tt_profile_table *t, double cells) {
+  if (t->counts == 0 || cells < t->min_cells) t->min_cells = cells;
+  if (t->counts == 0 || cells > t->max_cells) t->max_cells = cells;
+  t->counts += 1;
+}
+
+tt_status tt_profile_table_of(const tt_optimize_result *result, tt_profile_table *out) {
+  memset(out, 0, sizeof *out);
+  const tt_design_spec *spec = result->spec;
+  snprintf(out->objective, sizeof out->objective, "%s", tt_objective_name(spec->objective));
+  size_t capacity = 0;
+  for (size_t i = 0; i < result->profile_count; ++i) {
+    const tt_profile_entry *e = &result->profile[i];
+    profile_count(out, (double)e->cells);
+    /* profile.csv's feasible_exact where it was evaluated, else feasible_approx */
+    const int exact = e->exact_evaluated && e->exact_ok;
+    const int by_exact = feasible_exact(e);
+    const int feasible = by_exact >= 0 ? by_exact : feasible_approx(e);
+    if (!feasible || !e->approx_ok) continue;
+    const tt_profile_row row = {(double)e->cells, tt_design_objective_value(spec, &e->approx),
+                                exact ? tt_design_objective_value(spec, &e->exact) : (double)NAN};
+    if (!profile_append(out, &capacity, &row)) return TT_ERR_NOMEM;
+  }
+  return TT_OK;
+}
+
+/* One data row of profile.csv (`n` fields, its header's width). */
+static tt_status profile_read_row(tt_profile_table *out, size_t *capacity, char **fields,
+                                  size_t n) {
+  const double row_cells = strtod(fields[0], NULL);
+  profile_count(out, row_cells);
+  const int exact_known = fields[n - 1][0] != '\0';
+  const int feasible = exact_known ? strcmp(fields[n - 1], "true") == 0
+                                   : strcmp(fields[n - 2], "true") == 0;
+  if (!feasible || fields[1][0] == '\0') return TT_OK;
+  const tt_profile_row row = {row_cells, strtod(fields[1], NULL),
+                              fields[2][0] != '\0' ? strtod(fields[2], NULL) : (double)NAN};
+  if (!profile_append(out, capacity, &row)) return TT_ERR_NOMEM;
+  return TT_OK;
+}
+
+tt_status tt_profile_table_read(const char *path, tt_profile_table *out, tt_diag *diag) {
+  memset(out, 0, sizeof *out);
+  FILE *f = fopen(path, "r");
+  if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this profile table");
+  char line[16384];
+  char *fields[64];
+  size_t capacity = 0, columns = 0, row = 0;
+  tt_status status = TT_OK;
+  while (status == TT_OK && fgets(line, sizeof line, f) != NULL) {
+    ++row;
+    const size_t n = tt_csv_fields(line, fields, 64);
+    if (row == 1) {
+      const size_t len = n >= 2 ? strlen(fields[1]) : 0;
+      if (n < 5 || strcmp(fields[0], "cells") != 0 || len < 8 ||
+          strcmp(fields[1] + len - 7, "_approx") != 0 ||
+          strcmp(fields[n - 1], "feasible_exact") != 0) {
+        status = tt_diag_set(diag, TT_ERR_INVALID, path, 1, 1, "not a profile.csv header");
+        break;
+      }
+      snprintf(out->objective, sizeof out->objective, "%.*s", (int)(len - 7), fields[1]);
+      columns = n;
+      continue;
+    }
+    if (n != columns) {
+      status = tt_diag_set(diag, TT_ERR_INVALID, path, row, 1, "%zu fields where the header has %zu",
+                           n, columns);
+      break;
+    }
+    if (profile_read_row(out, &capacity, fields, n) != TT_OK) {
+      status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+    }
+  }
+  fclose(f);
+  return status;
+}
+
+void tt_profile_table_release(tt_profile_table *table) {
+  free(table->rows);
+  memset(table, 0, sizeof *table);
 }

@@ -1,5 +1,6 @@
 /* pareto_report.c: pareto.csv, pareto.md, pareto.yaml and
- * pareto-rejected.csv. */
+ * pareto-rejected.csv; and the reader of pareto.csv for a review, beside
+ * its writer. */
 #include "pareto_report.h"
 
 #include <math.h>
@@ -7,6 +8,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "csv.h"
 #include "numfmt.h"
 #include "provenance.h"
 #include "versions.h"
@@ -295,4 +297,92 @@ tt_status tt_pareto_write(const tt_problem *problem, const tt_study *study,
     return status;
   }
   return TT_OK;
+}
+
+/* ---- what a review reads of a sweep: pareto.csv ---------------------------- */
+
+/* Appends a row; 0 when memory runs out (the table is left as it was). */
+static int pareto_append(tt_pareto_table *t, size_t *capacity, const tt_pareto_row *row) {
+  if (t->row_count == *capacity) {
+    const size_t grown = *capacity ? 2 * *capacity : 64;
+    tt_pareto_row *bigger = realloc(t->rows, grown * sizeof *bigger);
+    if (bigger == NULL) return 0;
+    t->rows = bigger;
+    *capacity = grown;
+  }
+  t->rows[t->row_count++] = *row;
+  return 1;
+}
+
+tt_status tt_pareto_table_of(const tt_study *study, const tt_pareto_result *result,
+                             tt_pareto_table *out) {
+  memset(out, 0, sizeof *out);
+  report r;
+  memset(&r, 0, sizeof r);
+  r.study = study;
+  r.result = result;
+  tt_pareto_point_design(study, study->pareto.range_max, &r.point_design);
+  snprintf(out->minimized, sizeof out->minimized, "%s", min_name(&r));
+  snprintf(out->maximized, sizeof out->maximized, "%s", max_name(&r));
+  size_t capacity = 0;
+  for (size_t i = 0; i < result->front_count; ++i) {
+    const tt_pareto_point *p = &result->points[result->front[i]];
+    /* write_csv's columns; a point whose three values do not read back as
+     * numbers (empty or infinite) is not in the table */
+    const double m = marginal(&r, i);
+    const tt_pareto_row row = {(double)(p->index + 1), tt_pareto_minimized(study, p),
+                               tt_pareto_maximized(study, p), approx_max(&r, p),
+                               isfinite(m) ? m : (double)NAN};
+    if (!isfinite(row.minimized) || !isfinite(row.maximized) || !isfinite(row.maximized_approx)) {
+      continue;
+    }
+    if (!pareto_append(out, &capacity, &row)) return TT_ERR_NOMEM;
+  }
+  return TT_OK;
+}
+
+/* pareto.csv: point, <minimized>, <maximized>, <maximized>_approx, gap,
+ * marginal, ...: the first four and the marginal (NaN where empty, the
+ * first point). */
+tt_status tt_pareto_table_read(const char *path, tt_pareto_table *out, tt_diag *diag) {
+  memset(out, 0, sizeof *out);
+  FILE *f = fopen(path, "r");
+  if (f == NULL) return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot read this Pareto table");
+  char line[8192];
+  size_t capacity = 0;
+  int header = 1;
+  tt_status status = TT_OK;
+  while (fgets(line, sizeof line, f) != NULL) {
+    char *fields[8];
+    const size_t n = tt_csv_fields(line, fields, 8);
+    if (header) {
+      if (n < 6) {
+        status = tt_diag_set(diag, TT_ERR_INVALID, path, 1, 1, "not a pareto.csv header");
+        break;
+      }
+      snprintf(out->minimized, sizeof out->minimized, "%s", fields[1]);
+      snprintf(out->maximized, sizeof out->maximized, "%s", fields[2]);
+      header = 0;
+      continue;
+    }
+    if (n < 6) continue;
+    tt_pareto_row row;
+    if (sscanf(fields[0], "%lf", &row.point) != 1 || sscanf(fields[1], "%lf", &row.minimized) != 1 ||
+        sscanf(fields[2], "%lf", &row.maximized) != 1 ||
+        sscanf(fields[3], "%lf", &row.maximized_approx) != 1) {
+      continue;
+    }
+    if (sscanf(fields[5], "%lf", &row.marginal) != 1) row.marginal = NAN;
+    if (!pareto_append(out, &capacity, &row)) {
+      status = tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+      break;
+    }
+  }
+  fclose(f);
+  return status;
+}
+
+void tt_pareto_table_release(tt_pareto_table *table) {
+  free(table->rows);
+  memset(table, 0, sizeof *table);
 }

@@ -28,4 +28,32 @@ tt_status tt_pareto_write(const tt_problem *problem, const tt_study *study,
                           const tt_pareto_result *result,
                           const char *folder, tt_diag *diag);
 
+/* ---- what a review shows of a sweep, in memory or read back from pareto.csv */
+
+/* One exported point: its number, the minimized quantity, the maximized
+ * one by the exact and the approximate model, the marginal gain against
+ * the point before (NaN for the first). */
+typedef struct {
+  double point, minimized, maximized, maximized_approx, marginal;
+} tt_pareto_row;
+
+/* pareto.csv as a review reads it: the quantities' names and the points
+ * whose three values are finite. */
+typedef struct {
+  char minimized[32], maximized[32];
+  tt_pareto_row *rows; /* owned */
+  size_t row_count;
+} tt_pareto_table;
+
+/* The table of a sweep, as its pareto.csv says it.  Returns TT_OK or
+ * TT_ERR_NOMEM; release the table in every case. */
+tt_status tt_pareto_table_of(const tt_study *study, const tt_pareto_result *result,
+                             tt_pareto_table *out);
+
+/* Reads a pareto.csv.  Returns TT_OK, TT_ERR_IO, TT_ERR_INVALID (not a
+ * pareto.csv header) or TT_ERR_NOMEM with `diag` set; release the table
+ * in every case. */
+tt_status tt_pareto_table_read(const char *path, tt_pareto_table *out, tt_diag *diag);
+void tt_pareto_table_release(tt_pareto_table *table);
+
 #endif

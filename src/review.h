@@ -24,6 +24,11 @@
  * cell count, the reviewed design marked, and a table of what other counts
  * would cost.
  *
+ * The review is an assessment (review_assess.h: every number and every
+ * decision, the only part that runs models) and renderers that only
+ * format it: review.c (the two documents, through the document builder
+ * of review_doc.h) and review_figures.c (the SVG figures).
+ *
  * Files in the output folder: review.html (figures inline, so the one file
  * can be mailed), review.md (referencing the SVG files beside it),
  * quasi-static.svg, snap-velocity.svg, snap-critical.svg and, with a
@@ -32,24 +37,20 @@
 #ifndef TT_REVIEW_H
 #define TT_REVIEW_H
 
-#include "design.h"
-#include "study.h"
 #include "problem.h"
+#include "review_assess.h"
 #include "status.h"
 
 typedef struct {
   const char *folder;        /* created if missing */
   const char *date;          /* a date line, or NULL for none */
-  const char *pareto_csv;    /* a pareto.csv of this problem to show, or NULL */
-  const char *profile_csv;   /* a profile.csv of the optimization job behind it, or NULL */
-  const char *optimize_yaml; /* its optimize.yaml (status, start), or NULL */
-  const tt_design_spec *design; /* the file's design: section (its constraints), or NULL */
-  const tt_reliability_spec *reliability; /* the file's reliability: section, or NULL */
+  tt_review_inputs inputs;   /* the tables and sections beside the problem */
 } tt_review_options;
 
-/* Writes the review of `problem`.  Returns TT_OK, or TT_ERR_IO /
- * TT_ERR_NOMEM / TT_ERR_NONFINITE / TT_ERR_INVALID with `diag` set (for
- * example an unreadable pareto_csv). */
+/* Writes the review of `problem`: assesses it (review_assess.h), then
+ * makes the folder and writes the figures and the two documents.  Returns
+ * TT_OK, or TT_ERR_IO / TT_ERR_NOMEM / TT_ERR_NONFINITE / TT_ERR_INVALID
+ * with `diag` set (for example a profile of other cell counts). */
 tt_status tt_review_write(const tt_problem *problem, const tt_review_options *options,
                           tt_diag *diag);
 

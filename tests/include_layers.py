@@ -4,7 +4,7 @@
 Checks, and prints one line per check, ending with "N passed, N failed":
 - every module (a .h/.c pair) sits in one layer, and includes only
   modules of its own layer or below:
-    cli -> jobs -> study/review -> design -> models -> chain/output -> status;
+    cli -> file jobs -> reviews -> reports -> jobs -> study -> design -> models -> chain/output -> status;
 - the module graph has no cycle;
 - exact.h and approx.h are included only by their own model (model.h is
   how everything else reaches a model);
@@ -16,15 +16,16 @@ import sys
 
 LAYERS = [
     ("status", ["status", "numfmt", "sha256", "rng", "special", "arc", "versions", "atomic_file",
-                "version", "units", "farm", "utf8"]),
+                "version", "units", "farm", "utf8", "csv"]),
     ("chain and output", ["chain", "system", "yaml_out", "figure", "schema"]),
     ("quasi-static path", ["path", "strength", "snap"]),
     ("models and physics", ["model", "exact", "approx", "lumped", "history", "problem", "plausibility"]),
     ("design", ["design", "run", "sampling"]),
     ("study", ["study", "study_load", "problem_write", "provenance", "problem_load"]),
-    ("jobs", ["optimize", "review", "reliability"]),
+    ("jobs", ["optimize", "reliability"]),
     ("job reports and sweeps", ["optimize_report", "pareto", "reliability_report"]),
     ("sweep reports", ["pareto_report"]),
+    ("reviews", ["review", "review_assess", "review_doc", "review_figures"]),
     ("file jobs", ["job", "job_units"]),
     ("cli", ["cli"]),
 ]

@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "job.h"
 #include "model.h"
 #include "problem.h"
 #include "study.h"
@@ -50,15 +51,18 @@ void cli_show_units(const char *command, const char *what, const tt_units_progre
 
 /* `tether pareto FILE` with its options (threads 0: OpenMP's default);
  * *chosen (malloc'ed, or NULL) receives the point file a review of the
- * sweep shows.  Returns an exit code; free *chosen in every case. */
+ * sweep shows, and `handoff` (NULL: none) the sweep's table for it.
+ * Returns an exit code; free *chosen and release the handoff in every
+ * case. */
 int cli_pareto(const char *file, const char *out, int resume, size_t threads, int progress,
-               char **chosen);
+               char **chosen, tt_job_handoff *handoff);
 
 /* The review of FILE into OUT (NULL: results/<name>/review), with a
- * Pareto table (NULL: the default one if it exists) and a date line (NULL:
- * none).  Returns an exit code. */
+ * Pareto table (NULL: the default one if it exists), a profile table, a
+ * date line (NULL: none) and the results of the job just run (NULL: read
+ * the tables' files).  Returns an exit code. */
 int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
-                   const char *date);
+                   const char *date, const tt_job_handoff *handoff);
 
 /* ---- the MPI job this process may be one rank of ----------------------------
  *

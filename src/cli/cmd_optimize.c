@@ -53,9 +53,10 @@ static void show_progress(const tt_optimize_progress *p, void *user) {
 
 /* Runs the job and writes its files; *written says whether they were
  * written (so that a review can follow even when the job was infeasible
- * or interrupted). */
+ * or interrupted), and `handoff` (NULL: none) receives the results for
+ * that review. */
 static int run_optimize(const char *file, const char *out, size_t threads, int progress,
-                        int *written) {
+                        int *written, tt_job_handoff *handoff) {
   tt_problem *problem = NULL;
   tt_study study;
   int code = cli_load_problem(file, &problem, &study);
@@ -90,7 +91,7 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_job_optimize(problem, &study, folder, &options, &result, &diag);
+  tt_status status = tt_job_optimize(problem, &study, folder, &options, &result, handoff, &diag);
   cli_interrupt_restore(&guard);
   if (terminal) fprintf(stderr, "\n");
   *written = status == TT_OK;
@@ -151,7 +152,7 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
 int cli_run_optimize(const char *file, const char *out, size_t threads, int progress);
 int cli_run_optimize(const char *file, const char *out, size_t threads, int progress) {
   int written = 0;
-  return run_optimize(file, out, threads, progress, &written);
+  return run_optimize(file, out, threads, progress, &written, NULL);
 }
 
 int tt_cmd_optimize(int argc, char **argv) {
@@ -188,23 +189,32 @@ int tt_cmd_run(int argc, char **argv) {
       /* the optimum, then its review (also of an infeasible or interrupted
        * job's least violating design, which its verdict marks) */
       int written = 0;
-      code = run_optimize(file, NULL, 0, 0, &written);
-      if (!written) return code;
+      tt_job_handoff handoff;
+      memset(&handoff, 0, sizeof handoff);
+      code = run_optimize(file, NULL, 0, 0, &written, &handoff);
+      if (!written) {
+        tt_job_handoff_release(&handoff);
+        return code;
+      }
       char optimum[1024], review[1024], profile[1024];
       snprintf(optimum, sizeof optimum, "results/%s/optimum.yaml", name);
       snprintf(review, sizeof review, "results/%s/review", name);
       snprintf(profile, sizeof profile, "results/%s/profile.csv", name);
       fflush(stdout);
-      const int reviewed = cli_run_review(optimum, review, NULL, profile, NULL);
+      const int reviewed = cli_run_review(optimum, review, NULL, profile, NULL, &handoff);
+      tt_job_handoff_release(&handoff);
       return code != TT_EXIT_OK ? code : reviewed;
     }
     case TT_JOB_PARETO: {
       /* the front, then the review of its best point within the file's
        * own limit, with the front beside it */
       char *chosen = NULL;
-      code = cli_pareto(file, NULL, 0, 0, 0, &chosen);
+      tt_job_handoff handoff;
+      memset(&handoff, 0, sizeof handoff);
+      code = cli_pareto(file, NULL, 0, 0, 0, &chosen, &handoff);
       if (code != TT_EXIT_OK) {
         free(chosen);
+        tt_job_handoff_release(&handoff);
         return code;
       }
       char table[1024], review[1024];
@@ -215,11 +225,12 @@ int tt_cmd_run(int argc, char **argv) {
                         "the file's tether beside the front\n", file);
       }
       fflush(stdout);
-      code = cli_run_review(chosen != NULL ? chosen : file, review, table, NULL, NULL);
+      code = cli_run_review(chosen != NULL ? chosen : file, review, table, NULL, NULL, &handoff);
       free(chosen);
+      tt_job_handoff_release(&handoff);
       return code;
     }
-    case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL, NULL);
+    case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL, NULL, NULL);
     case TT_JOB_CAPACITY: return cli_capacity(file, NULL);
     case TT_JOB_SIMULATE: {
       const cli_simulate_settings defaults = CLI_SIMULATE_DEFAULTS;

@@ -56,13 +56,13 @@ int tt_cmd_pareto(int argc, char **argv) {
     return code;
   }
   char *chosen = NULL;
-  code = cli_pareto(file, out, resume, threads, progress, &chosen);
+  code = cli_pareto(file, out, resume, threads, progress, &chosen, NULL);
   free(chosen);
   return code;
 }
 
 int cli_pareto(const char *file, const char *out, int resume, size_t threads, int progress,
-               char **chosen) {
+               char **chosen, tt_job_handoff *handoff) {
   tt_problem *problem = NULL;
   tt_study study;
   int code = cli_load_problem(file, &problem, &study);
@@ -94,7 +94,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, in
   tt_pareto_result result;
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_job_pareto(problem, &study, &options, &result, chosen, &diag);
+  tt_status status = tt_job_pareto(problem, &study, &options, &result, chosen, handoff, &diag);
   cli_interrupt_restore(&guard);
   if (options.progress != NULL) fprintf(stderr, "\n");
   if (status == TT_OK && result.bad_records > 0) {

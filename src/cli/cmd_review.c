@@ -30,12 +30,12 @@ static const char *review_help =
     "  --date TEXT    add a date line (the report is otherwise deterministic)\n";
 
 int cli_run_review(const char *file, const char *out, const char *pareto, const char *profile,
-                   const char *date) {
+                   const char *date, const tt_job_handoff *handoff) {
   static const char *const written[] = {"review.html", "review.md", "*.svg", NULL};
   if (out != NULL && cli_refuse_input_in_folder("review", file, "--out", out, written) != TT_EXIT_OK) {
     return TT_EXIT_INPUT;
   }
-  tt_job_review_options options = {out, pareto, profile, date};
+  tt_job_review_options options = {out, pareto, profile, date, handoff};
   tt_job_review_result result;
   char checked[sizeof result.folder]; /* a folder path too long: a usage error, as elsewhere */
   if (out != NULL && cli_results_folder("review", out, "", checked, sizeof checked) != TT_EXIT_OK) {
@@ -78,5 +78,5 @@ int tt_cmd_review(int argc, char **argv) {
                 &code) != 0) {
     return code;
   }
-  return cli_run_review(file, out, pareto, profile, date);
+  return cli_run_review(file, out, pareto, profile, date, NULL);
 }

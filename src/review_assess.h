@@ -1,0 +1,221 @@
+/* review_assess.h: the assessment behind a design review: every number,
+ * every decision and every verdict of the review as data, computed once
+ * (review.h: what the review shows).
+ *
+ * The assessment is the only part of the review that runs models: the
+ * exact and the approximate model on the design (capacity, critical
+ * velocity, responses at and near it, the load cases), the lumped-mass
+ * truth check, the design-point assessment of the design and of the
+ * optimization job's start, and the Monte Carlo of a reliability section;
+ * and it samples the curves the figures draw.  The tables of the jobs
+ * behind the design (optimize_report.h, pareto_report.h) come in memory,
+ * from the job that made them or read back from their files.
+ *
+ * Thresholds are named constants here (or, for the approximate model's
+ * domain and accuracy, in plausibility.h, shared with the command line's
+ * warning); the renderers (review.c, review_figures.c) only format the
+ * record.  Nothing here prints or writes files. */
+#ifndef TT_REVIEW_ASSESS_H
+#define TT_REVIEW_ASSESS_H
+
+#include <stddef.h>
+
+#include "design.h"
+#include "lumped.h"
+#include "model.h"
+#include "optimize.h"
+#include "optimize_report.h"
+#include "pareto_report.h"
+#include "path.h"
+#include "plausibility.h"
+#include "problem.h"
+#include "reliability.h"
+#include "status.h"
+#include "study.h"
+
+/* The velocities just below and above the critical one the review shows,
+ * as factors of it. */
+#define TT_REVIEW_NEAR_BELOW 0.98
+#define TT_REVIEW_NEAR_ABOVE 1.02
+/* The approximate model is trusted for a design inside its validated
+ * domain when its critical velocity is within TT_REVIEW_CRITICAL_CLOSE of
+ * the exact one and its response at the snap velocity within
+ * TT_APPROX_ACCURACY. */
+#define TT_REVIEW_CRITICAL_CLOSE 0.01
+/* A relative difference below this is the same number ("agrees"). */
+#define TT_REVIEW_SAME 1e-9
+/* The massless answer holds when the lumped model's critical velocity and
+ * peak force are within this of it, with the same outcome. */
+#define TT_REVIEW_LUMPED_HOLDS 0.05
+/* A tether heavier than this fraction of the airborne mass: its inertia
+ * matters. */
+#define TT_REVIEW_HEAVY_TETHER 0.1
+/* Rows of the profile table: at most this many. */
+#define TT_REVIEW_PROFILE_ROWS 10
+/* Points of the empirical distributions of the reliability figures. */
+#define TT_REVIEW_CURVE_POINTS 201
+/* Quantities of the comparison table beyond TT_APPROX_ACCURACY: at most. */
+#define TT_REVIEW_BEYOND_MAX 9
+
+/* The inputs of a review beside its problem (all may be NULL). */
+typedef struct {
+  const tt_pareto_table *pareto;       /* a Pareto front of this problem to show */
+  const tt_profile_table *profile;     /* the profile of the job behind the design */
+  const char *profile_name;            /* its file, for messages */
+  const tt_optimize_summary *job;      /* that job's optimize.yaml */
+  const char *job_name;                /* its file, for messages */
+  const tt_design_spec *design;        /* the file's design: section */
+  const tt_reliability_spec *reliability; /* the file's reliability: section */
+} tt_review_inputs;
+
+/* A sampled curve: time [s], elongation [m], force [kN]. */
+typedef struct {
+  double *t, *d, *p;
+  size_t count, capacity;
+  int failed; /* a response: it ended in complete failure */
+} tt_review_trace;
+
+/* One velocity of a snap figure: the exact and the approximate response. */
+typedef struct {
+  double velocity_mps;
+  tt_review_trace exact, approx;
+} tt_review_snap;
+
+/* A row of the requirements table for a constraint of the design. */
+typedef struct {
+  tt_constraint_kind kind;
+  double value, limit;
+  double utilisation; /* NaN: none ("-") */
+  int pass;           /* its excess is at most 0 */
+  int violated;       /* its excess is above 0 (not NaN) */
+} tt_review_constraint;
+
+/* A load case by both models (no_equilibrium: a tensioned case whose
+ * steady forces alone break the tether) and its verdict. */
+typedef struct {
+  int no_equilibrium;
+  tt_snap_summary exact, approx;
+  double critical_exact, critical_approx;
+  double utilisation; /* snap velocity / critical velocity (infinite: none) */
+  int arrested;       /* by the exact model */
+} tt_review_case;
+
+/* A quantity where the approximate model is beyond its stated accuracy. */
+typedef struct {
+  const char *label; /* "the critical velocity" */
+  double gap;        /* relative, approximate against exact (may be infinite) */
+} tt_review_beyond;
+
+typedef struct {
+  const tt_problem *problem;
+  const tt_review_inputs *inputs;
+  tt_strengths *strengths;
+  tt_capacity capacity;
+  tt_model_capacity approx_capacity; /* the approximate model's view of the capacity */
+  int models_prepared;
+  tt_model exact_model, approx_model; /* prepared for the chain */
+  double critical_exact, critical_approx;
+  double conventional;      /* NaN without a primary material */
+  double conventional_stretch_m;
+  double mu, feff;
+  double slack_ratio;       /* D / l_p */
+  double tailoring_margin_m;
+  double tether_mass_ratio; /* tether mass / airborne mass */
+  int heavy_tether;         /* above TT_REVIEW_HEAVY_TETHER */
+  int has_snap;
+  double u0, u_below, u_above;
+  tt_snap_summary at_exact, at_approx, below_exact, below_approx, above_exact, above_approx;
+  int arrests;              /* at the snap velocity, by the exact model */
+
+  /* the approximate model against the exact one */
+  double gap_critical;      /* relative */
+  double gap_response;      /* the larger of elongation and end time at the snap velocity */
+  int domain_outside;       /* outside the validated domain (plausibility.h) */
+  double domain_slack, domain_traction;
+  int approx_off;           /* critical velocity beyond TT_APPROX_WARN_GAP */
+  int approx_same;          /* critical velocity within TT_REVIEW_SAME */
+  int approx_trusted;       /* inside: within TT_REVIEW_CRITICAL_CLOSE and TT_APPROX_ACCURACY */
+  tt_review_beyond beyond[TT_REVIEW_BEYOND_MAX];
+  size_t beyond_count;
+
+  /* the design section: its constraints by the exact model */
+  int has_design;
+  const tt_design_spec *design;
+  tt_design_metrics design_exact, design_approx;
+  tt_review_constraint constraints[TT_CON_COUNT];
+  size_t constraint_count;
+  int design_feasible;      /* no constraint violated */
+
+  /* the load cases */
+  size_t case_count;
+  tt_review_case cases[TT_LOAD_CASES_MAX];
+  size_t cases_arrested;
+  size_t case_closest;      /* case_count: none */
+  double case_closest_utilisation;
+  size_t case_damaged;      /* the survived case with most primaries broken; case_count: none */
+
+  /* the optimization job behind it */
+  int has_job;
+  const tt_optimize_summary *job;
+  int job_optimized;
+  int has_start;
+  tt_design_point start;
+  int start_feasible;
+
+  /* the lumped-mass truth check (lumped.h) */
+  double transit_s;
+  double response_s;        /* the massless response time it is measured against */
+  int has_lumped;
+  char lumped_reason[TT_DIAG_MESSAGE_SIZE + 64];
+  double critical_lumped;
+  tt_snap_summary at_lumped;
+  tt_lumped_stats lumped_stats;
+  double lumped_gap_critical, lumped_gap_peak, lumped_worst;
+  int lumped_same_outcome, lumped_holds;
+
+  /* the Monte Carlo of the reliability section */
+  int has_reliability;
+  const tt_reliability_spec *reliability;
+  tt_reliability_result mc;
+  /* empirical distributions: energy to failure [J] and critical velocity
+   * [m/s] at TT_REVIEW_CURVE_POINTS evenly spaced probabilities */
+  double energy_curve[TT_REVIEW_CURVE_POINTS], critical_curve[TT_REVIEW_CURVE_POINTS];
+  double curve_probability[TT_REVIEW_CURVE_POINTS];
+
+  /* a Pareto front beside it */
+  const tt_pareto_table *pareto; /* NULL: none */
+  double pareto_limit;           /* the file's own limit on the swept quantity, or NaN */
+  double pareto_reviewed_x, pareto_reviewed_y; /* the reviewed design's values, or NaN */
+
+  /* the profile of the job behind it */
+  const tt_profile_table *profile; /* NULL: none */
+  double profile_reviewed;         /* the reviewed design's objective (NaN: unknown) */
+  int profile_quantile;            /* the objective is a quantile under scatter */
+  size_t profile_rows[TT_REVIEW_PROFILE_ROWS]; /* the table's rows, ascending cells */
+  size_t profile_row_count;
+
+  /* the figures' curves */
+  tt_review_trace quasi_exact, quasi_approx, quasi_conventional;
+  size_t snap_count;                /* 1 with a snap velocity, else 0 */
+  tt_review_snap snap[1];           /* at the snap velocity */
+  tt_review_snap near[2];           /* just below and above the critical velocity */
+} tt_review;
+
+/* Assesses the review of `problem` with `inputs` (which must outlive the
+ * record).  Returns TT_OK, or TT_ERR_NOMEM / TT_ERR_NONFINITE /
+ * TT_ERR_INVALID (a profile of other cell counts) / a model's status with
+ * `diag` set or not; release the record in every case. */
+tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *inputs,
+                           tt_review *out, tt_diag *diag);
+void tt_review_release(tt_review *review);
+
+/* The label with its unit and the display scale of a Pareto or profile
+ * quantity ("mass" -> "mass [kg]", 1; "energy_to_failure" -> "energy to
+ * failure [MJ]", 1e-6). */
+double tt_review_quantity_unit(const char *quantity, const char **label);
+
+/* The relative difference of a from e ((a - e) / |e|; infinite for e = 0
+ * unless a = e). */
+double tt_review_relative(double a, double e);
+
+#endif

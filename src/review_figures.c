@@ -1,0 +1,225 @@
+/* review_figures.c: the SVG figures of a design review (review_figures.h). */
+#include "review_figures.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "figure.h"
+
+/* Writes `panels` to folder/file. */
+static tt_status write_svg(const char *folder, const char *file, const tt_panel *panels,
+                           size_t count, tt_diag *diag) {
+  char *path = tt_path_join(folder, file);
+  const tt_status status = path ? tt_figure_write_svg(path, panels, count, diag) : TT_ERR_NOMEM;
+  free(path);
+  return status;
+}
+
+static tt_status figure_quasi_static(const tt_review *r, const char *folder, tt_diag *diag) {
+  char label_exact[96], label_approx[96], label_conv[96];
+  snprintf(label_exact, sizeof label_exact, "%s, W = %.4g kJ",
+           tt_model_exact.curve_label, r->capacity.energy_to_failure_J / 1e3);
+  snprintf(label_approx, sizeof label_approx, "%s, W = %.4g kJ",
+           tt_model_approx.curve_label, r->approx_capacity.energy_to_failure_J / 1e3);
+  const tt_review_trace *zig = &r->quasi_exact, *approx = &r->quasi_approx;
+  const tt_review_trace *conv = &r->quasi_conventional;
+  tt_series series[3] = {{zig->d, zig->p, zig->count, label_exact, TT_LINE_FIRST},
+                         {approx->d, approx->p, approx->count, label_approx, TT_LINE_SECOND},
+                         {NULL, NULL, 0, label_conv, TT_LINE_THIRD}};
+  size_t count = 2;
+  if (isfinite(r->conventional)) {
+    snprintf(label_conv, sizeof label_conv, "conventional, same mass, W = %.4g kJ",
+             r->conventional / 1e3);
+    series[2].x = conv->d;
+    series[2].y = conv->p;
+    series[2].count = conv->count;
+    count = 3;
+  }
+  tt_panel panel = {"Quasi-static force against elongation", "elongation [m]", "force [kN]",
+                    series, count};
+  return write_svg(folder, "quasi-static.svg", &panel, 1, diag);
+}
+
+/* Force and elongation against time at the given velocities, both models. */
+static tt_status figure_snap(const char *folder, const char *file, const char *title,
+                             const tt_review_snap *snaps, size_t count, tt_diag *diag) {
+  char labels[4][96];
+  tt_series force[4], elongation[4];
+  size_t n = 0;
+  for (size_t v = 0; v < count; ++v) {
+    for (int model = 0; model < 2; ++model) {
+      const tt_review_trace *tr = model ? &snaps[v].approx : &snaps[v].exact;
+      snprintf(labels[n], sizeof labels[n], "%s, %.4g m/s%s", model ? "approximate" : "exact",
+               snaps[v].velocity_mps, tr->failed ? " (fails)" : " (arrested)");
+      const tt_line_style style = (tt_line_style)(v == 0 ? (model ? 1 : 0) : (model ? 3 : 2));
+      force[n] = (tt_series){tr->t, tr->p, tr->count, labels[n], style};
+      elongation[n] = (tt_series){tr->t, tr->d, tr->count, labels[n], style};
+      ++n;
+    }
+  }
+  char top[160];
+  snprintf(top, sizeof top, "%s: tether force", title);
+  tt_panel panels[2] = {{top, "time [s]", "force [kN]", force, n},
+                        {"elongation", "time [s]", "elongation [m]", elongation, n}};
+  return write_svg(folder, file, panels, 2, diag);
+}
+
+/* The front by both models with its points marked, the file's own limit
+ * on the swept quantity and the reviewed design, and the region left of
+ * the lightest feasible point, where no design is feasible, marked. */
+static tt_status figure_pareto(const tt_review *r, const char *folder, tt_diag *diag) {
+  const tt_pareto_table *t = r->pareto;
+  const size_t n = t->row_count;
+  const char *xl, *yl;
+  const double sx = tt_review_quantity_unit(t->minimized, &xl);
+  const double sy = tt_review_quantity_unit(t->maximized, &yl);
+  double *x = malloc(n * sizeof *x), *ye = malloc(n * sizeof *ye), *ya = malloc(n * sizeof *ya);
+  tt_status status = TT_OK;
+  if (x == NULL || ye == NULL || ya == NULL) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  } else {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = sx * t->rows[i].minimized;
+      ye[i] = sy * t->rows[i].maximized;
+      ya[i] = sy * t->rows[i].maximized_approx;
+      lo = fmin(lo, fmin(ye[i], ya[i]));
+      hi = fmax(hi, fmax(ye[i], ya[i]));
+    }
+    tt_series series[6];
+    size_t count = 0;
+    series[count++] = (tt_series){x, ye, n, "front, exact model", TT_LINE_FIRST};
+    series[count++] = (tt_series){x, ya, n, "front, approximate model", TT_LINE_SECOND};
+    series[count++] = (tt_series){x, ye, n, "optimized points", TT_MARKER_DOT};
+    /* left of the lightest point no design meets the other constraints */
+    double wall_x[2] = {x[0], x[0]}, wall_y[2] = {lo, hi};
+    char wall[96];
+    snprintf(wall, sizeof wall, "below %.4g: no feasible design", x[0]);
+    series[count++] = (tt_series){wall_x, wall_y, 2, wall, TT_LINE_FOURTH};
+    const double limit = sx * r->pareto_limit;
+    double limit_x[2] = {limit, limit}, limit_y[2] = {lo, hi};
+    char limit_label[96];
+    if (isfinite(limit)) {
+      snprintf(limit_label, sizeof limit_label, "the file's limit, %.4g", limit);
+      series[count++] = (tt_series){limit_x, limit_y, 2, limit_label, TT_LINE_THIRD};
+    }
+    double mark_x = sx * r->pareto_reviewed_x, mark_y = sy * r->pareto_reviewed_y;
+    if (isfinite(mark_x) && isfinite(mark_y)) {
+      series[count++] = (tt_series){&mark_x, &mark_y, 1, "the reviewed design", TT_MARKER_CIRCLE};
+    }
+    tt_panel panel = {"Pareto front", xl, yl, series, count};
+    status = write_svg(folder, "pareto-front.svg", &panel, 1, diag);
+  }
+  free(x);
+  free(ye);
+  free(ya);
+  return status;
+}
+
+static tt_status figure_profile(const tt_review *r, const char *folder, tt_diag *diag) {
+  const tt_profile_table *t = r->profile;
+  const size_t n = t->row_count;
+  double *x = malloc(n * sizeof *x), *ya = malloc(n * sizeof *ya);
+  double *xe = malloc(n * sizeof *xe), *ye = malloc(n * sizeof *ye);
+  tt_status status = TT_OK;
+  if (x == NULL || ya == NULL || xe == NULL || ye == NULL) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  } else {
+    const char *label;
+    const double scale = tt_review_quantity_unit(t->objective, &label);
+    size_t ne = 0;
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = t->rows[i].cells;
+      ya[i] = scale * t->rows[i].approx;
+      if (isfinite(t->rows[i].exact)) {
+        xe[ne] = x[i];
+        ye[ne++] = scale * t->rows[i].exact;
+      }
+    }
+    double cx = (double)r->problem->chain.cells, cy = scale * r->profile_reviewed;
+    double lo = cy, hi = cy;
+    for (size_t i = 0; i < n; ++i) {
+      lo = fmin(lo, ya[i]);
+      hi = fmax(hi, ya[i]);
+    }
+    double vx[2] = {cx, cx}, vy[2] = {lo, hi};
+    char marked[96];
+    snprintf(marked, sizeof marked, "the reviewed design (%zu cells)", r->problem->chain.cells);
+    tt_series series[4] = {{x, ya, n, "best design at each count, approximate", TT_LINE_SECOND},
+                           {xe, ye, ne, "the same designs, exact", TT_LINE_FIRST},
+                           {&cx, &cy, 1, marked, TT_MARKER_CIRCLE},
+                           {vx, vy, 2, "", TT_LINE_THIRD}};
+    tt_panel panel = {"Best objective against the number of cells", "cells", label, series, 4};
+    status = write_svg(folder, "profile.svg", &panel, 1, diag);
+  }
+  free(x);
+  free(ya);
+  free(xe);
+  free(ye);
+  return status;
+}
+
+static tt_status figure_reliability(const tt_review *r, const char *folder, tt_diag *diag) {
+  enum { N = TT_REVIEW_CURVE_POINTS };
+  double x[N], fx[N];
+  for (size_t j = 0; j < N; ++j) {
+    x[j] = 1e-6 * r->energy_curve[j];
+    fx[j] = 1.0 * r->critical_curve[j];
+  }
+  const double *y = r->curve_probability;
+  /* the nominal energy and the quantile as vertical lines */
+  const double nominal = 1e-6 * r->capacity.energy_to_failure_J;
+  const double quantile = 1e-6 * r->mc.energy_to_failure.quantile;
+  double nx[2] = {nominal, nominal}, qx[2] = {quantile, quantile}, vy[2] = {0, 1};
+  char nominal_label[96], quantile_label[96], curve_label[96];
+  snprintf(curve_label, sizeof curve_label, "%zu realisations, Weibull modulus %.3g",
+           r->mc.samples, r->reliability->modulus[0]);
+  snprintf(nominal_label, sizeof nominal_label, "nominal (no scatter), %.4g MJ", nominal);
+  snprintf(quantile_label, sizeof quantile_label, "%.3g quantile, %.4g MJ", r->mc.quantile, quantile);
+  /* a marker on the nominal line, so that it stands clear of the frame */
+  double mx = nominal, my = 0.9;
+  tt_series energy[4] = {{x, y, N, curve_label, TT_LINE_FIRST},
+                         {nx, vy, 2, nominal_label, TT_LINE_SECOND},
+                         {qx, vy, 2, quantile_label, TT_LINE_THIRD},
+                         {&mx, &my, 1, "", TT_MARKER_CIRCLE}};
+  tt_panel panel = {"Energy to failure under strength scatter (empirical distribution)",
+                    "energy to failure [MJ]", "probability of less", energy, 4};
+  tt_status status = write_svg(folder, "reliability.svg", &panel, 1, diag);
+  if (status != TT_OK) return status;
+  /* fragility: the probability that a snap at v fails = P(critical velocity < v) */
+  tt_series fragility[2] = {{fx, y, N, curve_label, TT_LINE_FIRST},
+                            {NULL, NULL, 0, "", TT_LINE_SECOND}};
+  double sx[2], sy[2] = {0, 1};
+  char snap_label[96];
+  size_t count = 1;
+  if (r->has_snap) {
+    sx[0] = sx[1] = r->u0;
+    snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
+    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_SECOND};
+    count = 2;
+  }
+  tt_panel fpanel = {"Fragility: probability that the tether fails against the snap velocity",
+                     "snap velocity [m/s]", "probability of failure", fragility, count};
+  return write_svg(folder, "fragility.svg", &fpanel, 1, diag);
+}
+
+tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_diag *diag) {
+  tt_status status = figure_quasi_static(r, folder, diag);
+  if (status == TT_OK && r->snap_count > 0) {
+    status = figure_snap(folder, "snap-velocity.svg", "At the snap velocity", r->snap, 1, diag);
+  }
+  if (status == TT_OK) {
+    status = figure_snap(folder, "snap-critical.svg", "Near the critical velocity", r->near, 2, diag);
+  }
+  if (status == TT_OK && r->pareto != NULL && r->pareto->row_count > 0) {
+    status = figure_pareto(r, folder, diag);
+  }
+  if (status == TT_OK && r->profile != NULL && r->profile->row_count > 0) {
+    status = figure_profile(r, folder, diag);
+  }
+  if (status == TT_OK && r->has_reliability) status = figure_reliability(r, folder, diag);
+  return status;
+}
