@@ -9,6 +9,9 @@
 #  - the same file and seed give byte-identical optimum.yaml and history.csv;
 #  - Ctrl-C (SIGINT) stops cleanly: status interrupted, files written, exit 1;
 #  - a file without design: or job:, and an unwritable folder, are errors.
+#  - `tether run` of an infeasible job reviews its least violating design,
+#    and that review (handed the results in memory) is byte for byte the
+#    one `tether review` writes reading optimize.yaml and profile.csv back.
 # Run from the repository root.
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -154,6 +157,14 @@ if [ "$code" -eq 1 ] && [ "$(get "$tight/optimize.yaml" - status)" = infeasible 
   pass "infeasible: exit 1, the lightest feasible mass in optimize.md and on stderr, the review marks it (job status, what would make it feasible, the starting design)"
 else
   fail "infeasible: exit $code, status $(get "$tight/optimize.yaml" - status)"
+fi
+# `tether run` hands its results to the review in memory; `tether review`
+# reads them back from optimize.yaml and profile.csv: the same review
+(cd "$scratch/tight" && "$tether" review results/kite-100kw/optimum.yaml --out review-read >/dev/null 2>&1)
+if diff -r "$scratch/tight/review-read" "$tight/review" >"$scratch/tight/review.diff" 2>&1; then
+  pass "the review read back from the job's files is the one run handed in memory, byte for byte"
+else
+  fail "the review read back differs from run's: $(head -5 "$scratch/tight/review.diff")"
 fi
 lightest=$(awk '/without_mass_max:/ { m = 1 } m && $1 == "best_value:" { print $2; exit }' "$tight/optimize.yaml")
 sed "s/mass_max: 20\$/mass_max: $lightest/" "$problem" >"$scratch/tight/at.yaml"
