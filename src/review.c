@@ -16,11 +16,11 @@
 #include "review_figures.h"
 #include "versions.h"
 
-static void compare_row(tt_doc *d, const char *label, double exact, double approx) {
+static void compare_row(tt_doc *d, const char *label, double exact, double other, double gap) {
   char e[64], a[64], g[64];
   snprintf(e, sizeof e, "%.6g", exact);
-  snprintf(a, sizeof a, "%.6g", approx);
-  snprintf(g, sizeof g, "%+.2e", tt_review_relative(approx, exact));
+  snprintf(a, sizeof a, "%.6g", other);
+  snprintf(g, sizeof g, "%+.2e", gap);
   const char *cells[4] = {label, e, a, g};
   tt_doc_table_row(d, cells, 4);
 }
@@ -50,7 +50,7 @@ static void verdict_snap(tt_doc *d, const tt_review *r) {
         "velocity is %.6g m/s, %.3g times the snap velocity%s.",
         r->u0, r->arrests ? "arrests the kite" : "does NOT arrest the kite: it fails completely",
         r->at_exact.broken_primaries, r->problem->chain.cells, r->at_exact.peak_force_N,
-        r->at_exact.max_elongation_m, uc, uc / r->u0,
+        r->at_exact.max_elongation_m, uc, r->critical_over_snap,
         r->arrests ? "" : ", so the design is not safe for this snap");
   } else {
     tt_doc_paragraph(d, "The file gives no snap velocity. The critical velocity is %.6g m/s: every "
@@ -98,10 +98,11 @@ static void verdict_approx(tt_doc *d, const tt_review *r) {
   /* every quantity of the comparison table beyond the model's stated accuracy */
   char list[1024] = "";
   size_t used = 0;
-  for (size_t k = 0; k < r->beyond_count; ++k) {
-    const tt_review_beyond *b = &r->beyond[k];
-    if (isfinite(b->gap)) list_add(list, sizeof list, &used, "%s (%+.2g %%)", b->label, 100 * b->gap);
-    else list_add(list, sizeof list, &used, "%s", b->label);
+  for (size_t k = 0; k < r->comparison_count; ++k) {
+    const tt_review_comparison *c = &r->comparison[k];
+    if (!c->beyond) continue;
+    if (isfinite(c->gap)) list_add(list, sizeof list, &used, "%s (%+.2g %%)", c->quantity, 100 * c->gap);
+    else list_add(list, sizeof list, &used, "%s", c->quantity);
   }
   if (used > 0) {
     tt_doc_paragraph(d, "Beyond its stated accuracy of %.3g %% the approximate model differs from "
@@ -158,7 +159,6 @@ static void verdict_cases(tt_doc *d, const tt_review *r) {
 
 static void verdict_reliability(tt_doc *d, const tt_review *r) {
   const tt_reliability_result *m = &r->mc;
-  const double w = r->capacity.energy_to_failure_J;
   char arrest[160] = "", first[160] = "";
   if (m->has_arrest) {
     snprintf(arrest, sizeof arrest, " the snap at %.6g m/s is arrested with probability %.4g "
@@ -171,8 +171,8 @@ static void verdict_reliability(tt_doc *d, const tt_review *r) {
   tt_doc_paragraph(d, "Under strength scatter (Weibull modulus %.3g, %zu realisations) the median "
                       "tether absorbs %.3g %% of the nominal energy to failure and the %.3g "
                       "quantile %.3g %%;%s%s",
-                   r->reliability->modulus[0], m->samples, 100 * m->energy_to_failure.median / w,
-                   m->quantile, 100 * m->energy_to_failure.quantile / w, arrest,
+                   r->reliability->modulus[0], m->samples, r->median_energy_percent,
+                   m->quantile, r->quantile_energy_percent, arrest,
                    first[0] ? first : "");
 }
 
@@ -354,24 +354,9 @@ static void section_comparison(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "comparison", "Exact and approximate models");
   const char *h4[4] = {"quantity", "exact", "approximate", "difference"};
   tt_doc_table_start(d, "comparison-table", h4, 4);
-  const tt_capacity *ec = &r->capacity;
-  const tt_model_capacity *ac = &r->approx_capacity;
-  compare_row(d, "critical velocity [m/s]", r->critical_exact, r->critical_approx);
-  compare_row(d, "energy to failure [J]", ec->energy_to_failure_J, ac->energy_to_failure_J);
-  if (isfinite(r->conventional)) {
-    compare_row(d, "energy gain", ec->energy_to_failure_J / r->conventional,
-                ac->energy_to_failure_J / r->conventional);
-  }
-  compare_row(d, "elongation at failure [m]", ec->elongation_at_failure_m, ac->elongation_at_failure_m);
-  compare_row(d, "first break force [N]", ec->first_break_force_N, ac->first_break_force_N);
-  compare_row(d, "ultimate force [N]", ec->ultimate_force_N, ac->ultimate_force_N);
-  if (r->has_snap) {
-    const tt_snap_summary *e = &r->at_exact, *a = &r->at_approx;
-    compare_row(d, "peak force at the snap velocity [N]", e->peak_force_N, a->peak_force_N);
-    compare_row(d, "max elongation at the snap velocity [m]", e->max_elongation_m, a->max_elongation_m);
-    compare_row(d, "end time at the snap velocity [s]", e->end_time_s, a->end_time_s);
-    compare_row(d, "dissipated energy at the snap velocity [J]", e->dissipated_energy_J,
-                a->dissipated_energy_J);
+  for (size_t k = 0; k < r->comparison_count; ++k) {
+    const tt_review_comparison *c = &r->comparison[k];
+    compare_row(d, c->label, c->exact, c->other, c->gap);
   }
   tt_doc_table_end(d);
   if (isfinite(r->conventional)) {
@@ -386,7 +371,8 @@ static void section_comparison(tt_doc *d, const tt_review *r) {
 static void inertia_table(tt_doc *d, const tt_review *r) {
   const char *h3[4] = {"quantity", "massless (exact)", "lumped", "difference"};
   tt_doc_table_start(d, "inertia-table", h3, 4);
-  compare_row(d, "critical velocity [m/s]", r->critical_exact, r->critical_lumped);
+  compare_row(d, "critical velocity [m/s]", r->critical_exact, r->critical_lumped,
+              r->lumped_gap_critical);
   const tt_snap_summary *e = r->has_snap ? &r->at_exact : &r->below_exact;
   const tt_snap_summary *l = &r->at_lumped;
   char ev[64], lv[64], at[64];
@@ -400,8 +386,9 @@ static void inertia_table(tt_doc *d, const tt_review *r) {
   snprintf(lv, sizeof lv, "%zu", l->broken_primaries);
   const char *b_cells[4] = {"broken primaries", ev, lv, ""};
   tt_doc_table_row(d, b_cells, 4);
-  compare_row(d, "peak force [N]", e->peak_force_N, l->peak_force_N);
-  compare_row(d, "max elongation [m]", e->max_elongation_m, l->max_elongation_m);
+  compare_row(d, "peak force [N]", e->peak_force_N, l->peak_force_N, r->lumped_gap_peak);
+  compare_row(d, "max elongation [m]", e->max_elongation_m, l->max_elongation_m,
+              r->lumped_gap_elongation);
   tt_doc_table_end(d);
 }
 
@@ -433,7 +420,7 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
                       "kg, %.3g x the airborne mass; a tension wave needs L/c = %.4g s to cross "
                       "it, against a response time of %.4g s (%.3g crossings).",
                    r->capacity.mass_kg, r->tether_mass_ratio, r->transit_s, r->response_s,
-                   r->transit_s > 0 ? r->response_s / r->transit_s : 0.0);
+                   r->crossings);
   if (!r->has_lumped) {
     tt_doc_paragraph(d, "The lumped-mass model could not run for this design: %s.", r->lumped_reason);
     return;
@@ -512,7 +499,6 @@ static void section_pareto(tt_doc *d, const tt_review *r) {
 
 static void profile_table(tt_doc *d, const tt_review *r, const char *label, double scale) {
   const tt_profile_table *t = r->profile;
-  const double own = scale * r->profile_reviewed;
   const double cells = (double)r->problem->chain.cells;
   char approx_head[96], exact_head[96];
   snprintf(approx_head, sizeof approx_head, "%s, approximate model", label);
@@ -525,8 +511,7 @@ static void profile_table(tt_doc *d, const tt_review *r, const char *label, doub
     snprintf(a, sizeof a, v->cells == cells ? "%.0f (reviewed)" : "%.0f", v->cells);
     snprintf(b, sizeof b, "%.6g", scale * v->approx);
     snprintf(e, sizeof e, isfinite(v->exact) ? "%.6g" : "not evaluated", scale * v->exact);
-    snprintf(f, sizeof f, isfinite(v->exact) && own != 0 ? "%+.2f %%" : "",
-             100 * (scale * v->exact - own) / fabs(own));
+    snprintf(f, sizeof f, r->profile_percent_shown[k] ? "%+.2f %%" : "", r->profile_percent[k]);
     const char *row[4] = {a, b, e, f};
     tt_doc_table_row(d, row, 4);
   }

@@ -164,6 +164,7 @@ static tt_status assess_models(tt_review *r) {
       return s;
     }
     r->arrests = r->at_exact.outcome == TT_OUTCOME_ARRESTED;
+    r->critical_over_snap = r->critical_exact / r->u0;
   }
   const tt_chain *c = chain;
   r->slack_ratio = tt_chain_slack(c) / c->primary.length_m;
@@ -174,8 +175,47 @@ static tt_status assess_models(tt_review *r) {
   return TT_OK;
 }
 
+/* Adds a row to the comparison of the two models. */
+static void compare(tt_review *r, const char *label, const char *quantity, double exact,
+                    double approx) {
+  tt_review_comparison *c = &r->comparison[r->comparison_count++];
+  *c = (tt_review_comparison){label, quantity, exact, approx, tt_review_relative(approx, exact), 0};
+  c->beyond = quantity != NULL && fabs(c->gap) > TT_APPROX_ACCURACY;
+  r->beyond_count += (size_t)c->beyond;
+}
+
+/* The comparison table, in its order; the quantities the verdict names
+ * when beyond the approximate model's stated accuracy. */
+static void assess_comparison(tt_review *r) {
+  const tt_capacity *ec = &r->capacity;
+  const tt_model_capacity *ac = &r->approx_capacity;
+  compare(r, "critical velocity [m/s]", "the critical velocity", r->critical_exact, r->critical_approx);
+  compare(r, "energy to failure [J]", "the energy to failure", ec->energy_to_failure_J,
+          ac->energy_to_failure_J);
+  if (isfinite(r->conventional)) {
+    compare(r, "energy gain", NULL, ec->energy_to_failure_J / r->conventional,
+            ac->energy_to_failure_J / r->conventional);
+  }
+  compare(r, "elongation at failure [m]", "the elongation at failure", ec->elongation_at_failure_m,
+          ac->elongation_at_failure_m);
+  compare(r, "first break force [N]", "the first break force", ec->first_break_force_N,
+          ac->first_break_force_N);
+  compare(r, "ultimate force [N]", "the ultimate force", ec->ultimate_force_N, ac->ultimate_force_N);
+  if (!r->has_snap) return;
+  const tt_snap_summary *e = &r->at_exact, *a = &r->at_approx;
+  compare(r, "peak force at the snap velocity [N]", "the peak force at the snap velocity",
+          e->peak_force_N, a->peak_force_N);
+  compare(r, "max elongation at the snap velocity [m]", "the elongation at the snap velocity",
+          e->max_elongation_m, a->max_elongation_m);
+  compare(r, "end time at the snap velocity [s]", "the end time at the snap velocity",
+          e->end_time_s, a->end_time_s);
+  compare(r, "dissipated energy at the snap velocity [J]",
+          "the dissipated energy at the snap velocity", e->dissipated_energy_J,
+          a->dissipated_energy_J);
+}
+
 /* The approximate model against the exact one: the domain, the verdict,
- * every quantity beyond its stated accuracy. */
+ * the comparison. */
 static void assess_approx(tt_review *r) {
   const double uc = r->critical_exact;
   r->gap_critical = tt_review_relative(r->critical_approx, uc);
@@ -190,34 +230,7 @@ static void assess_approx(tt_review *r) {
   r->approx_same = fabs(r->gap_critical) < TT_REVIEW_SAME;
   r->approx_trusted = fabs(r->gap_critical) <= TT_REVIEW_CRITICAL_CLOSE &&
                       r->gap_response <= TT_APPROX_ACCURACY;
-  const tt_model_capacity *ac = &r->approx_capacity;
-  const tt_capacity *ec = &r->capacity;
-  const struct {
-    const char *label;
-    double exact, approx;
-    int shown;
-  } rows[TT_REVIEW_BEYOND_MAX] = {
-      {"the critical velocity", uc, r->critical_approx, 1},
-      {"the energy to failure", ec->energy_to_failure_J, ac->energy_to_failure_J, 1},
-      {"the elongation at failure", ec->elongation_at_failure_m, ac->elongation_at_failure_m, 1},
-      {"the first break force", ec->first_break_force_N, ac->first_break_force_N, 1},
-      {"the ultimate force", ec->ultimate_force_N, ac->ultimate_force_N, 1},
-      {"the peak force at the snap velocity", r->at_exact.peak_force_N, r->at_approx.peak_force_N,
-       r->has_snap},
-      {"the elongation at the snap velocity", r->at_exact.max_elongation_m,
-       r->at_approx.max_elongation_m, r->has_snap},
-      {"the end time at the snap velocity", r->at_exact.end_time_s, r->at_approx.end_time_s,
-       r->has_snap},
-      {"the dissipated energy at the snap velocity", r->at_exact.dissipated_energy_J,
-       r->at_approx.dissipated_energy_J, r->has_snap},
-  };
-  r->beyond_count = 0;
-  for (size_t k = 0; k < TT_REVIEW_BEYOND_MAX; ++k) {
-    if (!rows[k].shown) continue;
-    const double gap = tt_review_relative(rows[k].approx, rows[k].exact);
-    if (!(fabs(gap) > TT_APPROX_ACCURACY)) continue;
-    r->beyond[r->beyond_count++] = (tt_review_beyond){rows[k].label, gap};
-  }
+  assess_comparison(r);
 }
 
 /* ---- the lumped-mass truth check ------------------------------------------------ */
@@ -227,6 +240,7 @@ static tt_status assess_lumped(tt_review *r) {
   const tt_chain *chain = &problem->chain;
   r->transit_s = tt_lumped_transit_time(chain);
   r->response_s = r->has_snap ? r->at_exact.end_time_s : r->below_exact.end_time_s;
+  r->crossings = r->transit_s > 0 ? r->response_s / r->transit_s : 0.0;
   tt_lumped *lumped = NULL;
   tt_diag local;
   tt_diag_init(&local);
@@ -254,6 +268,7 @@ static tt_status assess_lumped(tt_review *r) {
     const tt_snap_summary *e = r->has_snap ? &r->at_exact : &r->below_exact;
     r->lumped_gap_critical = tt_review_relative(r->critical_lumped, r->critical_exact);
     r->lumped_gap_peak = tt_review_relative(r->at_lumped.peak_force_N, e->peak_force_N);
+    r->lumped_gap_elongation = tt_review_relative(r->at_lumped.max_elongation_m, e->max_elongation_m);
     r->lumped_worst = fmax(fabs(r->lumped_gap_critical), fabs(r->lumped_gap_peak));
     r->lumped_same_outcome = e->outcome == r->at_lumped.outcome;
     r->lumped_holds = r->lumped_same_outcome && r->lumped_worst <= TT_REVIEW_LUMPED_HOLDS;
@@ -412,6 +427,9 @@ static tt_status assess_reliability(tt_review *r, tt_diag *diag) {
   tt_status s = tt_reliability_run(r->problem, &study, &mc, &r->mc, diag);
   if (s != TT_OK) return s;
   r->has_reliability = 1;
+  const double w = r->capacity.energy_to_failure_J;
+  r->median_energy_percent = 100 * r->mc.energy_to_failure.median / w;
+  r->quantile_energy_percent = 100 * r->mc.energy_to_failure.quantile / w;
   if (!empirical(r, 0, r->energy_curve) || !empirical(r, 1, r->critical_curve)) {
     return tt_diag_set(diag, TT_ERR_NOMEM, r->problem->path, 0, 0, "out of memory");
   }
@@ -491,6 +509,15 @@ static void choose_profile_rows(tt_review *r) {
     rows[b] = key;
   }
   r->profile_row_count = count;
+  /* each row's exact objective against the reviewed design's, in the table's units */
+  const char *label;
+  const double scale = tt_review_quantity_unit(t->objective, &label);
+  const double own = scale * r->profile_reviewed;
+  for (size_t k = 0; k < count; ++k) {
+    const double exact = t->rows[rows[k]].exact;
+    r->profile_percent_shown[k] = isfinite(exact) && own != 0;
+    r->profile_percent[k] = 100 * (scale * exact - own) / fabs(own);
+  }
 }
 
 /* The Pareto front's marks and the profile's rows; a profile of other

@@ -54,8 +54,8 @@
 #define TT_REVIEW_PROFILE_ROWS 10
 /* Points of the empirical distributions of the reliability figures. */
 #define TT_REVIEW_CURVE_POINTS 201
-/* Quantities of the comparison table beyond TT_APPROX_ACCURACY: at most. */
-#define TT_REVIEW_BEYOND_MAX 9
+/* Rows of the comparison table of the two models: at most. */
+#define TT_REVIEW_COMPARISON_MAX 10
 
 /* The inputs of a review beside its problem (all may be NULL). */
 typedef struct {
@@ -100,11 +100,14 @@ typedef struct {
   int arrested;       /* by the exact model */
 } tt_review_case;
 
-/* A quantity where the approximate model is beyond its stated accuracy. */
+/* A row of a table comparing two models: its label, the values, the
+ * relative difference (tt_review_relative: may be infinite). */
 typedef struct {
-  const char *label; /* "the critical velocity" */
-  double gap;        /* relative, approximate against exact (may be infinite) */
-} tt_review_beyond;
+  const char *label;   /* "critical velocity [m/s]" */
+  const char *quantity; /* in the verdict's words, "the critical velocity"; NULL: not there */
+  double exact, other, gap;
+  int beyond;          /* a quantity of the verdict beyond TT_APPROX_ACCURACY */
+} tt_review_comparison;
 
 typedef struct {
   const tt_problem *problem;
@@ -119,6 +122,7 @@ typedef struct {
   double conventional_stretch_m;
   double mu, feff;
   double slack_ratio;       /* D / l_p */
+  double critical_over_snap; /* critical velocity / snap velocity */
   double tailoring_margin_m;
   double tether_mass_ratio; /* tether mass / airborne mass */
   int heavy_tether;         /* above TT_REVIEW_HEAVY_TETHER */
@@ -135,8 +139,9 @@ typedef struct {
   int approx_off;           /* critical velocity beyond TT_APPROX_WARN_GAP */
   int approx_same;          /* critical velocity within TT_REVIEW_SAME */
   int approx_trusted;       /* inside: within TT_REVIEW_CRITICAL_CLOSE and TT_APPROX_ACCURACY */
-  tt_review_beyond beyond[TT_REVIEW_BEYOND_MAX];
-  size_t beyond_count;
+  tt_review_comparison comparison[TT_REVIEW_COMPARISON_MAX]; /* exact against approximate */
+  size_t comparison_count;
+  size_t beyond_count;      /* rows beyond the stated accuracy */
 
   /* the design section: its constraints by the exact model */
   int has_design;
@@ -165,18 +170,21 @@ typedef struct {
   /* the lumped-mass truth check (lumped.h) */
   double transit_s;
   double response_s;        /* the massless response time it is measured against */
+  double crossings;         /* response_s / transit_s (0 without a transit time) */
   int has_lumped;
   char lumped_reason[TT_DIAG_MESSAGE_SIZE + 64];
   double critical_lumped;
   tt_snap_summary at_lumped;
   tt_lumped_stats lumped_stats;
-  double lumped_gap_critical, lumped_gap_peak, lumped_worst;
+  double lumped_gap_critical, lumped_gap_peak, lumped_gap_elongation, lumped_worst;
   int lumped_same_outcome, lumped_holds;
 
   /* the Monte Carlo of the reliability section */
   int has_reliability;
   const tt_reliability_spec *reliability;
   tt_reliability_result mc;
+  double median_energy_percent;   /* of the nominal energy to failure */
+  double quantile_energy_percent;
   /* empirical distributions: energy to failure [J] and critical velocity
    * [m/s] at TT_REVIEW_CURVE_POINTS evenly spaced probabilities */
   double energy_curve[TT_REVIEW_CURVE_POINTS], critical_curve[TT_REVIEW_CURVE_POINTS];
@@ -192,6 +200,8 @@ typedef struct {
   double profile_reviewed;         /* the reviewed design's objective (NaN: unknown) */
   int profile_quantile;            /* the objective is a quantile under scatter */
   size_t profile_rows[TT_REVIEW_PROFILE_ROWS]; /* the table's rows, ascending cells */
+  double profile_percent[TT_REVIEW_PROFILE_ROWS]; /* exact against the reviewed design */
+  int profile_percent_shown[TT_REVIEW_PROFILE_ROWS]; /* evaluated exactly, a non-zero reviewed value */
   size_t profile_row_count;
 
   /* the figures' curves */
