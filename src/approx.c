@@ -480,6 +480,7 @@ const tt_model_type tt_model_approx = {
     .needs_system = 0,
     .two_end_forces = 0,
     .critical_tolerance = 0.0,
+    .accuracy = TT_APPROX_ACCURACY,
     .options = NULL,
     .prepare = approx_prepare,
     .release = NULL,

@@ -191,6 +191,7 @@ const tt_model_type tt_model_exact = {
     .needs_system = 0,
     .two_end_forces = 0,
     .critical_tolerance = 0.0,
+    .accuracy = 0.0,
     .options = NULL,
     .prepare = exact_prepare,
     .release = NULL,

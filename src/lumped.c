@@ -990,6 +990,7 @@ const tt_model_type tt_model_lumped = {
     .needs_system = 1,
     .two_end_forces = 1,
     .critical_tolerance = TT_LUMPED_CRITICAL_TOLERANCE,
+    .accuracy = 0.0,
     .options = &lumped_options_type,
     .prepare = lumped_prepare,
     .release = lumped_release,

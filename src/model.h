@@ -174,6 +174,10 @@ struct tt_model_type {
   int two_end_forces;
   /* The relative tolerance of its critical velocity (0: closed form). */
   double critical_tolerance;
+  /* Its stated accuracy inside its validated domain: the relative
+   * difference from the reference model beyond which a review names a
+   * quantity (0: none stated, the reference itself). */
+  double accuracy;
   /* Its settings (NULL: it has none). */
   const tt_model_options_type *options;
   /* Fills model->state from model->chain, strengths, cells and options.

@@ -13,7 +13,7 @@ cp -r "$source_dir/src" "$work/src"
 check_layers && pass "the unchanged copy passes" || fail "the unchanged copy fails: $(grep FAIL "$work/out")"
 
 # a model's header included by the review
-sed -i '0,/#include "model.h"/s//#include "model.h"\n#include "lumped.h"/' "$work/src/review.c"
+sed -i '0,/^#include "review.h"$/s//#include "review.h"\n#include "lumped.h"/' "$work/src/review.c"
 if ! check_layers && grep -q '^FAIL lumped.h is included only by lumped.c (also by review.c)' "$work/out"; then
   pass "a planted #include \"lumped.h\" in review.c is caught"
 else

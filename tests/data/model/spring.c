@@ -141,6 +141,7 @@ const tt_model_type tt_model_spring = {
     .needs_system = 0,
     .two_end_forces = 0,
     .critical_tolerance = 0.0,
+    .accuracy = 0.0,
     .options = NULL,
     .prepare = spring_prepare,
     .release = NULL,
