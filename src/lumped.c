@@ -474,18 +474,11 @@ static force_sums trial_step(const run_state *r, double h, int damped) {
   return forces(r, r->xn, predicted, r->an);
 }
 
-static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup,
-                          const run_settings *settings, run_result *res) {
+/* A run's start: the secondaries take no load until their primary breaks
+ * (under the tailoring condition they are slack until then); their inner
+ * nodes ride with the primary's (one node, both masses) and are parked. */
+static void reset_run(run_state *r, segment *seg) {
   const tt_lumped *l = r->l;
-  r->seg = seg;
-  const tt_system *sys = &setup->system;
-  const int anchored = isinf(sys->station_mass_kg);
-  const double total_mass = sys->airborne_mass_kg + sys->station_mass_kg + l->tether_mass_kg;
-  const double centre_acceleration =
-      anchored ? 0.0 : (sys->airborne_force_N - sys->station_force_N) / total_mass;
-  /* Secondaries take no load until their primary breaks (under the
-   * tailoring condition they are slack until then); their inner nodes
-   * ride with the primary's (one node, both masses) and are parked. */
   memcpy(seg, l->segs, l->segments * sizeof *seg);
   memcpy(r->mass, r->mass0, r->nodes * sizeof *r->mass);
   memcpy(r->inv_mass, r->inv_mass0, r->nodes * sizeof *r->inv_mass);
@@ -507,25 +500,176 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       r->inv_mass[p] = 1.0 / r->mass[p];
     }
   }
+}
+
+/* What one run carries from step to step. */
+typedef struct {
+  const run_settings *settings;
+  tt_snap_summary *summary;
+  double station_velocity_mps; /* V0: the frame the nodes move in */
+  double t;
+  double h_full, h_min;        /* the step, and the smallest one used */
+  double power;                /* the dashpots' power at the step's start */
+  double dissipated;
+  force_sums f;
+} run_loop;
+
+/* Hands the state at `time` to the run's sample function (with `kind`,
+ * -1 or an event); returns 0 when it stopped the run. */
+static int emit(const run_state *r, const run_loop *lp, int kind, double time) {
+  if (lp->settings->sample == NULL) return 1;
+  const tt_lumped *l = r->l;
+  const double V0 = lp->station_velocity_mps;
+  tt_model_sample sm;
+  sm.time_s = time;
+  sm.airborne_position_m = r->x[l->top] + V0 * sm.time_s;
+  sm.station_position_m = r->x[l->bottom] + V0 * sm.time_s;
+  sm.airborne_velocity_mps = r->v[l->top] + V0;
+  sm.station_velocity_mps = r->v[l->bottom] + V0;
+  sm.relative_velocity_mps = r->v[l->top] - r->v[l->bottom];
+  sm.elongation_m = r->x[l->top] - r->x[l->bottom] - l->length_m;
+  end_tensions(r, r->seg, r->x, r->v, &sm.force_N, &sm.force_station_N);
+  sm.stage = lp->summary->broken_primaries;
+  sm.row = 1;
+  sm.event = kind;
+  return lp->settings->sample(lp->settings->user, &sm);
+}
+
+/* The elements whose tension reached their load at the end of the step,
+ * from `event_segment` on (a cascade at the same instant): each removed,
+ * a primary's secondary engaged, a secondary or connector complete
+ * failure (*failed).  Returns TT_OK or TT_ERR_IO. */
+static tt_status apply_breaks(run_state *r, run_loop *lp, size_t event_segment, int *broke,
+                              int *failed) {
+  const tt_lumped *l = r->l;
+  segment *seg = r->seg;
+  tt_snap_summary *s = lp->summary;
+  while (event_segment != SIZE_MAX) {
+    /* it broke because its tension reached its load */
+    if (seg[event_segment].load_N > s->peak_force_N) s->peak_force_N = seg[event_segment].load_N;
+    const element *el = &l->elems[seg[event_segment].element];
+    /* the event row: the state at the instant, before the element goes
+     * (the stage it ends, the force it reached) */
+    if (!emit(r, lp, el->fails ? TT_EVENT_FAILURE : TT_EVENT_BREAK, lp->t)) return TT_ERR_IO;
+    lp->dissipated += element_energy(seg, el, r->x);
+    for (size_t j = el->first; j < el->first + el->count; ++j) {
+      seg[j].stiffness_Npm = 0.0;
+      seg[j].load_N = INFINITY;
+      r->damping[j] = 0.0;
+    }
+    s->phases += 1;
+    if (el->fails) {
+      *failed = 1;
+      return TT_OK;
+    }
+    /* its secondary takes over: its inner nodes leave the primary's
+     * with their own mass at the shared position and velocity
+     * (momentum and kinetic energy unchanged) */
+    const element *partner = &l->elems[el->partner];
+    for (size_t j = partner->first; j < partner->first + partner->count; ++j) {
+      seg[j] = l->segs[j];
+      r->damping[j] = r->damping0[j];
+    }
+    for (size_t j = 0; j + 1 < partner->count; ++j) {
+      const size_t q = partner->inner + j, p = el->inner + j;
+      r->x[q] = r->x[p];
+      r->v[q] = r->v[p];
+      r->mass[q] = r->mass0[q];
+      r->inv_mass[q] = r->inv_mass0[q];
+      r->mass[p] -= r->mass0[q];
+      r->inv_mass[p] = 1.0 / r->mass[p];
+    }
+    /* the engaged secondary changes the stable step */
+    lp->h_full = lp->settings->fraction * stable_step(r);
+    if (lp->h_full < lp->h_min) lp->h_min = lp->h_full;
+    s->broken_primaries += 1;
+    *broke = 1;
+    /* the accelerations without it, and a cascade at the same instant */
+    lp->f = forces(r, r->x, r->v, r->a);
+    lp->power = lp->f.damping_power_W;
+    event_segment = SIZE_MAX;
+    if (lp->f.crossing) {
+      for (size_t j = 0; j < r->segments; ++j) {
+        if (seg[j].stiffness_Npm > 0 &&
+            tension_of(&seg[j], r->damping[j], r->x, r->v) >= seg[j].load_N) {
+          event_segment = j;
+          break;
+        }
+      }
+    }
+  }
+  return TT_OK;
+}
+
+/* One velocity Verlet step, shortened to the instant a segment's tension
+ * reaches its load (*event_segment, else SIZE_MAX), with the dashpots'
+ * work; the new state swapped in.  Returns the step taken; *kinetic the
+ * kinetic energy after it. */
+static double verlet_step(run_state *r, run_loop *lp, int damped, size_t *event_segment,
+                          double *kinetic) {
+  double h = lp->h_full;
+  lp->f = trial_step(r, h, damped);
+  *event_segment = SIZE_MAX;
+  if (lp->f.crossing) {
+    const double theta = locate_crossing(r, h, event_segment);
+    h = theta * h;
+    lp->f = trial_step(r, h, damped);
+  }
+  if (damped) {
+    /* the dashpots' work by the trapezoid rule */
+    lp->dissipated += 0.5 * h * (lp->power + lp->f.damping_power_W);
+    lp->power = lp->f.damping_power_W;
+  }
+  /* the closing half kick, and the kinetic energy with it (a break's
+   * split of riding nodes keeps it) */
+  double kin = 0.0;
+  for (size_t i = 0; i < r->nodes; ++i) {
+    r->vn[i] += 0.5 * h * r->an[i];
+    kin += 0.5 * r->mass[i] * r->vn[i] * r->vn[i];
+  }
+  lp->t += h;
+  if (lp->f.peak_N > lp->summary->peak_force_N) lp->summary->peak_force_N = lp->f.peak_N;
+  /* swap in the new state */
+  double *tmp;
+  tmp = r->x, r->x = r->xn, r->xn = tmp;
+  tmp = r->v, r->v = r->vn, r->vn = tmp;
+  tmp = r->a, r->a = r->an, r->an = tmp;
+  *kinetic = kin;
+  return h;
+}
+
+static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup,
+                          const run_settings *settings, run_result *res) {
+  const tt_lumped *l = r->l;
+  r->seg = seg;
+  const tt_system *sys = &setup->system;
+  const int anchored = isinf(sys->station_mass_kg);
+  const double total_mass = sys->airborne_mass_kg + sys->station_mass_kg + l->tether_mass_kg;
+  const double centre_acceleration =
+      anchored ? 0.0 : (sys->airborne_force_N - sys->station_force_N) / total_mass;
+  reset_run(r, seg);
   initial_state(r, seg, setup, centre_acceleration);
-  double h_full = settings->fraction * stable_step(r);
-  double h_min = h_full;
-  force_sums f = forces(r, r->x, r->v, r->a);
+  tt_snap_summary *s = &res->summary;
+  memset(s, 0, sizeof *s);
+  run_loop lp;
+  memset(&lp, 0, sizeof lp);
+  lp.settings = settings;
+  lp.summary = s;
+  lp.station_velocity_mps = sys->station_velocity_mps;
+  lp.h_full = settings->fraction * stable_step(r);
+  lp.h_min = lp.h_full;
+  lp.f = forces(r, r->x, r->v, r->a);
   const int damped = l->options.damping_ratio > 0;
-  double power = f.damping_power_W; /* the dashpots' power at the step's start */
+  lp.power = lp.f.damping_power_W;
   const double x_top0 = r->x[l->top], x_bottom0 = r->x[l->bottom];
   double kinetic = 0.0;
   for (size_t i = 0; i < r->nodes; ++i) kinetic += 0.5 * r->mass[i] * r->v[i] * r->v[i];
-  const double input = kinetic + f.elastic_J;
-  double scale = input;
-  double dissipated = 0.0, residual = 0.0;
-  tt_snap_summary *s = &res->summary;
-  memset(s, 0, sizeof *s);
+  const double input = kinetic + lp.f.elastic_J;
+  double scale = input, residual = 0.0;
   s->outcome = TT_OUTCOME_ARRESTED;
-  s->peak_force_N = f.peak_N;
+  s->peak_force_N = lp.f.peak_N;
   s->max_elongation_m = r->x[l->top] - r->x[l->bottom] - l->length_m;
   s->phases = 1;
-  double t = 0.0, next_sample = 0.0;
   const double watch = 2.0 * l->transit_s;
   double prev_rate = setup->snap_velocity_mps;
   int watching = !(prev_rate > 0);
@@ -534,122 +678,27 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
    * updates (about ten seconds) and TT_LUMPED_STEPS_MAX steps */
   const double budget = step_budget(l);
   size_t steps = 0;
-  tt_model_sample sm;
-  const double V0 = sys->station_velocity_mps;
-#define EMIT(kind, time)                                                            \
-  do {                                                                              \
-    if (settings->sample) {                                                         \
-      sm.time_s = (time);                                                           \
-      sm.airborne_position_m = r->x[l->top] + V0 * sm.time_s;                       \
-      sm.station_position_m = r->x[l->bottom] + V0 * sm.time_s;                     \
-      sm.airborne_velocity_mps = r->v[l->top] + V0;                                 \
-      sm.station_velocity_mps = r->v[l->bottom] + V0;                               \
-      sm.relative_velocity_mps = r->v[l->top] - r->v[l->bottom];                    \
-      sm.elongation_m = r->x[l->top] - r->x[l->bottom] - l->length_m;               \
-      end_tensions(r, seg, r->x, r->v, &sm.force_N, &sm.force_station_N);           \
-      sm.stage = s->broken_primaries;                                               \
-      sm.row = 1;                                                                   \
-      sm.event = (kind);                                                            \
-      if (!settings->sample(settings->user, &sm)) return TT_ERR_IO;                 \
-    }                                                                               \
-  } while (0)
-  EMIT(-1, 0.0);
-  next_sample = settings->sample_step_s;
+  if (!emit(r, &lp, -1, 0.0)) return TT_ERR_IO;
+  double next_sample = settings->sample_step_s;
   for (;;) {
     if ((double)steps > budget) return TT_ERR_BUDGET;
     steps += 1;
-    double h = h_full;
-    f = trial_step(r, h, damped);
-    size_t event_segment = SIZE_MAX;
-    if (f.crossing) {
-      const double theta = locate_crossing(r, h, &event_segment);
-      h = theta * h;
-      f = trial_step(r, h, damped);
-    }
-    if (damped) {
-      /* the dashpots' work by the trapezoid rule */
-      dissipated += 0.5 * h * (power + f.damping_power_W);
-      power = f.damping_power_W;
-    }
-    /* the closing half kick, and the kinetic energy with it (a break's
-     * split of riding nodes below keeps it) */
-    double kin = 0.0;
-    for (size_t i = 0; i < r->nodes; ++i) {
-      r->vn[i] += 0.5 * h * r->an[i];
-      kin += 0.5 * r->mass[i] * r->vn[i] * r->vn[i];
-    }
-    t += h;
-    if (f.peak_N > s->peak_force_N) s->peak_force_N = f.peak_N;
-    /* swap in the new state */
-    double *tmp;
-    tmp = r->x, r->x = r->xn, r->xn = tmp;
-    tmp = r->v, r->v = r->vn, r->vn = tmp;
-    tmp = r->a, r->a = r->an, r->an = tmp;
+    size_t event_segment;
+    double kin;
+    const double h = verlet_step(r, &lp, damped, &event_segment, &kin);
     int broke = 0, failed = 0;
-    while (event_segment != SIZE_MAX) {
-      /* it broke because its tension reached its load */
-      if (seg[event_segment].load_N > s->peak_force_N) s->peak_force_N = seg[event_segment].load_N;
-      const element *el = &l->elems[seg[event_segment].element];
-      /* the event row: the state at the instant, before the element goes
-       * (the stage it ends, the force it reached) */
-      EMIT(el->fails ? TT_EVENT_FAILURE : TT_EVENT_BREAK, t);
-      dissipated += element_energy(seg, el, r->x);
-      for (size_t j = el->first; j < el->first + el->count; ++j) {
-        seg[j].stiffness_Npm = 0.0;
-        seg[j].load_N = INFINITY;
-        r->damping[j] = 0.0;
-      }
-      s->phases += 1;
-      if (el->fails) {
-        failed = 1;
-        break;
-      }
-      /* its secondary takes over: its inner nodes leave the primary's
-       * with their own mass at the shared position and velocity
-       * (momentum and kinetic energy unchanged) */
-      const element *partner = &l->elems[el->partner];
-      for (size_t j = partner->first; j < partner->first + partner->count; ++j) {
-        seg[j] = l->segs[j];
-        r->damping[j] = r->damping0[j];
-      }
-      for (size_t j = 0; j + 1 < partner->count; ++j) {
-        const size_t q = partner->inner + j, p = el->inner + j;
-        r->x[q] = r->x[p];
-        r->v[q] = r->v[p];
-        r->mass[q] = r->mass0[q];
-        r->inv_mass[q] = r->inv_mass0[q];
-        r->mass[p] -= r->mass0[q];
-        r->inv_mass[p] = 1.0 / r->mass[p];
-      }
-      /* the engaged secondary changes the stable step */
-      h_full = settings->fraction * stable_step(r);
-      if (h_full < h_min) h_min = h_full;
-      s->broken_primaries += 1;
-      broke = 1;
-      /* the accelerations without it, and a cascade at the same instant */
-      f = forces(r, r->x, r->v, r->a);
-      power = f.damping_power_W;
-      event_segment = SIZE_MAX;
-      if (f.crossing) {
-        for (size_t j = 0; j < r->segments; ++j) {
-          if (seg[j].stiffness_Npm > 0 &&
-              tension_of(&seg[j], r->damping[j], r->x, r->v) >= seg[j].load_N) {
-            event_segment = j;
-            break;
-          }
-        }
-      }
-    }
+    if (apply_breaks(r, &lp, event_segment, &broke, &failed) != TT_OK) return TT_ERR_IO;
+    const double t = lp.t;
     const double d = r->x[l->top] - r->x[l->bottom] - l->length_m;
     const double rate = r->v[l->top] - r->v[l->bottom];
     if (d > s->max_elongation_m) s->max_elongation_m = d;
     /* the energy balance */
-    const double elastic = failed ? 0.0 : f.elastic_J;
+    const double elastic = failed ? 0.0 : lp.f.elastic_J;
     if (kin + elastic > scale) scale = kin + elastic;
     if (!failed) {
       const double work = sys->airborne_force_N * (r->x[l->top] - x_top0) -
                           (anchored ? 0.0 : sys->station_force_N * (r->x[l->bottom] - x_bottom0));
-      const double err = fabs(kin + elastic + dissipated - work - input);
+      const double err = fabs(kin + elastic + lp.dissipated - work - input);
       if (scale > 0 && err / scale > residual) residual = err / scale;
       if (!isfinite(err)) return TT_ERR_NONFINITE;
     }
@@ -660,15 +709,13 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       s->max_elongation_m = d > s->max_elongation_m ? d : s->max_elongation_m;
       break;
     }
-    if (broke) {
-      if (watching) {
-        /* a break after the arrest: the response goes on */
-        watching = 0;
-        if (!(rate > 0)) {
-          watching = 1;
-          s->end_time_s = t;
-          watch_end = t + watch;
-        }
+    if (broke && watching) {
+      /* a break after the arrest: the response goes on */
+      watching = 0;
+      if (!(rate > 0)) {
+        watching = 1;
+        s->end_time_s = t;
+        watch_end = t + watch;
       }
     }
     if (prev_rate > 0 && !(rate > 0)) {
@@ -679,20 +726,19 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       if (top > s->max_elongation_m) s->max_elongation_m = top;
       watching = 1;
       watch_end = s->end_time_s + watch;
-      EMIT(TT_EVENT_ARREST, s->end_time_s);
+      if (!emit(r, &lp, TT_EVENT_ARREST, s->end_time_s)) return TT_ERR_IO;
     }
     prev_rate = rate;
     if (settings->sample && t >= next_sample) {
-      EMIT(-1, t);
+      if (!emit(r, &lp, -1, t)) return TT_ERR_IO;
       while (next_sample <= t) next_sample += settings->sample_step_s;
     }
     if (watching && t >= watch_end) break;
   }
-#undef EMIT
-  s->dissipated_energy_J = dissipated;
+  s->dissipated_energy_J = lp.dissipated;
   res->residual = residual;
   res->steps = steps;
-  res->step_s = h_min;
+  res->step_s = lp.h_min;
   res->input_energy_J = input;
   return tt_snap_summary_check(s);
 }

@@ -7,9 +7,9 @@ the return type and name) to its closing "}" at column 0, both included.
 Prints one line per file, "ok" or "FAIL" naming the long functions, and
 ends with "N passed, N failed".
 
-ALLOWED holds the files still being split by others (paths relative to
-SRC): their long functions are listed but do not fail the check.  The
-allow-list must shrink to empty.
+ALLOWED holds files still being split (paths relative to SRC; empty now):
+their long functions are listed but do not fail the check.  It must
+stay empty.
 """
 import os
 import re
@@ -17,12 +17,7 @@ import sys
 
 LIMIT = 150
 
-ALLOWED = {
-    "review.c",        # being split into an assessment and renderers (wt-review)
-    "lumped.c",        # the lead's
-    "problem_load.c",  # its loaders are being reworked with the key rows (wt-keys)
-    "study_load.c",    # likewise
-}
+ALLOWED = set()
 
 NOT_FUNCTION = re.compile(r"^(typedef|struct|enum|union)\b")
 
