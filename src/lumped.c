@@ -985,13 +985,24 @@ static void lumped_release(tt_model *model) {
 }
 
 /* Quasi-static loading has no inertia: the lumped chain's capacity and
- * curve are the massless reference model's. */
+ * curve are those of the massless reference model, prepared for the same
+ * chain and strengths. */
 static tt_status lumped_capacity(const tt_model *model, tt_model_capacity *out) {
-  return tt_model_for_role(TT_ROLE_REFERENCE)->capacity(model, out);
+  tt_model reference;
+  tt_status status = tt_model_prepare(&reference, tt_model_for_role(TT_ROLE_REFERENCE),
+                                      model->chain, model->strengths, model->cells, NULL, NULL);
+  if (status == TT_OK) status = tt_model_capacity_of(&reference, out);
+  tt_model_release(&reference);
+  return status;
 }
 
 static int lumped_quasi_static(const tt_model *model, tt_curve_point_fn point, void *user) {
-  return tt_model_for_role(TT_ROLE_REFERENCE)->quasi_static(model, point, user);
+  tt_model reference;
+  int ok = tt_model_prepare(&reference, tt_model_for_role(TT_ROLE_REFERENCE), model->chain,
+                            model->strengths, model->cells, NULL, NULL) == TT_OK;
+  ok = ok && tt_model_quasi_static(&reference, point, user);
+  tt_model_release(&reference);
+  return ok;
 }
 
 static tt_status lumped_critical(const tt_model *model, const tt_snap_setup *setup,
@@ -1022,8 +1033,10 @@ static int lumped_describe_budget(char *out, size_t size) {
   return snprintf(out, size,
                   "the lumped model's step budget (%.0e steps, %.0e node and segment updates) "
                   "or its energy tolerance cannot be met for this design (raise "
-                  "lumped.tolerance or lower lumped.segments_per_element)",
-                  TT_LUMPED_STEPS_MAX, TT_LUMPED_UPDATES_MAX);
+                  "lumped.tolerance, or lower lumped.segments_per_element where it is above 1), "
+                  "or its critical-velocity scan found no failing snap below %g x the massless "
+                  "critical velocity",
+                  TT_LUMPED_STEPS_MAX, TT_LUMPED_UPDATES_MAX, TT_LUMPED_SCAN_LIMIT);
 }
 
 extern const tt_model_type tt_model_lumped; /* listed in model.c's table */

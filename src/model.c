@@ -183,7 +183,7 @@ tt_status tt_model_response(const tt_model *model, const tt_snap_setup *setup, d
 void tt_model_domain_of(const tt_model_type *type, const tt_chain *chain, const tt_system *system,
                         tt_model_domain *out) {
   out->outside = 0;
-  out->why[0] = '\0';
+  out->why[0] = out->measured[0] = out->limits[0] = '\0';
   if (type->domain != NULL) type->domain(chain, system, out);
 }
 

@@ -52,7 +52,7 @@ typedef enum {
  * A plain value: copying it copies every model's settings. */
 typedef struct {
   union {
-    double align_double;
+    long double align_long_double;
     void *align_pointer;
     unsigned char bytes[TT_MODEL_OPTIONS_SIZE];
   } options[TT_MODELS_MAX];
@@ -84,7 +84,7 @@ typedef struct {
   double cells;                   /* the cell count the model sees (real where it can) */
   const void *options;            /* the model's settings; NULL: its defaults */
   union {
-    double align_double;
+    long double align_long_double;
     void *align_pointer;
     unsigned char bytes[TT_MODEL_STATE_SIZE];
   } state;
@@ -94,7 +94,7 @@ typedef struct {
 typedef struct {
   const tt_model_type *type;
   union {
-    double align_double;
+    long double align_long_double;
     void *align_pointer;
     unsigned char bytes[TT_MODEL_SIM_SIZE];
   } state;

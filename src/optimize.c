@@ -328,8 +328,10 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
     if (result->lumped.status == TT_ERR_NOMEM) j.out_of_memory = 1;
   }
   const int feasible = verdict(&j);
-  /* 4: what would make an infeasible problem feasible */
-  if (!feasible && !j.stopped && diagnose) {
+  /* 4: what would make an infeasible problem feasible (not when the truth
+   * model could not judge the optimum: that is no constraint to relax) */
+  const int judged = !(result->lumped.judges && result->lumped.status != TT_OK);
+  if (!feasible && !j.stopped && diagnose && judged) {
     diagnose_infeasible(&j);
     if (j.stopped) result->run.status = TT_RUN_INTERRUPTED;
   }

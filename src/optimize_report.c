@@ -343,6 +343,11 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
                              : 0.0);
     } else {
       tt_yaml_out_string(&y, "error", tt_status_str(r->lumped.status));
+      if (r->lumped.status == TT_ERR_BUDGET && truth->describe_budget != NULL) {
+        char budget[320];
+        truth->describe_budget(budget, sizeof budget);
+        tt_yaml_out_string(&y, "budget", budget);
+      }
     }
     tt_yaml_out_string(&y, "truth_model", spec->truth_model != NULL
                                               ? spec->truth_model->name
@@ -657,9 +662,9 @@ void tt_optimize_summary_of(const tt_optimize_result *result, tt_optimize_summar
   int any = 0;
   for (int c = 0; c < TT_CON_COUNT; ++c) any |= result->violated[c];
   for (size_t i = 0; any && i < result->relaxation_count && i < TT_OPTIMIZE_MESSAGES_MAX; ++i) {
-    char text[1024];
-    tt_optimize_relaxation_text(text, sizeof text, result->spec, &result->relaxations[i]);
-    snprintf(out->messages[out->message_count++], sizeof out->messages[0], "%s", text);
+    /* cut where a line of the file read back would be */
+    tt_optimize_relaxation_text(out->messages[out->message_count++], sizeof out->messages[0],
+                                result->spec, &result->relaxations[i]);
   }
   const tt_design_spec *spec = result->spec;
   for (size_t k = 0; k < spec->variable_count; ++k) {

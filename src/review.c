@@ -367,7 +367,7 @@ static void section_comparison(tt_doc *d, const tt_review *r) {
 /* ---- tether inertia ----------------------------------------------------------------- */
 
 static void inertia_table(tt_doc *d, const tt_review *r) {
-  const char *h3[4] = {"quantity", "massless (exact)", "lumped", "difference"};
+  const char *h3[4] = {"quantity", "massless (exact)", r->truth->name, "difference"};
   tt_doc_table_start(d, "inertia-table", h3, 4);
   compare_row(d, "critical velocity [m/s]", r->critical_exact, r->critical_lumped,
               r->lumped_gap_critical);
@@ -410,7 +410,12 @@ static void inertia_verdict(tt_doc *d, const tt_review *r) {
 
 static void section_inertia(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "inertia", "Tether inertia");
-  tt_doc_paragraph(d, "The two models above treat the tether as massless. The lumped-mass model "
+  if (!r->truth->needs_system) {
+    /* a truth model without the tether's inertia (design.truth_model) */
+    tt_doc_paragraph(d, "The truth model of this study is the %s (design.truth_model): its "
+                        "numbers against the massless exact model's.", r->truth->title);
+  } else {
+    tt_doc_paragraph(d, "The two models above treat the tether as massless. The lumped-mass model "
                       "(src/MODEL.md section 13) gives every element its mass, so that a snap "
                       "travels along the tether as a stress wave and the energy released at a "
                       "break stays in the chain as waves and vibration. The tether weighs %.4g "
@@ -418,12 +423,15 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
                       "it, against a response time of %.4g s (%.3g crossings).",
                    r->capacity.mass_kg, r->tether_mass_ratio, r->transit_s, r->response_s,
                    r->crossings);
+  }
   if (!r->has_lumped) {
-    tt_doc_paragraph(d, "The lumped-mass model could not run for this design: %s.", r->lumped_reason);
+    tt_doc_paragraph(d, "The %s could not run for this design: %s.", r->truth->title,
+                     r->lumped_reason);
     return;
   }
   inertia_table(d, r);
   inertia_verdict(d, r);
+  if (!r->lumped_stats.integrated) return;
   tt_doc_paragraph(d, "Lumped model settings: %s (step %.4g s, largest energy-balance residual "
                       "%.2g); the critical velocity is %s (the lumped outcome need not change only once "
                       "with the velocity). Undamped, the energy the massless model loses at a "

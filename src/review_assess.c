@@ -267,6 +267,10 @@ static tt_status assess_lumped(tt_review *r) {
     }
     if (s == TT_OK) {
       r->has_lumped = 1;
+    } else if (s == TT_ERR_BUDGET && truth->describe_budget != NULL) {
+      char budget[320];
+      truth->describe_budget(budget, sizeof budget);
+      snprintf(r->lumped_reason, sizeof r->lumped_reason, "it did not complete: %s", budget);
     } else {
       snprintf(r->lumped_reason, sizeof r->lumped_reason,
                "the lumped model did not complete (%s)", tt_status_str(s));

@@ -8,8 +8,9 @@
  * airborne mass moving away from the station at the snap velocity u0
  * relative to it.  The relative elongation d obeys mu d'' = Feff - P(d), P being the
  * model's force law; within a phase P is linear in d, so every phase is an
- * arc of arc.h.  Models (model.h) produce phases and summaries; writers
- * (history.h) and reports consume them without knowing the model. */
+ * arc of arc.h.  Models (model.h) produce phases and summaries, and the
+ * samples of a response from them; writers (history.h) and reports
+ * consume those without knowing the model. */
 #ifndef TT_SNAP_H
 #define TT_SNAP_H
 

@@ -370,8 +370,24 @@ static tt_status load_truth_model(tt_schema *ctx, const yaml_node_t *node, tt_de
   if (named != NULL && (named->roles & TT_ROLE_TRUTH)) {
     design->truth_model = named;
   } else if (named == NULL || !(named->roles & TT_ROLE_REFERENCE)) {
-    char allowed[512];
-    tt_schema_list_choices(allowed, sizeof allowed, &design_keys[DES_TRUTH]);
+    /* the models that may judge, from the table: the documented note of
+     * each, or what it judges by its title */
+    char allowed[512] = "";
+    size_t used = 0;
+    for (size_t i = 0; tt_model_types[i] != NULL && used < sizeof allowed; ++i) {
+      const tt_model_type *m = tt_model_types[i];
+      if (!(m->roles & (TT_ROLE_REFERENCE | TT_ROLE_TRUTH))) continue;
+      const char *note = NULL;
+      for (size_t k = 0; k < TT_KEY_COUNT(truth_choices); ++k) {
+        if (strcmp(truth_choices[k].name, m->name) == 0) note = truth_choices[k].note;
+      }
+      char judged[160];
+      snprintf(judged, sizeof judged, "critical_velocity_min judged by the %s", m->title);
+      const int w = snprintf(allowed + used, sizeof allowed - used, "%s%s (%s)", used ? ", " : "",
+                             m->name, note != NULL ? note : judged);
+      if (w < 0) break;
+      used += (size_t)w;
+    }
     return tt_schema_fail(ctx, node, TT_ERR_SCHEMA, "'design.truth_model' is '%s'; allowed: %s",
                           truth, allowed);
   }

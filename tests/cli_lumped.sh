@@ -91,6 +91,17 @@ sed -e '/^tether:/i lumped: {tolerance: 1e-12}' -e 's/^  cells: 15/  cells: 1/' 
   "$n15" >"$scratch/budget.yaml"
 expect 1 "budget.yaml: error: the lumped-mass model did not finish: the lumped model's step budget \(2e\+08 steps, 4e\+09 node and segment updates\) or its energy tolerance cannot be met for this design \(raise lumped.tolerance" \
   "$tether" critical "$scratch/budget.yaml" --model lumped
+expect 1 "budget.yaml: error: the lumped-mass model did not finish: the lumped model's step budget" \
+  "$tether" compare "$scratch/budget.yaml" --model lumped
+# a truth model that cannot judge the optimum: the budget named, no relaxation offered
+sed -e 's/^  constraints:/  truth_model: lumped\n  constraints:\n    critical_velocity_min: 5/' \
+  -e '/^tether:/i lumped: {tolerance: 1e-12}' tests/data/alloc/small.yaml >"$scratch/truth-budget.yaml"
+expect 1 "design.truth_model could not judge it" \
+  "$tether" optimize "$scratch/truth-budget.yaml" --out "$scratch/truth-budget" --threads 1
+grep -q "^  budget: the lumped model's step budget" "$scratch/truth-budget/optimize.yaml" &&
+  ! grep -q "no design meets" "$scratch/stderr" &&
+  pass "optimize.yaml names the truth model's budget, and no constraint is blamed" ||
+  fail "truth-model budget: $(grep -A6 '^lumped_recheck' "$scratch/truth-budget/optimize.yaml")"
 sed 's/^design:/design:\n  truth_model: lumpy/' problems/kite-100kw.yaml >"$scratch/truth.yaml"
 expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$tether" check "$scratch/truth.yaml"
 

@@ -119,7 +119,9 @@ printf '%s\n' "$out" | grep -q '^model: spring$' && printf '%s\n' "$out" | grep 
 code=$?
 uc6=$(python3 -c "print('%.6g' % $uc_expected)")
 [ "$code" -eq 0 ] && grep -q "$uc6" "$work/review/review.md" &&
-  pass "review with truth_model: spring shows the spring's critical velocity ($uc6 m/s)" ||
+  grep -q "The truth model of this study is the brittle spring model" "$work/review/review.md" &&
+  ! grep -q "Lumped model settings" "$work/review/review.md" &&
+  pass "review with truth_model: spring shows the spring's critical velocity ($uc6 m/s), by its name" ||
   fail "review: exit $code, $(cat "$work/err"); '$uc6' in review.md: $(grep -c "$uc6" "$work/review/review.md" 2>/dev/null)"
 
 report

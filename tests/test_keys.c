@@ -131,7 +131,8 @@ static void walk(yaml_document_t *doc, const yaml_node_t *map, const tt_key_tabl
            item < value->data.sequence.items.top; ++item) {
         const yaml_node_t *element = yaml_document_get_node(doc, *item);
         char item_path[160];
-        snprintf(item_path, sizeof item_path, "%s[%zu]", path, ++n);
+        const int w = snprintf(item_path, sizeof item_path, "%s[%zu]", path, ++n);
+        if (!check_true(w > 0 && (size_t)w < sizeof item_path, "%s: a path that fits", path)) break;
         if (element->type == YAML_MAPPING_NODE && sub != NULL) {
           walk(doc, element, sub, item_path, set, seen, leaves);
         } else if (element->type == YAML_SCALAR_NODE) {
@@ -145,7 +146,9 @@ static void walk(yaml_document_t *doc, const yaml_node_t *map, const tt_key_tabl
           const yaml_node_t *k = yaml_document_get_node(doc, p->key);
           const yaml_node_t *v = yaml_document_get_node(doc, p->value);
           char named[160];
-          snprintf(named, sizeof named, "%s.%s", path, (const char *)k->data.scalar.value);
+          const int w =
+              snprintf(named, sizeof named, "%s.%s", path, (const char *)k->data.scalar.value);
+          if (!check_true(w > 0 && (size_t)w < sizeof named, "%s: a path that fits", path)) break;
           if (v->type == YAML_MAPPING_NODE) walk(doc, v, sub, named, set, seen, leaves);
         }
       } else {
@@ -430,6 +433,18 @@ static void check_choice_names(void) {
     check_true(strcmp(c->name, tt_objective_name((tt_objective)c->value)) == 0,
                "pareto.maximize choice %s", c->name);
   }
+  /* design.truth_model documents the models of the table that may judge */
+  const tt_key_spec *truth = &tt_design_keys.rows[TT_DESIGN_KEY_TRUTH];
+  size_t judges = 0;
+  for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
+    const tt_model_type *m = tt_model_types[i];
+    if (!(m->roles & (TT_ROLE_REFERENCE | TT_ROLE_TRUTH))) continue;
+    check_true(judges < truth->choice_count && strcmp(truth->choices[judges].name, m->name) == 0,
+               "truth_model documents the %s (%s)", m->title, m->name);
+    judges += 1;
+  }
+  check_true(judges == truth->choice_count, "truth_model documents %zu models, the table has %zu",
+             truth->choice_count, judges);
   for (size_t i = 0; i < TT_JOB_CHOICES; ++i) {
     check_true(strcmp(tt_job_choices[i].name, tt_job_name((tt_job)tt_job_choices[i].value)) == 0,
                "job choice %s", tt_job_choices[i].name);

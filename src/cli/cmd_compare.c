@@ -279,10 +279,15 @@ int tt_cmd_compare(int argc, char **argv) {
       break;
     }
     double critical_exact = 0, critical_approx = 0;
-    if (cli_case_critical(&c, reference, &critical_exact) != TT_OK ||
-        cli_case_critical(&c, other, &critical_approx) != TT_OK) {
-      fprintf(stderr, "%s: error: a critical velocity is not finite for %zu cells\n", file,
-              c.problem->chain.cells);
+    const tt_model_type *failed = reference;
+    tt_status status = cli_case_critical(&c, reference, &critical_exact);
+    if (status == TT_OK) {
+      failed = other;
+      status = cli_case_critical(&c, other, &critical_approx);
+    }
+    if (status != TT_OK) {
+      fprintf(stderr, "%s: %zu cells: the critical velocity:\n", file, c.problem->chain.cells);
+      cli_print_model_failure(file, failed, status);
       code = TT_EXIT_FAILED;
       break;
     }
@@ -303,10 +308,15 @@ int tt_cmd_compare(int argc, char **argv) {
       r->velocity = list[k];
       r->critical_exact = critical_exact;
       r->critical_approx = critical_approx;
-      if (cli_case_summary(&c, reference, list[k], &r->exact) != TT_OK ||
-          cli_case_summary(&c, other, list[k], &r->approx) != TT_OK) {
-        fprintf(stderr, "%s: error: a response is not finite (%zu cells, %.17g m/s)\n", file,
-                r->cells, list[k]);
+      const tt_model_type *failing = reference;
+      tt_status responded = cli_case_summary(&c, reference, list[k], &r->exact);
+      if (responded == TT_OK) {
+        failing = other;
+        responded = cli_case_summary(&c, other, list[k], &r->approx);
+      }
+      if (responded != TT_OK) {
+        fprintf(stderr, "%s: %zu cells, %.17g m/s: the response:\n", file, r->cells, list[k]);
+        cli_print_model_failure(file, failing, responded);
         code = TT_EXIT_FAILED;
       }
       if (staged(other)) r->approx_stage = approx_end_stage(&c, other, list[k]);

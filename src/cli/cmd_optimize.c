@@ -130,7 +130,14 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
     tt_yaml_out_string(&y, "results", folder);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
-    if (code == TT_EXIT_OK && result.run.status != TT_RUN_OPTIMIZED) {
+    const int truth_failed = result.lumped.judges && result.lumped.status != TT_OK;
+    if (code == TT_EXIT_OK && result.run.status != TT_RUN_OPTIMIZED && truth_failed) {
+      /* the truth model could not judge the optimum: no verdict on it */
+      fprintf(stderr, "%s: %s: the optimum is written, but design.truth_model could not judge "
+                      "it:\n", file, tt_run_status_name(result.run.status));
+      cli_print_model_failure(file, result.lumped.model, result.lumped.status);
+      code = TT_EXIT_FAILED;
+    } else if (code == TT_EXIT_OK && result.run.status != TT_RUN_OPTIMIZED) {
       fprintf(stderr, "%s: %s: %s\n", file, tt_run_status_name(result.run.status),
               result.run.status == TT_RUN_INTERRUPTED
                   ? "stopped by the user; the best design so far is written"
