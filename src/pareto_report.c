@@ -9,8 +9,10 @@
 
 #include "atomic_file.h"
 #include "csv.h"
+#include "key_rows.h"
 #include "numfmt.h"
 #include "provenance.h"
+#include "study_load.h"
 #include "versions.h"
 #include "yaml_out.h"
 
@@ -242,9 +244,9 @@ static tt_status write_yaml(FILE *f, const report *r) {
   tt_yaml_out_string(&y, "name", pr->name);
   tt_yaml_out_string(&y, "status", r->result->interrupted ? "interrupted" : "complete");
   tt_yaml_out_begin_map(&y, "sweep");
-  tt_yaml_out_string(&y, "minimize", min_name(r));
-  tt_yaml_out_string(&y, "maximize", max_name(r));
-  tt_yaml_out_uint(&y, "points", s->points);
+  /* the pareto: section as the file gave it, by its rows (minimize,
+   * maximize, points), then its range (a list, written here) */
+  tt_key_rows_write(&y, tt_pareto_keys.rows, tt_pareto_keys.count, s);
   tt_yaml_out_begin_list(&y, "range");
   tt_yaml_out_list_double(&y, s->range_min);
   tt_yaml_out_list_double(&y, s->range_max);

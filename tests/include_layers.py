@@ -180,14 +180,19 @@ def main():
                        if header in incs and os.path.basename(f) not in (header, owner))
         check(not users, "%s is included only by %s%s" % (
             header, owner, "" if not users else " (also by " + ", ".join(users) + ")"))
-    identity = re.compile(r"&\s*tt_model_(%s)\b" % "|".join(models))
+    # a model's record named outside model.c and its own file, or a model
+    # looked up by a literal name: both choose a model by identity
+    identity = re.compile(r"\btt_model_(%s)\b|tt_model_find\(\s*\"" % "|".join(models))
     by_identity = []
     for f in sorted(files):
-        if os.path.relpath(f, src) == "model.c":
+        rel = os.path.relpath(f, src)
+        if rel == "model.c":
             continue
+        own = os.path.splitext(os.path.basename(f))[0]
         for number, line in enumerate(open(f, encoding="utf-8"), 1):
-            if identity.search(line):
-                by_identity.append("%s:%d" % (os.path.relpath(f, src), number))
+            for m in identity.finditer(line):
+                if m.group(1) is None or m.group(1) != own:
+                    by_identity.append("%s:%d" % (rel, number))
     check(not by_identity, "no &tt_model_<name> outside model.c%s" %
           ("" if not by_identity else ": " + ", ".join(by_identity)))
     # one model table

@@ -29,4 +29,13 @@ if ! check_layers && grep -q '^FAIL no &tt_model_<name> outside model.c: design.
 else
   fail "the planted identity passed: $(grep FAIL "$work/out")"
 fi
+# a model looked up by a literal name in the optimizer
+rm -rf "$work/src" && cp -r "$source_dir/src" "$work/src"
+printf 'const void *tt_planted(void);\nconst void *tt_planted(void) { return tt_model_find("lumped"); }\n' \
+  >>"$work/src/optimize.c"
+if ! check_layers && grep -q '^FAIL no &tt_model_<name> outside model.c: optimize.c:[0-9]' "$work/out"; then
+  pass "a planted tt_model_find(\"lumped\") in optimize.c is caught"
+else
+  fail "the planted lookup by name passed: $(grep FAIL "$work/out")"
+fi
 report
