@@ -1016,7 +1016,9 @@ static tt_status lumped_response_op(const tt_model *model, const tt_snap_setup *
   return tt_lumped_response(lumped_of(model), setup, step_s, fn, user, out, stats);
 }
 
-int tt_lumped_describe_critical(char *out, size_t size) {
+/* How the critical velocity is found, one clause from the scan's
+ * constants (lumped.h); returns what snprintf does. */
+static int lumped_describe_critical(char *out, size_t size) {
   char start[32];
   if (TT_LUMPED_SCAN_START == 0.5) {
     snprintf(start, sizeof start, "half");
@@ -1060,6 +1062,6 @@ const tt_model_type tt_model_lumped = {
     .sim_start = NULL,
     .sim_next = NULL,
     .domain = NULL,
-    .describe_critical = tt_lumped_describe_critical,
+    .describe_critical = lumped_describe_critical,
     .describe_budget = lumped_describe_budget,
 };

@@ -82,9 +82,4 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
 tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_setup *setup,
                                       double *critical_mps);
 
-/* How the critical velocity is found, one clause from the constants
- * above ("the lowest failing snap on a 5 % grid ..."); returns what
- * snprintf does. */
-int tt_lumped_describe_critical(char *out, size_t size);
-
 #endif

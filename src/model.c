@@ -51,19 +51,16 @@ int tt_model_index(const tt_model_type *type) {
   return -1;
 }
 
-void tt_model_names_for_role(char *out, size_t size, unsigned role) {
+void tt_model_names(char *out, size_t size) {
   size_t used = 0;
   if (size > 0) out[0] = '\0';
   for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
-    if (role != 0 && !(tt_model_types[i]->roles & role)) continue;
     const int w =
         snprintf(out + used, size - used, "%s%s", used ? ", " : "", tt_model_types[i]->name);
     if (w < 0 || (size_t)w >= size - used) break;
     used += (size_t)w;
   }
 }
-
-void tt_model_names(char *out, size_t size) { tt_model_names_for_role(out, size, 0); }
 
 void tt_model_settings_init(tt_model_settings *settings) {
   memset(settings, 0, sizeof *settings);
@@ -102,14 +99,6 @@ const void *tt_model_settings_of(const tt_model_settings *settings, const tt_mod
   assert(i >= 0);
   /* without settings the model takes its own defaults (model.h) */
   return settings != NULL ? settings->options[i].bytes : NULL;
-}
-
-const tt_model_type *tt_model_for_section(const char *key) {
-  for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
-    const tt_model_options_type *o = tt_model_types[i]->options;
-    if (o != NULL && strcmp(o->table->path, key) == 0) return tt_model_types[i];
-  }
-  return NULL;
 }
 
 tt_status tt_model_prepare(tt_model *model, const tt_model_type *type, const tt_chain *chain,

@@ -239,10 +239,8 @@ const tt_model_type *tt_model_for_role(tt_model_role role);
 /* The index of `type` in tt_model_types, or -1. */
 int tt_model_index(const tt_model_type *type);
 
-/* The registered names joined by ", " ("exact, approx"), for messages;
- * with `role` non-zero only the models that can play it. */
+/* The registered names joined by ", " ("exact, approx"), for messages. */
 void tt_model_names(char *out, size_t size);
-void tt_model_names_for_role(char *out, size_t size, unsigned role);
 
 /* Every model's defaults, no section present. */
 void tt_model_settings_init(tt_model_settings *settings);
@@ -250,9 +248,6 @@ void tt_model_settings_init(tt_model_settings *settings);
  * settings or when `settings` is NULL (a prepared model then takes its
  * own defaults). */
 const void *tt_model_settings_of(const tt_model_settings *settings, const tt_model_type *type);
-/* The model whose section of the problem file is `key`, or NULL. */
-const tt_model_type *tt_model_for_section(const char *key);
-
 /* The settings of `type` (which has options) from its section's mapping
  * `map`, into `options` (its defaults first); errors at their node. */
 tt_status tt_model_options_load(tt_schema *ctx, const yaml_node_t *map, const tt_model_type *type,
