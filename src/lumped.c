@@ -261,6 +261,7 @@ typedef struct {
   double *scratch;
   double *damping0;   /* per segment [N s/m], as built */
   double *damping;    /* the run's: 0 while inactive or broken */
+  double *spring_N;   /* per segment, forces()' spring tension (-1: slack) */
   segment *seg;       /* the run's own copy: a broken element's have stiffness 0 */
   double *x, *v, *a, *xn, *vn, *an;
   double force_top, force_bottom; /* steady forces: F1 up, -F2 down (0 for an anchor) */
@@ -272,8 +273,17 @@ typedef struct {
   int anchored;
   size_t path_count;  /* segments on the path; path_count + 1 nodes */
   size_t *path_node, *path_seg;
-  double *row_diag, *row_off, *row_factor, *row_rhs, *seg_coef;
-  double *row_weight;  /* off[i - 1] x pivot[i - 1]: the forward elimination's */
+  double *path_mass, *path_inv_mass, *path_v; /* by path node: its mass, its reciprocal, the velocity being solved */
+  double *path_damping, *path_rest, *path_load; /* by path segment: its dashpot, rest length, load */
+  int path_contiguous;        /* path node i is node i (no riding node has left its primary) */
+  double path_rate_bound;     /* Gershgorin's bound on M^-1 C with every path dashpot acting, halved */
+  double *row_diag, *row_off, *row_rhs, *seg_coef;
+  /* the rows factored from both ends towards row_middle (MODEL.md
+   * section 13): reciprocal pivots and elimination weights, the upper
+   * half's from the top down, the lower half's from the bottom up */
+  double *row_pivot, *row_weight;
+  double middle_weight;  /* the lower half's weight at row_middle */
+  size_t row_middle;
   double *factored_coef; /* the dashpots the rows were factored for */
   double factored_h;     /* and the step (0: not factored) */
   double *block;
@@ -289,7 +299,7 @@ static tt_status run_alloc(run_state *r, const tt_lumped *l) {
   r->l = l;
   r->nodes = l->nodes;
   r->segments = l->segments;
-  r->block = malloc((16 * l->nodes + 4 * l->segments) * sizeof(double));
+  r->block = malloc((22 * l->nodes + 5 * l->segments) * sizeof(double));
   r->index_block = malloc((l->nodes + l->segments) * sizeof(size_t));
   if (r->block == NULL || r->index_block == NULL) {
     run_free(r);
@@ -309,12 +319,19 @@ static tt_status run_alloc(run_state *r, const tt_lumped *l) {
   r->xn = p, p += l->nodes;
   r->vn = p, p += l->nodes;
   r->an = p, p += l->nodes;
+  r->path_mass = p, p += l->nodes;
+  r->path_v = p, p += l->nodes;
+  r->path_inv_mass = p, p += l->nodes;
+  r->path_damping = p, p += l->nodes;
+  r->path_rest = p, p += l->nodes;
+  r->path_load = p, p += l->nodes;
   r->row_diag = p, p += l->nodes;
   r->row_off = p, p += l->nodes;
-  r->row_factor = p, p += l->nodes;
+  r->row_pivot = p, p += l->nodes;
   r->row_rhs = p, p += l->nodes;
   r->damping0 = p, p += l->segments;
   r->damping = p, p += l->segments;
+  r->spring_N = p, p += l->segments;
   r->seg_coef = p, p += l->segments;
   r->factored_coef = p, p += l->segments;
   r->row_weight = p;
@@ -322,8 +339,10 @@ static tt_status run_alloc(run_state *r, const tt_lumped *l) {
 }
 
 /* The springs' forces at positions x into acc (accelerations), with the
- * steady forces; returns the sums a step needs.  Broken segments have
- * stiffness 0; the dashpots act in damp(). */
+ * steady forces; returns the sums a step needs, and leaves each
+ * segment's spring tension in spring_N (-1 where slack) for
+ * tension_scan().  Broken segments have stiffness 0; the dashpots act
+ * in damp(). */
 typedef struct {
   double elastic_J;
   double peak_N;
@@ -341,6 +360,7 @@ static inline double tension_of(const segment *s, double damping, const double *
 static force_sums forces(const run_state *r, const double *x, double *acc) {
   const tt_lumped *l = r->l;
   force_sums f = {0.0, 0.0, 0};
+  double *spring = r->spring_N;
   for (size_t i = 0; i < r->nodes; ++i) acc[i] = 0.0;
   acc[l->top] = r->force_scale * r->force_top;
   acc[l->bottom] += r->force_scale * r->force_bottom;
@@ -348,8 +368,10 @@ static force_sums forces(const run_state *r, const double *x, double *acc) {
   for (size_t j = 0; j < r->segments; ++j) {
     const segment *s = &seg[j];
     const double e = x[s->upper] - x[s->lower] - s->rest_m;
+    spring[j] = -1.0;
     if (e >= 0) {
       const double t = s->stiffness_Npm * e;
+      spring[j] = t;
       acc[s->upper] -= t;
       acc[s->lower] += t;
       f.elastic_J += 0.5 * t * e;
@@ -364,10 +386,13 @@ static force_sums forces(const run_state *r, const double *x, double *acc) {
 /* The half kick and drift of a step of length h from (x, v, a) into
  * (xn, vn = the half-step velocity). */
 static void drift(const run_state *r, double h) {
-  for (size_t i = 0; i < r->nodes; ++i) {
-    const double vh = r->v[i] + 0.5 * h * r->a[i];
-    r->vn[i] = vh;
-    r->xn[i] = r->x[i] + h * vh;
+  const size_t nodes = r->nodes;
+  const double *restrict x = r->x, *restrict v = r->v, *restrict a = r->a;
+  double *restrict xn = r->xn, *restrict vn = r->vn;
+  for (size_t i = 0; i < nodes; ++i) {
+    const double vh = v[i] + 0.5 * h * a[i];
+    vn[i] = vh;
+    xn[i] = x[i] + h * vh;
   }
 }
 
@@ -536,6 +561,26 @@ static void build_path(run_state *r) {
     }
   }
   r->path_count = count;
+  /* the masses and dashpots change only where the path does (a break) */
+  for (size_t i = 0; i <= count; ++i) {
+    r->path_mass[i] = r->mass[r->path_node[i]];
+    r->path_inv_mass[i] = 1.0 / r->path_mass[i];
+  }
+  r->path_contiguous = 1;
+  for (size_t i = 0; i <= count; ++i) r->path_contiguous &= r->path_node[i] == i;
+  r->path_rate_bound = 0.0;
+  for (size_t p = 0; p < count; ++p) {
+    const size_t j = r->path_seg[p];
+    r->path_damping[p] = r->damping[j];
+    r->path_rest[p] = r->seg[j].rest_m;
+    r->path_load[p] = r->seg[j].load_N;
+  }
+  const size_t free_nodes = r->anchored ? count : count + 1;
+  for (size_t i = 0; i < free_nodes; ++i) {
+    const double sum = (i > 0 ? r->path_damping[i - 1] : 0.0) + (i < count ? r->path_damping[i] : 0.0);
+    const double rate = sum * r->path_inv_mass[i];
+    if (rate > r->path_rate_bound) r->path_rate_bound = rate;
+  }
   r->factored_h = 0.0; /* the rows are the path's */
 }
 
@@ -545,26 +590,91 @@ static double force_share(const run_state *r, double t) {
   return t > 0 ? t / r->rise_s : 0.0;
 }
 
-/* The path's tridiagonal rows (diag; off: the coupling of node i and
- * i + 1) factored: row_factor holds the reciprocal pivots.  solve_rows
- * then solves them for a right-hand side, in place. */
-static void factor_rows(run_state *r) {
-  const size_t nodes = r->path_count + 1;
-  const double *d = r->row_diag, *off = r->row_off;
-  double *f = r->row_factor, *w = r->row_weight;
-  f[0] = 1.0 / d[0];
-  for (size_t i = 1; i < nodes; ++i) {
-    w[i] = off[i - 1] * f[i - 1];
-    f[i] = 1.0 / (d[i] - off[i - 1] * w[i]);
+/* The rows of (M + alpha C) on the path's `n` free nodes (all of them,
+ * or all but a fixed station), coef[p] the dashpot between path nodes p
+ * and p + 1, factored from both ends towards the middle row (a twisted
+ * factorisation: the two halves' eliminations are independent, so a
+ * solve runs two recurrences side by side instead of one twice as long).
+ * The rows are symmetric and diagonally dominant: no pivoting.  Kept:
+ * the reciprocal pivots, the eliminations' weights, and each row's
+ * coupling to the row it is substituted from, over its pivot. */
+static void factor_rows(run_state *r, size_t n, const double *coef, double alpha) {
+  double *d = r->row_diag, *off = r->row_off, *piv = r->row_pivot, *w = r->row_weight;
+  const double *m = r->path_mass;
+  for (size_t i = 0; i < n; ++i) {
+    const double above = i > 0 ? coef[i - 1] : 0.0;
+    const double below = i < r->path_count ? coef[i] : 0.0;
+    d[i] = m[i] + alpha * (above + below);
+    if (i + 1 < n) off[i] = -alpha * coef[i];
   }
+  const size_t mid = n / 2;
+  r->row_middle = mid;
+  /* the upper half, top down to the middle row's forward pivot */
+  double pivot = d[0];
+  for (size_t i = 1; i <= mid; ++i) {
+    w[i] = off[i - 1] / pivot;
+    piv[i - 1] = 1.0 / pivot;
+    pivot = d[i] - w[i] * off[i - 1];
+  }
+  const double forward_mid = pivot;
+  /* the lower half, bottom up to the middle row */
+  double lower = d[n - 1], lower_mid_weight = 0.0;
+  for (size_t i = n - 1; i > mid; --i) {
+    const double weight = off[i - 1] / lower;
+    piv[i] = 1.0 / lower;
+    if (i - 1 == mid) {
+      lower_mid_weight = weight;
+    } else {
+      w[i - 1] = weight;
+    }
+    lower = d[i - 1] - weight * off[i - 1];
+  }
+  /* the middle row: both eliminations reach it; its pivot counts its
+   * own diagonal once */
+  const double backward_mid = n - 1 > mid ? lower : d[mid];
+  piv[mid] = 1.0 / (forward_mid + backward_mid - d[mid]);
+  r->middle_weight = lower_mid_weight;
+  /* the substitutions' couplings over the pivot (off keeps them) */
+  for (size_t i = 0; i < mid; ++i) off[i] *= piv[i];
+  for (size_t i = n - 1; i > mid; --i) off[i - 1] *= piv[i];
 }
 
-static void solve_rows(const run_state *r, double *rhs) {
-  const size_t nodes = r->path_count + 1;
-  const double *off = r->row_off, *f = r->row_factor, *w = r->row_weight;
-  for (size_t i = 1; i < nodes; ++i) rhs[i] -= w[i] * rhs[i - 1];
-  rhs[nodes - 1] *= f[nodes - 1];
-  for (size_t i = nodes - 1; i-- > 0;) rhs[i] = (rhs[i] - off[i] * rhs[i + 1]) * f[i];
+/* Solves the factored rows for rhs, in place.  Each recurrence carries
+ * its last value in a register (through memory, the store's forwarding
+ * would be on its critical path), and the substitutions are one
+ * multiply-add deep: the elimination leaves each row over its pivot. */
+static void solve_rows(const run_state *r, size_t n, double *restrict rhs) {
+  const double *restrict coupling = r->row_off, *restrict piv = r->row_pivot,
+               *restrict w = r->row_weight;
+  const size_t mid = r->row_middle;
+  const size_t up = mid, down = n - 1 - mid; /* eliminations on each side */
+  const size_t longest = up > down ? up : down;
+  /* both eliminations towards the middle, side by side; the lower's
+   * last (into the middle row) is middle_weight's */
+  double upper = rhs[0], lower = rhs[n - 1];
+  if (up > 0) rhs[0] = upper * piv[0];
+  if (down > 0) rhs[n - 1] = lower * piv[n - 1];
+  for (size_t j = 1; j < longest + 1; ++j) {
+    if (j < up) {
+      upper = rhs[j] - w[j] * upper;
+      rhs[j] = upper * piv[j];
+    } else if (j == up) {
+      rhs[j] = upper = rhs[j] - w[j] * upper; /* the middle row: not scaled yet */
+    }
+    if (j < down) {
+      lower = rhs[n - 1 - j] - w[n - 1 - j] * lower;
+      rhs[n - 1 - j] = lower * piv[n - 1 - j];
+    }
+  }
+  double centre = rhs[mid];
+  if (down > 0) centre -= r->middle_weight * lower;
+  rhs[mid] = centre *= piv[mid];
+  /* and the substitutions outward from it */
+  upper = lower = centre;
+  for (size_t j = 1; j < longest + 1; ++j) {
+    if (j <= up) rhs[mid - j] = upper = rhs[mid - j] - coupling[mid - j] * upper;
+    if (j <= down) rhs[mid + j] = lower = rhs[mid + j] - coupling[mid + j - 1] * lower;
+  }
 }
 
 /* Alexander's two-stage SDIRK: second order and L-stable, so that a
@@ -572,109 +682,231 @@ static void solve_rows(const run_state *r, double *rhs) {
  * damps its mode away instead of ringing. */
 #define SDIRK_GAMMA 0.29289321881345248 /* 1 - 1/sqrt(2) */
 
-/* One stage of the dashpots' flow: y (M times the stage's start) gets
- * the fixed station's row and is solved on the factored rows, in
- * place. */
-static void solve_stage(const run_state *r, const double *v, double *y, double gh,
-                        const double *coef) {
+/* damp() where the path's nodes are nodes 0 .. path_count in order and
+ * the flow is not stiff at this step even with every path dashpot
+ * acting: the explicit midpoint rule as damp() gives it, on the arrays
+ * themselves, in passes the compiler can vectorise. */
+static double damp_in_order(run_state *r, double *restrict x, double *restrict v, double h) {
   const size_t segs = r->path_count;
-  if (r->anchored) {
-    y[segs] = v[r->path_node[segs]];
-    y[segs - 1] += gh * coef[segs - 1] * y[segs];
+  const size_t n = r->anchored ? segs : segs + 1; /* the free path nodes */
+  const double *restrict im = r->path_inv_mass, *restrict c0 = r->path_damping;
+  const double *restrict rest = r->path_rest;
+  double *restrict coef = r->seg_coef, *restrict g = r->row_diag, *restrict u = r->row_rhs;
+  const double half = 0.5 * h;
+  if (segs == 0) return 0.0;
+  /* each segment's dashpot at the middle of the step (0 while slack) and
+   * its tension */
+  for (size_t p = 0; p < segs; ++p) {
+    const double rate = v[p] - v[p + 1];
+    const double e = x[p] - x[p + 1] - rest[p] - half * rate;
+    coef[p] = e >= 0 ? c0[p] : 0.0;
+    g[p] = coef[p] * rate;
   }
-  solve_rows(r, y);
+  /* u = v - h/2 M^-1 C v */
+  u[0] = v[0] - half * g[0] * im[0];
+  for (size_t i = 1; i < segs; ++i) u[i] = v[i] + half * (g[i - 1] - g[i]) * im[i];
+  u[segs] = r->anchored ? v[segs] : v[segs] + half * g[segs - 1] * im[segs];
+  /* g = the tensions at u; v+ = v - h M^-1 C u, x with it; u then holds
+   * v + v+ */
+  for (size_t p = 0; p < segs; ++p) g[p] = coef[p] * (u[p] - u[p + 1]);
+  for (size_t i = 0; i < n; ++i) {
+    const double w = v[i] + h * ((i > 0 ? g[i - 1] : 0.0) - (i < segs ? g[i] : 0.0)) * im[i];
+    x[i] += half * (w - v[i]);
+    u[i] = w + v[i];
+    v[i] = w;
+  }
+  if (r->anchored) u[segs] = 2.0 * v[segs];
+  double even = 0.0, odd = 0.0;
+  for (size_t p = 0; p < segs; ++p) {
+    const double dw = g[p] * (u[p] - u[p + 1]);
+    if (p & 1) odd += dw; else even += dw;
+  }
+  return 0.5 * h * (even + odd);
 }
 
 /* The dashpots' flow over h at positions x (which it does not change):
  * M v' = -C v along the path, each taut segment's dashpot C e' (MODEL.md
  * section 13: while taut the law holds as it is, a segment shortening
- * faster than it recovers pushes back).  Updates v on the path; returns
- * the kinetic energy it removed (the dashpots' work). */
-static double damp(run_state *r, const double *x, double *v, double h) {
-  const size_t segs = r->path_count, nodes = segs + 1;
-  const segment *seg = r->seg;
-  double *coef = r->seg_coef;
+ * faster than it recovers pushes back).  Where the flow is not stiff at
+ * this step (h times Gershgorin's bound on the rates of M^-1 C, halved,
+ * at most 1: every mode's factor 1 - z + z^2/2 lies in [1/2, 1]) the
+ * explicit midpoint rule, two passes down the path; otherwise the
+ * L-stable SDIRK on the factored rows.  x holds the step's end
+ * positions as the velocities v before the flow give them (the flow
+ * acts at the middle of the step, x - h/2 v); updates v on the path and
+ * x with it (x + h/2 times the change); returns the kinetic energy it
+ * removed (the dashpots' work). */
+static double damp(run_state *r, double *restrict x, double *restrict v, double h) {
+  if (r->path_contiguous && h * r->path_rate_bound <= 1.0) return damp_in_order(r, x, v, h);
+  const size_t segs = r->path_count;
+  const size_t n = r->anchored ? segs : segs + 1; /* the free path nodes */
+  const size_t *restrict node = r->path_node;
+  const double *restrict m = r->path_mass, *restrict im = r->path_inv_mass;
+  const double *restrict c0 = r->path_damping, *restrict rest = r->path_rest;
+  double *restrict coef = r->seg_coef, *restrict pv = r->path_v, *restrict u = r->row_rhs;
+  const double half = 0.5 * h;
+  /* one pass down the path: each segment's dashpot (0 while slack), the
+   * velocities in path order, the rate bound, and the midpoint's
+   * velocities u = v - h/2 M^-1 C v, a node behind */
+  double x_above = x[node[0]], v_above = v[node[0]], f_above = 0.0;
+  double rate = 0.0, c_above = 0.0;
+  pv[0] = v_above;
   for (size_t p = 0; p < segs; ++p) {
-    const size_t j = r->path_seg[p];
-    const segment *s = &seg[j];
-    const double e = x[s->upper] - x[s->lower] - s->rest_m;
-    coef[p] = e >= 0 && s->stiffness_Npm > 0 ? r->damping[j] : 0.0;
+    /* segment p joins path nodes p (above) and p + 1 */
+    const size_t below = node[p + 1];
+    const double x_below = x[below], v_below = v[below];
+    const double e = x_above - x_below - rest[p] - half * (v_above - v_below); /* at the middle */
+    const double c = e >= 0 ? c0[p] : 0.0;
+    coef[p] = c;
+    pv[p + 1] = v_below;
+    const double f = c * (v_above - v_below); /* the dashpot's tension */
+    const double sum = c_above + c;
+    const double node_rate = sum * im[p];
+    rate = node_rate > rate ? node_rate : rate;
+    u[p] = v_above + half * (f_above - f) * im[p];
+    f_above = f;
+    c_above = c;
+    x_above = x_below;
+    v_above = v_below;
   }
-  double before = 0.0;
-  for (size_t i = 0; i < nodes; ++i) {
-    const size_t q = r->path_node[i];
-    before += 0.5 * r->mass[q] * v[q] * v[q];
+  if (!r->anchored) {
+    rate = c_above * im[segs] > rate ? c_above * im[segs] : rate;
+    u[segs] = v_above + half * f_above * im[segs];
+  } else {
+    u[segs] = v_above; /* a fixed station */
   }
-  const double gh = SDIRK_GAMMA * h;
-  double *y = r->row_rhs;
-  /* the rows change only with the step, the masses (at a break, which
-   * clears factored_h) and the dashpots that act */
-  if (!(r->factored_h == h) || memcmp(coef, r->factored_coef, segs * sizeof *coef) != 0) {
-    for (size_t i = 0; i < nodes; ++i) r->row_diag[i] = r->mass[r->path_node[i]];
+  if (h * rate <= 1.0) {
+    /* v+ = v - h M^-1 C u; the kinetic energy it removes is exactly
+     * h sum g_p (mean of the segment's extension rate before and after),
+     * g_p = c_p (u_p - u_p+1) (from M (v+ - v) = -h C u), summed a
+     * segment behind */
+    double g_above = 0.0, sum_above = 0.0, even = 0.0, odd = 0.0;
     for (size_t p = 0; p < segs; ++p) {
-      r->row_diag[p] += gh * coef[p];
-      r->row_diag[p + 1] += gh * coef[p];
-      r->row_off[p] = -gh * coef[p];
+      const double g = coef[p] * (u[p] - u[p + 1]);
+      const double w = pv[p] + h * (g_above - g) * im[p];
+      v[node[p]] = w;
+      x[node[p]] += half * (w - pv[p]);
+      const double sum = w + pv[p];
+      const double dw = g_above * (sum_above - sum);
+      if (p & 1) odd += dw; else even += dw;
+      g_above = g;
+      sum_above = sum;
     }
-    if (r->anchored) {
-      /* the station stays put: its row is v = v(0) */
-      r->row_diag[segs] = 1.0;
-      r->row_off[segs - 1] = 0.0;
+    double w = pv[segs]; /* a fixed station stays */
+    if (!r->anchored) {
+      w += h * g_above * im[segs];
+      v[node[segs]] = w;
+      x[node[segs]] += half * (w - pv[segs]);
     }
-    factor_rows(r);
+    even += g_above * (sum_above - (w + pv[segs]));
+    return 0.5 * h * (even + odd);
+  }
+  /* SDIRK: the rows change only with the step, the masses (at a break,
+   * which clears factored_h) and the dashpots that act */
+  const double gh = SDIRK_GAMMA * h;
+  if (!(r->factored_h == h) || memcmp(coef, r->factored_coef, segs * sizeof *coef) != 0) {
+    factor_rows(r, n, coef, gh);
     memcpy(r->factored_coef, coef, segs * sizeof *coef);
     r->factored_h = h;
   }
+  const double fixed = pv[segs]; /* a fixed station's velocity (its row is not solved) */
+  double *y = u, before = 0.0, after = 0.0;
+  for (size_t i = 0; i < n; ++i) before += m[i] * pv[i] * pv[i];
   /* stage 1: (M + g h C) Y1 = M v */
-  for (size_t i = 0; i < nodes; ++i) y[i] = r->mass[r->path_node[i]] * v[r->path_node[i]];
-  solve_stage(r, v, y, gh, coef);
+  for (size_t i = 0; i < n; ++i) y[i] = m[i] * pv[i];
+  if (r->anchored && segs > 0) y[n - 1] += gh * coef[segs - 1] * fixed;
+  solve_rows(r, n, y);
   /* stage 2: (M + g h C) Y2 = M (v + (1 - g) h K1), K1 = (Y1 - v) / (g h) */
-  for (size_t i = 0; i < nodes; ++i) {
-    const size_t q = r->path_node[i];
-    const double k1 = (y[i] - v[q]) / gh;
-    y[i] = r->mass[q] * (v[q] + (1.0 - SDIRK_GAMMA) * h * k1);
+  for (size_t i = 0; i < n; ++i) {
+    const double k1 = (y[i] - pv[i]) / gh;
+    y[i] = m[i] * (pv[i] + (1.0 - SDIRK_GAMMA) * h * k1);
   }
-  solve_stage(r, v, y, gh, coef);
-  double after = 0.0;
-  for (size_t i = 0; i < nodes; ++i) {
-    const size_t q = r->path_node[i];
-    v[q] = y[i];
-    after += 0.5 * r->mass[q] * v[q] * v[q];
+  if (r->anchored && segs > 0) y[n - 1] += gh * coef[segs - 1] * fixed;
+  solve_rows(r, n, y);
+  for (size_t i = 0; i < n; ++i) {
+    after += m[i] * y[i] * y[i];
+    v[node[i]] = y[i];
+    x[node[i]] += half * (y[i] - pv[i]);
   }
-  return before - after;
+  return 0.5 * (before - after);
 }
 
-/* The largest tension, spring and dashpot, at (x, v), and whether some
- * segment's reaches its load: the path's segments, the only ones that
- * carry load. */
-static void tension_scan(const run_state *r, const double *x, const double *v, double *peak,
+/* The largest tension, spring and dashpot, at the positions forces()
+ * last saw (its spring_N) and velocities v, and whether some segment's
+ * reaches its load: the path's segments, the only ones that carry load.
+ * Each as tension_of() gives it. */
+static void tension_scan(const run_state *r, const double *restrict v, double *peak,
                          int *crossing) {
-  *peak = 0.0;
-  *crossing = 0;
+  const size_t *restrict node = r->path_node, *restrict segment_of = r->path_seg;
+  const double *restrict spring = r->spring_N, *restrict c = r->path_damping,
+               *restrict load = r->path_load;
+  double top = 0.0;
+  int any = 0;
+  double above = v[node[0]];
   for (size_t p = 0; p < r->path_count; ++p) {
-    const size_t j = r->path_seg[p];
-    const segment *s = &r->seg[j];
-    const double t = tension_of(s, r->damping[j], x, v);
-    if (t > *peak) *peak = t;
-    if (t >= s->load_N) *crossing = 1;
+    const double below = v[node[p + 1]];
+    const size_t j = segment_of[p];
+    const double ts = spring[j];
+    double t = ts >= 0 ? ts + c[p] * (above - below) : 0.0;
+    t = t > 0 ? t : 0.0;
+    top = t > top ? t : top;
+    any |= t >= load[p];
+    above = below;
   }
+  *peak = top;
+  *crossing = any;
 }
 
 /* A step of h from (x, v, a) with implicit dashpots, into (xn, vn, an):
  * half kick, half drift, the dashpots' flow over h, half drift, the
  * forces at the end, half kick (a symmetric composition: second order).
  * *dissipated_J receives the dashpots' work. */
-static force_sums implicit_step(run_state *r, double t, double h, double *dissipated_J) {
-  for (size_t i = 0; i < r->nodes; ++i) {
-    r->vn[i] = r->v[i] + 0.5 * h * r->a[i];
-    r->xn[i] = r->x[i] + 0.5 * h * r->vn[i];
+static force_sums implicit_step(run_state *r, double t, double h, double *dissipated_J,
+                                double *kinetic_J) {
+  const size_t nodes = r->nodes;
+  const double *restrict x = r->x, *restrict v = r->v, *restrict a = r->a, *restrict an = r->an;
+  double *restrict xn = r->xn, *restrict vn = r->vn;
+  for (size_t i = 0; i < nodes; ++i) {
+    vn[i] = v[i] + 0.5 * h * a[i];
+    xn[i] = x[i] + h * vn[i];
   }
-  *dissipated_J = damp(r, r->xn, r->vn, h);
-  for (size_t i = 0; i < r->nodes; ++i) r->xn[i] += 0.5 * h * r->vn[i];
+  *dissipated_J = damp(r, xn, vn, h);
   r->force_scale = force_share(r, t + h);
-  force_sums f = forces(r, r->xn, r->an);
-  for (size_t i = 0; i < r->nodes; ++i) r->vn[i] += 0.5 * h * r->an[i];
-  tension_scan(r, r->xn, r->vn, &f.peak_N, &f.crossing);
+  force_sums f = forces(r, xn, r->an);
+  const double *restrict mass = r->mass;
+  double even = 0.0, odd = 0.0; /* two sums: half the chain of adds */
+  size_t from = 0;
+  if (r->path_contiguous) {
+    /* the path's nodes first, each path segment's tension as soon as
+     * both its ends have their velocity (tension_scan() in the loop) */
+    const double *restrict spring = r->spring_N, *restrict c = r->path_damping,
+                 *restrict load = r->path_load;
+    const size_t *restrict segment_of = r->path_seg;
+    double top = 0.0;
+    int any = 0;
+    vn[0] += 0.5 * h * an[0];
+    even += mass[0] * vn[0] * vn[0];
+    for (size_t i = 1; i <= r->path_count; ++i) {
+      vn[i] += 0.5 * h * an[i];
+      const double ke = mass[i] * vn[i] * vn[i];
+      if (i & 1) odd += ke; else even += ke;
+      const double ts = spring[segment_of[i - 1]];
+      double tension = ts >= 0 ? ts + c[i - 1] * (vn[i - 1] - vn[i]) : 0.0;
+      tension = tension > 0 ? tension : 0.0;
+      top = tension > top ? tension : top;
+      any |= tension >= load[i - 1];
+    }
+    f.peak_N = top;
+    f.crossing = any;
+    from = r->path_count + 1;
+  }
+  for (size_t i = from; i < nodes; ++i) {
+    vn[i] += 0.5 * h * an[i];
+    const double ke = mass[i] * vn[i] * vn[i];
+    if (i & 1) odd += ke; else even += ke;
+  }
+  *kinetic_J = 0.5 * (even + odd);
+  if (!r->path_contiguous) tension_scan(r, r->vn, &f.peak_N, &f.crossing);
   return f;
 }
 
@@ -834,7 +1066,7 @@ static tt_status apply_breaks(run_state *r, run_loop *lp, size_t event_segment, 
     lp->f = forces(r, r->x, r->a);
     if (r->implicit) {
       build_path(r);
-      tension_scan(r, r->x, r->v, &lp->f.peak_N, &lp->f.crossing);
+      tension_scan(r, r->v, &lp->f.peak_N, &lp->f.crossing);
     }
     event_segment = SIZE_MAX;
     if (lp->f.crossing) {
@@ -872,16 +1104,14 @@ static double verlet_step(run_state *r, run_loop *lp, size_t *event_segment,
   double h = lp->h_full;
   *event_segment = SIZE_MAX;
   if (r->implicit) {
-    double work;
-    lp->f = implicit_step(r, lp->t, h, &work);
+    double work, kin;
+    lp->f = implicit_step(r, lp->t, h, &work, &kin);
     if (lp->f.crossing) {
       const double theta = locate_crossing_implicit(r, h, event_segment);
       h = theta * h;
-      lp->f = implicit_step(r, lp->t, h, &work);
+      lp->f = implicit_step(r, lp->t, h, &work, &kin);
     }
     lp->dissipated += work;
-    double kin = 0.0;
-    for (size_t i = 0; i < r->nodes; ++i) kin += 0.5 * r->mass[i] * r->vn[i] * r->vn[i];
     return finish_step(r, lp, h, kin, kinetic);
   }
   r->force_scale = force_share(r, lp->t + h);
@@ -894,12 +1124,16 @@ static double verlet_step(run_state *r, run_loop *lp, size_t *event_segment,
   }
   /* the closing half kick, and the kinetic energy with it (a break's
    * split of riding nodes keeps it) */
-  double kin = 0.0;
-  for (size_t i = 0; i < r->nodes; ++i) {
-    r->vn[i] += 0.5 * h * r->an[i];
-    kin += 0.5 * r->mass[i] * r->vn[i] * r->vn[i];
+  const size_t nodes = r->nodes;
+  const double *restrict mass = r->mass, *restrict an = r->an;
+  double *restrict vn = r->vn;
+  double even = 0.0, odd = 0.0; /* two sums: half the chain of adds */
+  for (size_t i = 0; i < nodes; ++i) {
+    vn[i] += 0.5 * h * an[i];
+    const double ke = mass[i] * vn[i] * vn[i];
+    if (i & 1) odd += ke; else even += ke;
   }
-  return finish_step(r, lp, h, kin, kinetic);
+  return finish_step(r, lp, h, 0.5 * (even + odd), kinetic);
 }
 
 static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup,
@@ -925,7 +1159,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   r->force_scale = force_share(r, 0.0);
   if (r->implicit) build_path(r);
   lp.f = forces(r, r->x, r->a);
-  if (r->implicit) tension_scan(r, r->x, r->v, &lp.f.peak_N, &lp.f.crossing);
+  if (r->implicit) tension_scan(r, r->v, &lp.f.peak_N, &lp.f.crossing);
   const double x_top0 = r->x[l->top], x_bottom0 = r->x[l->bottom];
   double x_top_before = x_top0, x_bottom_before = x_bottom0;
   double share_before = r->force_scale, ramp_work = 0.0;
