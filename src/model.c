@@ -87,6 +87,13 @@ void tt_model_options_write(tt_yaml_out *y, const tt_model_type *type, const voi
   tt_key_rows_write(y, t->rows, t->count, options);
 }
 
+void tt_model_discretisation_write(tt_yaml_out *y, size_t segments_per_element,
+                                   int segments_converged) {
+  if (segments_per_element == 0) return;
+  tt_yaml_out_uint(y, "segments_per_element", segments_per_element);
+  if (segments_converged == 0) tt_yaml_out_bool(y, "segments_converged", 0);
+}
+
 void tt_model_options_describe(char *out, size_t size, const tt_model_type *type,
                                const void *options) {
   const tt_key_table *t = type->options->table;

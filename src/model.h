@@ -289,6 +289,14 @@ tt_status tt_model_options_load(tt_schema *ctx, const yaml_node_t *map, const tt
                                 void *options);
 /* Writes the settings as the section's keys into an open mapping. */
 void tt_model_options_write(tt_yaml_out *y, const tt_model_type *type, const void *options);
+/* Writes the discretisation a result used into an open mapping:
+ * segments_per_element (when > 0; nothing for a model that is not
+ * discretised) and, where auto's doubling stopped before two levels agreed
+ * (segments_converged == 0), segments_converged: false.  The fields of
+ * tt_model_stats and tt_model_critical; every writer of a result that
+ * used an integrated model calls this, so the keys are named once. */
+void tt_model_discretisation_write(tt_yaml_out *y, size_t segments_per_element,
+                                   int segments_converged);
 /* The settings in words for a report ("1 segment(s) per element, damping
  * ratio 0, energy tolerance 0.0001"). */
 void tt_model_options_describe(char *out, size_t size, const tt_model_type *type,

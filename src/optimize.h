@@ -185,6 +185,9 @@ typedef struct {
   const tt_model_type *model;  /* the truth model that ran */
   tt_status status;            /* TT_OK, or why the truth model could not answer */
   double critical_velocity_mps;      /* the system's case, just taut */
+  double first_break_velocity_mps;   /* the same case's lowest that breaks a primary */
+  size_t segments_per_element;       /* the same case's discretisation (0: none) */
+  int segments_converged;            /* as tt_model_critical's (model.h) */
   double critical_velocity_min_mps;  /* the least over it and every load case */
   double exact_critical_velocity_mps;
   int judges;                  /* truth_model: lumped with critical_velocity_min */

@@ -260,6 +260,53 @@ static void write_sampling(tt_yaml_out *y, const tt_optimize_result *r) {
   tt_yaml_out_end_map(y);
 }
 
+/* lumped_recheck: the truth check with the tether's inertia (src/MODEL.md
+ * section 13): the truth model's settings (settings:, as critical and
+ * simulate print them: the discretisation asked for and the starting
+ * state), its critical and first-break velocity of the system's case with
+ * the discretisation it used, the least over the load cases, and the
+ * verdict when it judges critical_velocity_min. */
+static void write_truth_check(tt_yaml_out *y, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_design_spec *spec = r->spec;
+  const tt_truth_check *t = &r->lumped;
+  const tt_model_type *truth = t->model;
+  tt_yaml_out_begin_map(y, "lumped_recheck");
+  if (truth->options != NULL) {
+    tt_yaml_out_begin_map(y, "settings");
+    tt_model_options_write(y, truth, tt_model_settings_of(&p->models, truth));
+    tt_yaml_out_end_map(y);
+  }
+  if (t->status == TT_OK) {
+    tt_yaml_out_double(y, "critical_velocity", t->critical_velocity_mps);
+    tt_yaml_out_double(y, "first_break_velocity", t->first_break_velocity_mps);
+    tt_model_discretisation_write(y, t->segments_per_element, t->segments_converged);
+    if (p->load_case_count > 0) {
+      tt_yaml_out_double(y, "critical_velocity_all_cases", t->critical_velocity_min_mps);
+    }
+    tt_yaml_out_double(y, "critical_velocity_relative_tolerance", truth->critical_tolerance);
+    tt_yaml_out_double(y, "exact_critical_velocity", t->exact_critical_velocity_mps);
+    tt_yaml_out_double(y, "difference",
+                       t->exact_critical_velocity_mps > 0
+                           ? t->critical_velocity_mps / t->exact_critical_velocity_mps - 1.0
+                           : 0.0);
+  } else {
+    tt_yaml_out_string(y, "error", tt_status_str(t->status));
+    if (t->status == TT_ERR_BUDGET && truth->describe_budget != NULL) {
+      char budget[320];
+      truth->describe_budget(budget, sizeof budget);
+      tt_yaml_out_string(y, "budget", budget);
+    }
+  }
+  tt_yaml_out_string(y, "truth_model", spec->truth_model != NULL
+                                           ? spec->truth_model->name
+                                           : tt_model_for_role(TT_ROLE_REFERENCE)->name);
+  if (t->judges) {
+    tt_yaml_out_double(y, "critical_velocity_min", spec->limit[TT_CON_CRITICAL_VELOCITY_MIN]);
+    tt_yaml_out_bool(y, "critical_velocity_min_met", t->met);
+  }
+  tt_yaml_out_end_map(y);
+}
+
 static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum;
@@ -321,43 +368,7 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
     tt_yaml_out_double(&y, "arrest_probability", o->exact.arrest_probability);
   }
   tt_yaml_out_end_map(&y);
-  if (r->lumped.run) {
-    /* the truth check with the tether's inertia (src/MODEL.md section 13) */
-    tt_yaml_out_begin_map(&y, "lumped_recheck");
-    const tt_model_type *truth = r->lumped.model;
-    if (truth->options != NULL) {
-      tt_model_options_write(&y, truth, tt_model_settings_of(&p->models, truth));
-    }
-    if (r->lumped.status == TT_OK) {
-      tt_yaml_out_double(&y, "critical_velocity", r->lumped.critical_velocity_mps);
-      if (p->load_case_count > 0) {
-        tt_yaml_out_double(&y, "critical_velocity_all_cases", r->lumped.critical_velocity_min_mps);
-      }
-      tt_yaml_out_double(&y, "critical_velocity_relative_tolerance", truth->critical_tolerance);
-      tt_yaml_out_double(&y, "exact_critical_velocity", r->lumped.exact_critical_velocity_mps);
-      tt_yaml_out_double(&y, "difference",
-                         r->lumped.exact_critical_velocity_mps > 0
-                             ? r->lumped.critical_velocity_mps /
-                                       r->lumped.exact_critical_velocity_mps -
-                                   1.0
-                             : 0.0);
-    } else {
-      tt_yaml_out_string(&y, "error", tt_status_str(r->lumped.status));
-      if (r->lumped.status == TT_ERR_BUDGET && truth->describe_budget != NULL) {
-        char budget[320];
-        truth->describe_budget(budget, sizeof budget);
-        tt_yaml_out_string(&y, "budget", budget);
-      }
-    }
-    tt_yaml_out_string(&y, "truth_model", spec->truth_model != NULL
-                                              ? spec->truth_model->name
-                                              : tt_model_for_role(TT_ROLE_REFERENCE)->name);
-    if (r->lumped.judges) {
-      tt_yaml_out_double(&y, "critical_velocity_min", spec->limit[TT_CON_CRITICAL_VELOCITY_MIN]);
-      tt_yaml_out_bool(&y, "critical_velocity_min_met", r->lumped.met);
-    }
-    tt_yaml_out_end_map(&y);
-  }
+  if (r->lumped.run) write_truth_check(&y, p, r);
   tt_yaml_out_begin_map(&y, "start");
   write_point_variables(&y, spec, &r->start);
   write_point_objective(&y, spec, &r->start);

@@ -15,7 +15,8 @@ void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *sp
   out->run = 1;
   out->model = tt_design_model(spec, TT_ROLE_TRUTH);
   out->exact_critical_velocity_mps = optimum->exact.critical_velocity_mps;
-  out->critical_velocity_mps = NAN;
+  out->critical_velocity_mps = out->first_break_velocity_mps = NAN;
+  out->segments_converged = -1;
   tt_strengths *strengths = NULL;
   tt_status status = TT_OK;
   if (problem->scatter.enabled) {
@@ -32,7 +33,12 @@ void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *sp
     status = tt_snap_setup_init(&setup, &optimum->chain, strengths, &problem->system, 1.0, NULL);
   }
   if (status == TT_OK) {
-    status = tt_model_critical_velocity_for(&truth, &setup, &out->critical_velocity_mps);
+    tt_model_critical found;
+    status = tt_model_critical_of(&truth, &setup, &found);
+    out->critical_velocity_mps = found.critical_mps;
+    out->first_break_velocity_mps = found.first_break_mps;
+    out->segments_per_element = found.segments_per_element;
+    out->segments_converged = found.segments_converged;
   }
   /* critical_velocity_min holds for every load case too (its own forces
    * and start), as the exact model judges it */

@@ -12,7 +12,8 @@
 
 /* The truth model's critical velocity of the optimum (its whole cells,
  * the problem's strength realisation, the system's masses and forces, a
- * just-taut start) and the least over it and every load case; with
+ * just-taut start), with that case's first-break velocity and
+ * discretisation, and the least over it and every load case; with
  * design.truth_model naming it, its verdict on critical_velocity_min.
  * out->status says why the truth model could not answer (TT_ERR_NOMEM:
  * no verdict). */

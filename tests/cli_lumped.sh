@@ -9,6 +9,10 @@
 #  - the lumped: section: its keys are read (more segments change the
 #    answer), bad values, unknown keys and a design.truth_model typo are
 #    located errors (exit 2, no output), and so is a tether without mass;
+#  - simulate names the discretisation it used (segments_per_element, and
+#    segments_converged: false where auto's doubling stopped), which gives
+#    what a fixed k gives, in every load case too; lumped_recheck's first
+#    break, critical velocity and k are critical's for the optimum;
 #  - optimize writes lumped_recheck, and with truth_model: lumped a
 #    critical_velocity_min that only the massless model meets makes the
 #    job infeasible.
@@ -46,6 +50,88 @@ last=$(tail -1 "$scratch/h.csv" | cut -d, -f6)
 maxe=$(awk '$1 == "max_elongation:" { print $2 }' "$scratch/sim.out")
 awk -v a="$last" -v b="$maxe" 'BEGIN { exit !(a <= b * (1 + 1e-12) && a >= 0.9 * b) }' &&
   pass "the history ends near max_elongation ($last, $maxe)" || fail "history end $last, max $maxe"
+
+# the discretisation simulate names after the summary: auto's k is one of
+# 1, 2, 4 and gives the summary the fixed k gives; k/2 disagrees with k
+# (else auto would have kept k/2), and where auto says nothing more 2k
+# agrees with k (outcome, broken primaries, peak force within 1 %);
+# segments_converged: false where it stopped without two agreeing
+summary_of() {
+  grep -E '^(outcome|broken_primaries|peak_force|max_elongation|end_time|dissipated_energy|release_velocity):' "$1"
+}
+with_k() {
+  sed "/^tether:/i lumped: {segments_per_element: $1}" "$n15" >"$scratch/sk$1.yaml"
+  "$tether" simulate "$scratch/sk$1.yaml" --model lumped --velocity "$2" >"$3"
+}
+agree() {
+  awk -v a="$1" -v b="$2" 'FNR == 1 { f++ } { v[f, $1] = $2 }
+    END { p = v[1, "peak_force:"]; q = v[2, "peak_force:"]; m = p > q ? p : q
+          exit !(v[1, "outcome:"] == v[2, "outcome:"] &&
+                 v[1, "broken_primaries:"] == v[2, "broken_primaries:"] &&
+                 (p - q <= 0.01 * m && q - p <= 0.01 * m)) }' "$1" "$2"
+}
+# (the top level's key: settings: holds the k asked for)
+used_k() { awk '/^segments_per_element:/ { print $2 }' "$1"; }
+ka=$(used_k "$scratch/plain.out")
+[ "$ka" = 1 ] || [ "$ka" = 2 ] || [ "$ka" = 4 ] &&
+  pass "simulate --model lumped names the k it used ($ka)" || fail "segments_per_element: '$ka'"
+unconverged=0
+for v in 6 8 13 30; do
+  "$tether" simulate "$n15" --model lumped --velocity "$v" >"$scratch/a.out"
+  k=$(used_k "$scratch/a.out")
+  conv=$(awk '$1 == "segments_converged:" { print $2 }' "$scratch/a.out")
+  [ "$conv" = false ] && unconverged=$((unconverged + 1))
+  if [ "$k" != 1 ] && [ "$k" != 2 ] && [ "$k" != 4 ]; then
+    fail "$v m/s: segments_per_element '$k'"
+    continue
+  fi
+  with_k "$k" "$v" "$scratch/k.out"
+  kf=$(used_k "$scratch/k.out")
+  if cmp -s <(summary_of "$scratch/a.out") <(summary_of "$scratch/k.out") && [ "$kf" = "$k" ] &&
+    ! grep -q '^segments_converged:' "$scratch/k.out"; then
+    pass "$v m/s: auto's k = $k gives the summary of a fixed $k (which names $kf, no segments_converged)"
+  else
+    fail "$v m/s: auto k $k, fixed names '$kf': $(diff <(summary_of "$scratch/a.out") <(summary_of "$scratch/k.out") | tr '\n' ' ')"
+  fi
+  if [ "$k" -gt 1 ]; then
+    with_k $((k / 2)) "$v" "$scratch/half.out"
+    ! agree "$scratch/half.out" "$scratch/k.out" && pass "$v m/s: $((k / 2)) disagrees with $k" ||
+      fail "$v m/s: $((k / 2)) agrees with $k, auto should have kept $((k / 2))"
+  fi
+  if [ -z "$conv" ]; then
+    if [ "$k" -lt 4 ]; then
+      with_k $((2 * k)) "$v" "$scratch/double.out"
+      agree "$scratch/k.out" "$scratch/double.out" && pass "$v m/s: converged: $((2 * k)) agrees with $k" ||
+        fail "$v m/s: no segments_converged: false, yet $((2 * k)) disagrees with $k"
+    else
+      fail "$v m/s: k = 4, the finest, without segments_converged: false"
+    fi
+  elif [ "$conv" != false ]; then
+    fail "$v m/s: segments_converged: '$conv'"
+  fi
+done
+# at 6 and 8 m/s the bundled n15's doubling reaches 4 without two agreeing
+[ "$unconverged" -gt 0 ] && pass "segments_converged: false where the doubling stopped ($unconverged of 4)" ||
+  fail "no velocity of 6, 8, 13, 30 m/s stopped unconverged"
+# every load case names its own k: auto's is the one --case NAME names,
+# a fixed k is that k in every case; the massless models name none
+small=tests/data/alloc/small.yaml
+"$tether" simulate "$small" --model lumped >"$scratch/cases.out"
+cases_ok=1
+for name in snap gust; do
+  kc=$(awk -v n="  $name:" '$0 == n { b = 1; next } /^  [^ ]/ { b = 0 }
+    b && /^    segments_per_element:/ { print $2 }' "$scratch/cases.out")
+  "$tether" simulate "$small" --model lumped --case "$name" >"$scratch/case.out"
+  k1=$(used_k "$scratch/case.out")
+  [ -n "$kc" ] && [ "$kc" = "$k1" ] || { cases_ok=0; fail "case $name: k '$kc' in load_cases, '$k1' with --case"; }
+done
+[ "$cases_ok" = 1 ] && pass "every load case names the k --case gives it"
+sed '/^tether:/i lumped: {segments_per_element: 2}' "$small" >"$scratch/small-k2.yaml"
+ks=$("$tether" simulate "$scratch/small-k2.yaml" --model lumped |
+  awk '/^    segments_per_element:/ { print $2 }' | sort | uniq -c | awk '{ print $1 "x" $2 }')
+[ "$ks" = 2x2 ] && pass "a fixed k is every load case's k" || fail "fixed 2 gives '$ks'"
+none=$( { "$tether" simulate "$small" --model both; "$tether" simulate "$n15"; } | grep -c 'segments_')
+[ "$none" = 0 ] && pass "exact and --model both name no discretisation" || fail "$none segments_ keys"
 
 # critical: the bracket holds at 1 % either side
 "$tether" critical "$n15" --model lumped >"$scratch/crit.out"
@@ -120,6 +206,26 @@ expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$te
 awk '/^lumped_recheck:/ { b = 1; next } /^[^ ]/ { b = 0 }
   b && $1 == "critical_velocity:" && $2 + 0 > 0 { ok = 1 } END { exit !ok }' "$scratch/opt/optimize.yaml" &&
   pass "optimize writes lumped_recheck, with its critical velocity" || fail "no lumped_recheck"
+# lumped_recheck's first break, critical velocity and k are those critical
+# --model lumped finds for the optimum (optimum.yaml, the same file), and
+# the settings sit apart from the k used
+recheck() {
+  awk -v k="$1" '/^lumped_recheck:/ { b = 1; next } /^[^ ]/ { b = 0 }
+    b && $1 == k ":" && /^  [^ ]/ { print $2 }' "$scratch/opt/optimize.yaml"
+}
+"$tether" critical "$scratch/opt/optimum.yaml" --model lumped >"$scratch/opt-crit.out"
+top() { awk -v k="$1" '$1 == k ":" && /^[^ ]/ { print $2 }' "$scratch/opt-crit.out"; }
+rc=$(recheck critical_velocity) rf=$(recheck first_break_velocity) rk=$(recheck segments_per_element)
+if [ -n "$rf" ] && [ "$rc" = "$(top critical_velocity)" ] && [ "$rf" = "$(top first_break_velocity)" ] &&
+  [ "$rk" = "$(top segments_per_element)" ] && { [ "$rk" = 1 ] || [ "$rk" = 2 ] || [ "$rk" = 4 ]; } &&
+  [ "$(recheck segments_converged)" = "$(top segments_converged)" ] &&
+  awk -v f="$rf" -v c="$rc" 'BEGIN { exit !(f > 0 && f <= c) }'; then
+  pass "lumped_recheck: first break $rf <= critical $rc m/s with k = $rk, as critical finds them"
+else
+  fail "lumped_recheck $rf / $rc / k '$rk'; critical: $(tr '\n' ' ' <"$scratch/opt-crit.out")"
+fi
+grep -A2 '^lumped_recheck:' "$scratch/opt/optimize.yaml" | grep -q '^    segments_per_element: auto$' &&
+  pass "lumped_recheck's settings: keep the k asked for (auto)" || fail "no settings: in lumped_recheck"
 # the reliability kite's optimum has a lumped critical velocity of about 30 m/s:
 # 100 m/s is met by the massless model (221 m/s), not by the lumped one
 sed -e 's/^design:/design:\n  truth_model: lumped/' \

@@ -283,10 +283,11 @@ int cli_snap_velocity(const char *command, const cli_case *c, const char *overri
 tt_status cli_case_summary(const cli_case *c, const tt_model_type *model, double velocity,
                            tt_snap_summary *out);
 /* The same for the system `system` (a load case's) from start state
- * `start` (snap.h). */
+ * `start` (snap.h), with what an integrated model measured beside it in
+ * `stats` (may be NULL; its discretisation among them). */
 tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *model,
                                 const tt_system *system, double velocity, tt_start_state start,
-                                tt_snap_summary *out);
+                                tt_snap_summary *out, tt_model_stats *stats);
 
 /* Whether `type` can be prepared for the case (the lumped model needs the
  * elements' mass): prints the located reason the model gives; exit code

@@ -32,7 +32,7 @@ cli_model cli_model_reference(void) {
 
 tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
                                 const tt_system *system, double velocity, tt_start_state start,
-                                tt_snap_summary *out) {
+                                tt_snap_summary *out, tt_model_stats *stats) {
   const tt_chain *chain = &c->problem->chain;
   tt_snap_setup setup;
   tt_status status = tt_snap_setup_init_state(&setup, chain, c->strengths, system, velocity, start,
@@ -41,14 +41,14 @@ tt_status cli_case_summary_from(const cli_case *c, const tt_model_type *type,
   tt_model model;
   status = tt_model_prepare(&model, type, chain, c->strengths, (double)chain->cells,
                             &c->problem->models, NULL);
-  if (status == TT_OK) status = tt_model_summary(&model, &setup, out);
+  if (status == TT_OK) status = tt_model_response(&model, &setup, 0.0, NULL, NULL, out, stats);
   tt_model_release(&model);
   return status;
 }
 
 tt_status cli_case_summary(const cli_case *c, const tt_model_type *type, double velocity,
                            tt_snap_summary *out) {
-  return cli_case_summary_from(c, type, &c->problem->system, velocity, TT_START_SLACK, out);
+  return cli_case_summary_from(c, type, &c->problem->system, velocity, TT_START_SLACK, out, NULL);
 }
 
 tt_status cli_case_critical_found(const cli_case *c, const tt_model_type *type,

@@ -104,11 +104,7 @@ static void write_found(tt_yaml_out *y, const tt_model_type *type, const tt_mode
     tt_yaml_out_double(y, "relative_tolerance", type->critical_tolerance);
   }
   if (f->resolution > 0) tt_yaml_out_double(y, "resolution", f->resolution);
-  if (f->segments_per_element > 0) {
-    tt_yaml_out_uint(y, "segments_per_element", f->segments_per_element);
-    /* auto's doubling that stopped before two discretisations agreed */
-    if (f->segments_converged == 0) tt_yaml_out_bool(y, "segments_converged", 0);
-  }
+  tt_model_discretisation_write(y, f->segments_per_element, f->segments_converged);
 }
 
 /* load_cases: every case's critical velocity by the chosen model (or both). */

@@ -17,7 +17,11 @@ static const char *simulate_help =
     "tether has just become taut at the snap velocity.  Prints YAML: model,\n"
     "snap_velocity [m/s], outcome (arrested or failed), broken_primaries,\n"
     "peak_force [N], max_elongation [m], end_time [s], dissipated_energy [J],\n"
-    "release_velocity [m/s] (0 when arrested).  With a load_cases: list and\n"
+    "release_velocity [m/s] (0 when arrested).  --model lumped also prints\n"
+    "settings: (its lumped: section, initial_velocity the starting state) and\n"
+    "after the summary segments_per_element, the k used (auto: the first k that\n"
+    "twice as many agree with; segments_converged: false where the doubling\n"
+    "stopped before two agreed).  With a load_cases: list and\n"
     "neither --velocity nor --case, every case: load_cases:, for each its\n"
     "initial_state, snap_velocity and the summary (a tensioned case starts in the\n"
     "steady forces' equilibrium, src/MODEL.md section 12).\n"
@@ -90,10 +94,10 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
   return code;
 }
 
-/* The summary of one response, or with both models both and their
- * difference. */
+/* The summary of one response and the discretisation it used (`stats`:
+ * its model's), or with both models both and their difference. */
 static void write_response(tt_yaml_out *y, cli_model model, const tt_snap_summary *summary,
-                           const tt_snap_summary *exact) {
+                           const tt_model_stats *stats, const tt_snap_summary *exact) {
   if (model.both) {
     tt_yaml_out_begin_map(y, "approx");
     cli_write_summary(y, summary);
@@ -106,21 +110,23 @@ static void write_response(tt_yaml_out *y, cli_model model, const tt_snap_summar
     tt_yaml_out_end_map(y);
   } else {
     cli_write_summary(y, summary);
+    tt_model_discretisation_write(y, stats->segments_per_element, stats->segments_converged);
   }
 }
 
-/* The summary of the chosen model, or with both the search model's in
- * `summary` and the reference model's in `exact`; *failed names the model
- * that failed. */
+/* The summary of the chosen model with its stats, or with both the
+ * search model's in `summary` (and `stats`) and the reference model's in
+ * `exact`; *failed names the model that failed. */
 static tt_status response_of(const cli_case *c, cli_model model, const tt_system *system,
                              double velocity, tt_start_state start, tt_snap_summary *summary,
-                             tt_snap_summary *exact, const tt_model_type **failed) {
+                             tt_model_stats *stats, tt_snap_summary *exact,
+                             const tt_model_type **failed) {
   const tt_model_type *first = model.both ? tt_model_for_role(TT_ROLE_SEARCH) : model.model;
   *failed = first;
-  tt_status status = cli_case_summary_from(c, first, system, velocity, start, summary);
+  tt_status status = cli_case_summary_from(c, first, system, velocity, start, summary, stats);
   if (status == TT_OK && model.both) {
     *failed = tt_model_for_role(TT_ROLE_REFERENCE);
-    status = cli_case_summary_from(c, *failed, system, velocity, start, exact);
+    status = cli_case_summary_from(c, *failed, system, velocity, start, exact, NULL);
   }
   return status;
 }
@@ -141,9 +147,10 @@ static int simulate_cases(const cli_case *c, cli_model model) {
     tt_load_case_system(p, lc, &system);
     const tt_start_state start = lc->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
     tt_snap_summary summary, exact;
+    tt_model_stats stats;
     const tt_model_type *failed = NULL;
-    const tt_status status =
-        response_of(c, model, &system, lc->snap_velocity_mps, start, &summary, &exact, &failed);
+    const tt_status status = response_of(c, model, &system, lc->snap_velocity_mps, start,
+                                         &summary, &stats, &exact, &failed);
     if (status != TT_OK) {
       if (status == TT_ERR_RANGE) {
         fprintf(stderr, "%s: error: load case '%s': its steady forces alone break the tether: no "
@@ -159,7 +166,7 @@ static int simulate_cases(const cli_case *c, cli_model model) {
     tt_yaml_out_begin_map(&y, lc->name);
     tt_yaml_out_string(&y, "initial_state", tt_start_state_str(start));
     tt_yaml_out_double(&y, "snap_velocity", lc->snap_velocity_mps);
-    write_response(&y, model, &summary, &exact);
+    write_response(&y, model, &summary, &stats, &exact);
     tt_yaml_out_end_map(&y);
   }
   tt_yaml_out_end_map(&y);
@@ -252,10 +259,11 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
   }
   tt_snap_summary summary, exact;
+  tt_model_stats stats;
   if (code == TT_EXIT_OK) {
     const tt_model_type *failed = NULL;
     const tt_status status =
-        response_of(&c, model, &system, velocity, start, &summary, &exact, &failed);
+        response_of(&c, model, &system, velocity, start, &summary, &stats, &exact, &failed);
     if (status != TT_OK) {
       cli_print_model_failure(file, failed, status);
       code = TT_EXIT_FAILED;
@@ -287,7 +295,7 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
       tt_yaml_out_string(&y, "initial_state", tt_start_state_str(start));
     }
     tt_yaml_out_double(&y, "snap_velocity", velocity);
-    write_response(&y, model, &summary, &exact);
+    write_response(&y, model, &summary, &stats, &exact);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
     if (code == TT_EXIT_OK && !model.both) cli_warn_domain(file, &c, model.model, (double)NAN);
