@@ -1293,12 +1293,33 @@ static void prepare_run(run_state *r, const tt_snap_setup *setup) {
 #define LUMPED_FIRST_FRACTION 0.9
 #define LUMPED_ROUNDING_RESIDUAL 1e-8
 
-/* The response with the step refined until the energy balance holds;
+/* The event check halves the step at most this many times. */
+#define LUMPED_EVENT_REFINEMENTS_MAX 4
+
+/* Whether two runs' events agree: the same outcome and broken
+ * primaries, the end times (failure or arrest) within `tolerance`
+ * relative; *difference the end times' relative difference. */
+static int events_agree(const run_result *a, const run_result *b, double tolerance,
+                        double *difference) {
+  const double ta = a->summary.end_time_s, tb = b->summary.end_time_s;
+  const double scale = fmax(fabs(ta), fabs(tb));
+  *difference = scale > 0 ? fabs(ta - tb) / scale : 0.0;
+  return a->summary.outcome == b->summary.outcome &&
+         a->summary.broken_primaries == b->summary.broken_primaries && *difference <= tolerance;
+}
+
+/* The response with the step refined until the energy balance holds
+ * and, with *events (not NULL), until a run at half the step ends at the
+ * same time within sqrt(tolerance) (1 % at the default 1e-4: an energy
+ * error goes as the square of a trajectory's), with the same outcome and
+ * broken primaries; *events then says whether it did (1), or the step
+ * could not be refined that far (0), and *difference the last two end
+ * times' relative difference.  The finer run is the one returned.
  * *fraction_io: the step as a fraction of the stability limit to start
  * from (0: LUMPED_FIRST_FRACTION), on return the one that held. */
 static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *fraction_io,
                          double sample_step_s, tt_model_sample_fn sample, void *user,
-                         run_result *res, size_t *runs) {
+                         run_result *res, size_t *runs, int *events, double *difference) {
   run_state r;
   if (run_alloc(&r, l) != TT_OK) return TT_ERR_NOMEM;
   segment *seg = malloc(l->segments * sizeof *seg);
@@ -1334,6 +1355,31 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
     }
     previous = res->residual;
   }
+  if (status == TT_OK && events != NULL) {
+    /* the event times: halve the step until two runs agree */
+    const double tolerance = sqrt(l->options.tolerance);
+    *events = 0;
+    *difference = HUGE_VAL;
+    for (int refinement = 0; refinement < LUMPED_EVENT_REFINEMENTS_MAX; ++refinement) {
+      if (2.0 * (double)res->steps > step_budget(l)) break;
+      run_result finer;
+      plain.fraction = 0.5 * fraction;
+      *runs += 1;
+      const tt_status st = run_once(&r, seg, setup, &plain, &finer);
+      if (st == TT_ERR_BUDGET) break;
+      if (st != TT_OK) {
+        status = st;
+        break;
+      }
+      fraction *= 0.5;
+      const int agree = events_agree(res, &finer, tolerance, difference);
+      *res = finer;
+      if (agree) {
+        *events = 1;
+        break;
+      }
+    }
+  }
   if (status == TT_OK && sample != NULL) {
     run_settings with = {fraction, sample_step_s, sample, user};
     status = run_once(&r, seg, setup, &with, res);
@@ -1352,8 +1398,10 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
   double fraction = 0.0;
   size_t runs = 0;
   if (sample != NULL && !(sample_step_s > 0 && isfinite(sample_step_s))) return TT_ERR_INVALID;
-  const tt_status status =
-      respond(lumped, setup, &fraction, sample_step_s, sample, user, &res, &runs);
+  int events = -1;
+  double difference = 0.0;
+  const tt_status status = respond(lumped, setup, &fraction, sample_step_s, sample, user, &res,
+                                   &runs, &events, &difference);
   if (status != TT_OK) return status;
   *out = res.summary;
   if (stats != NULL) {
@@ -1366,6 +1414,8 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
     stats->tether_mass_kg = lumped->tether_mass_kg;
     stats->segments_per_element = lumped->options.segments_per_element;
     stats->segments_converged = -1;
+    stats->event_time_difference = difference;
+    stats->events_converged = events;
   }
   return TT_OK;
 }
@@ -1394,7 +1444,7 @@ static void fails_at(const tt_lumped *l, const tt_snap_setup *base, double u, do
   size_t runs;
   out->velocity_mps = u;
   out->fraction = fraction;
-  out->status = respond(l, &setup, &out->fraction, 0.0, NULL, NULL, &res, &runs);
+  out->status = respond(l, &setup, &out->fraction, 0.0, NULL, NULL, &res, &runs, NULL, NULL);
   out->failed = out->status == TT_OK && res.summary.outcome == TT_OUTCOME_FAILED;
   out->broken_primaries = out->status == TT_OK ? res.summary.broken_primaries : 0;
   out->broke = out->failed || out->broken_primaries > 0;
@@ -1618,7 +1668,7 @@ tt_status tt_lumped_critical_velocity(const tt_lumped *lumped, const tt_snap_set
 
 static const tt_key_choice segment_names[] = {
     {"auto", TT_LUMPED_SEGMENTS_AUTO,
-     "doubled from 1 (up to 4) until the outcome and the critical velocity change by less than 1 %"},
+     "doubled from 1 (up to 8) until the outcome and the critical velocity change by less than 1 %"},
 };
 static const tt_key_choice velocity_starts[] = {
     {"linear", TT_LUMPED_VELOCITY_LINEAR,
@@ -1677,7 +1727,7 @@ static const tt_model_options_type lumped_options_type = {
 /* A prepared lumped model: its tethers at the discretisations tried,
  * k = 1, 2, 4, ... (level i has k = 2^i), built when first needed; a
  * fixed k has only its own, in level 0. */
-#define LUMPED_LEVELS 3 /* k = 1 .. TT_LUMPED_AUTO_MAX */
+#define LUMPED_LEVELS 4 /* k = 1 .. TT_LUMPED_AUTO_MAX */
 typedef struct {
   tt_lumped_options options;
   const tt_chain *chain;

@@ -51,7 +51,7 @@ typedef struct tt_lumped_options {
 /* segments_per_element: auto doubles k from 1 up to this, until twice as
  * many segments change the outcome, broken primaries, peak force or
  * critical velocity by less than TT_LUMPED_AUTO_AGREEMENT. */
-#define TT_LUMPED_AUTO_MAX 4
+#define TT_LUMPED_AUTO_MAX 8
 #define TT_LUMPED_AUTO_AGREEMENT 0.01
 /* relative tolerance of the critical velocity's bracketing */
 #define TT_LUMPED_CRITICAL_TOLERANCE 1e-3

@@ -161,6 +161,13 @@ typedef struct {
   /* 1: chosen by auto, twice as many segments agreed within 1 %; 0: auto
    * reached its finest without agreeing; -1: set by the user */
   int segments_converged;
+  /* (integrated models) the response's end time (failure or arrest) against a run at half
+   * the step: their relative difference (0 where the closed form is
+   * exact), and 1 where it is within the model's event tolerance with
+   * the same outcome and broken primaries, 0 where the step could not be
+   * refined far enough, -1 not checked */
+  double event_time_difference;
+  int events_converged;
 } tt_model_stats;
 
 /* A critical velocity with what was found beside it (every model reports

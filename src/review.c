@@ -452,16 +452,26 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
   } else {
     snprintf(damping, sizeof damping, "no material damping (undamped: the harshest case)");
   }
-  tt_doc_paragraph(d, "Lumped model settings: %s, %zu segment(s) per element used (step %.4g s, "
-                      "largest energy-balance residual %.2g), with %s; the critical velocity is "
+  const tt_model_stats *st = &r->lumped_stats;
+  const char *discretisation =
+      st->segments_converged == 0 ? ", NOT converged in the discretisation (auto's finest, and "
+                                    "half as many segments disagreed by more than 1 %)"
+                                  : "";
+  const char *events = st->events_converged == 0
+                           ? ": more than the event tolerance, the event times are NOT converged "
+                             "in the step"
+                           : "";
+  tt_doc_paragraph(d, "Lumped model settings: %s, %zu segment(s) per element used%s (step %.4g s, "
+                      "largest energy-balance residual %.2g, the end time moved by %.2g "
+                      "(relative) when the step was halved%s), with %s; the critical velocity is "
                       "%s (the lumped outcome need not change only once with the velocity). "
                       "The massless model dissipates the energy released at a break; in the "
                       "lumped chain it stays, damped only by the material, and its impact on "
                       "the engaging secondary can break it: the material's damping and the "
                       "starting state decide how much of the massless answer survives "
                       "(src/MODEL.md section 13).",
-                   r->truth_settings, r->lumped_stats.segments_per_element,
-                   r->lumped_stats.step_s, r->lumped_stats.energy_residual, damping,
+                   r->truth_settings, st->segments_per_element, discretisation, st->step_s,
+                   st->energy_residual, st->event_time_difference, events, damping,
                    r->truth_method);
 }
 

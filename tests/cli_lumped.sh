@@ -52,7 +52,7 @@ awk -v a="$last" -v b="$maxe" 'BEGIN { exit !(a <= b * (1 + 1e-12) && a >= 0.9 *
   pass "the history ends near max_elongation ($last, $maxe)" || fail "history end $last, max $maxe"
 
 # the discretisation simulate names after the summary: auto's k is one of
-# 1, 2, 4 and gives the summary the fixed k gives; k/2 disagrees with k
+# 1, 2, 4, 8 and gives the summary the fixed k gives; k/2 disagrees with k
 # (else auto would have kept k/2), and where auto says nothing more 2k
 # agrees with k (outcome, broken primaries, peak force within 1 %);
 # segments_converged: false where it stopped without two agreeing
@@ -73,15 +73,15 @@ agree() {
 # (the top level's key: settings: holds the k asked for)
 used_k() { awk '/^segments_per_element:/ { print $2 }' "$1"; }
 ka=$(used_k "$scratch/plain.out")
-[ "$ka" = 1 ] || [ "$ka" = 2 ] || [ "$ka" = 4 ] &&
+[ "$ka" = 1 ] || [ "$ka" = 2 ] || [ "$ka" = 4 ] || [ "$ka" = 8 ] &&
   pass "simulate --model lumped names the k it used ($ka)" || fail "segments_per_element: '$ka'"
 unconverged=0
-for v in 6 8 13 30; do
+for v in 5.5 9 13 30; do
   "$tether" simulate "$n15" --model lumped --velocity "$v" >"$scratch/a.out"
   k=$(used_k "$scratch/a.out")
   conv=$(awk '$1 == "segments_converged:" { print $2 }' "$scratch/a.out")
   [ "$conv" = false ] && unconverged=$((unconverged + 1))
-  if [ "$k" != 1 ] && [ "$k" != 2 ] && [ "$k" != 4 ]; then
+  if [ "$k" != 1 ] && [ "$k" != 2 ] && [ "$k" != 4 ] && [ "$k" != 8 ]; then
     fail "$v m/s: segments_per_element '$k'"
     continue
   fi
@@ -99,20 +99,20 @@ for v in 6 8 13 30; do
       fail "$v m/s: $((k / 2)) agrees with $k, auto should have kept $((k / 2))"
   fi
   if [ -z "$conv" ]; then
-    if [ "$k" -lt 4 ]; then
+    if [ "$k" -lt 8 ]; then
       with_k $((2 * k)) "$v" "$scratch/double.out"
       agree "$scratch/k.out" "$scratch/double.out" && pass "$v m/s: converged: $((2 * k)) agrees with $k" ||
         fail "$v m/s: no segments_converged: false, yet $((2 * k)) disagrees with $k"
     else
-      fail "$v m/s: k = 4, the finest, without segments_converged: false"
+      fail "$v m/s: k = 8, the finest, without segments_converged: false"
     fi
   elif [ "$conv" != false ]; then
     fail "$v m/s: segments_converged: '$conv'"
   fi
 done
-# at 6 and 8 m/s the bundled n15's doubling reaches 4 without two agreeing
+# at 5.5 and 9 m/s the bundled n15's doubling reaches 8 without two agreeing
 [ "$unconverged" -gt 0 ] && pass "segments_converged: false where the doubling stopped ($unconverged of 4)" ||
-  fail "no velocity of 6, 8, 13, 30 m/s stopped unconverged"
+  fail "no velocity of 5.5, 9, 13, 30 m/s stopped unconverged"
 # every load case names its own k: auto's is the one --case NAME names,
 # a fixed k is that k in every case; the massless models name none
 small=tests/data/alloc/small.yaml

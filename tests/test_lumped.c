@@ -399,6 +399,68 @@ static void test_scatter_cells(void) {
              probe.first_break, transit);
 }
 
+/* The tolerance controls the event times (MODEL.md section 13, error
+ * control): on generated chains with tether mass, damping or none, and
+ * breaks, a response at the default tolerance that says its events
+ * converged ends within 1 % of the same response integrated at a
+ * tolerance 10^4 times tighter; most of them do say so; and what they
+ * report agrees with that. */
+static void test_event_times(void) {
+  printf("-- event times: the default tolerance puts the end within 1 %% of a converged one\n");
+  int checked = 0, cases = 0, said = 0;
+  double worst = 0.0;
+  for (int index = 0; index < 16; ++index) {
+    limit_case lc;
+    make_case(&lc, index);
+    if (lc.kind == 0) lc.velocity *= 2.5; /* breaks, and mostly a failure */
+    const double m = lc.system.airborne_mass_kg;
+    set_mass_ratio(&lc.chain, uniform(0.02, 0.5), m);
+    if (index % 3 != 2) {
+      /* a retardation time of 0.1 - 3 % of a primary's transit */
+      const double transit = lc.chain.primary.length_m *
+                             sqrt(lc.chain.primary.linear_density_kgpm /
+                                  lc.chain.primary.axial_rigidity_N);
+      const double tau = uniform(1e-3, 3e-2) * transit;
+      lc.chain.primary.retardation_time_s = tau;
+      lc.chain.secondary.retardation_time_s = tau;
+      lc.chain.connector.retardation_time_s = tau;
+    }
+    tt_snap_setup setup;
+    tt_snap_setup_init_state(&setup, &lc.chain, lc.strengths, &lc.system, lc.velocity, lc.start,
+                             NULL);
+    const size_t k = 1 + (size_t)(index % 2);
+    tt_lumped_options normal = {k, 0.0, 1e-4, TT_LUMPED_VELOCITY_LINEAR};
+    tt_lumped_options tight = {k, 0.0, 1e-8, TT_LUMPED_VELOCITY_LINEAR};
+    tt_snap_summary a, b;
+    tt_model_stats sa, sb;
+    const tt_status st = lumped_summary(&lc.chain, lc.strengths, &setup, &normal, &a, &sa);
+    const tt_status sr = lumped_summary(&lc.chain, lc.strengths, &setup, &tight, &b, &sb);
+    tt_strengths_destroy(lc.strengths);
+    if (!check_true(st == TT_OK, "case %d runs at the default tolerance", index)) continue;
+    if (sr != TT_OK || a.broken_primaries == 0) continue; /* no reference, or no event */
+    cases += 1;
+    if (sa.events_converged == 1) {
+      said += 1;
+      check_true(sa.event_time_difference <= 0.01,
+                 "case %d: converged events moved at most 1 %% with half the step (%.3g)",
+                 index, sa.event_time_difference);
+    }
+    if (sa.events_converged != 1 || sb.events_converged != 1) continue;
+    const double e = rel_error(a.end_time_s, b.end_time_s);
+    if (e > worst) worst = e;
+    checked += 1;
+    check_true(a.outcome == b.outcome && a.broken_primaries == b.broken_primaries && e <= 0.01,
+               "case %d (%zu cells, k = %zu, %s, %zu broken): end %.6g s against %.6g s (%.2g)",
+               index, lc.chain.cells, k, tt_outcome_str(a.outcome), a.broken_primaries,
+               a.end_time_s, b.end_time_s, e);
+  }
+  printf("   %d of %d responses with breaks say their events converged; %d checked against the "
+         "tight tolerance, worst %.3g\n",
+         said, cases, checked, worst);
+  check_true(cases >= 12 && 2 * checked >= cases,
+             "most generated responses are checked (%d of %d)", checked, cases);
+}
+
 /* ---- 4. an independent integration: GSL odeiv2 ------------------------------ */
 
 /* Two cells without connectors on an anchor: nodes 0 (airborne), 1 (the
@@ -583,6 +645,7 @@ int main(void) {
   test_energy();
   test_damping();
   test_scatter_cells();
+  test_event_times();
   test_gsl_reference();
   return check_report();
 }

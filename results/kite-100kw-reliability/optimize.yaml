@@ -104,11 +104,14 @@ design:
   critical_velocity_quantile: 181.47890110933764
   arrest_probability: 0.9997
 lumped_recheck:
-  segments_per_element: auto
-  damping_ratio: 0
-  tolerance: 0.0001
-  initial_velocity: linear
+  settings:
+    segments_per_element: auto
+    damping_ratio: 0
+    tolerance: 0.0001
+    initial_velocity: linear
   critical_velocity: 44.86352576762579
+  first_break_velocity: 44.86352576762579
+  segments_per_element: 2
   critical_velocity_relative_tolerance: 0.001
   exact_critical_velocity: 220.69953937332275
   difference: -0.7967212532703242

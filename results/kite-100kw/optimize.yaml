@@ -93,11 +93,14 @@ design:
   energy_gain: 5.954928553503624
   first_break_probability: 0.9991817320470334
 lumped_recheck:
-  segments_per_element: auto
-  damping_ratio: 0
-  tolerance: 0.0001
-  initial_velocity: linear
+  settings:
+    segments_per_element: auto
+    damping_ratio: 0
+    tolerance: 0.0001
+    initial_velocity: linear
   critical_velocity: 0
+  first_break_velocity: 0
+  segments_per_element: 1
   critical_velocity_all_cases: 0
   critical_velocity_relative_tolerance: 0.001
   exact_critical_velocity: 258.98096907967863

@@ -134,6 +134,8 @@ static tt_status write_load_cases(tt_yaml_out *y, const cli_case *c, cli_model m
     } else {
       tt_yaml_out_double(y, "critical_velocity", exact.critical_mps);
       tt_yaml_out_double(y, "first_break_velocity", exact.first_break_mps);
+      /* the case's own discretisation (auto may choose another k per case) */
+      tt_model_discretisation_write(y, exact.segments_per_element, exact.segments_converged);
     }
     /* a case at rest has no margin to state */
     if (lc->snap_velocity_mps > 0) {

@@ -21,7 +21,9 @@ static const char *simulate_help =
     "settings: (its lumped: section, initial_velocity the starting state) and\n"
     "after the summary segments_per_element, the k used (auto: the first k that\n"
     "twice as many agree with; segments_converged: false where the doubling\n"
-    "stopped before two agreed).  With a load_cases: list and\n"
+    "stopped before two agreed) and end_time_step_difference, how far the end\n"
+    "time moved when the step was halved (relative; events_converged: false\n"
+    "where it stayed above sqrt(lumped.tolerance)).  With a load_cases: list and\n"
     "neither --velocity nor --case, every case: load_cases:, for each its\n"
     "initial_state, snap_velocity and the summary (a tensioned case starts in the\n"
     "steady forces' equilibrium, src/MODEL.md section 12).\n"
@@ -111,6 +113,11 @@ static void write_response(tt_yaml_out *y, cli_model model, const tt_snap_summar
   } else {
     cli_write_summary(y, summary);
     tt_model_discretisation_write(y, stats->segments_per_element, stats->segments_converged);
+    if (stats->integrated && stats->events_converged >= 0) {
+      /* how far the end time moved when the step was halved */
+      tt_yaml_out_double(y, "end_time_step_difference", stats->event_time_difference);
+      if (stats->events_converged == 0) tt_yaml_out_bool(y, "events_converged", 0);
+    }
   }
 }
 

@@ -142,6 +142,35 @@ for segments in 2 4 8; do
   rm -f "$file"
 done
 
+# Damped against undamped, one response (src/MODEL.md section 13, the
+# dashpots' flow): the materials' damping as bundled and with their
+# retardation times removed, each at k = 1 and 2 and at 20 m/s (a failing
+# snap on both designs, every stage walked), the step refined as the
+# tolerance asks (so the steps may differ), and the ratio of the times.
+echo
+printf '%-14s %4s %12s %12s %12s %12s %8s
+' "lumped damped" k steps_none steps_damped s_none s_damped ratio
+damped_bench() {
+  local name=$1 source=$2 k=$3 plain damped a b
+  plain=$(mktemp)
+  damped=$(mktemp)
+  sed -e '/retardation_time/d' -e '/^load_cases:/,/^[a-z]/{/^load_cases:/d;/^- /d}' "$source" |
+    sed "/^tether:/i lumped: {segments_per_element: $k}" >"$plain"
+  sed -e '/^load_cases:/,/^[a-z]/{/^load_cases:/d;/^- /d}' "$source" |
+    sed "/^tether:/i lumped: {segments_per_element: $k}" >"$damped"
+  read -r a as < <("$tether" bench "$plain" --model lumped --velocity 20 --repeat 3 |
+    awk '$1 == "seconds_per_evaluation:" { s = $2 } $1 == "steps:" { n = $2 } END { print s, n }')
+  read -r b bs < <("$tether" bench "$damped" --model lumped --velocity 20 --repeat 3 |
+    awk '$1 == "seconds_per_evaluation:" { s = $2 } $1 == "steps:" { n = $2 } END { print s, n }')
+  printf '%-14s %4s %12s %12s %12.4g %12.4g %8.2f\n' "$name" "$k" "$as" "$bs" "$a" "$b" \
+    "$(awk -v a="$a" -v b="$b" 'BEGIN { print b / a }')"
+  rm -f "$plain" "$damped"
+}
+for k in 1 2; do
+  damped_bench ha2021-n1000 problems/ha2021-n1000.yaml "$k"
+  damped_bench "kite optimum" results/kite-100kw/optimum.yaml "$k"
+done
+
 # The lumped model's critical velocity, the lowest failing snap (src/MODEL.md
 # section 13: first break bisected, a 0.5 % scan, bisection; auto
 # discretisation), with the materials' damping as bundled (their
