@@ -543,6 +543,19 @@ static force_sums trial_step(const run_state *r, double h) {
 
 /* ---- implicit dashpots ------------------------------------------------------ */
 
+/* The damped step's loops, compiled twice on x86-64 with GCC: for AVX2
+ * (four doubles a vector) and the baseline, the one the processor runs
+ * chosen at load time.  The results are the same bit for bit: the code
+ * is ISO C (-std=c11: no contraction into fused multiply-adds) and its
+ * sums keep their order.  Not under the sanitizers (their runtime and
+ * the loader's function resolution do not mix) nor other compilers. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_UNDEFINED__)
+#define LUMPED_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define LUMPED_VECTOR_CLONES
+#endif
+
 /* The loaded path from the top node down: in every cell the element that
  * carries the load (the primary, or its secondary once it broke); its
  * segments in order and the nodes between them.  Nothing else carries a
@@ -686,6 +699,7 @@ static void solve_rows(const run_state *r, size_t n, double *restrict rhs) {
  * the flow is not stiff at this step even with every path dashpot
  * acting: the explicit midpoint rule as damp() gives it, on the arrays
  * themselves, in passes the compiler can vectorise. */
+LUMPED_VECTOR_CLONES
 static double damp_in_order(run_state *r, double *restrict x, double *restrict v, double h) {
   const size_t segs = r->path_count;
   const size_t n = r->anchored ? segs : segs + 1; /* the free path nodes */
@@ -861,6 +875,7 @@ static void tension_scan(const run_state *r, const double *restrict v, double *p
  * half kick, half drift, the dashpots' flow over h, half drift, the
  * forces at the end, half kick (a symmetric composition: second order).
  * *dissipated_J receives the dashpots' work. */
+LUMPED_VECTOR_CLONES
 static force_sums implicit_step(run_state *r, double t, double h, double *dissipated_J,
                                 double *kinetic_J) {
   const size_t nodes = r->nodes;
