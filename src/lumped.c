@@ -1302,8 +1302,8 @@ static void prepare_run(run_state *r, const tt_snap_setup *setup) {
 }
 
 /* The step is refined at most this many times: each by the factor that
- * Verlet's h^2 error asks for (0.8 sqrt(tolerance / residual)), between
- * 1/1000 and 1/2. */
+ * Verlet's h^2 error asks for (0.8 sqrt(tolerance / residual): below 0.8,
+ * as the residual is above the tolerance), at least 1/1000. */
 #define LUMPED_REFINEMENTS_MAX 16
 #define LUMPED_FIRST_FRACTION 0.9
 #define LUMPED_ROUNDING_RESIDUAL 1e-8
@@ -1358,7 +1358,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
     if (res->residual <= l->options.tolerance) break;
     status = TT_ERR_BUDGET; /* the tolerance is not met within the refinements */
     double factor = 0.8 * sqrt(l->options.tolerance / res->residual);
-    factor = factor < 1e-3 ? 1e-3 : factor > 0.5 ? 0.5 : factor;
+    factor = factor < 1e-3 ? 1e-3 : factor;
     fraction *= factor;
     /* the steps go as 1 / step: a refined run that would need more than
      * the budget cannot finish, so it is not started; a residual near
