@@ -879,7 +879,7 @@ LUMPED_VECTOR_CLONES
 static force_sums implicit_step(run_state *r, double t, double h, double *dissipated_J,
                                 double *kinetic_J) {
   const size_t nodes = r->nodes;
-  const double *restrict x = r->x, *restrict v = r->v, *restrict a = r->a, *restrict an = r->an;
+  const double *restrict x = r->x, *restrict v = r->v, *restrict a = r->a;
   double *restrict xn = r->xn, *restrict vn = r->vn;
   for (size_t i = 0; i < nodes; ++i) {
     vn[i] = v[i] + 0.5 * h * a[i];
@@ -888,7 +888,7 @@ static force_sums implicit_step(run_state *r, double t, double h, double *dissip
   *dissipated_J = damp(r, xn, vn, h);
   r->force_scale = force_share(r, t + h);
   force_sums f = forces(r, xn, r->an);
-  const double *restrict mass = r->mass;
+  const double *restrict mass = r->mass, *restrict an = r->an; /* written by forces() */
   double even = 0.0, odd = 0.0; /* two sums: half the chain of adds */
   size_t from = 0;
   if (r->path_contiguous) {
@@ -921,7 +921,7 @@ static force_sums implicit_step(run_state *r, double t, double h, double *dissip
     if (i & 1) odd += ke; else even += ke;
   }
   *kinetic_J = 0.5 * (even + odd);
-  if (!r->path_contiguous) tension_scan(r, r->vn, &f.peak_N, &f.crossing);
+  if (!r->path_contiguous) tension_scan(r, vn, &f.peak_N, &f.crossing);
   return f;
 }
 
@@ -1329,7 +1329,10 @@ static int events_agree(const run_result *a, const run_result *b, double toleran
  * error goes as the square of a trajectory's), with the same outcome and
  * broken primaries; *events then says whether it did (1), or the step
  * could not be refined that far (0), and *difference the last two end
- * times' relative difference.  The finer run is the one returned.
+ * times' relative difference (-1 where no halved run could be made).
+ * Two runs that agree are evidence, not proof: where the outcome turns
+ * on a grazing break, a pair of runs can agree by chance and a finer
+ * step still answer otherwise (MODEL.md section 13).  The finer run is the one returned.
  * *fraction_io: the step as a fraction of the stability limit to start
  * from (0: LUMPED_FIRST_FRACTION), on return the one that held. */
 static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *fraction_io,
@@ -1374,7 +1377,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
     /* the event times: halve the step until two runs agree */
     const double tolerance = sqrt(l->options.tolerance);
     *events = 0;
-    *difference = HUGE_VAL;
+    *difference = -1.0; /* not measured: not even one halving could run */
     for (int refinement = 0; refinement < LUMPED_EVENT_REFINEMENTS_MAX; ++refinement) {
       if (2.0 * (double)res->steps > step_budget(l)) break;
       run_result finer;

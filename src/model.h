@@ -162,8 +162,8 @@ typedef struct {
    * reached its finest without agreeing; -1: set by the user */
   int segments_converged;
   /* (integrated models) the response's end time (failure or arrest) against a run at half
-   * the step: their relative difference (0 where the closed form is
-   * exact), and 1 where it is within the model's event tolerance with
+   * the step: their relative difference (-1 where no halved run could be
+   * made), and 1 where it is within the model's event tolerance with
    * the same outcome and broken primaries, 0 where the step could not be
    * refined far enough, -1 not checked */
   double event_time_difference;

@@ -457,13 +457,20 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
       st->segments_converged == 0 ? ", NOT converged in the discretisation (auto's finest, and "
                                     "half as many segments disagreed by more than 1 %)"
                                   : "";
-  const char *events = st->events_converged == 0
-                           ? ": more than the event tolerance, the event times are NOT converged "
-                             "in the step"
-                           : "";
+  char events[240];
+  if (st->event_time_difference < 0) {
+    snprintf(events, sizeof events, "; the step could not be halved within the budget to check the "
+                                    "event times: they are NOT known to be converged");
+  } else {
+    snprintf(events, sizeof events, "; the end time moved by %.2g (relative) when the step was "
+                                    "halved%s",
+             st->event_time_difference,
+             st->events_converged == 0 ? ": more than the event tolerance, the event times are "
+                                         "NOT converged in the step"
+                                       : "");
+  }
   tt_doc_paragraph(d, "Lumped model settings: %s, %zu segment(s) per element used%s (step %.4g s, "
-                      "largest energy-balance residual %.2g, the end time moved by %.2g "
-                      "(relative) when the step was halved%s), with %s; the critical velocity is "
+                      "largest energy-balance residual %.2g%s), with %s; the critical velocity is "
                       "%s (the lumped outcome need not change only once with the velocity). "
                       "The massless model dissipates the energy released at a break; in the "
                       "lumped chain it stays, damped only by the material, and its impact on "
@@ -471,7 +478,7 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
                       "starting state decide how much of the massless answer survives "
                       "(src/MODEL.md section 13).",
                    r->truth_settings, st->segments_per_element, discretisation, st->step_s,
-                   st->energy_residual, st->event_time_difference, events, damping,
+                   st->energy_residual, events, damping,
                    r->truth_method);
 }
 

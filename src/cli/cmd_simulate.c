@@ -115,7 +115,9 @@ static void write_response(tt_yaml_out *y, cli_model model, const tt_snap_summar
     tt_model_discretisation_write(y, stats->segments_per_element, stats->segments_converged);
     if (stats->integrated && stats->events_converged >= 0) {
       /* how far the end time moved when the step was halved */
-      tt_yaml_out_double(y, "end_time_step_difference", stats->event_time_difference);
+      if (stats->event_time_difference >= 0) {
+        tt_yaml_out_double(y, "end_time_step_difference", stats->event_time_difference);
+      }
       if (stats->events_converged == 0) tt_yaml_out_bool(y, "events_converged", 0);
     }
   }
