@@ -547,10 +547,11 @@ static force_sums trial_step(const run_state *r, double h) {
  * (four doubles a vector) and the baseline, the one the processor runs
  * chosen at load time.  The results are the same bit for bit: the code
  * is ISO C (-std=c11: no contraction into fused multiply-adds) and its
- * sums keep their order.  Not under the sanitizers (their runtime and
- * the loader's function resolution do not mix) nor other compilers. */
+ * sums keep their order.  Not under AddressSanitizer (its runtime and the
+ * loader's function resolution do not mix; the CI's sanitizer build has
+ * it with UBSan) nor other compilers. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_UNDEFINED__)
+    !defined(__SANITIZE_ADDRESS__)
 #define LUMPED_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define LUMPED_VECTOR_CLONES
@@ -849,6 +850,13 @@ static double damp(run_state *r, double *restrict x, double *restrict v, double 
  * last saw (its spring_N) and velocities v, and whether some segment's
  * reaches its load: the path's segments, the only ones that carry load.
  * Each as tension_of() gives it. */
+/* A path segment's tension from its spring's (spring_N: -1 while slack),
+ * its dashpot c and its extension rate: tension_of() on forces()' sums. */
+static inline double path_tension(double spring, double c, double rate) {
+  const double t = spring >= 0 ? spring + c * rate : 0.0;
+  return t > 0 ? t : 0.0;
+}
+
 static void tension_scan(const run_state *r, const double *restrict v, double *peak,
                          int *crossing) {
   const size_t *restrict node = r->path_node, *restrict segment_of = r->path_seg;
@@ -859,10 +867,7 @@ static void tension_scan(const run_state *r, const double *restrict v, double *p
   double above = v[node[0]];
   for (size_t p = 0; p < r->path_count; ++p) {
     const double below = v[node[p + 1]];
-    const size_t j = segment_of[p];
-    const double ts = spring[j];
-    double t = ts >= 0 ? ts + c[p] * (above - below) : 0.0;
-    t = t > 0 ? t : 0.0;
+    const double t = path_tension(spring[segment_of[p]], c[p], above - below);
     top = t > top ? t : top;
     any |= t >= load[p];
     above = below;
@@ -905,9 +910,7 @@ static force_sums implicit_step(run_state *r, double t, double h, double *dissip
       vn[i] += 0.5 * h * an[i];
       const double ke = mass[i] * vn[i] * vn[i];
       if (i & 1) odd += ke; else even += ke;
-      const double ts = spring[segment_of[i - 1]];
-      double tension = ts >= 0 ? ts + c[i - 1] * (vn[i - 1] - vn[i]) : 0.0;
-      tension = tension > 0 ? tension : 0.0;
+      const double tension = path_tension(spring[segment_of[i - 1]], c[i - 1], vn[i - 1] - vn[i]);
       top = tension > top ? tension : top;
       any |= tension >= load[i - 1];
     }
