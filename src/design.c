@@ -114,8 +114,11 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
     case TT_CON_PEAK_FORCE_MAX: return m->ultimate_force_N;
     case TT_CON_ENERGY_MIN: return m->energy_to_failure_J;
     case TT_CON_CRITICAL_VELOCITY_MIN:
-      /* a response limit: it holds for the system's case and every load case */
-      return fmin(m->critical_velocity_mps, m->load_case_critical_min);
+      /* a response limit: it holds for the system's case and every load
+       * case (steered: by the inertia rule or the truth model) */
+      return fmin(isnan(m->inertia_critical_mps) ? m->critical_velocity_mps
+                                                 : m->inertia_critical_mps,
+                  m->load_case_critical_min);
     case TT_CON_FIRST_BREAK_PROBABILITY_MAX: return m->first_break_probability;
     case TT_CON_ARREST_PROBABILITY_MIN: return m->arrest_probability;
     case TT_CON_ENERGY_QUANTILE_MIN: return m->energy_quantile_J;
@@ -178,7 +181,9 @@ double tt_design_violation(const tt_design_spec *spec, const tt_design_metrics *
 double tt_design_objective_value(const tt_design_spec *spec, const tt_design_metrics *m) {
   switch (spec->objective) {
     case TT_OBJECTIVE_ENERGY: return m->energy_to_failure_J;
-    case TT_OBJECTIVE_CRITICAL_VELOCITY: return m->critical_velocity_mps;
+    case TT_OBJECTIVE_CRITICAL_VELOCITY:
+      return isnan(m->inertia_critical_mps) ? m->critical_velocity_mps : m->inertia_critical_mps;
+    case TT_OBJECTIVE_ARRESTED_SNAP_ENERGY: return m->arrested_snap_energy_J;
     case TT_OBJECTIVE_MASS: return m->mass_kg;
     case TT_OBJECTIVE_ENERGY_QUANTILE: return m->energy_quantile_J;
     case TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE: return m->critical_velocity_quantile_mps;
@@ -337,6 +342,8 @@ static void common_metrics(const tt_chain *chain, double cells, tt_design_metric
   m->arrest_probability = NAN;
   m->load_case_margin = INFINITY;
   m->load_case_critical_min = INFINITY;
+  m->inertia_critical_mps = NAN;
+  m->arrested_snap_energy_J = NAN;
 }
 
 void tt_reliability_means(const tt_chain *chain, const tt_reliability_spec *spec,
@@ -471,6 +478,9 @@ tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *typ
     status = tt_model_critical_velocity(&model, tt_system_reduced_mass(system),
                                         tt_system_effective_force(system),
                                         &m->critical_velocity_mps);
+    const double v = m->critical_velocity_mps;
+    m->arrested_snap_energy_J = 0.5 * tt_system_reduced_mass(system) * v * v +
+                                tt_system_effective_force(system) * m->elongation_at_failure_m;
   }
   tt_model_release(&model);
   tt_strengths_destroy(strengths);
@@ -494,6 +504,105 @@ tt_status tt_design_evaluate_exact(const tt_problem *problem, const tt_chain *ch
 const tt_model_type *tt_design_model(const tt_design_spec *spec, tt_model_role role) {
   if (role == TT_ROLE_TRUTH && spec != NULL && spec->truth_model != NULL) return spec->truth_model;
   return tt_model_for_role(role);
+}
+
+int tt_design_steered(const tt_design_spec *spec) {
+  return spec != NULL && spec->truth_model != NULL && spec->truth_model->needs_system;
+}
+
+double tt_design_truth_correction(const tt_design_spec *spec, size_t index) {
+  const double c = spec->truth_correction[index];
+  return c >= 1.0 ? c : 1.0;
+}
+
+/* The reduced mass of the relative motion with the tether's kinetic
+ * energy in it: the tether moving with the linear profile between its
+ * ends (the lumped model's starting state) adds m_t/3 to each end mass
+ * and m_t/6 to their coupling, and the relative mode of the mass matrix
+ * [[A, C], [C, B]] has the inertia (AB - C^2) / (A + B + 2C) (MODEL.md
+ * section 14).  An infinite station mass leaves A - C^2/B -> A. */
+static double rayleigh_reduced_mass(const tt_system *system, double tether_kg) {
+  const double a = system->airborne_mass_kg + tether_kg / 3.0;
+  const double c = tether_kg / 6.0;
+  if (isinf(system->station_mass_kg)) return a;
+  const double b = system->station_mass_kg + tether_kg / 3.0;
+  return (a * b - c * c) / (a + b + 2.0 * c);
+}
+
+/* The lowest snap velocity that breaks a primary from elongation d0 under
+ * the steady force `force` with the first stage's threshold f1 and
+ * compliance c0: 1/2 mu v^2 = (d1^2 - d0^2) / (2 c0) - force (d1 - d0),
+ * d1 = f1 c0 (0 when the force alone breaks it). */
+static double first_break_velocity(double mu, double force, double d0, double f1, double c0) {
+  const double d1 = f1 * c0;
+  const double work = (d1 * d1 - d0 * d0) / (2.0 * c0) - force * (d1 - d0);
+  return work > 0 ? sqrt(2.0 * work / mu) : 0.0;
+}
+
+tt_status tt_design_inertia_estimates(const tt_problem *problem, const tt_model_type *type,
+                                      const tt_chain *chain, double cells, double *out,
+                                      double *elongation) {
+  if (type->needs_system) return TT_ERR_RANGE;
+  const int nominal = type->real_cells;
+  if (!nominal) cells = (double)chain->cells;
+  tt_strengths *strengths = NULL;
+  if (!nominal && problem->scatter.enabled) {
+    const tt_status status = tt_strengths_draw(chain, &problem->scatter, &strengths, NULL);
+    if (status != TT_OK) return status;
+  }
+  tt_design_metrics common;
+  common_metrics(chain, cells, &common);
+  tt_stage first;
+  tt_chain_stage(chain, strengths, 0, &first);
+  tt_strengths_destroy(strengths);
+  const double c0 = tt_stage_compliance(cells, 0, tt_element_compliance(&chain->primary),
+                                        tt_element_compliance(&chain->secondary),
+                                        chain->has_connector
+                                            ? (cells + 1.0) * tt_element_compliance(&chain->connector)
+                                            : 0.0);
+  const double f1 = first.threshold_N;
+  out[0] = first_break_velocity(rayleigh_reduced_mass(&problem->system, common.mass_kg),
+                                tt_system_effective_force(&problem->system), 0.0, f1, c0);
+  if (elongation != NULL) *elongation = f1 * c0;
+  for (size_t k = 0; k < problem->load_case_count; ++k) {
+    const tt_load_case *c = &problem->load_cases[k];
+    tt_system system;
+    tt_load_case_system(problem, c, &system);
+    const double force = tt_system_effective_force(&system);
+    /* a tensioned case starts in the steady forces' equilibrium; a force
+     * at or above the threshold breaks a primary at rest */
+    const double d0 = c->tensioned ? fmin(force, f1) * c0 : 0.0;
+    out[k + 1] = first_break_velocity(rayleigh_reduced_mass(&system, common.mass_kg), force, d0,
+                                      f1, c0);
+  }
+  for (size_t k = 0; k <= problem->load_case_count; ++k) {
+    if (!isfinite(out[k])) return TT_ERR_NONFINITE;
+  }
+  return TT_OK;
+}
+
+/* The steered view of a massless evaluation: the inertia rule's critical
+ * velocities, each divided by its correction, in place of the model's. */
+static tt_status steer_metrics(const tt_problem *problem, const tt_design_spec *spec,
+                               const tt_model_type *type, const tt_chain *chain, double cells,
+                               tt_design_metrics *m) {
+  double v[1 + TT_LOAD_CASES_MAX], d1 = 0.0;
+  const tt_status status = tt_design_inertia_estimates(problem, type, chain, cells, v, &d1);
+  if (status != TT_OK) return status;
+  m->inertia_critical_mps = v[0] / tt_design_truth_correction(spec, 0);
+  const double vc = m->inertia_critical_mps;
+  m->arrested_snap_energy_J =
+      0.5 * tt_system_reduced_mass(&problem->system) * vc * vc +
+      tt_system_effective_force(&problem->system) * d1;
+  m->load_case_margin = INFINITY;
+  m->load_case_critical_min = INFINITY;
+  for (size_t k = 0; k < problem->load_case_count; ++k) {
+    const double critical = v[k + 1] / tt_design_truth_correction(spec, k + 1);
+    m->load_case_critical_min = fmin(m->load_case_critical_min, critical);
+    const double snap = problem->load_cases[k].snap_velocity_mps;
+    if (snap > 0) m->load_case_margin = fmin(m->load_case_margin, critical / snap);
+  }
+  return TT_OK;
 }
 
 int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *problem) {
@@ -525,7 +634,10 @@ tt_status tt_design_evaluate_for(const tt_problem *problem, const tt_design_spec
                                  tt_design_metrics *m) {
   tt_status status = tt_design_evaluate(problem, type, chain, cells, m);
   if (status != TT_OK && status != TT_ERR_TAILORING) return status;
-  if (tt_design_needs_load_cases(spec, problem)) {
+  if (tt_design_steered(spec) && !type->needs_system) {
+    const tt_status steered = steer_metrics(problem, spec, type, chain, cells, m);
+    if (steered != TT_OK) return steered;
+  } else if (tt_design_needs_load_cases(spec, problem)) {
     const tt_status cases = tt_design_evaluate_load_cases(problem, type, chain, cells, m);
     if (cases != TT_OK) return cases;
   }

@@ -30,7 +30,8 @@
   X(TT_OBJECTIVE_CRITICAL_VELOCITY, "critical_velocity", 0) \
   X(TT_OBJECTIVE_MASS, "mass", 1)                      \
   X(TT_OBJECTIVE_ENERGY_QUANTILE, "energy_quantile", 0) \
-  X(TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE, "critical_velocity_quantile", 0)
+  X(TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE, "critical_velocity_quantile", 0) \
+  X(TT_OBJECTIVE_ARRESTED_SNAP_ENERGY, "arrested_snap_energy", 0)
 
 typedef enum {
 #define TT_OBJECTIVE_ID(id, ...) id,
@@ -40,10 +41,16 @@ typedef enum {
 } tt_objective;
 
 /* The key of an objective ("energy_to_failure", "critical_velocity",
- * "mass", "energy_quantile", "critical_velocity_quantile"), and whether it
- * is minimised (mass) or maximised.  The two quantile objectives are the
- * reliability section's lower quantile of the distribution under strength
- * scatter (reliability.h): a design for reliability. */
+ * "mass", "energy_quantile", "critical_velocity_quantile",
+ * "arrested_snap_energy"), and whether it is minimised (mass) or
+ * maximised.  The two quantile objectives are the reliability section's
+ * lower quantile of the distribution under strength scatter
+ * (reliability.h): a design for reliability.  arrested_snap_energy is the
+ * energy of the lowest failing snap of the system's case, 1/2 mu v_c^2 +
+ * Feff d_c (d_c the elongation at which that snap fails the tether):
+ * the energy to failure by a massless model, what the tether takes
+ * before the first break cascades under the inertia rule (MODEL.md
+ * section 14). */
 const char *tt_objective_name(tt_objective objective);
 int tt_objective_minimised(tt_objective objective);
 
@@ -192,7 +199,23 @@ typedef struct {
    * constraint (truth_model: exact, the default) */
   const tt_model_type *truth_model;
   tt_mark truth_mark;
+  /* the truth-steered search's corrections (MODEL.md section 14): the
+   * massless models' inertia-aware critical velocity of the system's case
+   * (index 0) and of load case k (index k + 1) is divided by this factor
+   * (>= 1; 0 reads as 1) before a constraint or objective sees it */
+  double truth_correction[1 + TT_LOAD_CASES_MAX];
 } tt_design_spec;
+
+/* 1 when the study's truth model has the tether's inertia
+ * (design.truth_model: lumped): the massless models then judge
+ * critical_velocity_min, arrest_all_load_cases and the velocity
+ * objectives by the inertia rule, and the optimization job steers by the
+ * truth model (optimize.h, step 3c). */
+int tt_design_steered(const tt_design_spec *spec);
+
+/* The correction of case `index` (0: the system's case, k + 1: load case
+ * k), at least 1. */
+double tt_design_truth_correction(const tt_design_spec *spec, size_t index);
 
 /* 1 for a constraint whose quantity comes from the Monte Carlo over
  * strength scatter (arrest_probability_min, energy_quantile_min,
@@ -279,6 +302,17 @@ typedef struct {
   double energy_quantile_J;
   double critical_velocity_quantile_mps;
   double arrest_probability;
+  /* steered (tt_design_steered): the system case's critical velocity by
+   * the inertia rule (MODEL.md section 14: the first break cascades, so
+   * the lowest snap that breaks a primary, with the tether's Rayleigh
+   * mass), divided by its correction; the truth model's own value once
+   * the truth check has judged the design.  NaN when not steered: the
+   * model's critical_velocity_mps judges.  load_case_margin and
+   * load_case_critical_min then hold the same rule's values. */
+  double inertia_critical_mps;
+  /* 1/2 mu v_c^2 + Feff d_c of the system's case by the judging rule
+   * (tt_objective_name) [J] */
+  double arrested_snap_energy_J;
 } tt_design_metrics;
 
 /* The mean breaking loads of the chain's primary, secondary and connector
@@ -392,6 +426,18 @@ tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_mode
 tt_status tt_design_evaluate_for(const tt_problem *problem, const tt_design_spec *spec,
                                  const tt_model_type *type, const tt_chain *chain, double cells,
                                  tt_design_metrics *m);
+
+/* The inertia rule of MODEL.md section 14 by massless model `type` (a
+ * model with needs_system refuses: TT_ERR_RANGE): for the system's case
+ * (out[0]) and every load case k (out[k + 1]) the lowest snap velocity
+ * that breaks a primary, from the first stage's threshold F1 and
+ * compliance c_0 with the reduced mass of the two masses and the
+ * tether's Rayleigh share (mass/3 at each end), uncorrected; elongation
+ * (may be NULL) gets the system case's d_1 = F1 c_0.  Returns TT_OK,
+ * TT_ERR_NOMEM or TT_ERR_NONFINITE. */
+tt_status tt_design_inertia_estimates(const tt_problem *problem, const tt_model_type *type,
+                                      const tt_chain *chain, double cells, double *out,
+                                      double *elongation);
 
 /* The same by the approximate model (real n, identical cells).  Returns
  * TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */

@@ -7,6 +7,7 @@
 #include "optimize.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -320,9 +321,12 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   if (j.sampling) tt_opt_sampled_recheck(&j);
 
   /* 3c: the truth check with the tether's inertia */
-  if (((diagnose && !(options != NULL && options->skip_lumped_recheck)) || spec->truth_model != NULL) &&
+  /* (steered, tt_optimize_run's rounds run it) */
+  if (!tt_design_steered(spec) &&
+      ((diagnose && !(options != NULL && options->skip_lumped_recheck)) || spec->truth_model != NULL) &&
       result->optimum.exact_ok && !j.stopped) {
-    tt_optimize_truth_check(problem, spec, &result->optimum, &result->lumped);
+    tt_optimize_truth_check(problem, spec, &result->optimum, options != NULL ? options->stop : NULL,
+                            &result->lumped);
     /* a truth check that could not run for want of memory is no verdict
      * on the design: the job fails rather than report it */
     if (result->lumped.status == TT_ERR_NOMEM) j.out_of_memory = 1;
@@ -343,6 +347,245 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
   return TT_OK;
 }
 
+/* ---- the truth-steered search (step 3c when steered) ------------------------ */
+
+/* The inertia rule's uncorrected estimates at point p by the reference
+ * model (NaN where it cannot say). */
+static void fast_estimates(const tt_problem *problem, const tt_design_point *p, size_t n,
+                           double *out) {
+  if (tt_design_inertia_estimates(problem, tt_model_for_role(TT_ROLE_REFERENCE), &p->chain,
+                                  (double)p->chain.cells, out, NULL) != TT_OK) {
+    for (size_t k = 0; k < n; ++k) out[k] = NAN;
+  }
+}
+
+/* 1 when the truth value of case k meets its requirement. */
+static int case_met(const tt_design_spec *spec, double required, double truth) {
+  return !(required > 0) || 1.0 - truth / required <= spec->feasibility_tolerance;
+}
+
+/* The corrections after failing round r: each failing case's factor grows
+ * by the ratio of its corrected estimate to the truth value, at least by
+ * its shortfall, times 1 + twice the truth model's tolerance, at most 2 x
+ * per round (the first order of space mapping,
+ * as the reliability re-check's back-off). */
+static void back_off(const tt_design_spec *spec, const tt_truth_round *r, const double *required,
+                     size_t n, double *next) {
+  const double margin = 2.0 * tt_design_model(spec, TT_ROLE_TRUTH)->critical_tolerance;
+  for (size_t k = 0; k < n; ++k) {
+    next[k] = r->correction[k];
+    if (case_met(spec, required[k], r->truth_mps[k])) continue;
+    const double estimate = r->fast_mps[k] / r->correction[k];
+    const double shortfall = 1.0 - r->truth_mps[k] / required[k];
+    double factor = r->truth_mps[k] > 0 ? estimate / r->truth_mps[k] : 2.0;
+    if (!(factor >= 1.0 + shortfall)) factor = 1.0 + shortfall;
+    /* aimed past the limit by twice the truth model's own resolution, so
+     * that the next truth value meets it by more than its noise */
+    factor *= 1.0 + margin;
+    if (!(factor <= 2.0)) factor = 2.0;
+    next[k] = r->correction[k] * factor;
+  }
+}
+
+/* One progress line for a round's step (shown whatever the interval). */
+static void round_progress(const tt_optimize_options *options, size_t round, const char *what,
+                           size_t evaluations, double started_s) {
+  if (options == NULL || options->progress == NULL) return;
+  char stage[64];
+  snprintf(stage, sizeof stage, "truth round %zu: %s", round + 1, what);
+  tt_optimize_progress p;
+  memset(&p, 0, sizeof p);
+  p.evaluations = evaluations;
+  p.best_objective = NAN;
+  p.elapsed_s = tt_opt_now_s() - started_s;
+  p.stage = stage;
+  options->progress(&p, options->progress_user);
+}
+
+/* The evaluation counts of round result s added to the totals t. */
+static void add_counts(tt_optimize_result *t, const tt_optimize_result *s) {
+  t->run.evaluations += s->run.evaluations;
+  t->run.approx_evaluations += s->run.approx_evaluations;
+  t->run.exact_evaluations += s->run.exact_evaluations;
+  t->run.failed_evaluations += s->run.failed_evaluations;
+  t->approx_time_s += s->approx_time_s;
+  t->exact_time_s += s->exact_time_s;
+}
+
+/* The optimum of record judged by the truth check: its velocity
+ * quantities become the truth model's, so that every constraint, the
+ * objective and the report read them; then the verdict. */
+static void judge_by_truth(const tt_problem *problem, const tt_design_spec *spec, int stopped,
+                           tt_optimize_result *r) {
+  tt_design_point *o = &r->optimum;
+  const tt_truth_check *t = &r->lumped;
+  const int answered = t->run && t->status == TT_OK && !t->interrupted;
+  if (answered && o->exact_ok) {
+    o->exact.inertia_critical_mps = t->case_critical_mps[0];
+    o->exact.load_case_critical_min = INFINITY;
+    o->exact.load_case_margin = INFINITY;
+    for (size_t k = 0; k < problem->load_case_count; ++k) {
+      const double v = t->case_critical_mps[k + 1];
+      o->exact.load_case_critical_min = fmin(o->exact.load_case_critical_min, v);
+      const double snap = problem->load_cases[k].snap_velocity_mps;
+      if (snap > 0) o->exact.load_case_margin = fmin(o->exact.load_case_margin, v / snap);
+    }
+    if (isfinite(t->arrested_snap_energy_J)) o->exact.arrested_snap_energy_J = t->arrested_snap_energy_J;
+    o->exact_violation = tt_design_violation(spec, &o->exact);
+    o->gap = tt_design_point_gap(spec, o);
+  }
+  const int feasible = answered && t->met && tt_design_point_feasible(o);
+  r->run.status = stopped ? TT_RUN_INTERRUPTED : feasible ? TT_RUN_OPTIMIZED : TT_RUN_INFEASIBLE;
+  memset(r->violated, 0, sizeof r->violated);
+  if (o->exact_ok) {
+    for (int c = 0; c < TT_CON_COUNT; ++c) {
+      if (!spec->enabled[c]) continue;
+      const tt_constraint_kind kind = (tt_constraint_kind)c;
+      r->violated[c] = tt_design_excess(spec, kind, tt_design_constraint(spec, kind, &o->exact)) > 0;
+    }
+  }
+}
+
+/* Step 3c steered (optimize.h): rounds of the whole search with the
+ * inertia rule's corrections, each optimum checked by the truth model,
+ * back-off while it fails, bisection between the last failing and the
+ * first passing corrections; the best passing optimum is the optimum of
+ * record (else the last round's, infeasible). */
+static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
+                       const tt_optimize_options *options, tt_optimize_result *result,
+                       tt_diag *diag) {
+  const tt_opt_goal g = {TT_CON_COUNT, tt_objective_minimised(spec->objective)};
+  const volatile sig_atomic_t *stop = options != NULL ? options->stop : NULL;
+  const double started = tt_opt_now_s();
+  const size_t n = 1 + problem->load_case_count;
+  tt_truth_steering st;
+  memset(&st, 0, sizeof st);
+  st.run = 1;
+  st.adopted = -1;
+  double required[1 + TT_LOAD_CASES_MAX], beta[1 + TT_LOAD_CASES_MAX];
+  double pass_beta[1 + TT_LOAD_CASES_MAX], fail_beta[1 + TT_LOAD_CASES_MAX];
+  tt_truth_requirements(problem, spec, required);
+  for (size_t k = 0; k < n; ++k) beta[k] = tt_design_truth_correction(spec, k);
+  int have_pass = 0, have_fail = 0, have_best = 0, have_last = 0, stopped = 0;
+  size_t backoffs = 0, bisections = 0;
+  tt_optimize_result best, last, totals;
+  tt_truth_check best_check, last_check;
+  memset(&totals, 0, sizeof totals);
+  memset(&last_check, 0, sizeof last_check);
+  tt_status status = TT_OK;
+  tt_design_spec *round_spec = malloc(sizeof *round_spec);
+  if (round_spec == NULL) {
+    memset(result, 0, sizeof *result);
+    return tt_diag_set(diag, TT_ERR_NOMEM, problem->path, 0, 0, "out of memory optimizing");
+  }
+  while (st.round_count < TT_TRUTH_ROUNDS_MAX) {
+    const size_t index = st.round_count;
+    tt_truth_round *r = &st.rounds[index];
+    memset(r, 0, sizeof *r);
+    r->kind = index == 0 ? TT_TRUTH_SEARCH : bisections > 0 ? TT_TRUTH_BISECTION : TT_TRUTH_BACKOFF;
+    memcpy(r->correction, beta, n * sizeof *beta);
+    *round_spec = *spec;
+    memcpy(round_spec->truth_correction, beta, n * sizeof *beta);
+    const double t0 = tt_opt_now_s();
+    round_progress(options, index, "search", totals.run.evaluations, started);
+    tt_optimize_result s;
+    status = run_job(problem, round_spec, g, options, 0, &s, diag);
+    add_counts(&totals, &s);
+    if (status != TT_OK) {
+      tt_optimize_result_release(&s);
+      break;
+    }
+    st.round_count++;
+    r->status = s.run.status;
+    r->cells = s.optimum.chain.cells;
+    r->objective = tt_design_objective_value(spec, &s.optimum.exact);
+    fast_estimates(problem, &s.optimum, n, r->fast_mps);
+    for (size_t k = 0; k < n; ++k) r->truth_mps[k] = NAN;
+    tt_truth_check check;
+    memset(&check, 0, sizeof check);
+    if (s.run.status == TT_RUN_OPTIMIZED) {
+      round_progress(options, index, "truth check", totals.run.evaluations, started);
+      const double tc = tt_opt_now_s();
+      tt_optimize_truth_check(problem, round_spec, &s.optimum, stop, &check);
+      st.truth_time_s += tt_opt_now_s() - tc;
+      st.truth_evaluations += n;
+      r->truth_ok = check.status == TT_OK && !check.interrupted;
+      memcpy(r->truth_mps, check.case_critical_mps, n * sizeof *r->truth_mps);
+      r->passed = r->truth_ok && check.met;
+      if (check.status == TT_ERR_NOMEM) status = TT_ERR_NOMEM;
+    }
+    r->time_s = tt_opt_now_s() - t0;
+    stopped = s.run.status == TT_RUN_INTERRUPTED || check.interrupted || (stop != NULL && *stop);
+    if (r->passed) {
+      memcpy(pass_beta, beta, n * sizeof *beta);
+      have_pass = 1;
+      if (!have_best || tt_design_better(spec, r->objective, st.rounds[st.adopted].objective)) {
+        if (have_best) tt_optimize_result_release(&best);
+        best = s;
+        best_check = check;
+        st.adopted = (int)index;
+        have_best = 1;
+      } else {
+        tt_optimize_result_release(&s);
+      }
+    } else {
+      if (r->truth_ok) {
+        memcpy(fail_beta, beta, n * sizeof *beta);
+        have_fail = 1;
+      }
+      if (have_last) tt_optimize_result_release(&last);
+      last = s;
+      last_check = check;
+      have_last = 1;
+    }
+    /* the next round, if any: none after a stop, a search the corrections
+     * left without a feasible design, a truth model that could not answer,
+     * or a first round that passed */
+    if (stopped || status != TT_OK || s.run.status != TT_RUN_OPTIMIZED) break;
+    if (!r->passed && !r->truth_ok) break;
+    if (have_pass && !have_fail) break;
+    if (have_pass) {
+      if (bisections == TT_TRUTH_BISECTIONS) break;
+      int apart = 0;
+      for (size_t k = 0; k < n; ++k) {
+        beta[k] = sqrt(pass_beta[k] * fail_beta[k]);
+        if (pass_beta[k] > fail_beta[k] * (1.0 + 1e-2)) apart = 1;
+      }
+      if (!apart) break;
+      ++bisections;
+    } else {
+      if (backoffs == TT_TRUTH_BACKOFFS) break;
+      back_off(spec, r, required, n, beta);
+      ++backoffs;
+    }
+  }
+  free(round_spec);
+  if (have_best) {
+    if (have_last) tt_optimize_result_release(&last);
+    *result = best;
+    result->lumped = best_check;
+  } else if (have_last) {
+    *result = last;
+    result->lumped = last_check;
+  } else {
+    memset(result, 0, sizeof *result);
+    tt_run_summary_init(&result->run);
+    result->run.status = TT_RUN_NOT_RUN;
+  }
+  result->spec = spec;
+  /* the counts and times of every round */
+  result->run.evaluations = totals.run.evaluations;
+  result->run.approx_evaluations = totals.run.approx_evaluations;
+  result->run.exact_evaluations = totals.run.exact_evaluations;
+  result->run.failed_evaluations = totals.run.failed_evaluations;
+  result->approx_time_s = totals.approx_time_s;
+  result->exact_time_s = totals.exact_time_s;
+  result->steering = st;
+  judge_by_truth(problem, spec, stopped, result);
+  result->run_time_s = tt_opt_now_s() - started;
+  return status;
+}
+
 tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
                           const tt_optimize_options *options, tt_optimize_result *result,
                           tt_diag *diag) {
@@ -351,6 +594,7 @@ tt_status tt_optimize_run(const tt_problem *problem, const tt_design_spec *spec,
     return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
                        "the problem has no design: section to optimize");
   }
+  if (tt_design_steered(spec)) return steer(problem, spec, options, result, diag);
   const tt_opt_goal g = {TT_CON_COUNT, tt_objective_minimised(spec->objective)};
   return run_job(problem, spec, g, options, 1, result, diag);
 }

@@ -190,9 +190,51 @@ typedef struct {
   int segments_converged;            /* as tt_model_critical's (model.h) */
   double critical_velocity_min_mps;  /* the least over it and every load case */
   double exact_critical_velocity_mps;
-  int judges;                  /* truth_model: lumped with critical_velocity_min */
-  int met;                     /* critical_velocity_min met by the truth value (when judges) */
+  int judges;                  /* truth_model: lumped with critical_velocity_min, or steered */
+  int met;                     /* critical_velocity_min met by the truth value (when judges;
+                                * steered: every requirement of `required_mps`) */
+  /* every case: [0] the system's (just taut), [k + 1] load case k */
+  size_t case_count;           /* 1 + the load cases */
+  double case_critical_mps[1 + TT_LOAD_CASES_MAX];
+  double required_mps[1 + TT_LOAD_CASES_MAX]; /* what the constraints ask (0: nothing) */
+  double arrested_snap_energy_J; /* 1/2 mu v_c^2 + Feff d_c of the system's case (NaN: not run) */
+  int interrupted;             /* a stop request ended it: no verdict */
 } tt_truth_check;
+
+/* One round of the truth-steered search (optimize.h, step 3c): the
+ * corrections it searched with, the inertia rule's uncorrected estimate at
+ * its optimum by the reference model and the truth model's value there,
+ * per case as in tt_truth_check. */
+typedef enum { TT_TRUTH_SEARCH = 0, TT_TRUTH_BACKOFF = 1, TT_TRUTH_BISECTION = 2 } tt_truth_round_kind;
+
+typedef struct {
+  tt_truth_round_kind kind;
+  tt_run_status status;        /* of the round's search */
+  size_t cells;
+  double objective;            /* the round's optimum by the reference model */
+  double correction[1 + TT_LOAD_CASES_MAX];
+  double fast_mps[1 + TT_LOAD_CASES_MAX];
+  double truth_mps[1 + TT_LOAD_CASES_MAX];
+  int truth_ok;                /* the truth model answered */
+  int passed;                  /* every requirement met by the truth model */
+  double time_s;
+} tt_truth_round;
+
+/* Back-off rounds after the first search, and bisection rounds between
+ * the last failing and the first passing corrections (the polish). */
+#define TT_TRUTH_BACKOFFS 4
+#define TT_TRUTH_BISECTIONS 2
+#define TT_TRUTH_ROUNDS_MAX (1 + TT_TRUTH_BACKOFFS + TT_TRUTH_BISECTIONS)
+
+/* The steered search's record. */
+typedef struct {
+  int run;                     /* tt_design_steered(spec) */
+  size_t round_count;
+  tt_truth_round rounds[TT_TRUTH_ROUNDS_MAX];
+  int adopted;                 /* the round whose optimum is the optimum of record (-1: none passed) */
+  size_t truth_evaluations;    /* critical-velocity searches by the truth model */
+  double truth_time_s;
+} tt_truth_steering;
 
 typedef struct {
   const tt_design_spec *spec;  /* the design space optimized (not owned: must outlive the result) */
@@ -219,6 +261,7 @@ typedef struct {
   tt_sampling_check sampling;  /* designs for reliability only (sampling.run) */
   int profile_sampled;         /* 1: the grid and bisection of a sampled goal */
   tt_truth_check lumped;       /* the truth check with the tether's inertia */
+  tt_truth_steering steering;  /* the truth-steered rounds (steering.run) */
 } tt_optimize_result;
 
 /* Runs the optimization of `problem` over the design space `spec` (a

@@ -11,6 +11,7 @@
 #include "csv.h"
 #include "key_rows.h"
 #include "numfmt.h"
+#include "optimize_truth.h"
 #include "problem_write.h"
 #include "provenance.h"
 #include "schema.h"
@@ -307,6 +308,76 @@ static void write_truth_check(tt_yaml_out *y, const tt_problem *p, const tt_opti
   tt_yaml_out_end_map(y);
 }
 
+/* The name of case `index` of a truth round: "system" for the system's
+ * own (index 0), else the load case's. */
+static const char *round_case_name(const tt_problem *p, size_t index) {
+  return index == 0 ? "system" : p->load_cases[index - 1].name;
+}
+
+static const char *round_kind_name(tt_truth_round_kind kind) {
+  switch (kind) {
+    case TT_TRUTH_SEARCH: return "search";
+    case TT_TRUTH_BACKOFF: return "back-off";
+    case TT_TRUTH_BISECTION: return "bisection";
+  }
+  return "";
+}
+
+/* truth_recheck: the rounds of the truth-steered search (optimize.h, step
+ * 3c): per round its corrections, and per case what the constraints ask,
+ * the inertia rule's estimate by the reference model (uncorrected and
+ * corrected) and the truth model's critical velocity. */
+static void write_steering(tt_yaml_out *y, const tt_problem *p, const tt_optimize_result *r) {
+  const tt_truth_steering *st = &r->steering;
+  const tt_design_spec *spec = r->spec;
+  double required[1 + TT_LOAD_CASES_MAX];
+  tt_truth_requirements(p, spec, required);
+  tt_yaml_out_begin_map(y, "truth_recheck");
+  tt_yaml_out_string(y, "model", tt_design_model(spec, TT_ROLE_TRUTH)->name);
+  tt_yaml_out_string(y, "method",
+                     "the search on the massless models with the inertia rule (src/MODEL.md "
+                     "section 14), its optimum checked by the truth model in every case; "
+                     "back-off of the failing cases' corrections, then bisection between the "
+                     "last failing and the first passing corrections");
+  tt_yaml_out_uint(y, "rounds_run", st->round_count);
+  tt_yaml_out_uint(y, "truth_evaluations", st->truth_evaluations);
+  tt_yaml_out_bool(y, "passed", st->adopted >= 0);
+  if (st->adopted >= 0) tt_yaml_out_uint(y, "adopted_round", (uint64_t)st->adopted + 1);
+  else tt_yaml_out_string(y, "adopted_round", "none");
+  tt_yaml_out_begin_block_list(y, "rounds");
+  for (size_t k = 0; k < st->round_count; ++k) {
+    const tt_truth_round *round = &st->rounds[k];
+    tt_yaml_out_begin_item(y);
+    tt_yaml_out_uint(y, "round", k + 1);
+    tt_yaml_out_string(y, "kind", round_kind_name(round->kind));
+    tt_yaml_out_string(y, "search_status", tt_run_status_name(round->status));
+    tt_yaml_out_uint(y, "cells", round->cells);
+    tt_yaml_out_double(y, "objective", round->objective);
+    tt_yaml_out_bool(y, "truth_answered", round->truth_ok);
+    tt_yaml_out_bool(y, "passed", round->passed);
+    tt_yaml_out_begin_block_list(y, "cases");
+    for (size_t c = 0; c < 1 + p->load_case_count; ++c) {
+      tt_yaml_out_begin_item(y);
+      tt_yaml_out_string(y, "name", round_case_name(p, c));
+      tt_yaml_out_double(y, "required", required[c]);
+      tt_yaml_out_double(y, "correction", round->correction[c]);
+      tt_yaml_out_double(y, "fast", round->fast_mps[c]);
+      tt_yaml_out_double(y, "fast_corrected", round->fast_mps[c] / round->correction[c]);
+      if (round->truth_ok) {
+        tt_yaml_out_double(y, "truth", round->truth_mps[c]);
+        tt_yaml_out_bool(y, "met", !(required[c] > 0) ||
+                                       1.0 - round->truth_mps[c] / required[c] <=
+                                           spec->feasibility_tolerance);
+      }
+      tt_yaml_out_end_map(y);
+    }
+    tt_yaml_out_end_list(y);
+    tt_yaml_out_end_map(y);
+  }
+  tt_yaml_out_end_list(y);
+  tt_yaml_out_end_map(y);
+}
+
 static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum;
@@ -369,6 +440,7 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
   }
   tt_yaml_out_end_map(&y);
   if (r->lumped.run) write_truth_check(&y, p, r);
+  if (r->steering.run) write_steering(&y, p, r);
   tt_yaml_out_begin_map(&y, "start");
   write_point_variables(&y, spec, &r->start);
   write_point_objective(&y, spec, &r->start);
