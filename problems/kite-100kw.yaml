@@ -50,14 +50,22 @@ tether:
   secondary: {material: uhmwpe, area: 2.0e-5, length: 5.3}
   connector: {material: uhmwpe, area: 3.5e-5, length: 0.1}
 
-# The main job: the most energy-absorbing tether of at most 20 kg and
+# The main job: the most energy-absorbing tether of at most 25 kg and
 # 480-520 m that carries the 30 kN traction with a safety factor of 1.5,
-# whose secondaries are at least 1.2 x as strong as their primaries, that
-# stretches at most 100 m before it fails (the room the kite has to be
-# arrested in), and whose ultimate force stays below the 90 kN the kite and
-# the station take.
+# whose weakest primary breaks below that 45 kN with probability at most
+# 0.01 under the reliability section's scatter, whose secondaries are at
+# least 1.2 x as strong as their primaries, that stretches at most 100 m
+# before it fails (the room the kite has to be arrested in), whose ultimate
+# force stays below the 90 kN the kite and the station take, and that
+# arrests every load case by the truth model: the lumped-mass tether with
+# its inertia, at the low end of the damping band (src/MODEL.md sections 13
+# and 14).  The massless optimum of the 20 kg version of this job fails
+# the slack snap by the lumped model at any velocity (its first break
+# cascades); surviving it costs the 5 kg more mass (README, "What surviving
+# costs").
 design:
   objective: energy_to_failure
+  truth_model: lumped
   variables:
     cells:          {min: 20, max: 400}
     primary.length: {min: 1.0, max: 20}
@@ -65,7 +73,7 @@ design:
     secondary.area: {min: 5.0e-6, max: 6.0e-5}
     slack_ratio:    {min: 0.01, max: 0.3}
   constraints:
-    mass_max: 20
+    mass_max: 25
     length_min: 480
     length_max: 520
     elongation_max: 100
@@ -73,6 +81,8 @@ design:
     safety_factor: 1.5
     strength_ratio_min: 1.2
     peak_force_max: 90000
+    first_break_probability_max: 0.01
+    arrest_all_load_cases: true
   optimizer:
     algorithm: GN_ISRES
     local_algorithm: LN_COBYLA
@@ -82,14 +92,15 @@ design:
     recheck_tolerance: 0.01
 
 # `tether pareto` on this file: what another kilogram of tether buys, from
-# 16 to 28 kg (below 16 kg no tether meets the other limits; above 27.4 kg
-# the area bounds, not the mass, limit it), every point
-# optimized as above with its mass limit swept.
+# 22 to 28 kg (below 22.5 kg no tether meets the other limits: the
+# first-break probability and the arrest of the slack snap need primaries
+# of about 2.15e-5 m^2; above 27.4 kg the area bounds, not the mass, limit
+# it), every point optimized as above with its mass limit swept.
 pareto:
   minimize: mass
   maximize: energy_to_failure
   points: 25
-  range: [16.0, 28.0]
+  range: [22.0, 28.0]
 # The strength scatter of the sub-ropes: braided fibre ropes show Weibull
 # moduli of about 20-40 (glass fibres 5-15); 20, the low end, is what the
 # review's reliability section and `tether reliability` use.

@@ -529,19 +529,30 @@ static double rayleigh_reduced_mass(const tt_system *system, double tether_kg) {
   return (a * b - c * c) / (a + b + 2.0 * c);
 }
 
-/* The lowest snap velocity that breaks a primary from elongation d0 under
- * the steady force `force` with the first stage's threshold f1 and
- * compliance c0: 1/2 mu v^2 = (d1^2 - d0^2) / (2 c0) - force (d1 - d0),
- * d1 = f1 c0 (0 when the force alone breaks it). */
-static double first_break_velocity(double mu, double force, double d0, double f1, double c0) {
-  const double d1 = f1 * c0;
-  const double work = (d1 * d1 - d0 * d0) / (2.0 * c0) - force * (d1 - d0);
-  return work > 0 ? sqrt(2.0 * work / mu) : 0.0;
+double tt_design_truth_overshoot(const tt_design_spec *spec, size_t index) {
+  const double d = spec->truth_overshoot[index];
+  return d > 0 ? d : 2.0;
 }
 
-tt_status tt_design_inertia_estimates(const tt_problem *problem, const tt_model_type *type,
-                                      const tt_chain *chain, double cells, double *out,
-                                      double *elongation) {
+double tt_inertia_velocity(const tt_inertia_case *c, double overshoot) {
+  const double d1 = c->f1_N * c->c0_mpn;
+  const double d0 = c->d0_m;
+  /* a just-taut start: the step of the steady force overshoots by
+   * `overshoot` (2 massless); a tensioned one starts in equilibrium */
+  const double work = c->slack ? d1 * d1 / (2.0 * c->c0_mpn) - 0.5 * overshoot * c->force_N * d1
+                               : (d1 * d1 - d0 * d0) / (2.0 * c->c0_mpn) - c->force_N * (d1 - d0);
+  return work > 0 ? sqrt(2.0 * work / c->mu_kg) : 0.0;
+}
+
+double tt_inertia_overshoot_for(const tt_inertia_case *c, double velocity) {
+  if (!c->slack || !(c->force_N > 0)) return NAN;
+  const double d1 = c->f1_N * c->c0_mpn;
+  return (c->f1_N - c->mu_kg * velocity * velocity / d1) / c->force_N;
+}
+
+tt_status tt_design_inertia_cases(const tt_problem *problem, const tt_design_spec *spec,
+                                  const tt_model_type *type, const tt_chain *chain, double cells,
+                                  tt_inertia_case *out) {
   if (type->needs_system) return TT_ERR_RANGE;
   const int nominal = type->real_cells;
   if (!nominal) cells = (double)chain->cells;
@@ -560,23 +571,26 @@ tt_status tt_design_inertia_estimates(const tt_problem *problem, const tt_model_
                                         chain->has_connector
                                             ? (cells + 1.0) * tt_element_compliance(&chain->connector)
                                             : 0.0);
-  const double f1 = first.threshold_N;
-  out[0] = first_break_velocity(rayleigh_reduced_mass(&problem->system, common.mass_kg),
-                                tt_system_effective_force(&problem->system), 0.0, f1, c0);
-  if (elongation != NULL) *elongation = f1 * c0;
-  for (size_t k = 0; k < problem->load_case_count; ++k) {
-    const tt_load_case *c = &problem->load_cases[k];
-    tt_system system;
-    tt_load_case_system(problem, c, &system);
-    const double force = tt_system_effective_force(&system);
+  for (size_t k = 0; k <= problem->load_case_count; ++k) {
+    tt_system system = problem->system;
+    int slack = 1;
+    if (k > 0) {
+      const tt_load_case *c = &problem->load_cases[k - 1];
+      tt_load_case_system(problem, c, &system);
+      slack = !c->tensioned;
+    }
+    tt_inertia_case *e = &out[k];
+    e->slack = slack;
+    e->f1_N = first.threshold_N;
+    e->c0_mpn = c0;
+    e->force_N = tt_system_effective_force(&system);
+    e->mu_kg = rayleigh_reduced_mass(&system, common.mass_kg);
     /* a tensioned case starts in the steady forces' equilibrium; a force
      * at or above the threshold breaks a primary at rest */
-    const double d0 = c->tensioned ? fmin(force, f1) * c0 : 0.0;
-    out[k + 1] = first_break_velocity(rayleigh_reduced_mass(&system, common.mass_kg), force, d0,
-                                      f1, c0);
-  }
-  for (size_t k = 0; k <= problem->load_case_count; ++k) {
-    if (!isfinite(out[k])) return TT_ERR_NONFINITE;
+    e->d0_m = slack ? 0.0 : fmin(e->force_N, e->f1_N) * c0;
+    e->overshoot = slack && spec != NULL ? tt_design_truth_overshoot(spec, k) : 2.0;
+    e->velocity_mps = tt_inertia_velocity(e, e->overshoot);
+    if (!isfinite(e->velocity_mps)) return TT_ERR_NONFINITE;
   }
   return TT_OK;
 }
@@ -586,18 +600,18 @@ tt_status tt_design_inertia_estimates(const tt_problem *problem, const tt_model_
 static tt_status steer_metrics(const tt_problem *problem, const tt_design_spec *spec,
                                const tt_model_type *type, const tt_chain *chain, double cells,
                                tt_design_metrics *m) {
-  double v[1 + TT_LOAD_CASES_MAX], d1 = 0.0;
-  const tt_status status = tt_design_inertia_estimates(problem, type, chain, cells, v, &d1);
+  tt_inertia_case cases[1 + TT_LOAD_CASES_MAX];
+  const tt_status status = tt_design_inertia_cases(problem, spec, type, chain, cells, cases);
   if (status != TT_OK) return status;
-  m->inertia_critical_mps = v[0] / tt_design_truth_correction(spec, 0);
+  m->inertia_critical_mps = cases[0].velocity_mps / tt_design_truth_correction(spec, 0);
   const double vc = m->inertia_critical_mps;
   m->arrested_snap_energy_J =
       0.5 * tt_system_reduced_mass(&problem->system) * vc * vc +
-      tt_system_effective_force(&problem->system) * d1;
+      tt_system_effective_force(&problem->system) * cases[0].f1_N * cases[0].c0_mpn;
   m->load_case_margin = INFINITY;
   m->load_case_critical_min = INFINITY;
   for (size_t k = 0; k < problem->load_case_count; ++k) {
-    const double critical = v[k + 1] / tt_design_truth_correction(spec, k + 1);
+    const double critical = cases[k + 1].velocity_mps / tt_design_truth_correction(spec, k + 1);
     m->load_case_critical_min = fmin(m->load_case_critical_min, critical);
     const double snap = problem->load_cases[k].snap_velocity_mps;
     if (snap > 0) m->load_case_margin = fmin(m->load_case_margin, critical / snap);

@@ -204,6 +204,9 @@ typedef struct {
    * (index 0) and of load case k (index k + 1) is divided by this factor
    * (>= 1; 0 reads as 1) before a constraint or objective sees it */
   double truth_correction[1 + TT_LOAD_CASES_MAX];
+  /* the overshoot factor of the steady force's step in a just-taut case
+   * (the same indices; 0 reads as 2, the massless value) */
+  double truth_overshoot[1 + TT_LOAD_CASES_MAX];
 } tt_design_spec;
 
 /* 1 when the study's truth model has the tether's inertia
@@ -427,17 +430,40 @@ tt_status tt_design_evaluate_for(const tt_problem *problem, const tt_design_spec
                                  const tt_model_type *type, const tt_chain *chain, double cells,
                                  tt_design_metrics *m);
 
-/* The inertia rule of MODEL.md section 14 by massless model `type` (a
- * model with needs_system refuses: TT_ERR_RANGE): for the system's case
- * (out[0]) and every load case k (out[k + 1]) the lowest snap velocity
- * that breaks a primary, from the first stage's threshold F1 and
- * compliance c_0 with the reduced mass of the two masses and the
- * tether's Rayleigh share (mass/3 at each end), uncorrected; elongation
- * (may be NULL) gets the system case's d_1 = F1 c_0.  Returns TT_OK,
- * TT_ERR_NOMEM or TT_ERR_NONFINITE. */
-tt_status tt_design_inertia_estimates(const tt_problem *problem, const tt_model_type *type,
-                                      const tt_chain *chain, double cells, double *out,
-                                      double *elongation);
+/* One case of the inertia rule (MODEL.md section 14): the first stage's
+ * threshold F1 and compliance c_0, the case's effective steady force, its
+ * reduced mass with the tether's Rayleigh share, its start d0 and
+ * whether it starts just taut (slack), the overshoot factor of the
+ * steady force's step the rule takes for it (2 massless) and the rule's
+ * lowest snap velocity that breaks a primary. */
+typedef struct {
+  double f1_N, c0_mpn, force_N, mu_kg, d0_m;
+  int slack;
+  double overshoot;
+  double velocity_mps;
+} tt_inertia_case;
+
+/* The rule's cases by massless model `type` (a model with needs_system
+ * refuses: TT_ERR_RANGE): out[0] the system's case (just taut), out[k + 1]
+ * load case k; the overshoot of a just-taut case from
+ * spec->truth_overshoot (spec may be NULL: 2).  Uncorrected by
+ * truth_correction.  Returns TT_OK, TT_ERR_NOMEM or TT_ERR_NONFINITE. */
+tt_status tt_design_inertia_cases(const tt_problem *problem, const tt_design_spec *spec,
+                                  const tt_model_type *type, const tt_chain *chain, double cells,
+                                  tt_inertia_case *out);
+
+/* The rule's velocity of case c with overshoot factor `overshoot`:
+ * 1/2 mu v^2 = d1^2/(2 c_0) - overshoot/2 Feff d1 just taut,
+ * (d1 - d0)^2 / (2 c_0) tensioned (d1 = F1 c_0); 0 where not positive. */
+double tt_inertia_velocity(const tt_inertia_case *c, double overshoot);
+
+/* The overshoot factor with which the rule gives `velocity` for
+ * just-taut case c: (F1 - mu v^2 / d1) / Feff (NaN for a tensioned case
+ * or no steady force). */
+double tt_inertia_overshoot_for(const tt_inertia_case *c, double velocity);
+
+/* The overshoot factor of case `index` (> 0; 0 reads as 2). */
+double tt_design_truth_overshoot(const tt_design_spec *spec, size_t index);
 
 /* The same by the approximate model (real n, identical cells).  Returns
  * TT_OK, or TT_ERR_NONFINITE (metrics then unusable). */

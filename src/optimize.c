@@ -349,14 +349,17 @@ static tt_status run_job(const tt_problem *problem, const tt_design_spec *spec, 
 
 /* ---- the truth-steered search (step 3c when steered) ------------------------ */
 
-/* The inertia rule's uncorrected estimates at point p by the reference
- * model (NaN where it cannot say). */
-static void fast_estimates(const tt_problem *problem, const tt_design_point *p, size_t n,
-                           double *out) {
-  if (tt_design_inertia_estimates(problem, tt_model_for_role(TT_ROLE_REFERENCE), &p->chain,
-                                  (double)p->chain.cells, out, NULL) != TT_OK) {
-    for (size_t k = 0; k < n; ++k) out[k] = NAN;
+/* The inertia rule's cases at point p by the reference model with the
+ * round's overshoot factors; 0 when it cannot say (velocities NaN). */
+static int rule_cases(const tt_problem *problem, const tt_design_spec *spec, const tt_design_point *p,
+                      tt_inertia_case *cases) {
+  const size_t n = 1 + problem->load_case_count;
+  if (tt_design_inertia_cases(problem, spec, tt_model_for_role(TT_ROLE_REFERENCE), &p->chain,
+                              (double)p->chain.cells, cases) == TT_OK) {
+    return 1;
   }
+  for (size_t k = 0; k < n; ++k) cases[k].velocity_mps = NAN;
+  return 0;
 }
 
 /* 1 when the truth value of case k meets its requirement. */
@@ -364,26 +367,35 @@ static int case_met(const tt_design_spec *spec, double required, double truth) {
   return !(required > 0) || 1.0 - truth / required <= spec->feasibility_tolerance;
 }
 
-/* The corrections after failing round r: each failing case's factor grows
- * by the ratio of its corrected estimate to the truth value, at least by
- * its shortfall, times 1 + twice the truth model's tolerance, at most 2 x
- * per round (the first order of space mapping,
- * as the reliability re-check's back-off). */
-static void back_off(const tt_design_spec *spec, const tt_truth_round *r, const double *required,
-                     size_t n, double *next) {
+/* The corrections after failing round r, aimed past each failing case's
+ * limit by twice the truth model's own resolution (so that the next truth
+ * value meets it by more than its noise): a just-taut case with a steady
+ * force takes the overshoot factor with which the rule gives the truth
+ * value at r's optimum (F1/Feff where the truth model fails it at any
+ * velocity), never less than before; any other case's velocity factor
+ * grows by the ratio of its corrected estimate to the truth value, at
+ * least by its shortfall, at most 2 x per round (the first order of space
+ * mapping, as the reliability re-check's back-off). */
+static void back_off(const tt_design_spec *spec, const tt_truth_round *r,
+                     const tt_inertia_case *cases, const double *required, size_t n,
+                     double *beta, double *overshoot) {
   const double margin = 2.0 * tt_design_model(spec, TT_ROLE_TRUTH)->critical_tolerance;
   for (size_t k = 0; k < n; ++k) {
-    next[k] = r->correction[k];
+    beta[k] = r->correction[k];
+    overshoot[k] = r->overshoot[k];
     if (case_met(spec, required[k], r->truth_mps[k])) continue;
+    const double from_truth = tt_inertia_overshoot_for(&cases[k], r->truth_mps[k]);
+    if (isfinite(from_truth)) {
+      overshoot[k] = fmax(overshoot[k], from_truth) * (1.0 + margin);
+      continue;
+    }
     const double estimate = r->fast_mps[k] / r->correction[k];
     const double shortfall = 1.0 - r->truth_mps[k] / required[k];
     double factor = r->truth_mps[k] > 0 ? estimate / r->truth_mps[k] : 2.0;
     if (!(factor >= 1.0 + shortfall)) factor = 1.0 + shortfall;
-    /* aimed past the limit by twice the truth model's own resolution, so
-     * that the next truth value meets it by more than its noise */
     factor *= 1.0 + margin;
     if (!(factor <= 2.0)) factor = 2.0;
-    next[k] = r->correction[k] * factor;
+    beta[k] = r->correction[k] * factor;
   }
 }
 
@@ -412,28 +424,46 @@ static void add_counts(tt_optimize_result *t, const tt_optimize_result *s) {
   t->exact_time_s += s->exact_time_s;
 }
 
-/* The optimum of record judged by the truth check: its velocity
- * quantities become the truth model's, so that every constraint, the
- * objective and the report read them; then the verdict. */
+/* Point o's velocity quantities replaced by truth check t's, so that
+ * every constraint, the objective and the report read them. */
+static void apply_truth(const tt_problem *problem, const tt_design_spec *spec,
+                        const tt_truth_check *t, tt_design_point *o) {
+  o->exact.inertia_critical_mps = t->case_critical_mps[0];
+  o->exact.load_case_critical_min = INFINITY;
+  o->exact.load_case_margin = INFINITY;
+  for (size_t k = 0; k < problem->load_case_count; ++k) {
+    const double v = t->case_critical_mps[k + 1];
+    o->exact.load_case_critical_min = fmin(o->exact.load_case_critical_min, v);
+    const double snap = problem->load_cases[k].snap_velocity_mps;
+    if (snap > 0) o->exact.load_case_margin = fmin(o->exact.load_case_margin, v / snap);
+  }
+  if (isfinite(t->arrested_snap_energy_J)) o->exact.arrested_snap_energy_J = t->arrested_snap_energy_J;
+  o->exact_violation = tt_design_violation(spec, &o->exact);
+  o->gap = tt_design_point_gap(spec, o);
+}
+
+/* Whether point p meets every constraint once truth check t (which
+ * answered) has replaced its velocity quantities, and its objective
+ * then. */
+static int truth_feasible(const tt_problem *problem, const tt_design_spec *spec,
+                          const tt_design_point *p, const tt_truth_check *t, double *objective) {
+  tt_design_point judged = *p;
+  apply_truth(problem, spec, t, &judged);
+  *objective = tt_design_objective_value(spec, &judged.exact);
+  return tt_design_point_feasible(&judged);
+}
+
+/* The optimum of record judged by the truth check (apply_truth), then
+ * the verdict. */
 static void judge_by_truth(const tt_problem *problem, const tt_design_spec *spec, int stopped,
                            tt_optimize_result *r) {
   tt_design_point *o = &r->optimum;
   const tt_truth_check *t = &r->lumped;
   const int answered = t->run && t->status == TT_OK && !t->interrupted;
-  if (answered && o->exact_ok) {
-    o->exact.inertia_critical_mps = t->case_critical_mps[0];
-    o->exact.load_case_critical_min = INFINITY;
-    o->exact.load_case_margin = INFINITY;
-    for (size_t k = 0; k < problem->load_case_count; ++k) {
-      const double v = t->case_critical_mps[k + 1];
-      o->exact.load_case_critical_min = fmin(o->exact.load_case_critical_min, v);
-      const double snap = problem->load_cases[k].snap_velocity_mps;
-      if (snap > 0) o->exact.load_case_margin = fmin(o->exact.load_case_margin, v / snap);
-    }
-    if (isfinite(t->arrested_snap_energy_J)) o->exact.arrested_snap_energy_J = t->arrested_snap_energy_J;
-    o->exact_violation = tt_design_violation(spec, &o->exact);
-    o->gap = tt_design_point_gap(spec, o);
-  }
+  if (answered && o->exact_ok) apply_truth(problem, spec, t, o);
+  /* no verdict is no pass: a caller that reads feasibility alone (a
+   * Pareto point) must not take this design */
+  if (!answered) o->exact_violation = fmax(o->exact_violation, 1.0);
   const int feasible = answered && t->met && tt_design_point_feasible(o);
   r->run.status = stopped ? TT_RUN_INTERRUPTED : feasible ? TT_RUN_OPTIMIZED : TT_RUN_INFEASIBLE;
   memset(r->violated, 0, sizeof r->violated);
@@ -464,8 +494,14 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
   st.adopted = -1;
   double required[1 + TT_LOAD_CASES_MAX], beta[1 + TT_LOAD_CASES_MAX];
   double pass_beta[1 + TT_LOAD_CASES_MAX], fail_beta[1 + TT_LOAD_CASES_MAX];
+  double over[1 + TT_LOAD_CASES_MAX], pass_over[1 + TT_LOAD_CASES_MAX];
+  double fail_over[1 + TT_LOAD_CASES_MAX];
+  tt_inertia_case cases[1 + TT_LOAD_CASES_MAX];
   tt_truth_requirements(problem, spec, required);
-  for (size_t k = 0; k < n; ++k) beta[k] = tt_design_truth_correction(spec, k);
+  for (size_t k = 0; k < n; ++k) {
+    beta[k] = tt_design_truth_correction(spec, k);
+    over[k] = tt_design_truth_overshoot(spec, k);
+  }
   int have_pass = 0, have_fail = 0, have_best = 0, have_last = 0, stopped = 0;
   size_t backoffs = 0, bisections = 0;
   tt_optimize_result best, last, totals;
@@ -484,8 +520,10 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
     memset(r, 0, sizeof *r);
     r->kind = index == 0 ? TT_TRUTH_SEARCH : bisections > 0 ? TT_TRUTH_BISECTION : TT_TRUTH_BACKOFF;
     memcpy(r->correction, beta, n * sizeof *beta);
+    memcpy(r->overshoot, over, n * sizeof *over);
     *round_spec = *spec;
     memcpy(round_spec->truth_correction, beta, n * sizeof *beta);
+    memcpy(round_spec->truth_overshoot, over, n * sizeof *over);
     const double t0 = tt_opt_now_s();
     round_progress(options, index, "search", totals.run.evaluations, started);
     tt_optimize_result s;
@@ -498,12 +536,16 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
     st.round_count++;
     r->status = s.run.status;
     r->cells = s.optimum.chain.cells;
+    memcpy(r->x, s.optimum.x, sizeof r->x);
     r->objective = tt_design_objective_value(spec, &s.optimum.exact);
-    fast_estimates(problem, &s.optimum, n, r->fast_mps);
+    rule_cases(problem, round_spec, &s.optimum, cases);
+    for (size_t k = 0; k < n; ++k) r->fast_mps[k] = cases[k].velocity_mps;
     for (size_t k = 0; k < n; ++k) r->truth_mps[k] = NAN;
     tt_truth_check check;
     memset(&check, 0, sizeof check);
-    if (s.run.status == TT_RUN_OPTIMIZED) {
+    /* the truth check of every round's optimum, also of a least violating
+     * one (the rule is conservative: the truth model may pass it) */
+    if (s.run.status != TT_RUN_INTERRUPTED && s.optimum.exact_ok) {
       round_progress(options, index, "truth check", totals.run.evaluations, started);
       const double tc = tt_opt_now_s();
       tt_optimize_truth_check(problem, round_spec, &s.optimum, stop, &check);
@@ -511,13 +553,17 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
       st.truth_evaluations += n;
       r->truth_ok = check.status == TT_OK && !check.interrupted;
       memcpy(r->truth_mps, check.case_critical_mps, n * sizeof *r->truth_mps);
-      r->passed = r->truth_ok && check.met;
+      if (r->truth_ok) {
+        const int feasible = truth_feasible(problem, spec, &s.optimum, &check, &r->objective);
+        r->passed = check.met && feasible;
+      }
       if (check.status == TT_ERR_NOMEM) status = TT_ERR_NOMEM;
     }
     r->time_s = tt_opt_now_s() - t0;
     stopped = s.run.status == TT_RUN_INTERRUPTED || check.interrupted || (stop != NULL && *stop);
     if (r->passed) {
       memcpy(pass_beta, beta, n * sizeof *beta);
+      memcpy(pass_over, over, n * sizeof *over);
       have_pass = 1;
       if (!have_best || tt_design_better(spec, r->objective, st.rounds[st.adopted].objective)) {
         if (have_best) tt_optimize_result_release(&best);
@@ -531,6 +577,7 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
     } else {
       if (r->truth_ok) {
         memcpy(fail_beta, beta, n * sizeof *beta);
+        memcpy(fail_over, over, n * sizeof *over);
         have_fail = 1;
       }
       if (have_last) tt_optimize_result_release(&last);
@@ -549,13 +596,16 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
       int apart = 0;
       for (size_t k = 0; k < n; ++k) {
         beta[k] = sqrt(pass_beta[k] * fail_beta[k]);
-        if (pass_beta[k] > fail_beta[k] * (1.0 + 1e-2)) apart = 1;
+        over[k] = sqrt(pass_over[k] * fail_over[k]);
+        if (pass_beta[k] > fail_beta[k] * (1.0 + 1e-2) || pass_over[k] > fail_over[k] * (1.0 + 1e-2)) {
+          apart = 1;
+        }
       }
       if (!apart) break;
       ++bisections;
     } else {
       if (backoffs == TT_TRUTH_BACKOFFS) break;
-      back_off(spec, r, required, n, beta);
+      back_off(spec, r, cases, required, n, beta, over);
       ++backoffs;
     }
   }

@@ -211,9 +211,11 @@ typedef struct {
   tt_truth_round_kind kind;
   tt_run_status status;        /* of the round's search */
   size_t cells;
-  double objective;            /* the round's optimum by the reference model */
+  double x[TT_VAR_COUNT];      /* its optimum's variables (the design section's order) */
+  double objective;            /* the round's optimum: by the truth model where it judges */
   double correction[1 + TT_LOAD_CASES_MAX];
-  double fast_mps[1 + TT_LOAD_CASES_MAX];
+  double overshoot[1 + TT_LOAD_CASES_MAX]; /* of a just-taut case's steady force (2 massless) */
+  double fast_mps[1 + TT_LOAD_CASES_MAX]; /* the rule's estimate, overshoot included */
   double truth_mps[1 + TT_LOAD_CASES_MAX];
   int truth_ok;                /* the truth model answered */
   int passed;                  /* every requirement met by the truth model */

@@ -82,14 +82,23 @@ static void write_point_variables(tt_yaml_out *y, const tt_design_spec *spec,
   tt_yaml_out_end_map(y);
 }
 
+/* The objective of a point by both views; `judged` 1 for the optimum of
+ * a steered job, whose exact view holds the truth model's velocities.
+ * A steered velocity objective says what its exact value is
+ * (exact_value_by: the truth model's name, or "inertia rule"). */
 static void write_point_objective(tt_yaml_out *y, const tt_design_spec *spec,
-                                  const tt_design_point *point) {
+                                  const tt_design_point *point, int judged) {
   tt_yaml_out_begin_map(y, "objective");
   tt_yaml_out_string(y, "name", tt_objective_name(spec->objective));
   tt_yaml_out_string(y, "sense", tt_objective_minimised(spec->objective) ? "minimize" : "maximize");
   tt_yaml_out_double(y, "approx", tt_design_objective_value(spec, &point->approx));
   tt_yaml_out_double(y, "exact", tt_design_objective_value(spec, &point->exact));
   tt_yaml_out_double(y, "gap", point->gap);
+  if (tt_design_steered(spec) && (spec->objective == TT_OBJECTIVE_CRITICAL_VELOCITY ||
+                                  spec->objective == TT_OBJECTIVE_ARRESTED_SNAP_ENERGY)) {
+    tt_yaml_out_string(y, "exact_value_by",
+                       judged ? tt_design_model(spec, TT_ROLE_TRUTH)->name : "inertia rule");
+  }
   tt_yaml_out_end_map(y);
 }
 
@@ -352,6 +361,11 @@ static void write_steering(tt_yaml_out *y, const tt_problem *p, const tt_optimiz
     tt_yaml_out_string(y, "kind", round_kind_name(round->kind));
     tt_yaml_out_string(y, "search_status", tt_run_status_name(round->status));
     tt_yaml_out_uint(y, "cells", round->cells);
+    tt_yaml_out_begin_map(y, "variables");
+    for (size_t v = 0; v < spec->variable_count; ++v) {
+      tt_yaml_out_double(y, tt_var_name(spec->variables[v].kind), round->x[v]);
+    }
+    tt_yaml_out_end_map(y);
     tt_yaml_out_double(y, "objective", round->objective);
     tt_yaml_out_bool(y, "truth_answered", round->truth_ok);
     tt_yaml_out_bool(y, "passed", round->passed);
@@ -361,6 +375,7 @@ static void write_steering(tt_yaml_out *y, const tt_problem *p, const tt_optimiz
       tt_yaml_out_string(y, "name", round_case_name(p, c));
       tt_yaml_out_double(y, "required", required[c]);
       tt_yaml_out_double(y, "correction", round->correction[c]);
+      tt_yaml_out_double(y, "overshoot", round->overshoot[c]);
       tt_yaml_out_double(y, "fast", round->fast_mps[c]);
       tt_yaml_out_double(y, "fast_corrected", round->fast_mps[c] / round->correction[c]);
       if (round->truth_ok) {
@@ -386,7 +401,7 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
   tt_yaml_out_string(&y, "name", p->name);
   tt_yaml_out_string(&y, "status", tt_run_status_name(r->run.status));
   tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(o));
-  write_point_objective(&y, spec, o);
+  write_point_objective(&y, spec, o, r->steering.run && r->lumped.run && r->lumped.status == TT_OK);
   tt_yaml_out_double(&y, "recheck_tolerance", spec->recheck_tolerance);
   /* the exact model's re-check of the approximate optimum; for a design
    * for reliability also the re-check on the reliability section's samples
@@ -443,14 +458,14 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
   if (r->steering.run) write_steering(&y, p, r);
   tt_yaml_out_begin_map(&y, "start");
   write_point_variables(&y, spec, &r->start);
-  write_point_objective(&y, spec, &r->start);
+  write_point_objective(&y, spec, &r->start, 0);
   tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->start));
   tt_yaml_out_end_map(&y);
   tt_yaml_out_bool(&y, "exact_polished", r->run.exact_polished);
   if (r->run.exact_polished) {
     tt_yaml_out_begin_map(&y, "approx_optimum");
     write_point_variables(&y, spec, &r->approx_optimum);
-    write_point_objective(&y, spec, &r->approx_optimum);
+    write_point_objective(&y, spec, &r->approx_optimum, 0);
     tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(&r->approx_optimum));
     tt_yaml_out_end_map(&y);
   }

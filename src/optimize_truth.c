@@ -37,6 +37,15 @@ static double arrested_snap_energy(const tt_model *truth, const tt_design_point 
          tt_system_effective_force(system) * summary.max_elongation_m;
 }
 
+/* 1 when a just-taut case under `a` is the system's case `b`: the same
+ * masses, forces, station velocity and rise time. */
+static int same_forces(const tt_system *a, const tt_system *b) {
+  return a->airborne_mass_kg == b->airborne_mass_kg && a->station_mass_kg == b->station_mass_kg &&
+         a->airborne_force_N == b->airborne_force_N && a->station_force_N == b->station_force_N &&
+         a->station_velocity_mps == b->station_velocity_mps &&
+         a->force_rise_time_s == b->force_rise_time_s;
+}
+
 void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *spec,
                              const tt_design_point *optimum,
                              const volatile sig_atomic_t *stop, tt_truth_check *out) {
@@ -86,7 +95,10 @@ void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *sp
     tt_system system;
     tt_load_case_system(problem, c, &system);
     double critical = 0.0;
-    if (tt_snap_setup_init_state(&setup, &optimum->chain, strengths, &system, 1.0,
+    if (!c->tensioned && same_forces(&system, &problem->system) && isfinite(out->critical_velocity_mps)) {
+      /* the system's own case again (its velocity does not enter) */
+      critical = out->critical_velocity_mps;
+    } else if (tt_snap_setup_init_state(&setup, &optimum->chain, strengths, &system, 1.0,
                                  c->tensioned ? TT_START_TENSIONED : TT_START_SLACK,
                                  NULL) == TT_OK) {
       status = tt_model_critical_velocity_for(&truth, &setup, &critical);

@@ -450,9 +450,13 @@ static void select_front(const tt_study *study, tt_pareto_result *result) {
                                tt_constraint_name(kind));
         if (w > 0 && (size_t)w < sizeof names - used) used += (size_t)w;
       }
-      snprintf(p->rejection, sizeof p->rejection, "infeasible by the exact model: %s",
+      const int steered = tt_design_steered(&spec);
+      snprintf(p->rejection, sizeof p->rejection, "infeasible by the %s: %s",
+               steered ? "truth-steered job" : "exact model",
                !p->optimum.exact_ok ? "the exact model cannot evaluate it"
-               : used ? names : "no design meets its limits");
+               : used ? names
+               : steered ? "it could not judge the design"
+                         : "no design meets its limits");
     }
   }
   for (size_t i = 0; i < n; ++i) {

@@ -418,6 +418,32 @@ static void inertia_verdict(tt_doc *d, const tt_review *r) {
                    r->critical_lumped, 100 * dv, r->critical_exact, changed, 100 * dp);
 }
 
+/* Every load case by the truth model: its critical velocity against the
+ * snap velocity. */
+static void inertia_cases(tt_doc *d, const tt_review *r) {
+  const tt_problem *p = r->problem;
+  if (p->load_case_count == 0) return;
+  const char *h[5] = {"load case", "start", "snap velocity [m/s]", "critical velocity [m/s]",
+                      "verdict"};
+  tt_doc_table_start(d, "inertia-cases", h, 5);
+  for (size_t k = 0; k < p->load_case_count; ++k) {
+    const tt_load_case *c = &p->load_cases[k];
+    char snap[32], critical[32];
+    snprintf(snap, sizeof snap, "%.4g", c->snap_velocity_mps);
+    snprintf(critical, sizeof critical, "%.4g", r->lumped_case_critical[k]);
+    const char *cells[5] = {c->name, c->tensioned ? "tensioned" : "slack", snap, critical,
+                            c->snap_velocity_mps < r->lumped_case_critical[k] ? "arrested"
+                                                                              : "FAILS"};
+    tt_doc_table_row(d, cells, 5);
+  }
+  tt_doc_table_end(d);
+  tt_doc_paragraph(d, "By the %s the tether arrests %zu of its %zu load cases%s.", r->truth->title,
+                   r->lumped_cases_arrested, p->load_case_count,
+                   r->lumped_cases_arrested == p->load_case_count
+                       ? ""
+                       : ": the review cannot rest on the massless figures for the others");
+}
+
 static void section_inertia(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "inertia", "Tether inertia");
   if (!r->truth->needs_system) {
@@ -441,6 +467,7 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
   }
   inertia_table(d, r);
   inertia_verdict(d, r);
+  inertia_cases(d, r);
   if (!r->lumped_stats.integrated) return;
   const tt_chain *c = &r->problem->chain;
   char damping[160];

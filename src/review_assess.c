@@ -101,6 +101,7 @@ double tt_review_quantity_unit(const char *quantity, const char **label) {
       {"critical_velocity", "critical velocity [m/s]", 1.0},
       {"energy_quantile", "lower quantile of the energy to failure [MJ]", 1e-6},
       {"critical_velocity_quantile", "lower quantile of the critical velocity [m/s]", 1.0},
+      {"arrested_snap_energy", "arrested snap energy [MJ]", 1e-6},
   };
   for (size_t k = 0; k < sizeof units / sizeof *units; ++k) {
     if (strcmp(quantity, units[k].name) == 0) {
@@ -238,6 +239,29 @@ static void assess_approx(tt_review *r) {
 
 /* ---- the lumped-mass truth check ------------------------------------------------ */
 
+/* Every load case's critical velocity by the prepared truth model, and
+ * how many it arrests (a case without equilibrium: 0, failed). */
+static tt_status assess_lumped_cases(tt_review *r, const tt_model *truth) {
+  const tt_problem *problem = r->problem;
+  r->lumped_cases_arrested = 0;
+  for (size_t k = 0; k < problem->load_case_count; ++k) {
+    const tt_load_case *c = &problem->load_cases[k];
+    tt_system system;
+    tt_load_case_system(problem, c, &system);
+    tt_snap_setup setup;
+    double critical = 0.0;
+    if (tt_snap_setup_init_state(&setup, &problem->chain, r->strengths, &system, 1.0,
+                                 c->tensioned ? TT_START_TENSIONED : TT_START_SLACK,
+                                 NULL) == TT_OK) {
+      const tt_status s = tt_model_critical_velocity_for(truth, &setup, &critical);
+      if (s != TT_OK) return s;
+    }
+    r->lumped_case_critical[k] = critical;
+    if (c->snap_velocity_mps < critical) r->lumped_cases_arrested++;
+  }
+  return TT_OK;
+}
+
 static tt_status assess_lumped(tt_review *r) {
   const tt_problem *problem = r->problem;
   const tt_chain *chain = &problem->chain;
@@ -265,6 +289,7 @@ static tt_status assess_lumped(tt_review *r) {
     if (s == TT_OK) {
       s = tt_model_response(&lumped, &setup, 0.0, NULL, NULL, &r->at_lumped, &r->lumped_stats);
     }
+    if (s == TT_OK) s = assess_lumped_cases(r, &lumped);
     if (s == TT_OK) {
       r->has_lumped = 1;
     } else if (s == TT_ERR_BUDGET && truth->describe_budget != NULL) {

@@ -182,6 +182,10 @@ typedef struct {
   char truth_method[256];   /* how it finds the critical velocity ("" for a closed form) */
   double lumped_gap_critical, lumped_gap_peak, lumped_gap_elongation, lumped_worst;
   int lumped_same_outcome, lumped_holds;
+  /* every load case by the truth model: its critical velocity (its own
+   * forces and start; NaN where it could not be found) */
+  double lumped_case_critical[TT_LOAD_CASES_MAX];
+  size_t lumped_cases_arrested;   /* snap velocity below it */
 
   /* the Monte Carlo of the reliability section */
   int has_reliability;

@@ -21,6 +21,7 @@ static const tt_key_choice maximizable_choices[] = {
     {"critical_velocity", TT_OBJECTIVE_CRITICAL_VELOCITY, NULL},
     {"energy_quantile", TT_OBJECTIVE_ENERGY_QUANTILE, NULL},
     {"critical_velocity_quantile", TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE, NULL},
+    {"arrested_snap_energy", TT_OBJECTIVE_ARRESTED_SNAP_ENERGY, NULL},
 };
 /* choices are stored as int */
 _Static_assert(sizeof(tt_objective) == sizeof(int) && sizeof(tt_sweep_quantity) == sizeof(int) &&
@@ -157,7 +158,9 @@ static const tt_key_choice variable_choices[] = {
  * here. */
 static const tt_key_choice truth_choices[] = {
     {"exact", 0, "the default: the re-check judges every constraint"},
-    {"lumped", 1, "critical_velocity_min judged by the lumped-mass model, src/MODEL.md section 13"},
+    {"lumped", 1, "the search steers by the lumped-mass model: critical_velocity_min, "
+               "arrest_all_load_cases and the velocity objectives by the inertia rule, every "
+               "optimum checked by the lumped model, src/MODEL.md sections 13 and 14"},
 };
 
 #define DESIGN_KEYS(X)                                                                        \

@@ -115,6 +115,10 @@ add_test(NAME model_added_as_one_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/m
 set_tests_properties(model_added_as_one_file PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# the truth-steered optimization on generated problems, confirmed by the
+# lumped model from the written optimum.yaml and by brute-force grids
+add_test(NAME truth_steer COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
+set_tests_properties(truth_steer PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The lumped model's lowest failing snap, first breaks and the scan's progress.
 add_test(NAME cli_critical_scan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_critical_scan.sh
          $<TARGET_FILE:tether>)

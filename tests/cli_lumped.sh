@@ -197,7 +197,7 @@ grep -q "^  budget: the lumped model's step budget" "$scratch/truth-budget/optim
   ! grep -q "no design meets" "$scratch/stderr" &&
   pass "optimize.yaml names the truth model's budget, and no constraint is blamed" ||
   fail "truth-model budget: $(grep -A6 '^lumped_recheck' "$scratch/truth-budget/optimize.yaml")"
-sed 's/^design:/design:\n  truth_model: lumpy/' problems/kite-100kw.yaml >"$scratch/truth.yaml"
+sed 's/^  truth_model: lumped/  truth_model: lumpy/' problems/kite-100kw.yaml >"$scratch/truth.yaml"
 expect 2 "truth.yaml:[0-9]+:[0-9]+: error: 'design.truth_model' is 'lumpy'" "$tether" check "$scratch/truth.yaml"
 
 # optimize: lumped_recheck, and truth_model: lumped judging critical_velocity_min

@@ -31,7 +31,7 @@ same() { # same A B RELATIVE: numbers agree
     exit !(a != "" && b != "" && d <= r * s) }'
 }
 
-problem=problems/kite-100kw.yaml
+problem=tests/data/kite-massless.yaml
 out=$scratch/run1
 "$tether" optimize "$problem" --out "$out" >"$scratch/stdout" 2>"$scratch/stderr"
 code=$?

@@ -19,7 +19,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 # the bundled kite without its own reliability section, as the base
 base=$scratch/base.yaml
-sed '/^reliability:/,/^job:/{/^job:/!d}' problems/kite-100kw.yaml >"$base"
+sed '/^reliability:/,/^job:/{/^job:/!d}' tests/data/kite-massless.yaml >"$base"
 problem=$scratch/kite.yaml
 sed 's/^job: optimize/reliability: {weibull_modulus: 20, samples: 2000, seed: 7}\njob: optimize/' \
   "$base" >"$problem"

@@ -68,7 +68,7 @@ done
 "$tether" review results/kite-100kw/optimum.yaml --out "$scratch/review-kite" >/dev/null
 "$tether" review problems/ha2021-n15.yaml --out "$scratch/review-n15" >/dev/null
 if grep -q "This tether lies outside the approximate model's validated domain (slack ratio 20 % against at most 10 %, steady traction 0.6 x P_p against at most 0.667), and here the model is off: trust the exact model" "$scratch/review-slack/review.md" &&
-  grep -q "lies outside the approximate model's validated domain (slack ratio 19.3 %.*for this design the two models agree" "$scratch/review-kite/review.md" &&
+  grep -q "lies outside the approximate model's validated domain (slack ratio 17.8 %.*for this design the two models agree" "$scratch/review-kite/review.md" &&
   grep -q "this design lies inside that domain" "$scratch/review-n15/review.md" &&
   ! grep -q "validated domain (slack" "$scratch/review-n15/review.md"; then
   pass "the review names the validated domain: off for large-slack, agreeing for the kite's optimum, inside for ha2021-n15"

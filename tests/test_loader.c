@@ -74,7 +74,13 @@ static void test_good_design(void) {
   check_true(d->variables[0].kind == TT_VAR_CELLS && d->variables[0].min == 20 &&
                  d->variables[0].max == 400,
              "cells bounds");
-  check_true(d->enabled[TT_CON_MASS_MAX] && d->limit[TT_CON_MASS_MAX] == 20, "mass_max");
+  check_true(d->enabled[TT_CON_MASS_MAX] && d->limit[TT_CON_MASS_MAX] == 25, "mass_max");
+  check_true(d->truth_model != NULL && strcmp(d->truth_model->name, "lumped") == 0 &&
+                 tt_design_steered(d),
+             "truth_model: lumped, the job steered by it");
+  check_true(d->enabled[TT_CON_LOAD_CASES] && d->enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX] &&
+                 d->limit[TT_CON_FIRST_BREAK_PROBABILITY_MAX] == 0.01,
+             "arrest_all_load_cases and first_break_probability_max 0.01");
   check_close("working load with its safety factor", d->limit[TT_CON_WORKING_LOAD], 45000, 1e-15, 0);
   check_close("strength_ratio_min", d->limit[TT_CON_STRENGTH_RATIO_MIN], 1.2, 0, 0);
   check_true(!d->enabled[TT_CON_ENERGY_MIN] && d->enabled[TT_CON_TAILORING], "tailoring always on");

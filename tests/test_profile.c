@@ -385,7 +385,7 @@ static double kite_many_cells(size_t lo, size_t hi, size_t *cells, int *brackete
   tt_diag_init(&diag);
   tt_problem *p = NULL;
   tt_study study;
-  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &study, &diag) != TT_OK) return NAN;
+  if (tt_problem_load("../tests/data/kite-massless.yaml", &p, &study, &diag) != TT_OK) return NAN;
   tt_design_spec *d = &study.design;
   for (size_t k = 0; k < d->variable_count; ++k) {
     if (d->variables[k].kind == TT_VAR_CELLS) {
@@ -501,7 +501,7 @@ static void test_infeasible(void) {
   tt_diag_init(&diag);
   tt_problem *p = NULL;
   tt_study study;
-  if (tt_problem_load("../problems/kite-100kw.yaml", &p, &study, &diag) != TT_OK) {
+  if (tt_problem_load("../tests/data/kite-massless.yaml", &p, &study, &diag) != TT_OK) {
     check_true(0, "kite-100kw loads: %s", diag.message);
     return;
   }

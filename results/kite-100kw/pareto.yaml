@@ -4,886 +4,936 @@ sweep:
   minimize: mass
   maximize: energy_to_failure
   points: 25
-  range: [16, 28]
+  range: [22, 28]
   replaces: mass_max
 finished: 25
-exported: 24
+exported: 21
 front:
   1:
-    point: 1
-    sweep_limit: 16
+    point: 3
+    sweep_limit: 22.5
     status: optimized
-    mass: 16.000000006568627
-    energy_to_failure: 1710055.3674220785
-    energy_to_failure_approx: 1710055.3674220787
-    gap: 1.3615386266987577e-16
+    mass: 22.50000000139581
+    energy_to_failure: 1338701.0655242896
+    energy_to_failure_approx: 1338701.0655242899
+    gap: 1.739228044632083e-16
     feasible: true
-    energy_gain: 2.5472699733433837
+    energy_gain: 1.4180314989488711
     variables:
-      cells: 56
-      primary.length: 8.46964285699946
-      primary.area: 1.4999999992646628e-05
-      secondary.area: 1.799999999911207e-05
-      slack_ratio: 0.06545979117815054
+      cells: 24
+      primary.length: 19.89583333333333
+      primary.area: 2.1544213845043147e-05
+      secondary.area: 2.585305661566936e-05
+      slack_ratio: 0.02893732049474706
     constraints:
-      mass: 16.000000006568627
-      length: 479.9999999919698
-      elongation_at_failure: 44.9097337057763
-      first_break_force: 44999.999977939886
-      strength_ratio: 1.2000000005290743
-      ultimate_force: 53999.99999733621
-      tailoring_margin: 0.3234307930363489
+      mass: 22.50000000139581
+      length: 479.9999999999999
+      elongation_at_failure: 27.267503739078762
+      first_break_force: 64632.64153512944
+      strength_ratio: 1.2000000000750821
+      ultimate_force: 77559.16984700809
+      first_break_probability: 0.010000000005705582
+      load_case_margin: 1.0251061904063195
+      tailoring_margin: 0.03311846931309903
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 91459
-      approx: 91076
-      exact: 383
+      total: 248596
+      approx: 248211
+      exact: 385
       failed: 0
   2:
-    point: 2
-    sweep_limit: 16.5
+    point: 4
+    sweep_limit: 22.75
     status: optimized
-    mass: 16.49999998828723
-    energy_to_failure: 2972023.7566900603
-    energy_to_failure_approx: 2972023.7566900607
-    gap: 1.566815494861137e-16
-    marginal: 2523936.870818151
+    mass: 22.750000000005024
+    energy_to_failure: 1959514.908933317
+    energy_to_failure_approx: 1959514.9089333173
+    gap: 1.1882055226648593e-16
+    marginal: 2483255.387450836
     feasible: true
-    energy_gain: 4.292923207155261
+    energy_gain: 2.052825142691593
     variables:
-      cells: 108
-      primary.length: 4.34351851527441
-      primary.area: 1.4999999989110272e-05
-      secondary.area: 1.7999999999571693e-05
-      slack_ratio: 0.12568712294855686
+      cells: 24
+      primary.length: 19.89583333333333
+      primary.area: 2.154421384566416e-05
+      secondary.area: 2.5853056614784094e-05
+      slack_ratio: 0.04970797192998257
     constraints:
-      mass: 16.49999998828723
-      length: 479.99999964963627
-      elongation_at_failure: 73.51434414748672
-      first_break_force: 44999.99996733082
-      strength_ratio: 1.2000000008426244
-      ultimate_force: 53999.99999871508
-      tailoring_margin: 0.42746474978750704
+      mass: 22.750000000005024
+      length: 479.9999999999999
+      elongation_at_failure: 37.45598032832005
+      first_break_force: 64632.64153699248
+      strength_ratio: 1.1999999999994013
+      ultimate_force: 77559.16984435228
+      first_break_probability: 0.009999999999969497
+      load_case_margin: 1.0137090865709042
+      tailoring_margin: 0.4463678884933101
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 89992
-      approx: 89609
-      exact: 383
+      total: 246880
+      approx: 246495
+      exact: 385
       failed: 0
   3:
-    point: 3
-    sweep_limit: 17
+    point: 5
+    sweep_limit: 23
     status: optimized
-    mass: 16.999999999998924
-    energy_to_failure: 4188450.0076958463
-    energy_to_failure_approx: 4188450.007695847
-    gap: 2.2235494584017217e-16
-    marginal: 2432852.445025922
+    mass: 23.000000019652227
+    energy_to_failure: 2558589.622435306
+    energy_to_failure_approx: 2558589.6224353057
+    gap: -1.8199920894876274e-16
+    marginal: 2396298.6656856914
     feasible: true
-    energy_gain: 5.87204265784847
+    energy_gain: 2.651292142721928
     variables:
-      cells: 326
-      primary.length: 1.3720858895705523
-      primary.area: 1.5000069586290698e-05
-      secondary.area: 1.80000835035502e-05
-      slack_ratio: 0.19008145900733883
+      cells: 24
+      primary.length: 19.895833345443453
+      primary.area: 2.1544213856265737e-05
+      secondary.area: 2.5853056614274417e-05
+      slack_ratio: 0.07047862355412476
     constraints:
-      mass: 16.999999999998924
-      length: 480.00000000000006
-      elongation_at_failure: 99.99999999999989
-      first_break_force: 45000.20875887209
-      strength_ratio: 1.2000000000000908
-      ultimate_force: 54000.25051065059
-      tailoring_margin: 0.22338756351193778
+      mass: 23.000000019652227
+      length: 480.0000002906429
+      elongation_at_failure: 47.644457039194364
+      first_break_force: 64632.64156879721
+      strength_ratio: 1.1999999993852424
+      ultimate_force: 77559.16984282325
+      first_break_probability: 0.009999999902046275
+      load_case_margin: 1.0029451586027698
+      tailoring_margin: 0.8596173119552001
     stop_reason:
       global: MAXEVAL_REACHED
-      local: XTOL_REACHED
+      local: FTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 83674
-      approx: 83290
-      exact: 384
+      total: 265028
+      approx: 264643
+      exact: 385
       failed: 0
   4:
-    point: 4
-    sweep_limit: 17.5
+    point: 6
+    sweep_limit: 23.25
     status: optimized
-    mass: 17.500000000000902
-    energy_to_failure: 4327598.990797279
-    energy_to_failure_approx: 4327598.990797278
-    gap: -4.304107550611568e-16
-    marginal: 278297.9662017649
+    mass: 23.25000002299523
+    energy_to_failure: 3009777.8539194083
+    energy_to_failure_approx: 3009777.8539194087
+    gap: 1.5471616508219815e-16
+    marginal: 1804752.901803223
     feasible: true
-    energy_gain: 5.893777673180753
+    energy_gain: 3.0852919905719953
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 1.5464232514264955e-05
-      secondary.area: 1.855707901712064e-05
-      slack_ratio: 0.19345741627531637
+      cells: 25
+      primary.length: 19.09599998101034
+      primary.area: 2.1603379006817283e-05
+      secondary.area: 2.592405478254069e-05
+      slack_ratio: 0.08609765881620876
     constraints:
-      mass: 17.500000000000902
-      length: 480
-      elongation_at_failure: 99.9999999999814
-      first_break_force: 46392.697542794864
-      strength_ratio: 1.2000000000001743
-      ultimate_force: 55671.237051361924
-      tailoring_margin: 0.18276161173059743
+      mass: 23.25000002299523
+      length: 479.99999952525854
+      elongation_at_failure: 55.29653524334608
+      first_break_force: 64810.13702045185
+      strength_ratio: 1.1999999988131465
+      ultimate_force: 77772.16434762208
+      first_break_probability: 0.009861396956335311
+      load_case_margin: 1.0089885916257668
+      tailoring_margin: 1.1233208916372568
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 105783
-      approx: 105399
-      exact: 384
+      total: 1090510
+      approx: 1088970
+      exact: 1540
       failed: 0
   5:
-    point: 5
-    sweep_limit: 18
+    point: 7
+    sweep_limit: 23.5
     status: optimized
-    mass: 18.00000000053346
-    energy_to_failure: 4461532.276019729
-    energy_to_failure_approx: 4461532.276019726
-    gap: -6.26235013218154e-16
-    marginal: 267866.57015958923
+    mass: 23.500000001847155
+    energy_to_failure: 3527065.542125883
+    energy_to_failure_approx: 3527065.542125882
+    gap: -2.6405026033458354e-16
+    marginal: 2069150.9278601375
     feasible: true
-    energy_gain: 5.907399217147343
+    energy_gain: 3.5770948403145857
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 1.5943860858276055e-05
-      secondary.area: 1.9132633018799067e-05
-      slack_ratio: 0.19341761923358905
+      cells: 26
+      primary.length: 18.357692307692307
+      primary.area: 2.1630609474500593e-05
+      secondary.area: 2.595673136755669e-05
+      slack_ratio: 0.10449680098284539
     constraints:
-      mass: 18.00000000053346
+      mass: 23.500000001847155
       length: 480
-      elongation_at_failure: 100.00000001923279
-      first_break_force: 47831.582574828164
-      strength_ratio: 1.1999999993017878
-      ultimate_force: 57397.899056397204
-      tailoring_margin: 0.18271784493395768
+      elongation_at_failure: 64.30846945990007
+      first_break_force: 64891.82842350178
+      strength_ratio: 1.1999999999147495
+      ultimate_force: 77870.19410267007
+      first_break_probability: 0.009999999998985118
+      load_case_margin: 1.0061271978403572
+      tailoring_margin: 1.417655783916896
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 106345
-      approx: 105958
-      exact: 387
+      total: 1150163
+      approx: 1148623
+      exact: 1540
       failed: 0
   6:
-    point: 6
-    sweep_limit: 18.5
+    point: 8
+    sweep_limit: 23.75
     status: optimized
-    mass: 18.500000000616915
-    energy_to_failure: 4595453.314393628
-    energy_to_failure_approx: 4595453.31439363
-    gap: 4.053234842788809e-16
-    marginal: 267842.0767030947
+    mass: 23.75000000000007
+    energy_to_failure: 4036945.0426617824
+    energy_to_failure_approx: 4036945.0426617814
+    gap: -2.306998397980186e-16
+    marginal: 2039518.0172122438
     feasible: true
-    energy_gain: 5.920268684111487
+    energy_gain: 4.051109762109706
     variables:
-      cells: 400
-      primary.length: 1.0997500000000924
-      primary.area: 1.642350804029062e-05
-      secondary.area: 1.970820964792058e-05
-      slack_ratio: 0.19337782059610883
+      cells: 26
+      primary.length: 18.35769230769231
+      primary.area: 2.165047587081037e-05
+      secondary.area: 2.5980571044972266e-05
+      slack_ratio: 0.12339602344276111
     constraints:
-      mass: 18.500000000616915
-      length: 480.00000000003695
-      elongation_at_failure: 100.00000002441028
-      first_break_force: 49270.524120871865
-      strength_ratio: 1.1999999999739297
-      ultimate_force: 59124.62894376174
-      tailoring_margin: 0.18267407638240407
+      mass: 23.75000000000007
+      length: 480.00000000000006
+      elongation_at_failure: 73.5751348293165
+      first_break_force: 64951.42761243111
+      strength_ratio: 1.199999999999992
+      ultimate_force: 77941.7131349168
+      first_break_probability: 0.009818967874341429
+      load_case_margin: 1.0002559717938269
+      tailoring_margin: 1.76460189469066
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 105598
-      approx: 105215
-      exact: 383
+      total: 1151863
+      approx: 1150322
+      exact: 1541
       failed: 0
   7:
-    point: 7
-    sweep_limit: 19
+    point: 9
+    sweep_limit: 24
     status: optimized
-    mass: 19.000000001027615
-    energy_to_failure: 4729362.097704806
-    energy_to_failure_approx: 4729362.097704804
-    gap: -5.907705238307653e-16
-    marginal: 267817.56640237017
+    mass: 24.000000000003787
+    energy_to_failure: 4454512.740192293
+    energy_to_failure_approx: 4454512.740192293
+    gap: 0
+    marginal: 1670270.7900972154
     feasible: true
-    energy_gain: 5.9324454380281555
+    energy_gain: 4.42357862394026
     variables:
-      cells: 400
-      primary.length: 1.0997499999999258
-      primary.area: 1.6903174079637604e-05
-      secondary.area: 2.028380889404155e-05
-      slack_ratio: 0.19333802038327802
+      cells: 28
+      primary.length: 17.039285714285715
+      primary.area: 2.1722895619310028e-05
+      secondary.area: 2.606747474317904e-05
+      slack_ratio: 0.1377444350520707
     constraints:
-      mass: 19.000000001027615
-      length: 479.9999999999704
-      elongation_at_failure: 100.00000002437564
-      first_break_force: 50709.52223891281
-      strength_ratio: 1.1999999999098645
-      ultimate_force: 60851.42668212465
-      tailoring_margin: 0.18263030609831588
+      mass: 24.000000000003787
+      length: 480
+      elongation_at_failure: 80.58089941176283
+      first_break_force: 65168.686857930086
+      strength_ratio: 1.2000000000003226
+      ultimate_force: 78202.42422953712
+      first_break_probability: 0.00989075459703276
+      load_case_margin: 1.011794853408453
+      tailoring_margin: 1.882358992197312
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 106168
-      approx: 105785
-      exact: 383
+      total: 813602
+      approx: 812447
+      exact: 1155
       failed: 0
   8:
-    point: 8
-    sweep_limit: 19.5
+    point: 10
+    sweep_limit: 24.25
     status: optimized
-    mass: 19.50000000143193
-    energy_to_failure: 4863258.611443041
-    energy_to_failure_approx: 4863258.61144304
-    gap: -1.915017581882477e-16
-    marginal: 267793.0272599246
+    mass: 24.249999999998547
+    energy_to_failure: 4940814.443258713
+    energy_to_failure_approx: 4940814.443258714
+    gap: 1.884957602255601e-16
+    marginal: 1945206.8123064528
     feasible: true
-    energy_gain: 5.943982746882792
+    energy_gain: 4.855920724302669
     variables:
-      cells: 400
-      primary.length: 1.0997499999990694
-      primary.area: 1.7382858972356016e-05
-      secondary.area: 2.0859430764195376e-05
-      slack_ratio: 0.19329821860604102
+      cells: 29
+      primary.length: 16.448275862068968
+      primary.area: 2.175493166917626e-05
+      secondary.area: 2.610591800301149e-05
+      slack_ratio: 0.15556442623480446
     constraints:
-      mass: 19.50000000143193
-      length: 479.9999999996278
-      elongation_at_failure: 100.00000002425529
-      first_break_force: 52148.57691706805
-      strength_ratio: 1.1999999998485955
-      ultimate_force: 62578.29229258613
-      tailoring_margin: 0.18258653409365724
+      mass: 24.249999999998547
+      length: 480.00000000000006
+      elongation_at_failure: 89.2981008075075
+      first_break_force: 65264.79500752878
+      strength_ratio: 1.199999999999999
+      ultimate_force: 78317.75400903447
+      first_break_probability: 0.009946197761540041
+      load_case_margin: 1.0107076831592605
+      tailoring_margin: 2.110177255341751
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 103909
-      approx: 103526
-      exact: 383
+      total: 792425
+      approx: 791270
+      exact: 1155
       failed: 0
   9:
-    point: 9
-    sweep_limit: 20
+    point: 11
+    sweep_limit: 24.5
     status: optimized
-    mass: 20.00000000182513
-    energy_to_failure: 4997142.842556965
-    energy_to_failure_approx: 4997142.842556966
-    gap: 1.8637101318859528e-16
-    marginal: 267768.4620172742
+    mass: 24.500000000279567
+    energy_to_failure: 5406993.0107367765
+    energy_to_failure_approx: 5406993.010736775
+    gap: -3.444881740243171e-16
+    marginal: 1864714.2678161687
     feasible: true
-    energy_gain: 5.954928553503624
+    energy_gain: 5.25986394916011
     variables:
-      cells: 400
-      primary.length: 1.0997499999974099
-      primary.area: 1.78625627206652e-05
-      secondary.area: 2.14350752610498e-05
-      slack_ratio: 0.19325841526421172
+      cells: 30
+      primary.length: 15.896666666666663
+      primary.area: 2.179411395325397e-05
+      secondary.area: 2.615293674312484e-05
+      slack_ratio: 0.17268270611590508
     constraints:
-      mass: 20.00000000182513
-      length: 479.999999998964
-      elongation_at_failure: 100.00000002403839
-      first_break_force: 53587.6881619956
-      strength_ratio: 1.1999999997901512
-      ultimate_force: 64305.2257831494
-      tailoring_margin: 0.18254276036820505
+      mass: 24.500000000279567
+      length: 479.9999999999999
+      elongation_at_failure: 97.667894878912
+      first_break_force: 65382.34185976191
+      strength_ratio: 1.199999999964214
+      ultimate_force: 78458.81022937452
+      first_break_probability: 0.009925559340408147
+      load_case_margin: 1.0113154045389903
+      tailoring_margin: 2.31153396367705
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 105696
-      approx: 105313
-      exact: 383
+      total: 776856
+      approx: 775316
+      exact: 1540
       failed: 0
   10:
-    point: 10
-    sweep_limit: 20.5
+    point: 12
+    sweep_limit: 24.75
     status: optimized
-    mass: 20.500000000000043
-    energy_to_failure: 5131014.77564899
-    energy_to_failure_approx: 5131014.7756489925
-    gap: 5.445253709083394e-16
-    marginal: 267743.8671613613
+    mass: 24.75000000401741
+    energy_to_failure: 5659415.7754970575
+    energy_to_failure_approx: 5659415.775497057
+    gap: -1.6456161051953845e-16
+    marginal: 1009691.0439448613
     feasible: true
-    energy_gain: 5.96532612128296
+    energy_gain: 5.449807782927371
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 1.8342285322684077e-05
-      secondary.area: 2.2010742387218036e-05
-      slack_ratio: 0.19321861030409895
+      cells: 35
+      primary.length: 13.61142857142857
+      primary.area: 2.1971074340390953e-05
+      secondary.area: 2.6365289201749583e-05
+      slack_ratio: 0.17763507323488478
     constraints:
-      mass: 20.500000000000043
+      mass: 24.75000000401741
       length: 480
-      elongation_at_failure: 100.00000000000003
-      first_break_force: 55026.85596805223
-      strength_ratio: 1.1999999999998443
-      ultimate_force: 66032.22716165411
-      tailoring_margin: 0.18249898486375102
+      elongation_at_failure: 99.99999999474436
+      first_break_force: 65913.22302117286
+      strength_ratio: 1.1999999996941635
+      ultimate_force: 79095.86760524876
+      first_break_probability: 0.009850915616143657
+      load_case_margin: 1.0525953895557765
+      tailoring_margin: 2.0466463318963375
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 84248
-      approx: 83865
-      exact: 383
+      total: 205645
+      approx: 205260
+      exact: 385
       failed: 0
   11:
-    point: 11
-    sweep_limit: 21
+    point: 13
+    sweep_limit: 25
     status: optimized
-    mass: 21.000000000021572
-    energy_to_failure: 5264874.403035738
-    energy_to_failure_approx: 5264874.403035733
-    gap: -8.844679885226473e-16
-    marginal: 267719.25476196804
+    mass: 25.00000000001137
+    energy_to_failure: 5821610.74624144
+    energy_to_failure_approx: 5821610.746241443
+    gap: 4.799303570150722e-16
+    marginal: 648779.893373683
     feasible: true
-    energy_gain: 5.97521460026458
+    energy_gain: 5.549935578080983
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 1.882202679032558e-05
-      secondary.area: 2.2586432143396846e-05
-      slack_ratio: 0.1931788038364505
+      cells: 44
+      primary.length: 10.806818181818183
+      primary.area: 2.2207144726663003e-05
+      secondary.area: 2.664857367196607e-05
+      slack_ratio: 0.17777294653603826
     constraints:
-      mass: 21.000000000021572
-      length: 480
-      elongation_at_failure: 100.00000000159079
-      first_break_force: 56466.08037097674
-      strength_ratio: 1.1999999997346804
-      ultimate_force: 67759.29643019053
-      tailoring_margin: 0.18245520770095466
+      mass: 25.00000000001137
+      length: 480.00000000000006
+      elongation_at_failure: 99.89805283963935
+      first_break_force: 66621.43417998901
+      strength_ratio: 1.19999999999867
+      ultimate_force: 79945.7210158982
+      first_break_probability: 0.009999999999943002
+      load_case_margin: 1.1102322396883912
+      tailoring_margin: 1.6264285059023722
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 84394
-      approx: 84011
-      exact: 383
+      total: 141570
+      approx: 141186
+      exact: 384
       failed: 0
   12:
-    point: 12
-    sweep_limit: 21.5
+    point: 14
+    sweep_limit: 25.25
     status: optimized
-    mass: 21.499999999999986
-    energy_to_failure: 5398721.707492049
-    energy_to_failure_approx: 5398721.707492046
-    gap: -5.175239390408142e-16
-    marginal: 267694.6089241796
+    mass: 25.24999999999993
+    energy_to_failure: 5966842.933108243
+    energy_to_failure_approx: 5966842.933108243
+    gap: 0
+    marginal: 580928.7474937951
     feasible: true
-    energy_gain: 5.984629489700492
+    energy_gain: 5.632069567224298
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 1.930178711535065e-05
-      secondary.area: 2.3162144538419817e-05
-      slack_ratio: 0.19313899579638258
+      cells: 54
+      primary.length: 8.787037037037035
+      primary.area: 2.2440660609069524e-05
+      secondary.area: 2.6928792730883297e-05
+      slack_ratio: 0.1783676342626629
     constraints:
-      mass: 21.499999999999986
-      length: 480
-      elongation_at_failure: 99.99999999999979
-      first_break_force: 57905.361346051955
-      strength_ratio: 1.19999999999995
-      ultimate_force: 69486.43361525945
-      tailoring_margin: 0.18241142880888978
+      mass: 25.24999999999993
+      length: 479.9999999999999
+      elongation_at_failure: 100.00000000000013
+      first_break_force: 67321.98182720857
+      strength_ratio: 1.1999999999999942
+      ultimate_force: 80786.37819264989
+      first_break_probability: 0.009956171933340108
+      load_case_margin: 1.166401357260027
+      tailoring_margin: 1.327676543828232
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 84347
-      approx: 83964
+      total: 91939
+      approx: 91556
       exact: 383
       failed: 0
   13:
-    point: 13
-    sweep_limit: 22
+    point: 15
+    sweep_limit: 25.5
     status: optimized
-    mass: 21.999999999992866
-    energy_to_failure: 5532556.678401417
-    energy_to_failure_approx: 5532556.678401423
-    gap: 1.010009616260715e-15
-    marginal: 267669.94182254793
+    mass: 25.500000001577263
+    energy_to_failure: 6098358.476599592
+    energy_to_failure_approx: 6098358.476599589
+    gap: -4.581507850952598e-16
+    marginal: 526062.1706462919
     feasible: true
-    energy_gain: 5.993603068270145
+    energy_gain: 5.699772954900663
     variables:
-      cells: 400
-      primary.length: 1.0997499999999998
-      primary.area: 1.9781566307335982e-05
-      secondary.area: 2.3737879568691857e-05
-      slack_ratio: 0.19309918619511246
+      cells: 67
+      primary.length: 7.062686567164177
+      primary.area: 2.2681264362530715e-05
+      secondary.area: 2.7217517234512186e-05
+      slack_ratio: 0.17887132753202567
     constraints:
-      mass: 21.999999999992866
-      length: 479.99999999999994
-      elongation_at_failure: 100.00000000018389
-      first_break_force: 59344.69892200795
-      strength_ratio: 1.1999999999943722
-      ultimate_force: 71213.63870607557
-      tailoring_margin: 0.182367648199893
+      mass: 25.500000001577263
+      length: 479.9999999999999
+      elongation_at_failure: 100.00000001447667
+      first_break_force: 68043.79308759214
+      strength_ratio: 1.1999999999768676
+      ultimate_force: 81652.55170353656
+      first_break_probability: 0.00998011916695508
+      load_case_margin: 1.222346661566073
+      tailoring_margin: 1.0706933976522386
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 84788
-      approx: 84405
+      total: 90394
+      approx: 90011
       exact: 383
       failed: 0
   14:
-    point: 14
-    sweep_limit: 22.5
+    point: 16
+    sweep_limit: 25.75
     status: optimized
-    mass: 22.500000000013145
-    energy_to_failure: 5666379.302170905
-    energy_to_failure_approx: 5666379.302170904
-    gap: -1.6435937747031335e-16
-    marginal: 267645.2475281213
+    mass: 25.7499999871546
+    energy_to_failure: 6219287.145153528
+    energy_to_failure_approx: 6219287.145153529
+    gap: 1.4974747955498813e-16
+    marginal: 483714.70212156355
     feasible: true
-    energy_gain: 6.002164742296045
+    energy_gain: 5.756362862139879
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 2.0261364365948523e-05
-      secondary.area: 2.4313637239146934e-05
-      slack_ratio: 0.19305937502756032
+      cells: 83
+      primary.length: 5.681927710843374
+      primary.area: 2.292710979485238e-05
+      secondary.area: 2.7512531752156786e-05
+      slack_ratio: 0.17949422756088726
     constraints:
-      mass: 22.500000000013145
-      length: 480
-      elongation_at_failure: 100.00000000000176
-      first_break_force: 60784.09309784557
-      strength_ratio: 1.2000000000004296
-      ultimate_force: 72940.9117174408
-      tailoring_margin: 0.18232386586837787
+      mass: 25.7499999871546
+      length: 480.00000000000006
+      elongation_at_failure: 100.00000004512083
+      first_break_force: 68781.32938455715
+      strength_ratio: 1.1999999999273319
+      ultimate_force: 82537.59525647036
+      first_break_probability: 0.009965548408388567
+      load_case_margin: 1.277898592474763
+      tailoring_margin: 0.8649115606734494
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 83924
-      approx: 83541
+      total: 89844
+      approx: 89461
       exact: 383
       failed: 0
   15:
-    point: 15
-    sweep_limit: 23
+    point: 17
+    sweep_limit: 26
     status: optimized
-    mass: 23.000000000064475
-    energy_to_failure: 5800189.566177239
-    energy_to_failure_approx: 5800189.566177241
-    gap: 3.211352194577634e-16
-    marginal: 267620.5279851931
+    mass: 25.999999999060503
+    energy_to_failure: 6333176.574289545
+    energy_to_failure_approx: 6333176.574289547
+    gap: 2.941091452893698e-16
+    marginal: 455557.694848765
     feasible: true
-    energy_gain: 6.010341362036376
+    energy_gain: 5.805411859975193
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 2.07411812938643e-05
-      secondary.area: 2.4889417552084914e-05
-      slack_ratio: 0.19301956229365005
+      cells: 103
+      primary.length: 4.559223300970874
+      primary.area: 2.3180075660088304e-05
+      secondary.area: 2.7816090777243967e-05
+      slack_ratio: 0.18027777249583132
     constraints:
-      mass: 23.000000000064475
+      mass: 25.999999999060503
       length: 480
-      elongation_at_failure: 99.99999999949058
-      first_break_force: 62223.5438815929
-      strength_ratio: 1.1999999999733744
-      ultimate_force: 74668.25265625474
-      tailoring_margin: 0.18228008181425998
+      elongation_at_failure: 100.00000000000978
+      first_break_force: 69540.22698026491
+      strength_ratio: 1.1999999993588462
+      ultimate_force: 83448.2723317319
+      first_break_probability: 0.009930184338895545
+      load_case_margin: 1.333644382470573
+      tailoring_margin: 0.6975841673472781
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 108825
-      approx: 108442
+      total: 88286
+      approx: 87903
       exact: 383
       failed: 0
   16:
-    point: 16
-    sweep_limit: 23.5
+    point: 18
+    sweep_limit: 26.25
     status: optimized
-    mass: 23.50000000013155
-    energy_to_failure: 5933987.457543488
-    energy_to_failure_approx: 5933987.457543493
-    gap: 9.416830567427803e-16
-    marginal: 267595.7826965998
+    mass: 26.25000000000016
+    energy_to_failure: 6445351.920738198
+    energy_to_failure_approx: 6445351.920738195
+    gap: -4.334856743596457e-16
+    marginal: 448701.38410810777
     feasible: true
-    energy_gain: 6.018157492368572
+    energy_gain: 5.851970315336867
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 2.1221017092302365e-05
-      secondary.area: 2.5465220510929253e-05
-      slack_ratio: 0.1929797479961766
+      cells: 130
+      primary.length: 3.591538461538461
+      primary.area: 2.3445209276996177e-05
+      secondary.area: 2.8134251132395422e-05
+      slack_ratio: 0.18134502764718327
     constraints:
-      mass: 23.50000000013155
-      length: 480
-      elongation_at_failure: 100.00000000002046
-      first_break_force: 63663.05127690709
-      strength_ratio: 1.2000000000078421
-      ultimate_force: 76395.66153278777
-      tailoring_margin: 0.1822362960406134
+      mass: 26.25000000000016
+      length: 479.99999999999994
+      elongation_at_failure: 100.00000000000037
+      first_break_force: 70335.62783098854
+      strength_ratio: 1.2000000000000004
+      ultimate_force: 84402.75339718627
+      first_break_probability: 0.00998312606395025
+      load_case_margin: 1.3915529355145326
+      tailoring_margin: 0.5533565926525654
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 85043
-      approx: 84660
+      total: 89918
+      approx: 89535
       exact: 383
       failed: 0
   17:
-    point: 17
-    sweep_limit: 24
+    point: 19
+    sweep_limit: 26.5
     status: optimized
-    mass: 24.000000000002252
-    energy_to_failure: 6067772.9637638
-    energy_to_failure_approx: 6067772.963763802
-    gap: 3.0697344155005597e-16
-    marginal: 267571.0125098181
+    mass: 26.499999999999954
+    energy_to_failure: 6555256.966070031
+    energy_to_failure_approx: 6555256.966070032
+    gap: 1.4207262650968503e-16
+    marginal: 439620.18132769415
     feasible: true
-    energy_gain: 6.025635651514875
+    energy_gain: 5.8956084663397235
     variables:
-      cells: 400
-      primary.length: 1.0997499999999998
-      primary.area: 2.170087176438346e-05
-      secondary.area: 2.6041046117259656e-05
-      slack_ratio: 0.19293993213153002
+      cells: 165
+      primary.length: 2.8084848484848477
+      primary.area: 2.3725330950634547e-05
+      secondary.area: 2.8470397140761375e-05
+      slack_ratio: 0.18274490380962935
     constraints:
-      mass: 24.000000000002252
-      length: 479.99999999999994
-      elongation_at_failure: 100.00000000000949
-      first_break_force: 65102.61529315038
-      strength_ratio: 1.199999999999977
-      ultimate_force: 78123.13835177897
-      tailoring_margin: 0.1821925085434681
+      mass: 26.499999999999954
+      length: 479.9999999999999
+      elongation_at_failure: 99.99999999999909
+      first_break_force: 71175.99285190363
+      strength_ratio: 1.1999999999999968
+      ultimate_force: 85411.19142228413
+      first_break_probability: 0.009991758907050535
+      load_case_margin: 1.4513126594653114
+      tailoring_margin: 0.4366412521648508
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 85340
-      approx: 84957
+      total: 90348
+      approx: 89965
       exact: 383
       failed: 0
   18:
-    point: 18
-    sweep_limit: 24.5
+    point: 20
+    sweep_limit: 26.75
     status: optimized
-    mass: 24.500000000318792
-    energy_to_failure: 6201546.072589202
-    energy_to_failure_approx: 6201546.0725891935
-    gap: -1.3515828268352743e-15
-    marginal: 267546.2174814248
+    mass: 26.74999999994014
+    energy_to_failure: 6667844.594315058
+    energy_to_failure_approx: 6667844.594315061
+    gap: 5.586948294562926e-16
+    marginal: 450350.51308785536
     feasible: true
-    energy_gain: 6.032796519515079
+    energy_gain: 5.940821040431071
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 2.2180745313454536e-05
-      secondary.area: 2.661689437403514e-05
-      slack_ratio: 0.1929001147009502
+      cells: 213
+      primary.length: 2.153051643192488
+      primary.area: 2.4030079216748916e-05
+      secondary.area: 2.8836095059889227e-05
+      slack_ratio: 0.18469652467955955
     constraints:
-      mass: 24.500000000318792
-      length: 480
-      elongation_at_failure: 100.00000000011059
-      first_break_force: 66542.23594036361
-      strength_ratio: 1.1999999999048587
-      ultimate_force: 79850.68312210542
-      tailoring_margin: 0.18214871932418816
+      mass: 26.74999999994014
+      length: 479.99999999999994
+      elongation_at_failure: 99.99999999875757
+      first_break_force: 72090.23765024675
+      strength_ratio: 1.199999999991283
+      ultimate_force: 86508.28517966768
+      first_break_probability: 0.00999261037123402
+      load_case_margin: 1.51448253345458
+      tailoring_margin: 0.3389415656843814
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 86099
-      approx: 85716
+      total: 88879
+      approx: 88496
       exact: 383
       failed: 0
   19:
-    point: 19
-    sweep_limit: 25
+    point: 21
+    sweep_limit: 27
     status: optimized
-    mass: 24.999999999148102
-    energy_to_failure: 6335306.77227069
-    energy_to_failure_approx: 6335306.772270688
-    gap: -2.940102533603674e-16
-    marginal: 267521.3999893451
+    mass: 27.00000000000091
+    energy_to_failure: 6790311.962058029
+    energy_to_failure_approx: 6790311.962058036
+    gap: 9.600822552388996e-16
+    marginal: 489869.47085281025
     feasible: true
-    energy_gain: 6.039659123103864
+    energy_gain: 5.993917349223861
     variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 2.266063774647101e-05
-      secondary.area: 2.7192765276502284e-05
-      slack_ratio: 0.19286029569041294
+      cells: 284
+      primary.length: 1.5897887323943658
+      primary.area: 2.437946212343371e-05
+      secondary.area: 2.925535454812245e-05
+      slack_ratio: 0.18765439387244676
     constraints:
-      mass: 24.999999999148102
-      length: 480
-      elongation_at_failure: 99.9999999938374
-      first_break_force: 67981.91323941303
-      strength_ratio: 1.1999999991499388
-      ultimate_force: 81578.29582950685
-      tailoring_margin: 0.18210492836734968
+      mass: 27.00000000000091
+      length: 479.9999999999999
+      elongation_at_failure: 99.99999999999999
+      first_break_force: 73138.38637030113
+      strength_ratio: 1.200000000000082
+      ultimate_force: 87766.06364436734
+      first_break_probability: 0.009982551265794327
+      load_case_margin: 1.5850551573098495
+      tailoring_margin: 0.254972966442864
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 85618
-      approx: 85235
+      total: 87266
+      approx: 86883
       exact: 383
       failed: 0
   20:
-    point: 20
-    sweep_limit: 25.5
+    point: 22
+    sweep_limit: 27.25
     status: optimized
-    mass: 25.499999999354678
-    energy_to_failure: 6469055.046261924
-    energy_to_failure_approx: 6469055.046261925
-    gap: 1.4396578293975618e-16
-    marginal: 267496.5478719524
+    mass: 27.250000011948522
+    energy_to_failure: 6937076.007618265
+    energy_to_failure_approx: 6937076.007618265
+    gap: 0
+    marginal: 587056.1541852661
     feasible: true
-    energy_gain: 6.046240991103698
+    energy_gain: 6.067289716540924
     variables:
       cells: 400
       primary.length: 1.09975
-      primary.area: 2.3140549045569648e-05
-      secondary.area: 2.7768658848872e-05
-      slack_ratio: 0.19282047513943523
+      primary.area: 2.4820387351026474e-05
+      secondary.area: 2.978446479286589e-05
+      slack_ratio: 0.19268109083895008
     constraints:
-      mass: 25.499999999354678
+      mass: 27.250000011948522
       length: 480
-      elongation_at_failure: 99.99999999980429
-      first_break_force: 69421.64713670894
-      strength_ratio: 1.1999999997488575
-      ultimate_force: 83305.976546616
-      tailoring_margin: 0.1820611357164119
+      elongation_at_failure: 100.00000000547946
+      first_break_force: 74461.16205307942
+      strength_ratio: 1.1999999988571541
+      ultimate_force: 89353.39437859767
+      first_break_probability: 0.009824919726617806
+      load_case_margin: 1.6718734956071577
+      tailoring_margin: 0.18190784783195355
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 109671
-      approx: 109288
+      total: 85191
+      approx: 84808
       exact: 383
       failed: 0
   21:
-    point: 21
-    sweep_limit: 26
-    status: optimized
-    mass: 26.000000002528466
-    energy_to_failure: 6602790.886260108
-    energy_to_failure_approx: 6602790.886260104
-    gap: -5.641993457969345e-16
-    marginal: 267471.67829857056
-    feasible: true
-    energy_gain: 6.052558311816496
-    variables:
-      cells: 400
-      primary.length: 1.0997499999999998
-      primary.area: 2.362047923381768e-05
-      secondary.area: 2.834457508049728e-05
-      slack_ratio: 0.1927806530024682
-    constraints:
-      mass: 26.000000002528466
-      length: 479.99999999999994
-      elongation_at_failure: 99.99999999709522
-      first_break_force: 70861.43770145303
-      strength_ratio: 1.1999999999964466
-      ultimate_force: 85033.72524149183
-      tailoring_margin: 0.18201734132128264
-    stop_reason:
-      global: MAXEVAL_REACHED
-      local: XTOL_REACHED
-      integer: whole counts profiled
-      exact_polish: not needed
-    evaluations:
-      total: 85032
-      approx: 84649
-      exact: 383
-      failed: 0
-  22:
-    point: 22
-    sweep_limit: 26.5
-    status: optimized
-    mass: 26.50000000703229
-    energy_to_failure: 6736514.281924138
-    energy_to_failure_approx: 6736514.281924132
-    gap: -8.294995325233393e-16
-    marginal: 267446.7889189925
-    feasible: true
-    energy_gain: 6.058626050688778
-    variables:
-      cells: 400
-      primary.length: 1.0997500000000002
-      primary.area: 2.4100428317798512e-05
-      secondary.area: 2.8920513966486264e-05
-      slack_ratio: 0.19274082930998607
-    constraints:
-      mass: 26.50000000703229
-      length: 480.0000000000001
-      elongation_at_failure: 99.9999999993284
-      first_break_force: 72301.28495339553
-      strength_ratio: 1.1999999993829178
-      ultimate_force: 86761.5418994588
-      tailoring_margin: 0.18197354521547554
-    stop_reason:
-      global: MAXEVAL_REACHED
-      local: XTOL_REACHED
-      integer: whole counts profiled
-      exact_polish: not needed
-    evaluations:
-      total: 85719
-      approx: 85336
-      exact: 383
-      failed: 0
-  23:
     point: 23
-    sweep_limit: 27
-    status: optimized
-    mass: 26.999999998031107
-    energy_to_failure: 6870225.212916467
-    energy_to_failure_approx: 6870225.2129164655
-    gap: -2.7111849924934977e-16
-    marginal: 267421.86679888575
-    feasible: true
-    energy_gain: 6.064458058757386
-    variables:
-      cells: 400
-      primary.length: 1.09975
-      primary.area: 2.4580396272045507e-05
-      secondary.area: 2.9496475504068192e-05
-      slack_ratio: 0.19270100404765564
-    constraints:
-      mass: 26.999999998031107
-      length: 480
-      elongation_at_failure: 99.99999999993989
-      first_break_force: 73741.18881613652
-      strength_ratio: 1.1999999990892574
-      ultimate_force: 88489.42651220458
-      tailoring_margin: 0.18192974738322726
-    stop_reason:
-      global: MAXEVAL_REACHED
-      local: XTOL_REACHED
-      integer: whole counts profiled
-      exact_polish: not needed
-    evaluations:
-      total: 84051
-      approx: 83668
-      exact: 383
-      failed: 0
-  24:
-    point: 24
     sweep_limit: 27.5
     status: optimized
-    mass: 27.43710028456872
-    energy_to_failure: 6987105.166935602
-    energy_to_failure_approx: 6987105.166935607
-    gap: 6.664581055847604e-16
-    marginal: 267398.4840984013
+    mass: 27.43710028873361
+    energy_to_failure: 6987105.169097262
+    energy_to_failure_approx: 6987105.169097258
+    gap: -6.664581053785726e-16
+    marginal: 267392.23660509574
     feasible: true
-    energy_gain: 6.069373394107906
+    energy_gain: 6.069373395064324
     variables:
       cells: 400
       primary.length: 1.09975
-      primary.area: 2.4999999999999998e-05
+      primary.area: 2.5000000010262517e-05
       secondary.area: 3e-05
-      slack_ratio: 0.19266618750327638
+      slack_ratio: 0.19266618748487874
     constraints:
-      mass: 27.43710028456872
+      mass: 27.43710028873361
       length: 480
-      elongation_at_failure: 100.00000000416728
-      first_break_force: 75000
-      strength_ratio: 1.2
+      elongation_at_failure: 99.99999999585339
+      first_break_force: 75000.00003078755
+      strength_ratio: 1.1999999995073993
       ultimate_force: 90000
-      tailoring_margin: 0.18189145788854638
+      first_break_probability: 0.008511133726630407
+      load_case_margin: 1.706072057672524
+      tailoring_margin: 0.18189145786831348
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 83369
-      approx: 82986
+      total: 84827
+      approx: 84444
       exact: 383
       failed: 0
 rejected:
+  1:
+    point: 1
+    sweep_limit: 22
+    status: infeasible
+    mass: 22.184111816918744
+    energy_to_failure: 1285960.3172291927
+    energy_to_failure_approx: 1285960.3172291927
+    gap: 0
+    feasible: false
+    energy_gain: 1.3815617747918192
+    variables:
+      cells: 24
+      primary.length: 19.72857433150993
+      primary.area: 2.1535162365255182e-05
+      secondary.area: 2.562607869463217e-05
+      slack_ratio: 0.02763058320959185
+    constraints:
+      mass: 22.184111816918744
+      length: 475.98578395623827
+      elongation_at_failure: 26.40265852945815
+      first_break_force: 64605.487095765544
+      strength_ratio: 1.1899644989896743
+      ultimate_force: 76878.23608389651
+      first_break_probability: 0.010083971873479581
+      load_case_margin: 1.033006734290469
+      tailoring_margin: 0.007059987450401928
+    stop_reason:
+      global: MAXEVAL_REACHED
+      local: XTOL_REACHED
+      integer: whole counts profiled
+      exact_polish: XTOL_REACHED
+    evaluations:
+      total: 189833
+      approx: 189370
+      exact: 463
+      failed: 0
+    rejected: 'infeasible by the exact model: mass_max, length_min, strength_ratio_min, first_break_probability_max'
+  2:
+    point: 2
+    sweep_limit: 22.25
+    status: infeasible
+    mass: 22.338159979933756
+    energy_to_failure: 1282335.8945161374
+    energy_to_failure_approx: 1282335.8945161377
+    gap: 1.815675944575531e-16
+    feasible: false
+    energy_gain: 1.3681672459484244
+    variables:
+      cells: 24
+      primary.length: 19.8168531501502
+      primary.area: 2.1539928172555834e-05
+      secondary.area: 2.5745818042592397e-05
+      slack_ratio: 0.027286690123842744
+    constraints:
+      mass: 22.338159979933756
+      length: 478.10447560360484
+      elongation_at_failure: 26.35279379877975
+      first_break_force: 64619.784517667504
+      strength_ratio: 1.1952601622597476
+      ultimate_force: 77237.4541277772
+      first_break_probability: 0.01003966732779567
+      load_case_margin: 1.0292809513088057
+      tailoring_margin: 0.00027669977011046676
+    stop_reason:
+      global: MAXEVAL_REACHED
+      local: FTOL_REACHED
+      integer: whole counts profiled
+      exact_polish: XTOL_REACHED
+    evaluations:
+      total: 254583
+      approx: 254124
+      exact: 459
+      failed: 0
+    rejected: 'infeasible by the exact model: mass_max, length_min, strength_ratio_min, first_break_probability_max'
+  24:
+    point: 24
+    sweep_limit: 27.75
+    status: optimized
+    mass: 27.437100293505083
+    energy_to_failure: 6987105.172308256
+    energy_to_failure_approx: 6987105.17230826
+    gap: 5.331664840578361e-16
+    feasible: true
+    energy_gain: 6.069373396798064
+    variables:
+      cells: 400
+      primary.length: 1.09975
+      primary.area: 2.5000000021147083e-05
+      secondary.area: 3.0000000000000004e-05
+      slack_ratio: 0.19266618749288714
+    constraints:
+      mass: 27.437100293505083
+      length: 480
+      elongation_at_failure: 99.99999999947242
+      first_break_force: 75000.00006344126
+      strength_ratio: 1.1999999989849401
+      ultimate_force: 90000.00000000001
+      first_break_probability: 0.008511133652834709
+      load_case_margin: 1.70607205953026
+      tailoring_margin: 0.18189145787712085
+    stop_reason:
+      global: MAXEVAL_REACHED
+      local: XTOL_REACHED
+      integer: whole counts profiled
+      exact_polish: not needed
+    evaluations:
+      total: 88016
+      approx: 87633
+      exact: 383
+      failed: 0
+    rejected: same design as point 23
   25:
     point: 25
     sweep_limit: 28
     status: optimized
-    mass: 27.43710028456872
-    energy_to_failure: 6987105.166935602
-    energy_to_failure_approx: 6987105.166935607
-    gap: 6.664581055847604e-16
+    mass: 27.437100284451184
+    energy_to_failure: 6987105.166628543
+    energy_to_failure_approx: 6987105.1666285535
+    gap: 1.4662078323509077e-15
     feasible: true
-    energy_gain: 6.069373394107906
+    energy_gain: 6.0693733938671794
     variables:
       cells: 400
       primary.length: 1.09975
-      primary.area: 2.4999999999999998e-05
+      primary.area: 2.5000000000002668e-05
       secondary.area: 3e-05
-      slack_ratio: 0.19266618750327638
+      slack_ratio: 0.19266618749405248
     constraints:
-      mass: 27.43710028456872
+      mass: 27.437100284451184
       length: 480
-      elongation_at_failure: 100.00000000416728
-      first_break_force: 75000
-      strength_ratio: 1.2
+      elongation_at_failure: 99.99999999999906
+      first_break_force: 75000.000000008
+      strength_ratio: 1.1999999999998718
       ultimate_force: 90000
-      tailoring_margin: 0.18189145788854638
+      first_break_probability: 0.00851113379619063
+      load_case_margin: 1.7060720559214138
+      tailoring_margin: 0.1818914578784025
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 84378
-      approx: 83995
-      exact: 383
+      total: 112424
+      approx: 112040
+      exact: 384
       failed: 0
-    rejected: same design as point 24
+    rejected: same design as point 23
 algorithm: GN_ISRES
 local_algorithm: LN_COBYLA
 max_evaluations: 20000
@@ -894,4 +944,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw.yaml
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450

@@ -208,3 +208,30 @@ for damping in none material; do
   lumped_critical ha2021-n1000 problems/ha2021-n1000.yaml "$damping"
   lumped_critical "kite optimum" results/kite-100kw/optimum.yaml "$damping"
 done
+
+# The README's main job (issue 25: steered by the lumped truth model):
+# `tether run` on the bundled kite, review included, with its rounds and
+# lumped evaluations; then the same for a tight variant (mass_max 23, no
+# first_break_probability_max) whose rounds back off.
+echo
+printf '%-28s %10s %7s %18s %10s\n' "main job" status rounds truth_evaluations seconds
+main_job() {
+  local name=$1 source=$2 dir start end program
+  program="$(cd "$(dirname "$tether")" && pwd)/$(basename "$tether")"
+  dir=$(mktemp -d)
+  mkdir "$dir/problems"
+  cp "$source" "$dir/problems/kite-100kw.yaml"
+  start=$(date +%s.%N)
+  (cd "$dir" && "$program" run problems/kite-100kw.yaml >/dev/null 2>&1) || true
+  end=$(date +%s.%N)
+  awk -v name="$name" -v a="$start" -v b="$end" '
+    $1 == "status:" && !s { s = $2 } $1 == "rounds_run:" { r = $2 } $1 == "truth_evaluations:" { t = $2 }
+    END { printf "%-28s %10s %7s %18s %10.3g\n", name, s, r, t, b - a }' "$dir/results/kite-100kw/optimize.yaml"
+  rm -rf "$dir"
+}
+main_job "kite-100kw" problems/kite-100kw.yaml
+tight=$(mktemp)
+sed -e 's/^    mass_max: 25$/    mass_max: 23/' -e '/^    first_break_probability_max:/d' \
+  problems/kite-100kw.yaml >"$tight"
+main_job "kite-100kw, 23 kg, no P_fb" "$tight"
+rm -f "$tight"

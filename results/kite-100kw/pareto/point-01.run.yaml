@@ -1,21 +1,21 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 1
-limit: 16
-status: optimized
-exact_polished: false
+limit: 22
+status: infeasible
+exact_polished: true
 stop_reason:
   global: MAXEVAL_REACHED
   local: XTOL_REACHED
   integer: whole counts profiled
-  exact_polish: not needed
+  exact_polish: XTOL_REACHED
 evaluations:
-  total: 91459
-  approx: 91076
-  exact: 383
+  total: 189833
+  approx: 189370
+  exact: 463
   failed: 0
 variables:
-  cells: 56
-  primary.length: 8.46964285699946
-  primary.area: 1.4999999992646628e-05
-  secondary.area: 1.799999999911207e-05
-  slack_ratio: 0.06545979117815054
+  cells: 24
+  primary.length: 19.72857433150993
+  primary.area: 2.1535162365255182e-05
+  secondary.area: 2.562607869463217e-05
+  slack_ratio: 0.02763058320959185

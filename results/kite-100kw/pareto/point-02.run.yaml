@@ -1,21 +1,21 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 2
-limit: 16.5
-status: optimized
-exact_polished: false
+limit: 22.25
+status: infeasible
+exact_polished: true
 stop_reason:
   global: MAXEVAL_REACHED
-  local: XTOL_REACHED
+  local: FTOL_REACHED
   integer: whole counts profiled
-  exact_polish: not needed
+  exact_polish: XTOL_REACHED
 evaluations:
-  total: 89992
-  approx: 89609
-  exact: 383
+  total: 254583
+  approx: 254124
+  exact: 459
   failed: 0
 variables:
-  cells: 108
-  primary.length: 4.34351851527441
-  primary.area: 1.4999999989110272e-05
-  secondary.area: 1.7999999999571693e-05
-  slack_ratio: 0.12568712294855686
+  cells: 24
+  primary.length: 19.8168531501502
+  primary.area: 2.1539928172555834e-05
+  secondary.area: 2.5745818042592397e-05
+  slack_ratio: 0.027286690123842744

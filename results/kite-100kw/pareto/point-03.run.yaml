@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 3
-limit: 17
+limit: 22.5
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 83674
-  approx: 83290
-  exact: 384
+  total: 248596
+  approx: 248211
+  exact: 385
   failed: 0
 variables:
-  cells: 326
-  primary.length: 1.3720858895705523
-  primary.area: 1.5000069586290698e-05
-  secondary.area: 1.80000835035502e-05
-  slack_ratio: 0.19008145900733883
+  cells: 24
+  primary.length: 19.89583333333333
+  primary.area: 2.1544213845043147e-05
+  secondary.area: 2.585305661566936e-05
+  slack_ratio: 0.02893732049474706

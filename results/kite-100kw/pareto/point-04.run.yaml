@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 4
-limit: 17.5
+limit: 22.75
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 105783
-  approx: 105399
-  exact: 384
+  total: 246880
+  approx: 246495
+  exact: 385
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 1.5464232514264955e-05
-  secondary.area: 1.855707901712064e-05
-  slack_ratio: 0.19345741627531637
+  cells: 24
+  primary.length: 19.89583333333333
+  primary.area: 2.154421384566416e-05
+  secondary.area: 2.5853056614784094e-05
+  slack_ratio: 0.04970797192998257

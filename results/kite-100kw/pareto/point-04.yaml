@@ -1,5 +1,5 @@
-# point 4 of the mass sweep of problems/kite-100kw.yaml: mass <= 17.5 (status optimized)
-# input sha256 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+# point 4 of the mass sweep of problems/kite-100kw.yaml: mass <= 22.75 (status optimized)
+# input sha256 e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -21,21 +21,22 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 400
+  cells: 24
   primary:
     material: uhmwpe
-    area: 1.5464232514264955e-05
-    length: 1.09975
+    area: 2.154421384566416e-05
+    length: 19.89583333333333
   secondary:
     material: uhmwpe
-    area: 1.855707901712064e-05
-    length: 1.3125047935487792
+    area: 2.5853056614784094e-05
+    length: 20.884814858190275
   connector:
     material: uhmwpe
     area: 3.5e-05
     length: 0.1
 design:
   objective: energy_to_failure
+  truth_model: lumped
   variables:
     cells:
       min: 20
@@ -53,7 +54,7 @@ design:
       min: 0.01
       max: 0.3
   constraints:
-    mass_max: 17.5
+    mass_max: 22.75
     length_min: 480
     length_max: 520
     elongation_max: 100
@@ -61,6 +62,8 @@ design:
     safety_factor: 1.5
     strength_ratio_min: 1.2
     peak_force_max: 90000
+    first_break_probability_max: 0.01
+    arrest_all_load_cases: true
   optimizer:
     algorithm: GN_ISRES
     local_algorithm: LN_COBYLA

@@ -1,21 +1,21 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 5
-limit: 18
+limit: 23
 status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: XTOL_REACHED
+  local: FTOL_REACHED
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 106345
-  approx: 105958
-  exact: 387
+  total: 265028
+  approx: 264643
+  exact: 385
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 1.5943860858276055e-05
-  secondary.area: 1.9132633018799067e-05
-  slack_ratio: 0.19341761923358905
+  cells: 24
+  primary.length: 19.895833345443453
+  primary.area: 2.1544213856265737e-05
+  secondary.area: 2.5853056614274417e-05
+  slack_ratio: 0.07047862355412476

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 6
-limit: 18.5
+limit: 23.25
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 105598
-  approx: 105215
-  exact: 383
+  total: 1090510
+  approx: 1088970
+  exact: 1540
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997500000000924
-  primary.area: 1.642350804029062e-05
-  secondary.area: 1.970820964792058e-05
-  slack_ratio: 0.19337782059610883
+  cells: 25
+  primary.length: 19.09599998101034
+  primary.area: 2.1603379006817283e-05
+  secondary.area: 2.592405478254069e-05
+  slack_ratio: 0.08609765881620876

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 7
-limit: 19
+limit: 23.5
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 106168
-  approx: 105785
-  exact: 383
+  total: 1150163
+  approx: 1148623
+  exact: 1540
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997499999999258
-  primary.area: 1.6903174079637604e-05
-  secondary.area: 2.028380889404155e-05
-  slack_ratio: 0.19333802038327802
+  cells: 26
+  primary.length: 18.357692307692307
+  primary.area: 2.1630609474500593e-05
+  secondary.area: 2.595673136755669e-05
+  slack_ratio: 0.10449680098284539

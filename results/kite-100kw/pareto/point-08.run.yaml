@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 8
-limit: 19.5
+limit: 23.75
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 103909
-  approx: 103526
-  exact: 383
+  total: 1151863
+  approx: 1150322
+  exact: 1541
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997499999990694
-  primary.area: 1.7382858972356016e-05
-  secondary.area: 2.0859430764195376e-05
-  slack_ratio: 0.19329821860604102
+  cells: 26
+  primary.length: 18.35769230769231
+  primary.area: 2.165047587081037e-05
+  secondary.area: 2.5980571044972266e-05
+  slack_ratio: 0.12339602344276111

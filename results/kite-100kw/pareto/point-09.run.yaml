@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 9
-limit: 20
+limit: 24
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 105696
-  approx: 105313
-  exact: 383
+  total: 813602
+  approx: 812447
+  exact: 1155
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997499999974099
-  primary.area: 1.78625627206652e-05
-  secondary.area: 2.14350752610498e-05
-  slack_ratio: 0.19325841526421172
+  cells: 28
+  primary.length: 17.039285714285715
+  primary.area: 2.1722895619310028e-05
+  secondary.area: 2.606747474317904e-05
+  slack_ratio: 0.1377444350520707

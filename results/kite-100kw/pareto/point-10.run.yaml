@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 10
-limit: 20.5
+limit: 24.25
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 84248
-  approx: 83865
-  exact: 383
+  total: 792425
+  approx: 791270
+  exact: 1155
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 1.8342285322684077e-05
-  secondary.area: 2.2010742387218036e-05
-  slack_ratio: 0.19321861030409895
+  cells: 29
+  primary.length: 16.448275862068968
+  primary.area: 2.175493166917626e-05
+  secondary.area: 2.610591800301149e-05
+  slack_ratio: 0.15556442623480446

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 11
-limit: 21
+limit: 24.5
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 84394
-  approx: 84011
-  exact: 383
+  total: 776856
+  approx: 775316
+  exact: 1540
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 1.882202679032558e-05
-  secondary.area: 2.2586432143396846e-05
-  slack_ratio: 0.1931788038364505
+  cells: 30
+  primary.length: 15.896666666666663
+  primary.area: 2.179411395325397e-05
+  secondary.area: 2.615293674312484e-05
+  slack_ratio: 0.17268270611590508

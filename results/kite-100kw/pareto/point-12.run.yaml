@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 12
-limit: 21.5
+limit: 24.75
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 84347
-  approx: 83964
-  exact: 383
+  total: 205645
+  approx: 205260
+  exact: 385
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 1.930178711535065e-05
-  secondary.area: 2.3162144538419817e-05
-  slack_ratio: 0.19313899579638258
+  cells: 35
+  primary.length: 13.61142857142857
+  primary.area: 2.1971074340390953e-05
+  secondary.area: 2.6365289201749583e-05
+  slack_ratio: 0.17763507323488478

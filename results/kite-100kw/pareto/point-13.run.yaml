@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 13
-limit: 22
+limit: 25
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 84788
-  approx: 84405
-  exact: 383
+  total: 141570
+  approx: 141186
+  exact: 384
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997499999999998
-  primary.area: 1.9781566307335982e-05
-  secondary.area: 2.3737879568691857e-05
-  slack_ratio: 0.19309918619511246
+  cells: 44
+  primary.length: 10.806818181818183
+  primary.area: 2.2207144726663003e-05
+  secondary.area: 2.664857367196607e-05
+  slack_ratio: 0.17777294653603826

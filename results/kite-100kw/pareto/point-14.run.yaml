@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 14
-limit: 22.5
+limit: 25.25
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 83924
-  approx: 83541
+  total: 91939
+  approx: 91556
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 2.0261364365948523e-05
-  secondary.area: 2.4313637239146934e-05
-  slack_ratio: 0.19305937502756032
+  cells: 54
+  primary.length: 8.787037037037035
+  primary.area: 2.2440660609069524e-05
+  secondary.area: 2.6928792730883297e-05
+  slack_ratio: 0.1783676342626629

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 15
-limit: 23
+limit: 25.5
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 108825
-  approx: 108442
+  total: 90394
+  approx: 90011
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 2.07411812938643e-05
-  secondary.area: 2.4889417552084914e-05
-  slack_ratio: 0.19301956229365005
+  cells: 67
+  primary.length: 7.062686567164177
+  primary.area: 2.2681264362530715e-05
+  secondary.area: 2.7217517234512186e-05
+  slack_ratio: 0.17887132753202567

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 16
-limit: 23.5
+limit: 25.75
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 85043
-  approx: 84660
+  total: 89844
+  approx: 89461
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 2.1221017092302365e-05
-  secondary.area: 2.5465220510929253e-05
-  slack_ratio: 0.1929797479961766
+  cells: 83
+  primary.length: 5.681927710843374
+  primary.area: 2.292710979485238e-05
+  secondary.area: 2.7512531752156786e-05
+  slack_ratio: 0.17949422756088726

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 17
-limit: 24
+limit: 26
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 85340
-  approx: 84957
+  total: 88286
+  approx: 87903
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997499999999998
-  primary.area: 2.170087176438346e-05
-  secondary.area: 2.6041046117259656e-05
-  slack_ratio: 0.19293993213153002
+  cells: 103
+  primary.length: 4.559223300970874
+  primary.area: 2.3180075660088304e-05
+  secondary.area: 2.7816090777243967e-05
+  slack_ratio: 0.18027777249583132

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 18
-limit: 24.5
+limit: 26.25
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 86099
-  approx: 85716
+  total: 89918
+  approx: 89535
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 2.2180745313454536e-05
-  secondary.area: 2.661689437403514e-05
-  slack_ratio: 0.1929001147009502
+  cells: 130
+  primary.length: 3.591538461538461
+  primary.area: 2.3445209276996177e-05
+  secondary.area: 2.8134251132395422e-05
+  slack_ratio: 0.18134502764718327

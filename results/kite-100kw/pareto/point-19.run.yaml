@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 19
-limit: 25
+limit: 26.5
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 85618
-  approx: 85235
+  total: 90348
+  approx: 89965
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 2.266063774647101e-05
-  secondary.area: 2.7192765276502284e-05
-  slack_ratio: 0.19286029569041294
+  cells: 165
+  primary.length: 2.8084848484848477
+  primary.area: 2.3725330950634547e-05
+  secondary.area: 2.8470397140761375e-05
+  slack_ratio: 0.18274490380962935

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 20
-limit: 25.5
+limit: 26.75
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 109671
-  approx: 109288
+  total: 88879
+  approx: 88496
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.09975
-  primary.area: 2.3140549045569648e-05
-  secondary.area: 2.7768658848872e-05
-  slack_ratio: 0.19282047513943523
+  cells: 213
+  primary.length: 2.153051643192488
+  primary.area: 2.4030079216748916e-05
+  secondary.area: 2.8836095059889227e-05
+  slack_ratio: 0.18469652467955955

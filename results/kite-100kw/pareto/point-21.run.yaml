@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 21
-limit: 26
+limit: 27
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 85032
-  approx: 84649
+  total: 87266
+  approx: 86883
   exact: 383
   failed: 0
 variables:
-  cells: 400
-  primary.length: 1.0997499999999998
-  primary.area: 2.362047923381768e-05
-  secondary.area: 2.834457508049728e-05
-  slack_ratio: 0.1927806530024682
+  cells: 284
+  primary.length: 1.5897887323943658
+  primary.area: 2.437946212343371e-05
+  secondary.area: 2.925535454812245e-05
+  slack_ratio: 0.18765439387244676

@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 22
-limit: 26.5
+limit: 27.25
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 85719
-  approx: 85336
+  total: 85191
+  approx: 84808
   exact: 383
   failed: 0
 variables:
   cells: 400
-  primary.length: 1.0997500000000002
-  primary.area: 2.4100428317798512e-05
-  secondary.area: 2.8920513966486264e-05
-  slack_ratio: 0.19274082930998607
+  primary.length: 1.09975
+  primary.area: 2.4820387351026474e-05
+  secondary.area: 2.978446479286589e-05
+  slack_ratio: 0.19268109083895008

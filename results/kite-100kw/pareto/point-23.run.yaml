@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 23
-limit: 27
+limit: 27.5
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 84051
-  approx: 83668
+  total: 84827
+  approx: 84444
   exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
-  primary.area: 2.4580396272045507e-05
-  secondary.area: 2.9496475504068192e-05
-  slack_ratio: 0.19270100404765564
+  primary.area: 2.5000000010262517e-05
+  secondary.area: 3e-05
+  slack_ratio: 0.19266618748487874

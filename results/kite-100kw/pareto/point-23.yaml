@@ -1,5 +1,5 @@
-# point 23 of the mass sweep of problems/kite-100kw.yaml: mass <= 27 (status optimized)
-# input sha256 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+# point 23 of the mass sweep of problems/kite-100kw.yaml: mass <= 27.5 (status optimized)
+# input sha256 e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -24,18 +24,19 @@ tether:
   cells: 400
   primary:
     material: uhmwpe
-    area: 2.4580396272045507e-05
+    area: 2.5000000010262517e-05
     length: 1.09975
   secondary:
     material: uhmwpe
-    area: 2.9496475504068192e-05
-    length: 1.311672929201409
+    area: 3e-05
+    length: 1.3116346396864953
   connector:
     material: uhmwpe
     area: 3.5e-05
     length: 0.1
 design:
   objective: energy_to_failure
+  truth_model: lumped
   variables:
     cells:
       min: 20
@@ -53,7 +54,7 @@ design:
       min: 0.01
       max: 0.3
   constraints:
-    mass_max: 27
+    mass_max: 27.5
     length_min: 480
     length_max: 520
     elongation_max: 100
@@ -61,6 +62,8 @@ design:
     safety_factor: 1.5
     strength_ratio_min: 1.2
     peak_force_max: 90000
+    first_break_probability_max: 0.01
+    arrest_all_load_cases: true
   optimizer:
     algorithm: GN_ISRES
     local_algorithm: LN_COBYLA

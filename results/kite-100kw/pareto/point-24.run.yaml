@@ -1,6 +1,6 @@
-input_sha256: 0e943d9451a267573213de0d458effe3479bf227ca34fddd3c5b4e8c3ee3c2ca
+input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
 point: 24
-limit: 27.5
+limit: 27.75
 status: optimized
 exact_polished: false
 stop_reason:
@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 83369
-  approx: 82986
+  total: 88016
+  approx: 87633
   exact: 383
   failed: 0
 variables:
   cells: 400
   primary.length: 1.09975
-  primary.area: 2.4999999999999998e-05
-  secondary.area: 3e-05
-  slack_ratio: 0.19266618750327638
+  primary.area: 2.5000000021147083e-05
+  secondary.area: 3.0000000000000004e-05
+  slack_ratio: 0.19266618749288714
