@@ -822,7 +822,7 @@ rejected:
       approx: 189370
       exact: 463
       failed: 0
-    rejected: 'infeasible by the exact model: mass_max, length_min, strength_ratio_min, first_break_probability_max'
+    rejected: 'infeasible by the truth-steered job: mass_max, length_min, strength_ratio_min, first_break_probability_max'
   2:
     point: 2
     sweep_limit: 22.25
@@ -859,7 +859,7 @@ rejected:
       approx: 254124
       exact: 459
       failed: 0
-    rejected: 'infeasible by the exact model: mass_max, length_min, strength_ratio_min, first_break_probability_max'
+    rejected: 'infeasible by the truth-steered job: mass_max, length_min, strength_ratio_min, first_break_probability_max'
   24:
     point: 24
     sweep_limit: 27.75
