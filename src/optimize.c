@@ -476,6 +476,40 @@ static void judge_by_truth(const tt_problem *problem, const tt_design_spec *spec
   }
 }
 
+/* Round r's record of its search's result s (searched with round_spec)
+ * and the truth check of its optimum, also of a least violating one (the
+ * rule can be off either way: the truth model may pass it); the rule's
+ * cases at the optimum in `cases`.  Returns the truth check's status. */
+static tt_status check_round(const tt_problem *problem, const tt_design_spec *spec,
+                             const tt_design_spec *round_spec, const tt_optimize_result *s,
+                             const volatile sig_atomic_t *stop, tt_truth_round *r,
+                             tt_inertia_case *cases, tt_truth_check *check,
+                             tt_truth_steering *st) {
+  const size_t n = 1 + problem->load_case_count;
+  r->status = s->run.status;
+  r->cells = s->optimum.chain.cells;
+  memcpy(r->x, s->optimum.x, sizeof r->x);
+  r->objective = tt_design_objective_value(spec, &s->optimum.exact);
+  rule_cases(problem, round_spec, &s->optimum, cases);
+  for (size_t k = 0; k < n; ++k) {
+    r->fast_mps[k] = cases[k].velocity_mps;
+    r->truth_mps[k] = NAN;
+  }
+  memset(check, 0, sizeof *check);
+  if (s->run.status == TT_RUN_INTERRUPTED || !s->optimum.exact_ok) return TT_OK;
+  const double started = tt_opt_now_s();
+  tt_optimize_truth_check(problem, round_spec, &s->optimum, stop, check);
+  st->truth_time_s += tt_opt_now_s() - started;
+  st->truth_evaluations += check->searches;
+  r->truth_ok = check->status == TT_OK && !check->interrupted;
+  memcpy(r->truth_mps, check->case_critical_mps, n * sizeof *r->truth_mps);
+  if (r->truth_ok) {
+    const int feasible = truth_feasible(problem, spec, &s->optimum, check, &r->objective);
+    r->passed = check->met && feasible;
+  }
+  return check->status;
+}
+
 /* Step 3c steered (optimize.h): rounds of the whole search with the
  * inertia rule's corrections, each optimum checked by the truth model,
  * back-off while it fails, bisection between the last failing and the
@@ -534,30 +568,10 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
       break;
     }
     st.round_count++;
-    r->status = s.run.status;
-    r->cells = s.optimum.chain.cells;
-    memcpy(r->x, s.optimum.x, sizeof r->x);
-    r->objective = tt_design_objective_value(spec, &s.optimum.exact);
-    rule_cases(problem, round_spec, &s.optimum, cases);
-    for (size_t k = 0; k < n; ++k) r->fast_mps[k] = cases[k].velocity_mps;
-    for (size_t k = 0; k < n; ++k) r->truth_mps[k] = NAN;
+    round_progress(options, index, "truth check", totals.run.evaluations, started);
     tt_truth_check check;
-    memset(&check, 0, sizeof check);
-    /* the truth check of every round's optimum, also of a least violating
-     * one (the rule is conservative: the truth model may pass it) */
-    if (s.run.status != TT_RUN_INTERRUPTED && s.optimum.exact_ok) {
-      round_progress(options, index, "truth check", totals.run.evaluations, started);
-      const double tc = tt_opt_now_s();
-      tt_optimize_truth_check(problem, round_spec, &s.optimum, stop, &check);
-      st.truth_time_s += tt_opt_now_s() - tc;
-      st.truth_evaluations += n;
-      r->truth_ok = check.status == TT_OK && !check.interrupted;
-      memcpy(r->truth_mps, check.case_critical_mps, n * sizeof *r->truth_mps);
-      if (r->truth_ok) {
-        const int feasible = truth_feasible(problem, spec, &s.optimum, &check, &r->objective);
-        r->passed = check.met && feasible;
-      }
-      if (check.status == TT_ERR_NOMEM) status = TT_ERR_NOMEM;
+    if (check_round(problem, spec, round_spec, &s, stop, r, cases, &check, &st) == TT_ERR_NOMEM) {
+      status = TT_ERR_NOMEM;
     }
     r->time_s = tt_opt_now_s() - t0;
     stopped = s.run.status == TT_RUN_INTERRUPTED || check.interrupted || (stop != NULL && *stop);

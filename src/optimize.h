@@ -199,6 +199,8 @@ typedef struct {
   double required_mps[1 + TT_LOAD_CASES_MAX]; /* what the constraints ask (0: nothing) */
   double arrested_snap_energy_J; /* 1/2 mu v_c^2 + Feff d_c of the system's case (NaN: not run) */
   int interrupted;             /* a stop request ended it: no verdict */
+  size_t searches;             /* critical-velocity searches it ran (a load case that is
+                                * the system's own case reuses that one) */
 } tt_truth_check;
 
 /* One round of the truth-steered search (optimize.h, step 3c): the

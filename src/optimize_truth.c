@@ -77,6 +77,7 @@ void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *sp
   if (status == TT_OK) {
     tt_model_critical found;
     status = tt_model_critical_of(&truth, &setup, &found);
+    out->searches++;
     out->critical_velocity_mps = found.critical_mps;
     out->first_break_velocity_mps = found.first_break_mps;
     out->segments_per_element = found.segments_per_element;
@@ -102,6 +103,7 @@ void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *sp
                                  c->tensioned ? TT_START_TENSIONED : TT_START_SLACK,
                                  NULL) == TT_OK) {
       status = tt_model_critical_velocity_for(&truth, &setup, &critical);
+      out->searches++;
     }
     out->case_critical_mps[k + 1] = critical;
     if (critical < out->critical_velocity_min_mps) out->critical_velocity_min_mps = critical;

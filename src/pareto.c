@@ -308,9 +308,13 @@ static tt_status compute_point(void *user, size_t index, void *out, tt_diag *dia
   tt_design_spec point_design;
   tt_pareto_point_design(job->study, point.limit, &point_design);
   tt_diag_init(&r->bad);
-  const int record = job->resume ? read_run_record(job->problem, &point_design, &point,
-                                                   job->folder, spec->points, &r->bad)
-                                 : 0;
+  /* a point steered by the truth model is recomputed: its run record
+   * does not hold the truth model's verdict, and a re-assessment by the
+   * massless models alone would not give it back */
+  const int record = job->resume && !tt_design_steered(&point_design)
+                         ? read_run_record(job->problem, &point_design, &point, job->folder,
+                                           spec->points, &r->bad)
+                         : 0;
   if (record > 0) {
     const tt_status assessed =
         tt_design_point_assess(job->problem, &point_design, point.optimum.x, &r->optimum);

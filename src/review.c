@@ -226,6 +226,14 @@ static void requirement_case(tt_doc *d, const tt_review *r, size_t k, size_t col
  * cases, by the exact model. */
 static void section_requirements(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "requirements", "Requirements");
+  const int steered = r->has_design && tt_design_steered(r->design) && r->has_lumped;
+  if (steered) {
+    tt_doc_paragraph(d, "The job steered by the truth model (design.truth_model: %s): "
+                        "critical_velocity_min and arrest_all_load_cases below are its values "
+                        "(the load case rows are the exact model's; see Tether inertia for "
+                        "every case by the %s).",
+                     r->truth->name, r->truth->title);
+  }
   if (r->case_count > 0) {
     tt_doc_paragraph(d, "Every %s load case, by the exact model.  Utilisation is how much of the "
                         "limit is used (value / limit for an upper limit, limit / value for a "

@@ -389,6 +389,20 @@ static tt_status assess_design(tt_review *r, tt_diag *diag) {
   if (s != TT_OK) return tt_diag_set(diag, s, problem->path, 0, 0, "out of memory assessing the design");
   r->design_approx = point.approx;
   r->design_exact = point.exact;
+  if (tt_design_steered(spec) && r->has_lumped) {
+    /* a job steered by the truth model is judged by it, as the job did
+     * (optimize.c): its velocities in place of the inertia rule's */
+    tt_design_metrics *m = &r->design_exact;
+    m->inertia_critical_mps = r->critical_lumped;
+    m->load_case_critical_min = INFINITY;
+    m->load_case_margin = INFINITY;
+    for (size_t k = 0; k < problem->load_case_count; ++k) {
+      const double v = r->lumped_case_critical[k];
+      m->load_case_critical_min = fmin(m->load_case_critical_min, v);
+      const double snap = problem->load_cases[k].snap_velocity_mps;
+      if (snap > 0) m->load_case_margin = fmin(m->load_case_margin, v / snap);
+    }
+  }
   r->design_feasible = 1;
   for (int k = 0; k < TT_CON_COUNT; ++k) {
     if (!spec->enabled[k]) continue;

@@ -128,7 +128,7 @@ truth_recheck:
   model: lumped
   method: the search on the massless models with the inertia rule (src/MODEL.md section 14), its optimum checked by the truth model in every case; back-off of the failing cases' corrections, then bisection between the last failing and the first passing corrections
   rounds_run: 1
-  truth_evaluations: 4
+  truth_evaluations: 3
   passed: true
   adopted_round: 1
   rounds:

@@ -94,6 +94,7 @@ def quantile(values, q):
 def main():
     rng = random.Random(25)
     stats = {"slack": [], "tensioned": []}
+    refused = []
     started = time.monotonic()
     with tempfile.TemporaryDirectory() as work:
         path = os.path.join(work, "rule.yaml")
@@ -103,6 +104,7 @@ def main():
                 f.write(d["text"])
             p = subprocess.run([TETHER, "critical", path, "--model", "lumped"], capture_output=True, text=True)
             if p.returncode != 0:
+                refused.append(p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "exit %d" % p.returncode)
                 continue
             cases = yaml.safe_load(p.stdout)["load_cases"]
             mu_of = {"slack": rayleigh_mu(d["ma"], d["ms"], d["mt"]), "tensioned": rayleigh_mu(d["ma"], d["ms"], d["mt"])}
@@ -121,7 +123,8 @@ def main():
                 probe = v_rule * rng.uniform(0.3, 1.5)
                 stats[name].append((v_rule, v_l, v_fb, probe, d["n"], d["kind"]))
     elapsed = time.monotonic() - started
-    print(f"{COUNT} designs, {elapsed:.0f} s")
+    print(f"{COUNT} designs, {elapsed:.0f} s; the lumped model could not answer for {len(refused)}"
+          + (f" (first: {refused[0][:160]})" if refused else ""))
     print("%-10s %6s %8s %8s %8s %10s %10s %10s %12s" % ("case", "count", "err_med", "err_p90", "err_max",
                                                            "disagree", "unsafe", "conserv.", "survives_break"))
     for name, rows in stats.items():
