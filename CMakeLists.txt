@@ -118,6 +118,7 @@ add_library(tethercore STATIC
   src/optimize_profile.c
   src/optimize_recheck.c
   src/reliability.c
+  src/reliability_truth.c
   src/reliability_report.c
   src/optimize_report.c
   src/problem_write.c

@@ -165,6 +165,12 @@ typedef struct {
   uint64_t samples;            /* realisations of a run and of every re-check */
   uint64_t seed;
   double quantile;             /* the lower quantile quoted and optimized */
+  /* reliability.model: a model with the truth role (model.h) that finds
+   * each realisation's critical velocity and every load case's arrest;
+   * NULL: the reference model's quasi-static walk (sampling.h), the
+   * default.  Energy to failure, elongation, first break force and
+   * progression stay the walk's in either case. */
+  const tt_model_type *model;
   tt_mark mark;
 } tt_reliability_spec;
 

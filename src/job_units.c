@@ -54,6 +54,7 @@ tt_status tt_job_units_open(void *user, const tt_units_header *header, tt_unit_w
       job->resume = header->resume;
       job->folder = folder;
       job->sha256 = units->problem->sha256;
+      job->problem = units->problem;
       tt_realisation_work(job, work);
       return TT_OK;
     }

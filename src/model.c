@@ -51,15 +51,35 @@ int tt_model_index(const tt_model_type *type) {
   return -1;
 }
 
-void tt_model_names(char *out, size_t size) {
+/* The names of the models that play any of `roles`, joined by ", ". */
+static void names_of(char *out, size_t size, unsigned roles) {
   size_t used = 0;
   if (size > 0) out[0] = '\0';
   for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
+    if (!(tt_model_types[i]->roles & roles)) continue;
     const int w =
         snprintf(out + used, size - used, "%s%s", used ? ", " : "", tt_model_types[i]->name);
     if (w < 0 || (size_t)w >= size - used) break;
     used += (size_t)w;
   }
+}
+
+void tt_model_names(char *out, size_t size) {
+  names_of(out, size, TT_ROLE_SEARCH | TT_ROLE_REFERENCE | TT_ROLE_TRUTH);
+}
+
+int tt_model_find_judge(const char *name, const tt_model_type **out) {
+  const tt_model_type *named = tt_model_find(name);
+  *out = NULL;
+  if (named != NULL && (named->roles & TT_ROLE_TRUTH)) {
+    *out = named;
+    return 1;
+  }
+  return named != NULL && (named->roles & TT_ROLE_REFERENCE);
+}
+
+void tt_model_judge_names(char *out, size_t size) {
+  names_of(out, size, TT_ROLE_REFERENCE | TT_ROLE_TRUTH);
 }
 
 void tt_model_settings_init(tt_model_settings *settings) {

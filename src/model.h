@@ -278,6 +278,16 @@ const tt_model_type *tt_model_find(const char *name);
  * the three roles. */
 const tt_model_type *tt_model_for_role(tt_model_role role);
 
+/* A model that may judge a study's results (design.truth_model,
+ * reliability.model) by `name`: 1 with *out the named model when it has
+ * the truth role, NULL when it is a reference model (the default
+ * judgement); 0 for any other name (*out NULL). */
+int tt_model_find_judge(const char *name, const tt_model_type **out);
+
+/* The names tt_model_find_judge() takes, joined by ", " ("exact,
+ * lumped"), for messages. */
+void tt_model_judge_names(char *out, size_t size);
+
 /* The index of `type` in tt_model_types, or -1. */
 int tt_model_index(const tt_model_type *type);
 

@@ -21,6 +21,9 @@ static int recheck_point(tt_opt_job *j, tt_design_point *p, tt_reliability_resul
   tt_study_init(&study);
   study.design = *j->spec;
   study.reliability = j->spec->reliability;
+  /* the re-check of the search's sampled quantities: the exact walk the
+   * search's sample takes, whatever reliability.model says */
+  study.reliability.model = NULL;
   /* after a stop request the re-check still runs when it is short (at
    * most TT_RECHECK_AFTER_STOP cell-walks), so that even an interrupted
    * job reports its design by the re-check, never by the search's sample */

@@ -112,6 +112,7 @@ static void write_reliability(tt_yaml_out *y, const tt_reliability_spec *r) {
     tt_yaml_out_end_map(y);
   }
   tt_key_rows_write(y, tt_reliability_keys.rows, tt_reliability_keys.count, r);
+  if (r->model != NULL) tt_yaml_out_string(y, "model", r->model->name);
   tt_yaml_out_end_map(y);
 }
 

@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include "atomic_file.h"
+#include "model.h"
+#include "reliability_truth.h"
 #include "strength.h"
 #include "version.h"
 
@@ -62,16 +64,24 @@ static char *block_path(const char *folder, size_t block) {
   return path;
 }
 
+/* The model that judges a job's realisations, by name. */
+static const char *job_model_name(const tt_realisation_job *job) {
+  return (job->spec.model != NULL ? job->spec.model : tt_model_for_role(TT_ROLE_REFERENCE))->name;
+}
+
 /* The identity lines of a block file; a file whose lines differ belongs to
- * another input, seed, tool version or block and is recomputed silently. */
+ * another input, seed, tool version, block or model (`tether reliability
+ * --model` judges the same input by another) and is recomputed silently. */
+#define IDENTITY_LINES 7
 static void block_identity(const tt_realisation_job *job, size_t block, size_t count, char *out,
                            size_t size) {
   snprintf(out, size,
            "# tether reliability block %zu: realisations %zu to %zu\n"
-           "tool_version %s\ninput_sha256 %s\nseed %" PRIu64 "\nfirst %zu\ncount %zu\n",
+           "tool_version %s\ninput_sha256 %s\nseed %" PRIu64 "\nfirst %zu\ncount %zu\n"
+           "model %s\n",
            block + 1, block * TT_RELIABILITY_BLOCK, block * TT_RELIABILITY_BLOCK + count - 1,
            TT_VERSION, job->sha256 != NULL ? job->sha256 : "", job->spec.seed,
-           block * TT_RELIABILITY_BLOCK, count);
+           block * TT_RELIABILITY_BLOCK, count, job_model_name(job));
 }
 
 static size_t block_count(const tt_realisation_job *job, size_t block) {
@@ -82,16 +92,20 @@ static size_t block_count(const tt_realisation_job *job, size_t block) {
 /* A number of a block line: the 16 hexadecimal digits of its IEEE 754
  * binary64 bits (exact, and far cheaper to write than any decimal or %a
  * form: rank 0 saves every block of a run). */
-static char *put_bits(char *out, double value) {
+static char *put_hex(char *out, uint64_t bits) {
   static const char digits[] = "0123456789abcdef";
-  uint64_t bits;
-  memcpy(&bits, &value, sizeof bits);
   for (int k = 15; k >= 0; --k) {
     out[k] = digits[bits & 0xf];
     bits >>= 4;
   }
   out[16] = ' ';
   return out + 17;
+}
+
+static char *put_bits(char *out, double value) {
+  uint64_t bits;
+  memcpy(&bits, &value, sizeof bits);
+  return put_hex(out, bits);
 }
 
 static char *put_small(char *out, size_t value, char after) {
@@ -106,9 +120,11 @@ static char *put_small(char *out, size_t value, char after) {
   return out;
 }
 
-/* The longest realisation line: 4 x 17 + 5 numbers of up to 20 digits
- * and their separators. */
-#define BLOCK_LINE_MAX (4 * 17 + 5 * 21 + 1)
+/* A realisation line: the 4 numbers, 5 whole numbers and the load cases'
+ * failed bits (16 hexadecimal digits).  The longest: 5 x 17 + 5 whole
+ * numbers of up to 20 digits and their separators. */
+#define BLOCK_FIELDS 10
+#define BLOCK_LINE_MAX (5 * 17 + 5 * 21 + 1)
 
 static tt_status save_block(const tt_realisation_job *job, size_t block,
                             const tt_realisation_block *b, tt_diag *diag) {
@@ -131,7 +147,9 @@ static tt_status save_block(const tt_realisation_job *job, size_t block,
       p = put_small(p, r->full_progression ? 1u : 0u, ' ');
       p = put_small(p, r->failure_stage, ' ');
       p = put_small(p, (size_t)r->failed_by, ' ');
-      p = put_small(p, r->untailored ? 1u : 0u, '\n');
+      p = put_small(p, r->untailored ? 1u : 0u, ' ');
+      p = put_hex(p, r->cases_failed);
+      p[-1] = '\n';
       fwrite(line, 1, (size_t)(p - line), out.stream);
     }
     fputs("end\n", out.stream);
@@ -141,8 +159,8 @@ static tt_status save_block(const tt_realisation_job *job, size_t block,
   return status;
 }
 
-/* A number of a block line: exactly 16 hexadecimal digits, finite. */
-static int block_number(const char *field, double *out) {
+/* Bits of a block line: exactly 16 hexadecimal digits. */
+static int block_hex(const char *field, uint64_t *out) {
   uint64_t bits = 0;
   size_t n = 0;
   for (; field[n] != '\0'; ++n) {
@@ -151,8 +169,16 @@ static int block_number(const char *field, double *out) {
     if (digit < 0 || n >= 16) return 0;
     bits = bits << 4 | (uint64_t)digit;
   }
+  *out = bits;
+  return n == 16;
+}
+
+/* A number of a block line: its 16 hexadecimal digits, finite. */
+static int block_number(const char *field, double *out) {
+  uint64_t bits;
+  if (!block_hex(field, &bits)) return 0;
   memcpy(out, &bits, sizeof *out);
-  return n == 16 && isfinite(*out);
+  return isfinite(*out);
 }
 
 /* A whole number of a block line: decimal digits only, in [min, max]. */
@@ -191,16 +217,16 @@ static int block_line(FILE *f, const char *path, size_t line, char *buffer, size
   return 1;
 }
 
-/* The six identity lines.  Returns 1 when they are this block's, 0 when
- * they are well formed but name another input, seed, tool version or
- * block (recomputed without a word), -1 when malformed (`bad` says
+/* The identity lines.  Returns 1 when they are this block's, 0 when
+ * they are well formed but name another input, seed, tool version, block
+ * or model (recomputed without a word), -1 when malformed (`bad` says
  * where). */
 static int read_identity(FILE *f, const char *path, const char *identity, tt_diag *bad) {
-  static const char *const keys[6] = {"#", "tool_version", "input_sha256", "seed", "first",
-                                      "count"};
+  static const char *const keys[IDENTITY_LINES] = {"#",     "tool_version", "input_sha256", "seed",
+                                                   "first", "count",        "model"};
   int same = 1;
   const char *expected = identity;
-  for (size_t i = 0; i < 6; ++i) {
+  for (size_t i = 0; i < IDENTITY_LINES; ++i) {
     char buffer[512];
     if (!block_line(f, path, i + 1, buffer, sizeof buffer, bad)) return -1;
     const char *end = strchr(expected, '\n');
@@ -214,11 +240,11 @@ static int read_identity(FILE *f, const char *path, const char *identity, tt_dia
         buffer[key_length + 1] == '\0') {
       tt_diag_set(bad, TT_ERR_SCHEMA, path, i + 1, 1,
                   "expected '%s' and a value: the block file's identity lines are the tool "
-                  "version, input_sha256, seed, first and count", keys[i]);
+                  "version, input_sha256, seed, first, count and model", keys[i]);
       return -1;
     }
     const char *value = buffer + key_length + 1;
-    if (i >= 3 && (strspn(value, "0123456789") != strlen(value) || strlen(value) > 20)) {
+    if (i >= 3 && i <= 5 && (strspn(value, "0123456789") != strlen(value) || strlen(value) > 20)) {
       tt_diag_set(bad, TT_ERR_SCHEMA, path, i + 1, key_length + 2,
                   "'%s' is not a whole number", value);
       return -1;
@@ -244,7 +270,7 @@ static int read_block(const tt_realisation_job *job, size_t block, tt_realisatio
   block_identity(job, block, count, identity, sizeof identity);
   int result = read_identity(f, path, identity, bad);
   if (result == 1) {
-    size_t line = 7; /* the identity is six lines */
+    size_t line = IDENTITY_LINES + 1;
     char buffer[512];
     size_t k = 0;
     for (;; ++line) {
@@ -269,10 +295,10 @@ static int read_block(const tt_realisation_job *job, size_t block, tt_realisatio
         result = -1;
         break;
       }
-      char *fields[9];
+      char *fields[BLOCK_FIELDS];
       size_t n = 0, column = 1;
-      size_t columns[9];
-      for (char *p = buffer; n < 9;) {
+      size_t columns[BLOCK_FIELDS];
+      for (char *p = buffer; n < BLOCK_FIELDS;) {
         fields[n] = p;
         columns[n++] = column;
         char *space = strchr(p, ' ');
@@ -281,9 +307,9 @@ static int read_block(const tt_realisation_job *job, size_t block, tt_realisatio
         column += (size_t)(space - p) + 1;
         p = space + 1;
       }
-      if (n != 9 || strchr(fields[8], ' ') != NULL) {
+      if (n != BLOCK_FIELDS || strchr(fields[BLOCK_FIELDS - 1], ' ') != NULL) {
         tt_diag_set(bad, TT_ERR_SCHEMA, path, line, 1,
-                    "a realisation line has 9 fields separated by single spaces");
+                    "a realisation line has %d fields separated by single spaces", BLOCK_FIELDS);
         result = -1;
         break;
       }
@@ -292,18 +318,26 @@ static int read_block(const tt_realisation_job *job, size_t block, tt_realisatio
                             &r->first_break_force_N, &r->critical_velocity_mps};
       long flags[5];
       const long flag_max[5] = {1, 1, (long)job->chain.cells, 2, 1};
-      size_t wrong = 9;
-      for (size_t i = 0; i < 4 && wrong == 9; ++i) {
+      /* the failed bits name load cases only */
+      const size_t cases = job->problem != NULL ? job->problem->load_case_count : 0;
+      const uint64_t case_bits = cases >= 64 ? UINT64_MAX : ((uint64_t)1 << cases) - 1;
+      size_t wrong = BLOCK_FIELDS;
+      for (size_t i = 0; i < 4 && wrong == BLOCK_FIELDS; ++i) {
         if (!block_number(fields[i], numbers[i]) || *numbers[i] < 0) wrong = i;
       }
-      for (size_t i = 0; i < 5 && wrong == 9; ++i) {
+      for (size_t i = 0; i < 5 && wrong == BLOCK_FIELDS; ++i) {
         if (!block_flag(fields[4 + i], 0, flag_max[i], &flags[i])) wrong = 4 + i;
       }
-      if (wrong != 9) {
+      if (wrong == BLOCK_FIELDS &&
+          (!block_hex(fields[9], &r->cases_failed) || (r->cases_failed & ~case_bits) != 0)) {
+        wrong = 9;
+      }
+      if (wrong != BLOCK_FIELDS) {
         tt_diag_set(bad, TT_ERR_RANGE, path, line, columns[wrong],
                     "field %zu ('%s') is not %s", wrong + 1, fields[wrong],
-                    wrong < 4 ? "16 hexadecimal digits of a finite number >= 0"
-                              : "a whole number in its range");
+                    wrong < 4    ? "16 hexadecimal digits of a finite number >= 0"
+                    : wrong < 9  ? "a whole number in its range"
+                                 : "16 hexadecimal digits, a bit per load case");
         result = -1;
         break;
       }
@@ -342,21 +376,38 @@ static tt_status compute_block(void *user, size_t block, void *out, tt_diag *dia
     if (read < 0) b->bad = bad;
   }
   const size_t first = block * TT_RELIABILITY_BLOCK, count = block_count(job, block);
-  int failed = 0; /* bit 1: out of memory, bit 0: anything else */
+  tt_status statuses[TT_RELIABILITY_BLOCK];
   const int threads = job->threads > 0 ? job->threads : 1;
   (void)threads; /* without OpenMP the loop runs on this thread */
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(| : failed)
-  for (long k = 0; k < (long)count; ++k) {
-    const tt_status status = tt_sample_realise(&job->chain, job->system, &job->spec, job->spec.seed,
-                                               first + (size_t)k, &b->realisations[k]);
-    if (status != TT_OK) failed |= status == TT_ERR_NOMEM ? 2 : 1;
+  /* a truth model's realisations cost from milliseconds to seconds each:
+   * handed out one by one; the exact walk's in even shares */
+  if (job->spec.model != NULL) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long k = 0; k < (long)count; ++k) {
+      statuses[k] = tt_reliability_truth_realise(job, first + (size_t)k, &b->realisations[k]);
+    }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long k = 0; k < (long)count; ++k) {
+      statuses[k] = tt_sample_realise(&job->chain, job->system, &job->spec, job->spec.seed,
+                                      first + (size_t)k, &b->realisations[k]);
+    }
   }
-  if (failed & 2) {
-    return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory drawing a realisation");
-  }
-  if (failed) {
-    return tt_diag_set(diag, TT_ERR_NONFINITE, "", job->spec.mark.line, job->spec.mark.column,
-                       "a realisation could not be evaluated (not finite)");
+  for (size_t k = 0; k < count; ++k) {
+    if (statuses[k] == TT_OK) continue;
+    /* the first by index, so that the message is the same on any thread count */
+    if (statuses[k] == TT_ERR_NOMEM) {
+      return tt_diag_set(diag, TT_ERR_NOMEM, "", 0, 0, "out of memory drawing a realisation");
+    }
+    char budget[400] = "";
+    const tt_model_type *model = job->spec.model;
+    if (statuses[k] == TT_ERR_BUDGET && model != NULL && model->describe_budget != NULL) {
+      model->describe_budget(budget, sizeof budget);
+    }
+    return tt_diag_set(diag, statuses[k], "", job->spec.mark.line, job->spec.mark.column,
+                       "realisation %zu could not be evaluated by the %s: %s%s%s", first + k,
+                       model != NULL ? model->title : "exact walk", tt_status_str(statuses[k]),
+                       budget[0] != '\0' ? ": " : "", budget);
   }
   b->count = count;
   return TT_OK;
@@ -369,10 +420,13 @@ void tt_realisation_work(tt_realisation_job *job, tt_unit_work *work) {
   work->user = job;
 }
 
+/* The spec travels with its model as an index of the table (the ranks'
+ * addresses differ). */
 typedef struct {
   tt_chain chain;
   tt_reliability_spec spec;
   uint64_t samples;
+  int32_t model;               /* index in tt_model_types, or -1: the exact walk */
 } realisation_payload;
 
 void tt_realisation_payload_write(const tt_realisation_job *job, tt_units_header *header) {
@@ -381,6 +435,8 @@ void tt_realisation_payload_write(const tt_realisation_job *job, tt_units_header
   p.chain = job->chain;
   p.spec = job->spec;
   p.samples = job->samples;
+  p.spec.model = NULL;
+  p.model = job->spec.model != NULL ? (int32_t)tt_model_index(job->spec.model) : -1;
   _Static_assert(sizeof p <= sizeof header->payload, "the payload fits the header");
   memcpy(header->payload, &p, sizeof p);
   header->payload_size = sizeof p;
@@ -390,8 +446,12 @@ int tt_realisation_payload_read(const tt_units_header *header, tt_realisation_jo
   realisation_payload p;
   if (header->payload_size != sizeof p) return 0;
   memcpy(&p, header->payload, sizeof p);
+  size_t models = 0;
+  while (tt_model_types[models] != NULL) ++models;
+  if (p.model < -1 || p.model >= (int32_t)models) return 0;
   job->chain = p.chain;
   job->spec = p.spec;
+  job->spec.model = p.model >= 0 ? tt_model_types[p.model] : NULL;
   job->samples = (size_t)p.samples;
   return 1;
 }
@@ -448,6 +508,21 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
     return tt_diag_set(diag, TT_ERR_INVALID, problem->path, 0, 0,
                        "the problem has no reliability: section");
   }
+  if (spec->model != NULL) {
+    /* the nominal chain's faults for the model (a tether without mass),
+     * located, before any realisation is drawn */
+    tt_model model;
+    tt_diag why;
+    tt_diag_init(&why);
+    const tt_status suits = tt_model_prepare(&model, spec->model, &problem->chain, NULL,
+                                             (double)problem->chain.cells, &problem->models, &why);
+    tt_model_release(&model);
+    if (suits != TT_OK) {
+      return tt_diag_set(diag, suits, problem->path, spec->mark.line, spec->mark.column,
+                         "reliability by the %s: %s", spec->model->title,
+                         why.code != TT_OK ? why.message : tt_status_str(suits));
+    }
+  }
   const double started = now_s();
   const size_t samples = options != NULL && options->samples > 0 ? options->samples
                                                                  : (size_t)spec->samples;
@@ -465,7 +540,7 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   }
   tt_realisation_job job = {problem->chain, &problem->system, *spec, samples,
                             options != NULL && options->threads > 0 ? options->threads : 1,
-                            options != NULL && options->resume, folder, problem->sha256};
+                            options != NULL && options->resume, folder, problem->sha256, problem};
   tt_unit_work work;
   tt_realisation_work(&job, &work);
   result->blocks = work.count;
@@ -524,6 +599,13 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   result->full_progression = tt_wilson(full, done);
   result->arrest = tt_wilson(arrested, done);
   result->untailored = tt_wilson(untailored, done);
+  result->model = spec->model;
+  result->case_count = spec->model != NULL ? problem->load_case_count : 0;
+  for (size_t c = 0; c < result->case_count; ++c) {
+    size_t case_arrested = 0;
+    for (size_t k = 0; k < done; ++k) case_arrested += (r[k].cases_failed >> c & 1u) ? 0u : 1u;
+    result->case_arrest[c] = tt_wilson(case_arrested, done);
+  }
   for (int q = 0; q < 4; ++q) {
     for (size_t k = 0; k < done; ++k) {
       values[k] = q == 0 ? r[k].energy_to_failure_J

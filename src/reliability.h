@@ -14,6 +14,11 @@
  * (its velocity below the realisation's critical one), the stage of
  * complete failure and the element that caused it.
  *
+ * With a truth model (reliability.model: lumped, reliability_truth.h) the
+ * same realisation's critical velocity and arrest are that model's
+ * instead, and so is the arrest of every load case; the rest stays the
+ * exact walk's.
+ *
  * Realisation k draws from its own stream (xoshiro256** seeded from the
  * section's seed and k), so every result depends only on the seed and the
  * index: identical for any thread count.  Quantiles come with 95 %
@@ -54,6 +59,11 @@ typedef struct {
   double quantile;
   tt_distribution energy_to_failure, elongation_at_failure, first_break_force, critical_velocity;
   tt_probability full_progression, arrest, untailored;
+  /* the model of the critical velocity and the arrests (NULL: the exact
+   * walk) and, with one, the arrest of every load case by it */
+  const tt_model_type *model;
+  size_t case_count;           /* the problem's load cases with a model, else 0 */
+  tt_probability case_arrest[TT_LOAD_CASES_MAX];
   int has_arrest;              /* the file gives a snap velocity */
   int has_first_break;         /* the design section gives a working load */
   double first_break_load_N;   /* safety_factor x working_load */
@@ -87,24 +97,29 @@ typedef struct {
 } tt_reliability_options;
 
 /* Draws realisation `index` of `problem`'s tether (the stream of the
- * section's seed) and walks it by the exact model: tt_sample_realise().
- * Returns TT_OK, TT_ERR_NOMEM or TT_ERR_NONFINITE. */
+ * section's seed) and walks it by the exact model: tt_sample_realise()
+ * (whatever spec->model says).  Returns TT_OK, TT_ERR_NOMEM or
+ * TT_ERR_NONFINITE. */
 tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability_spec *spec,
                                  size_t index, tt_realisation *out);
 
 /* Runs the Monte Carlo of `study`'s reliability section (which must be
- * present) on `problem`, block by block through options->runner.  With
+ * present) on `problem`, block by block through options->runner, each
+ * realisation judged by the section's model (spec->model; a caller may
+ * set it in its copy of the study).  With
  * options->folder each finished block is saved at once
  * (FOLDER/reliability-blocks/block-NNNNNN.txt: the tool version, the
- * input's sha256, seed, first index and count, then one line per
+ * input's sha256, seed, first index, count and model, then one line per
  * realisation, its numbers as the 16 hexadecimal digits of their IEEE 754
  * bits); with options->resume the blocks whose file
  * reads back and matches are taken from it instead of recomputed (a file
  * that does not read is counted, its first error kept, and the block
  * recomputed).  A stopped run keeps the longest run of finished blocks
  * from the first (result->interrupted).  Returns TT_OK with `result`
- * filled, or TT_ERR_NOMEM / TT_ERR_INVALID / TT_ERR_IO with `diag` set;
- * release the result in every case. */
+ * filled, or TT_ERR_NOMEM / TT_ERR_INVALID / TT_ERR_IO, TT_ERR_RANGE (the
+ * chain does not suit the model), TT_ERR_BUDGET (a realisation's critical
+ * velocity was not found within the model's budget) or TT_ERR_NONFINITE
+ * with `diag` set; release the result in every case. */
 tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
                              const tt_reliability_options *options, tt_reliability_result *result,
                              tt_diag *diag);
@@ -125,6 +140,10 @@ typedef struct {
   int resume;
   const char *folder;          /* the blocks' folder (FOLDER/reliability-blocks), or NULL */
   const char *sha256;
+  /* with a truth model (spec.model): the problem whose load cases it
+   * judges and whose settings it takes (its chain and system are the ones
+   * above) */
+  const tt_problem *problem;
 } tt_realisation_job;
 
 /* One block's result: TT_RELIABILITY_BLOCK realisations at most. */

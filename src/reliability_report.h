@@ -6,7 +6,11 @@
  *                     (arrested, failed, or empty without one),
  *                     full_progression, failure_stage (primaries broken at
  *                     complete failure), failed_by (primary, secondary,
- *                     connector), tailored;
+ *                     connector), tailored; with a truth model
+ *                     (reliability.model) its two columns are named
+ *                     critical_velocity_<model> and outcome_<model>, and
+ *                     one column per load case follows, <case>_<model>:
+ *                     arrested or failed;
  *   reliability.yaml  the summary (the keys tether reliability prints),
  *                     with the section's settings and the provenance.
  * Both written whole or not at all; no timings in them. */
@@ -20,11 +24,15 @@
 #include "yaml_out.h"
 
 /* Writes the summary keys into the current mapping: samples, seed,
- * quantile, the four distributions {mean, median, quantile, quantile_low,
- * quantile_high}, full_progression_probability and arrest_probability
- * {value, low, high}, untailored_probability, first_break_probability
- * (closed form, with a working load). */
-void tt_reliability_write_summary(tt_yaml_out *y, const tt_reliability_result *result);
+ * quantile, model (with a truth model also its settings and model_note:
+ * which quantities are whose), the four distributions {mean, median,
+ * quantile, quantile_low, quantile_high}, full_progression_probability
+ * and arrest_probability {value, low, high}, untailored_probability, with
+ * a truth model load_cases: {<case>: {arrest_probability, low, high}},
+ * first_break_probability (closed form, with a working load).  `problem`
+ * is the run's (its settings and load case names). */
+void tt_reliability_write_summary(tt_yaml_out *y, const tt_problem *problem,
+                                  const tt_reliability_result *result);
 
 /* Creates `folder` and writes the two files.  Returns TT_OK or an error
  * with `diag` naming the file. */

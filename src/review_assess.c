@@ -438,6 +438,9 @@ static tt_status assess_reliability(tt_review *r, tt_diag *diag) {
   tt_study study;
   tt_study_init(&study);
   study.reliability = *r->reliability;
+  /* the review's Monte Carlo is the exact walk's (a truth model's takes
+   * minutes: `tether reliability --model lumped`) */
+  study.reliability.model = NULL;
   if (r->has_design) study.design = *r->design;
   tt_reliability_options mc = {.threads = 1};
   tt_status s = tt_reliability_run(r->problem, &study, &mc, &r->mc, diag);

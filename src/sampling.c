@@ -65,24 +65,38 @@ static tt_status walk(const tt_chain *chain, const tt_strengths *strengths,
   return TT_OK;
 }
 
+tt_status tt_sample_draw(const tt_chain *chain_in, const tt_reliability_spec *spec, uint64_t seed,
+                         size_t index, tt_chain *chain, tt_strengths **strengths) {
+  *chain = *chain_in;
+  *strengths = NULL;
+  double means[3];
+  tt_reliability_means(chain, spec, means);
+  tt_rng rng;
+  seed_stream(&rng, seed, index);
+  if (tt_strengths_draw_from(chain, means, spec->modulus, &rng, strengths) != TT_OK) {
+    return TT_ERR_NOMEM;
+  }
+  if (chain->has_connector) {
+    chain->connector.breaking_load_N =
+        means[2] * weakest_connector(&rng, spec->modulus[2], chain->cells + 1);
+  }
+  return TT_OK;
+}
+
+tt_status tt_sample_walk(const tt_chain *chain, const tt_strengths *strengths,
+                         const tt_system *system, tt_realisation *out) {
+  memset(out, 0, sizeof *out);
+  return walk(chain, strengths, system, out);
+}
+
 tt_status tt_sample_realise(const tt_chain *chain_in, const tt_system *system,
                             const tt_reliability_spec *spec, uint64_t seed, size_t index,
                             tt_realisation *out) {
   memset(out, 0, sizeof *out);
-  tt_chain chain = *chain_in;
-  double means[3];
-  tt_reliability_means(&chain, spec, means);
-  tt_rng rng;
-  seed_stream(&rng, seed, index);
+  tt_chain chain;
   tt_strengths *strengths = NULL;
-  if (tt_strengths_draw_from(&chain, means, spec->modulus, &rng, &strengths) != TT_OK) {
-    return TT_ERR_NOMEM;
-  }
-  if (chain.has_connector) {
-    chain.connector.breaking_load_N =
-        means[2] * weakest_connector(&rng, spec->modulus[2], chain.cells + 1);
-  }
-  const tt_status status = walk(&chain, strengths, system, out);
+  tt_status status = tt_sample_draw(chain_in, spec, seed, index, &chain, &strengths);
+  if (status == TT_OK) status = tt_sample_walk(&chain, strengths, system, out);
   tt_strengths_destroy(strengths);
   return status;
 }

@@ -44,13 +44,30 @@ typedef struct {
   size_t failure_stage;        /* primaries broken at complete failure */
   tt_break_kind failed_by;     /* the element whose break was complete failure */
   int untailored;              /* the strongest drawn primary stretches past the slack */
+  /* with a truth model (reliability.model): bit k set when load case k's
+   * snap is not arrested by it (0 otherwise) */
+  uint64_t cases_failed;
 } tt_realisation;
 
 /* Draws realisation `index` of `chain` for stream seed `seed` and walks
- * it.  Returns TT_OK, TT_ERR_NOMEM or TT_ERR_NONFINITE. */
+ * it: tt_sample_draw() then tt_sample_walk().  Returns TT_OK, TT_ERR_NOMEM
+ * or TT_ERR_NONFINITE. */
 tt_status tt_sample_realise(const tt_chain *chain, const tt_system *system,
                             const tt_reliability_spec *spec, uint64_t seed, size_t index,
                             tt_realisation *out);
+
+/* Draws realisation `index` of `chain_in` for stream seed `seed`: a new
+ * tt_strengths (the caller's, freed with tt_strengths_destroy) and `chain`,
+ * a copy of chain_in whose connectors all take the weakest drawn
+ * connector's load.  Returns TT_OK, or TT_ERR_NOMEM with *strengths NULL. */
+tt_status tt_sample_draw(const tt_chain *chain_in, const tt_reliability_spec *spec, uint64_t seed,
+                         size_t index, tt_chain *chain, tt_strengths **strengths);
+
+/* Walks a drawn realisation along the exact model's quasi-static path
+ * under `system` (every field of `out`).  Returns TT_OK or
+ * TT_ERR_NONFINITE. */
+tt_status tt_sample_walk(const tt_chain *chain, const tt_strengths *strengths,
+                         const tt_system *system, tt_realisation *out);
 
 /* The sampled quantities of one design. */
 typedef struct {

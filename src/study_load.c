@@ -360,38 +360,40 @@ static tt_status load_variables(tt_schema *ctx, yaml_node_t *map, const tt_probl
   return TT_OK;
 }
 
-/* design.truth_model: the reference model (the default, NULL) or a model
- * of the table with the truth role. */
-static tt_status load_truth_model(tt_schema *ctx, const yaml_node_t *node, tt_design_spec *design) {
-  design->truth_model = NULL;
+/* A key naming the model that judges (design.truth_model,
+ * reliability.model): the reference model (the default, *out NULL) or a
+ * model of the table with the truth role (tt_model_find_judge).  An
+ * unknown name lists the allowed ones, each with its note from `notes`
+ * (the key's documented choices) or, for a model added to the table
+ * since, "`judged` the <title>". */
+static tt_status load_judge(tt_schema *ctx, const yaml_node_t *node, const char *key,
+                            const tt_key_choice *notes, size_t note_count, const char *judged,
+                            const tt_model_type **out, tt_mark *mark) {
+  *out = NULL;
   if (node == NULL) return TT_OK;
-  const char *truth = tt_schema_text(node);
-  const tt_model_type *named = tt_model_find(truth);
-  if (named != NULL && (named->roles & TT_ROLE_TRUTH)) {
-    design->truth_model = named;
-  } else if (named == NULL || !(named->roles & TT_ROLE_REFERENCE)) {
-    /* the models that may judge, from the table: the documented note of
-     * each, or what it judges by its title */
+  const char *name = tt_schema_text(node);
+  if (!tt_model_find_judge(name, out)) {
     char allowed[512] = "";
     size_t used = 0;
     for (size_t i = 0; tt_model_types[i] != NULL && used < sizeof allowed; ++i) {
       const tt_model_type *m = tt_model_types[i];
-      if (!(m->roles & (TT_ROLE_REFERENCE | TT_ROLE_TRUTH))) continue;
+      const tt_model_type *judge;
+      if (!tt_model_find_judge(m->name, &judge)) continue;
       const char *note = NULL;
-      for (size_t k = 0; k < TT_KEY_COUNT(truth_choices); ++k) {
-        if (strcmp(truth_choices[k].name, m->name) == 0) note = truth_choices[k].note;
+      for (size_t k = 0; k < note_count; ++k) {
+        if (strcmp(notes[k].name, m->name) == 0) note = notes[k].note;
       }
-      char judged[160];
-      snprintf(judged, sizeof judged, "critical_velocity_min judged by the %s", m->title);
+      char fallback[160];
+      snprintf(fallback, sizeof fallback, "%s the %s", judged, m->title);
       const int w = snprintf(allowed + used, sizeof allowed - used, "%s%s (%s)", used ? ", " : "",
-                             m->name, note != NULL ? note : judged);
+                             m->name, note != NULL ? note : fallback);
       if (w < 0) break;
       used += (size_t)w;
     }
-    return tt_schema_fail(ctx, node, TT_ERR_SCHEMA, "'design.truth_model' is '%s'; allowed: %s",
-                          truth, allowed);
+    return tt_schema_fail(ctx, node, TT_ERR_SCHEMA, "'%s' is '%s'; allowed: %s", key, name,
+                          allowed);
   }
-  design->truth_mark = tt_schema_mark(node);
+  *mark = tt_schema_mark(node);
   return TT_OK;
 }
 
@@ -404,7 +406,9 @@ tt_status tt_study_load_design(tt_schema *ctx, yaml_node_t *map, const tt_proble
   if (tt_schema_match(ctx, map, "design", design_keys, TT_KEY_COUNT(design_keys), found, NULL) != TT_OK) {
     return ctx->diag->code;
   }
-  if (load_truth_model(ctx, found[DES_TRUTH], design) != TT_OK ||
+  if (load_judge(ctx, found[DES_TRUTH], "design.truth_model", truth_choices,
+                 TT_KEY_COUNT(truth_choices), "critical_velocity_min judged by", &design->truth_model,
+                 &design->truth_mark) != TT_OK ||
       tt_schema_read_row(ctx, found[DES_OBJECTIVE], "design", &design_keys[DES_OBJECTIVE],
                          design) != TT_OK) {
     return ctx->diag->code;
@@ -564,6 +568,15 @@ const tt_key_table tt_reliability_modulus_keys = {
     "The Weibull moduli per element, when they differ (one number: the same for all three).",
     modulus_keys, TT_KEY_COUNT(modulus_keys), 0};
 
+/* The reliability models for the documentation; the loader checks a name
+ * against the model table, as design.truth_model's. */
+static const tt_key_choice reliability_model_choices[] = {
+    {"exact", 0, "the default: the quasi-static walk of each realisation"},
+    {"lumped", 1,
+     "each realisation's critical velocity and every load case's arrest by the lumped-mass "
+     "model, src/MODEL.md section 13 (a critical velocity search per case: slow)"},
+};
+
 #define RELIABILITY_KEYS(X)                                                                   \
   X(REL_MODULUS, "weibull_modulus", TT_KIND_ANY, 1, TT_LOWER_POSITIVE, 0, 1000, 0, 0, "",     \
     "the Weibull shape of the strength factors (mean 1): one number, or a mapping per "      \
@@ -581,7 +594,12 @@ const tt_key_table tt_reliability_modulus_keys = {
     "the realisations' seed", TT_STORED(TT_STORE_UINT64, tt_reliability_spec, seed))        \
   X(REL_QUANTILE, "quantile", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 0.5, 0,                \
     TT_DEFAULT_RELIABILITY_QUANTILE, "", "the lower quantile quoted and optimized",          \
-    TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, quantile))
+    TT_STORED(TT_STORE_DOUBLE, tt_reliability_spec, quantile))                               \
+  X(REL_MODEL, "model", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                     \
+    "the model that finds each realisation's critical velocity and, per load case, whether " \
+    "its snap is arrested (`tether reliability --model` overrides it); energy to failure, "  \
+    "elongation and first break stay the exact model's",                                     \
+    TT_NOT_STORED, TT_CHOICES(reliability_model_choices), .default_text = "exact")
 enum { RELIABILITY_KEYS(TT_KEY_ID) };
 static const tt_key_spec reliability_keys[] = {RELIABILITY_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_reliability_keys = {
@@ -599,6 +617,12 @@ tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *
   /* weibull_modulus (a number or a mapping) is read below, the rest by the rows */
   if (tt_schema_read_rows(ctx, map, prefix, reliability_keys, TT_KEY_COUNT(reliability_keys), r,
                           found, NULL) != TT_OK) {
+    return ctx->diag->code;
+  }
+  tt_mark model_mark;
+  if (load_judge(ctx, found[REL_MODEL], "reliability.model", reliability_model_choices,
+                 TT_KEY_COUNT(reliability_model_choices), "each realisation judged by", &r->model,
+                 &model_mark) != TT_OK) {
     return ctx->diag->code;
   }
   yaml_node_t *m = found[REL_MODULUS];

@@ -50,7 +50,7 @@ def check(ok, text):
 
 # the files of one module split by concern (their headers are internal to it)
 PARTS = {"optimize_job": "optimize", "optimize_profile": "optimize", "optimize_recheck": "optimize",
-         "optimize_truth": "optimize"}
+         "optimize_truth": "optimize", "reliability_truth": "reliability"}
 
 
 def module_of(path):

@@ -34,9 +34,10 @@ int tt_cmd_reliability(int argc, char **argv);
 int tt_cmd_keys(int argc, char **argv);
 
 /* `tether reliability FILE` with its options (samples 0: the section's;
- * threads 0: OpenMP's default). */
+ * threads 0: OpenMP's default; model NULL: the section's reliability.model,
+ * else the name of the model that judges, which overrides it). */
 int cli_reliability(const char *file, const char *out, size_t samples, size_t threads,
-                    int resume, int progress);
+                    int resume, int progress, const char *model);
 
 /* Whether to show progress on stderr: `forced` (--progress: under mpirun
  * a rank's stderr is a pipe), or stderr is a terminal. */

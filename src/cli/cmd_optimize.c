@@ -244,7 +244,7 @@ int tt_cmd_run(int argc, char **argv) {
       return cli_simulate(file, &defaults);
     }
     case TT_JOB_CRITICAL: return cli_critical(file, cli_model_reference(), 0);
-    case TT_JOB_RELIABILITY: return cli_reliability(file, NULL, 0, 0, 0, 0);
+    case TT_JOB_RELIABILITY: return cli_reliability(file, NULL, 0, 0, 0, 0, NULL);
     case TT_JOB_NONE: break;
   }
   fprintf(stderr, "%s:1:1: error: the file has no 'job:' key; add one of: optimize, pareto, "

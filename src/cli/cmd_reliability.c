@@ -1,17 +1,18 @@
 /* cmd_reliability.c: `tether reliability FILE [--samples N] [--threads N]
- * [--out DIR]`. */
+ * [--out DIR] [--resume] [--progress] [--model MODEL]`. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
 
 #include "cli.h"
+#include "model.h"
 #include "reliability.h"
 #include "reliability_report.h"
 #include "yaml_out.h"
 
 static const char *reliability_help =
     "usage: tether reliability FILE [--samples N] [--threads N] [--out DIR] [--resume]\n"
-    "                          [--progress]\n"
+    "                          [--progress] [--model MODEL]\n"
     "\n"
     "Monte Carlo of the tether under the strength scatter of the file's\n"
     "reliability: section (src/MODEL.md section 10): every primary, secondary\n"
@@ -28,6 +29,16 @@ static const char *reliability_help =
     "(default DIR: results/<name>/).  tether.scatter (one realisation for the\n"
     "other commands) is not used: the section draws its own.\n"
     "\n"
+    "With --model lumped (or the section's model: lumped) each realisation's\n"
+    "critical_velocity (the fragility curve) and arrest_probability are the\n"
+    "lumped-mass model's lowest failing snap (src/MODEL.md section 13), and\n"
+    "load_cases: gives every load case's arrest_probability by it (its snap\n"
+    "velocity below the case's own lumped critical velocity), with the\n"
+    "model's settings; energy_to_failure, elongation_at_failure,\n"
+    "first_break_force and the progression stay the exact walk's, and\n"
+    "first_break_probability stays closed form.  A critical velocity search\n"
+    "per load case and realisation: 0.1-5 s each on a 400-cell tether.\n"
+    "\n"
     "  --samples N   realisations (default: the section's samples, 10000 when\n"
     "                it gives none)\n"
     "  --threads N   realisations in parallel on N threads (default: OpenMP's,\n"
@@ -37,6 +48,8 @@ static const char *reliability_help =
     "                run of the same file saved in DIR/reliability-blocks/\n"
     "  --progress    progress on stderr even when it is not a terminal (under\n"
     "                mpirun, whose ranks write to a pipe)\n"
+    "  --model MODEL the model of the critical velocity and the arrests: exact\n"
+    "                (the default) or lumped; overrides reliability.model\n"
     "\n"
     "Realisations are drawn in blocks of 1024, each saved at once in\n"
     "DIR/reliability-blocks/ (removed when the run completes).  On a terminal,\n"
@@ -51,7 +64,7 @@ static void show_progress(const tt_units_progress *p, void *user) {
 }
 
 int tt_cmd_reliability(int argc, char **argv) {
-  const char *file = NULL, *out = NULL;
+  const char *file = NULL, *out = NULL, *model = NULL;
   size_t samples = 0, threads = 0;
   int resume = 0, progress = 0;
   const cli_option_spec flags[] = {
@@ -60,22 +73,30 @@ int tt_cmd_reliability(int argc, char **argv) {
       {"--out", CLI_OPTION_TEXT, &out, 0, 0},
       {"--resume", CLI_OPTION_FLAG, &resume, 0, 0},
       {"--progress", CLI_OPTION_FLAG, &progress, 0, 0},
+      {"--model", CLI_OPTION_TEXT, &model, 0, 0},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("reliability", reliability_help, argc, argv, flags, sizeof flags / sizeof *flags,
                 &file, &code) != 0) {
     return code;
   }
-  return cli_reliability(file, out, samples, threads, resume, progress);
+  return cli_reliability(file, out, samples, threads, resume, progress, model);
 }
 
 int cli_reliability(const char *file, const char *out, size_t samples, size_t threads,
-                    int resume, int progress) {
+                    int resume, int progress, const char *model) {
+  const tt_model_type *judge = NULL;
+  if (model != NULL && !tt_model_find_judge(model, &judge)) {
+    char names[256];
+    tt_model_judge_names(names, sizeof names);
+    return cli_usage_error("reliability", "unknown model '%s'; allowed: %s", model, names);
+  }
   int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
   tt_study study;
   code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
+  if (model != NULL) study.reliability.model = judge;
   if (!study.reliability.present) {
     return cli_no_section(file, "reliability: section", "weibull_modulus, seed", problem);
   }
@@ -118,12 +139,13 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
   }
   if (status != TT_OK) {
     cli_print_diag(&diag);
-    code = TT_EXIT_FAILED;
+    /* TT_ERR_RANGE: the tether does not suit the model (no mass) */
+    code = status == TT_ERR_RANGE ? TT_EXIT_INPUT : TT_EXIT_FAILED;
   } else {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
     tt_yaml_out_string(&y, "status", result.interrupted ? "interrupted" : "complete");
-    tt_reliability_write_summary(&y, &result);
+    tt_reliability_write_summary(&y, problem, &result);
     tt_yaml_out_uint(&y, "blocks", result.blocks);
     tt_yaml_out_uint(&y, "blocks_computed", result.blocks_computed);
     tt_yaml_out_uint(&y, "blocks_resumed", result.blocks_resumed);

@@ -70,4 +70,5 @@ reliability:
   samples: 100
   seed: 5
   quantile: 0.1
+  model: lumped
 job: optimize
