@@ -28,6 +28,7 @@ tether_test(test_pareto)
 tether_test(test_profile)
 tether_test(test_reliability)
 tether_test(test_design_reliability)
+tether_test(test_reliability_lumped)
 tether_test(test_lumped)
 tether_test(test_lumped_damping)
 # Under the sanitizers every run is about ten times slower: the two
@@ -38,6 +39,7 @@ tether_test(test_lumped_damping)
 if(TETHER_SANITIZE)
   set_tests_properties(test_profile PROPERTIES ENVIRONMENT TETHER_TEST_PROBLEMS=8)
   set_tests_properties(test_design_reliability PROPERTIES ENVIRONMENT TETHER_TEST_RANDOM_DESIGNS=150)
+  set_tests_properties(test_reliability_lumped PROPERTIES ENVIRONMENT TETHER_TEST_SAMPLES=10)
 endif()
 
 # Every header compiles on its own and twice in one unit: one generated

@@ -154,7 +154,7 @@ if [ "$code" -eq 1 ] && [ "$status" = interrupted ] && [ "$saved" -ge 6 ] && [ "
 else
   fail "SIGINT: exit $code, status '$status', $saved blocks kept: $(head -c 300 "$scratch/big.err")"
 fi
-sed -i '7s/^[^ ]*/nan/' "$scratch/big/reliability-blocks/block-000002.txt"
+sed -i '8s/^[^ ]*/nan/' "$scratch/big/reliability-blocks/block-000002.txt"
 sed -i 's/^seed 7$/seed 8/' "$scratch/big/reliability-blocks/block-000003.txt"
 : >"$scratch/big/reliability-blocks/block-000004.txt"
 sed -i 's/$/\r/' "$scratch/big/reliability-blocks/block-000005.txt"
@@ -163,7 +163,7 @@ code=$?
 resumed=$(awk '$1 == "blocks_resumed:" { print $2 }' "$scratch/resume.out")
 computed=$(awk '$1 == "blocks_computed:" { print $2 }' "$scratch/resume.out")
 if [ "$code" -eq 0 ] && [ "$resumed" = $((saved - 4)) ] && [ "$computed" = $((40 - saved + 4)) ] &&
-  grep -Eq "warning: 3 saved blocks of realisations did not read back.*block-000002\.txt:7:1: field 1 \('nan'\)" "$scratch/resume.err" &&
+  grep -Eq "warning: 3 saved blocks of realisations did not read back.*block-000002\.txt:8:1: field 1 \('nan'\)" "$scratch/resume.err" &&
   cmp -s "$scratch/big-full/reliability.csv" "$scratch/big/reliability.csv" &&
   cmp -s "$scratch/big-full/reliability.yaml" "$scratch/big/reliability.yaml" &&
   [ ! -e "$scratch/big/reliability-blocks" ]; then
