@@ -104,6 +104,8 @@ add_test(NAME cli_warnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_warnings
 set_tests_properties(cli_warnings PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_reliability.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_reliability PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_reliability_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_reliability_lumped.sh $<TARGET_FILE:tether>)
+set_tests_properties(cli_reliability_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 add_test(NAME results_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_regenerate.sh $<TARGET_FILE:tether>)
 set_tests_properties(results_regenerate PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

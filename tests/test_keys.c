@@ -411,6 +411,22 @@ static void check_defaults(void) {
   check_defaults_agree("tt_lumped_options_default", lumped_keys(), &lumped, &lumped_copy);
 }
 
+/* A key naming a judging model documents, in table order, every model of
+ * the table with the reference or the truth role. */
+static void check_judges(const char *key, const tt_key_spec *row) {
+  if (!check_true(row != NULL, "%s has a row", key)) return;
+  size_t judges = 0;
+  for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
+    const tt_model_type *m = tt_model_types[i];
+    if (!(m->roles & (TT_ROLE_REFERENCE | TT_ROLE_TRUTH))) continue;
+    check_true(judges < row->choice_count && strcmp(row->choices[judges].name, m->name) == 0,
+               "%s documents the %s (%s)", key, m->title, m->name);
+    judges += 1;
+  }
+  check_true(judges == row->choice_count, "%s documents %zu models, the table has %zu", key,
+             row->choice_count, judges);
+}
+
 static void check_choice_names(void) {
   const tt_key_spec *objective = &tt_design_keys.rows[TT_DESIGN_KEY_OBJECTIVE];
   check_true(objective->choice_count == TT_OBJECTIVE_COUNT, "every objective is a choice");
@@ -433,18 +449,10 @@ static void check_choice_names(void) {
     check_true(strcmp(c->name, tt_objective_name((tt_objective)c->value)) == 0,
                "pareto.maximize choice %s", c->name);
   }
-  /* design.truth_model documents the models of the table that may judge */
-  const tt_key_spec *truth = &tt_design_keys.rows[TT_DESIGN_KEY_TRUTH];
-  size_t judges = 0;
-  for (size_t i = 0; tt_model_types[i] != NULL; ++i) {
-    const tt_model_type *m = tt_model_types[i];
-    if (!(m->roles & (TT_ROLE_REFERENCE | TT_ROLE_TRUTH))) continue;
-    check_true(judges < truth->choice_count && strcmp(truth->choices[judges].name, m->name) == 0,
-               "truth_model documents the %s (%s)", m->title, m->name);
-    judges += 1;
-  }
-  check_true(judges == truth->choice_count, "truth_model documents %zu models, the table has %zu",
-             truth->choice_count, judges);
+  /* design.truth_model and reliability.model document the models of the
+   * table that may judge */
+  check_judges("design.truth_model", &tt_design_keys.rows[TT_DESIGN_KEY_TRUTH]);
+  check_judges("reliability.model", find_row(&tt_reliability_keys, "model"));
   for (size_t i = 0; i < TT_JOB_CHOICES; ++i) {
     check_true(strcmp(tt_job_choices[i].name, tt_job_name((tt_job)tt_job_choices[i].value)) == 0,
                "job choice %s", tt_job_choices[i].name);

@@ -208,3 +208,24 @@ for damping in none material; do
   lumped_critical ha2021-n1000 problems/ha2021-n1000.yaml "$damping"
   lumped_critical "kite optimum" results/kite-100kw/optimum.yaml "$damping"
 done
+
+# Reliability by the lumped-mass model (tether reliability --model lumped):
+# 10^3 realisations of the kite's 400-cell optimum (Weibull modulus 20,
+# seed 7, the materials' damping as bundled), each realisation's lowest
+# failing snap under the system and every load case's own (a slack case
+# with the system's forces shares the system's), on the machine's OpenMP
+# threads, one run: the wall time, per realisation, and what it found.
+echo
+printf '%-24s %8s %12s %22s  %s\n' "lumped reliability" samples seconds seconds_per_realisation \
+  "arrest_probability (system; each load case)"
+file=$(mktemp)
+out=$(mktemp -d)
+cp results/kite-100kw/optimum.yaml "$file"
+"$tether" reliability "$file" --model lumped --samples 1000 --out "$out" >"$out/summary.yaml"
+awk '$1 == "run_time:" { t = $2 } $1 == "samples:" && s == "" { s = $2 }
+  /^arrest_probability:/ { a = 1 } a && $1 == "value:" { p = $2; a = 0 }
+  /^load_cases:/ { c = 1; next } c && /^[^ ]/ { c = 0 }
+  c && /^  [^ ]/ { name = $1 } c && $1 == "arrest_probability:" { cases = cases " " name " " $2 }
+  END { printf "%-24s %8s %12.4g %22.3g  %s;%s\n", "kite optimum, 400 cells", s, t, t / s, p, cases }' \
+  "$out/summary.yaml"
+rm -rf "$file" "$out"
