@@ -10,6 +10,9 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "atomic_file.h"
 #include "model.h"
@@ -382,9 +385,20 @@ static tt_status compute_block(void *user, size_t block, void *out, tt_diag *dia
   /* a truth model's realisations cost from milliseconds to seconds each:
    * handed out one by one; the exact walk's in even shares */
   if (job->spec.model != NULL) {
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long k = 0; k < (long)count; ++k) {
-      statuses[k] = tt_reliability_truth_realise(job, first + (size_t)k, &b->realisations[k]);
+#pragma omp parallel num_threads(threads)
+    {
+      /* the realisations are the parallel work: the model's own search
+       * (the lumped scan's batches) runs on the thread of its realisation.
+       * On one thread too: a scan's batches of short responses spread
+       * over threads are slower than one thread where the processors are
+       * shared (every rank of an MPI job, a loaded machine) */
+#ifdef _OPENMP
+      omp_set_num_threads(1);
+#endif
+#pragma omp for schedule(dynamic, 1)
+      for (long k = 0; k < (long)count; ++k) {
+        statuses[k] = tt_reliability_truth_realise(job, first + (size_t)k, &b->realisations[k]);
+      }
     }
   } else {
 #pragma omp parallel for schedule(static) num_threads(threads)
