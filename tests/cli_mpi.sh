@@ -103,28 +103,15 @@ done
 
 # reliability judged by the lumped model (its model travels to the ranks
 # with the job; each rank loads the file's lumped: settings and load
-# cases): a 1-cell tether, 1100 realisations in 2 blocks, on 2 ranks
+# cases): a 1-cell tether (tests/data/good), 1100 realisations in 2
+# blocks, on 2 ranks
 lumped=$scratch/lumped.yaml
-cat >"$lumped" <<'LUMPED'
-name: lumped-mpi
-materials:
-  glass: {modulus: 7.2e10, strength: 1.44e9, density: 2000, retardation_time: 1.0e-6}
-system: {airborne_mass: 10.5791, station_mass: 500, airborne_force: 100, snap_velocity: 1.88}
-load_cases:
-  - {name: gust, snap_velocity: 1.3, airborne_force: 300, initial_state: tensioned}
-tether:
-  cells: 1
-  primary:   {material: glass, area: 1.3888888888888889e-6, length: 0.5}
-  secondary: {material: glass, area: 1.5e-6, length: 0.525}
-  connector: {material: glass, area: 4.1666666666666667e-6, length: 0.02}
-lumped: {segments_per_element: 1}
-reliability: {weibull_modulus: 20, samples: 1100, seed: 3, model: lumped}
-LUMPED
+sed 's/samples: 200, seed: 7}/samples: 1100, seed: 3, model: lumped}/' tests/data/good/reliability-lumped.yaml >"$lumped"
 "$single" reliability "$lumped" --threads 1 --out "$scratch/l-single" >/dev/null 2>&1
 ranks 2 "$tether" reliability "$lumped" --threads 1 --out "$scratch/l-2" >"$scratch/l.out" 2>"$scratch/l.err"
 code=$?
 if [ "$code" -eq 0 ] && differ=$(same_files "$scratch/l-single" "$scratch/l-2" reliability.csv reliability.yaml) &&
-  head -1 "$scratch/l-2/reliability.csv" | grep -q ",gust_lumped$"; then
+  head -1 "$scratch/l-2/reliability.csv" | grep -q ",gust_lumped,fast_lumped$"; then
   pass "reliability --model lumped on 2 ranks: 1100 realisations identical to the single process's"
 else
   fail "lumped reliability on 2 ranks: exit $code, differs: ${differ:-} $(head -c 300 "$scratch/l.err")"
