@@ -397,8 +397,18 @@ static tt_status compute_block(void *user, size_t block, void *out, tt_diag *dia
 #endif
 #pragma omp for schedule(dynamic, 1)
       for (long k = 0; k < (long)count; ++k) {
+        statuses[k] = TT_OK;
+        if (job->stop != NULL && *job->stop) {
+#pragma omp atomic write
+          b->stopped = 1;
+          continue;
+        }
         statuses[k] = tt_reliability_truth_realise(job, first + (size_t)k, &b->realisations[k]);
       }
+    }
+    if (b->stopped) {
+      b->count = 0;
+      return TT_OK;
     }
   } else {
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -482,6 +492,7 @@ static tt_status accept_block(void *user, size_t block, const void *data, tt_dia
   block_sink *s = user;
   const tt_realisation_block *b = data;
   tt_reliability_result *result = s->result;
+  if (b->stopped) return TT_OK; /* not finished: the run ends before it */
   memcpy(&result->realisations[block * TT_RELIABILITY_BLOCK], b->realisations,
          (size_t)b->count * sizeof *b->realisations);
   if (b->bad.code != TT_OK) {
@@ -554,7 +565,8 @@ tt_status tt_reliability_run(const tt_problem *problem, const tt_study *study,
   }
   tt_realisation_job job = {problem->chain, &problem->system, *spec, samples,
                             options != NULL && options->threads > 0 ? options->threads : 1,
-                            options != NULL && options->resume, folder, problem->sha256, problem};
+                            options != NULL && options->resume, folder, problem->sha256, problem,
+                            options != NULL ? options->stop : NULL};
   tt_unit_work work;
   tt_realisation_work(&job, &work);
   result->blocks = work.count;

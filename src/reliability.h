@@ -115,7 +115,8 @@ tt_status tt_reliability_realise(const tt_problem *problem, const tt_reliability
  * reads back and matches are taken from it instead of recomputed (a file
  * that does not read is counted, its first error kept, and the block
  * recomputed).  A stopped run keeps the longest run of finished blocks
- * from the first (result->interrupted).  Returns TT_OK with `result`
+ * from the first (result->interrupted); with a truth model a block stops
+ * between realisations and is not kept.  Returns TT_OK with `result`
  * filled, or TT_ERR_NOMEM / TT_ERR_INVALID / TT_ERR_IO, TT_ERR_RANGE (the
  * chain does not suit the model), TT_ERR_BUDGET (a realisation's critical
  * velocity was not found within the model's budget) or TT_ERR_NONFINITE
@@ -144,11 +145,16 @@ typedef struct {
    * judges and whose settings it takes (its chain and system are the ones
    * above) */
   const tt_problem *problem;
+  /* may be NULL: with a truth model, whose block takes minutes, a block
+   * stops between realisations once it is set and is not finished (not
+   * saved, not counted) */
+  const volatile sig_atomic_t *stop;
 } tt_realisation_job;
 
 /* One block's result: TT_RELIABILITY_BLOCK realisations at most. */
 typedef struct {
   int resumed;                 /* read back from its saved file */
+  int stopped;                 /* stopped before its end: not finished (count 0) */
   tt_diag bad;                 /* its saved file did not read back */
   uint64_t count;
   tt_realisation realisations[TT_RELIABILITY_BLOCK];

@@ -13,6 +13,9 @@
 #    `tether critical --model lumped` on the nominal tether, and every load
 #    case that critical gives a margin far from 1 is arrested (margin above
 #    1.05) or failed (below 0.95) in every realisation;
+#  - Ctrl-C inside a lumped block stops it at the next realisation (exit 1,
+#    status interrupted, nothing of the block kept); --resume then writes
+#    the uninterrupted run's files;
 #  - a bad model: in the file is a located error, a bad --model a usage
 #    error (exit 2, no folder made), and so is a tether without mass.
 # Run from the repository root.
@@ -87,6 +90,35 @@ done
 [ "$checked" -ge 3 ] && [ "$wrong" -eq 0 ] &&
   pass "modulus 1000: $checked load cases far from their margin 1 ($verdicts) have tether critical's verdict in every realisation" ||
   fail "modulus 1000: $wrong of $checked load cases disagree with tether critical ($verdicts)"
+# Ctrl-C inside a block (a lumped block of 1000 realisations takes
+# seconds): the run stops at the next realisation, keeps no part of the
+# block (status interrupted, 0 samples, exit 1), and --resume then writes
+# the uninterrupted run's files
+sed 's/samples: 200/samples: 1000/' "$problem" >"$scratch/long.yaml"
+"$tether" reliability "$scratch/long.yaml" --model lumped --threads 2 --out "$scratch/long-full" >/dev/null 2>&1
+"$tether" reliability "$scratch/long.yaml" --model lumped --threads 2 --out "$scratch/long" >/dev/null 2>"$scratch/long.err" &
+pid=$!
+sleep 1
+kill -INT "$pid"
+stopped=$(date +%s.%N)
+wait "$pid"
+code=$?
+ended=$(date +%s.%N)
+samples=$(awk '$1 == "samples:" { print $2; exit }' "$scratch/long/reliability.yaml" 2>/dev/null)
+status=$(awk '$1 == "status:" { print $2; exit }' "$scratch/long/reliability.yaml" 2>/dev/null)
+if [ "$code" -eq 1 ] && [ "$status" = interrupted ] && [ "$samples" = 0 ] &&
+  awk -v a="$stopped" -v b="$ended" 'BEGIN { exit !(b - a < 3) }' && grep -q -- "--resume" "$scratch/long.err"; then
+  pass "SIGINT inside a lumped block: exit 1 within $(awk -v a="$stopped" -v b="$ended" 'BEGIN { printf "%.2f", b - a }') s, status interrupted, no partial block"
+else
+  fail "SIGINT inside a lumped block: exit $code, status '$status', samples '$samples': $(head -c 300 "$scratch/long.err")"
+fi
+"$tether" reliability "$scratch/long.yaml" --model lumped --threads 2 --out "$scratch/long" --resume >"$scratch/long.out" 2>&1
+if [ "$?" -eq 0 ] && cmp -s "$scratch/long-full/reliability.csv" "$scratch/long/reliability.csv" &&
+  cmp -s "$scratch/long-full/reliability.yaml" "$scratch/long/reliability.yaml"; then
+  pass "--resume after it: the uninterrupted run's files"
+else
+  fail "--resume after a stopped lumped block: $(head -c 300 "$scratch/long.out")"
+fi
 # errors
 sed 's/seed: 7}/seed: 7, model: lumpy}/' "$problem" >"$scratch/bad.yaml"
 expect 2 "bad.yaml:[0-9]+:[0-9]+: error: 'reliability.model' is 'lumpy'; allowed: exact \(.*\), lumped \(" \
