@@ -529,6 +529,11 @@ static double rayleigh_reduced_mass(const tt_system *system, double tether_kg) {
   return (a * b - c * c) / (a + b + 2.0 * c);
 }
 
+double tt_design_case_margin(double snap_mps, double critical_mps) {
+  if (snap_mps > 0) return critical_mps / snap_mps;
+  return critical_mps > 0 ? (double)INFINITY : 0.0;
+}
+
 double tt_design_truth_overshoot(const tt_design_spec *spec, size_t index) {
   const double d = spec->truth_overshoot[index];
   return d > 0 ? d : 2.0;
@@ -613,8 +618,8 @@ static tt_status steer_metrics(const tt_problem *problem, const tt_design_spec *
   for (size_t k = 0; k < problem->load_case_count; ++k) {
     const double critical = cases[k + 1].velocity_mps / tt_design_truth_correction(spec, k + 1);
     m->load_case_critical_min = fmin(m->load_case_critical_min, critical);
-    const double snap = problem->load_cases[k].snap_velocity_mps;
-    if (snap > 0) m->load_case_margin = fmin(m->load_case_margin, critical / snap);
+    m->load_case_margin = fmin(m->load_case_margin,
+                               tt_design_case_margin(problem->load_cases[k].snap_velocity_mps, critical));
   }
   return TT_OK;
 }

@@ -358,13 +358,9 @@ static int rule_cases(const tt_problem *problem, const tt_design_spec *spec, con
                               (double)p->chain.cells, cases) == TT_OK) {
     return 1;
   }
+  memset(cases, 0, n * sizeof *cases);
   for (size_t k = 0; k < n; ++k) cases[k].velocity_mps = NAN;
   return 0;
-}
-
-/* 1 when the truth value of case k meets its requirement. */
-static int case_met(const tt_design_spec *spec, double required, double truth) {
-  return !(required > 0) || 1.0 - truth / required <= spec->feasibility_tolerance;
 }
 
 /* The corrections after failing round r, aimed past each failing case's
@@ -383,14 +379,17 @@ static void back_off(const tt_design_spec *spec, const tt_truth_round *r,
   for (size_t k = 0; k < n; ++k) {
     beta[k] = r->correction[k];
     overshoot[k] = r->overshoot[k];
-    if (case_met(spec, required[k], r->truth_mps[k])) continue;
-    const double from_truth = tt_inertia_overshoot_for(&cases[k], r->truth_mps[k]);
+    if (tt_truth_case_met(spec, required[k], r->truth_mps[k])) continue;
+    /* the margin on the velocity the next round is aimed at */
+    const double from_truth =
+        isfinite(r->fast_mps[k]) ? tt_inertia_overshoot_for(&cases[k], r->truth_mps[k] / (1.0 + margin))
+                                 : (double)NAN;
     if (isfinite(from_truth)) {
-      overshoot[k] = fmax(overshoot[k], from_truth) * (1.0 + margin);
+      overshoot[k] = fmax(overshoot[k], from_truth);
       continue;
     }
     const double estimate = r->fast_mps[k] / r->correction[k];
-    const double shortfall = 1.0 - r->truth_mps[k] / required[k];
+    const double shortfall = required[k] > TT_TRUTH_AT_REST ? 1.0 - r->truth_mps[k] / required[k] : 1.0;
     double factor = r->truth_mps[k] > 0 ? estimate / r->truth_mps[k] : 2.0;
     if (!(factor >= 1.0 + shortfall)) factor = 1.0 + shortfall;
     factor *= 1.0 + margin;
@@ -434,8 +433,8 @@ static void apply_truth(const tt_problem *problem, const tt_design_spec *spec,
   for (size_t k = 0; k < problem->load_case_count; ++k) {
     const double v = t->case_critical_mps[k + 1];
     o->exact.load_case_critical_min = fmin(o->exact.load_case_critical_min, v);
-    const double snap = problem->load_cases[k].snap_velocity_mps;
-    if (snap > 0) o->exact.load_case_margin = fmin(o->exact.load_case_margin, v / snap);
+    o->exact.load_case_margin =
+        fmin(o->exact.load_case_margin, tt_design_case_margin(problem->load_cases[k].snap_velocity_mps, v));
   }
   if (isfinite(t->arrested_snap_energy_J)) o->exact.arrested_snap_energy_J = t->arrested_snap_energy_J;
   o->exact_violation = tt_design_violation(spec, &o->exact);
@@ -637,11 +636,9 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
     result->run.status = TT_RUN_NOT_RUN;
   }
   result->spec = spec;
-  /* the counts and times of every round */
-  result->run.evaluations = totals.run.evaluations;
-  result->run.approx_evaluations = totals.run.approx_evaluations;
-  result->run.exact_evaluations = totals.run.exact_evaluations;
-  result->run.failed_evaluations = totals.run.failed_evaluations;
+  /* the counts of the adopted round stay the result's (its history and
+   * profile); those of every round are the steering's */
+  st.evaluations_all_rounds = totals.run.evaluations;
   result->approx_time_s = totals.approx_time_s;
   result->exact_time_s = totals.exact_time_s;
   result->steering = st;

@@ -237,6 +237,8 @@ typedef struct {
   tt_truth_round rounds[TT_TRUTH_ROUNDS_MAX];
   int adopted;                 /* the round whose optimum is the optimum of record (-1: none passed) */
   size_t truth_evaluations;    /* critical-velocity searches by the truth model */
+  size_t evaluations_all_rounds; /* the searches' evaluations over every round (the
+                                  * result's run counts are the adopted round's) */
   double truth_time_s;
 } tt_truth_steering;
 

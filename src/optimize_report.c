@@ -350,6 +350,7 @@ static void write_steering(tt_yaml_out *y, const tt_problem *p, const tt_optimiz
                      "last failing and the first passing corrections");
   tt_yaml_out_uint(y, "rounds_run", st->round_count);
   tt_yaml_out_uint(y, "truth_evaluations", st->truth_evaluations);
+  tt_yaml_out_uint(y, "evaluations_all_rounds", st->evaluations_all_rounds);
   tt_yaml_out_bool(y, "passed", st->adopted >= 0);
   if (st->adopted >= 0) tt_yaml_out_uint(y, "adopted_round", (uint64_t)st->adopted + 1);
   else tt_yaml_out_string(y, "adopted_round", "none");
@@ -373,16 +374,14 @@ static void write_steering(tt_yaml_out *y, const tt_problem *p, const tt_optimiz
     for (size_t c = 0; c < 1 + p->load_case_count; ++c) {
       tt_yaml_out_begin_item(y);
       tt_yaml_out_string(y, "name", round_case_name(p, c));
-      tt_yaml_out_double(y, "required", required[c]);
+      tt_yaml_out_double(y, "required", required[c] <= TT_TRUTH_AT_REST ? 0.0 : required[c]);
       tt_yaml_out_double(y, "correction", round->correction[c]);
       tt_yaml_out_double(y, "overshoot", round->overshoot[c]);
       tt_yaml_out_double(y, "fast", round->fast_mps[c]);
       tt_yaml_out_double(y, "fast_corrected", round->fast_mps[c] / round->correction[c]);
       if (round->truth_ok) {
         tt_yaml_out_double(y, "truth", round->truth_mps[c]);
-        tt_yaml_out_bool(y, "met", !(required[c] > 0) ||
-                                       1.0 - round->truth_mps[c] / required[c] <=
-                                           spec->feasibility_tolerance);
+        tt_yaml_out_bool(y, "met", tt_truth_case_met(spec, required[c], round->truth_mps[c]));
       }
       tt_yaml_out_end_map(y);
     }
@@ -401,7 +400,13 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
   tt_yaml_out_string(&y, "name", p->name);
   tt_yaml_out_string(&y, "status", tt_run_status_name(r->run.status));
   tt_yaml_out_bool(&y, "feasible", tt_design_point_feasible(o));
-  write_point_objective(&y, spec, o, r->steering.run && r->lumped.run && r->lumped.status == TT_OK);
+  /* the truth model's value where it answered (and, for the arrested
+   * snap energy, could run its response) */
+  const tt_truth_check *t = &r->lumped;
+  const int judged = r->steering.run && t->run && t->status == TT_OK && !t->interrupted &&
+                     (spec->objective != TT_OBJECTIVE_ARRESTED_SNAP_ENERGY ||
+                      isfinite(t->arrested_snap_energy_J));
+  write_point_objective(&y, spec, o, judged);
   tt_yaml_out_double(&y, "recheck_tolerance", spec->recheck_tolerance);
   /* the exact model's re-check of the approximate optimum; for a design
    * for reliability also the re-check on the reliability section's samples

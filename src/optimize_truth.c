@@ -16,20 +16,29 @@ void tt_truth_requirements(const tt_problem *problem, const tt_design_spec *spec
   required[0] = floor_mps;
   for (size_t k = 0; k < problem->load_case_count; ++k) {
     const double snap = problem->load_cases[k].snap_velocity_mps;
-    required[k + 1] = spec->enabled[TT_CON_LOAD_CASES] ? fmax(floor_mps, snap) : floor_mps;
+    const double arrest = snap > 0 ? snap : TT_TRUTH_AT_REST;
+    required[k + 1] = spec->enabled[TT_CON_LOAD_CASES] ? fmax(floor_mps, arrest) : floor_mps;
   }
 }
 
+int tt_truth_case_met(const tt_design_spec *spec, double required, double truth) {
+  if (!(required > 0)) return 1;
+  if (required <= TT_TRUTH_AT_REST) return truth > 0;
+  const double noise = tt_design_model(spec, TT_ROLE_TRUTH)->critical_tolerance;
+  return truth >= required * (1.0 + noise);
+}
+
 /* 1/2 mu v_c^2 + Feff d_c by the truth model: d_c the largest elongation
- * of the response at v_c, the lowest failing snap (NaN when it cannot be
- * run). */
+ * of the response at v_c, the lowest failing snap (0 when the steady
+ * force alone fails the tether: no snap is arrested; NaN when it cannot
+ * be run). */
 static double arrested_snap_energy(const tt_model *truth, const tt_design_point *optimum,
                                    const tt_strengths *strengths, const tt_system *system,
                                    double critical_mps) {
+  if (!(critical_mps > 0)) return 0.0;
   tt_snap_setup setup;
-  if (!(critical_mps > 0) ||
-      tt_snap_setup_init(&setup, &optimum->chain, strengths, system, critical_mps, NULL) != TT_OK) {
-    return 0.0;
+  if (tt_snap_setup_init(&setup, &optimum->chain, strengths, system, critical_mps, NULL) != TT_OK) {
+    return NAN;
   }
   tt_snap_summary summary;
   if (tt_model_summary(truth, &setup, &summary) != TT_OK) return NAN;
@@ -120,10 +129,7 @@ void tt_optimize_truth_check(const tt_problem *problem, const tt_design_spec *sp
     out->judges = 1;
     out->met = status == TT_OK && !out->interrupted;
     for (size_t k = 0; out->met && k < out->case_count; ++k) {
-      const double need = out->required_mps[k];
-      if (need > 0 && !(1.0 - out->case_critical_mps[k] / need <= spec->feasibility_tolerance)) {
-        out->met = 0;
-      }
+      if (!tt_truth_case_met(spec, out->required_mps[k], out->case_critical_mps[k])) out->met = 0;
     }
     return;
   }

@@ -440,8 +440,10 @@ static void inertia_cases(tt_doc *d, const tt_review *r) {
     snprintf(snap, sizeof snap, "%.4g", c->snap_velocity_mps);
     snprintf(critical, sizeof critical, "%.4g", r->lumped_case_critical[k]);
     const char *cells[5] = {c->name, c->tensioned ? "tensioned" : "slack", snap, critical,
-                            c->snap_velocity_mps < r->lumped_case_critical[k] ? "arrested"
-                                                                              : "FAILS"};
+                            tt_review_case_arrested(c->snap_velocity_mps,
+                                                    r->lumped_case_critical[k])
+                                ? "arrested"
+                                : "FAILS"};
     tt_doc_table_row(d, cells, 5);
   }
   tt_doc_table_end(d);

@@ -239,6 +239,10 @@ static void assess_approx(tt_review *r) {
 
 /* ---- the lumped-mass truth check ------------------------------------------------ */
 
+int tt_review_case_arrested(double snap_mps, double critical_mps) {
+  return snap_mps > 0 ? snap_mps <= critical_mps : critical_mps > 0;
+}
+
 /* Every load case's critical velocity by the prepared truth model, and
  * how many it arrests (a case without equilibrium: 0, failed). */
 static tt_status assess_lumped_cases(tt_review *r, const tt_model *truth) {
@@ -253,11 +257,14 @@ static tt_status assess_lumped_cases(tt_review *r, const tt_model *truth) {
     if (tt_snap_setup_init_state(&setup, &problem->chain, r->strengths, &system, 1.0,
                                  c->tensioned ? TT_START_TENSIONED : TT_START_SLACK,
                                  NULL) == TT_OK) {
+      /* a case the truth model cannot answer is NaN (FAILS), the others
+       * stand */
       const tt_status s = tt_model_critical_velocity_for(truth, &setup, &critical);
-      if (s != TT_OK) return s;
+      if (s == TT_ERR_NOMEM) return s;
+      if (s != TT_OK) critical = NAN;
     }
     r->lumped_case_critical[k] = critical;
-    if (c->snap_velocity_mps < critical) r->lumped_cases_arrested++;
+    if (tt_review_case_arrested(c->snap_velocity_mps, critical)) r->lumped_cases_arrested++;
   }
   return TT_OK;
 }
@@ -399,8 +406,8 @@ static tt_status assess_design(tt_review *r, tt_diag *diag) {
     for (size_t k = 0; k < problem->load_case_count; ++k) {
       const double v = r->lumped_case_critical[k];
       m->load_case_critical_min = fmin(m->load_case_critical_min, v);
-      const double snap = problem->load_cases[k].snap_velocity_mps;
-      if (snap > 0) m->load_case_margin = fmin(m->load_case_margin, v / snap);
+      m->load_case_margin =
+          fmin(m->load_case_margin, tt_design_case_margin(problem->load_cases[k].snap_velocity_mps, v));
     }
   }
   r->design_feasible = 1;

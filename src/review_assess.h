@@ -183,7 +183,8 @@ typedef struct {
   double lumped_gap_critical, lumped_gap_peak, lumped_gap_elongation, lumped_worst;
   int lumped_same_outcome, lumped_holds;
   /* every load case by the truth model: its critical velocity (its own
-   * forces and start; NaN where it could not be found) */
+   * forces and start; 0 without equilibrium, NaN where the truth model
+   * could not answer) */
   double lumped_case_critical[TT_LOAD_CASES_MAX];
   size_t lumped_cases_arrested;   /* snap velocity below it */
 
@@ -235,5 +236,10 @@ double tt_review_quantity_unit(const char *quantity, const char **label);
 /* The relative difference of a from e ((a - e) / |e|; infinite for e = 0
  * unless a = e). */
 double tt_review_relative(double a, double e);
+
+/* 1 when a load case with snap velocity snap_mps is arrested by a model
+ * whose critical velocity for it is critical_mps (a case at rest: when
+ * it has an equilibrium, critical > 0; NaN: not arrested). */
+int tt_review_case_arrested(double snap_mps, double critical_mps);
 
 #endif

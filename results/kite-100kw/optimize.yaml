@@ -129,6 +129,7 @@ truth_recheck:
   method: the search on the massless models with the inertia rule (src/MODEL.md section 14), its optimum checked by the truth model in every case; back-off of the failing cases' corrections, then bisection between the last failing and the first passing corrections
   rounds_run: 1
   truth_evaluations: 3
+  evaluations_all_rounds: 141570
   passed: true
   adopted_round: 1
   rounds:

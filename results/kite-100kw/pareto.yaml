@@ -123,223 +123,223 @@ front:
     point: 6
     sweep_limit: 23.25
     status: optimized
-    mass: 23.25000002299523
-    energy_to_failure: 3009777.8539194083
-    energy_to_failure_approx: 3009777.8539194087
-    gap: 1.5471616508219815e-16
-    marginal: 1804752.901803223
+    mass: 23.25000000000005
+    energy_to_failure: 3061481.7894604555
+    energy_to_failure_approx: 3061481.7894604555
+    gap: 0
+    marginal: 2011568.826227422
     feasible: true
-    energy_gain: 3.0852919905719953
+    energy_gain: 3.138293160522181
     variables:
-      cells: 25
-      primary.length: 19.09599998101034
-      primary.area: 2.1603379006817283e-05
-      secondary.area: 2.592405478254069e-05
-      slack_ratio: 0.08609765881620876
+      cells: 24
+      primary.length: 19.895833333333336
+      primary.area: 2.1576830098201336e-05
+      secondary.area: 2.5892196117841678e-05
+      slack_ratio: 0.08834001205820576
     constraints:
-      mass: 23.25000002299523
-      length: 479.99999952525854
-      elongation_at_failure: 55.29653524334608
-      first_break_force: 64810.13702045185
-      strength_ratio: 1.1999999988131465
-      ultimate_force: 77772.16434762208
-      first_break_probability: 0.009861396956335311
-      load_case_margin: 1.0089885916257668
-      tailoring_margin: 1.1233208916372568
+      mass: 23.25000000000005
+      length: 480.00000000000006
+      elongation_at_failure: 56.40595025791069
+      first_break_force: 64730.49029460401
+      strength_ratio: 1.2000000000000035
+      ultimate_force: 77676.58835352503
+      first_break_probability: 0.009703426502443543
+      load_case_margin: 1.001580766996907
+      tailoring_margin: 1.2149845202110827
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 1090510
-      approx: 1088970
-      exact: 1540
+      total: 272519
+      approx: 272134
+      exact: 385
       failed: 0
   5:
     point: 7
     sweep_limit: 23.5
     status: optimized
-    mass: 23.500000001847155
-    energy_to_failure: 3527065.542125883
-    energy_to_failure_approx: 3527065.542125882
-    gap: -2.6405026033458354e-16
-    marginal: 2069150.9278601375
+    mass: 23.500000022688663
+    energy_to_failure: 3544476.6559191556
+    energy_to_failure_approx: 3544476.655919156
+    gap: 1.313765987230021e-16
+    marginal: 1931979.2904990732
     feasible: true
-    energy_gain: 3.5770948403145857
+    energy_gain: 3.5947529170714785
     variables:
-      cells: 26
-      primary.length: 18.357692307692307
-      primary.area: 2.1630609474500593e-05
-      secondary.area: 2.595673136755669e-05
-      slack_ratio: 0.10449680098284539
+      cells: 25
+      primary.length: 19.09599998146282
+      primary.area: 2.1617460213121253e-05
+      secondary.area: 2.5940952230700085e-05
+      slack_ratio: 0.1055519880288214
     constraints:
-      mass: 23.500000001847155
-      length: 480
-      elongation_at_failure: 64.30846945990007
-      first_break_force: 64891.82842350178
-      strength_ratio: 1.1999999999147495
-      ultimate_force: 77870.19410267007
-      first_break_probability: 0.009999999998985118
-      load_case_margin: 1.0061271978403572
-      tailoring_margin: 1.417655783916896
+      mass: 23.500000022688663
+      length: 479.99999953657056
+      elongation_at_failure: 64.83736160163409
+      first_break_force: 64852.38063936376
+      strength_ratio: 1.1999999988414263
+      ultimate_force: 77822.85669210025
+      first_break_probability: 0.009734341759027527
+      load_case_margin: 1.0015978982935436
+      tailoring_margin: 1.494820761947298
     stop_reason:
       global: MAXEVAL_REACHED
-      local: XTOL_REACHED
+      local: FTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 1150163
-      approx: 1148623
-      exact: 1540
+      total: 283901
+      approx: 283516
+      exact: 385
       failed: 0
   6:
     point: 8
     sweep_limit: 23.75
     status: optimized
-    mass: 23.75000000000007
-    energy_to_failure: 4036945.0426617824
-    energy_to_failure_approx: 4036945.0426617814
-    gap: -2.306998397980186e-16
-    marginal: 2039518.0172122438
+    mass: 23.750000000000068
+    energy_to_failure: 4028660.4267772725
+    energy_to_failure_approx: 4028660.4267772725
+    gap: 0
+    marginal: 1936735.2591996822
     feasible: true
-    energy_gain: 4.051109762109706
+    energy_gain: 4.042796077397533
     variables:
       cells: 26
-      primary.length: 18.35769230769231
-      primary.area: 2.165047587081037e-05
-      secondary.area: 2.5980571044972266e-05
-      slack_ratio: 0.12339602344276111
+      primary.length: 18.357692307692307
+      primary.area: 2.1654240794857482e-05
+      secondary.area: 2.5985088953828806e-05
+      slack_ratio: 0.12305581583729398
     constraints:
-      mass: 23.75000000000007
-      length: 480.00000000000006
-      elongation_at_failure: 73.5751348293165
-      first_break_force: 64951.42761243111
-      strength_ratio: 1.199999999999992
-      ultimate_force: 77941.7131349168
-      first_break_probability: 0.009818967874341429
-      load_case_margin: 1.0002559717938269
-      tailoring_margin: 1.76460189469066
+      mass: 23.750000000000068
+      length: 480
+      elongation_at_failure: 73.40833466925362
+      first_break_force: 64962.722384572444
+      strength_ratio: 1.1999999999999922
+      ultimate_force: 77955.26686148642
+      first_break_probability: 0.009785047948621953
+      load_case_margin: 1.0013566161099041
+      tailoring_margin: 1.7583564681487582
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 1151863
-      approx: 1150322
-      exact: 1541
+      total: 287221
+      approx: 286836
+      exact: 385
       failed: 0
   7:
     point: 9
     sweep_limit: 24
     status: optimized
-    mass: 24.000000000003787
-    energy_to_failure: 4454512.740192293
-    energy_to_failure_approx: 4454512.740192293
-    gap: 0
-    marginal: 1670270.7900972154
+    mass: 24.00000000000038
+    energy_to_failure: 4508358.950023814
+    energy_to_failure_approx: 4508358.950023812
+    gap: -4.1315369292436624e-16
+    marginal: 1918794.092983767
     feasible: true
-    energy_gain: 4.42357862394026
+    energy_gain: 4.477050901759689
     variables:
-      cells: 28
-      primary.length: 17.039285714285715
-      primary.area: 2.1722895619310028e-05
-      secondary.area: 2.606747474317904e-05
-      slack_ratio: 0.1377444350520707
+      cells: 27
+      primary.length: 17.674074074074074
+      primary.area: 2.169009087372953e-05
+      secondary.area: 2.6028109048477268e-05
+      slack_ratio: 0.14059366657817365
     constraints:
-      mass: 24.000000000003787
+      mass: 24.00000000000038
       length: 480
-      elongation_at_failure: 80.58089941176283
-      first_break_force: 65168.686857930086
-      strength_ratio: 1.2000000000003226
-      ultimate_force: 78202.42422953712
-      first_break_probability: 0.00989075459703276
-      load_case_margin: 1.011794853408453
-      tailoring_margin: 1.882358992197312
+      elongation_at_failure: 81.99239441151312
+      first_break_force: 65070.27262118859
+      strength_ratio: 1.2000000000000846
+      ultimate_force: 78084.3271454318
+      first_break_probability: 0.00983049146006813
+      load_case_margin: 1.0011567534387824
+      tailoring_margin: 2.002842675428113
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 813602
-      approx: 812447
-      exact: 1155
+      total: 272038
+      approx: 271653
+      exact: 385
       failed: 0
   8:
     point: 10
     sweep_limit: 24.25
     status: optimized
-    mass: 24.249999999998547
-    energy_to_failure: 4940814.443258713
-    energy_to_failure_approx: 4940814.443258714
-    gap: 1.884957602255601e-16
-    marginal: 1945206.8123064528
+    mass: 24.250000018199867
+    energy_to_failure: 4986066.745296287
+    energy_to_failure_approx: 4986066.745296288
+    gap: 1.867850195736071e-16
+    marginal: 1910831.041985319
     feasible: true
-    energy_gain: 4.855920724302669
+    energy_gain: 4.900395491699311
     variables:
-      cells: 29
-      primary.length: 16.448275862068968
-      primary.area: 2.175493166917626e-05
-      secondary.area: 2.610591800301149e-05
-      slack_ratio: 0.15556442623480446
+      cells: 28
+      primary.length: 17.039285701419832
+      primary.area: 2.1724255640180148e-05
+      secondary.area: 2.6069106748651057e-05
+      slack_ratio: 0.15823682456873847
     constraints:
-      mass: 24.249999999998547
-      length: 480.00000000000006
-      elongation_at_failure: 89.2981008075075
-      first_break_force: 65264.79500752878
-      strength_ratio: 1.199999999999999
-      ultimate_force: 78317.75400903447
-      first_break_probability: 0.009946197761540041
-      load_case_margin: 1.0107076831592605
-      tailoring_margin: 2.110177255341751
+      mass: 24.250000018199867
+      length: 479.9999996397553
+      elongation_at_failure: 90.62446531619193
+      first_break_force: 65172.766920540445
+      strength_ratio: 1.1999999990993881
+      ultimate_force: 78207.32024595317
+      first_break_probability: 0.009878439317016903
+      load_case_margin: 1.0014981964798495
+      tailoring_margin: 2.23153467045528
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 792425
-      approx: 791270
-      exact: 1155
+      total: 265855
+      approx: 265470
+      exact: 385
       failed: 0
   9:
     point: 11
     sweep_limit: 24.5
     status: optimized
-    mass: 24.500000000279567
-    energy_to_failure: 5406993.0107367765
-    energy_to_failure_approx: 5406993.010736775
-    gap: -3.444881740243171e-16
-    marginal: 1864714.2678161687
+    mass: 24.50000000838521
+    energy_to_failure: 5455212.402419477
+    energy_to_failure_approx: 5455212.402419477
+    gap: 0
+    marginal: 1876582.7021648106
     feasible: true
-    energy_gain: 5.25986394916011
+    energy_gain: 5.306771246795883
     variables:
-      cells: 30
-      primary.length: 15.896666666666663
-      primary.area: 2.179411395325397e-05
-      secondary.area: 2.615293674312484e-05
-      slack_ratio: 0.17268270611590508
+      cells: 29
+      primary.length: 16.448275856404067
+      primary.area: 2.176023289420886e-05
+      secondary.area: 2.61122794641136e-05
+      slack_ratio: 0.17566590534924487
     constraints:
-      mass: 24.500000000279567
-      length: 479.9999999999999
-      elongation_at_failure: 97.667894878912
-      first_break_force: 65382.34185976191
-      strength_ratio: 1.199999999964214
-      ultimate_force: 78458.81022937452
-      first_break_probability: 0.009925559340408147
-      load_case_margin: 1.0113154045389903
-      tailoring_margin: 2.31153396367705
+      mass: 24.50000000838521
+      length: 479.9999998357179
+      elongation_at_failure: 99.1480231511243
+      first_break_force: 65280.69868262658
+      strength_ratio: 1.1999999995892952
+      ultimate_force: 78336.8383923408
+      first_break_probability: 0.009898088010657708
+      load_case_margin: 1.0013938891229075
+      tailoring_margin: 2.440811928211053
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 776856
-      approx: 775316
-      exact: 1540
+      total: 193957
+      approx: 193572
+      exact: 385
       failed: 0
   10:
     point: 12
@@ -349,7 +349,7 @@ front:
     energy_to_failure: 5659415.7754970575
     energy_to_failure_approx: 5659415.775497057
     gap: -1.6456161051953845e-16
-    marginal: 1009691.0439448613
+    marginal: 816813.5065810418
     feasible: true
     energy_gain: 5.449807782927371
     variables:

@@ -140,7 +140,13 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
     } else if (code == TT_EXIT_OK && result.run.status != TT_RUN_OPTIMIZED) {
       fprintf(stderr, "%s: %s: %s\n", file, tt_run_status_name(result.run.status),
               result.run.status == TT_RUN_INTERRUPTED
-                  ? "stopped by the user; the best design so far is written"
+                  ? (result.steering.run && result.steering.adopted >= 0
+                         ? "stopped by the user; the best design the truth model passed is written"
+                         : "stopped by the user; the best design so far is written")
+              : result.steering.run
+                  ? "no round of the truth-steered search found a design that meets every "
+                    "constraint with the truth model's critical velocities (truth_recheck: in "
+                    "optimize.yaml); the last round's optimum is written"
                   : "no design meets every constraint by the exact model; the least violating "
                     "one is written");
       for (size_t i = 0; i < result.relaxation_count; ++i) {

@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 1090510
-  approx: 1088970
-  exact: 1540
+  total: 272519
+  approx: 272134
+  exact: 385
   failed: 0
 variables:
-  cells: 25
-  primary.length: 19.09599998101034
-  primary.area: 2.1603379006817283e-05
-  secondary.area: 2.592405478254069e-05
-  slack_ratio: 0.08609765881620876
+  cells: 24
+  primary.length: 19.895833333333336
+  primary.area: 2.1576830098201336e-05
+  secondary.area: 2.5892196117841678e-05
+  slack_ratio: 0.08834001205820576

@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 25
+  cells: 24
   primary:
     material: uhmwpe
-    area: 2.1603379006817283e-05
-    length: 19.09599998101034
+    area: 2.1576830098201336e-05
+    length: 19.895833333333336
   secondary:
     material: uhmwpe
-    area: 2.592405478254069e-05
-    length: 20.740120872129697
+    area: 2.5892196117841678e-05
+    length: 21.653431489908055
   connector:
     material: uhmwpe
     area: 3.5e-05

@@ -5,17 +5,17 @@ status: optimized
 exact_polished: false
 stop_reason:
   global: MAXEVAL_REACHED
-  local: XTOL_REACHED
+  local: FTOL_REACHED
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 1150163
-  approx: 1148623
-  exact: 1540
+  total: 283901
+  approx: 283516
+  exact: 385
   failed: 0
 variables:
-  cells: 26
-  primary.length: 18.357692307692307
-  primary.area: 2.1630609474500593e-05
-  secondary.area: 2.595673136755669e-05
-  slack_ratio: 0.10449680098284539
+  cells: 25
+  primary.length: 19.09599998146282
+  primary.area: 2.1617460213121253e-05
+  secondary.area: 2.5940952230700085e-05
+  slack_ratio: 0.1055519880288214

@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 26
+  cells: 25
   primary:
     material: uhmwpe
-    area: 2.1630609474500593e-05
-    length: 18.357692307692307
+    area: 2.1617460213121253e-05
+    length: 19.09599998146282
   secondary:
     material: uhmwpe
-    area: 2.595673136755669e-05
-    length: 20.27601242727354
+    area: 2.5940952230700085e-05
+    length: 21.11162074290456
   connector:
     material: uhmwpe
     area: 3.5e-05

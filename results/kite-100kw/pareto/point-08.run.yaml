@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 1151863
-  approx: 1150322
-  exact: 1541
+  total: 287221
+  approx: 286836
+  exact: 385
   failed: 0
 variables:
   cells: 26
-  primary.length: 18.35769230769231
-  primary.area: 2.165047587081037e-05
-  secondary.area: 2.5980571044972266e-05
-  slack_ratio: 0.12339602344276111
+  primary.length: 18.357692307692307
+  primary.area: 2.1654240794857482e-05
+  secondary.area: 2.5985088953828806e-05
+  slack_ratio: 0.12305581583729398

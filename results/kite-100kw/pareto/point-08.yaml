@@ -24,12 +24,12 @@ tether:
   cells: 26
   primary:
     material: uhmwpe
-    area: 2.165047587081037e-05
-    length: 18.35769230769231
+    area: 2.1654240794857482e-05
+    length: 18.357692307692307
   secondary:
     material: uhmwpe
-    area: 2.5980571044972266e-05
-    length: 20.622958538047307
+    area: 2.5985088953828806e-05
+    length: 20.6167131115054
   connector:
     material: uhmwpe
     area: 3.5e-05

@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 813602
-  approx: 812447
-  exact: 1155
+  total: 272038
+  approx: 271653
+  exact: 385
   failed: 0
 variables:
-  cells: 28
-  primary.length: 17.039285714285715
-  primary.area: 2.1722895619310028e-05
-  secondary.area: 2.606747474317904e-05
-  slack_ratio: 0.1377444350520707
+  cells: 27
+  primary.length: 17.674074074074074
+  primary.area: 2.169009087372953e-05
+  secondary.area: 2.6028109048477268e-05
+  slack_ratio: 0.14059366657817365

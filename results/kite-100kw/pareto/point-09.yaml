@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 28
+  cells: 27
   primary:
     material: uhmwpe
-    area: 2.1722895619310028e-05
-    length: 17.039285714285715
+    area: 2.169009087372953e-05
+    length: 17.674074074074074
   secondary:
     material: uhmwpe
-    area: 2.606747474317904e-05
-    length: 19.38635249869082
+    area: 2.6028109048477268e-05
+    length: 20.15893695152239
   connector:
     material: uhmwpe
     area: 3.5e-05

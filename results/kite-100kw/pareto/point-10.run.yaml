@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 792425
-  approx: 791270
-  exact: 1155
+  total: 265855
+  approx: 265470
+  exact: 385
   failed: 0
 variables:
-  cells: 29
-  primary.length: 16.448275862068968
-  primary.area: 2.175493166917626e-05
-  secondary.area: 2.610591800301149e-05
-  slack_ratio: 0.15556442623480446
+  cells: 28
+  primary.length: 17.039285701419832
+  primary.area: 2.1724255640180148e-05
+  secondary.area: 2.6069106748651057e-05
+  slack_ratio: 0.15823682456873847

@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 29
+  cells: 28
   primary:
     material: uhmwpe
-    area: 2.175493166917626e-05
-    length: 16.448275862068968
+    area: 2.1724255640180148e-05
+    length: 17.039285701419832
   secondary:
     material: uhmwpe
-    area: 2.610591800301149e-05
-    length: 19.00704245910351
+    area: 2.6069106748651057e-05
+    length: 19.735528163732017
   connector:
     material: uhmwpe
     area: 3.5e-05

@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 776856
-  approx: 775316
-  exact: 1540
+  total: 193957
+  approx: 193572
+  exact: 385
   failed: 0
 variables:
-  cells: 30
-  primary.length: 15.896666666666663
-  primary.area: 2.179411395325397e-05
-  secondary.area: 2.615293674312484e-05
-  slack_ratio: 0.17268270611590508
+  cells: 29
+  primary.length: 16.448275856404067
+  primary.area: 2.176023289420886e-05
+  secondary.area: 2.61122794641136e-05
+  slack_ratio: 0.17566590534924487

@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 30
+  cells: 29
   primary:
     material: uhmwpe
-    area: 2.179411395325397e-05
-    length: 15.896666666666663
+    area: 2.176023289420886e-05
+    length: 16.448275856404067
   secondary:
     material: uhmwpe
-    area: 2.615293674312484e-05
-    length: 18.641746084889167
+    area: 2.61122794641136e-05
+    length: 19.337677126153412
   connector:
     material: uhmwpe
     area: 3.5e-05
