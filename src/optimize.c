@@ -368,8 +368,9 @@ static int rule_cases(const tt_problem *problem, const tt_design_spec *spec, con
  * value meets it by more than its noise): a just-taut case with a steady
  * force takes the overshoot factor with which the rule gives the truth
  * value at r's optimum (F1/Feff where the truth model fails it at any
- * velocity), never less than before; any other case's velocity factor
- * grows by the ratio of its corrected estimate to the truth value, at
+ * velocity), extrapolated by half its step, never less than before; any
+ * other case's velocity factor grows by the ratio of its corrected
+ * estimate to the truth value, at
  * least by its shortfall, at most 2 x per round (the first order of space
  * mapping, as the reliability re-check's back-off). */
 static void back_off(const tt_design_spec *spec, const tt_truth_round *r,
@@ -385,7 +386,11 @@ static void back_off(const tt_design_spec *spec, const tt_truth_round *r,
         isfinite(r->fast_mps[k]) ? tt_inertia_overshoot_for(&cases[k], r->truth_mps[k] / (1.0 + margin))
                                  : (double)NAN;
     if (isfinite(from_truth)) {
-      overshoot[k] = fmax(overshoot[k], from_truth);
+      /* D grows with the design the rounds move to (a stronger primary,
+       * a higher overshoot), so the plain update closes the gap only by
+       * a factor of about 4 a round: it is extrapolated by half its step,
+       * and the bisection rounds take back what that overdoes */
+      if (from_truth > overshoot[k]) overshoot[k] = from_truth + 0.5 * (from_truth - overshoot[k]);
       continue;
     }
     const double estimate = r->fast_mps[k] / r->correction[k];
@@ -396,6 +401,35 @@ static void back_off(const tt_design_spec *spec, const tt_truth_round *r,
     if (!(factor <= 2.0)) factor = 2.0;
     beta[k] = r->correction[k] * factor;
   }
+}
+
+/* The corrections of a bisection round between the last failing and the
+ * best passing ones (each with its round's truth values), in beta and
+ * over: a just-taut case whose truth values bracket its requirement
+ * takes the overshoot factor interpolated to its target (regula falsi,
+ * kept within the inner 80 % of the bracket), every other factor the
+ * geometric mean.  Returns 0 when no factor is 1 % apart. */
+static int bracket_step(const tt_design_spec *spec, const double *required, size_t n,
+                        const double *pass_beta, const double *fail_beta, const double *pass_over,
+                        const double *fail_over, const double *pass_truth,
+                        const double *fail_truth, double *beta, double *over) {
+  const double margin = 2.0 * tt_design_model(spec, TT_ROLE_TRUTH)->critical_tolerance;
+  int apart = 0;
+  for (size_t k = 0; k < n; ++k) {
+    beta[k] = sqrt(pass_beta[k] * fail_beta[k]);
+    over[k] = sqrt(pass_over[k] * fail_over[k]);
+    const double target = required[k] * (1.0 + margin);
+    if (required[k] > TT_TRUTH_AT_REST && pass_over[k] > fail_over[k] &&
+        fail_truth[k] < target && pass_truth[k] > target) {
+      double t = (target - fail_truth[k]) / (pass_truth[k] - fail_truth[k]);
+      t = fmin(0.9, fmax(0.1, t));
+      over[k] = fail_over[k] + t * (pass_over[k] - fail_over[k]);
+    }
+    if (pass_beta[k] > fail_beta[k] * (1.0 + 1e-2) || pass_over[k] > fail_over[k] * (1.0 + 1e-2)) {
+      apart = 1;
+    }
+  }
+  return apart;
 }
 
 /* One progress line for a round's step (shown whatever the interval). */
@@ -528,7 +562,8 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
   double required[1 + TT_LOAD_CASES_MAX], beta[1 + TT_LOAD_CASES_MAX];
   double pass_beta[1 + TT_LOAD_CASES_MAX], fail_beta[1 + TT_LOAD_CASES_MAX];
   double over[1 + TT_LOAD_CASES_MAX], pass_over[1 + TT_LOAD_CASES_MAX];
-  double fail_over[1 + TT_LOAD_CASES_MAX];
+  double fail_over[1 + TT_LOAD_CASES_MAX], pass_truth[1 + TT_LOAD_CASES_MAX];
+  double fail_truth[1 + TT_LOAD_CASES_MAX];
   tt_inertia_case cases[1 + TT_LOAD_CASES_MAX];
   tt_truth_requirements(problem, spec, required);
   for (size_t k = 0; k < n; ++k) {
@@ -577,6 +612,7 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
     if (r->passed) {
       memcpy(pass_beta, beta, n * sizeof *beta);
       memcpy(pass_over, over, n * sizeof *over);
+      memcpy(pass_truth, r->truth_mps, n * sizeof *pass_truth);
       have_pass = 1;
       if (!have_best || tt_design_better(spec, r->objective, st.rounds[st.adopted].objective)) {
         if (have_best) tt_optimize_result_release(&best);
@@ -591,6 +627,7 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
       if (r->truth_ok) {
         memcpy(fail_beta, beta, n * sizeof *beta);
         memcpy(fail_over, over, n * sizeof *over);
+        memcpy(fail_truth, r->truth_mps, n * sizeof *fail_truth);
         have_fail = 1;
       }
       if (have_last) tt_optimize_result_release(&last);
@@ -606,15 +643,10 @@ static tt_status steer(const tt_problem *problem, const tt_design_spec *spec,
     if (have_pass && !have_fail) break;
     if (have_pass) {
       if (bisections == TT_TRUTH_BISECTIONS) break;
-      int apart = 0;
-      for (size_t k = 0; k < n; ++k) {
-        beta[k] = sqrt(pass_beta[k] * fail_beta[k]);
-        over[k] = sqrt(pass_over[k] * fail_over[k]);
-        if (pass_beta[k] > fail_beta[k] * (1.0 + 1e-2) || pass_over[k] > fail_over[k] * (1.0 + 1e-2)) {
-          apart = 1;
-        }
+      if (!bracket_step(spec, required, n, pass_beta, fail_beta, pass_over, fail_over, pass_truth,
+                        fail_truth, beta, over)) {
+        break;
       }
-      if (!apart) break;
       ++bisections;
     } else {
       if (backoffs == TT_TRUTH_BACKOFFS) break;

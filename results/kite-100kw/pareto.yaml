@@ -7,7 +7,7 @@ sweep:
   range: [22, 28]
   replaces: mass_max
 finished: 25
-exported: 21
+exported: 20
 front:
   1:
     point: 3
@@ -120,228 +120,191 @@ front:
       exact: 385
       failed: 0
   4:
-    point: 6
-    sweep_limit: 23.25
-    status: optimized
-    mass: 23.25000000000005
-    energy_to_failure: 3061481.7894604555
-    energy_to_failure_approx: 3061481.7894604555
-    gap: 0
-    marginal: 2011568.826227422
-    feasible: true
-    energy_gain: 3.138293160522181
-    variables:
-      cells: 24
-      primary.length: 19.895833333333336
-      primary.area: 2.1576830098201336e-05
-      secondary.area: 2.5892196117841678e-05
-      slack_ratio: 0.08834001205820576
-    constraints:
-      mass: 23.25000000000005
-      length: 480.00000000000006
-      elongation_at_failure: 56.40595025791069
-      first_break_force: 64730.49029460401
-      strength_ratio: 1.2000000000000035
-      ultimate_force: 77676.58835352503
-      first_break_probability: 0.009703426502443543
-      load_case_margin: 1.001580766996907
-      tailoring_margin: 1.2149845202110827
-    stop_reason:
-      global: MAXEVAL_REACHED
-      local: XTOL_REACHED
-      integer: whole counts profiled
-      exact_polish: not needed
-    evaluations:
-      total: 272519
-      approx: 272134
-      exact: 385
-      failed: 0
-  5:
     point: 7
     sweep_limit: 23.5
     status: optimized
-    mass: 23.500000022688663
-    energy_to_failure: 3544476.6559191556
-    energy_to_failure_approx: 3544476.655919156
-    gap: 1.313765987230021e-16
-    marginal: 1931979.2904990732
+    mass: 23.500000000000004
+    energy_to_failure: 3005654.6188356746
+    energy_to_failure_approx: 3005654.6188356746
+    gap: 0
+    marginal: 894130.0279440221
     feasible: true
-    energy_gain: 3.5947529170714785
+    energy_gain: 3.048288017684407
     variables:
-      cells: 25
-      primary.length: 19.09599998146282
-      primary.area: 2.1617460213121253e-05
-      secondary.area: 2.5940952230700085e-05
-      slack_ratio: 0.1055519880288214
+      cells: 32
+      primary.length: 14.896875000000001
+      primary.area: 2.187577724240345e-05
+      secondary.area: 2.625093269088413e-05
+      slack_ratio: 0.08351258925117282
     constraints:
-      mass: 23.500000022688663
-      length: 479.99999953657056
-      elongation_at_failure: 64.83736160163409
-      first_break_force: 64852.38063936376
-      strength_ratio: 1.1999999988414263
-      ultimate_force: 77822.85669210025
-      first_break_probability: 0.009734341759027527
-      load_case_margin: 1.0015978982935436
-      tailoring_margin: 1.494820761947298
+      mass: 23.500000000000004
+      length: 480.00000000000006
+      elongation_at_failure: 53.96460236609211
+      first_break_force: 65627.33172721034
+      strength_ratio: 1.1999999999999997
+      ultimate_force: 78752.7980726524
+      first_break_probability: 0.009824722468748362
+      load_case_margin: 1.0777775789294355
+      tailoring_margin: 0.8377981939101566
     stop_reason:
       global: MAXEVAL_REACHED
       local: FTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 283901
-      approx: 283516
+      total: 278493
+      approx: 278108
       exact: 385
       failed: 0
-  6:
+  5:
     point: 8
     sweep_limit: 23.75
     status: optimized
-    mass: 23.750000000000068
-    energy_to_failure: 4028660.4267772725
-    energy_to_failure_approx: 4028660.4267772725
-    gap: 0
-    marginal: 1936735.2591996822
+    mass: 23.750000014855136
+    energy_to_failure: 3519722.4945495264
+    energy_to_failure_approx: 3519722.494549527
+    gap: 1.3230056858994993e-16
+    marginal: 2056271.380670674
     feasible: true
-    energy_gain: 4.042796077397533
+    energy_gain: 3.5320723958299354
     variables:
-      cells: 26
-      primary.length: 18.357692307692307
-      primary.area: 2.1654240794857482e-05
-      secondary.area: 2.5985088953828806e-05
-      slack_ratio: 0.12305581583729398
+      cells: 33
+      primary.length: 14.442424242113749
+      primary.area: 2.191110715761401e-05
+      secondary.area: 2.6293328588461986e-05
+      slack_ratio: 0.10100549477457586
     constraints:
-      mass: 23.750000000000068
-      length: 480
-      elongation_at_failure: 73.40833466925362
-      first_break_force: 64962.722384572444
-      strength_ratio: 1.1999999999999922
-      ultimate_force: 77955.26686148642
-      first_break_probability: 0.009785047948621953
-      load_case_margin: 1.0013566161099041
-      tailoring_margin: 1.7583564681487582
+      mass: 23.750000014855136
+      length: 479.9999999897537
+      elongation_at_failure: 62.5199486592868
+      first_break_force: 65733.32147284203
+      strength_ratio: 1.1999999999692015
+      ultimate_force: 78879.98576538595
+      first_break_probability: 0.009810041808408648
+      load_case_margin: 1.077006100752588
+      tailoring_margin: 1.0648799088068333
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 287221
-      approx: 286836
+      total: 287559
+      approx: 287174
       exact: 385
       failed: 0
-  7:
+  6:
     point: 9
     sweep_limit: 24
     status: optimized
-    mass: 24.00000000000038
-    energy_to_failure: 4508358.950023814
-    energy_to_failure_approx: 4508358.950023812
-    gap: -4.1315369292436624e-16
-    marginal: 1918794.092983767
+    mass: 24.000000000000444
+    energy_to_failure: 4027518.8438396985
+    energy_to_failure_approx: 4027518.8438396975
+    gap: -2.3123978079953254e-16
+    marginal: 2031185.517851227
     feasible: true
-    energy_gain: 4.477050901759689
+    energy_gain: 3.9995499629796263
     variables:
-      cells: 27
-      primary.length: 17.674074074074074
-      primary.area: 2.169009087372953e-05
-      secondary.area: 2.6028109048477268e-05
-      slack_ratio: 0.14059366657817365
+      cells: 34
+      primary.length: 14.01470588235294
+      primary.area: 2.194610493814287e-05
+      secondary.area: 2.6335325925759794e-05
+      slack_ratio: 0.11848024083308002
     constraints:
-      mass: 24.00000000000038
-      length: 480
-      elongation_at_failure: 81.99239441151312
-      first_break_force: 65070.27262118859
-      strength_ratio: 1.2000000000000846
-      ultimate_force: 78084.3271454318
-      first_break_probability: 0.00983049146006813
-      load_case_margin: 1.0011567534387824
-      tailoring_margin: 2.002842675428113
+      mass: 24.000000000000444
+      length: 479.99999999999994
+      elongation_at_failure: 71.06281750285913
+      first_break_force: 65838.31481442861
+      strength_ratio: 1.1999999999994693
+      ultimate_force: 79005.97777727939
+      first_break_probability: 0.009789886889617835
+      load_case_margin: 1.0765784260818207
+      tailoring_margin: 1.2782464768090613
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 272038
-      approx: 271653
+      total: 271000
+      approx: 270615
       exact: 385
       failed: 0
-  8:
+  7:
     point: 10
     sweep_limit: 24.25
     status: optimized
-    mass: 24.250000018199867
-    energy_to_failure: 4986066.745296287
-    energy_to_failure_approx: 4986066.745296288
-    gap: 1.867850195736071e-16
-    marginal: 1910831.041985319
+    mass: 24.250000022477963
+    energy_to_failure: 4530562.738583987
+    energy_to_failure_approx: 4530562.738583988
+    gap: 2.0556443610944466e-16
+    marginal: 2012175.3980623137
     feasible: true
-    energy_gain: 4.900395491699311
+    energy_gain: 4.452718013862419
     variables:
-      cells: 28
-      primary.length: 17.039285701419832
-      primary.area: 2.1724255640180148e-05
-      secondary.area: 2.6069106748651057e-05
-      slack_ratio: 0.15823682456873847
+      cells: 36
+      primary.length: 13.230555567681272
+      primary.area: 2.198544265553477e-05
+      secondary.area: 2.6382531186451798e-05
+      slack_ratio: 0.1356540653302037
     constraints:
-      mass: 24.250000018199867
-      length: 479.9999996397553
-      elongation_at_failure: 90.62446531619193
-      first_break_force: 65172.766920540445
-      strength_ratio: 1.1999999990993881
-      ultimate_force: 78207.32024595317
-      first_break_probability: 0.009878439317016903
-      load_case_margin: 1.0014981964798495
-      tailoring_margin: 2.23153467045528
+      mass: 24.250000022477963
+      length: 480.0000004365258
+      elongation_at_failure: 79.44024161923511
+      first_break_force: 65956.32796660431
+      strength_ratio: 1.1999999999913613
+      ultimate_force: 79147.59355935539
+      first_break_probability: 0.009999999999473983
+      load_case_margin: 1.077712825409834
+      tailoring_margin: 1.4339453156690902
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 265855
-      approx: 265470
+      total: 266552
+      approx: 266167
       exact: 385
       failed: 0
-  9:
+  8:
     point: 11
     sweep_limit: 24.5
     status: optimized
-    mass: 24.50000000838521
-    energy_to_failure: 5455212.402419477
-    energy_to_failure_approx: 5455212.402419477
-    gap: 0
-    marginal: 1876582.7021648106
+    mass: 24.50000000169576
+    energy_to_failure: 4825940.23254775
+    energy_to_failure_approx: 4825940.232547751
+    gap: 1.9298261680373258e-16
+    marginal: 1181510.0740725796
     feasible: true
-    energy_gain: 5.306771246795883
+    energy_gain: 4.694622130656889
     variables:
-      cells: 29
-      primary.length: 16.448275856404067
-      primary.area: 2.176023289420886e-05
-      secondary.area: 2.61122794641136e-05
-      slack_ratio: 0.17566590534924487
+      cells: 41
+      primary.length: 11.604878048780488
+      primary.area: 2.212887226677841e-05
+      secondary.area: 2.655464671895823e-05
+      slack_ratio: 0.14385673310662841
     constraints:
-      mass: 24.50000000838521
-      length: 479.9999998357179
-      elongation_at_failure: 99.1480231511243
-      first_break_force: 65280.69868262658
-      strength_ratio: 1.1999999995892952
-      ultimate_force: 78336.8383923408
-      first_break_probability: 0.009898088010657708
-      load_case_margin: 1.0013938891229075
-      tailoring_margin: 2.440811928211053
+      mass: 24.50000000169576
+      length: 480
+      elongation_at_failure: 83.37704064536318
+      first_break_force: 66386.61680033524
+      strength_ratio: 1.1999999999468627
+      ultimate_force: 79663.94015687468
+      first_break_probability: 0.009999999997276625
+      load_case_margin: 1.1087514895506434
+      tailoring_margin: 1.3529431701407368
     stop_reason:
       global: MAXEVAL_REACHED
       local: XTOL_REACHED
       integer: whole counts profiled
       exact_polish: not needed
     evaluations:
-      total: 193957
-      approx: 193572
+      total: 222811
+      approx: 222426
       exact: 385
       failed: 0
-  10:
+  9:
     point: 12
     sweep_limit: 24.75
     status: optimized
@@ -349,7 +312,7 @@ front:
     energy_to_failure: 5659415.7754970575
     energy_to_failure_approx: 5659415.775497057
     gap: -1.6456161051953845e-16
-    marginal: 816813.5065810418
+    marginal: 3333902.1408366333
     feasible: true
     energy_gain: 5.449807782927371
     variables:
@@ -378,7 +341,7 @@ front:
       approx: 205260
       exact: 385
       failed: 0
-  11:
+  10:
     point: 13
     sweep_limit: 25
     status: optimized
@@ -415,7 +378,7 @@ front:
       approx: 141186
       exact: 384
       failed: 0
-  12:
+  11:
     point: 14
     sweep_limit: 25.25
     status: optimized
@@ -452,7 +415,7 @@ front:
       approx: 91556
       exact: 383
       failed: 0
-  13:
+  12:
     point: 15
     sweep_limit: 25.5
     status: optimized
@@ -489,7 +452,7 @@ front:
       approx: 90011
       exact: 383
       failed: 0
-  14:
+  13:
     point: 16
     sweep_limit: 25.75
     status: optimized
@@ -526,7 +489,7 @@ front:
       approx: 89461
       exact: 383
       failed: 0
-  15:
+  14:
     point: 17
     sweep_limit: 26
     status: optimized
@@ -563,7 +526,7 @@ front:
       approx: 87903
       exact: 383
       failed: 0
-  16:
+  15:
     point: 18
     sweep_limit: 26.25
     status: optimized
@@ -600,7 +563,7 @@ front:
       approx: 89535
       exact: 383
       failed: 0
-  17:
+  16:
     point: 19
     sweep_limit: 26.5
     status: optimized
@@ -637,7 +600,7 @@ front:
       approx: 89965
       exact: 383
       failed: 0
-  18:
+  17:
     point: 20
     sweep_limit: 26.75
     status: optimized
@@ -674,7 +637,7 @@ front:
       approx: 88496
       exact: 383
       failed: 0
-  19:
+  18:
     point: 21
     sweep_limit: 27
     status: optimized
@@ -711,7 +674,7 @@ front:
       approx: 86883
       exact: 383
       failed: 0
-  20:
+  19:
     point: 22
     sweep_limit: 27.25
     status: optimized
@@ -748,7 +711,7 @@ front:
       approx: 84808
       exact: 383
       failed: 0
-  21:
+  20:
     point: 23
     sweep_limit: 27.5
     status: optimized
@@ -860,6 +823,44 @@ rejected:
       exact: 459
       failed: 0
     rejected: 'infeasible by the truth-steered job: mass_max, length_min, strength_ratio_min, first_break_probability_max'
+  6:
+    point: 6
+    sweep_limit: 23.25
+    status: optimized
+    mass: 23.000000019652227
+    energy_to_failure: 2558589.622435306
+    energy_to_failure_approx: 2558589.6224353057
+    gap: -1.8199920894876274e-16
+    feasible: true
+    design_of_point: 5
+    energy_gain: 2.651292142721928
+    variables:
+      cells: 24
+      primary.length: 19.895833345443453
+      primary.area: 2.1544213856265737e-05
+      secondary.area: 2.5853056614274417e-05
+      slack_ratio: 0.07047862355412476
+    constraints:
+      mass: 23.000000019652227
+      length: 480.0000002906429
+      elongation_at_failure: 47.644457039194364
+      first_break_force: 64632.64156879721
+      strength_ratio: 1.1999999993852424
+      ultimate_force: 77559.16984282325
+      first_break_probability: 0.009999999902046275
+      load_case_margin: 1.2215413079401995
+      tailoring_margin: 0.8596173119552001
+    stop_reason:
+      global: MAXEVAL_REACHED
+      local: XTOL_REACHED
+      integer: whole counts profiled
+      exact_polish: not needed
+    evaluations:
+      total: 272743
+      approx: 272358
+      exact: 385
+      failed: 0
+    rejected: same design as point 5
   24:
     point: 24
     sweep_limit: 27.75

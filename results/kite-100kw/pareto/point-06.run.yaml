@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 272519
-  approx: 272134
+  total: 272743
+  approx: 272358
   exact: 385
   failed: 0
 variables:
-  cells: 24
-  primary.length: 19.895833333333336
-  primary.area: 2.1576830098201336e-05
-  secondary.area: 2.5892196117841678e-05
-  slack_ratio: 0.08834001205820576
+  cells: 31
+  primary.length: 15.380645161290323
+  primary.area: 2.184213602304078e-05
+  secondary.area: 2.6210563227648942e-05
+  slack_ratio: 0.06582491043770987

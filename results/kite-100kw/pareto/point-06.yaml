@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 24
+  cells: 31
   primary:
     material: uhmwpe
-    area: 2.1576830098201336e-05
-    length: 19.895833333333336
+    area: 2.184213602304078e-05
+    length: 15.380645161290323
   secondary:
     material: uhmwpe
-    area: 2.5892196117841678e-05
-    length: 21.653431489908055
+    area: 2.6210563227648942e-05
+    length: 16.393074751506454
   connector:
     material: uhmwpe
     area: 3.5e-05

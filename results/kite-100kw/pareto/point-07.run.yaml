@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 283901
-  approx: 283516
+  total: 278493
+  approx: 278108
   exact: 385
   failed: 0
 variables:
-  cells: 25
-  primary.length: 19.09599998146282
-  primary.area: 2.1617460213121253e-05
-  secondary.area: 2.5940952230700085e-05
-  slack_ratio: 0.1055519880288214
+  cells: 32
+  primary.length: 14.896875000000001
+  primary.area: 2.187577724240345e-05
+  secondary.area: 2.625093269088413e-05
+  slack_ratio: 0.08351258925117282

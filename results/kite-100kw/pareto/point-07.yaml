@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 25
+  cells: 32
   primary:
     material: uhmwpe
-    area: 2.1617460213121253e-05
-    length: 19.09599998146282
+    area: 2.187577724240345e-05
+    length: 14.896875000000001
   secondary:
     material: uhmwpe
-    area: 2.5940952230700085e-05
-    length: 21.11162074290456
+    area: 2.625093269088413e-05
+    length: 16.140951603001067
   connector:
     material: uhmwpe
     area: 3.5e-05

@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 287221
-  approx: 286836
+  total: 287559
+  approx: 287174
   exact: 385
   failed: 0
 variables:
-  cells: 26
-  primary.length: 18.357692307692307
-  primary.area: 2.1654240794857482e-05
-  secondary.area: 2.5985088953828806e-05
-  slack_ratio: 0.12305581583729398
+  cells: 33
+  primary.length: 14.442424242113749
+  primary.area: 2.191110715761401e-05
+  secondary.area: 2.6293328588461986e-05
+  slack_ratio: 0.10100549477457586

@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 26
+  cells: 33
   primary:
     material: uhmwpe
-    area: 2.1654240794857482e-05
-    length: 18.357692307692307
+    area: 2.191110715761401e-05
+    length: 14.442424242113749
   secondary:
     material: uhmwpe
-    area: 2.5985088953828806e-05
-    length: 20.6167131115054
+    area: 2.6293328588461986e-05
+    length: 15.901188448432775
   connector:
     material: uhmwpe
     area: 3.5e-05

@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 272038
-  approx: 271653
+  total: 271000
+  approx: 270615
   exact: 385
   failed: 0
 variables:
-  cells: 27
-  primary.length: 17.674074074074074
-  primary.area: 2.169009087372953e-05
-  secondary.area: 2.6028109048477268e-05
-  slack_ratio: 0.14059366657817365
+  cells: 34
+  primary.length: 14.01470588235294
+  primary.area: 2.194610493814287e-05
+  secondary.area: 2.6335325925759794e-05
+  slack_ratio: 0.11848024083308002

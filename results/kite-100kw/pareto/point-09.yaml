@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 27
+  cells: 34
   primary:
     material: uhmwpe
-    area: 2.169009087372953e-05
-    length: 17.674074074074074
+    area: 2.194610493814287e-05
+    length: 14.01470588235294
   secondary:
     material: uhmwpe
-    area: 2.6028109048477268e-05
-    length: 20.15893695152239
+    area: 2.6335325925759794e-05
+    length: 15.6751716104989
   connector:
     material: uhmwpe
     area: 3.5e-05

@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 265855
-  approx: 265470
+  total: 266552
+  approx: 266167
   exact: 385
   failed: 0
 variables:
-  cells: 28
-  primary.length: 17.039285701419832
-  primary.area: 2.1724255640180148e-05
-  secondary.area: 2.6069106748651057e-05
-  slack_ratio: 0.15823682456873847
+  cells: 36
+  primary.length: 13.230555567681272
+  primary.area: 2.198544265553477e-05
+  secondary.area: 2.6382531186451798e-05
+  slack_ratio: 0.1356540653302037

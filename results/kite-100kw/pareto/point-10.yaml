@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 28
+  cells: 36
   primary:
     material: uhmwpe
-    area: 2.1724255640180148e-05
-    length: 17.039285701419832
+    area: 2.198544265553477e-05
+    length: 13.230555567681272
   secondary:
     material: uhmwpe
-    area: 2.6069106748651057e-05
-    length: 19.735528163732017
+    area: 2.6382531186451798e-05
+    length: 15.025334217014397
   connector:
     material: uhmwpe
     area: 3.5e-05

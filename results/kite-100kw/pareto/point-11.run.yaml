@@ -9,13 +9,13 @@ stop_reason:
   integer: whole counts profiled
   exact_polish: not needed
 evaluations:
-  total: 193957
-  approx: 193572
+  total: 222811
+  approx: 222426
   exact: 385
   failed: 0
 variables:
-  cells: 29
-  primary.length: 16.448275856404067
-  primary.area: 2.176023289420886e-05
-  secondary.area: 2.61122794641136e-05
-  slack_ratio: 0.17566590534924487
+  cells: 41
+  primary.length: 11.604878048780488
+  primary.area: 2.212887226677841e-05
+  secondary.area: 2.655464671895823e-05
+  slack_ratio: 0.14385673310662841

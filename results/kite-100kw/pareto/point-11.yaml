@@ -21,15 +21,15 @@ load_cases:
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}
 - {name: winch-brake, snap_velocity: 8, initial_state: tensioned}
 tether:
-  cells: 29
+  cells: 41
   primary:
     material: uhmwpe
-    area: 2.176023289420886e-05
-    length: 16.448275856404067
+    area: 2.212887226677841e-05
+    length: 11.604878048780488
   secondary:
     material: uhmwpe
-    area: 2.61122794641136e-05
-    length: 19.337677126153412
+    area: 2.655464671895823e-05
+    length: 13.274317892978875
   connector:
     material: uhmwpe
     area: 3.5e-05
