@@ -123,6 +123,9 @@ set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
 # lumped model from the written optimum.yaml and by brute-force grids
 add_test(NAME truth_steer COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
 set_tests_properties(truth_steer PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+if(TETHER_SANITIZE)
+  set_tests_properties(truth_steer PROPERTIES ENVIRONMENT TETHER_TEST_LIGHT=1)
+endif()
 # The lumped model's lowest failing snap, first breaks and the scan's progress.
 add_test(NAME cli_critical_scan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_critical_scan.sh
          $<TARGET_FILE:tether>)

@@ -33,6 +33,9 @@ import time
 import yaml
 
 TETHER = os.path.abspath(sys.argv[1])
+# TETHER_TEST_LIGHT=1 (the sanitizer build, where every run is ten times
+# slower): 3 of the steered problems, 2 starts, 1 brute-force grid of 11 x 11
+LIGHT = os.environ.get("TETHER_TEST_LIGHT") == "1"
 FAILED = 0
 PASSED = 0
 
@@ -147,6 +150,8 @@ def steered_problems(work):
              ("kite", "uhmwpe", 20, 1.05), ("drone", "uhmwpe", 10, 1.15)]
     for index, (kind, material, cells_max, room) in enumerate(plans):
         name, text = generate(rng, index, kind, material, cells_max, room)
+        if LIGHT and index not in (3, 6, 7):
+            continue
         path = os.path.join(work, name + ".yaml")
         with open(path, "w") as f:
             f.write(text)
@@ -161,10 +166,11 @@ def steered_problems(work):
         steer = summary.get("truth_recheck", {})
         rounds = steer.get("rounds", [])
         last = rounds[steer["adopted_round"] - 1] if isinstance(steer.get("adopted_round"), int) else {}
-        corrections = ", ".join("%s %.3g" % (c["name"], c["correction"]) for c in last.get("cases", []))
+        corrections = ", ".join("%s %.3g/%.4g" % (c["name"], c["correction"], c["overshoot"])
+                                for c in last.get("cases", []))
         check(summary["status"] == "optimized" and steer.get("passed") is True,
               f"{name}: optimized, truth_recheck passed ({summary['cells']} cells, "
-              f"{steer.get('rounds_run')} round(s), corrections {corrections}; {elapsed:.1f} s)")
+              f"{steer.get('rounds_run')} round(s), velocity factor/overshoot {corrections}; {elapsed:.1f} s)")
         result, why = lumped_cases(os.path.join(out_dir, "optimum.yaml"))
         if result is None:
             check(False, f"{name}: critical --model lumped on optimum.yaml: {why.strip()[:300]}")
@@ -179,7 +185,7 @@ def start_independence(work):
     rng = random.Random(7)
     name, text = generate(rng, 20, "kite", "uhmwpe", 40)
     optima = []
-    starts = [None, (12, 0.4), (35, 0.8), (20, 0.05)]
+    starts = [None, (12, 0.4), (35, 0.8), (20, 0.05)][: 2 if LIGHT else 4]
     for k, start in enumerate(starts):
         t = text
         if start is not None:
@@ -193,7 +199,7 @@ def start_independence(work):
         s = load(os.path.join(work, "start-%d" % k, "optimize.yaml"))
         optima.append((s["status"], s["variables"]))
     check(all(o == optima[0] for o in optima) and optima[0][0] == "optimized",
-          "4 starts give the same steered optimum (%s)" % optima[0][1])
+          "%d starts give the same steered optimum (%s)" % (len(starts), optima[0][1]))
 
 
 def grid_values(bounds, points):
@@ -211,6 +217,8 @@ def brute_force(work):
              ("drone", "aramid", ["primary.area", "slack_ratio"]),
              ("rigid", "aramid", ["primary.area", "slack_ratio"])]
     for index, (kind, material, free) in enumerate(specs):
+        if LIGHT and index > 0:
+            break
         # bounds around what the rule asks, so that the grid resolves the
         # thin band between the mass limit and the arrest of the slack snap
         name, text = generate(rng, 30 + index, kind, material, 10, 1.05, (0.8, 1.6, 0.9, 2.4))
@@ -239,7 +247,7 @@ def brute_force(work):
         best_opt = summary["objective"]["exact"] if summary["status"] == "optimized" else None
         limits = doc["design"]["constraints"]
         bounds = doc["design"]["variables"]
-        n = 31 if len(free) == 2 else 13
+        n = 11 if LIGHT else 31 if len(free) == 2 else 13
         started = time.monotonic()
         evaluated = [0, 0]  # points on the grids, of them judged by the lumped model
 
