@@ -322,7 +322,7 @@ static void check_resume(void) {
   if (p == NULL) return;
   char root[] = "/tmp/tether-rel-lumped-XXXXXX";
   if (!check_true(mkdtemp(root) != NULL, "a scratch folder")) return;
-  char full[256], part[256], block[256];
+  char full[64], part[64], block[128];
   snprintf(full, sizeof full, "%s/full", root);
   snprintf(part, sizeof part, "%s/part", root);
   snprintf(block, sizeof block, "%s/reliability-blocks/block-000001.txt", part);
