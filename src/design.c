@@ -405,6 +405,28 @@ static tt_status check_metrics(const tt_design_metrics *m) {
   return isfinite(sum) ? TT_OK : TT_ERR_NONFINITE;
 }
 
+/* What model `type` sees of `chain` (model.h): a search model identical
+ * cells at the real count *cells, a re-check model whole cells and the
+ * problem's strength realisation (*strengths, NULL without scatter; the
+ * caller destroys it). */
+static tt_status model_view(const tt_problem *problem, const tt_model_type *type,
+                            const tt_chain *chain, double *cells, tt_strengths **strengths) {
+  *strengths = NULL;
+  if (type->real_cells) return TT_OK;
+  *cells = (double)chain->cells;
+  if (!problem->scatter.enabled) return TT_OK;
+  return tt_strengths_draw(chain, &problem->scatter, strengths, NULL);
+}
+
+/* The compliance c_0 of the chain's first stage at `cells` cells. */
+static double first_stage_compliance(const tt_chain *chain, double cells) {
+  return tt_stage_compliance(cells, 0, tt_element_compliance(&chain->primary),
+                             tt_element_compliance(&chain->secondary),
+                             chain->has_connector
+                                 ? (cells + 1.0) * tt_element_compliance(&chain->connector)
+                                 : 0.0);
+}
+
 /* The least critical velocity / snap velocity over the problem's load
  * cases, by the prepared model (MODEL.md section 12): a tensioned case
  * starts at d0 = Feff c_0 on the first stage (c_0 at the model's cell
@@ -417,11 +439,7 @@ static tt_status load_case_margin(const tt_problem *problem, const tt_model *mod
   m->load_case_critical_min = INFINITY;
   tt_stage first;
   tt_chain_stage(chain, strengths, 0, &first);
-  const double c0 = tt_stage_compliance(cells, 0, tt_element_compliance(&chain->primary),
-                                        tt_element_compliance(&chain->secondary),
-                                        chain->has_connector
-                                            ? (cells + 1.0) * tt_element_compliance(&chain->connector)
-                                            : 0.0);
+  const double c0 = first_stage_compliance(chain, cells);
   for (size_t k = 0; k < problem->load_case_count; ++k) {
     const tt_load_case *c = &problem->load_cases[k];
     tt_system system;
@@ -529,7 +547,11 @@ static double rayleigh_reduced_mass(const tt_system *system, double tether_kg) {
   return (a * b - c * c) / (a + b + 2.0 * c);
 }
 
-double tt_design_case_margin(double snap_mps, double critical_mps) {
+/* A load case's contribution to load_case_margin: critical / snap
+ * velocity; a case at rest (snap 0) contributes 0 when its critical
+ * velocity is 0 (the steady forces alone break it) and nothing (+inf)
+ * otherwise. */
+static double case_margin(double snap_mps, double critical_mps) {
   if (snap_mps > 0) return critical_mps / snap_mps;
   return critical_mps > 0 ? (double)INFINITY : 0.0;
 }
@@ -559,23 +581,15 @@ tt_status tt_design_inertia_cases(const tt_problem *problem, const tt_design_spe
                                   const tt_model_type *type, const tt_chain *chain, double cells,
                                   tt_inertia_case *out) {
   if (type->needs_system) return TT_ERR_RANGE;
-  const int nominal = type->real_cells;
-  if (!nominal) cells = (double)chain->cells;
-  tt_strengths *strengths = NULL;
-  if (!nominal && problem->scatter.enabled) {
-    const tt_status status = tt_strengths_draw(chain, &problem->scatter, &strengths, NULL);
-    if (status != TT_OK) return status;
-  }
+  tt_strengths *strengths;
+  const tt_status view = model_view(problem, type, chain, &cells, &strengths);
+  if (view != TT_OK) return view;
   tt_design_metrics common;
   common_metrics(chain, cells, &common);
   tt_stage first;
   tt_chain_stage(chain, strengths, 0, &first);
   tt_strengths_destroy(strengths);
-  const double c0 = tt_stage_compliance(cells, 0, tt_element_compliance(&chain->primary),
-                                        tt_element_compliance(&chain->secondary),
-                                        chain->has_connector
-                                            ? (cells + 1.0) * tt_element_compliance(&chain->connector)
-                                            : 0.0);
+  const double c0 = first_stage_compliance(chain, cells);
   for (size_t k = 0; k <= problem->load_case_count; ++k) {
     tt_system system = problem->system;
     int slack = 1;
@@ -608,20 +622,29 @@ static tt_status steer_metrics(const tt_problem *problem, const tt_design_spec *
   tt_inertia_case cases[1 + TT_LOAD_CASES_MAX];
   const tt_status status = tt_design_inertia_cases(problem, spec, type, chain, cells, cases);
   if (status != TT_OK) return status;
-  m->inertia_critical_mps = cases[0].velocity_mps / tt_design_truth_correction(spec, 0);
-  const double vc = m->inertia_critical_mps;
+  double critical[1 + TT_LOAD_CASES_MAX];
+  for (size_t k = 0; k <= problem->load_case_count; ++k) {
+    critical[k] = cases[k].velocity_mps / tt_design_truth_correction(spec, k);
+  }
+  tt_design_set_case_velocities(problem, critical, m);
+  const double vc = critical[0];
   m->arrested_snap_energy_J =
       0.5 * tt_system_reduced_mass(&problem->system) * vc * vc +
       tt_system_effective_force(&problem->system) * cases[0].f1_N * cases[0].c0_mpn;
-  m->load_case_margin = INFINITY;
-  m->load_case_critical_min = INFINITY;
-  for (size_t k = 0; k < problem->load_case_count; ++k) {
-    const double critical = cases[k + 1].velocity_mps / tt_design_truth_correction(spec, k + 1);
-    m->load_case_critical_min = fmin(m->load_case_critical_min, critical);
-    m->load_case_margin = fmin(m->load_case_margin,
-                               tt_design_case_margin(problem->load_cases[k].snap_velocity_mps, critical));
-  }
   return TT_OK;
+}
+
+void tt_design_set_case_velocities(const tt_problem *problem, const double *critical,
+                                   tt_design_metrics *m) {
+  m->inertia_critical_mps = critical[0];
+  m->load_case_critical_min = INFINITY;
+  m->load_case_margin = INFINITY;
+  for (size_t k = 0; k < problem->load_case_count; ++k) {
+    const double v = critical[k + 1];
+    m->load_case_critical_min = fmin(m->load_case_critical_min, v);
+    m->load_case_margin =
+        fmin(m->load_case_margin, case_margin(problem->load_cases[k].snap_velocity_mps, v));
+  }
 }
 
 int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *problem) {
@@ -632,13 +655,9 @@ int tt_design_needs_load_cases(const tt_design_spec *spec, const tt_problem *pro
 tt_status tt_design_evaluate_load_cases(const tt_problem *problem, const tt_model_type *type,
                                         const tt_chain *chain, double cells,
                                         tt_design_metrics *m) {
-  const int nominal = type->real_cells;
-  if (!nominal) cells = (double)chain->cells;
-  tt_strengths *strengths = NULL;
-  if (!nominal && problem->scatter.enabled) {
-    const tt_status status = tt_strengths_draw(chain, &problem->scatter, &strengths, NULL);
-    if (status != TT_OK) return status;
-  }
+  tt_strengths *strengths;
+  const tt_status view = model_view(problem, type, chain, &cells, &strengths);
+  if (view != TT_OK) return view;
   tt_model model;
   tt_status status =
       tt_model_prepare(&model, type, chain, strengths, cells, &problem->models, NULL);

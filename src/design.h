@@ -468,11 +468,11 @@ double tt_inertia_velocity(const tt_inertia_case *c, double overshoot);
  * or no steady force). */
 double tt_inertia_overshoot_for(const tt_inertia_case *c, double velocity);
 
-/* A load case's contribution to load_case_margin: critical / snap
- * velocity; a case at rest (snap 0) contributes 0 when its critical
- * velocity is 0 (the steady forces alone break it) and nothing (+inf)
- * otherwise. */
-double tt_design_case_margin(double snap_mps, double critical_mps);
+/* The steered velocities of metrics m from one critical velocity per
+ * case (critical[0] the system's, critical[k + 1] load case k's):
+ * inertia_critical_mps, load_case_critical_min and load_case_margin. */
+void tt_design_set_case_velocities(const tt_problem *problem, const double *critical,
+                                   tt_design_metrics *m);
 
 /* The overshoot factor of case `index` (> 0; 0 reads as 2). */
 double tt_design_truth_overshoot(const tt_design_spec *spec, size_t index);

@@ -461,15 +461,7 @@ static void add_counts(tt_optimize_result *t, const tt_optimize_result *s) {
  * every constraint, the objective and the report read them. */
 static void apply_truth(const tt_problem *problem, const tt_design_spec *spec,
                         const tt_truth_check *t, tt_design_point *o) {
-  o->exact.inertia_critical_mps = t->case_critical_mps[0];
-  o->exact.load_case_critical_min = INFINITY;
-  o->exact.load_case_margin = INFINITY;
-  for (size_t k = 0; k < problem->load_case_count; ++k) {
-    const double v = t->case_critical_mps[k + 1];
-    o->exact.load_case_critical_min = fmin(o->exact.load_case_critical_min, v);
-    o->exact.load_case_margin =
-        fmin(o->exact.load_case_margin, tt_design_case_margin(problem->load_cases[k].snap_velocity_mps, v));
-  }
+  tt_design_set_case_velocities(problem, t->case_critical_mps, &o->exact);
   if (isfinite(t->arrested_snap_energy_J)) o->exact.arrested_snap_energy_J = t->arrested_snap_energy_J;
   o->exact_violation = tt_design_violation(spec, &o->exact);
   o->gap = tt_design_point_gap(spec, o);

@@ -399,16 +399,10 @@ static tt_status assess_design(tt_review *r, tt_diag *diag) {
   if (tt_design_steered(spec) && r->has_lumped) {
     /* a job steered by the truth model is judged by it, as the job did
      * (optimize.c): its velocities in place of the inertia rule's */
-    tt_design_metrics *m = &r->design_exact;
-    m->inertia_critical_mps = r->critical_lumped;
-    m->load_case_critical_min = INFINITY;
-    m->load_case_margin = INFINITY;
-    for (size_t k = 0; k < problem->load_case_count; ++k) {
-      const double v = r->lumped_case_critical[k];
-      m->load_case_critical_min = fmin(m->load_case_critical_min, v);
-      m->load_case_margin =
-          fmin(m->load_case_margin, tt_design_case_margin(problem->load_cases[k].snap_velocity_mps, v));
-    }
+    double critical[1 + TT_LOAD_CASES_MAX];
+    critical[0] = r->critical_lumped;
+    memcpy(critical + 1, r->lumped_case_critical, problem->load_case_count * sizeof *critical);
+    tt_design_set_case_velocities(problem, critical, &r->design_exact);
   }
   r->design_feasible = 1;
   for (int k = 0; k < TT_CON_COUNT; ++k) {
