@@ -128,6 +128,8 @@ add_library(tethercore STATIC
   src/provenance.c
   src/review.c
   src/review_assess.c
+  src/review_truth.c
+  src/review_verdict.c
   src/review_doc.c
   src/review_figures.c
   src/job.c

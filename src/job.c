@@ -137,7 +137,7 @@ tt_status tt_job_review(const char *file, const tt_job_review_options *options,
   }
   review_tables tables;
   memset(&tables, 0, sizeof tables);
-  tt_review_options review = {result->folder, options->date, {0}};
+  tt_review_options review = {result->folder, options->date, {0}, &result->verdict};
   review.inputs.design = &study.design;
   review.inputs.reliability = &study.reliability;
   status = gather_tables(file, problem, &study, options, result, &tables, &review.inputs, diag);

@@ -22,6 +22,7 @@
 #include "pareto.h"
 #include "pareto_report.h"
 #include "problem.h"
+#include "review.h"
 #include "status.h"
 #include "study.h"
 
@@ -73,6 +74,7 @@ typedef struct {
   char folder[4096];
   char pareto_csv[4096];   /* "" when none */
   char profile_csv[4096];  /* "" when none */
+  tt_review_summary verdict; /* the review's verdict (written reviews only) */
 } tt_job_review_result;
 
 /* Loads `file` and writes its review.  Returns TT_OK, or the loader's or

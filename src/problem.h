@@ -68,6 +68,10 @@ typedef struct {
   int has_airborne_force, has_station_force;
   double airborne_force_N, station_force_N;
   int tensioned;              /* initial_state: tensioned (else slack) */
+  /* max_broken_primaries: the most primaries a survived snap may break
+   * (a requirement of the review's verdict) */
+  int has_max_broken_primaries;
+  size_t max_broken_primaries;
   tt_mark mark;
 } tt_load_case;
 

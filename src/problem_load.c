@@ -206,7 +206,13 @@ static const tt_key_choice initial_states[] = {
     TT_GIVEN(tt_load_case, has_station_force), .default_text = "the system's")                                               \
   X(CASE_STATE, "initial_state", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",            \
     "how the snap starts (a tensioned case needs steady forces below the first break)",      \
-    TT_STORED(TT_STORE_CHOICE, tt_load_case, tensioned), TT_CHOICES(initial_states))
+    TT_STORED(TT_STORE_CHOICE, tt_load_case, tensioned), TT_CHOICES(initial_states))        \
+  X(CASE_MAX_BROKEN, "max_broken_primaries", TT_KIND_INTEGER, 0, TT_LOWER_AT_LEAST, 0,        \
+    TT_CELLS_MAX, 0, 0, "",                                                                  \
+    "the most primaries a survived snap of this case may break, by every model the review "  \
+    "runs (0: no damage); a requirement of the review's verdict",                            \
+    TT_STORED(TT_STORE_SIZE, tt_load_case, max_broken_primaries),                            \
+    TT_GIVEN(tt_load_case, has_max_broken_primaries), .default_text = "none: any damage a survived snap leaves passes (the review warns)")
 enum { CASE_KEYS(TT_KEY_ID) };
 static const tt_key_spec case_keys[] = {CASE_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_load_case_keys = {
@@ -439,7 +445,9 @@ static tt_status load_cases(tt_schema *ctx, yaml_node_t *list, tt_problem *probl
       }
     }
     memcpy(c->name, name, length + 1);
-    if (tt_schema_read_row(ctx, found[CASE_STATE], prefix, &case_keys[CASE_STATE], c) != TT_OK) {
+    if (tt_schema_read_row(ctx, found[CASE_STATE], prefix, &case_keys[CASE_STATE], c) != TT_OK ||
+        tt_schema_read_row(ctx, found[CASE_MAX_BROKEN], prefix, &case_keys[CASE_MAX_BROKEN], c) !=
+            TT_OK) {
       return ctx->diag->code;
     }
     if (!c->tensioned && !(c->snap_velocity_mps > 0)) {

@@ -14,6 +14,7 @@
 #include "atomic_file.h"
 #include "review_doc.h"
 #include "review_figures.h"
+#include "review_verdict.h"
 #include "versions.h"
 
 static void compare_row(tt_doc *d, const char *label, double exact, double other, double gap) {
@@ -117,16 +118,22 @@ static void verdict_design(tt_doc *d, const tt_review *r) {
       list_add(violated, sizeof violated, &used, "%s", tt_constraint_name(r->constraints[k].kind));
     }
   }
+  char judges[160];
+  snprintf(judges, sizeof judges, "the %s", r->reference->title);
+  if (tt_design_steered(r->design) && r->has_lumped) {
+    snprintf(judges, sizeof judges, "the %s (its velocity requirements by the %s, as the job "
+             "steered)", r->reference->title, r->truth->title);
+  }
   if (r->design_feasible) {
-    tt_doc_paragraph(d, "The design meets every constraint of its design section by the exact "
-                        "model (feasibility tolerance %.3g relative to each limit).",
-                     r->design->feasibility_tolerance);
+    tt_doc_paragraph(d, "The design meets every constraint of its design section by %s "
+                        "(feasibility tolerance %.3g relative to each limit).",
+                     judges, r->design->feasibility_tolerance);
   } else {
-    tt_doc_paragraph(d, "The design is INFEASIBLE: by the exact model it violates %s (see "
-                        "Constraints). Where it comes from an optimization, it is the least "
-                        "violating design found, not a design to build; optimize.md says what "
-                        "would make the problem feasible.",
-                     violated);
+    tt_doc_paragraph(d, "The design is INFEASIBLE: by %s it violates %s (see Requirements). "
+                        "Where it comes from an optimization, it is the least violating design "
+                        "found, not a design to build; optimize.md says what would make the "
+                        "problem feasible.",
+                     judges, violated);
   }
 }
 
@@ -150,9 +157,25 @@ static void verdict_cases(tt_doc *d, const tt_review *r) {
     snprintf(nearest, sizeof nearest, "; the closest to failure is %s, at %.3g of its critical "
              "velocity", p->load_cases[r->case_closest].name, r->case_closest_utilisation);
   }
-  tt_doc_paragraph(d, "Of its %zu load cases the tether arrests %zu by the exact model%s%s%s%s.%s",
-                   r->case_count, r->cases_arrested, used ? " (it FAILS in " : "", failing,
-                   used ? ")" : "", nearest, damage);
+  /* by the truth model: the cases arrested at every damping setting */
+  char truth[256] = "";
+  if (r->damping_count > 0) {
+    size_t held = 0;
+    for (size_t k = 0; k < r->case_count; ++k) {
+      int all = 1;
+      for (size_t s = 0; s < r->damping_count; ++s) {
+        const tt_review_truth_case *t = &r->damping[s].cases[k + 1];
+        all &= t->answered && t->at.outcome == TT_OUTCOME_ARRESTED &&
+               tt_review_case_arrested(p->load_cases[k].snap_velocity_mps, t->critical_mps);
+      }
+      held += (size_t)all;
+    }
+    snprintf(truth, sizeof truth, " By the %s it arrests %zu of them at every damping setting "
+             "checked (Requirements).", r->truth->title, held);
+  }
+  tt_doc_paragraph(d, "Of its %zu load cases the tether arrests %zu by the %s%s%s%s%s.%s%s",
+                   r->case_count, r->cases_arrested, r->reference->title,
+                   used ? " (it FAILS in " : "", failing, used ? ")" : "", nearest, damage, truth);
 }
 
 static void verdict_reliability(tt_doc *d, const tt_review *r) {
@@ -174,93 +197,93 @@ static void verdict_reliability(tt_doc *d, const tt_review *r) {
                    first[0] ? first : "");
 }
 
+/* The models and settings the verdict covers, in words. */
+static void verdict_scope(const tt_review *r, char *out, size_t size) {
+  size_t used = 0;
+  out[0] = '\0';
+  list_add(out, size, &used, "the %s", r->reference->title);
+  if (r->damping_count > 0) {
+    char settings[256] = "";
+    size_t u = 0;
+    for (size_t k = 0; k < r->damping_count; ++k) {
+      list_add(settings, sizeof settings, &u, "%s", r->damping[k].label);
+    }
+    list_add(out, size, &used, "the %s at %s", r->truth->title, settings);
+  }
+  if (r->has_design) list_add(out, size, &used, "the design section's constraints");
+  if (r->has_reliability) list_add(out, size, &used, "the Monte Carlo under strength scatter");
+}
+
+/* The checks of one status, each with what would make it pass. */
+static void verdict_list(tt_doc *d, const tt_review *r, tt_check_status status) {
+  for (size_t k = 0; k < r->verdict.count; ++k) {
+    const tt_review_check *c = &r->verdict.checks[k];
+    if (c->status != status) continue;
+    tt_doc_paragraph(d, "%s: %s by the %s: %s.%s%s%s", tt_check_status_str(status), c->requirement,
+                     c->model, c->finding, c->fix[0] ? " To pass: " : "", c->fix,
+                     c->fix[0] ? "." : "");
+  }
+}
+
+static void verdict_headline(tt_doc *d, const tt_review *r) {
+  const tt_review_verdict *v = &r->verdict;
+  char scope[512];
+  verdict_scope(r, scope, sizeof scope);
+  char counts[160];
+  snprintf(counts, sizeof counts, "%zu of %zu checks fail, %zu not established, %zu warning%s",
+           v->counts[TT_CHECK_FAIL], v->count, v->counts[TT_CHECK_NOT_ESTABLISHED],
+           v->counts[TT_CHECK_WARNING], v->counts[TT_CHECK_WARNING] == 1 ? "" : "s");
+  const char *meaning = v->overall == TT_CHECK_FAIL ? "The design does not meet its requirements"
+                        : v->overall == TT_CHECK_NOT_ESTABLISHED
+                            ? "No check fails, but not every one could be decided"
+                            : "Every check passes";
+  tt_doc_paragraph(d, "Verdict: %s. %s (%s). It covers %s; every check and the model that "
+                      "judged it is in Requirements.",
+                   tt_verdict_str(v->overall), meaning, counts, scope);
+  verdict_list(d, r, TT_CHECK_FAIL);
+  verdict_list(d, r, TT_CHECK_NOT_ESTABLISHED);
+  verdict_list(d, r, TT_CHECK_WARNING);
+}
+
 static void section_verdict(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "verdict", "Verdict");
   tt_doc_block_start(d, "verdict");
+  verdict_headline(d, r);
+  tt_doc_block_end(d);
   verdict_snap(d, r);
   verdict_approx(d, r);
   if (r->has_design) verdict_design(d, r);
   if (r->case_count > 0) verdict_cases(d, r);
   if (r->has_reliability) verdict_reliability(d, r);
-  tt_doc_block_end(d);
 }
 
 /* ---- requirements ------------------------------------------------------------------- */
 
-static void requirement_constraint(tt_doc *d, const tt_review_constraint *c, size_t columns) {
-  char vtext[64], ltext[64], utext[64], quantity[80];
-  const char *unit = tt_constraint_unit(c->kind);
-  snprintf(quantity, sizeof quantity, "%s%s%s%s", tt_constraint_quantity(c->kind),
-           unit[0] ? " [" : "", unit, unit[0] ? "]" : "");
-  snprintf(vtext, sizeof vtext, "%.6g", c->value);
-  snprintf(ltext, sizeof ltext, "%.6g", c->limit);
-  if (isnan(c->utilisation)) snprintf(utext, sizeof utext, "%s", "-");
-  else snprintf(utext, sizeof utext, "%.4g", c->utilisation);
-  const char *cells[8] = {tt_constraint_name(c->kind), quantity, vtext, ltext, utext,
-                          c->pass ? "pass" : "FAIL", "", ""};
-  tt_doc_table_row(d, cells, columns);
-}
-
-static void requirement_case(tt_doc *d, const tt_review *r, size_t k, size_t columns) {
-  const tt_load_case *lc = &r->problem->load_cases[k];
-  const tt_review_case *rc = &r->cases[k];
-  char name[96], vtext[64], ltext[64], utext[64], broken[32], peak[64];
-  snprintf(name, sizeof name, "load case %s (%s)", lc->name, lc->tensioned ? "tensioned" : "slack");
-  snprintf(vtext, sizeof vtext, "%.6g", lc->snap_velocity_mps);
-  if (rc->no_equilibrium) {
-    const char *cells[8] = {name, "snap velocity [m/s]", vtext, "no equilibrium", "-", "FAIL",
-                            "-", "-"};
-    tt_doc_table_row(d, cells, columns);
-    return;
-  }
-  snprintf(ltext, sizeof ltext, "%.6g", rc->critical_exact);
-  snprintf(utext, sizeof utext, "%.4g", rc->utilisation);
-  snprintf(broken, sizeof broken, "%zu", rc->exact.broken_primaries);
-  snprintf(peak, sizeof peak, "%.6g", rc->exact.peak_force_N);
-  const char *cells[8] = {name, "snap velocity [m/s]", vtext, ltext, utext,
-                          rc->arrested ? "pass" : "FAIL", broken, peak};
-  tt_doc_table_row(d, cells, columns);
-}
-
-/* One table of every requirement: the design's constraints and the load
- * cases, by the exact model. */
+/* One table of every check of the verdict: the job, the design's
+ * constraints, every case by every model, the probabilities. */
 static void section_requirements(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "requirements", "Requirements");
-  const int steered = r->has_design && tt_design_steered(r->design) && r->has_lumped;
-  if (steered) {
-    tt_doc_paragraph(d, "The job steered by the truth model (design.truth_model: %s): "
-                        "critical_velocity_min and arrest_all_load_cases below are its values "
-                        "(the load case rows are the exact model's; see Tether inertia for "
-                        "every case by the %s).",
-                     r->truth->name, r->truth->title);
-  }
-  if (r->case_count > 0) {
-    tt_doc_paragraph(d, "Every %s load case, by the exact model.  Utilisation is how much of the "
-                        "limit is used (value / limit for an upper limit, limit / value for a "
-                        "lower one): at most 1 passes.  A load case's limit is its critical "
-                        "velocity, so it passes when its snap is arrested; beside it the damage a "
-                        "survived snap leaves (the primaries broken) and its peak force; \"no "
-                        "equilibrium\": the steady forces alone break a tensioned tether.",
-                     r->has_design ? "constraint of the design section and every" : "");
-  } else {
-    tt_doc_paragraph(d, "Every constraint of the design section, by the exact model.  Utilisation "
-                        "is how much of the limit is used (value / limit for an upper limit, "
-                        "limit / value for a lower one): at most 1 passes.");
-  }
-  const char *h[8] = {"requirement", "quantity", "value", "limit", "utilisation", "pass",
+  tt_doc_paragraph(d, "Every check of the verdict, each with the model that judged it.  Margin is "
+                      "how far inside its limit the value lies (positive passes).  A case (the "
+                      "system's snap, each load case) passes a model when its critical velocity "
+                      "by that model exceeds its snap velocity by more than the model's own "
+                      "resolution and the snap is arrested; beside it the damage the snap leaves "
+                      "(primaries broken) and its peak force.  \"no equilibrium\": the steady "
+                      "forces alone break a tensioned tether.");
+  const char *h[9] = {"requirement", "model", "quantity", "value", "limit", "margin", "result",
                       "primaries broken", "peak force [N]"};
-  const size_t columns = r->case_count > 0 ? 8 : 6;
-  tt_doc_table_start(d, "requirements-table", h, columns);
-  if (r->has_job) {
-    const char *cells[8] = {"the optimization job", "status", r->job->status, "optimized", "-",
-                            r->job_optimized ? "pass" : "FAIL", "", ""};
-    tt_doc_table_row(d, cells, columns);
+  tt_doc_table_start(d, "requirements-table", h, 9);
+  for (size_t k = 0; k < r->verdict.count; ++k) {
+    const tt_review_check *c = &r->verdict.checks[k];
+    const char *cells[9] = {c->requirement, c->model, c->quantity, c->value, c->limit, c->margin,
+                            tt_check_status_str(c->status), c->broken, c->peak};
+    tt_doc_table_row(d, cells, 9);
   }
-  for (size_t k = 0; k < r->constraint_count; ++k) {
-    requirement_constraint(d, &r->constraints[k], columns);
-  }
-  for (size_t k = 0; k < r->case_count; ++k) requirement_case(d, r, k, columns);
   tt_doc_table_end(d);
+  for (size_t k = 0; k < r->damping_count; ++k) {
+    tt_doc_paragraph(d, "The %s at %s: %s.", r->truth->title, r->damping[k].label,
+                     r->damping[k].taus);
+  }
   for (size_t k = 0; r->job != NULL && k < r->job->message_count; ++k) {
     tt_doc_paragraph(d, "What would make it feasible: %s.", r->job->messages[k]);
   }
@@ -772,14 +795,15 @@ static void section_provenance(tt_doc *d, const tt_review *r) {
 static void write_documents(tt_doc *d, const tt_review *r, const char *date) {
   const tt_problem *p = r->problem;
   char title[256];
-  snprintf(title, sizeof title, "Design review: %s", p->name);
+  snprintf(title, sizeof title, "Design review: %s: %s", p->name,
+           tt_verdict_str(r->verdict.overall));
   tt_doc_start(d, title);
   if (p->description != NULL) tt_doc_text(d, p->description); /* whole, however long */
   /* the revision line: what exactly is reviewed, by what */
   tt_doc_paragraph(d, "Revision: %s, SHA-256 %.16s, reviewed with tether %s%s%s.", p->path,
                    p->sha256, TT_VERSION, date != NULL ? " on " : "", date != NULL ? date : "");
   section_verdict(d, r); /* first: what the board reads */
-  if (r->has_design || r->case_count > 0) section_requirements(d, r);
+  section_requirements(d, r);
   if (r->has_start) section_start(d, r);
   section_design(d, r);
   section_system(d, r);
@@ -819,6 +843,23 @@ static tt_status write_files(const tt_review *r, const tt_review_options *option
   return status;
 }
 
+/* The verdict in brief (review.h). */
+static void summarise(const tt_review *r, tt_review_summary *out) {
+  const tt_review_verdict *v = &r->verdict;
+  memset(out, 0, sizeof *out);
+  out->verdict = tt_verdict_str(v->overall);
+  out->checks = v->count;
+  out->failed = v->counts[TT_CHECK_FAIL];
+  out->not_established = v->counts[TT_CHECK_NOT_ESTABLISHED];
+  out->warnings = v->counts[TT_CHECK_WARNING];
+  for (size_t k = 0; k < v->count && out->first[0] == '\0'; ++k) {
+    const tt_review_check *c = &v->checks[k];
+    if (c->status != v->overall || v->overall == TT_CHECK_PASS) continue;
+    snprintf(out->first, sizeof out->first, "%s by the %s: %s", c->requirement, c->model,
+             c->finding);
+  }
+}
+
 tt_status tt_review_write(const tt_problem *problem, const tt_review_options *options,
                           tt_diag *diag) {
   tt_review r;
@@ -827,6 +868,7 @@ tt_status tt_review_write(const tt_problem *problem, const tt_review_options *op
   if (status == TT_OK) status = tt_make_directories(options->folder, diag);
   if (status == TT_OK) status = tt_review_figures_write(&r, options->folder, diag);
   if (status == TT_OK) status = write_files(&r, options, diag);
+  if (status == TT_OK && options->summary != NULL) summarise(&r, options->summary);
   tt_review_release(&r);
   if (status != TT_OK && diag != NULL && diag->code == TT_OK) {
     tt_diag_set(diag, status, problem->path, 0, 0, "the review could not be computed (%s)",

@@ -41,10 +41,19 @@
 #include "review_assess.h"
 #include "status.h"
 
+/* The review's verdict in brief, for the caller to report (the review's
+ * first line and its Verdict section say the same). */
+typedef struct {
+  const char *verdict;       /* "PASS", "FAIL" or "NOT ESTABLISHED" */
+  size_t checks, failed, not_established, warnings;
+  char first[600];           /* the first failing (or undecided) check in words, "" none */
+} tt_review_summary;
+
 typedef struct {
   const char *folder;        /* created if missing */
   const char *date;          /* a date line, or NULL for none */
   tt_review_inputs inputs;   /* the tables and sections beside the problem */
+  tt_review_summary *summary; /* NULL, or filled with the verdict when the review is written */
 } tt_review_options;
 
 /* Writes the review of `problem`: assesses it (review_assess.h), then

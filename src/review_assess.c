@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "review_truth.h"
+#include "review_verdict.h"
 #include "strength.h"
 
 /* ---- curves as arrays ------------------------------------------------------ */
@@ -657,6 +659,7 @@ tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *in
   if ((s = assess_models(r)) != TT_OK) return s;
   assess_approx(r);
   if ((s = assess_lumped(r)) != TT_OK) return s;
+  if ((s = tt_review_assess_truth(r)) != TT_OK) return s;
   if ((s = assess_cases(r)) != TT_OK) return s;
   assess_case_verdict(r);
   if (inputs->design != NULL && inputs->design->present) {
@@ -673,6 +676,9 @@ tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *in
     if ((s = assess_reliability(r, diag)) != TT_OK) return s;
   }
   if ((s = assess_tables(r, diag)) != TT_OK) return s;
+  if ((s = tt_review_judge(r)) != TT_OK) {
+    return tt_diag_set(diag, s, problem->path, 0, 0, "out of memory judging the review");
+  }
   return sample_curves(r, diag);
 }
 
@@ -683,6 +689,7 @@ void tt_review_release(tt_review *r) {
   }
   tt_strengths_destroy(r->strengths);
   tt_reliability_result_release(&r->mc);
+  tt_review_verdict_release(&r->verdict);
   trace_free(&r->quasi_exact);
   trace_free(&r->quasi_approx);
   trace_free(&r->quasi_conventional);

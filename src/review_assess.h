@@ -99,6 +99,67 @@ typedef struct {
   int arrested;       /* by the exact model */
 } tt_review_case;
 
+/* The truth model's damping settings a review checks every case at: the
+ * file's retardation times and the ends of the materials' bands
+ * (MODEL.md section 13), the same settings once. */
+#define TT_REVIEW_DAMPING_MAX 3
+/* The cases of the truth check: index 0 the system's snap (when the
+ * file gives a snap velocity), k + 1 load case k. */
+#define TT_REVIEW_TRUTH_CASES (1 + TT_LOAD_CASES_MAX)
+
+/* One case by the truth model at one damping setting. */
+typedef struct {
+  int present;          /* the case exists (index 0: the file has a snap velocity) */
+  int answered;         /* the truth model answered: critical velocity and response */
+  int no_equilibrium;   /* a tensioned case whose steady forces alone break it */
+  double critical_mps;  /* its lowest failing snap (0 without equilibrium; NaN unanswered) */
+  tt_snap_summary at;   /* its response at the case's snap velocity (answered) */
+} tt_review_truth_case;
+
+/* One damping setting of the truth check and every case at it. */
+typedef struct {
+  char label[48];        /* "the file's damping", "band low end", "band high end" */
+  char taus[128];        /* "tau 1e-06 s (primary), 1e-06 s (secondary), ..." */
+  double tau_s[3];       /* primary, secondary, connector */
+  int is_file;           /* the file's own retardation times */
+  char reason[TT_DIAG_MESSAGE_SIZE + 64]; /* why a case went unanswered ("" none) */
+  tt_review_truth_case cases[TT_REVIEW_TRUTH_CASES];
+} tt_review_damping;
+
+/* The status of one check of the review's verdict (review_verdict.h),
+ * in the order the verdict ranks them: a failed check fails the design,
+ * one not established (a model that could not answer, a value within a
+ * model's own resolution of its limit, a sampled probability whose
+ * interval straddles its limit) leaves it unsigned, a warning (damage or
+ * a probability beyond a named threshold where the file sets no limit)
+ * is shown but passes. */
+typedef enum {
+  TT_CHECK_FAIL = 0,
+  TT_CHECK_NOT_ESTABLISHED = 1,
+  TT_CHECK_WARNING = 2,
+  TT_CHECK_PASS = 3
+} tt_check_status;
+
+/* One row of the requirements table and item of the verdict. */
+typedef struct {
+  char requirement[112]; /* "mass_max", "load case gust (tensioned)", "system snap (slack)" */
+  char model[112];       /* who judged: "exact model", "lumped-mass model, band high end" */
+  char quantity[64];     /* "critical velocity [m/s]" */
+  char value[48], limit[48], margin[24]; /* as shown ("-": none) */
+  char broken[32], peak[32];             /* a case's damage at its snap ("" none) */
+  tt_check_status status;
+  char finding[256];     /* what failed or is not established, in words ("" passes) */
+  char fix[256];         /* what would make it pass ("" none) */
+} tt_review_check;
+
+/* The verdict: every check, and the worst of them. */
+typedef struct {
+  tt_review_check *checks; /* [count], owned */
+  size_t count;
+  size_t counts[4];        /* by tt_check_status */
+  tt_check_status overall; /* FAIL, NOT_ESTABLISHED or PASS (warnings pass) */
+} tt_review_verdict;
+
 /* A row of a table comparing two models: its label, the values, the
  * relative difference (tt_review_relative: may be infinite). */
 typedef struct {
@@ -187,6 +248,13 @@ typedef struct {
    * could not answer) */
   double lumped_case_critical[TT_LOAD_CASES_MAX];
   size_t lumped_cases_arrested;   /* snap velocity below it */
+  /* every case by the truth model at every damping setting
+   * (review_truth.h; damping_count 0 without a tether mass or a truth
+   * model that runs) */
+  size_t damping_count;
+  tt_review_damping damping[TT_REVIEW_DAMPING_MAX];
+  /* the one verdict over every check (review_verdict.h) */
+  tt_review_verdict verdict;
 
   /* the Monte Carlo of the reliability section */
   int has_reliability;

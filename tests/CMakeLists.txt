@@ -117,6 +117,8 @@ set_tests_properties(cli_review PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
 add_test(NAME model_added_as_one_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_added_as_one_file.sh
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(model_added_as_one_file PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME review_verdict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/review_verdict.sh $<TARGET_FILE:tether>)
+set_tests_properties(review_verdict PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # the truth-steered optimization on generated problems, confirmed by the
@@ -139,6 +141,50 @@ if(TARGET tether-allocfail)
   set_tests_properties(cli_alloc_fail PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS alloc
                        TIMEOUT 1200)
 endif()
+
+# Tiers (labels): fast, the README's test command (ctest -L fast -j 2,
+# under 2 minutes on 2 cores), covers every module; slow, the full forms
+# of the long property searches, the byte-for-byte regeneration of the
+# committed results and the long command-line tests; alloc, the
+# allocation-failure sweeps; mpi, the MPI build's test.  Every test has
+# exactly one tier (tier_check below).  The fast tier runs the long
+# searches in their light form as <name>_light (the sanitizer build runs
+# the full forms light already and adds no copies).
+set(tether_slow_tests test_profile test_design_reliability test_reliability_lumped cli_optimize
+    results_regenerate cli_review cli_lumped truth_steer)
+if(NOT TETHER_SANITIZE)
+  add_test(NAME test_profile_light COMMAND test_profile)
+  set_tests_properties(test_profile_light PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                       ENVIRONMENT "TETHER_TEST_PROBLEMS=4;TETHER_TEST_NO_BRACKET=1")
+  add_test(NAME test_design_reliability_light COMMAND test_design_reliability)
+  set_tests_properties(test_design_reliability_light PROPERTIES
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} ENVIRONMENT TETHER_TEST_RANDOM_DESIGNS=60)
+  add_test(NAME test_reliability_lumped_light COMMAND test_reliability_lumped)
+  set_tests_properties(test_reliability_lumped_light PROPERTIES
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} ENVIRONMENT TETHER_TEST_SAMPLES=10)
+  add_test(NAME cli_optimize_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.sh $<TARGET_FILE:tether>)
+  set_tests_properties(cli_optimize_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       ENVIRONMENT TETHER_TEST_LIGHT=1)
+  add_test(NAME truth_steer_light COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
+  set_tests_properties(truth_steer_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       ENVIRONMENT TETHER_TEST_LIGHT=1)
+  add_test(NAME cli_review_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_review.sh $<TARGET_FILE:tether>)
+  set_tests_properties(cli_review_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77
+                       ENVIRONMENT TETHER_TEST_LIGHT=1)
+  add_test(NAME cli_lumped_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
+  set_tests_properties(cli_lumped_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       ENVIRONMENT TETHER_TEST_LIGHT=1)
+endif()
+add_test(NAME tier_check COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tier_check.py ${CMAKE_BINARY_DIR})
+get_property(tether_all_tests DIRECTORY PROPERTY TESTS)
+foreach(test ${tether_all_tests})
+  get_test_property(${test} LABELS labels)
+  if(test IN_LIST tether_slow_tests)
+    set_property(TEST ${test} APPEND PROPERTY LABELS slow)
+  elseif(NOT labels)
+    set_property(TEST ${test} APPEND PROPERTY LABELS fast)
+  endif()
+endforeach()
 
 # The build with MPI: files identical on any rank count, kill and resume.
 if(TETHER_MPI)

@@ -30,6 +30,8 @@ trap 'rm -rf "$scratch"' EXIT
 kite=$root/problems/kite-100kw.yaml
 small=$root/tests/data/alloc/small.yaml
 cd "$scratch" || exit 1
+# the sweeps' progress lines (one at least every 20 s) go to the test's output
+exec 3>&1
 
 # sweep NAME MODE DIR VOLATILE COMMAND...: one sweep (MODE sweep or
 # sweep+) of COMMAND writing into DIR (relative, or - for none); VOLATILE
@@ -40,8 +42,10 @@ sweep() {
   shift 4
   local folder=()
   [ "$dir" != - ] && folder=(TETHER_ALLOC_FAIL_DIR="$dir")
+  echo "     sweep $name ..."
   env TETHER_ALLOC_FAIL="$mode" "${folder[@]}" TETHER_ALLOC_FAIL_VOLATILE="$volatile" \
-    TETHER_ALLOC_FAIL_SITES="$scratch/$name.sites" "$@" >/dev/null 2>"$scratch/$name.log"
+    TETHER_ALLOC_FAIL_SITES="$scratch/$name.sites" TETHER_ALLOC_FAIL_PROGRESS=/dev/fd/3 \
+    "$@" >/dev/null 2>"$scratch/$name.log"
 }
 
 # check_sweep NAME MODE DIR VOLATILE COMMAND...: a sweep that must find no

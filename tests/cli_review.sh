@@ -34,8 +34,14 @@ cell() {
 
 problem=problems/kite-100kw.yaml
 out=$scratch/review
-# a Pareto table to show beside the design
-"$tether" pareto "$problem" --out "$scratch/front" >/dev/null
+# a Pareto table to show beside the design (TETHER_TEST_LIGHT, the fast
+# tier: the committed front; the sweep steers every point by the lumped
+# model and takes a minute)
+if [ -n "${TETHER_TEST_LIGHT:-}" ]; then
+  mkdir -p "$scratch/front" && cp results/kite-100kw/pareto.csv "$scratch/front/pareto.csv"
+else
+  "$tether" pareto "$problem" --out "$scratch/front" >/dev/null
+fi
 if "$tether" review "$problem" --out "$out" --pareto "$scratch/front/pareto.csv" >/dev/null; then
   pass "review exits 0"
 else
@@ -147,7 +153,7 @@ if [ -z "$browser" ]; then
 fi
 timeout 120 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
   --disable-background-networking --disable-component-update --disable-sync \
-  --user-data-dir="$scratch/chrome" --window-size=1000,4500 --screenshot="$scratch/review.png" \
+  --user-data-dir="$scratch/chrome" --window-size=1000,12000 --screenshot="$scratch/review.png" \
   "file://$html" >/dev/null 2>&1
 if [ -s "$scratch/review.png" ] && python3 tests/png_check.py "$scratch/review.png" --colour >"$scratch/png"; then
   pass "Chromium renders a non-blank page, its figures in colour: $(cat "$scratch/png")"
@@ -167,19 +173,26 @@ for spec in snap-25:slack gust:tensioned brake:tensioned; do
   "$tether" simulate "$cases" --case "$name" >"$scratch/case-$name"
   label="load case $name ($state)"
   crit=$(awk -v n="  $name:" '$0 == n { c = 1 } c && $1 == "critical_velocity:" { print $2; exit }' "$scratch/cases-critical")
-  row_limit=$(cell "$scratch/cases/review.md" "$label" 3)
-  row_broken=$(cell "$scratch/cases/review.md" "$label" 6)
-  row_peak=$(cell "$scratch/cases/review.md" "$label" 7)
-  row_pass=$(cell "$scratch/cases/review.md" "$label" 5)
+  # (the case's first row is the exact model's: model, quantity, value,
+  # limit, margin, result, primaries broken, peak force)
+  row_model=$(cell "$scratch/cases/review.md" "$label" 1)
+  row_value=$(cell "$scratch/cases/review.md" "$label" 3)
+  row_broken=$(cell "$scratch/cases/review.md" "$label" 7)
+  row_peak=$(cell "$scratch/cases/review.md" "$label" 8)
+  row_pass=$(cell "$scratch/cases/review.md" "$label" 6)
   outcome=$(value outcome <"$scratch/case-$name")
-  if [ -n "$crit" ] && [ "$row_limit" = "$(six "$crit")" ] &&
-    [ "$row_broken" = "$(value broken_primaries <"$scratch/case-$name")" ] &&
+  broken=$(value broken_primaries <"$scratch/case-$name")
+  # arrested: pass, or a warning when primaries broke (no max_broken_primaries set)
+  want=pass
+  [ "$outcome" = arrested ] && [ "$broken" != 0 ] && want=warning
+  [ "$outcome" = failed ] && want=FAIL
+  if [ -n "$crit" ] && [ "$row_model" = "exact model" ] && [ "$row_value" = "$(six "$crit")" ] &&
+    [ "$row_broken" = "$broken of 100" ] &&
     [ "$row_peak" = "$(six "$(value peak_force <"$scratch/case-$name")")" ] &&
-    { { [ "$outcome" = arrested ] && [ "$row_pass" = pass ]; } ||
-      { [ "$outcome" = failed ] && [ "$row_pass" = FAIL ]; }; }; then
+    [ "$row_pass" = "$want" ]; then
     good=$((good + 1))
   else
-    fail "$label: review '$row_limit' '$row_broken' '$row_peak' '$row_pass', critical '$crit', simulate $(tr '\n' ' ' <"$scratch/case-$name")"
+    fail "$label: review '$row_model' '$row_value' '$row_broken' '$row_peak' '$row_pass', critical '$crit', simulate $(tr '\n' ' ' <"$scratch/case-$name")"
   fi
 done
 [ "$good" = 3 ] && pass "three load cases: each requirements row matches critical and simulate --case"

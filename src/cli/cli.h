@@ -206,6 +206,11 @@ int cli_finish_stdout(void);
  * TT_EXIT_FAILED with what failed said on stderr. */
 int cli_finish_summary(tt_yaml_out *summary);
 
+/* The review's verdict in a summary: verdict (PASS, FAIL, NOT
+ * ESTABLISHED), checks, failed, not_established, warnings and, when the
+ * verdict is not PASS, first (the first failing or undecided check). */
+void cli_print_verdict(tt_yaml_out *summary, const tt_review_summary *verdict);
+
 /* A --model choice: one registered model (model.h), or with `both` the
  * search model (approx) against the reference model (exact). */
 typedef struct {

@@ -279,6 +279,16 @@ int cli_refuse_input_in_folder(const char *command, const char *input, const cha
   return TT_EXIT_OK;
 }
 
+void cli_print_verdict(tt_yaml_out *y, const tt_review_summary *v) {
+  if (v->verdict == NULL) return;
+  tt_yaml_out_string(y, "verdict", v->verdict);
+  tt_yaml_out_uint(y, "checks", v->checks);
+  tt_yaml_out_uint(y, "failed", v->failed);
+  tt_yaml_out_uint(y, "not_established", v->not_established);
+  tt_yaml_out_uint(y, "warnings", v->warnings);
+  if (v->first[0] != '\0') tt_yaml_out_string(y, "first", v->first);
+}
+
 int cli_progress_wanted(int forced) { return forced || isatty(STDERR_FILENO); }
 
 void cli_write_units(tt_yaml_out *y, const tt_units_stats *stats) {

@@ -60,6 +60,7 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
   tt_yaml_out_string(&y, "review", result.folder);
   tt_yaml_out_string(&y, "html", "review.html");
   tt_yaml_out_string(&y, "markdown", "review.md");
+  cli_print_verdict(&y, &result.verdict);
   if (result.pareto_csv[0]) tt_yaml_out_string(&y, "pareto", result.pareto_csv);
   if (result.profile_csv[0]) tt_yaml_out_string(&y, "profile", result.profile_csv);
   return cli_finish_summary(&y);

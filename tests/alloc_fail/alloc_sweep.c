@@ -444,6 +444,9 @@ static void report(const sweep *w, int persistently, size_t jobs, size_t reached
   fprintf(stderr, "alloc-fail sweep: %lu defects, %.1f s on %zu processes\n", w->defects, seconds, jobs);
 }
 
+/* the longest a sweep goes without a progress line [s] */
+#define PROGRESS_SECONDS 20.0
+
 static size_t jobs_wanted(const char *folder) {
   /* an absolute output folder is shared: one run at a time */
   if (folder != NULL && folder[0] == '/') return 1;
@@ -517,7 +520,24 @@ int alloc_sweep_drive(int persistently) {
 
   unsigned long next = 1;
   size_t busy = 0;
+  /* TETHER_ALLOC_FAIL_PROGRESS: a file (the test's own standard output,
+   * /dev/fd/3) that gets a line at least every PROGRESS_SECONDS, so a long
+   * sweep is seen to move */
+  const char *progress_path = getenv("TETHER_ALLOC_FAIL_PROGRESS");
+  FILE *progress = progress_path != NULL ? fopen(progress_path, "a") : NULL;
+  double last_progress = 0;
   while (next <= w.total || busy > 0) {
+    if (progress != NULL) {
+      struct timespec now;
+      clock_gettime(CLOCK_MONOTONIC, &now);
+      const double elapsed = (double)(now.tv_sec - started.tv_sec) + 1e-9 * (double)(now.tv_nsec - started.tv_nsec);
+      if (elapsed - last_progress >= PROGRESS_SECONDS) {
+        fprintf(progress, "     ... %lu of %lu runs, %lu defects, %.0f s\n", next - 1, w.total,
+                w.defects, elapsed);
+        fflush(progress);
+        last_progress = elapsed;
+      }
+    }
     for (size_t k = 0; k < jobs && next <= w.total; ++k) {
       slot *s = &slots[k];
       if (s->pid != 0) continue;
@@ -538,6 +558,7 @@ int alloc_sweep_drive(int persistently) {
       --busy;
     }
   }
+  if (progress != NULL) fclose(progress);
   clock_gettime(CLOCK_MONOTONIC, &ended);
   report(&w, persistently, jobs, reached_sites, sites_path,
          (double)(ended.tv_sec - started.tv_sec) + 1e-9 * (double)(ended.tv_nsec - started.tv_nsec));

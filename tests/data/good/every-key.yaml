@@ -31,7 +31,8 @@ tether:
   connector: {material: uhmwpe, area: 3.5e-5, length: 0.1}
   scatter: {weibull_modulus: 12, seed: 7}
 load_cases:
-  - {name: gust, snap_velocity: 15, airborne_force: 400, station_force: 50, initial_state: tensioned}
+  - {name: gust, snap_velocity: 15, airborne_force: 400, station_force: 50, initial_state: tensioned,
+     max_broken_primaries: 3}
 lumped: {segments_per_element: 2, damping_ratio: 0.02, tolerance: 1.0e-5, initial_velocity: rest}
 design:
   objective: mass
