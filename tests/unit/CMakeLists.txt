@@ -1,0 +1,15 @@
+# Unit tests: one program per module that has no test of its own
+# (tests/unit/test_<module>.c), each checking the contract of its header
+# against independent expectations.  Every one is in the fast tier: well
+# under a second each, also under the sanitizers.
+function(tether_unit_test module)
+  set(name test_${module})
+  add_executable(${name} ${name}.c)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(${name} PRIVATE tethercore PkgConfig::GSL tether_warnings tether_sanitizers)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS fast
+                       TIMEOUT 60)
+endfunction()
+
+tether_unit_test(numfmt)
