@@ -13,3 +13,4 @@ function(tether_unit_test module)
 endfunction()
 
 tether_unit_test(numfmt)
+tether_unit_test(utf8)
