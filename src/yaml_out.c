@@ -2,6 +2,7 @@
 #include "yaml_out.h"
 
 #include <inttypes.h>
+#include <regex.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,6 +15,31 @@ static void emit(tt_yaml_out *out, yaml_event_t *event) {
     return;
   }
   if (!yaml_emitter_emit(&out->emitter, event)) out->failed = 1;
+}
+
+/* 1 when a YAML 1.1 or 1.2 reader would resolve `text`, written as a
+ * plain scalar, as something other than a string: null, a boolean, a
+ * number (any base, sexagesimal, .inf, .nan), a date, a merge key.
+ * libyaml's emitter does not know these types and writes such a string
+ * plain ("description: yes" reads back as true). */
+static int resolves_as_non_string(const char *text) {
+  static const char *const words[] = {
+      "", "~", "null", "Null", "NULL", "true", "True", "TRUE", "false", "False", "FALSE",
+      "yes", "Yes", "YES", "no", "No", "NO", "on", "On", "ON", "off", "Off", "OFF",
+      "y", "Y", "n", "N", "<<", "="};
+  for (size_t i = 0; i < sizeof words / sizeof words[0]; ++i) {
+    if (strcmp(text, words[i]) == 0) return 1;
+  }
+  if (strchr("+-.0123456789", text[0]) == NULL) return 0;
+  static const char number_or_date[] =
+      "^([-+]?(0b[01_]+|0o?[0-7_]+|0x[0-9a-fA-F_]+|[0-9][0-9_]*(:[0-5]?[0-9])*(\\.[0-9_]*)?"
+      "([eE][-+]?[0-9]+)?|\\.[0-9_]+([eE][-+]?[0-9]+)?|\\.(inf|Inf|INF|nan|NaN|NAN))"
+      "|[0-9]{4}-[0-9]{1,2}-[0-9]{1,2}([Tt ].*)?)$";
+  regex_t pattern;
+  if (regcomp(&pattern, number_or_date, REG_EXTENDED | REG_NOSUB) != 0) return 1; /* quote */
+  const int match = regexec(&pattern, text, 0, NULL, 0) == 0;
+  regfree(&pattern);
+  return match;
 }
 
 static void scalar(tt_yaml_out *out, const char *text, int plain) {
@@ -29,9 +55,13 @@ static void scalar(tt_yaml_out *out, const char *text, int plain) {
     }
     text = repaired;
   }
+  /* a string YAML would read as another type is quoted (single quotes,
+   * or double ones where the text needs escapes) */
+  const yaml_scalar_style_t style = plain                           ? YAML_PLAIN_SCALAR_STYLE
+                                    : resolves_as_non_string(text) ? YAML_SINGLE_QUOTED_SCALAR_STYLE
+                                                                   : YAML_ANY_SCALAR_STYLE;
   const int made = yaml_scalar_event_initialize(&event, NULL, NULL, (yaml_char_t *)(uintptr_t)text,
-                                                (int)strlen(text), 1, 1,
-                                                plain ? YAML_PLAIN_SCALAR_STYLE : YAML_ANY_SCALAR_STYLE);
+                                                (int)strlen(text), 1, 1, style);
   free(repaired);
   if (!made) {
     out->failed = 1; /* the text is UTF-8 here: out of memory */

@@ -14,3 +14,4 @@ endfunction()
 
 tether_unit_test(numfmt)
 tether_unit_test(utf8)
+tether_unit_test(yaml_out)
