@@ -180,7 +180,9 @@ tt_status tt_make_directories(const char *path, tt_diag *diag) {
   char *copy = strdup(path);
   if (copy == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
   tt_status status = TT_OK;
-  for (char *p = copy + 1;; ++p) {
+  /* (from the second byte: a leading '/' is the root, not a folder to
+   * make; the empty path has none, and fails at its end) */
+  for (char *p = copy[0] != '\0' ? copy + 1 : copy;; ++p) {
     if (*p == '/' || *p == '\0') {
       const char saved = *p;
       *p = '\0';
