@@ -292,7 +292,8 @@ tt_status tt_schema_integer(tt_schema *ctx, const yaml_node_t *node, const char 
                                      ? ~0ULL
                                      : (unsigned long long)spec->max;
   if (errno == ERANGE || value > max ||
-      (spec->lower == TT_LOWER_AT_LEAST && (double)value < spec->min)) {
+      (spec->lower == TT_LOWER_AT_LEAST && (double)value < spec->min) ||
+      (spec->lower == TT_LOWER_POSITIVE && !((double)value > spec->min))) {
     return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' is %s: must be a whole number %s",
                    where, text, allowed);
   }
