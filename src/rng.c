@@ -29,6 +29,9 @@ uint64_t tt_rng_next(tt_rng *rng) {
 }
 
 double tt_rng_uniform_open(tt_rng *rng) {
-  /* 53 random bits, shifted by half a unit: strictly inside (0, 1). */
-  return ((double)(tt_rng_next(rng) >> 11) + 0.5) * 0x1.0p-53;
+  /* 53 random bits, shifted by half a unit: strictly inside (0, 1).  But
+   * 2^53 - 1/2 needs 54 bits and rounds to 2^53 (to even): the top value
+   * is the largest double below 1 instead (every other value unchanged). */
+  const double u = ((double)(tt_rng_next(rng) >> 11) + 0.5) * 0x1.0p-53;
+  return u < 1.0 ? u : 0x1.fffffffffffffp-1;
 }
