@@ -9,8 +9,9 @@
 #include "run.h"
 #include "yaml_out.h"
 
-/* Writes algorithm, local_algorithm, max_evaluations, relative_tolerance
- * and seed of `spec`, then tool_version, nlopt_version, libyaml_version,
+/* Writes algorithm, local_algorithm, max_evaluations, relative_tolerance,
+ * seed and feasibility_tolerance of `spec` (its optimizer rows but
+ * recheck_tolerance), then tool_version, nlopt_version, libyaml_version,
  * input and input_sha256 of `problem`, into the current mapping. */
 void tt_provenance_write(tt_yaml_out *y, const tt_design_spec *spec, const tt_problem *problem);
 
