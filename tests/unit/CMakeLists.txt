@@ -24,3 +24,4 @@ tether_unit_test(figure)
 tether_unit_test(provenance)
 # the tool's version as project() names it, to compare with what is written
 target_compile_definitions(test_provenance PRIVATE PROJECT_VERSION="${PROJECT_VERSION}")
+tether_unit_test(problem_write)
