@@ -85,6 +85,22 @@ static const char *scalar_text(const yaml_node_t *node) {
                                                         : NULL;
 }
 
+/* `text` with its line breaks and tabs as \n, \r, \t, for a one-line label. */
+static const char *label(const char *text, char *out, size_t size) {
+  size_t n = 0;
+  for (const char *p = text; *p && n + 3 < size; ++p) {
+    const char *escape = *p == '\n' ? "\\n" : *p == '\r' ? "\\r" : *p == '\t' ? "\\t" : NULL;
+    if (escape != NULL) {
+      out[n++] = escape[0];
+      out[n++] = escape[1];
+    } else {
+      out[n++] = *p;
+    }
+  }
+  out[n] = '\0';
+  return out;
+}
+
 static void write_tricky(tt_yaml_out *y) {
   char key[32];
   for (size_t i = 0; i < TRICKY_COUNT; ++i) {
@@ -110,22 +126,23 @@ static void test_strings(void) {
                       list->data.sequence.items.top - list->data.sequence.items.start ==
                           (long)TRICKY_COUNT;
   check_true(list_ok, "the string list has its %zu items", TRICKY_COUNT);
-  char key[32];
+  char key[32], shown[96];
   for (size_t i = 0; i < TRICKY_COUNT; ++i) {
     snprintf(key, sizeof key, "s%zu", i);
+    label(tricky[i], shown, sizeof shown);
     const yaml_node_t *value = lookup(&doc, root, key);
     const yaml_node_t *item =
         list_ok ? yaml_document_get_node(&doc, list->data.sequence.items.start[i]) : NULL;
     const char *back = scalar_text(value);
     const int quoted = value != NULL && value->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
     check_true(back != NULL && strcmp(back, tricky[i]) == 0 && (quoted || !needs_quotes(tricky[i])),
-               "string \"%s\" reads back as itself%s", tricky[i],
+               "string \"%s\" reads back as itself%s", shown,
                needs_quotes(tricky[i]) ? ", quoted" : "");
     const char *item_back = scalar_text(item);
     const int item_quoted = item != NULL && item->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
     check_true(item_back != NULL && strcmp(item_back, tricky[i]) == 0 &&
                    (item_quoted || !needs_quotes(tricky[i])),
-               "list item \"%s\" reads back as itself", tricky[i]);
+               "list item \"%s\" reads back as itself", shown);
   }
   const char *latin1 = scalar_text(lookup(&doc, root, "latin1"));
   check_true(latin1 != NULL && strcmp(latin1, "caf" TT_UTF8_REPLACEMENT " " TT_UTF8_REPLACEMENT) == 0,
