@@ -460,7 +460,7 @@ static tt_status approx_response(const tt_model *model, const tt_snap_setup *set
   return tt_approx_summary(setup, law_of(model), out);
 }
 
-/* The validated domain (README: The approximate model; tests/test_approx.c):
+/* The validated domain (src/MODEL.md section 5; tests/test_approx.c):
  * outside it the model has been measured far off (45 % on the critical
  * velocity at D / l_p = 20 % and 0.6 P_p, results/compare/large-slack.md,
  * and more beyond). */

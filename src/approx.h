@@ -55,8 +55,8 @@
  * TT_APPROX_TRACTION_MAX x P_p. */
 #define TT_APPROX_SLACK_RATIO_MAX 0.10
 #define TT_APPROX_TRACTION_MAX (1.0 / 1.5)
-/* Its stated accuracy against the exact model inside that domain (README:
- * The approximate model): its record's accuracy. */
+/* Its stated accuracy against the exact model inside that domain
+ * (src/MODEL.md section 5): its record's accuracy. */
 #define TT_APPROX_ACCURACY 0.05
 
 typedef struct {

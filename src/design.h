@@ -141,7 +141,7 @@ typedef enum {
  * built-in one. */
 #define TT_CON_KEYED TT_CON_LOAD_CASES
 
-/* Defaults of the design section (README, Optimization). */
+/* Defaults of the design section (src/MODEL.md section 6). */
 #define TT_DEFAULT_SAFETY_FACTOR 1.0
 #define TT_DEFAULT_ALGORITHM TT_ALGORITHM_GN_ISRES
 #define TT_DEFAULT_LOCAL_ALGORITHM TT_ALGORITHM_LN_COBYLA

@@ -5,7 +5,7 @@
  * the same rows to write the values back as YAML (optimum.yaml, a Pareto
  * point, the settings blocks of optimize.yaml), as prose for a report, and
  * as the Markdown reference of the problem file (`tether keys`,
- * docs/problem-file.md).  Rows without storage are left to the section's
+ * problems/README.md).  Rows without storage are left to the section's
  * own writer. */
 #ifndef TT_KEY_ROWS_H
 #define TT_KEY_ROWS_H

@@ -1726,7 +1726,7 @@ static const tt_key_spec lumped_rows[] = {LUMPED_KEYS(TT_KEY_ROW)};
 static const tt_key_table lumped_keys = {
     "lumped",
     "Optional: the settings of the lumped-mass model (`--model lumped`, `design.truth_model: "
-    "lumped`; README, Tether inertia).",
+    "lumped`; src/MODEL.md section 13).",
     lumped_rows, TT_KEY_COUNT(lumped_rows), 0};
 
 _Static_assert(sizeof(tt_lumped_options) <= TT_MODEL_OPTIONS_SIZE,

@@ -161,7 +161,7 @@ enum { SCATTER_KEYS(TT_KEY_ID) };
 static const tt_key_spec scatter_keys[] = {SCATTER_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_scatter_keys = {
     "tether.scatter",
-    "Optional: strength scatter of this one tether, one realisation (README, Problem files).",
+    "Optional: strength scatter of this one tether, one realisation (src/MODEL.md section 10).",
     scatter_keys, TT_KEY_COUNT(scatter_keys), 0};
 
 #define TETHER_KEYS(X)                                                                        \
@@ -210,7 +210,7 @@ static const tt_key_choice initial_states[] = {
 enum { CASE_KEYS(TT_KEY_ID) };
 static const tt_key_spec case_keys[] = {CASE_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_load_case_keys = {
-    "load_cases[]", "A scenario a review asks about (README, Load cases); 1 to 64 of them.",
+    "load_cases[]", "A scenario a review asks about (src/MODEL.md section 12); 1 to 64 of them.",
     case_keys, TT_KEY_COUNT(case_keys), 0};
 
 #define TOP_KEYS(X)                                                                           \
@@ -227,12 +227,12 @@ const tt_key_table tt_load_case_keys = {
   X(TOP_TETHER, "tether", TT_KIND_MAPPING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
     "the tailored tether", .table = &tt_tether_keys)                                           \
   X(TOP_DESIGN, "design", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
-    "the design space and optimizer settings (README, Optimization)",                        \
+    "the design space and optimizer settings (src/MODEL.md section 6)",                        \
     .table = &tt_design_keys)                                                                \
   X(TOP_PARETO, "pareto", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                  \
-    "a Pareto sweep; needs design (README, Pareto fronts)", .table = &tt_pareto_keys)        \
+    "a Pareto sweep; needs design (src/MODEL.md section 7)", .table = &tt_pareto_keys)        \
   X(TOP_RELIABILITY, "reliability", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",        \
-    "strength scatter as a design criterion (README, Reliability under strength scatter)",   \
+    "strength scatter as a design criterion (src/MODEL.md sections 10 and 11)",   \
     .table = &tt_reliability_keys)                                                           \
   X(TOP_LOAD_CASES, "load_cases", TT_KIND_SEQUENCE, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",         \
     "a list of scenarios", .table = &tt_load_case_keys)                                             \

@@ -4,7 +4,7 @@
  * tt_problem_keys is the top of the tree of key tables the loader walks:
  * every section's rows are reached from it through its mapping rows
  * (key_rows.h documents and walks them: `tether keys`,
- * docs/problem-file.md, the keys_documented test). */
+ * problems/README.md, the keys_documented test). */
 #ifndef TT_PROBLEM_LOAD_H
 #define TT_PROBLEM_LOAD_H
 

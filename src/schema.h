@@ -75,7 +75,7 @@ struct tt_schema_s;
 
 /* A row: one key of a section, described once.  The fields up to `unit`
  * check the value (and write the "allowed: ..." texts); `help` documents
- * it (`tether keys`, docs/problem-file.md); the rest say where the value
+ * it (`tether keys`, problems/README.md); the rest say where the value
  * is stored, when it is written back, and what a mapping row holds. */
 typedef struct tt_key_spec {
   const char *key;

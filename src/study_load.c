@@ -46,7 +46,7 @@ static const tt_key_spec pareto_keys[] = {PARETO_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_pareto_keys = {
     "pareto",
     "Optional, needs design: an epsilon-constraint sweep; every point is optimized with the "
-    "design section's variables, constraints and optimizer (README, Pareto fronts).  Not "
+    "design section's variables, constraints and optimizer (src/MODEL.md section 7).  Not "
     "written into an optimum or a point file: they are one design each.",
     pareto_keys, TT_KEY_COUNT(pareto_keys), 0};
 
@@ -139,7 +139,7 @@ static tt_status check_algorithm(tt_schema *ctx, const yaml_node_t *node, const 
 enum { OPTIMIZER_KEYS(TT_KEY_ID) };
 static const tt_key_spec optimizer_keys[] = {OPTIMIZER_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_optimizer_keys = {
-    "design.optimizer", "Optional: the optimizer's settings (README, Optimization).",
+    "design.optimizer", "Optional: the optimizer's settings (src/MODEL.md section 6).",
     optimizer_keys, TT_KEY_COUNT(optimizer_keys), 0};
 
 static const tt_key_choice objective_choices[] = {
@@ -184,7 +184,7 @@ _Static_assert((int)DES_OBJECTIVE == (int)TT_DESIGN_KEY_OBJECTIVE && (int)DES_TR
 static const tt_key_spec design_keys[] = {DESIGN_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_design_keys = {
     "design",
-    "Optional: the design space, its constraints and the optimizer (README, Optimization).",
+    "Optional: the design space, its constraints and the optimizer (src/MODEL.md section 6).",
     design_keys, TT_KEY_COUNT(design_keys), 0};
 
 const tt_key_choice tt_job_choices[TT_JOB_CHOICES] = {
@@ -607,8 +607,8 @@ enum { RELIABILITY_KEYS(TT_KEY_ID) };
 static const tt_key_spec reliability_keys[] = {RELIABILITY_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_reliability_keys = {
     "reliability",
-    "Optional: strength scatter as the design criterion, sampled by Monte Carlo (README, "
-    "Reliability under strength scatter); needed by a design for reliability.",
+    "Optional: strength scatter as the design criterion, sampled by Monte Carlo (src/MODEL.md "
+    "sections 10 and 11); needed by a design for reliability.",
     reliability_keys, TT_KEY_COUNT(reliability_keys), 0};
 
 tt_status tt_study_load_reliability(tt_schema *ctx, yaml_node_t *map, tt_study *study) {

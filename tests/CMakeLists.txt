@@ -15,7 +15,7 @@ tether_test(test_chain)
 tether_test(test_arc)
 tether_test(test_loader)
 # One description per key: every key the loader accepts has help text, is
-# in docs/problem-file.md and is written back by the optimum writer.
+# in problems/README.md and is written back by the optimum writer.
 add_executable(test_keys test_keys.c)
 target_link_libraries(test_keys PRIVATE tethercore PkgConfig::YAML tether_warnings tether_sanitizers)
 add_test(NAME keys_documented COMMAND test_keys)
@@ -79,10 +79,10 @@ add_test(NAME function_length COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/functi
 add_test(NAME function_length_self_test COMMAND python3
          ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py --self-test)
 
-# docs/problem-file.md is what `tether keys` prints (regenerate it with
-# `tether keys > docs/problem-file.md`).
+# problems/README.md is what `tether keys` prints (regenerate it with
+# `./build/tether keys > problems/README.md`).
 add_test(NAME problem_file_docs COMMAND bash -c "\"$1\" keys | diff -u \"$2\" -" problem_file_docs
-         $<TARGET_FILE:tether> ${CMAKE_SOURCE_DIR}/docs/problem-file.md)
+         $<TARGET_FILE:tether> ${CMAKE_SOURCE_DIR}/problems/README.md)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,8 +2,8 @@
  *
  * Walks the key tables the loader reads (problem_load.h) and checks that
  * every key the loader accepts
- *  - has help text and appears, in its section, in docs/problem-file.md,
- *    which is what `tether keys` generates;
+ *  - has help text and appears, in its section, in the key reference
+ *    that ends problems/README.md, which is what `tether keys` generates;
  *  - is given, with a value other than its default, by
  *    data/good/every-key.yaml (so that the next checks see it);
  *  - is written back by the optimum writer (tt_problem_write), with the
@@ -31,7 +31,7 @@
 #include "study_load.h"
 
 #define EVERY_KEY "data/good/every-key.yaml"
-#define DOCS "../docs/problem-file.md"
+#define DOCS "../problems/README.md"
 
 /* ---- every row ------------------------------------------------------------- */
 
@@ -229,9 +229,16 @@ static void check_help_and_docs(const row_set *set) {
   if (generated != NULL && tt_key_rows_markdown(generated, problem_keys()) == 0) {
     fresh = stream_text(generated, &generated_length);
   }
-  check_true(fresh != NULL && generated_length == length && memcmp(fresh, docs, length) == 0,
-             "%s is what `tether keys` writes now (regenerate it: tether keys > docs/problem-file.md)",
+  /* the file is the guide `tether keys` prints, then the generated key
+   * reference (problem_file_docs checks the whole against `tether keys`) */
+  const int ends_with_reference =
+      fresh != NULL && generated_length < length &&
+      memcmp(fresh, docs + (length - generated_length), generated_length) == 0;
+  check_true(ends_with_reference,
+             "%s ends with the key reference the loader's rows give now (regenerate it: "
+             "./build/tether keys > problems/README.md)",
              DOCS);
+  const char *reference = ends_with_reference ? docs + (length - generated_length) : docs;
   for (size_t i = 0; i < set->count; ++i) {
     char path[160];
     row_path(path, sizeof path, set, i);
@@ -242,7 +249,7 @@ static void check_help_and_docs(const row_set *set) {
     const char *table_path = set->table[i]->path;
     snprintf(heading, sizeof heading, "\n## `%s`\n", table_path[0] ? table_path : "(top level)");
     snprintf(line, sizeof line, "\n| `%s` |", row->key);
-    const char *section = strstr(docs, heading);
+    const char *section = strstr(reference, heading);
     const char *next = section != NULL ? strstr(section + 1, "\n## ") : NULL;
     const char *found = section != NULL ? strstr(section, line) : NULL;
     check_true(found != NULL && (next == NULL || found < next), "%s is documented in %s", path,

@@ -211,7 +211,8 @@ int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
 }
 
 int cli_no_section(const char *path, const char *section, const char *keys, tt_problem *problem) {
-  fprintf(stderr, "%s:1:1: error: the file has no %s (%s; see README)\n", path, section, keys);
+  fprintf(stderr, "%s:1:1: error: the file has no %s (%s; see problems/README.md)\n", path,
+          section, keys);
   tt_problem_destroy(problem);
   return TT_EXIT_INPUT;
 }

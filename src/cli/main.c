@@ -41,7 +41,7 @@ static void print_help(FILE *out) {
   }
   fprintf(out,
           "\n"
-          "FILE is a problem in YAML (see README.md).  Exit codes: 0 success,\n"
+          "FILE is a problem in YAML (see problems/README.md).  Exit codes: 0 success,\n"
           "1 a run that failed, 2 bad input or usage.\n");
 }
 
