@@ -83,6 +83,11 @@ add_test(NAME function_length_self_test COMMAND python3
 # `./build/tether keys > problems/README.md`).
 add_test(NAME problem_file_docs COMMAND bash -c "\"$1\" keys | diff -u \"$2\" -" problem_file_docs
          $<TARGET_FILE:tether> ${CMAKE_SOURCE_DIR}/problems/README.md)
+# src/cli/COMMANDS.md holds every command's --help text as the program
+# prints it (`tether help --markdown`; regenerate the block with
+# `bash tests/commands_doc.sh build/tether src/cli/COMMANDS.md --write`).
+add_test(NAME commands_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/commands_doc.sh
+         $<TARGET_FILE:tether> ${CMAKE_SOURCE_DIR}/src/cli/COMMANDS.md)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

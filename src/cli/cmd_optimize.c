@@ -16,11 +16,15 @@
 static const char *optimize_help =
     "usage: tether optimize FILE [--out DIR] [--threads N] [--progress]\n"
     "\n"
-    "Optimizes the tether of FILE over its design: section (README: Optimization):\n"
-    "a global search and a local polish with the approximate model, whole cell\n"
-    "counts settled and every optimum re-checked with the exact model.  Writes\n"
-    "DIR/optimum.yaml, DIR/optimize.yaml, DIR/history.csv and DIR/optimize.md\n"
-    "(default DIR: results/<name>/) and prints a short YAML summary.  On a\n"
+    "Optimizes the tether of FILE over its design: section (src/MODEL.md section\n"
+    "6): the whole profile over the cell count, a global search and a local\n"
+    "polish with the approximate model, every optimum re-checked with the exact\n"
+    "model; with design.truth_model: lumped every round's optimum is checked by\n"
+    "the lumped-mass model in every load case and corrected (section 14).\n"
+    "Writes DIR/optimum.yaml (a problem file whose tether is the optimum),\n"
+    "DIR/optimize.yaml, DIR/history.csv, DIR/profile.csv and DIR/optimize.md\n"
+    "(default DIR: results/<name>/) and prints a YAML summary: status, the\n"
+    "objective by both models and their gap, cells, evaluations, run_time.  On a\n"
     "terminal, progress goes to stderr.  Ctrl-C stops cleanly and writes the best\n"
     "design so far with status interrupted.  Exit code 0 when a feasible optimum\n"
     "was found, 1 when none was (infeasible) or the run was interrupted.  A design\n"
@@ -37,7 +41,9 @@ static const char *run_help =
     "Does what the file's job: key says: optimize (as `tether optimize FILE`, then\n"
     "the review of the optimum in results/<name>/review/), pareto (as `tether\n"
     "pareto FILE`, then the review with the front), review (as `tether review\n"
-    "FILE`), capacity, simulate or critical (as those commands with no options).\n";
+    "FILE`), capacity, simulate, critical or reliability (as those commands with\n"
+    "no options).  The review follows an optimize job also when it found no\n"
+    "feasible design (its verdict says so); the exit code is the job's.\n";
 
 static void show_progress(const tt_optimize_progress *p, void *user) {
   (void)user;

@@ -41,7 +41,9 @@ static const char *simulate_help =
     "                    (lumped: force_station_N, the station end's tension, before\n"
     "                    stage; a row every step past each grid time and every event)\n"
     "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
-    "                    one row per event (taut, break, failure, arrest)\n"
+    "                    one row per event (taut, break, failure, arrest, and\n"
+    "                    yield where the approximate model enters or leaves its\n"
+    "                    yield line)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
 /* The open files of one response: every row sample a history row, every

@@ -23,7 +23,7 @@ static const command_entry commands[] = {
     {"critical", tt_cmd_critical, "critical snap velocity: the smallest that breaks the tether"},
     {"compare", tt_cmd_compare, "approximate against exact model over cells and velocities"},
     {"bench", tt_cmd_bench, "time repeated summary evaluations of a model"},
-    {"keys", tt_cmd_keys, "the reference of every problem-file key (Markdown)"},
+    {"keys", tt_cmd_keys, "the problem-file reference, problems/README.md (Markdown)"},
 };
 
 static void print_help(FILE *out) {
@@ -33,16 +33,44 @@ static void print_help(FILE *out) {
           "usage: tether COMMAND FILE [options]\n"
           "       tether COMMAND --help\n"
           "       tether --help | --version\n"
+          "       tether help --markdown   (every command's help: src/cli/COMMANDS.md)\n"
           "\n"
           "commands:\n",
           TT_VERSION);
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i) {
-    fprintf(out, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fprintf(out, "  %-12s %s\n", commands[i].name, commands[i].summary);
   }
   fprintf(out,
           "\n"
           "FILE is a problem in YAML (see problems/README.md).  Exit codes: 0 success,\n"
           "1 a run that failed, 2 bad input or usage.\n");
+}
+
+/* `tether help --markdown`: the generated part of src/cli/COMMANDS.md: an
+ * index, then the program's help and every command's `--help` text, each
+ * verbatim in a fenced block (tests/commands_doc.sh checks the file against
+ * it).  Returns an exit code. */
+static int print_markdown(void) {
+  const size_t count = sizeof commands / sizeof commands[0];
+  fputs("- [`tether --help`](#tether---help)\n", stdout);
+  for (size_t i = 0; i < count; ++i) {
+    printf("- [`tether %s`](#tether-%s): %s\n", commands[i].name, commands[i].name,
+           commands[i].summary);
+  }
+  fputs("\n### `tether --help`\n\n```text\n", stdout);
+  print_help(stdout);
+  fputs("```\n", stdout);
+  for (size_t i = 0; i < count; ++i) {
+    printf("\n### `tether %s`\n\n```text\n", commands[i].name);
+    if (fflush(stdout) != 0) return cli_finish_stdout();
+    char name[32], help[] = "--help";
+    snprintf(name, sizeof name, "%s", commands[i].name);
+    char *args[] = {name, help, NULL};
+    const int code = commands[i].run(2, args);
+    if (code != TT_EXIT_OK) return code;
+    fputs("```\n", stdout);
+  }
+  return cli_finish_stdout();
 }
 
 static int run_command(int argc, char **argv) {
@@ -51,6 +79,9 @@ static int run_command(int argc, char **argv) {
     return TT_EXIT_INPUT;
   }
   const char *name = argv[1];
+  if (strcmp(name, "help") == 0 && argc == 3 && strcmp(argv[2], "--markdown") == 0) {
+    return print_markdown();
+  }
   if (cli_is_help(name) || strcmp(name, "help") == 0) {
     print_help(stdout);
     return cli_finish_stdout();
