@@ -68,7 +68,7 @@ add_test(NAME test_headers COMMAND test_headers)
 
 # The include graph of src/: no cycle, no include against the layering.
 add_test(NAME include_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py
-         ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/README.md)
+         ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/README.md)
 # ... and it catches what it is for, planted in a copy
 add_test(NAME include_layers_planted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/include_layers_planted.sh
          ${CMAKE_SOURCE_DIR})

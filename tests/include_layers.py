@@ -85,7 +85,7 @@ def summary_of(src, module):
 
 
 def architecture(src):
-    """The README's layer table, top layer first, generated from LAYERS
+    """src/README.md's layer table, top layer first, generated from LAYERS
     and each module's header (and the files a module is split into)."""
     parts = {}
     for part, module in sorted(PARTS.items()):
@@ -113,12 +113,12 @@ README_END = "<!-- end of the generated architecture -->\n"
 def check_readme(src, readme):
     text = open(readme, encoding="utf-8").read()
     begin, end = text.find(README_BEGIN), text.find(README_END)
-    check(begin >= 0 and end > begin, "the README has the generated architecture block")
+    check(begin >= 0 and end > begin, "%s has the generated architecture block" % readme)
     if begin >= 0 and end > begin:
         block = text[begin + len(README_BEGIN):end]
         check(block == architecture(src),
-              "the README's layer table is the one the layering and the headers give "
-              "(regenerate it with --architecture)")
+              "%s's layer table is the one the layering and the headers give "
+              "(regenerate it with --architecture)" % readme)
 
 
 def main():
@@ -204,7 +204,7 @@ def main():
                 stray.append("%s (%s)" % (os.path.relpath(f, src), token))
     check(not stray, "one model table: no model enum elsewhere%s" %
           ("" if not stray else ": " + ", ".join(stray)))
-    # every module has its summary, and the README's table is generated
+    # every module has its summary, and src/README.md's table is generated
     for layer, modules in LAYERS:
         for module in modules:
             if module != "version":
