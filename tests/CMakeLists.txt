@@ -88,6 +88,11 @@ add_test(NAME problem_file_docs COMMAND bash -c "\"$1\" keys | diff -u \"$2\" -"
 # `bash tests/commands_doc.sh build/tether src/cli/COMMANDS.md --write`).
 add_test(NAME commands_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/commands_doc.sh
          $<TARGET_FILE:tether> ${CMAKE_SOURCE_DIR}/src/cli/COMMANDS.md)
+# README.md is a guide of at most 300 lines with the two quick-start
+# commands, and every link between it and the references beside the code
+# (src/cli/COMMANDS.md, problems/README.md, tests/README.md, src/README.md)
+# reaches a file and a heading that exist.
+add_test(NAME docs_guide COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.py ${CMAKE_SOURCE_DIR})
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
