@@ -15,13 +15,14 @@ static const char *check_help =
     "\n"
     "Validates a problem file and prints, as YAML, the derived quantities of\n"
     "its tether: cells, unstretched length [m], mass [kg], the stage stiffness\n"
-    "range [N/m], the slack D [m], the primary's elongation at break [m] and the\n"
-    "tailoring margin (D minus that elongation) [m]; with a design: section,\n"
-    "`design_constraints:`, each constraint on the file's own tether by the exact\n"
-    "model (value, limit, margin, state) and whether it is feasible; and\n"
-    "`warnings:`, the values\n"
-    "that are valid but implausible for a tether (a modulus below 1 GPa, ...: the\n"
-    "usual unit slips; also on stderr, as for every command).  Exit code 2, with\n"
+    "range [N/m], the slack D [m], the primary's elongation at break [m], the\n"
+    "tailoring margin (D minus that elongation) [m] and its ratio, and the\n"
+    "strength ratio Ps/Pp (with scatter also the weakest and strongest drawn\n"
+    "primary); with a design: section, `design_constraints:`, each constraint on\n"
+    "the file's own tether by the exact model (value, limit, margin, state) and\n"
+    "whether it is feasible; and `warnings:`, the values that are valid but\n"
+    "implausible for a tether (a modulus below 1 GPa, ...: the usual unit slips;\n"
+    "also on stderr, as for every command).  Exit code 2, with\n"
     "file:line:column, on any invalid input.\n";
 
 int tt_cmd_check(int argc, char **argv) {

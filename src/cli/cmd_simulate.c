@@ -39,11 +39,13 @@ static const char *simulate_help =
     "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
     "                    every event instant, a uniform grid, and each stage's curve\n"
     "                    (lumped: force_station_N, the station end's tension, before\n"
-    "                    stage; a row every step past each grid time and every event)\n"
+    "                    stage; a row every step past each grid time and every event);\n"
+    "                    one model and one case: not with --model both, nor with\n"
+    "                    every load case (give --case or --velocity)\n"
     "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
     "                    one row per event (taut, break, failure, arrest, and\n"
     "                    yield where the approximate model enters or leaves its\n"
-    "                    yield line)\n"
+    "                    yield line); one model and one case, as --history\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
 /* The open files of one response: every row sample a history row, every
