@@ -19,7 +19,8 @@ static const char *capacity_help =
     "[J] (uniform rod of the primary's material, same mass) and energy_gain.\n"
     "\n"
     "  --curve PATH   write the force-elongation zig-zag as CSV\n"
-    "                 elongation_m,force_N,stage with every corner point\n";
+    "                 elongation_m,force_N,stage with every corner point,\n"
+    "                 ending with the drop to zero at complete failure\n";
 
 static void write_curve(FILE *stream, const tt_chain *chain, const tt_strengths *strengths) {
   tt_path path;
