@@ -41,6 +41,8 @@ if(TETHER_SANITIZE)
   set_tests_properties(test_design_reliability PROPERTIES ENVIRONMENT TETHER_TEST_RANDOM_DESIGNS=150)
   set_tests_properties(test_reliability_lumped PROPERTIES ENVIRONMENT TETHER_TEST_SAMPLES=10)
 endif()
+# (review_verdict, cli_review and cli_lumped are added below; their light
+# forms under the sanitizers are set there)
 
 # Every header compiles on its own and twice in one unit: one generated
 # source per header, all linked into test_headers, which lists them.
@@ -129,6 +131,9 @@ add_test(NAME model_added_as_one_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/m
 set_tests_properties(model_added_as_one_file PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME review_verdict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/review_verdict.sh $<TARGET_FILE:tether>)
 set_tests_properties(review_verdict PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+if(TETHER_SANITIZE)
+  set_tests_properties(review_verdict cli_review PROPERTIES ENVIRONMENT TETHER_TEST_LIGHT=1)
+endif()
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # the truth-steered optimization on generated problems, confirmed by the

@@ -62,6 +62,9 @@ done
 [ "$failed" = 0 ] && pass "pass: every case has a passing row by the exact and the lumped model at both damping settings"
 
 # --- FAIL: a load case only the massless model arrests -----------------------------
+# (TETHER_TEST_LIGHT, the sanitizer build: this and the missed scatter
+# limit are left out; the paths they take are the passing ones')
+if [ -z "${TETHER_TEST_LIGHT:-}" ]; then
 sed 's/^- {name: winch-brake, snap_velocity: 8, initial_state: tensioned}/&\n- {name: hard-gust, snap_velocity: 70, initial_state: tensioned}/' \
   "$optimum" >"$scratch/hard.yaml"
 grep -q hard-gust "$scratch/hard.yaml" || fail "setup: the hard-gust case was not added"
@@ -102,6 +105,7 @@ agree scatter FAIL
 grep -q '^FAIL: system snap (slack), under scatter by the Monte Carlo, 10000 realisations, exact model: arrested with probability 0.9992' \
   "$scratch/scatter/review.md" && pass "scatter: the Monte Carlo's arrest probability fails its limit" ||
   fail "scatter: no FAIL line for the Monte Carlo"
+fi
 sed 's/^    arrest_all_load_cases: true/&\n    arrest_probability_min: 0.999/' "$optimum" >"$scratch/straddle.yaml"
 review straddle "$scratch/straddle.yaml"
 agree straddle "NOT ESTABLISHED"
