@@ -589,6 +589,24 @@ static tt_status write_profile(FILE *f, const tt_problem *p, const tt_optimize_r
 
 /* ---- optimize.md -------------------------------------------------------------- */
 
+/* Who judged constraint `kind` at the optimum: a steered job's velocity
+ * constraints the truth model where it answered (else the inertia rule,
+ * MODEL.md section 14), the first-break probability its closed form, a
+ * sampled quantity the Monte Carlo, every other the reference model. */
+static const char *constraint_judge(const tt_design_spec *spec, tt_constraint_kind kind,
+                                    int truth_judged) {
+  const int velocity = kind == TT_CON_CRITICAL_VELOCITY_MIN || kind == TT_CON_LOAD_CASES;
+  if (velocity && tt_design_steered(spec)) {
+    return truth_judged ? tt_design_model(spec, TT_ROLE_TRUTH)->title : "inertia rule";
+  }
+  if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) return "closed form (Weibull)";
+  if (kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
+      kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN) {
+    return "Monte Carlo (the re-check)";
+  }
+  return tt_design_model(spec, TT_ROLE_REFERENCE)->title;
+}
+
 static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum, *s = &r->start;
@@ -619,16 +637,21 @@ static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_
     fprintf(f, "| %s%s%s%s | %.6g | %.6g | [%.6g, %.6g] | %s |\n", tt_var_name(v->kind),
             unit[0] ? " [" : "", unit, unit[0] ? "]" : "", s->x[k], o->x[k], v->min, v->max, bound);
   }
-  fprintf(f, "\n## Constraints (exact model)\n\n| constraint | quantity | value | limit | margin | state |\n"
-             "|---|---|---:|---:|---:|---|\n");
+  fprintf(f, "\n## Constraints\n\nEach constraint at the optimum with the model that judged it "
+             "(the review's Requirements say the same).\n\n"
+             "| constraint | judged by | quantity | value | limit | margin | state |\n"
+             "|---|---|---|---:|---:|---:|---|\n");
+  const tt_truth_check *t = &r->lumped;
+  const int truth_judged = r->steering.run && t->run && t->status == TT_OK && !t->interrupted;
   for (int c = 0; c < TT_CON_COUNT; ++c) {
     if (!spec->enabled[c]) continue;
     const tt_constraint_kind kind = (tt_constraint_kind)c;
     double margin;
     const char *state = tt_design_constraint_state(spec, kind, &o->exact, &margin);
     const char *unit = tt_constraint_unit(kind);
-    fprintf(f, "| %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
-            tt_constraint_quantity(kind), unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
+    fprintf(f, "| %s | %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
+            constraint_judge(spec, kind, truth_judged), tt_constraint_quantity(kind),
+            unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
             tt_design_constraint_value(kind, &o->exact), tt_design_constraint_limit(spec, kind), margin,
             state);
   }

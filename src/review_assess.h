@@ -118,7 +118,7 @@ typedef struct {
 
 /* One damping setting of the truth check and every case at it. */
 typedef struct {
-  char label[48];        /* "the file's damping", "band low end", "band high end" */
+  char label[96];        /* "the file's damping", "band low end", "band high end" */
   char taus[128];        /* "tau 1e-06 s (primary), 1e-06 s (secondary), ..." */
   double tau_s[3];       /* primary, secondary, connector */
   int is_file;           /* the file's own retardation times */

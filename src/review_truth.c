@@ -31,7 +31,10 @@ static void choose_settings(tt_review *r) {
   static const char *const labels[3] = {"the file's damping", "band low end", "band high end"};
   const tt_problem *p = r->problem;
   r->damping_count = 0;
-  for (int end = -1; end <= 1; ++end) {
+  /* without a band anywhere, the file's damping is the only setting */
+  int banded = 0;
+  for (size_t k = 0; k < p->material_count; ++k) banded |= p->materials[k].has_retardation_time_band;
+  for (int end = -1; end <= (banded ? 1 : -1); ++end) {
     double tau[3];
     damping_taus(p, end, tau);
     int seen = 0;

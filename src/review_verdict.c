@@ -65,7 +65,7 @@ static void margin_text(char *out, size_t size, double value, double limit, int 
 
 static void judge_job(const tt_review *r, tt_review_verdict *v) {
   if (!r->has_job) return;
-  tt_review_check *c = add(v, "the optimization job", "the job's own checks", "status");
+  tt_review_check *c = add(v, "the optimization job", "optimizer's own checks", "status");
   snprintf(c->value, sizeof c->value, "%s", r->job->status);
   snprintf(c->limit, sizeof c->limit, "optimized");
   if (r->job_optimized) return;
@@ -83,7 +83,7 @@ static const char *constraint_judge(const tt_review *r, tt_constraint_kind kind)
   if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) return "closed form (Weibull)";
   if (kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
       kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN) {
-    return "Monte Carlo (the job's re-check)";
+    return "Monte Carlo (the re-check)";
   }
   return r->reference->title;
 }

@@ -108,7 +108,7 @@ done
 "$tether" review "$scratch/rq1/optimum.yaml" --out "$scratch/rq1/review" >/dev/null 2>&1
 if grep -q "The design meets every constraint" "$scratch/rq1/review/review.md" &&
   ! grep -qi "| nan |" "$scratch/rq1/review/review.md" &&
-  grep -q "^| arrest_probability_min | Monte Carlo (the job.s re-check) | arrest_probability | [0-9.]* |" "$scratch/rq1/review/review.md"; then
+  grep -q "^| arrest_probability_min | Monte Carlo (the re-check) | arrest_probability | [0-9.]* |" "$scratch/rq1/review/review.md"; then
   pass "the review of a design for reliability finds it feasible, every constraint value finite"
 else
   fail "the review of a design for reliability: $(grep -i "infeasible\|nan" "$scratch/rq1/review/review.md" | head -2)"

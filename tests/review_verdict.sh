@@ -15,6 +15,9 @@
 #  - max_broken_primaries: a survived gust that breaks 2 primaries of the
 #    starting design FAILS with max_broken_primaries: 1; its slack snap,
 #    22 primaries broken and no limit set, is a warning;
+#  - an infeasible truth-steered job: its exit status, stderr, optimize.md's
+#    constraint table (judged by the lumped-mass model), the review's
+#    table and its verdict agree;
 #  - standard output, the first line and the Verdict section agree.
 # Run from the repository root.
 set -u
@@ -131,5 +134,29 @@ broken=$(row "$md" "load case snap-25 (slack)" "exact model" 7)
   grep -q '^warning: load case snap-25 (slack) by the exact model: a survived snap breaks 22 of 100 primaries' "$md" &&
   pass "damage: snap-25 breaks 22 of 100 primaries and sets no max_broken_primaries: a warning" ||
   fail "damage: snap-25 row '$result' '$broken'"
+
+# --- the infeasible truth-steered job: stderr, optimize.md, the table and the verdict agree
+# (a small glass tether asked for a 40 m/s critical velocity: the lumped
+# model gives about 8 m/s)
+sed -e 's/^design:/design:\n  truth_model: lumped/' \
+  -e 's/^    strength_ratio_min: 1.2/    strength_ratio_min: 1.2\n    critical_velocity_min: 40/' \
+  -e 's/^name: alloc-small/name: steered-infeasible/' tests/data/alloc/small.yaml >"$scratch/steered.yaml"
+echo "job: optimize" >>"$scratch/steered.yaml"
+(cd "$scratch" && "$tether" run steered.yaml >steered-run.out 2>steered-run.err)
+code=$?
+folder=$scratch/results/steered-infeasible
+md=$folder/review/review.md
+judged=$(awk -F'|' '{ c = $2; gsub(/ /, "", c) } c == "critical_velocity_min" { print $3 "|" $5; exit }' "$folder/optimize.md")
+table=$(row "$md" critical_velocity_min "lumped-mass model" 3)
+result=$(row "$md" critical_velocity_min "lumped-mass model" 6)
+if [ "$code" -eq 1 ] && grep -q "truth-steered search" "$scratch/steered-run.err" &&
+  [ "$(value verdict "$scratch/steered-run.out")" = FAIL ] && [ "$result" = FAIL ] &&
+  [ "$judged" = " lumped-mass model | $table " ] &&
+  grep -q "^FAIL: critical_velocity_min by the lumped-mass model: critical_velocity is $table m/s against at least 40" "$md" &&
+  grep -q "^FAIL: the optimization job by the optimizer's own checks: the job ended infeasible" "$md"; then
+  pass "steered infeasible: exit 1, stderr, optimize.md ($judged), the table and the verdict agree: FAIL by the lumped-mass model at $table m/s"
+else
+  fail "steered infeasible: exit $code, optimize.md '$judged', table '$table' '$result', stderr $(head -c 300 "$scratch/steered-run.err")"
+fi
 
 report
