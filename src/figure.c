@@ -99,63 +99,179 @@ static int panel_bounds(const tt_panel *p, double *x0, double *x1, double *y0, d
   return 1;
 }
 
-/* Panel k of n, stacked top to bottom on one page. */
-static void draw_panel(const tt_panel *p, size_t k, size_t n, double x0, double x1, double y0,
-                       double y1) {
-  const double top = 1.0 - (double)k / (double)n, height = 1.0 / (double)n;
-  /* the axes on the left, the legend to their right: outside the data */
-  plvpor(0.11, 0.55, top - height + 0.16 * height, top - 0.12 * height);
-  plwind(x0, x1, y0, y1);
+/* The page's layout in SVG pixels (PLplot's svg driver: one pixel per
+ * point of the viewBox).  A panel is its title, its axes over the full
+ * width but for the tick labels, the x label, then its legend: rows of
+ * entries in as many columns as the longest label leaves room for. */
+enum {
+  PAGE_WIDTH = 800,
+  AXES_LEFT = 84, AXES_RIGHT = 776,  /* the frame of the axes, and of the legend */
+  AXES_TOP = 34,                     /* below the title */
+  AXES_HEIGHT = 214,
+  AXES_BLOCK = 300,                  /* title, axes, tick labels and x label */
+  LEGEND_ROW = 21,
+  LEGEND_PAD = 8,
+  LEGEND_SAMPLE = 40,                /* the line of an entry */
+  LEGEND_GAP = 10,                   /* from the line to its text */
+  LEGEND_COLUMNS_MAX = 3
+};
+/* The width of one character of the legend's text (13 px sans-serif):
+ * generous, so that a label rendered in a wider font than PLplot's
+ * metric stays inside its frame (the review's browser test measures it). */
+#define LEGEND_CHAR_PX 7.9
+
+typedef struct {
+  size_t entries, columns, rows;
+  double column_px;
+} legend_layout;
+
+static int has_legend_entry(const tt_series *series) {
+  return series->count >= drawable(series) && series->label != NULL && series->label[0] != '\0';
+}
+
+static legend_layout layout_legend(const tt_panel *p) {
+  legend_layout g = {0, 1, 0, 0.0};
+  size_t longest = 0;
+  for (size_t s = 0; s < p->series_count; ++s) {
+    if (!has_legend_entry(&p->series[s])) continue;
+    g.entries += 1;
+    const size_t n = strlen(p->series[s].label);
+    if (n > longest) longest = n;
+  }
+  const double inner = (double)(AXES_RIGHT - AXES_LEFT - 2 * LEGEND_PAD);
+  const double need = LEGEND_SAMPLE + LEGEND_GAP + LEGEND_CHAR_PX * (double)longest + 2 * LEGEND_PAD;
+  g.columns = (size_t)(inner / need);
+  if (g.columns < 1) g.columns = 1;
+  if (g.columns > LEGEND_COLUMNS_MAX) g.columns = LEGEND_COLUMNS_MAX;
+  if (g.entries > 0 && g.columns > g.entries) g.columns = g.entries;
+  g.rows = (g.entries + g.columns - 1) / g.columns;
+  g.column_px = inner / (double)g.columns;
+  return g;
+}
+
+/* The height of a panel's block, legend included. */
+static double panel_height(const tt_panel *p) {
+  const legend_layout g = layout_legend(p);
+  return AXES_BLOCK + (g.rows > 0 ? (double)g.rows * LEGEND_ROW + 2 * LEGEND_PAD + 12 : 0.0);
+}
+
+static void set_style(tt_line_style style) {
+  const int st = style < TT_LINE_STYLE_COUNT ? (int)style : 0;
+  plcol0(styles[st].color);
+  pllsty(styles[st].dash);
+  plwidth(styles[st].width);
+}
+
+static void plain_style(void) {
   plcol0(COLOR_BLACK);
   pllsty(1);
   plwidth(1.0);
+}
+
+/* Where the SVG text of the legend starts and ends: the figure's file
+ * wraps it in <g class="legend"> and its frame in <g class="legend-frame">,
+ * so that a test can measure them in a browser. */
+typedef struct {
+  FILE *memory;
+  const size_t *size;    /* the memory stream's size after a flush */
+  size_t marks[4 * 4];   /* per panel: legend start, frame start, frame end, legend end */
+  size_t count;
+} svg_marks;
+
+static void mark(svg_marks *m) {
+  fflush(m->memory);
+  m->marks[m->count++] = *m->size;
+}
+
+/* The legend of panel p below its axes, its top `top_px` pixels from the
+ * page's top (`page_px` high), in page pixels as world coordinates. */
+static void draw_legend(const tt_panel *p, double top_px, double page_px, svg_marks *m) {
+  const legend_layout g = layout_legend(p);
+  if (g.entries == 0) return;
+  plvpor(0.0, 1.0, 0.0, 1.0);
+  plwind(0.0, PAGE_WIDTH, 0.0, page_px);
+  const double y_top = page_px - top_px;
+  const double height = (double)g.rows * LEGEND_ROW + 2 * LEGEND_PAD;
+  mark(m);
+  mark(m);
+  plain_style();
+  PLFLT fx[5] = {AXES_LEFT, AXES_RIGHT, AXES_RIGHT, AXES_LEFT, AXES_LEFT};
+  PLFLT fy[5] = {y_top, y_top, y_top - height, y_top - height, y_top};
+  plline(5, fx, fy);
+  mark(m);
+  size_t k = 0;
+  for (size_t s = 0; s < p->series_count; ++s) {
+    const tt_series *series = &p->series[s];
+    if (!has_legend_entry(series)) continue;
+    const size_t row = k / g.columns, column = k % g.columns;
+    ++k;
+    const double x0 = AXES_LEFT + LEGEND_PAD + (double)column * g.column_px + LEGEND_PAD;
+    const double y = y_top - LEGEND_PAD - ((double)row + 0.5) * LEGEND_ROW;
+    set_style(series->style);
+    if (is_marker(series->style)) {
+      double scale;
+      const char *glyph = marker_glyph(series->style, &scale);
+      PLFLT gx = x0 + 0.5 * LEGEND_SAMPLE, gy = y;
+      plschr(0.0, scale);
+      plstring(1, &gx, &gy, glyph);
+      plschr(0.0, 0.9);
+    } else {
+      PLFLT lx[2] = {x0, x0 + LEGEND_SAMPLE}, ly[2] = {y, y};
+      plline(2, lx, ly);
+    }
+    plain_style();
+    plptex(x0 + LEGEND_SAMPLE + LEGEND_GAP, y, 1.0, 0.0, 0.0, series->label);
+  }
+  mark(m);
+}
+
+/* Panel p with its block's top `top_px` pixels from the page's top. */
+static void draw_panel(const tt_panel *p, double top_px, double page_px, double x0, double x1,
+                       double y0, double y1, svg_marks *m) {
+  const double axes_top = top_px + AXES_TOP, axes_bottom = axes_top + AXES_HEIGHT;
+  plvpor((double)AXES_LEFT / PAGE_WIDTH, (double)AXES_RIGHT / PAGE_WIDTH,
+         1.0 - axes_bottom / page_px, 1.0 - axes_top / page_px);
+  plwind(x0, x1, y0, y1);
+  plain_style();
   plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
   pllab(p->x_label, p->y_label, p->title);
-  PLINT opt[8], line_colors[8], line_styles[8], text_colors[8], symbol_colors[8];
-  PLINT symbol_numbers[8];
-  PLFLT line_widths[8], symbol_scales[8];
-  const char *text[8], *symbols[8];
-  PLINT count = 0;
   for (size_t s = 0; s < p->series_count; ++s) {
     const tt_series *series = &p->series[s];
     if (series->count < drawable(series)) continue;
-    const int st = series->style < TT_LINE_STYLE_COUNT ? (int)series->style : 0;
-    plcol0(styles[st].color);
-    pllsty(styles[st].dash);
-    plwidth(styles[st].width);
-    const int marker = is_marker(series->style);
-    double glyph_scale;
-    const char *glyph = marker_glyph(series->style, &glyph_scale);
-    if (marker) {
+    set_style(series->style);
+    if (is_marker(series->style)) {
+      double glyph_scale;
+      const char *glyph = marker_glyph(series->style, &glyph_scale);
       plschr(0.0, glyph_scale);
       plstring((PLINT)series->count, series->x, series->y, glyph);
       plschr(0.0, 0.9);
     } else {
       plline((PLINT)series->count, series->x, series->y);
     }
-    if (count < 8 && series->label != NULL && series->label[0] != '\0') {
-      opt[count] = marker ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE;
-      symbol_colors[count] = styles[st].color;
-      symbol_scales[count] = glyph_scale;
-      symbol_numbers[count] = 1;
-      symbols[count] = glyph;
-      line_colors[count] = styles[st].color;
-      line_styles[count] = styles[st].dash;
-      line_widths[count] = styles[st].width;
-      text_colors[count] = COLOR_BLACK;
-      text[count] = series->label != NULL ? series->label : "";
-      ++count;
-    }
   }
-  pllsty(1);
-  plwidth(1.0);
-  PLFLT legend_width, legend_height;
-  /* right of the axes: outside the data */
-  pllegend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.03, 0.0, 0.08,
-           COLOR_BACKGROUND, COLOR_BLACK, 1, 0, 0, count, opt, 1.0, 0.8, 2.0, 0.0, text_colors,
-           text, NULL, NULL, NULL, NULL, line_colors, line_styles, line_widths, symbol_colors,
-           symbol_scales, symbol_numbers, symbols);
+  plain_style();
+  draw_legend(p, top_px + AXES_BLOCK, page_px, m);
+}
+
+/* Writes `svg` to `path` with the legends' groups opened and closed at
+ * the marks (in pairs: <g class="legend"> ... <g class="legend-frame">
+ * ... </g> ... </g>). */
+static tt_status write_marked(const char *path, const char *svg, size_t size, const svg_marks *m,
+                              tt_diag *diag) {
+  static const char *const tags[4] = {"<g class=\"legend\">\n", "<g class=\"legend-frame\">\n",
+                                      "</g>\n", "</g>\n"};
+  tt_atomic_file out;
+  tt_status status = tt_atomic_file_open(&out, path, diag);
+  if (status != TT_OK) return status;
+  size_t at = 0;
+  for (size_t k = 0; k < m->count; ++k) {
+    const size_t to = m->marks[k] < size ? m->marks[k] : size;
+    fwrite(svg + at, 1, to - at, out.stream);
+    fputs(tags[k % 4], out.stream);
+    at = to;
+  }
+  fwrite(svg + at, 1, size - at, out.stream);
+  return tt_atomic_file_commit(&out, diag);
 }
 
 tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t panel_count,
@@ -163,7 +279,7 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
   if (panel_count < 1 || panel_count > 4) {
     return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0, "a figure has 1 to 4 panels");
   }
-  double bounds[4][4];
+  double bounds[4][4], top[4], page_px = 0.0;
   for (size_t k = 0; k < panel_count; ++k) {
     const int ok = panel_bounds(&panels[k], &bounds[k][0], &bounds[k][1], &bounds[k][2],
                                 &bounds[k][3]);
@@ -171,7 +287,10 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
       return tt_diag_set(diag, TT_ERR_INVALID, path, 0, 0,
                          ok < 0 ? "figure data is not finite" : "a panel has nothing to draw");
     }
+    top[k] = page_px;
+    page_px += panel_height(&panels[k]);
   }
+  page_px = ceil(page_px);
   /* PLplot draws into memory (it closes the stream at plend1), and the
    * figure reaches its file through the one atomic writer: no temporary
    * file of PLplot's own, every write and the close checked, the previous
@@ -180,13 +299,14 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
   size_t svg_size = 0;
   FILE *memory = open_memstream(&svg, &svg_size);
   if (memory == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  svg_marks marks = {memory, &svg_size, {0}, 0};
 
   PLINT previous = 0, stream = 0;
   plgstrm(&previous);
   plmkstrm(&stream);
   plsdev("svg");
   plsfile(memory);
-  plspage(0.0, 0.0, 800, (PLINT)(320 * panel_count), 0, 0);
+  plspage(0.0, 0.0, PAGE_WIDTH, (PLINT)page_px, 0, 0);
   plscolbg(255, 255, 255);
   plscol0(COLOR_BACKGROUND, 255, 255, 255);
   plscol0(COLOR_BLACK, 0, 0, 0);
@@ -197,9 +317,15 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
   plscol0(COLOR_PURPLE, 204, 121, 167);
   plinit();
   pladv(0);
-  plschr(0.0, 0.9);
+  /* PLplot scales its default character height with the page's size:
+   * back to that of an 800 x 320 page, so that every figure's text has
+   * the same size (13 px at 0.9) however tall its panels and legends */
+  PLFLT default_mm, height_mm;
+  plgchr(&default_mm, &height_mm);
+  plschr(default_mm * (800.0 + 320.0) / (PAGE_WIDTH + page_px), 0.9);
   for (size_t k = 0; k < panel_count; ++k) {
-    draw_panel(&panels[k], k, panel_count, bounds[k][0], bounds[k][1], bounds[k][2], bounds[k][3]);
+    draw_panel(&panels[k], top[k], page_px, bounds[k][0], bounds[k][1], bounds[k][2],
+               bounds[k][3], &marks);
   }
   plend1();
   plsstrm(previous);
@@ -208,13 +334,21 @@ tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t p
   if (svg == NULL || svg_size == 0) {
     status = tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "PLplot drew nothing for this figure");
   } else {
-    tt_atomic_file out;
-    status = tt_atomic_file_open(&out, path, diag);
-    if (status == TT_OK) {
-      fwrite(svg, 1, svg_size, out.stream);
-      status = tt_atomic_file_commit(&out, diag);
-    }
+    status = write_marked(path, svg, svg_size, &marks, diag);
   }
   free(svg);
   return status;
+}
+
+char *tt_figure_energy_text(char *out, size_t size, double joules) {
+  static const char *const units[] = {"J", "kJ", "MJ", "GJ"};
+  double value = joules;
+  size_t unit = 0;
+  /* 999.95 and above round to 1000 at 4 digits: the next unit's 1 */
+  while (unit + 1 < sizeof units / sizeof *units && fabs(value) >= 999.95) {
+    value /= 1e3;
+    ++unit;
+  }
+  snprintf(out, size, "%.4g %s", value, units[unit]);
+  return out;
 }

@@ -1,8 +1,10 @@
 /* figure.h: line figures as SVG files, drawn with PLplot's svg driver.
  *
  * A figure is one or more panels stacked vertically, each with labelled
- * axes (units in the labels), a title and a legend below the axes (never
- * over the data), and lines in the Okabe-Ito palette (distinguishable with
+ * axes over the page's width (units in the labels), a title and a legend
+ * framed below the axes (never over the data, never beyond the page: in
+ * the file it is the group <g class="legend">, its frame <g
+ * class="legend-frame">, for a browser test to measure), and lines in the Okabe-Ito palette (distinguishable with
  * the common colour-vision deficiencies) with distinct dash patterns and
  * widths, so that they stay apart when printed in grey.  The file is written to a temporary name and renamed,
  * so it appears whole or not at all.
@@ -46,10 +48,17 @@ typedef struct {
 } tt_panel;
 
 /* Draws `panel_count` panels (1 to 4) into an SVG file at `path`, 800
- * pixels wide and 320 high per panel.  Axis ranges cover every series,
+ * pixels wide (its viewBox: it scales to the width it is shown at), 300
+ * high per panel and 21 per row of its legend, the text 13 px high in
+ * every figure.  Axis ranges cover every series,
  * with 5 % of room.  Returns TT_OK, TT_ERR_INVALID (no drawable series,
  * or a non-finite value), or TT_ERR_IO with `diag` naming the file. */
 tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t panel_count,
                               tt_diag *diag);
+
+/* An energy as a figure's legend writes it: 4 significant digits in J,
+ * kJ, MJ or GJ chosen by its magnitude ("5.822 MJ", "41.63 kJ",
+ * "950 J"), into `out` of `size` bytes (32 suffice).  Returns `out`. */
+char *tt_figure_energy_text(char *out, size_t size, double joules);
 
 #endif

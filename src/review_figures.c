@@ -9,6 +9,10 @@
 #include "atomic_file.h"
 #include "figure.h"
 
+/* The fragility figure's axis runs to this many times the largest snap
+ * velocity of the problem and its load cases. */
+#define TT_REVIEW_FRAGILITY_RANGE 3.0
+
 /* Writes `panels` to folder/file. */
 static tt_status write_svg(const char *folder, const char *file, const tt_panel *panels,
                            size_t count, tt_diag *diag) {
@@ -19,11 +23,11 @@ static tt_status write_svg(const char *folder, const char *file, const tt_panel 
 }
 
 static tt_status figure_quasi_static(const tt_review *r, const char *folder, tt_diag *diag) {
-  char label_exact[96], label_approx[96], label_conv[96];
-  snprintf(label_exact, sizeof label_exact, "%s, W = %.4g kJ",
-           r->reference->curve_label, r->capacity.energy_to_failure_J / 1e3);
-  snprintf(label_approx, sizeof label_approx, "%s, W = %.4g kJ",
-           r->search->curve_label, r->approx_capacity.energy_to_failure_J / 1e3);
+  char label_exact[128], label_approx[128], label_conv[128], energy[32];
+  snprintf(label_exact, sizeof label_exact, "%s, W = %s", r->reference->curve_label,
+           tt_figure_energy_text(energy, sizeof energy, r->capacity.energy_to_failure_J));
+  snprintf(label_approx, sizeof label_approx, "%s, W = %s", r->search->curve_label,
+           tt_figure_energy_text(energy, sizeof energy, r->approx_capacity.energy_to_failure_J));
   const tt_review_trace *zig = &r->quasi_exact, *approx = &r->quasi_approx;
   const tt_review_trace *conv = &r->quasi_conventional;
   tt_series series[3] = {{zig->d, zig->p, zig->count, label_exact, TT_LINE_FIRST},
@@ -31,8 +35,8 @@ static tt_status figure_quasi_static(const tt_review *r, const char *folder, tt_
                          {NULL, NULL, 0, label_conv, TT_LINE_THIRD}};
   size_t count = 2;
   if (isfinite(r->conventional)) {
-    snprintf(label_conv, sizeof label_conv, "conventional, same mass, W = %.4g kJ",
-             r->conventional / 1e3);
+    snprintf(label_conv, sizeof label_conv, "conventional, same mass, W = %s",
+             tt_figure_energy_text(energy, sizeof energy, r->conventional));
     series[2].x = conv->d;
     series[2].y = conv->p;
     series[2].count = conv->count;
@@ -162,13 +166,72 @@ static tt_status figure_profile(const tt_review *r, const char *folder, tt_diag 
   return status;
 }
 
+/* The largest snap velocity the review asks about: the problem's and
+ * every load case's (0: none). */
+static double largest_snap(const tt_review *r) {
+  double largest = r->has_snap ? r->u0 : 0.0;
+  for (size_t i = 0; i < r->problem->load_case_count; ++i) {
+    largest = fmax(largest, r->problem->load_cases[i].snap_velocity_mps);
+  }
+  return largest;
+}
+
+/* The fragility curve, the probability that a snap at v fails
+ * (P(critical velocity < v)), over the velocities that matter: up to
+ * TT_REVIEW_FRAGILITY_RANGE x the largest snap velocity (clipped to the
+ * data, the curve ended there at its interpolated value), not to the
+ * largest critical velocity of any realisation. */
+static tt_status figure_fragility(const tt_review *r, const char *curve_label, const char *folder,
+                                  tt_diag *diag) {
+  enum { N = TT_REVIEW_CURVE_POINTS };
+  const double *v = r->critical_curve, *p = r->curve_probability;
+  const double largest = largest_snap(r);
+  const double reach = largest > 0 ? TT_REVIEW_FRAGILITY_RANGE * largest : HUGE_VAL;
+  double fx[N + 1], fy[N + 1];
+  size_t n = 0;
+  while (n < N && v[n] <= reach) {
+    fx[n] = v[n];
+    fy[n] = p[n];
+    ++n;
+  }
+  if (n < N && n > 0 && v[n] > v[n - 1]) {
+    fx[n] = reach;
+    fy[n] = p[n - 1] + (p[n] - p[n - 1]) * (reach - v[n - 1]) / (v[n] - v[n - 1]);
+    ++n;
+  }
+  if (n < 2) {
+    /* every realisation survives beyond the range: the probability is 0 over it */
+    fx[0] = 0.0;
+    fx[1] = reach;
+    fy[0] = fy[1] = 0.0;
+    n = 2;
+  }
+  tt_series fragility[2] = {{fx, fy, n, curve_label, TT_LINE_FIRST},
+                            {NULL, NULL, 0, "", TT_LINE_SECOND}};
+  double sx[2], sy[2] = {0, 1};
+  char snap_label[96];
+  size_t count = 1;
+  if (r->has_snap) {
+    sx[0] = sx[1] = r->u0;
+    snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
+    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_SECOND};
+    count = 2;
+  }
+  char title[160];
+  if (isfinite(reach)) {
+    snprintf(title, sizeof title, "Fragility: probability of failure up to %.3g x the largest snap velocity",
+             TT_REVIEW_FRAGILITY_RANGE);
+  } else {
+    snprintf(title, sizeof title, "Fragility: probability that the tether fails against the snap velocity");
+  }
+  tt_panel fpanel = {title, "snap velocity [m/s]", "probability of failure", fragility, count};
+  return write_svg(folder, "fragility.svg", &fpanel, 1, diag);
+}
+
 static tt_status figure_reliability(const tt_review *r, const char *folder, tt_diag *diag) {
   enum { N = TT_REVIEW_CURVE_POINTS };
-  double x[N], fx[N];
-  for (size_t j = 0; j < N; ++j) {
-    x[j] = 1e-6 * r->energy_curve[j];
-    fx[j] = 1.0 * r->critical_curve[j];
-  }
+  double x[N];
+  for (size_t j = 0; j < N; ++j) x[j] = 1e-6 * r->energy_curve[j];
   const double *y = r->curve_probability;
   /* the nominal energy and the quantile as vertical lines */
   const double nominal = 1e-6 * r->capacity.energy_to_failure_J;
@@ -189,21 +252,7 @@ static tt_status figure_reliability(const tt_review *r, const char *folder, tt_d
                     "energy to failure [MJ]", "probability of less", energy, 4};
   tt_status status = write_svg(folder, "reliability.svg", &panel, 1, diag);
   if (status != TT_OK) return status;
-  /* fragility: the probability that a snap at v fails = P(critical velocity < v) */
-  tt_series fragility[2] = {{fx, y, N, curve_label, TT_LINE_FIRST},
-                            {NULL, NULL, 0, "", TT_LINE_SECOND}};
-  double sx[2], sy[2] = {0, 1};
-  char snap_label[96];
-  size_t count = 1;
-  if (r->has_snap) {
-    sx[0] = sx[1] = r->u0;
-    snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
-    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_SECOND};
-    count = 2;
-  }
-  tt_panel fpanel = {"Fragility: probability that the tether fails against the snap velocity",
-                     "snap velocity [m/s]", "probability of failure", fragility, count};
-  return write_svg(folder, "fragility.svg", &fpanel, 1, diag);
+  return figure_fragility(r, curve_label, folder, diag);
 }
 
 tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_diag *diag) {
