@@ -130,6 +130,7 @@ add_library(tethercore STATIC
   src/review_assess.c
   src/review_doc.c
   src/review_figures.c
+  src/review_lumped.c
   src/job.c
   src/job_units.c
   src/history.c

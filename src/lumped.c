@@ -471,6 +471,7 @@ typedef struct {
   double sample_step_s;
   tt_model_sample_fn sample;
   void *user;
+  double *segment_peak_N; /* per segment, its largest tension so far (NULL: not kept) */
 } run_settings;
 
 typedef struct {
@@ -999,6 +1000,16 @@ static void reset_run(run_state *r, segment *seg) {
   }
 }
 
+/* Raises every engaged segment's largest tension to its tension now
+ * (the tension samples and events report: spring and dashpot). */
+static void keep_peaks(const run_state *r, double *peak) {
+  for (size_t j = 0; j < r->segments; ++j) {
+    if (!(r->seg[j].stiffness_Npm > 0)) continue;
+    const double t = tension_of(&r->seg[j], r->damping[j], r->x, r->v);
+    if (t > peak[j]) peak[j] = t;
+  }
+}
+
 /* What one run carries from step to step. */
 typedef struct {
   const run_settings *settings;
@@ -1198,6 +1209,10 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
   const double budget = step_budget(l);
   size_t steps = 0;
   if (!emit(r, &lp, -1, 0.0)) return TT_ERR_IO;
+  if (settings->segment_peak_N != NULL) {
+    for (size_t j = 0; j < r->segments; ++j) settings->segment_peak_N[j] = 0.0;
+    keep_peaks(r, settings->segment_peak_N);
+  }
   double next_sample = settings->sample_step_s;
   for (;;) {
     if ((double)steps > budget) return TT_ERR_BUDGET;
@@ -1205,6 +1220,8 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
     size_t event_segment;
     double kin;
     const double h = verlet_step(r, &lp, &event_segment, &kin);
+    /* before a break removes its element: it reached its load */
+    if (settings->segment_peak_N != NULL) keep_peaks(r, settings->segment_peak_N);
     int broke = 0, failed = 0;
     if (apply_breaks(r, &lp, event_segment, &broke, &failed) != TT_OK) return TT_ERR_IO;
     const double t = lp.t;
@@ -1340,7 +1357,8 @@ static int events_agree(const run_result *a, const run_result *b, double toleran
  * from (0: LUMPED_FIRST_FRACTION), on return the one that held. */
 static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double *fraction_io,
                          double sample_step_s, tt_model_sample_fn sample, void *user,
-                         run_result *res, size_t *runs, int *events, double *difference) {
+                         double *segment_peak_N, run_result *res, size_t *runs, int *events,
+                         double *difference) {
   run_state r;
   if (run_alloc(&r, l) != TT_OK) return TT_ERR_NOMEM;
   segment *seg = malloc(l->segments * sizeof *seg);
@@ -1354,7 +1372,7 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
                         : LUMPED_FIRST_FRACTION;
   tt_status status = TT_ERR_BUDGET;
   *runs = 0;
-  run_settings plain = {fraction, 0.0, NULL, NULL};
+  run_settings plain = {fraction, 0.0, NULL, NULL, NULL};
   double previous = HUGE_VAL; /* the residual of the run before */
   for (int refinement = 0; refinement <= LUMPED_REFINEMENTS_MAX; ++refinement) {
     plain.fraction = fraction;
@@ -1401,8 +1419,8 @@ static tt_status respond(const tt_lumped *l, const tt_snap_setup *setup, double 
       }
     }
   }
-  if (status == TT_OK && sample != NULL) {
-    run_settings with = {fraction, sample_step_s, sample, user};
+  if (status == TT_OK && (sample != NULL || segment_peak_N != NULL)) {
+    run_settings with = {fraction, sample_step_s, sample, user, segment_peak_N};
     status = run_once(&r, seg, setup, &with, res);
   }
   *fraction_io = fraction;
@@ -1421,8 +1439,8 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
   if (sample != NULL && !(sample_step_s > 0 && isfinite(sample_step_s))) return TT_ERR_INVALID;
   int events = -1;
   double difference = 0.0;
-  const tt_status status = respond(lumped, setup, &fraction, sample_step_s, sample, user, &res,
-                                   &runs, &events, &difference);
+  const tt_status status = respond(lumped, setup, &fraction, sample_step_s, sample, user, NULL,
+                                   &res, &runs, &events, &difference);
   if (status != TT_OK) return status;
   *out = res.summary;
   if (stats != NULL) {
@@ -1439,6 +1457,42 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
     stats->events_converged = events;
   }
   return TT_OK;
+}
+
+size_t tt_lumped_element_count(const tt_lumped *lumped) { return lumped->elements; }
+
+tt_status tt_lumped_envelope(const tt_lumped *lumped, const tt_snap_setup *setup,
+                             double sample_step_s, tt_model_sample_fn sample, void *user,
+                             tt_model_element_peak *peaks, tt_snap_summary *out) {
+  assert(lumped != NULL && setup != NULL && peaks != NULL && out != NULL);
+  if (sample != NULL && !(sample_step_s > 0 && isfinite(sample_step_s))) return TT_ERR_INVALID;
+  double *segment_peak = malloc(lumped->segments * sizeof *segment_peak);
+  if (segment_peak == NULL) return TT_ERR_NOMEM;
+  run_result res;
+  double fraction = 0.0, difference = 0.0;
+  size_t runs = 0;
+  int events = -1;
+  const tt_status status = respond(lumped, setup, &fraction, sample_step_s, sample, user,
+                                   segment_peak, &res, &runs, &events, &difference);
+  if (status == TT_OK) {
+    *out = res.summary;
+    const double length = lumped->length_m;
+    for (size_t e = 0; e < lumped->elements; ++e) {
+      const element *el = &lumped->elems[e];
+      tt_model_element_peak *p = &peaks[e];
+      p->cell = e % lumped->cells;
+      p->secondary = el->role == ROLE_SECONDARY;
+      p->top_m = length - lumped->position_m[lumped->segs[el->first].upper];
+      p->bottom_m = length - lumped->position_m[lumped->segs[el->first + el->count - 1].lower];
+      p->load_N = lumped->segs[el->first].load_N;
+      p->peak_N = 0.0;
+      for (size_t j = el->first; j < el->first + el->count; ++j) {
+        if (segment_peak[j] > p->peak_N) p->peak_N = segment_peak[j];
+      }
+    }
+  }
+  free(segment_peak);
+  return status;
 }
 
 /* ---- the critical velocity: the lowest failing snap ------------------------ */
@@ -1465,7 +1519,8 @@ static void fails_at(const tt_lumped *l, const tt_snap_setup *base, double u, do
   size_t runs;
   out->velocity_mps = u;
   out->fraction = fraction;
-  out->status = respond(l, &setup, &out->fraction, 0.0, NULL, NULL, &res, &runs, NULL, NULL);
+  out->status =
+      respond(l, &setup, &out->fraction, 0.0, NULL, NULL, NULL, &res, &runs, NULL, NULL);
   out->failed = out->status == TT_OK && res.summary.outcome == TT_OUTCOME_FAILED;
   out->broken_primaries = out->status == TT_OK ? res.summary.broken_primaries : 0;
   out->broke = out->failed || out->broken_primaries > 0;
@@ -1956,6 +2011,18 @@ static tt_status lumped_response_op(const tt_model *model, const tt_snap_setup *
   return status;
 }
 
+/* The envelope at the discretisation auto chooses (as the response's). */
+static tt_status lumped_envelope_op(const tt_model *model, const tt_snap_setup *setup,
+                                    double step_s, tt_model_sample_fn fn, void *user,
+                                    tt_model_element_peak *peaks, tt_snap_summary *out) {
+  lumped_model *lm = lumped_of(model);
+  int level = 0, converged = 0;
+  tt_status status = TT_OK;
+  if (lumped_auto(lm)) status = auto_response(lm, setup, &level, &converged, out, NULL);
+  if (status != TT_OK) return status;
+  return tt_lumped_envelope(lm->level[level], setup, step_s, fn, user, peaks, out);
+}
+
 /* How the critical velocity is found, one clause from the search's
  * constants (lumped.h); returns what snprintf does. */
 static int lumped_describe_critical(char *out, size_t size) {
@@ -1995,6 +2062,7 @@ const tt_model_type tt_model_lumped = {
     .quasi_static = lumped_quasi_static,
     .critical_velocity = lumped_critical,
     .response = lumped_response_op,
+    .envelope = lumped_envelope_op,
     .sim_start = NULL,
     .sim_next = NULL,
     .domain = NULL,

@@ -97,6 +97,19 @@ tt_status tt_lumped_response(const tt_lumped *lumped, const tt_snap_setup *setup
                              double sample_step_s, tt_model_sample_fn sample, void *user,
                              tt_snap_summary *out, tt_model_stats *stats);
 
+/* The elements of `lumped`: 2 x cells (the primaries by cell, then the
+ * secondaries). */
+size_t tt_lumped_element_count(const tt_lumped *lumped);
+
+/* The response of tt_lumped_response() (the same steps and samples) with
+ * the tension envelope: every element's largest tension into `peaks`
+ * (tt_lumped_element_count entries, in that order), checked every step
+ * (a broken element's is its load).  Returns as tt_lumped_response, or
+ * TT_ERR_NOMEM. */
+tt_status tt_lumped_envelope(const tt_lumped *lumped, const tt_snap_setup *setup,
+                             double sample_step_s, tt_model_sample_fn sample, void *user,
+                             tt_model_element_peak *peaks, tt_snap_summary *out);
+
 /* The critical snap velocity under `setup` (its velocity is ignored):
  * the highest velocity found to arrest below the lowest failing snap the
  * search above finds, within TT_LUMPED_CRITICAL_TOLERANCE relative of it,

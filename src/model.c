@@ -207,6 +207,14 @@ tt_status tt_model_response(const tt_model *model, const tt_snap_setup *setup, d
   return model->type->response(model, setup, step_s, fn, user, out, stats);
 }
 
+tt_status tt_model_envelope(const tt_model *model, const tt_snap_setup *setup, double step_s,
+                            tt_model_sample_fn fn, void *user, tt_model_element_peak *peaks,
+                            tt_snap_summary *out) {
+  if (model->type->envelope == NULL) return TT_ERR_INVALID;
+  if (fn != NULL && !(step_s > 0 && isfinite(step_s))) return TT_ERR_INVALID;
+  return model->type->envelope(model, setup, step_s, fn, user, peaks, out);
+}
+
 void tt_model_domain_of(const tt_model_type *type, const tt_chain *chain, const tt_system *system,
                         tt_model_domain *out) {
   out->outside = 0;

@@ -147,6 +147,15 @@ typedef struct {
 /* Receives samples; returns 0 to stop the response (an I/O error). */
 typedef int (*tt_model_sample_fn)(void *user, const tt_model_sample *sample);
 
+/* One element's tension over a response (tt_model_envelope). */
+typedef struct {
+  size_t cell;          /* numbered from the airborne end */
+  int secondary;        /* 0: the cell's primary, 1: its secondary */
+  double top_m, bottom_m; /* its ends' distances from the airborne end, along the just-taut tether */
+  double peak_N;        /* the largest tension of its segments over the response (spring and dashpot) */
+  double load_N;        /* its breaking load (a connector's where that is weaker) */
+} tt_model_element_peak;
+
 /* What a numerically integrated response measured beside its summary
  * (integrated = 0 for a closed-form model). */
 typedef struct {
@@ -249,6 +258,14 @@ struct tt_model_type {
   tt_status (*response)(const tt_model *model, const tt_snap_setup *setup, double step_s,
                         tt_model_sample_fn fn, void *user, tt_snap_summary *out,
                         tt_model_stats *stats);
+  /* The response of `response` (the same samples) with every element's
+   * largest tension over it into `peaks` (2 x chain->cells entries: the
+   * primaries by cell, then the secondaries), for a model whose elements
+   * carry tensions of their own (a tether with inertia); NULL for a
+   * massless model, whose one force runs along the whole chain. */
+  tt_status (*envelope)(const tt_model *model, const tt_snap_setup *setup, double step_s,
+                        tt_model_sample_fn fn, void *user, tt_model_element_peak *peaks,
+                        tt_snap_summary *out);
   /* The closed-form phases of the response, for a model that has them
    * (NULL otherwise): start, then next until it returns 0 (after the
    * phase that ends with arrest or complete failure).  The model and the
@@ -355,6 +372,11 @@ tt_status tt_model_summary(const tt_model *model, const tt_snap_setup *setup,
 tt_status tt_model_response(const tt_model *model, const tt_snap_setup *setup, double step_s,
                             tt_model_sample_fn fn, void *user, tt_snap_summary *out,
                             tt_model_stats *stats);
+/* The response with its samples and the tension envelope (the record's
+ * envelope operation: TT_ERR_INVALID for a model without one). */
+tt_status tt_model_envelope(const tt_model *model, const tt_snap_setup *setup, double step_s,
+                            tt_model_sample_fn fn, void *user, tt_model_element_peak *peaks,
+                            tt_snap_summary *out);
 /* The validity domain of `type` for `chain` under `system` (inside when
  * the model states none). */
 void tt_model_domain_of(const tt_model_type *type, const tt_chain *chain, const tt_system *system,

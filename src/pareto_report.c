@@ -316,6 +316,18 @@ static int pareto_append(tt_pareto_table *t, size_t *capacity, const tt_pareto_r
   return 1;
 }
 
+/* Notes a point not on the front, swept at `limit`: the lowest such
+ * limit, and the highest infeasible one below the table's lightest point
+ * (the rows must be in). */
+static void note_rejected(tt_pareto_table *t, double limit, int infeasible) {
+  if (!isfinite(limit)) return;
+  if (!(limit >= t->lowest_rejected_limit)) t->lowest_rejected_limit = limit;
+  const double lightest = t->row_count > 0 ? t->rows[0].minimized : HUGE_VAL;
+  if (infeasible && limit < lightest && !(limit <= t->infeasible_limit)) {
+    t->infeasible_limit = limit;
+  }
+}
+
 tt_status tt_pareto_table_of(const tt_study *study, const tt_pareto_result *result,
                              tt_pareto_table *out) {
   memset(out, 0, sizeof *out);
@@ -340,6 +352,41 @@ tt_status tt_pareto_table_of(const tt_study *study, const tt_pareto_result *resu
     }
     if (!pareto_append(out, &capacity, &row)) return TT_ERR_NOMEM;
   }
+  const tt_constraint_kind swept = tt_sweep_constraint(study->pareto.minimize);
+  out->file_limit = study->design.enabled[swept] ? study->design.limit[swept] : (double)NAN;
+  out->infeasible_limit = out->lowest_rejected_limit = NAN;
+  for (size_t i = 0; i < result->count; ++i) {
+    const tt_pareto_point *p = &result->points[i];
+    if (!p->exported) note_rejected(out, p->limit, p->run.status == TT_RUN_INFEASIBLE);
+  }
+  return TT_OK;
+}
+
+/* pareto-rejected.csv beside the pareto.csv at `path`, when there is
+ * one: point, sweep_limit, <minimized>, <maximized>, status, reason. */
+static tt_status read_rejected(const char *path, tt_pareto_table *out, tt_diag *diag) {
+  const char *slash = strrchr(path, '/');
+  const size_t dir = slash != NULL ? (size_t)(slash - path) + 1 : 0;
+  char *rejected = malloc(dir + sizeof "pareto-rejected.csv");
+  if (rejected == NULL) return tt_diag_set(diag, TT_ERR_NOMEM, path, 0, 0, "out of memory");
+  memcpy(rejected, path, dir);
+  memcpy(rejected + dir, "pareto-rejected.csv", sizeof "pareto-rejected.csv");
+  FILE *f = fopen(rejected, "r");
+  free(rejected);
+  if (f == NULL) return TT_OK; /* nothing known below the front */
+  char line[8192];
+  int header = 1;
+  while (fgets(line, sizeof line, f) != NULL) {
+    char *fields[8];
+    const size_t n = tt_csv_fields(line, fields, 8);
+    double limit;
+    if (header || n < 5 || sscanf(fields[1], "%lf", &limit) != 1) {
+      header = 0;
+      continue;
+    }
+    note_rejected(out, limit, strcmp(fields[4], tt_run_status_name(TT_RUN_INFEASIBLE)) == 0);
+  }
+  fclose(f);
   return TT_OK;
 }
 
@@ -381,6 +428,8 @@ tt_status tt_pareto_table_read(const char *path, tt_pareto_table *out, tt_diag *
     }
   }
   fclose(f);
+  out->file_limit = out->infeasible_limit = out->lowest_rejected_limit = NAN;
+  if (status == TT_OK) status = read_rejected(path, out, diag);
   return status;
 }
 

@@ -43,6 +43,15 @@ typedef struct {
   char minimized[32], maximized[32];
   tt_pareto_row *rows; /* owned */
   size_t row_count;
+  /* What the sweep established below its lightest point: the highest
+   * swept limit below it at which no design met the constraints (status
+   * infeasible; NaN: none), and the lowest limit swept among the points
+   * not on the front (NaN: none, or not known). */
+  double infeasible_limit, lowest_rejected_limit;
+  /* The problem file's own limit on the minimized quantity as it states
+   * it (its design: section's; NaN: it sets none, or not known: a table
+   * read back from pareto.csv, whose review has that file itself). */
+  double file_limit;
 } tt_pareto_table;
 
 /* The table of a sweep, as its pareto.csv says it.  Returns TT_OK or
@@ -50,7 +59,9 @@ typedef struct {
 tt_status tt_pareto_table_of(const tt_study *study, const tt_pareto_result *result,
                              tt_pareto_table *out);
 
-/* Reads a pareto.csv.  Returns TT_OK, TT_ERR_IO, TT_ERR_INVALID (not a
+/* Reads a pareto.csv, and the pareto-rejected.csv beside it where there
+ * is one (for infeasible_limit and lowest_rejected_limit; NaN without
+ * it).  Returns TT_OK, TT_ERR_IO, TT_ERR_INVALID (not a
  * pareto.csv header) or TT_ERR_NOMEM with `diag` set; release the table
  * in every case. */
 tt_status tt_pareto_table_read(const char *path, tt_pareto_table *out, tt_diag *diag);

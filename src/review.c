@@ -517,6 +517,13 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
                    r->truth_settings, st->segments_per_element, discretisation, st->step_s,
                    st->energy_residual, events, damping,
                    r->truth_method);
+  if (r->lumped_response.present && r->snap_count > 0) {
+    tt_doc_figure(d, "figure-lumped-response", "lumped-response.svg",
+                  "The lumped-mass model at the snap velocity: the tension at the airborne end "
+                  "and at the station end against time, beside the massless exact model's one "
+                  "force; below, every element's largest tension over that response along the "
+                  "tether, with the elements' breaking loads.");
+  }
 }
 
 static void section_figures(tt_doc *d, const tt_review *r) {

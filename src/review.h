@@ -32,7 +32,11 @@
  * Files in the output folder: review.html (figures inline, so the one file
  * can be mailed), review.md (referencing the SVG files beside it),
  * quasi-static.svg, snap-velocity.svg, snap-critical.svg and, with a
- * Pareto result, pareto-front.svg, with a profile, profile.svg.  Deterministic apart from the optional
+ * Pareto result, pareto-front.svg, with a profile, profile.svg, with a
+ * reliability: section reliability.svg and fragility.svg, and with the
+ * lumped-mass truth check at the snap velocity lumped-response.svg (the
+ * tension at both ends against time beside the massless model's, and the
+ * tension envelope along the tether with the breaking loads).  Deterministic apart from the optional
  * date line.  Numbers in tables have 6 significant digits. */
 #ifndef TT_REVIEW_H
 #define TT_REVIEW_H

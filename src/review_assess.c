@@ -585,7 +585,10 @@ static tt_status assess_tables(tt_review *r, tt_diag *diag) {
   const tt_review_inputs *in = r->inputs;
   if (in->pareto != NULL) {
     r->pareto = in->pareto;
-    r->pareto_limit = own_limit(r, r->pareto->minimized);
+    /* the problem file's, as it states it (a sweep's point file states
+     * its own sweep limit instead) */
+    r->pareto_limit = isfinite(r->pareto->file_limit) ? r->pareto->file_limit
+                                                      : own_limit(r, r->pareto->minimized);
     r->pareto_reviewed_x = reviewed_value(r, r->pareto->minimized);
     r->pareto_reviewed_y = reviewed_value(r, r->pareto->maximized);
   }
@@ -639,6 +642,15 @@ static tt_status sample_curves(tt_review *r, tt_diag *diag) {
   return ok ? TT_OK : tt_diag_set(diag, TT_ERR_NOMEM, r->problem->path, 0, 0, "out of memory");
 }
 
+/* The truth model's response at the snap velocity, its ends and its
+ * envelope (review_lumped.h), where its check completed. */
+static tt_status sample_lumped_response(tt_review *r, tt_diag *diag) {
+  if (!r->has_lumped || !r->has_snap) return TT_OK;
+  const tt_status s = tt_review_lumped_sample(r->problem, r->strengths, r->truth, r->u0,
+                                              &r->lumped_response);
+  return s == TT_OK ? TT_OK : tt_diag_set(diag, s, r->problem->path, 0, 0, "out of memory");
+}
+
 /* ---- the assessment ---------------------------------------------------------------- */
 
 tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *inputs,
@@ -673,7 +685,8 @@ tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *in
     if ((s = assess_reliability(r, diag)) != TT_OK) return s;
   }
   if ((s = assess_tables(r, diag)) != TT_OK) return s;
-  return sample_curves(r, diag);
+  if ((s = sample_curves(r, diag)) != TT_OK) return s;
+  return sample_lumped_response(r, diag);
 }
 
 void tt_review_release(tt_review *r) {
@@ -683,6 +696,7 @@ void tt_review_release(tt_review *r) {
   }
   tt_strengths_destroy(r->strengths);
   tt_reliability_result_release(&r->mc);
+  tt_review_lumped_release(&r->lumped_response);
   trace_free(&r->quasi_exact);
   trace_free(&r->quasi_approx);
   trace_free(&r->quasi_conventional);

@@ -29,6 +29,7 @@
 #include "plausibility.h"
 #include "problem.h"
 #include "reliability.h"
+#include "review_lumped.h"
 #include "status.h"
 #include "study.h"
 
@@ -218,6 +219,10 @@ typedef struct {
   size_t snap_count;                /* 1 with a snap velocity, else 0 */
   tt_review_snap snap[1];           /* at the snap velocity */
   tt_review_snap near[2];           /* just below and above the critical velocity */
+
+  /* the lumped response figure (review_lumped.h): at the snap velocity,
+   * by the truth model, when it has an envelope and the check completed */
+  tt_review_lumped_response lumped_response;
 } tt_review;
 
 /* Assesses the review of `problem` with `inputs` (which must outlive the

@@ -8,6 +8,7 @@
 
 #include "atomic_file.h"
 #include "figure.h"
+#include "numfmt.h"
 
 /* The fragility figure's axis runs to this many times the largest snap
  * velocity of the problem and its load cases. */
@@ -71,9 +72,11 @@ static tt_status figure_snap(const char *folder, const char *file, const char *t
   return write_svg(folder, file, panels, 2, diag);
 }
 
-/* The front by both models with its points marked, the file's own limit
- * on the swept quantity and the reviewed design, and the region left of
- * the lightest feasible point, where no design is feasible, marked. */
+/* The front by both models with its points marked, the problem file's
+ * own limit on the swept quantity and the reviewed design, and what the
+ * sweep established below its lightest point: no feasible design at or
+ * below its highest infeasible limit there, else that it was not swept
+ * (or nothing was established) below it. */
 static tt_status figure_pareto(const tt_review *r, const char *folder, tt_diag *diag) {
   const tt_pareto_table *t = r->pareto;
   const size_t n = t->row_count;
@@ -98,16 +101,26 @@ static tt_status figure_pareto(const tt_review *r, const char *folder, tt_diag *
     series[count++] = (tt_series){x, ye, n, "front, exact model", TT_LINE_FIRST};
     series[count++] = (tt_series){x, ya, n, "front, approximate model", TT_LINE_SECOND};
     series[count++] = (tt_series){x, ye, n, "optimized points", TT_MARKER_DOT};
-    /* left of the lightest point no design meets the other constraints */
+    /* below the lightest point: what the sweep established there */
+    const double infeasible = sx * t->infeasible_limit, lowest = sx * t->lowest_rejected_limit;
     double wall_x[2] = {x[0], x[0]}, wall_y[2] = {lo, hi};
     char wall[96];
-    snprintf(wall, sizeof wall, "below %.4g: no feasible design", x[0]);
+    if (isfinite(infeasible)) {
+      wall_x[0] = wall_x[1] = infeasible;
+      snprintf(wall, sizeof wall, "at or below %.4g: no feasible design", infeasible);
+    } else if (isfinite(lowest) && lowest < x[0]) {
+      snprintf(wall, sizeof wall, "below %.4g: not established", x[0]);
+    } else {
+      snprintf(wall, sizeof wall, "not swept below %.4g", x[0]);
+    }
     series[count++] = (tt_series){wall_x, wall_y, 2, wall, TT_LINE_FOURTH};
     const double limit = sx * r->pareto_limit;
     double limit_x[2] = {limit, limit}, limit_y[2] = {lo, hi};
     char limit_label[96];
     if (isfinite(limit)) {
-      snprintf(limit_label, sizeof limit_label, "the file's limit, %.4g", limit);
+      char stated[TT_NUMFMT_SIZE];
+      snprintf(limit_label, sizeof limit_label, "the problem file's limit, %s",
+               tt_numfmt_double(stated, limit));
       series[count++] = (tt_series){limit_x, limit_y, 2, limit_label, TT_LINE_THIRD};
     }
     double mark_x = sx * r->pareto_reviewed_x, mark_y = sy * r->pareto_reviewed_y;
@@ -255,6 +268,65 @@ static tt_status figure_reliability(const tt_review *r, const char *folder, tt_d
   return figure_fragility(r, curve_label, folder, diag);
 }
 
+/* One kind of element's values along the tether as steps: (top, v),
+ * (bottom, v) per element of that kind; returns the points written. */
+static size_t envelope_steps(const tt_review_lumped_response *l, int secondary, const double *value,
+                             double *x, double *y) {
+  size_t n = 0;
+  for (size_t e = 0; e < l->elements; ++e) {
+    if (l->secondary[e] != secondary) continue;
+    x[n] = l->top_m[e];
+    y[n++] = value[e];
+    x[n] = l->bottom_m[e];
+    y[n++] = value[e];
+  }
+  return n;
+}
+
+/* The lumped response at the snap velocity: the tension at both ends
+ * against time beside the massless exact model's one force, and the
+ * tension envelope along the tether with the breaking loads. */
+static tt_status figure_lumped(const tt_review *r, const char *folder, tt_diag *diag) {
+  const tt_review_lumped_response *l = &r->lumped_response;
+  const tt_review_trace *exact = &r->snap[0].exact;
+  char top[200], exact_label[96];
+  snprintf(top, sizeof top, "Snap at %.4g m/s by the %s: tension at both ends (%s, %zu primaries broken)",
+           l->velocity_mps, r->truth->title,
+           l->summary.outcome == TT_OUTCOME_FAILED ? "fails" : "arrested",
+           l->summary.broken_primaries);
+  snprintf(exact_label, sizeof exact_label, "%s (massless), one force along the tether",
+           r->reference->title);
+  tt_series ends[3] = {
+      {exact->t, exact->p, exact->count, exact_label, TT_LINE_FIRST},
+      {l->time_s, l->airborne_kN, l->count, "lumped-mass, airborne end", TT_LINE_SECOND},
+      {l->time_s, l->station_kN, l->count, "lumped-mass, station end", TT_LINE_THIRD}};
+  const size_t n = 2 * l->elements;
+  double *x = malloc(4 * n * sizeof *x), *y = malloc(4 * n * sizeof *y);
+  tt_status status = TT_OK;
+  if (x == NULL || y == NULL) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  } else {
+    size_t counts[4];
+    counts[0] = envelope_steps(l, 0, l->peak_kN, x, y);
+    counts[1] = envelope_steps(l, 1, l->peak_kN, x + n, y + n);
+    counts[2] = envelope_steps(l, 0, l->load_kN, x + 2 * n, y + 2 * n);
+    counts[3] = envelope_steps(l, 1, l->load_kN, x + 3 * n, y + 3 * n);
+    tt_series envelope[4] = {
+        {x + 2 * n, y + 2 * n, counts[2], "primaries' breaking loads", TT_LINE_BAND},
+        {x + 3 * n, y + 3 * n, counts[3], "secondaries' breaking loads", TT_LINE_FOURTH},
+        {x, y, counts[0], "primaries' largest tension", TT_LINE_FIRST},
+        {x + n, y + n, counts[1], "secondaries' largest tension", TT_LINE_SECOND}};
+    tt_panel panels[2] = {
+        {top, "time [s]", "force [kN]", ends, 3},
+        {"Tension envelope: each element's largest tension over the response",
+         "distance from the airborne end [m]", "tension [kN]", envelope, 4}};
+    status = write_svg(folder, "lumped-response.svg", panels, 2, diag);
+  }
+  free(x);
+  free(y);
+  return status;
+}
+
 tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_diag *diag) {
   tt_status status = figure_quasi_static(r, folder, diag);
   if (status == TT_OK && r->snap_count > 0) {
@@ -270,5 +342,8 @@ tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_dia
     status = figure_profile(r, folder, diag);
   }
   if (status == TT_OK && r->has_reliability) status = figure_reliability(r, folder, diag);
+  if (status == TT_OK && r->lumped_response.present && r->snap_count > 0) {
+    status = figure_lumped(r, folder, diag);
+  }
   return status;
 }

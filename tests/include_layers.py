@@ -29,7 +29,7 @@ LAYERS = [
     ("jobs", ["optimize", "reliability"]),
     ("job reports and sweeps", ["optimize_report", "pareto", "reliability_report"]),
     ("sweep reports", ["pareto_report"]),
-    ("reviews", ["review", "review_assess", "review_doc", "review_figures"]),
+    ("reviews", ["review", "review_assess", "review_doc", "review_figures", "review_lumped"]),
     ("file jobs", ["job", "job_units"]),
     ("cli", ["cli"]),
 ]

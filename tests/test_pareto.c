@@ -12,7 +12,12 @@
  *   checked for duplicate keys), and pareto.csv's `marginal` equals the
  *   differences of the exported points;
  * - the bundled kite's sweep (cells free, 7 points): no exported point is
- *   dominated, and a point never loses to one with a tighter limit. */
+ *   dominated, and a point never loses to one with a tighter limit;
+ * - what a review's Pareto figure may say below the lightest point: the
+ *   highest infeasible limit swept below it (in memory and read back from
+ *   pareto-rejected.csv), none for a sweep that started above every
+ *   infeasible limit, and the problem file's own limit as it states it
+ *   (not a point file's sweep limit). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdlib.h>
@@ -185,6 +190,64 @@ static double grid_best(const tt_problem *problem, const tt_study *study, double
   return best;
 }
 
+/* The table's account of what lies below the front, in memory and read
+ * back, against the sweep's own points. */
+static void check_established(const tt_study *study, const tt_pareto_result *r,
+                              const char *folder, double expected_infeasible, const char *what) {
+  tt_pareto_table memory, read;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  char path[512];
+  snprintf(path, sizeof path, "%s/pareto.csv", folder);
+  check_true(tt_pareto_table_of(study, r, &memory) == TT_OK, "%s: the table in memory", what);
+  check_true(tt_pareto_table_read(path, &read, &diag) == TT_OK, "%s: the table read back (%s)",
+             what, diag.message);
+  const int none = isnan(expected_infeasible);
+  check_true(none ? isnan(memory.infeasible_limit) : memory.infeasible_limit == expected_infeasible,
+             "%s: highest infeasible limit below the front %.9g in memory (expected %.9g)", what,
+             memory.infeasible_limit, expected_infeasible);
+  check_true(none ? isnan(read.infeasible_limit) : read.infeasible_limit == expected_infeasible,
+             "%s: and %.9g read back from pareto-rejected.csv", what, read.infeasible_limit);
+  check_true(memory.row_count > 0 && (none || expected_infeasible < memory.rows[0].minimized),
+             "%s: it lies below the lightest point", what);
+  check_true(isnan(read.file_limit), "%s: a table read back does not know the file's limit", what);
+  const tt_constraint_kind swept = tt_sweep_constraint(study->pareto.minimize);
+  check_true(study->design.enabled[swept] ? memory.file_limit == study->design.limit[swept]
+                                          : isnan(memory.file_limit),
+             "%s: the file's own limit in memory, %.9g", what, memory.file_limit);
+  tt_pareto_table_release(&memory);
+  tt_pareto_table_release(&read);
+}
+
+/* A sweep of the small problem from `range_min` with the file's own mass
+ * limit `mass_max` (NaN: none), into a fresh folder; checks the account
+ * below its front. */
+static void sweep_established(const tt_problem *problem, const tt_study *base, double range_min,
+                              double mass_max, double expected_infeasible, const char *what) {
+  tt_study study = *base;
+  study.pareto.range_min = range_min;
+  const tt_constraint_kind swept = tt_sweep_constraint(study.pareto.minimize);
+  if (!isnan(mass_max)) {
+    study.design.enabled[swept] = 1;
+    study.design.limit[swept] = mass_max;
+  }
+  char folder[] = "/tmp/tether-pareto-below-XXXXXX";
+  if (mkdtemp(folder) == NULL) return;
+  tt_diag diag;
+  tt_diag_init(&diag);
+  tt_pareto_options options = {NULL, NULL, NULL, 1, 0, folder, NULL};
+  tt_pareto_result r;
+  if (check_true(tt_pareto_run(problem, &study, &options, &r, &diag) == TT_OK &&
+                     tt_pareto_write(problem, &study, &r, folder, &diag) == TT_OK,
+                 "%s: the sweep runs (%s)", what, diag.message)) {
+    check_established(&study, &r, folder, expected_infeasible, what);
+  }
+  tt_pareto_result_release(&r);
+  char command[600];
+  snprintf(command, sizeof command, "rm -rf '%s'", folder);
+  if (system(command) != 0) printf("could not remove %s\n", folder);
+}
+
 int main(void) {
   tt_problem *problem = NULL;
   tt_diag diag;
@@ -250,8 +313,14 @@ int main(void) {
   snprintf(yaml_path, sizeof yaml_path, "%s/pareto.yaml", folder);
   check_strict_yaml(yaml_path);
   check_marginal(study, &r, folder);
+  /* limits 0.1 to 0.3: 0.1 is infeasible, the lightest point 0.14 kg */
+  check_established(study, &r, folder, 0.1, "small sweep");
   tt_pareto_result_release(&again);
   tt_pareto_result_release(&r);
+  /* from 0.13: nothing infeasible was swept, the label may not claim it;
+   * with the file's own mass_max, the table quotes that, not a point's */
+  sweep_established(problem, study, 0.13, NAN, NAN, "sweep from 0.13");
+  sweep_established(problem, study, 0.1, 0.22, 0.1, "sweep with mass_max 0.22");
   tt_problem_destroy(problem);
   char command[600];
   snprintf(command, sizeof command, "rm -rf '%s'", folder);
