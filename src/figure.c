@@ -119,6 +119,8 @@ enum {
  * generous, so that a label rendered in a wider font than PLplot's
  * metric stays inside its frame (the review's browser test measures it). */
 #define LEGEND_CHAR_PX 7.9
+/* A marker in the legend at most this size (its glyph's box fits a row). */
+#define LEGEND_MARKER_SCALE 1.2
 
 typedef struct {
   size_t entries, columns, rows;
@@ -212,7 +214,8 @@ static void draw_legend(const tt_panel *p, double top_px, double page_px, svg_ma
       double scale;
       const char *glyph = marker_glyph(series->style, &scale);
       PLFLT gx = x0 + 0.5 * LEGEND_SAMPLE, gy = y;
-      plschr(0.0, scale);
+      /* no taller than its row: the glyph is text, inside the frame too */
+      plschr(0.0, fmin(scale, LEGEND_MARKER_SCALE));
       plstring(1, &gx, &gy, glyph);
       plschr(0.0, 0.9);
     } else {

@@ -112,6 +112,9 @@ set_tests_properties(results_regenerate PROPERTIES WORKING_DIRECTORY ${CMAKE_SOU
 
 add_test(NAME cli_review COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_review.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_review PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77)
+# the bundled reviews' figures as headless Chromium lays them out (issue 26)
+add_test(NAME review_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/review_browser.sh $<TARGET_FILE:tether>)
+set_tests_properties(review_browser PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77)
 # A model added as one file plus one table line reaches every command (a
 # copy of the tree, built apart).
 add_test(NAME model_added_as_one_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_added_as_one_file.sh
