@@ -4,10 +4,11 @@
  * axes over the page's width (units in the labels), a title and a legend
  * framed below the axes (never over the data, never beyond the page: in
  * the file it is the group <g class="legend">, its frame <g
- * class="legend-frame">, for a browser test to measure), and lines in the Okabe-Ito palette (distinguishable with
- * the common colour-vision deficiencies) with distinct dash patterns and
- * widths, so that they stay apart when printed in grey.  The file is written to a temporary name and renamed,
- * so it appears whole or not at all.
+ * class="legend-frame">, for a browser test to measure), and lines in the
+ * Okabe-Ito palette (distinguishable with the common colour-vision
+ * deficiencies) with distinct dash patterns and widths, so that they stay
+ * apart when printed in grey.  The file is written to a temporary name
+ * and renamed, so it appears whole or not at all.
  *
  * PLplot keeps its state in the library (its "current stream"); this
  * module makes a stream of its own for every figure and ends it before
@@ -50,8 +51,7 @@ typedef struct {
 /* Draws `panel_count` panels (1 to 4) into an SVG file at `path`, 800
  * pixels wide (its viewBox: it scales to the width it is shown at), 300
  * high per panel and 21 per row of its legend, the text 13 px high in
- * every figure.  Axis ranges cover every series,
- * with 5 % of room.  Returns TT_OK, TT_ERR_INVALID (no drawable series,
+ * every figure.  Axis ranges cover every series, with 5 % of room.  Returns TT_OK, TT_ERR_INVALID (no drawable series,
  * or a non-finite value), or TT_ERR_IO with `diag` naming the file. */
 tt_status tt_figure_write_svg(const char *path, const tt_panel *panels, size_t panel_count,
                               tt_diag *diag);
