@@ -647,7 +647,7 @@ static tt_status sample_curves(tt_review *r, tt_diag *diag) {
 static tt_status sample_lumped_response(tt_review *r, tt_diag *diag) {
   if (!r->has_lumped || !r->has_snap) return TT_OK;
   const tt_status s = tt_review_lumped_sample(r->problem, r->strengths, r->truth, r->u0,
-                                              &r->lumped_response);
+                                              r->at_lumped.end_time_s, &r->lumped_response);
   return s == TT_OK ? TT_OK : tt_diag_set(diag, s, r->problem->path, 0, 0, "out of memory");
 }
 

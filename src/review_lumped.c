@@ -57,7 +57,7 @@ static tt_status keep_envelope(tt_review_lumped_response *out, const tt_model_el
 }
 
 tt_status tt_review_lumped_sample(const tt_problem *problem, const tt_strengths *strengths,
-                                  const tt_model_type *truth, double velocity_mps,
+                                  const tt_model_type *truth, double velocity_mps, double span_s,
                                   tt_review_lumped_response *out) {
   memset(out, 0, sizeof *out);
   out->velocity_mps = velocity_mps;
@@ -70,14 +70,11 @@ tt_status tt_review_lumped_sample(const tt_problem *problem, const tt_strengths 
   tt_model model;
   tt_status s = tt_model_prepare(&model, truth, &problem->chain, strengths,
                                  (double)problem->chain.cells, &problem->models, NULL);
-  /* the response's length first (its summary), then the sampled run */
-  tt_snap_summary first;
-  if (s == TT_OK) s = tt_model_summary(&model, &setup, &first);
   const size_t n = 2 * problem->chain.cells;
   tt_model_element_peak *peaks = s == TT_OK ? malloc(n * sizeof *peaks) : NULL;
   if (s == TT_OK && peaks == NULL) s = TT_ERR_NOMEM;
   if (s == TT_OK) {
-    const double span = first.end_time_s > 0 ? first.end_time_s : 1.0;
+    const double span = span_s > 0 && isfinite(span_s) ? span_s : 1.0;
     s = tt_model_envelope(&model, &setup, span / REVIEW_LUMPED_SAMPLES, keep_sample, out, peaks,
                           &out->summary);
     if (s == TT_ERR_IO) s = TT_ERR_NOMEM; /* keep_sample stops only when out of memory */

@@ -31,13 +31,14 @@ typedef struct {
 
 /* Samples the response of `problem`'s chain with `strengths` (may be
  * NULL) under its system at `velocity_mps` by the model `truth` with the
- * problem's settings of it, when it has an envelope (model.h: a tether
- * with inertia; for any other, or no velocity, nothing is sampled and
- * present stays 0).  Returns TT_OK (present 1, or 0 where the model could
- * not answer within its budget) or TT_ERR_NOMEM; release `out` in every
- * case. */
+ * problem's settings of it, 600 times over `span_s` (the response's end
+ * time, from the truth check; 1 s when not positive) and at every event,
+ * when it has an envelope (model.h: a tether with inertia; for any other,
+ * or no velocity, nothing is sampled and present stays 0).  Returns TT_OK
+ * (present 1, or 0 where the model could not answer within its budget)
+ * or TT_ERR_NOMEM; release `out` in every case. */
 tt_status tt_review_lumped_sample(const tt_problem *problem, const tt_strengths *strengths,
-                                  const tt_model_type *truth, double velocity_mps,
+                                  const tt_model_type *truth, double velocity_mps, double span_s,
                                   tt_review_lumped_response *out);
 void tt_review_lumped_release(tt_review_lumped_response *response);
 

@@ -1,6 +1,7 @@
 /* test_lumped.c: the lumped-mass tether (lumped.h) against closed forms,
  * the massless exact model in its limit, wave theory and an independent
- * integration by GSL odeiv2 (MODEL.md section 13). */
+ * integration by GSL odeiv2 (MODEL.md section 13); and its tension envelope
+ * (tt_lumped_envelope) against the response it shadows. */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
@@ -636,6 +637,96 @@ static void test_gsl_reference(void) {
   }
 }
 
+/* ---- the tension envelope ----------------------------------------------------- */
+
+/* tt_lumped_envelope for one case: the same response as
+ * tt_lumped_response; the largest element tension is the response's peak
+ * force; an element reaches its load exactly when it breaks (the elements
+ * at their load are the broken primaries, and the failing element of a
+ * failed response); the primaries lie end to end from the airborne end
+ * (0) to the tether's length. */
+static void check_envelope(const char *label, const tt_chain *chain, const tt_strengths *strengths,
+                           const tt_snap_setup *setup, const tt_lumped_options *o) {
+  tt_lumped *l = NULL;
+  tt_snap_summary plain, with;
+  const size_t n = 2 * chain->cells;
+  tt_model_element_peak *peaks = calloc(n, sizeof *peaks);
+  const int ok = peaks != NULL && tt_lumped_create(chain, strengths, o, &l, NULL) == TT_OK &&
+                 tt_lumped_element_count(l) == n &&
+                 tt_lumped_response(l, setup, 0.0, NULL, NULL, &plain, NULL) == TT_OK &&
+                 tt_lumped_envelope(l, setup, 0.0, NULL, NULL, peaks, &with) == TT_OK;
+  if (check_true(ok, "%s: the envelope runs", label)) {
+    double largest = 0.0, end = 0.0;
+    size_t primaries_reached = 0, reached = 0;
+    int order = 1;
+    for (size_t e = 0; e < n; ++e) {
+      largest = fmax(largest, peaks[e].peak_N);
+      const int at_load = peaks[e].peak_N >= peaks[e].load_N * (1 - 1e-6);
+      reached += (size_t)at_load;
+      if (!peaks[e].secondary) {
+        order = order && fabs(peaks[e].top_m - end) <= 1e-9 * (1 + end) &&
+                peaks[e].bottom_m > peaks[e].top_m && peaks[e].cell == e;
+        end = peaks[e].bottom_m;
+        primaries_reached += (size_t)at_load;
+      }
+    }
+    const size_t failed = with.outcome == TT_OUTCOME_FAILED;
+    printf("   %s (%zu cells, %s, %zu broken): largest element tension %.6g N, peak force "
+           "%.6g N, %zu element(s) at their load\n",
+           label, chain->cells, tt_outcome_str(with.outcome), with.broken_primaries, largest,
+           with.peak_force_N, reached);
+    check_true(with.outcome == plain.outcome && with.broken_primaries == plain.broken_primaries &&
+                   with.peak_force_N == plain.peak_force_N && with.end_time_s == plain.end_time_s,
+               "%s: the same response as tt_lumped_response", label);
+    check_true(rel_error(largest, with.peak_force_N) <= 1e-6,
+               "%s: the largest element tension is the peak force (%.3g apart)", label,
+               rel_error(largest, with.peak_force_N));
+    check_true(reached == with.broken_primaries + failed,
+               "%s: %zu element(s) reached their load: the %zu broken primaries%s", label, reached,
+               with.broken_primaries, failed ? " and the failing element" : "");
+    check_true(primaries_reached <= with.broken_primaries + failed,
+               "%s: no primary reached its load unbroken", label);
+    check_true(order && fabs(end - tt_chain_length(chain)) <= 1e-9 * end,
+               "%s: the primaries lie end to end over the tether's %.6g m (to %.6g m)", label,
+               tt_chain_length(chain), end);
+  }
+  free(peaks);
+  tt_lumped_destroy(l);
+}
+
+/* The envelope on the massless limit's varied cases (a tether of 1 % of
+ * the airborne mass) and on the break impact's chain, whose 3 primaries
+ * all break before it arrests. */
+static void test_envelope(void) {
+  printf("-- the tension envelope: every element's largest tension\n");
+  tt_lumped_options o;
+  tt_lumped_options_default(&o);
+  o.segments_per_element = 2;
+  for (int index = 0; index < 8; ++index) {
+    limit_case lc;
+    make_case(&lc, index);
+    set_mass_ratio(&lc.chain, 1e-2, lc.system.airborne_mass_kg);
+    tt_snap_setup setup;
+    tt_snap_setup_init_state(&setup, &lc.chain, lc.strengths, &lc.system, lc.velocity, lc.start,
+                             NULL);
+    char label[32];
+    snprintf(label, sizeof label, "case %d", index);
+    check_envelope(label, &lc.chain, lc.strengths, &setup, &o);
+    tt_strengths_destroy(lc.strengths);
+  }
+  tt_chain c = {0};
+  c.cells = 3;
+  c.primary = (tt_element){1e5, 2000, 0, 0.5, 0, 0};
+  c.secondary = (tt_element){2e5, 8000, 0, 0.5125, 0, 0};
+  set_mass_ratio(&c, 1e-2, 10);
+  tt_system sys = {10, INFINITY, 0, 0, 1, 1, 0, 0};
+  double uc;
+  tt_exact_critical_velocity(&c, NULL, 10, 0, &uc);
+  tt_snap_setup setup;
+  tt_snap_setup_init(&setup, &c, NULL, &sys, 0.5 * uc, NULL);
+  check_envelope("break impact", &c, NULL, &setup, &o);
+}
+
 int main(void) {
   test_massless_limit();
   test_break_impact();
@@ -647,5 +738,6 @@ int main(void) {
   test_scatter_cells();
   test_event_times();
   test_gsl_reference();
+  test_envelope(); /* last: it draws cases from the generator the others share */
   return check_report();
 }
