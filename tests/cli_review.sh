@@ -2,8 +2,9 @@
 # cli_review.sh TETHER: design review reports.
 #  - review.html is well-formed (xmllint, as XML: stricter than HTML) and
 #    has every section and figure (the reliability section and its two
-#    figures with the bundled kite's reliability: section), each figure an
-#    inline SVG;
+#    figures with the bundled kite's reliability: section, and the lumped
+#    response figure), each figure an inline SVG; the quasi-static legend's
+#    energies in MJ (no exponent);
 #  - every number in review.md matches what capacity, critical and simulate
 #    print for the same file (to the report's 6 significant digits);
 #  - the report is deterministic apart from the optional date line;
