@@ -8,6 +8,11 @@
 
 #include "atomic_file.h"
 #include "figure.h"
+#include "numfmt.h"
+
+/* The fragility figure's axis runs to this many times the largest snap
+ * velocity of the problem and its load cases. */
+#define TT_REVIEW_FRAGILITY_RANGE 3.0
 
 /* Writes `panels` to folder/file. */
 static tt_status write_svg(const char *folder, const char *file, const tt_panel *panels,
@@ -19,11 +24,11 @@ static tt_status write_svg(const char *folder, const char *file, const tt_panel 
 }
 
 static tt_status figure_quasi_static(const tt_review *r, const char *folder, tt_diag *diag) {
-  char label_exact[96], label_approx[96], label_conv[96];
-  snprintf(label_exact, sizeof label_exact, "%s, W = %.4g kJ",
-           r->reference->curve_label, r->capacity.energy_to_failure_J / 1e3);
-  snprintf(label_approx, sizeof label_approx, "%s, W = %.4g kJ",
-           r->search->curve_label, r->approx_capacity.energy_to_failure_J / 1e3);
+  char label_exact[128], label_approx[128], label_conv[128], energy[32];
+  snprintf(label_exact, sizeof label_exact, "%s, W = %s", r->reference->curve_label,
+           tt_figure_energy_text(energy, sizeof energy, r->capacity.energy_to_failure_J));
+  snprintf(label_approx, sizeof label_approx, "%s, W = %s", r->search->curve_label,
+           tt_figure_energy_text(energy, sizeof energy, r->approx_capacity.energy_to_failure_J));
   const tt_review_trace *zig = &r->quasi_exact, *approx = &r->quasi_approx;
   const tt_review_trace *conv = &r->quasi_conventional;
   tt_series series[3] = {{zig->d, zig->p, zig->count, label_exact, TT_LINE_FIRST},
@@ -31,8 +36,8 @@ static tt_status figure_quasi_static(const tt_review *r, const char *folder, tt_
                          {NULL, NULL, 0, label_conv, TT_LINE_THIRD}};
   size_t count = 2;
   if (isfinite(r->conventional)) {
-    snprintf(label_conv, sizeof label_conv, "conventional, same mass, W = %.4g kJ",
-             r->conventional / 1e3);
+    snprintf(label_conv, sizeof label_conv, "conventional, same mass, W = %s",
+             tt_figure_energy_text(energy, sizeof energy, r->conventional));
     series[2].x = conv->d;
     series[2].y = conv->p;
     series[2].count = conv->count;
@@ -67,9 +72,11 @@ static tt_status figure_snap(const char *folder, const char *file, const char *t
   return write_svg(folder, file, panels, 2, diag);
 }
 
-/* The front by both models with its points marked, the file's own limit
- * on the swept quantity and the reviewed design, and the region left of
- * the lightest feasible point, where no design is feasible, marked. */
+/* The front by both models with its points marked, the problem file's
+ * own limit on the swept quantity and the reviewed design, and what the
+ * sweep established below its lightest point: no feasible design at or
+ * below its highest infeasible limit there, else that it was not swept
+ * (or nothing was established) below it. */
 static tt_status figure_pareto(const tt_review *r, const char *folder, tt_diag *diag) {
   const tt_pareto_table *t = r->pareto;
   const size_t n = t->row_count;
@@ -94,16 +101,26 @@ static tt_status figure_pareto(const tt_review *r, const char *folder, tt_diag *
     series[count++] = (tt_series){x, ye, n, "front, exact model", TT_LINE_FIRST};
     series[count++] = (tt_series){x, ya, n, "front, approximate model", TT_LINE_SECOND};
     series[count++] = (tt_series){x, ye, n, "optimized points", TT_MARKER_DOT};
-    /* left of the lightest point no design meets the other constraints */
+    /* below the lightest point: what the sweep established there */
+    const double infeasible = sx * t->infeasible_limit, lowest = sx * t->lowest_rejected_limit;
     double wall_x[2] = {x[0], x[0]}, wall_y[2] = {lo, hi};
     char wall[96];
-    snprintf(wall, sizeof wall, "below %.4g: no feasible design", x[0]);
+    if (isfinite(infeasible)) {
+      wall_x[0] = wall_x[1] = infeasible;
+      snprintf(wall, sizeof wall, "at or below %.4g: no feasible design", infeasible);
+    } else if (isfinite(lowest) && lowest < x[0]) {
+      snprintf(wall, sizeof wall, "below %.4g: not established", x[0]);
+    } else {
+      snprintf(wall, sizeof wall, "not swept below %.4g", x[0]);
+    }
     series[count++] = (tt_series){wall_x, wall_y, 2, wall, TT_LINE_FOURTH};
     const double limit = sx * r->pareto_limit;
     double limit_x[2] = {limit, limit}, limit_y[2] = {lo, hi};
     char limit_label[96];
     if (isfinite(limit)) {
-      snprintf(limit_label, sizeof limit_label, "the file's limit, %.4g", limit);
+      char stated[TT_NUMFMT_SIZE];
+      snprintf(limit_label, sizeof limit_label, "the problem file's limit, %s",
+               tt_numfmt_double(stated, limit));
       series[count++] = (tt_series){limit_x, limit_y, 2, limit_label, TT_LINE_THIRD};
     }
     double mark_x = sx * r->pareto_reviewed_x, mark_y = sy * r->pareto_reviewed_y;
@@ -162,13 +179,72 @@ static tt_status figure_profile(const tt_review *r, const char *folder, tt_diag 
   return status;
 }
 
+/* The largest snap velocity the review asks about: the problem's and
+ * every load case's (0: none). */
+static double largest_snap(const tt_review *r) {
+  double largest = r->has_snap ? r->u0 : 0.0;
+  for (size_t i = 0; i < r->problem->load_case_count; ++i) {
+    largest = fmax(largest, r->problem->load_cases[i].snap_velocity_mps);
+  }
+  return largest;
+}
+
+/* The fragility curve, the probability that a snap at v fails
+ * (P(critical velocity < v)), over the velocities that matter: up to
+ * TT_REVIEW_FRAGILITY_RANGE x the largest snap velocity (clipped to the
+ * data, the curve ended there at its interpolated value), not to the
+ * largest critical velocity of any realisation. */
+static tt_status figure_fragility(const tt_review *r, const char *curve_label, const char *folder,
+                                  tt_diag *diag) {
+  enum { N = TT_REVIEW_CURVE_POINTS };
+  const double *v = r->critical_curve, *p = r->curve_probability;
+  const double largest = largest_snap(r);
+  const double reach = largest > 0 ? TT_REVIEW_FRAGILITY_RANGE * largest : HUGE_VAL;
+  double fx[N + 1], fy[N + 1];
+  size_t n = 0;
+  while (n < N && v[n] <= reach) {
+    fx[n] = v[n];
+    fy[n] = p[n];
+    ++n;
+  }
+  if (n < N && n > 0 && v[n] > v[n - 1]) {
+    fx[n] = reach;
+    fy[n] = p[n - 1] + (p[n] - p[n - 1]) * (reach - v[n - 1]) / (v[n] - v[n - 1]);
+    ++n;
+  }
+  if (n < 2) {
+    /* every realisation survives beyond the range: the probability is 0 over it */
+    fx[0] = 0.0;
+    fx[1] = reach;
+    fy[0] = fy[1] = 0.0;
+    n = 2;
+  }
+  tt_series fragility[2] = {{fx, fy, n, curve_label, TT_LINE_FIRST},
+                            {NULL, NULL, 0, "", TT_LINE_SECOND}};
+  double sx[2], sy[2] = {0, 1};
+  char snap_label[96];
+  size_t count = 1;
+  if (r->has_snap) {
+    sx[0] = sx[1] = r->u0;
+    snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
+    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_SECOND};
+    count = 2;
+  }
+  char title[160];
+  if (isfinite(reach)) {
+    snprintf(title, sizeof title, "Fragility: probability of failure up to %.3g x the largest snap velocity",
+             TT_REVIEW_FRAGILITY_RANGE);
+  } else {
+    snprintf(title, sizeof title, "Fragility: probability that the tether fails against the snap velocity");
+  }
+  tt_panel fpanel = {title, "snap velocity [m/s]", "probability of failure", fragility, count};
+  return write_svg(folder, "fragility.svg", &fpanel, 1, diag);
+}
+
 static tt_status figure_reliability(const tt_review *r, const char *folder, tt_diag *diag) {
   enum { N = TT_REVIEW_CURVE_POINTS };
-  double x[N], fx[N];
-  for (size_t j = 0; j < N; ++j) {
-    x[j] = 1e-6 * r->energy_curve[j];
-    fx[j] = 1.0 * r->critical_curve[j];
-  }
+  double x[N];
+  for (size_t j = 0; j < N; ++j) x[j] = 1e-6 * r->energy_curve[j];
   const double *y = r->curve_probability;
   /* the nominal energy and the quantile as vertical lines */
   const double nominal = 1e-6 * r->capacity.energy_to_failure_J;
@@ -189,21 +265,66 @@ static tt_status figure_reliability(const tt_review *r, const char *folder, tt_d
                     "energy to failure [MJ]", "probability of less", energy, 4};
   tt_status status = write_svg(folder, "reliability.svg", &panel, 1, diag);
   if (status != TT_OK) return status;
-  /* fragility: the probability that a snap at v fails = P(critical velocity < v) */
-  tt_series fragility[2] = {{fx, y, N, curve_label, TT_LINE_FIRST},
-                            {NULL, NULL, 0, "", TT_LINE_SECOND}};
-  double sx[2], sy[2] = {0, 1};
-  char snap_label[96];
-  size_t count = 1;
-  if (r->has_snap) {
-    sx[0] = sx[1] = r->u0;
-    snprintf(snap_label, sizeof snap_label, "snap velocity %.4g m/s", r->u0);
-    fragility[1] = (tt_series){sx, sy, 2, snap_label, TT_LINE_SECOND};
-    count = 2;
+  return figure_fragility(r, curve_label, folder, diag);
+}
+
+/* One kind of element's values along the tether as steps: (top, v),
+ * (bottom, v) per element of that kind; returns the points written. */
+static size_t envelope_steps(const tt_review_lumped_response *l, int secondary, const double *value,
+                             double *x, double *y) {
+  size_t n = 0;
+  for (size_t e = 0; e < l->elements; ++e) {
+    if (l->secondary[e] != secondary) continue;
+    x[n] = l->top_m[e];
+    y[n++] = value[e];
+    x[n] = l->bottom_m[e];
+    y[n++] = value[e];
   }
-  tt_panel fpanel = {"Fragility: probability that the tether fails against the snap velocity",
-                     "snap velocity [m/s]", "probability of failure", fragility, count};
-  return write_svg(folder, "fragility.svg", &fpanel, 1, diag);
+  return n;
+}
+
+/* The lumped response at the snap velocity: the tension at both ends
+ * against time beside the massless exact model's one force, and the
+ * tension envelope along the tether with the breaking loads. */
+static tt_status figure_lumped(const tt_review *r, const char *folder, tt_diag *diag) {
+  const tt_review_lumped_response *l = &r->lumped_response;
+  const tt_review_trace *exact = &r->snap[0].exact;
+  char top[200], exact_label[96];
+  snprintf(top, sizeof top, "Snap at %.4g m/s by the %s: tension at both ends (%s, %zu primaries broken)",
+           l->velocity_mps, r->truth->title,
+           l->summary.outcome == TT_OUTCOME_FAILED ? "fails" : "arrested",
+           l->summary.broken_primaries);
+  snprintf(exact_label, sizeof exact_label, "%s (massless), one force along the tether",
+           r->reference->title);
+  tt_series ends[3] = {
+      {exact->t, exact->p, exact->count, exact_label, TT_LINE_FIRST},
+      {l->time_s, l->airborne_kN, l->count, "lumped-mass, airborne end", TT_LINE_SECOND},
+      {l->time_s, l->station_kN, l->count, "lumped-mass, station end", TT_LINE_THIRD}};
+  const size_t n = 2 * l->elements;
+  double *x = malloc(4 * n * sizeof *x), *y = malloc(4 * n * sizeof *y);
+  tt_status status = TT_OK;
+  if (x == NULL || y == NULL) {
+    status = tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  } else {
+    size_t counts[4];
+    counts[0] = envelope_steps(l, 0, l->peak_kN, x, y);
+    counts[1] = envelope_steps(l, 1, l->peak_kN, x + n, y + n);
+    counts[2] = envelope_steps(l, 0, l->load_kN, x + 2 * n, y + 2 * n);
+    counts[3] = envelope_steps(l, 1, l->load_kN, x + 3 * n, y + 3 * n);
+    tt_series envelope[4] = {
+        {x + 2 * n, y + 2 * n, counts[2], "primaries' breaking loads", TT_LINE_BAND},
+        {x + 3 * n, y + 3 * n, counts[3], "secondaries' breaking loads", TT_LINE_FOURTH},
+        {x, y, counts[0], "primaries' largest tension", TT_LINE_FIRST},
+        {x + n, y + n, counts[1], "secondaries' largest tension", TT_LINE_SECOND}};
+    tt_panel panels[2] = {
+        {top, "time [s]", "force [kN]", ends, 3},
+        {"Tension envelope: each element's largest tension over the response",
+         "distance from the airborne end [m]", "tension [kN]", envelope, 4}};
+    status = write_svg(folder, "lumped-response.svg", panels, 2, diag);
+  }
+  free(x);
+  free(y);
+  return status;
 }
 
 tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_diag *diag) {
@@ -221,5 +342,8 @@ tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_dia
     status = figure_profile(r, folder, diag);
   }
   if (status == TT_OK && r->has_reliability) status = figure_reliability(r, folder, diag);
+  if (status == TT_OK && r->lumped_response.present && r->snap_count > 0) {
+    status = figure_lumped(r, folder, diag);
+  }
   return status;
 }
