@@ -37,6 +37,7 @@ materials:
     retardation_time_band: [1.0e-6, 1.2e-5]
 system:
   airborne_mass: 60          # kite + control unit [kg]
+  airborne_name: kite
   station_mass: 20000        # ground station [kg]
   airborne_force: 30000      # aerodynamic traction [N]
   station_force: 0           # winch brake [N]

@@ -14,6 +14,7 @@ name: rigid-wing
 description: 1.7 t rigid-wing aircraft on a 430 m tailored tether, fixed anchor
 system:
   airborne_mass: 1700        # aircraft [kg]
+  airborne_name: aircraft
   station_mass: .inf         # fixed anchor
   airborne_force: 200000     # crosswind traction [N]
   station_force: 0

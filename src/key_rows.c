@@ -29,8 +29,11 @@ static int at_default(const tt_key_spec *row, const unsigned char *field) {
     case TT_STORE_SIZE: return *(const size_t *)field == (size_t)row->fallback;
     case TT_STORE_UINT64: return *(const uint64_t *)field == (uint64_t)row->fallback;
     case TT_STORE_CHOICE: return *(const int *)field == (int)row->fallback;
-    case TT_STORE_TEXT:
-      return row->choice_count > 0 && strcmp((const char *)field, row->choices[0].name) == 0;
+    case TT_STORE_TEXT: {
+      /* the first choice, or a free-text row's default_text */
+      const char *fallback = row->choice_count > 0 ? row->choices[0].name : row->default_text;
+      return fallback != NULL && strcmp((const char *)field, fallback) == 0;
+    }
     case TT_STORE_NONE: break;
   }
   return 0;

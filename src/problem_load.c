@@ -69,10 +69,36 @@ const tt_key_table tt_material_keys = {
     "dynamic axial rigidity (`dynamic_modulus` A).",
     material_keys, TT_KEY_COUNT(material_keys), 1};
 
+/* system.airborne_name: a name for prose, Markdown and SVG (system.h). */
+static tt_status check_airborne_name(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                                     const tt_key_spec *row, void *field) {
+  const char *text = tt_schema_text(node);
+  const size_t length = strlen(text);
+  int clean = length > 0 && length < row->text_size && text[0] != ' ' && text[length - 1] != ' ';
+  for (const char *p = text; clean && *p; ++p) {
+    clean = (unsigned char)*p >= 0x20 && *p != 0x7f && strchr("<>&|\"\\", *p) == NULL;
+  }
+  if (!clean) {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE,
+                          "'%s' must be 1 to %zu bytes without control characters, leading or "
+                          "trailing spaces or any of < > & | \" \\ (it is printed in messages, "
+                          "Markdown and SVG): for example kite, aircraft, drone",
+                          where, row->text_size - 1);
+  }
+  memcpy(field, text, length + 1);
+  return TT_OK;
+}
+
 #define SYSTEM_KEYS(X)                                                                        \
   X(SYS_M, "airborne_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg",    \
     "m: the airborne mass (kite, aircraft)", TT_STORED(TT_STORE_DOUBLE, tt_system,           \
                                                        airborne_mass_kg))                    \
+  X(SYS_NAME, "airborne_name", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "what the airborne mass is (\"kite\", \"aircraft\", \"drone\"): messages and reports "      \
+    "name it so; 1 to 63 bytes, no control characters, no < > & | \" or \\",                   \
+    TT_STORED(TT_STORE_TEXT, tt_system, airborne_name), .text_size = TT_AIRBORNE_NAME_SIZE,  \
+    .write = TT_WRITE_UNLESS_DEFAULT, .default_text = TT_AIRBORNE_NAME_DEFAULT,              \
+    .check = check_airborne_name)                                                            \
   X(SYS_MSTATION, "station_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 1, 0,    \
     "kg", "M: the station mass; .inf for a fixed anchor",                                    \
     TT_STORED(TT_STORE_DOUBLE, tt_system, station_mass_kg))                                  \

@@ -354,6 +354,7 @@ static void section_system(tt_doc *d, const tt_review *r) {
   const tt_system *s = &r->problem->system;
   tt_doc_heading(d, 2, "system", "System");
   tt_doc_table_start(d, "system-table", item_value, 2);
+  tt_doc_row2(d, "airborne body", "%s", tt_system_airborne_name(s));
   tt_doc_row2(d, "airborne mass [kg]", "%.6g", s->airborne_mass_kg);
   tt_doc_row2(d, "station mass [kg]", isinf(s->station_mass_kg) ? "fixed anchor" : "%.6g",
               s->station_mass_kg);

@@ -340,7 +340,12 @@ void tt_schema_rows_defaults(const tt_key_spec *rows, size_t count, void *base) 
       case TT_STORE_CHOICE: *(int *)field = (int)row->fallback; break;
       case TT_STORE_TEXT:
         /* the first choice is the default */
-        if (row->choice_count > 0) snprintf(field, row->text_size, "%s", row->choices[0].name);
+        if (row->choice_count > 0) {
+          snprintf(field, row->text_size, "%s", row->choices[0].name);
+        } else {
+          /* free text: its default_text, or empty */
+          snprintf(field, row->text_size, "%s", row->default_text != NULL ? row->default_text : "");
+        }
         break;
       case TT_STORE_NONE: break;
     }

@@ -50,7 +50,8 @@ typedef enum {
   TT_STORE_SIZE,    /* an integer row into a size_t */
   TT_STORE_UINT64,  /* an integer row into a uint64_t */
   TT_STORE_CHOICE,  /* a string row, one of `choices`, into an int (their value) */
-  TT_STORE_TEXT     /* a string row into a char[text_size], checked by `check` */
+  TT_STORE_TEXT     /* a string row into a char[text_size], checked by `check`; its
+                       default the first choice, or without choices default_text */
 } tt_store_kind;
 
 /* When the writer writes a stored row. */

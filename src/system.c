@@ -24,3 +24,7 @@ double tt_system_effective_force(const tt_system *system) {
   return station_fraction(system) * system->airborne_force_N +
          tt_system_airborne_fraction(system) * system->station_force_N;
 }
+
+const char *tt_system_airborne_name(const tt_system *system) {
+  return system->airborne_name[0] != '\0' ? system->airborne_name : TT_AIRBORNE_NAME_DEFAULT;
+}

@@ -160,7 +160,7 @@ static void test_single_cell(void) {
   for (int i = 0; i < 3; ++i) {
     for (int f = 0; f < 2; ++f) {
       tt_chain chain = make_chain(1, lengths[i], 2e5, 4000, 1, 6000);
-      tt_system system = {10, 500, forces[f], 0, 1, 1, 0, 0};
+      tt_system system = {10, 500, forces[f], 0, 1, 1, 0, 0, ""};
       tt_approx_law law;
       tt_approx_law_uniform(&chain, 1.0, &law);
       const double mu = tt_system_reduced_mass(&system), feff = tt_system_effective_force(&system);
@@ -196,7 +196,7 @@ static void summary_at(const tt_chain *chain, double cells, const tt_system *sys
 
 static void test_continuity(void) {
   tt_chain chain = make_chain(100, 0.525, 2e5, 4000, 1, 6000);
-  tt_system system = {10, 500, 600, 0, 1, 1, 0, 0};
+  tt_system system = {10, 500, 600, 0, 1, 1, 0, 0, ""};
   const double u0 = 20.0; /* arrested on the yield line */
   tt_snap_summary base, near;
   summary_at(&chain, 100.0, &system, u0, &base);
@@ -321,7 +321,7 @@ static void test_dynamics(void) {
     for (int j = 0; j < 3; ++j) {
       for (int f = 0; f < 3; ++f) {
         tt_chain chain = make_chain(cells[i], lengths[j], j == 1 ? 0.7e5 : 2e5, 4000, 1, 6000);
-        tt_system system = {10, f == 1 ? HUGE_VAL : 500, forces[f], 0, 1, 1, 0, 0};
+        tt_system system = {10, f == 1 ? HUGE_VAL : 500, forces[f], 0, 1, 1, 0, 0, ""};
         tt_approx_law law;
         tt_approx_law_uniform(&chain, (double)cells[i], &law);
         rising_or_falling[law.yield_stiffness_Npm > 0] += 1;
@@ -402,7 +402,7 @@ static void test_accuracy(void) {
           for (int f = 0; f < 3; ++f) {
             tt_chain chain = make_chain(cells[i], 0.5 * (1 + slack_ratios[j]), rigidities[k],
                                         strengths[s], 1, 6000);
-            tt_system system = {10, f == 2 ? HUGE_VAL : 500, forces[f], 0, 1, 1, 0, 0};
+            tt_system system = {10, f == 2 ? HUGE_VAL : 500, forces[f], 0, 1, 1, 0, 0, ""};
             const double mu = tt_system_reduced_mass(&system), feff = tt_system_effective_force(&system);
             tt_approx_law law;
             tt_approx_law_uniform(&chain, (double)cells[i], &law);

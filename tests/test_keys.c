@@ -265,7 +265,10 @@ static int is_default(const tt_key_spec *row, const char *text) {
         if (row->choices[i].value == (int)row->fallback) return strcmp(text, row->choices[i].name) == 0;
       }
       return 0;
-    case TT_STORE_TEXT: return row->choice_count > 0 && strcmp(text, row->choices[0].name) == 0;
+    case TT_STORE_TEXT: {
+      const char *fallback = row->choice_count > 0 ? row->choices[0].name : row->default_text;
+      return fallback != NULL && strcmp(text, fallback) == 0;
+    }
     case TT_STORE_NONE: break;
   }
   return 0;

@@ -263,6 +263,7 @@ static const bad_case bad_cases[] = {
     {"element_dynamic_infinite", TT_ERR_RANGE, 5, 82, "'tether.primary.dynamic_axial_rigidity' is .inf: must be a finite number > 0 N"},
     {"rise_time_negative", TT_ERR_RANGE, 2, 65, "'system.force_rise_time' is -0.01: must be a finite number >= 0 s"},
     {"rise_time_infinite", TT_ERR_RANGE, 2, 65, "'system.force_rise_time' is .inf: must be a finite number >= 0 s"},
+    {"airborne_name_markup", TT_ERR_RANGE, 4, 44, "'system.airborne_name' must be 1 to 63 bytes without control characters"},
 };
 
 /* The algorithm table: every name parses back to its enum, and is the name

@@ -157,7 +157,7 @@ static void test_break_impact(void) {
   c.cells = 3;
   c.primary = (tt_element){1e5, 2000, 0, 0.5, 0, 0};
   c.secondary = (tt_element){2e5, 8000, 0, 0.5125, 0, 0};
-  tt_system sys = {10, INFINITY, 0, 0, 1, 1, 0, 0};
+  tt_system sys = {10, INFINITY, 0, 0, 1, 1, 0, 0, ""};
   double uc;
   tt_exact_critical_velocity(&c, NULL, 10, 0, &uc);
   tt_snap_setup setup;
@@ -217,7 +217,7 @@ static void test_waves(void) {
   /* a slack secondary rides with its primary: nearly massless here, so
    * that the rod alone carries the wave */
   c.secondary = (tt_element){E * A, 1e9, 1e-9 * rho * A, 2 * L, 0, 0};
-  tt_system sys = {1000 * rho * A * L, INFINITY, 0, 0, v, 1, 0, 0};
+  tt_system sys = {1000 * rho * A * L, INFINITY, 0, 0, v, 1, 0, 0, ""};
   tt_snap_setup setup;
   tt_snap_setup_init(&setup, &c, NULL, &sys, v, NULL);
   tt_lumped_options o = {200, 0.0, 1e-4, TT_LUMPED_VELOCITY_REST};
@@ -247,7 +247,7 @@ static void test_conventional_bound(void) {
   /* a secondary that breaks at once: the rod is all there is */
   c.secondary = (tt_element){E * A, 1e-3 * su * A, rho * A, L * (1 + 2 * su / E), 0, 0};
   const double tether = rho * A * L;
-  tt_system sys = {0.25 * tether, INFINITY, 0, 0, 1, 1, 0, 0};
+  tt_system sys = {0.25 * tether, INFINITY, 0, 0, 1, 1, 0, 0, ""};
   double massless;
   tt_exact_critical_velocity(&c, NULL, sys.airborne_mass_kg, 0, &massless);
   const double bound = su / E * sqrt(E / rho);
@@ -275,7 +275,7 @@ static void test_convergence(void) {
   c.cells = 4;
   c.primary = (tt_element){2e5, 3000, 0.02, 1.0, 0, 0};
   c.secondary = (tt_element){4e5, 9000, 0.02, 1.2, 0, 0};
-  tt_system sys = {2.0, INFINITY, 0, 0, 1, 1, 0, 0};
+  tt_system sys = {2.0, INFINITY, 0, 0, 1, 1, 0, 0, ""};
   tt_snap_setup setup;
   tt_snap_setup_init(&setup, &c, NULL, &sys, 3.0, NULL);
   double q[6];
@@ -308,7 +308,7 @@ static void test_energy(void) {
   c.cells = 5;
   c.primary = (tt_element){1e5, 2000, 0.01, 0.5, 0, 0};
   c.secondary = (tt_element){2e5, 1e5, 0.01, 0.6, 0, 0};
-  tt_system sys = {10, 500, 300, 100, 1, 1, 0, 0};
+  tt_system sys = {10, 500, 300, 100, 1, 1, 0, 0, ""};
   tt_snap_setup setup;
   double uc;
   tt_exact_critical_velocity(&c, NULL, tt_system_reduced_mass(&sys),
@@ -348,7 +348,7 @@ static void test_damping(void) {
     c.cells = 1;
     c.primary = (tt_element){k * l, 1e9, 1e-9, l, 0, 0};
     c.secondary = (tt_element){k * l, 1e9, 1e-9, 2 * l, 0, 0};
-    tt_system sys = {m, INFINITY, 0, 0, u0, 1, 0, 0};
+    tt_system sys = {m, INFINITY, 0, 0, u0, 1, 0, 0, ""};
     tt_snap_setup setup;
     tt_snap_setup_init(&setup, &c, NULL, &sys, u0, NULL);
     tt_lumped_options o = {1, zetas[i], 1e-8, TT_LUMPED_VELOCITY_REST};
@@ -383,7 +383,7 @@ static void test_scatter_cells(void) {
   tt_strengths st = {4, primary, secondary, minimum, cells};
   const double cw = sqrt(E / rho), transit = 4 * lp / cw;
   const double u0 = 0.6 * pp / (rho * cw * A); /* the front's tension 0.6 Pp */
-  tt_system sys = {1000, INFINITY, 0, 0, u0, 1, 0, 0};
+  tt_system sys = {1000, INFINITY, 0, 0, u0, 1, 0, 0, ""};
   tt_snap_setup setup;
   tt_snap_setup_init(&setup, &c, &st, &sys, u0, NULL);
   tt_lumped_options o = {8, 0.0, 1e-4, TT_LUMPED_VELOCITY_REST};
@@ -607,7 +607,7 @@ static void test_gsl_reference(void) {
     c.primary = (tt_element){1e5, 2000, lambdas[k], 0.5, 0, 0};
     c.secondary = (tt_element){2e5, 20000, lambdas[k], 0.55, 0, 0};
     const double m = 10, F1 = 100;
-    tt_system sys = {m, INFINITY, F1, 0, 1, 1, 0, 0};
+    tt_system sys = {m, INFINITY, F1, 0, 1, 1, 0, 0, ""};
     tt_snap_setup setup;
     tt_snap_setup_init(&setup, &c, NULL, &sys, velocities[k], NULL);
     tt_lumped_options o = {1, 0.0, 1e-9, TT_LUMPED_VELOCITY_REST};

@@ -169,7 +169,7 @@ static void test_daf(void) {
     c.cells = 1;
     c.primary = (tt_element){k * l, 1e12, lambda, l, tau, 0};
     c.secondary = (tt_element){k * l, 1e12, lambda, 2 * l, tau, 0};
-    tt_system sys = {m, INFINITY, F, 0, u0, 1, 0, 0};
+    tt_system sys = {m, INFINITY, F, 0, u0, 1, 0, 0, ""};
     tt_snap_setup setup;
     tt_snap_setup_init(&setup, &c, NULL, &sys, u0, NULL);
     const oscillator o = {m_eff, k, tau * k, F};
@@ -268,7 +268,7 @@ static void test_engaged_secondary(void) {
     c.cells = 1;
     c.primary = (tt_element){eap, pp, lambda, lp, tau, 0};
     c.secondary = (tt_element){eas, 1e12, lambda, ls, tau, 0};
-    tt_system sys = {m, INFINITY, F, 0, u0, 1, 0, 0};
+    tt_system sys = {m, INFINITY, F, 0, u0, 1, 0, 0, ""};
     tt_snap_setup setup;
     tt_snap_setup_init(&setup, &c, NULL, &sys, u0, NULL);
     /* the reference: three closed-form phases */
@@ -667,7 +667,7 @@ static tt_status rod_front(size_t segments, double tau, double crossings[3], dou
   c.secondary = (tt_element){E * A, 1e12, 1e-9 * rho * A, 2 * L, tau, 0};
   /* heavy enough that the struck end keeps its speed while it emits the
    * front (it slows by rho A L / M x 0.2 = 2e-3 over that) */
-  tt_system sys = {100 * rho * A * L, INFINITY, 0, 0, v, 1, 0, 0};
+  tt_system sys = {100 * rho * A * L, INFINITY, 0, 0, v, 1, 0, 0, ""};
   tt_snap_setup setup;
   tt_snap_setup_init(&setup, &c, NULL, &sys, v, NULL);
   tt_lumped_options o = {segments, 0.0, 1e-4, TT_LUMPED_VELOCITY_REST};

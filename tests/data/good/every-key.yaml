@@ -12,6 +12,7 @@ materials:
     dynamic_modulus: 1.33e11
 system:
   airborne_mass: 60
+  airborne_name: drone
   station_mass: 20000
   airborne_force: 300
   station_force: 100
