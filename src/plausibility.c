@@ -18,6 +18,8 @@
 #define DENSITY_MAX 10000.0
 #define AREA_MAX 0.01
 #define MASS_RATIO_MAX 10.0
+#define BREAKING_STRAIN_MIN TT_PLAUSIBLE_BREAKING_STRAIN_MIN
+#define BREAKING_STRAIN_MAX TT_PLAUSIBLE_BREAKING_STRAIN_MAX
 /* a loss factor omega tau of 1 at the 1e4 rad/s of a snap (src/MODEL.md section 13) */
 #define RETARDATION_MAX 1e-4
 
@@ -85,6 +87,20 @@ static void check_retardation(warnings *w, tt_mark mark, const char *where, doub
        where, tau, hint[0] ? hint : " (the retardation time is in s)");
 }
 
+/* A breaking strain (strength / modulus, or breaking load / EA) outside
+ * [BREAKING_STRAIN_MIN, BREAKING_STRAIN_MAX]; `what` names the thing that
+ * breaks, `ratio` the quotient and `keys` the keys to check. */
+static void check_breaking_strain(warnings *w, tt_mark mark, const char *what, double strain,
+                                  const char *ratio, const char *keys) {
+  if (!isfinite(strain) || within(strain, BREAKING_STRAIN_MIN, BREAKING_STRAIN_MAX)) return;
+  warn(w, mark,
+       "%s breaks at a strain of %.3g %% (%s = %.3g), %s: tether fibres break at 2-6 %% "
+       "(UHMWPE about 3.5 %%, aramid 2.4-4.4 %%, E-glass 4.8 %%; only high-modulus carbon "
+       "below 1 %%, only polyamide or polyester rope above 10 %%): check %s",
+       what, 100 * strain, ratio, strain,
+       strain < BREAKING_STRAIN_MIN ? "below 1 %" : "above 10 %", keys);
+}
+
 static void check_material(warnings *w, const tt_material *m) {
   char hint[128];
   char where[160];
@@ -100,6 +116,14 @@ static void check_material(warnings *w, const tt_material *m) {
                  "above 1 TPa");
   check_pressure(w, m, "strength", m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX, "below 1 MPa",
                  "above 10 GPa");
+  /* with the modulus or the strength already out of bounds, that is the cause */
+  if (within(m->modulus_Pa, MODULUS_MIN, MODULUS_MAX) &&
+      within(m->strength_Pa, STRENGTH_MIN, STRENGTH_MAX)) {
+    char what[192];
+    snprintf(what, sizeof what, "materials.%s", m->name);
+    check_breaking_strain(w, m->mark, what, m->strength_Pa / m->modulus_Pa, "strength / modulus",
+                          "the strength and the modulus (both in Pa)");
+  }
   if (!within(m->density_kgpm3, DENSITY_MIN, DENSITY_MAX)) {
     static const char *const low_units[] = {"g/cm^3"};
     static const double low_factors[] = {1e3};
@@ -132,6 +156,9 @@ static void check_direct(warnings *w, const tt_element_spec *spec, const tt_elem
   char where[64];
   snprintf(where, sizeof where, "tether.%s", name);
   check_retardation(w, spec->mark, where, e->retardation_time_s);
+  check_breaking_strain(w, spec->mark, where, e->breaking_load_N / e->axial_rigidity_N,
+                        "breaking_load / axial_rigidity",
+                        "the breaking load and the axial rigidity (both in N)");
   if (e->dynamic_axial_rigidity_N > 0 && e->dynamic_axial_rigidity_N < e->axial_rigidity_N) {
     warn(w, spec->mark,
          "tether.%s.dynamic_axial_rigidity is %g N, below its axial_rigidity %g N: the "
@@ -141,14 +168,23 @@ static void check_direct(warnings *w, const tt_element_spec *spec, const tt_elem
 }
 
 size_t tt_problem_warnings(const tt_problem *problem, tt_warning *out, size_t max) {
+  return tt_problem_warnings_of(problem, TT_WARN_ALL, out, max);
+}
+
+size_t tt_problem_warnings_of(const tt_problem *problem, unsigned parts, tt_warning *out,
+                              size_t max) {
   warnings w = {out, max, 0};
-  for (size_t i = 0; i < problem->material_count; ++i) check_material(&w, &problem->materials[i]);
+  if (parts & TT_WARN_MATERIALS) {
+    for (size_t i = 0; i < problem->material_count; ++i) check_material(&w, &problem->materials[i]);
+  }
+  if (!(parts & TT_WARN_TETHER)) return w.count;
   check_area(&w, &problem->primary_spec, "primary");
   check_area(&w, &problem->secondary_spec, "secondary");
   check_area(&w, &problem->connector_spec, "connector");
   check_direct(&w, &problem->primary_spec, &problem->chain.primary, "primary");
   check_direct(&w, &problem->secondary_spec, &problem->chain.secondary, "secondary");
   check_direct(&w, &problem->connector_spec, &problem->chain.connector, "connector");
+  if (!(parts & TT_WARN_SYSTEM)) return w.count;
   const double mass = tt_chain_mass(&problem->chain);
   const double airborne = problem->system.airborne_mass_kg;
   if (mass > MASS_RATIO_MAX * airborne) {

@@ -623,14 +623,25 @@ static tt_status check_tailoring(tt_schema *ctx, const tt_problem *problem) {
   const double stretch = chain->primary.breaking_load_N * chain->primary.length_m /
                          chain->primary.axial_rigidity_N;
   tt_mark mark = problem->secondary_spec.length_mark;
+  /* a primary that stretches far past any fibre's breaking strain: the
+   * advice to lengthen the secondary would hide a unit slip */
+  const double strain = stretch / chain->primary.length_m;
+  char slip[256] = "";
+  if (strain > TT_PLAUSIBLE_BREAKING_STRAIN_MAX) {
+    snprintf(slip, sizeof slip,
+             "; but the primary breaks at a strain of %.3g %%, where tether fibres break at "
+             "2-6 %%: check its modulus or axial_rigidity and its strength or breaking_load "
+             "for a unit slip first",
+             100 * strain);
+  }
   return tt_diag_set(
       ctx->diag, TT_ERR_TAILORING, ctx->path, mark.line, mark.column,
       "not a tailored tether: the secondary's slack D = secondary.length - "
       "primary.length = %.6g m must exceed the primary's elongation at break "
       "Pp/kp = %.6g m, or the secondary takes load before its primary breaks "
       "(short by %.6g m); make tether.secondary.length greater than %.6g m, or "
-      "use a stiffer or weaker primary",
-      tt_chain_slack(chain), stretch, -margin, chain->primary.length_m + stretch);
+      "use a stiffer or weaker primary%s",
+      tt_chain_slack(chain), stretch, -margin, chain->primary.length_m + stretch, slip);
 }
 
 /* Every quantity the commands derive from the tether must be a finite
@@ -677,7 +688,10 @@ static tt_status check_derived(tt_schema *ctx, yaml_node_t *map, const tt_proble
   return TT_OK;
 }
 
-static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
+/* `parts` gains TT_WARN_TETHER once the elements are read, before the
+ * tailoring and derived checks that may refuse them. */
+static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *problem,
+                             unsigned *parts) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
   problem->tether_mark = tt_schema_mark(map);
   tt_chain *chain = &problem->chain;
@@ -702,6 +716,7 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
   if (found[TET_SCATTER] != NULL && load_scatter(ctx, found[TET_SCATTER], problem) != TT_OK) {
     return ctx->diag->code;
   }
+  *parts |= TT_WARN_TETHER;
   if (check_tailoring(ctx, problem) != TT_OK) return ctx->diag->code;
   tt_diag local;
   tt_diag_init(&local);
@@ -714,7 +729,10 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
 
 /* ---- the document ------------------------------------------------------- */
 
-static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *study) {
+/* `parts` (plausibility.h) gains each physical section the problem holds
+ * whole, for the warnings of a file that fails further on. */
+static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *study,
+                               unsigned *parts) {
   yaml_node_t *root = yaml_document_get_root_node(ctx->doc);
   if (root == NULL) {
     return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, 1, 1,
@@ -741,10 +759,10 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
   if (found[TOP_MATERIALS] != NULL && load_materials(ctx, found[TOP_MATERIALS], problem) != TT_OK) {
     return ctx->diag->code;
   }
-  if (load_system(ctx, found[TOP_SYSTEM], problem) != TT_OK ||
-      load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
-    return ctx->diag->code;
-  }
+  *parts |= TT_WARN_MATERIALS;
+  if (load_system(ctx, found[TOP_SYSTEM], problem) != TT_OK) return ctx->diag->code;
+  *parts |= TT_WARN_SYSTEM;
+  if (load_tether(ctx, found[TOP_TETHER], problem, parts) != TT_OK) return ctx->diag->code;
   tt_model_settings_init(&problem->models);
   for (size_t k = TT_KEY_COUNT(top_keys); k < top.table.count; ++k) {
     if (found[k] != NULL && load_model_section(ctx, found[k], top.model[k], problem) != TT_OK) {
@@ -767,7 +785,15 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
 }
 
 tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, tt_diag *diag) {
+  return tt_problem_load_warned(path, out, study, diag, NULL, 0, NULL);
+}
+
+tt_status tt_problem_load_warned(const char *path, tt_problem **out, tt_study *study,
+                                 tt_diag *diag, tt_warning *warnings, size_t max,
+                                 size_t *count) {
   *out = NULL;
+  if (count != NULL) *count = 0;
+  unsigned parts = 0;
   tt_study loaded;
   tt_study_init(&loaded);
   unsigned char *data = NULL;
@@ -800,7 +826,7 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, t
       problem->secondary_spec.material_index = -1;
       problem->connector_spec.material_index = -1;
       problem->system.station_mass_kg = INFINITY;
-      load_document(&ctx, problem, &loaded);
+      load_document(&ctx, problem, &loaded, &parts);
       if (local.code == TT_OK) {
         /* A second document is not part of a problem. */
         yaml_document_t extra;
@@ -820,6 +846,11 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, t
   if (have_doc) yaml_document_delete(&doc);
   if (have_parser) yaml_parser_delete(&parser);
   free(data);
+  if (warnings != NULL && count != NULL && problem != NULL) {
+    /* what loaded, whole: a unit slip there may explain the error */
+    *count = tt_problem_warnings_of(problem, local.code == TT_OK ? TT_WARN_ALL : parts, warnings,
+                                    max);
+  }
   if (local.code != TT_OK) {
     tt_problem_destroy(problem);
     if (diag != NULL && diag->code == TT_OK) *diag = local;

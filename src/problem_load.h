@@ -8,7 +8,21 @@
 #ifndef TT_PROBLEM_LOAD_H
 #define TT_PROBLEM_LOAD_H
 
+#include "plausibility.h"
 #include "schema.h"
+
+struct tt_study_s;
+
+/* tt_problem_load (problem.h), and the plausibility warnings
+ * (plausibility.h) of what loaded into warnings[0 .. *count), at most
+ * `max`: on success the whole problem's; on failure those of the
+ * physical sections (materials, system, tether's elements) read whole
+ * before the error, so that a modulus given in GPa is said before the
+ * tailoring error it causes.  `warnings` and `count` may be NULL (none
+ * wanted). */
+tt_status tt_problem_load_warned(const char *path, tt_problem **out, struct tt_study_s *study,
+                                 tt_diag *diag, tt_warning *warnings, size_t max,
+                                 size_t *count);
 
 /* The top level of a problem file: its own rows, then one mapping row for
  * every model's own section (model.h), built into `out` (which must not

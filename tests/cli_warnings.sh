@@ -35,7 +35,24 @@ retardation_long.yaml|materials.fibre.retardation_time is 0.01 s, above 1e-4 s (
 dynamic_below.yaml|materials.fibre.dynamic_modulus is 1.1e+11 Pa, below its modulus 1.33e+11 Pa: the high-rate modulus of a fibre is at least its static one (are the two swapped?)
 element_retardation_long.yaml|tether.primary.retardation_time is 0.5 s, above 1e-4 s (a loss factor above 1 at the 1e4 rad/s of a snap), implausible for a tether material: did you mean 0.5 us = 5e-07?
 element_retardation_long.yaml|tether.primary.dynamic_axial_rigidity is 1.5e+07 N, below its axial_rigidity 1.8e+07 N: the high-rate stiffness of a fibre is at least its static one (are the two swapped?)
+strain_low.yaml|materials.fibre breaks at a strain of 0.273 % (strength / modulus = 0.00273), below 1 %: tether fibres break at 2-6 %
+element_strain_high.yaml|tether.primary breaks at a strain of 2e+03 % (breaking_load / axial_rigidity = 20), above 10 %: tether fibres break at 2-6 %
 CASES
+# issue 26: a warning that explains an error comes before it (a modulus in
+# GPa makes the tether untailored): exit 2, the warning, then the error
+untailored=$dir/modulus_gpa_untailored.yaml
+for cmd in check capacity; do
+  "$tether" $cmd "$untailored" >"$scratch/out" 2>"$scratch/err"
+  code=$?
+  warning_line=$(grep -n "^$untailored:5:3: warning: materials.uhmwpe.modulus is 100 Pa, below 1 GPa, implausible for a tether material: did you mean 100 GPa = 1e+11?" "$scratch/err" | cut -d: -f1)
+  error_line=$(grep -n "^$untailored:[0-9]*:[0-9]*: error: not a tailored tether.*the primary breaks at a strain of 3e+09 %.*for a unit slip first$" "$scratch/err" | cut -d: -f1)
+  if [ "$code" -eq 2 ] && [ -n "$warning_line" ] && [ -n "$error_line" ] &&
+    [ "$warning_line" -lt "$error_line" ] && [ ! -s "$scratch/out" ]; then
+    pass "$cmd $untailored: exit 2, the GPa warning (line $warning_line) before the tailoring error (line $error_line)"
+  else
+    fail "$cmd $untailored: exit $code; stderr: $(cat "$scratch/err")"
+  fi
+done
 # every command says them (here capacity), and a bundled problem has none
 "$tether" capacity "$dir/area.yaml" >/dev/null 2>"$scratch/err"
 [ "$?" -eq 0 ] && grep -q "warning: tether.primary.area is 15 m^2" "$scratch/err" &&

@@ -4,6 +4,7 @@
 
 #include "atomic_file.h"
 #include "plausibility.h"
+#include "problem_load.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -195,17 +196,19 @@ int cli_is_help(const char *arg) {
 int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load(path, problem, study, &diag);
-  if (status != TT_OK) {
-    cli_print_diag(&diag);
-    return cli_load_exit_code(status);
-  }
-  /* valid but implausible values: said, never fatal */
+  /* valid but implausible values: said, never fatal, and before an error
+   * they may explain (a modulus in GPa before the tailoring error) */
   tt_warning warnings[TT_WARNINGS_MAX];
-  const size_t count = tt_problem_warnings(*problem, warnings, TT_WARNINGS_MAX);
+  size_t count = 0;
+  tt_status status =
+      tt_problem_load_warned(path, problem, study, &diag, warnings, TT_WARNINGS_MAX, &count);
   for (size_t i = 0; i < count; ++i) {
     fprintf(stderr, "%s:%zu:%zu: warning: %s\n", path, warnings[i].mark.line,
             warnings[i].mark.column, warnings[i].message);
+  }
+  if (status != TT_OK) {
+    cli_print_diag(&diag);
+    return cli_load_exit_code(status);
   }
   return TT_EXIT_OK;
 }
