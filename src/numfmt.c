@@ -20,3 +20,20 @@ char *tt_numfmt_double(char buffer[TT_NUMFMT_SIZE], double value) {
   }
   return buffer;
 }
+
+char *tt_numfmt_percent(char buffer[TT_NUMFMT_PERCENT_SIZE], double fraction, int digits,
+                        int sign) {
+  if (!isfinite(fraction)) {
+    snprintf(buffer, TT_NUMFMT_PERCENT_SIZE, "not finite");
+  } else if (fraction == 0) {
+    snprintf(buffer, TT_NUMFMT_PERCENT_SIZE, "0 %% (equal)");
+  } else if (fabs(fraction) < 1e-4) {
+    snprintf(buffer, TT_NUMFMT_PERCENT_SIZE, sign ? "< 0.01 %% (%+.2g relative)"
+                                                  : "< 0.01 %% (%.2g relative)",
+             sign ? fraction : fabs(fraction));
+  } else {
+    snprintf(buffer, TT_NUMFMT_PERCENT_SIZE, sign ? "%+.*g %%" : "%.*g %%",
+             digits > 0 ? digits : 3, 100 * fraction);
+  }
+  return buffer;
+}

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "numfmt.h"
 #include "review_doc.h"
 #include "review_figures.h"
 #include "versions.h"
@@ -411,10 +412,13 @@ static void inertia_table(tt_doc *d, const tt_review *r) {
 
 static void inertia_verdict(tt_doc *d, const tt_review *r) {
   const double dv = r->lumped_gap_critical, dp = r->lumped_gap_peak;
+  char worst[TT_NUMFMT_PERCENT_SIZE], velocity[TT_NUMFMT_PERCENT_SIZE], peak[TT_NUMFMT_PERCENT_SIZE];
+  tt_numfmt_percent(peak, dp, 3, 1);
   if (r->lumped_holds) {
-    tt_doc_paragraph(d, "Verdict: the massless answer holds within %.2g %% (critical velocity "
-                        "%+.2g %%, peak force %+.2g %%).",
-                     100 * r->lumped_worst, 100 * dv, 100 * dp);
+    tt_doc_paragraph(d, "Verdict: the massless answer holds within %s (critical velocity "
+                        "%s, peak force %s).",
+                     tt_numfmt_percent(worst, r->lumped_worst, 2, 0),
+                     tt_numfmt_percent(velocity, dv, 2, 1), tt_numfmt_percent(peak, dp, 2, 1));
     return;
   }
   const char *changed = r->lumped_same_outcome ? ""
@@ -422,9 +426,10 @@ static void inertia_verdict(tt_doc *d, const tt_review *r) {
                             ? "; the snap the massless model arrests fails"
                             : "; the snap the massless model fails is arrested";
   tt_doc_paragraph(d, "Verdict: the massless answer does NOT hold: with its inertia the tether's "
-                      "critical velocity is %.4g m/s, %+.3g %% against the massless %.4g m/s%s, "
-                      "and the peak force %+.3g %%.",
-                   r->critical_lumped, 100 * dv, r->critical_exact, changed, 100 * dp);
+                      "critical velocity is %.4g m/s, %s against the massless %.4g m/s%s, "
+                      "and the peak force %s.",
+                   r->critical_lumped, tt_numfmt_percent(velocity, dv, 3, 1), r->critical_exact,
+                   changed, peak);
 }
 
 /* Every load case by the truth model: its critical velocity against the
@@ -591,7 +596,14 @@ static void profile_table(tt_doc *d, const tt_review *r, const char *label, doub
     snprintf(a, sizeof a, v->cells == cells ? "%.0f (reviewed)" : "%.0f", v->cells);
     snprintf(b, sizeof b, "%.6g", scale * v->approx);
     snprintf(e, sizeof e, isfinite(v->exact) ? "%.6g" : "not evaluated", scale * v->exact);
-    snprintf(f, sizeof f, r->profile_percent_shown[k] ? "%+.2f %%" : "", r->profile_percent[k]);
+    if (!r->profile_percent_shown[k]) {
+      f[0] = '\0';
+    } else if (fabs(r->profile_percent[k]) < 0.005) {
+      /* "+0.00 %" would hide the difference: its relative size */
+      tt_numfmt_percent(f, r->profile_percent[k] / 100, 2, 1);
+    } else {
+      snprintf(f, sizeof f, "%+.2f %%", r->profile_percent[k]);
+    }
     const char *row[4] = {a, b, e, f};
     tt_doc_table_row(d, row, 4);
   }

@@ -23,6 +23,7 @@ set_tests_properties(keys_documented PROPERTIES WORKING_DIRECTORY ${CMAKE_CURREN
 tether_test(test_exact)
 tether_test(test_approx)
 tether_test(test_sha256)
+tether_test(test_numfmt)
 tether_test(test_optimize)
 tether_test(test_pareto)
 tether_test(test_profile)

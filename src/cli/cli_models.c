@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "model.h"
+#include "numfmt.h"
 
 int cli_model_check(const cli_case *c, const tt_model_type *type) {
   const tt_chain *chain = &c->problem->chain;
@@ -150,10 +151,12 @@ void cli_warn_domain(const char *file, const cli_case *c, const tt_model_type *t
       !isnan(exact)) {
     return;
   }
+  char gap[TT_NUMFMT_PERCENT_SIZE];
   fprintf(stderr,
           "%s: warning: this tether lies outside the %s's validated domain (%s), and here the "
-          "model is off: its critical velocity is %.6g m/s against the %s's %.6g m/s (%+.3g %%): "
+          "model is off: its critical velocity is %.6g m/s against the %s's %.6g m/s (%s): "
           "use --model %s\n",
           file, type->title, domain.why, critical, reference->title, exact,
-          100 * cli_relative_difference(critical, exact), reference->name);
+          tt_numfmt_percent(gap, cli_relative_difference(critical, exact), 3, 1),
+          reference->name);
 }
