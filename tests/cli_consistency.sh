@@ -61,4 +61,23 @@ for file in problems/*.yaml; do
     fail "$file: history has $rows rows, $missing event instants missing"
   fi
 done
+
+# issue 26: `simulate --case NAME --velocity V` is the case (its forces and
+# tensioned start) at snap velocity V: the same response as a copy of the
+# file whose case gives V itself, and not the case's own velocity's
+sed 's/{name: gust, snap_velocity: 15,/{name: gust, snap_velocity: 5,/' problems/kite-100kw.yaml \
+  >"$scratch/gust-5.yaml"
+"$tether" simulate problems/kite-100kw.yaml --case gust --velocity 5 >"$scratch/override.out" 2>&1
+override=$?
+"$tether" simulate "$scratch/gust-5.yaml" --case gust >"$scratch/given.out" 2>&1
+"$tether" simulate problems/kite-100kw.yaml --case gust >"$scratch/own.out" 2>&1
+if [ "$override" -eq 0 ] && grep -q "^snap_velocity: 5$" "$scratch/override.out" &&
+  grep -q "^initial_state: tensioned$" "$scratch/override.out" &&
+  cmp -s "$scratch/override.out" "$scratch/given.out" &&
+  ! cmp -s "$scratch/override.out" "$scratch/own.out"; then
+  pass "simulate --case gust --velocity 5: the gust case (tensioned, 40 kN) at 5 m/s"
+else
+  fail "simulate --case gust --velocity 5: exit $override: $(head -c 300 "$scratch/override.out")"
+fi
+
 report

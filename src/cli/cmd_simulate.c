@@ -34,7 +34,8 @@ static const char *simulate_help =
     "                    file's lumped: section, src/MODEL.md section 13); both:\n"
     "                    approx and exact, as approx:, exact: and difference:\n"
     "                    (approx - exact, relative) mappings\n"
-    "  --velocity V      snap velocity [m/s], overrides system.snap_velocity\n"
+    "  --velocity V      snap velocity [m/s], overrides system.snap_velocity (with\n"
+    "                    --case, the case's)\n"
     "  --case NAME       the load case NAME only (its forces, start and velocity)\n"
     "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
     "                    every event instant, a uniform grid, and each stage's curve\n"
@@ -238,11 +239,9 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
         chosen = &problem->load_cases[k];
       }
     }
-    if (chosen == NULL || velocity_text != NULL) {
+    if (chosen == NULL) {
       cli_case_release(&c);
-      return cli_usage_error("simulate", velocity_text != NULL
-                                             ? "--case and --velocity: give one"
-                                             : "--case '%s': the file has no such load case",
+      return cli_usage_error("simulate", "--case '%s': the file has no such load case",
                              settings->load_case);
     }
   }
@@ -264,6 +263,8 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     tt_load_case_system(problem, chosen, &system);
     start = chosen->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
     velocity = chosen->snap_velocity_mps;
+    /* --velocity with --case: the case's forces and start at that velocity */
+    if (velocity_text != NULL) code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
   } else {
     code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
   }
