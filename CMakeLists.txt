@@ -151,6 +151,7 @@ add_library(tethercli OBJECT
   src/cli/main.c
   src/cli/cli_common.c
   src/cli/cli_models.c
+  src/cli/cli_progress.c
   src/cli/cmd_compare.c
   src/cli/cmd_optimize.c
   src/cli/cmd_pareto.c

@@ -171,4 +171,24 @@ if [ "$code" -eq 0 ] && [ "$resumed" = $((saved - 4)) ] && [ "$computed" = $((40
 else
   fail "--resume: exit $code, resumed '$resumed' computed '$computed' of $saved saved: $(head -c 400 "$scratch/resume.err")"
 fi
+
+# issue 26: --progress into a file: one line per update ("\n", never "\r"),
+# at most one a second (so at most 2 + the seconds the run took), and the
+# last one, with every block done
+started=$(date +%s.%N)
+"$tether" reliability "$problem" --samples 60000 --threads 1 --progress --out "$scratch/progress" \
+  >/dev/null 2>"$scratch/progress.err"
+code=$?
+took=$(awk -v a="$started" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+lines=$(wc -l <"$scratch/progress.err")
+last=$(tail -n 1 "$scratch/progress.err")
+if [ "$code" -eq 0 ] && ! grep -q $'\r' "$scratch/progress.err" && [ "$lines" -ge 2 ] &&
+  awk -v n="$lines" -v t="$took" 'BEGIN { exit !(n <= 2 + t) }' &&
+  grep -Eq '^reliability: ([0-9]+) of \1 blocks, ' <<<"$last" &&
+  [ "$(tail -c 1 "$scratch/progress.err" | od -An -c | tr -d ' ')" = '\n' ]; then
+  pass "--progress into a file: $lines lines in $took s, no carriage return, the last '$last'"
+else
+  fail "--progress into a file: exit $code, $lines lines in $took s: $(head -c 300 "$scratch/progress.err" | od -c | head -5)"
+fi
+
 report

@@ -47,9 +47,40 @@ int cli_progress_wanted(int forced);
  * idle_per_unit}` [s]: how a run's units went (standard output only). */
 void cli_write_units(tt_yaml_out *y, const tt_units_stats *stats);
 
-/* Progress of a run's units on stderr, on one line: "COMMAND: 12 of 98
- * WHAT, 3.4/s, 25 s left". */
-void cli_show_units(const char *command, const char *what, const tt_units_progress *p);
+/* A progress line on stderr (cli_progress.c).  On a terminal each update
+ * rewrites the line in place ("\r"); into a file or a pipe (--progress),
+ * each is a line of its own ("\n", never "\r"), at most one a second, and
+ * the last one always (cli_progress_end).  Nothing is shown unless
+ * cli_progress_wanted(forced). */
+typedef struct {
+  int wanted, terminal;
+  int shown, pending;   /* a line was written; the latest is not yet */
+  size_t shown_length;  /* of the line on the terminal */
+  double started_s, last_s;
+  char line[256];
+} cli_progress;
+
+/* Starts a progress line (`forced`: --progress) and its clock. */
+void cli_progress_start(cli_progress *p, int forced);
+
+/* Seconds since cli_progress_start. */
+double cli_progress_elapsed_s(const cli_progress *p);
+
+/* The latest progress, printf-style, without a line end. */
+void cli_progress_show(cli_progress *p, const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Writes the latest update if the rate limit held it back, and ends the
+ * terminal's line; call before anything else goes to stderr. */
+void cli_progress_end(cli_progress *p);
+
+/* Progress of a run's units on `p`: "COMMAND: 12 of 98 WHAT, 3.4/s, 25 s
+ * left". */
+void cli_show_units(cli_progress *p, const char *command, const char *what,
+                    const tt_units_progress *units);
 
 /* `tether pareto FILE` with its options (threads 0: OpenMP's default);
  * *chosen (malloc'ed, or NULL) receives the point file a review of the

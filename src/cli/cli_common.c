@@ -295,15 +295,16 @@ void cli_write_units(tt_yaml_out *y, const tt_units_stats *stats) {
   tt_yaml_out_end_map(y);
 }
 
-void cli_show_units(const char *command, const char *what, const tt_units_progress *p) {
-  const double rate = p->elapsed_s > 0 ? (double)p->done / p->elapsed_s : 0;
-  fprintf(stderr, "\r%s: %zu of %zu %s, %.3g/s", command, p->done, p->total, what, rate);
-  if (rate > 0 && p->done < p->total) {
-    fprintf(stderr, ", %.0f s left ", (double)(p->total - p->done) / rate);
+void cli_show_units(cli_progress *p, const char *command, const char *what,
+                    const tt_units_progress *units) {
+  const double rate = units->elapsed_s > 0 ? (double)units->done / units->elapsed_s : 0;
+  if (rate > 0 && units->done < units->total) {
+    cli_progress_show(p, "%s: %zu of %zu %s, %.3g/s, %.0f s left", command, units->done,
+                      units->total, what, rate, (double)(units->total - units->done) / rate);
   } else {
-    fprintf(stderr, ", %.1f s    ", p->elapsed_s);
+    cli_progress_show(p, "%s: %zu of %zu %s, %.3g/s, %.1f s", command, units->done, units->total,
+                      what, rate, units->elapsed_s);
   }
-  fflush(stderr);
 }
 
 size_t cli_threads(size_t requested) {

@@ -1,6 +1,5 @@
 /* cmd_critical.c: `tether critical FILE`: the critical snap velocity. */
 #include <stdio.h>
-#include <time.h>
 
 #include "cli.h"
 #include "model.h"
@@ -54,23 +53,18 @@ int tt_cmd_critical(int argc, char **argv) {
 
 /* The progress line of a scan on stderr. */
 typedef struct {
-  struct timespec started;
-  int shown;
+  cli_progress line;
   size_t before, last; /* responses of the searches before this one, and of this one */
 } critical_progress;
 
 static void show_progress(void *user, const tt_model_progress *p) {
   critical_progress *c = user;
-  struct timespec now;
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  const double elapsed = (double)(now.tv_sec - c->started.tv_sec) +
-                         1e-9 * (double)(now.tv_nsec - c->started.tv_nsec);
   if (p->responses < c->last) c->before += c->last; /* the next case's search */
   c->last = p->responses;
-  fprintf(stderr, "\rcritical: %s, arrested up to %.4g m/s (limit %.4g), %zu responses, %.1f s   ",
-          p->stage, p->velocity_mps, p->limit_mps, c->before + p->responses, elapsed);
-  fflush(stderr);
-  c->shown = 1;
+  cli_progress_show(&c->line, "critical: %s, arrested up to %.4g m/s (limit %.4g), %zu responses, "
+                              "%.1f s",
+                    p->stage, p->velocity_mps, p->limit_mps, c->before + p->responses,
+                    cli_progress_elapsed_s(&c->line));
 }
 
 /* The critical velocity of the chosen model, or with both the search
@@ -182,16 +176,16 @@ int cli_critical(const char *file, cli_model model, int progress) {
     cli_case_release(&c);
     return code;
   }
-  critical_progress shown = {{0, 0}, 0, 0, 0};
-  clock_gettime(CLOCK_MONOTONIC, &shown.started);
-  critical_progress *watch = cli_progress_wanted(progress) ? &shown : NULL;
+  critical_progress shown = {.before = 0, .last = 0};
+  cli_progress_start(&shown.line, progress);
+  critical_progress *watch = shown.line.wanted ? &shown : NULL;
   const tt_system *system = &c.problem->system;
   tt_model_critical approx = {0, 0, 0, 0, -1}, exact = {0, 0, 0, 0, -1};
   const tt_model_type *failed = NULL;
   const tt_status status =
       critical_of(&c, model, system, TT_START_SLACK, watch, &approx, &exact, &failed);
   if (status != TT_OK) {
-    if (shown.shown) fprintf(stderr, "\n");
+    cli_progress_end(&shown.line);
     cli_print_model_failure(file, failed, status);
     code = TT_EXIT_FAILED;
   } else {
@@ -201,7 +195,7 @@ int cli_critical(const char *file, cli_model model, int progress) {
     const tt_status cases = c.problem->load_case_count > 0
                                 ? write_load_cases(&y, &c, model, watch, &failed)
                                 : TT_OK;
-    if (shown.shown) fprintf(stderr, "\n");
+    cli_progress_end(&shown.line);
     if (cases != TT_OK) {
       if (cases == TT_ERR_BUDGET || cases == TT_ERR_NOMEM) {
         cli_print_model_failure(file, failed, cases);

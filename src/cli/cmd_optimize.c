@@ -40,15 +40,13 @@ static const char *run_help =
     "FILE`), capacity, simulate or critical (as those commands with no options).\n";
 
 static void show_progress(const tt_optimize_progress *p, void *user) {
-  (void)user;
   char best[32] = "none yet", counts[48] = "";
   if (!isnan(p->best_objective)) snprintf(best, sizeof best, "%.6g", p->best_objective);
   if (p->counts_total > 0) {
     snprintf(counts, sizeof counts, "  counts %zu/%zu", p->counts_done, p->counts_total);
   }
-  fprintf(stderr, "\r%-12s %9zu evaluations (%zu exact)%s  best feasible %s  %.1f s   ",
-          p->stage, p->evaluations, p->exact_evaluations, counts, best, p->elapsed_s);
-  fflush(stderr);
+  cli_progress_show(user, "%-12s %9zu evaluations (%zu exact)%s  best feasible %s  %.1f s",
+                    p->stage, p->evaluations, p->exact_evaluations, counts, best, p->elapsed_s);
 }
 
 /* Runs the job and writes its files; *written says whether they were
@@ -84,16 +82,17 @@ static int run_optimize(const char *file, const char *out, size_t threads, int p
     tt_problem_destroy(problem);
     return TT_EXIT_INPUT;
   }
-  const int terminal = cli_progress_wanted(progress);
+  cli_progress shown;
+  cli_progress_start(&shown, progress);
   cli_interrupt guard;
-  tt_optimize_options options = {cli_interrupt_install(&guard), terminal ? show_progress : NULL,
-                                 NULL, 0.2, (int)cli_threads(threads), 0, cli_cluster_runner()};
+  tt_optimize_options options = {cli_interrupt_install(&guard), shown.wanted ? show_progress : NULL,
+                                 &shown, 0.2, (int)cli_threads(threads), 0, cli_cluster_runner()};
   tt_optimize_result result;
   tt_diag diag;
   tt_diag_init(&diag);
   tt_status status = tt_job_optimize(problem, &study, folder, &options, &result, handoff, &diag);
   cli_interrupt_restore(&guard);
-  if (terminal) fprintf(stderr, "\n");
+  cli_progress_end(&shown);
   *written = status == TT_OK;
   if (status == TT_OK && result.sampling.ranks_failed.code != TT_OK) {
     const tt_diag *d = &result.sampling.ranks_failed;

@@ -35,9 +35,8 @@ static const char *pareto_help =
     "code 0 when every point finished, 1 when interrupted.\n";
 
 static void show_progress(const tt_pareto_progress *p, void *user) {
-  (void)user;
   const tt_units_progress units = {p->points_done, p->points_total, p->elapsed_s};
-  cli_show_units("pareto", "points finished", &units);
+  cli_show_units(user, "pareto", "points finished", &units);
 }
 
 int tt_cmd_pareto(int argc, char **argv) {
@@ -85,8 +84,10 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, in
   cli_interrupt guard;
   tt_pareto_options options;
   options.stop = cli_interrupt_install(&guard);
-  options.progress = cli_progress_wanted(progress) ? show_progress : NULL;
-  options.progress_user = NULL;
+  cli_progress shown;
+  cli_progress_start(&shown, progress);
+  options.progress = shown.wanted ? show_progress : NULL;
+  options.progress_user = &shown;
   options.threads = (int)threads;
   options.resume = resume;
   options.folder = folder;
@@ -96,7 +97,7 @@ int cli_pareto(const char *file, const char *out, int resume, size_t threads, in
   tt_diag_init(&diag);
   tt_status status = tt_job_pareto(problem, &study, &options, &result, chosen, handoff, &diag);
   cli_interrupt_restore(&guard);
-  if (options.progress != NULL) fprintf(stderr, "\n");
+  cli_progress_end(&shown);
   if (status == TT_OK && result.bad_records > 0) {
     const tt_diag *b = &result.first_bad_record;
     fprintf(stderr, "%s: warning: %zu saved run record%s did not read back and %s recomputed; the "

@@ -60,8 +60,7 @@ static const char *reliability_help =
     "with -DTETHER_MPI=ON) the blocks are spread over the ranks.\n";
 
 static void show_progress(const tt_units_progress *p, void *user) {
-  (void)user;
-  cli_show_units("reliability", "blocks", p);
+  cli_show_units(user, "reliability", "blocks", p);
 }
 
 int tt_cmd_reliability(int argc, char **argv) {
@@ -114,16 +113,17 @@ int cli_reliability(const char *file, const char *out, size_t samples, size_t th
   }
   threads = cli_threads(threads);
   cli_interrupt guard;
-  const int terminal = cli_progress_wanted(progress);
+  cli_progress shown;
+  cli_progress_start(&shown, progress);
   tt_reliability_options options = {cli_interrupt_install(&guard), (int)threads, samples,
                                     cli_cluster_runner(), folder, resume,
-                                    terminal ? show_progress : NULL, NULL};
+                                    shown.wanted ? show_progress : NULL, &shown};
   tt_reliability_result result;
   tt_diag diag;
   tt_diag_init(&diag);
   tt_status status = tt_reliability_run(problem, &study, &options, &result, &diag);
   cli_interrupt_restore(&guard);
-  if (terminal) fprintf(stderr, "\n");
+  cli_progress_end(&shown);
   if (status == TT_OK) status = tt_reliability_write(problem, &study, &result, folder, &diag);
   if (status == TT_OK && !result.interrupted && tt_reliability_forget_blocks(folder) != TT_OK) {
     fprintf(stderr, "%s: warning: out of memory removing the saved blocks in %s/reliability-blocks/: "
