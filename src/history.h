@@ -13,7 +13,11 @@
  * for the lumped one).
  *
  * Event columns: t_s,kind,stage,elongation_m,velocity_mps,force_N, one row
- * per event sample (velocity_mps: the relative velocity d'). */
+ * per event sample (velocity_mps: the relative velocity d').  force_N is
+ * the force that acts at the event: at a break or failure the breaking
+ * element's tension, at the other events the airborne end's; a model with
+ * two_end_forces adds force_airborne_N and force_station_N, the tensions
+ * at the two ends at that instant. */
 #ifndef TT_HISTORY_H
 #define TT_HISTORY_H
 
@@ -33,10 +37,15 @@ void tt_history_begin(tt_history_writer *writer, FILE *stream, const tt_model_ty
 /* Writes `sample` when it is a row. */
 void tt_history_sample(tt_history_writer *writer, const tt_model_sample *sample);
 
-/* Writes the header of an event file. */
-void tt_events_begin(FILE *stream);
+typedef struct {
+  FILE *stream;
+  int two_end_forces;    /* the force_airborne_N and force_station_N columns */
+} tt_events_writer;
+
+/* Writes the header of an event file of model `type`. */
+void tt_events_begin(tt_events_writer *writer, FILE *stream, const tt_model_type *type);
 
 /* Writes `sample` when it is an event. */
-void tt_events_sample(FILE *stream, const tt_model_sample *sample);
+void tt_events_sample(const tt_events_writer *writer, const tt_model_sample *sample);
 
 #endif

@@ -1011,8 +1011,10 @@ typedef struct {
 } run_loop;
 
 /* Hands the state at `time` to the run's sample function (with `kind`,
- * -1 or an event); returns 0 when it stopped the run. */
-static int emit(const run_state *r, const run_loop *lp, int kind, double time) {
+ * -1 or an event, and at a break the breaking element's tension
+ * `element_force`, NAN otherwise); returns 0 when it stopped the run. */
+static int emit(const run_state *r, const run_loop *lp, int kind, double time,
+                double element_force) {
   if (lp->settings->sample == NULL) return 1;
   const tt_lumped *l = r->l;
   const double V0 = lp->station_velocity_mps;
@@ -1028,6 +1030,8 @@ static int emit(const run_state *r, const run_loop *lp, int kind, double time) {
   sm.stage = lp->summary->broken_primaries;
   sm.row = 1;
   sm.event = kind;
+  sm.has_element_force = isfinite(element_force);
+  sm.element_force_N = sm.has_element_force ? element_force : 0.0;
   return lp->settings->sample(lp->settings->user, &sm);
 }
 
@@ -1046,7 +1050,10 @@ static tt_status apply_breaks(run_state *r, run_loop *lp, size_t event_segment, 
     const element *el = &l->elems[seg[event_segment].element];
     /* the event row: the state at the instant, before the element goes
      * (the stage it ends, the force it reached) */
-    if (!emit(r, lp, el->fails ? TT_EVENT_FAILURE : TT_EVENT_BREAK, lp->t)) return TT_ERR_IO;
+    if (!emit(r, lp, el->fails ? TT_EVENT_FAILURE : TT_EVENT_BREAK, lp->t,
+              seg[event_segment].load_N)) {
+      return TT_ERR_IO;
+    }
     lp->dissipated += element_energy(seg, el, r->x);
     for (size_t j = el->first; j < el->first + el->count; ++j) {
       seg[j].stiffness_Npm = 0.0;
@@ -1197,7 +1204,7 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
    * updates (about ten seconds) and TT_LUMPED_STEPS_MAX steps */
   const double budget = step_budget(l);
   size_t steps = 0;
-  if (!emit(r, &lp, -1, 0.0)) return TT_ERR_IO;
+  if (!emit(r, &lp, -1, 0.0, (double)NAN)) return TT_ERR_IO;
   double next_sample = settings->sample_step_s;
   for (;;) {
     if ((double)steps > budget) return TT_ERR_BUDGET;
@@ -1258,11 +1265,11 @@ static tt_status run_once(run_state *r, segment *seg, const tt_snap_setup *setup
       if (top > s->max_elongation_m) s->max_elongation_m = top;
       watching = 1;
       watch_end = s->end_time_s + watch;
-      if (!emit(r, &lp, TT_EVENT_ARREST, s->end_time_s)) return TT_ERR_IO;
+      if (!emit(r, &lp, TT_EVENT_ARREST, s->end_time_s, (double)NAN)) return TT_ERR_IO;
     }
     prev_rate = rate;
     if (settings->sample && t >= next_sample) {
-      if (!emit(r, &lp, -1, t)) return TT_ERR_IO;
+      if (!emit(r, &lp, -1, t, (double)NAN)) return TT_ERR_IO;
       while (next_sample <= t) next_sample += settings->sample_step_s;
     }
     if (watching && t >= watch_end) break;

@@ -247,7 +247,9 @@ static int emit_row(const phase_sampler *p, const tt_phase *phase, double t) {
                          s.force_N,
                          s.stage,
                          1,
-                         -1};
+                         -1,
+                         0,
+                         0.0};
   return p->fn(p->user, &out);
 }
 

@@ -142,6 +142,11 @@ typedef struct {
   size_t stage;                 /* the chain's stage: primaries broken so far */
   int row;                      /* 1: a history row */
   int event;                    /* -1, or the tt_event_kind that happens here */
+  /* a break or failure event of a model whose tension varies along the
+   * tether (two_end_forces): the tension of the element that breaks
+   * (has_element_force 1); 0: force_N is the whole chain's */
+  int has_element_force;
+  double element_force_N;
 } tt_model_sample;
 
 /* Receives samples; returns 0 to stop the response (an I/O error). */

@@ -42,6 +42,16 @@ broken=$(awk '$1 == "broken_primaries:" { print $2 }' "$scratch/sim.out")
 breaks=$(grep -c ',break,' "$scratch/e.csv")
 [ "$broken" = "$breaks" ] && pass "one break row per broken primary ($breaks)" ||
   fail "break rows $breaks, broken_primaries $broken"
+# issue 26: an event's force_N is the breaking element's tension (the
+# primaries' 2000 N breaking load; the secondaries' and connectors' are
+# higher), the tensions at the two ends beside it
+eheader=$(head -1 "$scratch/e.csv")
+[ "$eheader" = "t_s,kind,stage,elongation_m,velocity_mps,force_N,force_airborne_N,force_station_N" ] &&
+  pass "events header with force_airborne_N,force_station_N" || fail "events header: $eheader"
+awk -F, '$2 == "break" { n++; if ($6 != 2000) bad++; if ($7 != 2000) away++ }
+  END { exit !(n > 0 && bad == 0 && away > 0) }' "$scratch/e.csv" &&
+  pass "every break row's force_N is the primary's 2000 N breaking load, not the airborne end's tension" ||
+  fail "break rows' force_N: $(awk -F, '$2 == "break" { print $6 "/" $7 }' "$scratch/e.csv" | head -5 | tr '\n' ' ')"
 "$tether" simulate "$n15" --model lumped >"$scratch/plain.out"
 cmp -s "$scratch/sim.out" "$scratch/plain.out" && pass "the summary does not depend on --history" ||
   fail "summary differs with --history"

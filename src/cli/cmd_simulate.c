@@ -42,7 +42,10 @@ static const char *simulate_help =
     "                    (lumped: force_station_N, the station end's tension, before\n"
     "                    stage; a row every step past each grid time and every event)\n"
     "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
-    "                    one row per event (taut, break, failure, arrest)\n"
+    "                    one row per event (taut, break, failure, arrest); force_N\n"
+    "                    at a break or failure the breaking element's tension\n"
+    "                    (lumped: also force_airborne_N,force_station_N, the\n"
+    "                    tensions at the two ends then)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
 /* The open files of one response: every row sample a history row, every
@@ -50,13 +53,14 @@ static const char *simulate_help =
 typedef struct {
   tt_history_writer history;
   int has_history;
-  FILE *events;
+  tt_events_writer events;
+  int has_events;
 } response_files;
 
 static int write_sample(void *user, const tt_model_sample *sample) {
   response_files *f = user;
   if (f->has_history) tt_history_sample(&f->history, sample);
-  if (f->events != NULL) tt_events_sample(f->events, sample);
+  if (f->has_events) tt_events_sample(&f->events, sample);
   return 1;
 }
 
@@ -77,9 +81,9 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
   double step = end_time_s / (double)(samples - 1);
   if (!(step > 0)) step = 1.0;
   int code = TT_EXIT_OK;
-  response_files files = {{0}, history != NULL, events != NULL ? efile.stream : NULL};
+  response_files files = {{0}, history != NULL, {0}, events != NULL};
   if (files.has_history) tt_history_begin(&files.history, hfile.stream, model->type);
-  if (files.events != NULL) tt_events_begin(files.events);
+  if (files.has_events) tt_events_begin(&files.events, efile.stream, model->type);
   tt_snap_summary ignored;
   const tt_status status =
       tt_model_response(model, setup, step, write_sample, &files, &ignored, NULL);
