@@ -32,6 +32,24 @@ static const char *min_name(const report *r) {
   return tt_sweep_name(r->study->pareto.minimize);
 }
 
+/* The SI unit of a quantity the sweep names (a constrained quantity's, the
+ * objective's): "kg", "J", "m/s", ...; "-" for a ratio or a probability. */
+static const char *quantity_unit(const char *quantity) {
+  for (int c = 0; c < TT_CON_COUNT; ++c) {
+    if (strcmp(tt_constraint_quantity((tt_constraint_kind)c), quantity) == 0) {
+      const char *unit = tt_constraint_unit((tt_constraint_kind)c);
+      return unit[0] ? unit : "-";
+    }
+  }
+  /* an objective no constraint limits: an energy */
+  return strstr(quantity, "energy") != NULL ? "J" : "-";
+}
+
+/* A Markdown header cell: the name and its unit, "mass [kg]". */
+static void header_cell(FILE *f, const char *name, const char *unit) {
+  fprintf(f, " %s [%s] |", name, unit[0] ? unit : "-");
+}
+
 static void choose_columns(report *r) {
   const tt_design_spec *d = &r->point_design;
   for (int c = 0; c < TT_CON_COUNT; ++c) {
@@ -164,9 +182,24 @@ static tt_status write_markdown(FILE *f, const report *r) {
                     "re-check's)"
                   : "",
           r->result->front_count, r->result->count);
-  fprintf(f, "| point | %s | %s | gap | marginal |", min_name(r), max_name(r));
-  for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, " %s |", tt_var_name(d->variables[k].kind));
-  fprintf(f, " energy gain |\n|---:|---:|---:|---:|---:|");
+  /* every numeric column names its unit ("-": a ratio) */
+  const char *min_unit = quantity_unit(min_name(r)), *max_unit = quantity_unit(max_name(r));
+  char marginal_unit[32];
+  snprintf(marginal_unit, sizeof marginal_unit, "%s/%s", max_unit, min_unit);
+  fprintf(f, "| point |");
+  header_cell(f, min_name(r), min_unit);
+  header_cell(f, max_name(r), max_unit);
+  fprintf(f, " gap [-] |");
+  header_cell(f, "marginal", marginal_unit);
+  for (size_t k = 0; k < d->variable_count; ++k) {
+    const tt_var_kind kind = d->variables[k].kind;
+    if (kind == TT_VAR_CELLS) {
+      fprintf(f, " %s |", tt_var_name(kind)); /* a count */
+    } else {
+      header_cell(f, tt_var_name(kind), tt_var_unit(kind));
+    }
+  }
+  fprintf(f, " energy gain [-] |\n|---:|---:|---:|---:|---:|");
   for (size_t k = 0; k < d->variable_count; ++k) fprintf(f, "---:|");
   fprintf(f, "---:|\n");
   for (size_t i = 0; i < r->result->front_count; ++i) {
@@ -183,11 +216,16 @@ static tt_status write_markdown(FILE *f, const report *r) {
   for (size_t i = 0; i < r->result->count; ++i) {
     const tt_pareto_point *p = &r->result->points[i];
     if (p->exported) continue;
-    if (!rejected) fprintf(f, "\n## Rejected points\n\n| point | limit | reason |\n|---:|---:|---|\n");
+    if (!rejected) {
+      fprintf(f, "\n## Rejected points\n\n| point | limit [%s] | reason |\n|---:|---:|---|\n",
+              min_unit);
+    }
     rejected = 1;
     fprintf(f, "| %zu | %.6g | %s |\n", p->index + 1, p->limit, p->rejection);
   }
-  fprintf(f, "\n`marginal` is the %s gained per unit of %s from the point before on the front.\n",
+  fprintf(f, "\n`marginal` is the %s gained per unit of %s from the point before on the front; "
+             "`gap` is relative, `energy gain` the energy to failure over the conventional "
+             "tether's of the same mass (\"-\": no unit).\n",
           max_name(r), min_name(r));
   fprintf(f, "\nSeed %llu; tether %s; input SHA-256 `%s`.\n", (unsigned long long)d->seed,
           TT_VERSION, pr->sha256);

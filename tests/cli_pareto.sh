@@ -31,6 +31,13 @@ if [ "$header" = "point,mass,energy_to_failure,energy_to_failure_approx,gap,marg
 else
   fail "pareto.csv header: $header"
 fi
+# issue 26: every numeric column of pareto.md names its unit ("-": a ratio)
+mdheader=$(grep -m 1 '^| point |' "$scratch/t1/pareto.md")
+if [ "$mdheader" = "| point | mass [kg] | energy_to_failure [J] | gap [-] | marginal [J/kg] | primary.area [m^2] | slack_ratio [-] | energy gain [-] |" ]; then
+  pass "pareto.md's header gives every numeric column its unit"
+else
+  fail "pareto.md header: $mdheader"
+fi
 rows=$(($(wc -l <"$scratch/t1/pareto.csv") - 1))
 rejected=$(($(wc -l <"$scratch/t1/pareto-rejected.csv") - 1))
 [ $((rows + rejected)) -eq 6 ] && pass "$rows exported + $rejected rejected = 6 points, none dropped" || fail "$rows + $rejected != 6"
