@@ -589,6 +589,31 @@ static tt_status write_profile(FILE *f, const tt_problem *p, const tt_optimize_r
 
 /* ---- optimize.md -------------------------------------------------------------- */
 
+/* What the profile scan covered, for prose: "every one of the 381 whole
+ * cell counts from 20 to 400", or "23 of the 381 whole cell counts from
+ * 20 to 400 (a grid, then ...)"; without a profile, "the file's cell
+ * count". */
+static void profile_coverage(char *out, size_t size, const tt_optimize_result *r) {
+  if (r->profile_count == 0) {
+    snprintf(out, size, "the file's cell count");
+    return;
+  }
+  const size_t low = r->profile[0].cells, high = r->profile[r->profile_count - 1].cells;
+  const int partial = r->profile_bracketed || r->profile_count < r->profile_total;
+  if (r->profile_count == 1) {
+    snprintf(out, size, "its one cell count (%zu)", low);
+  } else if (!partial) {
+    snprintf(out, size, "every one of the %zu whole cell counts from %zu to %zu",
+             r->profile_count, low, high);
+  } else {
+    snprintf(out, size, "%zu of the %zu whole cell counts from %zu to %zu%s", r->profile_count,
+             r->profile_total, low, high,
+             r->profile_sampled
+                 ? " (a grid, then the gaps beside the best count halved down to the next counts)"
+                 : " (a grid and the intervals that could hold a better count)");
+  }
+}
+
 static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum, *s = &r->start;
@@ -597,10 +622,12 @@ static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_
   fprintf(f, "Status: **%s**; objective: %s %s.  ", tt_run_status_name(r->run.status),
           tt_objective_minimised(spec->objective) ? "minimize" : "maximize",
           tt_objective_name(spec->objective));
+  char coverage[256];
+  profile_coverage(coverage, sizeof coverage, r);
   fprintf(f,
-          "Profiled over every whole cell count with the approximate model (%s refinement, %s "
+          "Profiled over %s with the approximate model (%s refinement, %s "
           "polish at the best counts), then re-checked with the exact model%s.\n\n",
-          tt_algorithm_name(spec->algorithm), tt_algorithm_name(spec->local_algorithm),
+          coverage, tt_algorithm_name(spec->algorithm), tt_algorithm_name(spec->local_algorithm),
           r->run.exact_polished ? "; the re-check failed, so the design was polished with the exact "
                               "model as objective"
                             : "");
@@ -700,15 +727,9 @@ static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_
             100 * c->recheck.untailored.high);
   }
   fprintf(f, "\n## Profile over the cell count\n\n");
-  const int partial = r->profile_bracketed || r->profile_count < r->profile_total;
-  fprintf(f, "The continuous variables were optimized at %s%zu whole cell counts%s (%zu sweeps, "
+  fprintf(f, "The continuous variables were optimized at %s (%zu sweeps, "
              "%zu evaluations; `profile.csv` lists them); the best counts were refined.\n",
-          partial ? "" : "every one of the ", r->profile_count,
-          !partial ? ""
-          : r->profile_sampled
-              ? " (a grid, then the gaps beside the best count halved down to the next counts)"
-              : " (a grid and the intervals that could hold a better count)",
-          r->profile_sweeps, r->profile_evaluations);
+          coverage, r->profile_sweeps, r->profile_evaluations);
   const double conv_start = conventional_energy(p, s->exact.mass_kg);
   const double conv_opt = conventional_energy(p, o->exact.mass_kg);
   fprintf(f, "\n## Against the starting design and the conventional tether (exact model)\n\n"

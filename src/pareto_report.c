@@ -11,6 +11,7 @@
 #include "csv.h"
 #include "key_rows.h"
 #include "numfmt.h"
+#include "optimize.h"
 #include "provenance.h"
 #include "study_load.h"
 #include "versions.h"
@@ -161,6 +162,11 @@ static tt_status write_markdown(FILE *f, const report *r) {
   const tt_design_spec *d = &r->point_design;
   fprintf(f, "# Pareto front of %s: %s against %s\n\n", pr->name, max_name(r), min_name(r));
   const int sampled = tt_design_needs_sampling(d);
+  char full_profile[192];
+  snprintf(full_profile, sizeof full_profile,
+           "every whole cell count within the bounds profiled (up to %d of them; beyond, a grid "
+           "and the intervals that could hold a better count)",
+           TT_PROFILE_FULL);
   fprintf(f,
           "Epsilon-constraint sweep: %zu limits on %s from %.6g to %.6g; at each, %s is "
           "maximized over the design variables (the optimization job: %s, %s and %s "
@@ -172,7 +178,7 @@ static tt_status write_markdown(FILE *f, const report *r) {
           s->points, min_name(r), s->range_min, s->range_max, max_name(r),
           sampled ? "a grid of cell counts bisected around the best, every design on a common "
                     "sample of Weibull realisations"
-                  : "every whole cell count profiled",
+                  : full_profile,
           tt_algorithm_name(d->algorithm), tt_algorithm_name(d->local_algorithm),
           sampled ? " and polished on a larger sample, then re-checked on the reliability "
                     "section's own samples"

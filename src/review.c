@@ -619,10 +619,13 @@ static void section_profile(tt_doc *d, const tt_review *r) {
                      t->counts, t->min_cells, t->max_cells);
     return;
   }
-  tt_doc_figure(d, "figure-profile", "profile.svg",
-                "The best objective the optimizer found at every whole cell count (feasible "
-                "counts only), by the approximate model and by the exact model, with the "
-                "reviewed design marked: how flat or sharp the optimum is.");
+  char caption[512];
+  snprintf(caption, sizeof caption,
+           "The best objective the optimizer found at each of the %zu cell counts it profiled, "
+           "from %.0f to %.0f (feasible counts only), by the approximate model and by the exact "
+           "model, with the reviewed design marked: how flat or sharp the optimum is.",
+           t->counts, t->min_cells, t->max_cells);
+  tt_doc_figure(d, "figure-profile", "profile.svg", caption);
   const char *label;
   const double scale = tt_review_quantity_unit(t->objective, &label);
   if (r->profile_quantile) {

@@ -103,6 +103,16 @@ for f in optimize.yaml optimum.yaml profile.csv history.csv optimize.md; do
 done
 [ "$same" = 1 ] && pass "a design for reliability: 1 and 2 threads give byte-identical files" ||
   fail "a design for reliability differs between 1 and 2 threads"
+# issue 26: optimize.md says what the profile covered (its count and range
+# of the 41 counts in the bounds), never "every whole cell count"
+profiled=$(($(wc -l <"$scratch/rq1/profile.csv") - 1))
+if grep -q "Profiled over $profiled of the 41 whole cell counts from 20 to 60 (a grid, then" "$scratch/rq1/optimize.md" &&
+  grep -q "optimized at $profiled of the 41 whole cell counts from 20 to 60" "$scratch/rq1/optimize.md" &&
+  ! grep -q "every whole cell count" "$scratch/rq1/optimize.md"; then
+  pass "optimize.md of a design for reliability: $profiled of the 41 cell counts from 20 to 60 profiled"
+else
+  fail "optimize.md's profile ($profiled rows): $(grep -o "Profiled over [^(]*" "$scratch/rq1/optimize.md")"
+fi
 # the review of the optimum judges its constraints as the job did: no NaN,
 # the first-break probability and the sampled arrest probability stated
 "$tether" review "$scratch/rq1/optimum.yaml" --out "$scratch/rq1/review" >/dev/null 2>&1
