@@ -5,6 +5,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "problem_load.h"
 #include "review.h"
 
 void tt_job_handoff_release(tt_job_handoff *handoff) {
@@ -125,7 +126,8 @@ tt_status tt_job_review(const char *file, const tt_job_review_options *options,
   memset(result, 0, sizeof *result);
   tt_problem *problem = NULL;
   tt_study study;
-  tt_status status = tt_problem_load(file, &problem, &study, diag);
+  tt_status status = tt_problem_load_warned(file, &problem, &study, diag, result->warnings,
+                                            TT_WARNINGS_MAX, &result->warning_count);
   if (status != TT_OK) return status;
   result->loaded = 1;
   int w = options->folder != NULL

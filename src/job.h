@@ -21,6 +21,7 @@
 #include "optimize_report.h"
 #include "pareto.h"
 #include "pareto_report.h"
+#include "plausibility.h"
 #include "problem.h"
 #include "status.h"
 #include "study.h"
@@ -73,6 +74,11 @@ typedef struct {
   char folder[4096];
   char pareto_csv[4096];   /* "" when none */
   char profile_csv[4096];  /* "" when none */
+  /* the file's plausibility warnings (plausibility.h), also when it did not
+   * load (those of what loaded before the error), for the caller to say
+   * before any error */
+  tt_warning warnings[TT_WARNINGS_MAX];
+  size_t warning_count;
 } tt_job_review_result;
 
 /* Loads `file` and writes its review.  Returns TT_OK, or the loader's or

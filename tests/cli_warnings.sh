@@ -41,7 +41,7 @@ CASES
 # issue 26: a warning that explains an error comes before it (a modulus in
 # GPa makes the tether untailored): exit 2, the warning, then the error
 untailored=$dir/modulus_gpa_untailored.yaml
-for cmd in check capacity; do
+for cmd in check capacity review; do
   "$tether" $cmd "$untailored" >"$scratch/out" 2>"$scratch/err"
   code=$?
   warning_line=$(grep -n "^$untailored:5:3: warning: materials.uhmwpe.modulus is 100 Pa, below 1 GPa, implausible for a tether material: did you mean 100 GPa = 1e+11?" "$scratch/err" | cut -d: -f1)

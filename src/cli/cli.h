@@ -12,6 +12,7 @@
 
 #include "job.h"
 #include "model.h"
+#include "plausibility.h"
 #include "problem.h"
 #include "study.h"
 #include "status.h"
@@ -211,6 +212,9 @@ int cli_is_help(const char *arg);
  * problem (and its study when `study` is not NULL), or the exit code to
  * return. */
 int cli_load_problem(const char *path, tt_problem **problem, tt_study *study);
+
+/* Prints plausibility warnings as "path:line:column: warning: message". */
+void cli_print_warnings(const char *path, const tt_warning *warnings, size_t count);
 
 /* For a command whose study section the file lacks: says so at the file's
  * 1:1, naming the section and its keys, destroys the problem and returns

@@ -202,15 +202,19 @@ int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   size_t count = 0;
   tt_status status =
       tt_problem_load_warned(path, problem, study, &diag, warnings, TT_WARNINGS_MAX, &count);
-  for (size_t i = 0; i < count; ++i) {
-    fprintf(stderr, "%s:%zu:%zu: warning: %s\n", path, warnings[i].mark.line,
-            warnings[i].mark.column, warnings[i].message);
-  }
+  cli_print_warnings(path, warnings, count);
   if (status != TT_OK) {
     cli_print_diag(&diag);
     return cli_load_exit_code(status);
   }
   return TT_EXIT_OK;
+}
+
+void cli_print_warnings(const char *path, const tt_warning *warnings, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    fprintf(stderr, "%s:%zu:%zu: warning: %s\n", path, warnings[i].mark.line,
+            warnings[i].mark.column, warnings[i].message);
+  }
 }
 
 int cli_no_section(const char *path, const char *section, const char *keys, tt_problem *problem) {

@@ -44,6 +44,9 @@ int cli_run_review(const char *file, const char *out, const char *pareto, const 
   tt_diag diag;
   tt_diag_init(&diag);
   const tt_status status = tt_job_review(file, &options, &result, &diag);
+  /* valid but implausible values, before an error they may explain (a
+   * job that hands its results over has said its input's already) */
+  if (handoff == NULL) cli_print_warnings(file, result.warnings, result.warning_count);
   if (status != TT_OK) {
     cli_print_diag(&diag);
     /* a file that does not load is bad input; a review that cannot be
