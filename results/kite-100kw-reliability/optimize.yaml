@@ -178,4 +178,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw-reliability.yaml
-input_sha256: 5d01a6c7f458ba625d2db041b82303539bb7c3d896b2f981c22fa055d5cce455
+input_sha256: d99c8d901020bc277daa7f7363ee0b3302e828df41cb4398d0d22939d391e7bd

@@ -1,5 +1,5 @@
 # optimum of problems/kite-100kw-reliability.yaml by tether 0.1.0 (status optimized, seed 1)
-# input sha256 5d01a6c7f458ba625d2db041b82303539bb7c3d896b2f981c22fa055d5cce455
+# input sha256 d99c8d901020bc277daa7f7363ee0b3302e828df41cb4398d0d22939d391e7bd
 name: kite-100kw-reliability
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -11,6 +11,7 @@ materials:
     retardation_time_band: [1e-06, 1.2e-05]
 system:
   airborne_mass: 60
+  airborne_name: kite
   station_mass: 20000
   airborne_force: 30000
   station_force: 0

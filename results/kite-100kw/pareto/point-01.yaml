@@ -1,5 +1,5 @@
 # point 1 of the mass sweep of problems/kite-100kw.yaml: mass <= 22 (status infeasible)
-# input sha256 e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
+# input sha256 5aa5c948f109de08dfabff8ee818b2576b99455aec754557451e139d803e69dd
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -11,6 +11,7 @@ materials:
     retardation_time_band: [1e-06, 1.2e-05]
 system:
   airborne_mass: 60
+  airborne_name: kite
   station_mass: 20000
   airborne_force: 30000
   station_force: 0

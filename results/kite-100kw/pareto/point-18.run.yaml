@@ -1,4 +1,4 @@
-input_sha256: e59bfcdf35bfb3c89b011049cadc219825378fdf33bbc078861808a2fbd03450
+input_sha256: 5aa5c948f109de08dfabff8ee818b2576b99455aec754557451e139d803e69dd
 point: 18
 limit: 26.25
 status: optimized
