@@ -177,7 +177,7 @@ fi
 "$tether" review "$scratch/tight/at/optimum.yaml" --out "$scratch/tight/at/review" >/dev/null 2>&1
 if grep -q 'id="figure-profile"' "$scratch/tight/at/review/review.html" &&
   [ -s "$scratch/tight/at/review/profile.svg" ] &&
-  grep -Eq '^\| [0-9]+( \(reviewed\))? \| [0-9.]+ \| [0-9.]+ \| [-+][0-9.]+ % \|$' "$scratch/tight/at/review/review.md"; then
+  grep -Eq '^\| [0-9]+( \(reviewed\))? \| [0-9.]+ \| [0-9.]+ \| ([-+][0-9.]+ %|0 % \(equal\)|< 0\.01 % \([-+][0-9.e+-]+ relative\)) \|$' "$scratch/tight/at/review/review.md"; then
   pass "the review of an optimum.yaml shows the profile.csv beside it, with what other counts cost"
 else
   fail "no profile figure in the review"
