@@ -59,6 +59,8 @@ typedef struct {
   size_t shown_length;  /* of the line on the terminal */
   double started_s, last_s;
   char line[256];
+  char stage[64];       /* of the last line written */
+  int new_stage;        /* the next update opens a stage: written at once */
 } cli_progress;
 
 /* Starts a progress line (`forced`: --progress) and its clock. */
@@ -66,6 +68,10 @@ void cli_progress_start(cli_progress *p, int forced);
 
 /* Seconds since cli_progress_start. */
 double cli_progress_elapsed_s(const cli_progress *p);
+
+/* Names the stage the next updates belong to ("scan", "profile"): the first
+ * update of a new stage is written at once, past the rate limit. */
+void cli_progress_stage(cli_progress *p, const char *stage);
 
 /* The latest progress, printf-style, without a line end. */
 void cli_progress_show(cli_progress *p, const char *format, ...)

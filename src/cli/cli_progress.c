@@ -36,6 +36,12 @@ static void flush_line(cli_progress *p) {
   p->last_s = cli_now_s();
 }
 
+void cli_progress_stage(cli_progress *p, const char *stage) {
+  if (strncmp(p->stage, stage, sizeof p->stage - 1) == 0) return;
+  snprintf(p->stage, sizeof p->stage, "%s", stage);
+  p->new_stage = 1;
+}
+
 void cli_progress_show(cli_progress *p, const char *format, ...) {
   if (!p->wanted) return;
   va_list args;
@@ -43,8 +49,13 @@ void cli_progress_show(cli_progress *p, const char *format, ...) {
   vsnprintf(p->line, sizeof p->line, format, args);
   va_end(args);
   p->pending = 1;
-  /* a file or a pipe: at most a line a second (the last one at the end) */
-  if (!p->terminal && p->shown && cli_now_s() - p->last_s < PROGRESS_LINE_INTERVAL_S) return;
+  /* a file or a pipe: at most a line a second (the last one at the end),
+   * and the first of each stage */
+  if (!p->terminal && p->shown && !p->new_stage &&
+      cli_now_s() - p->last_s < PROGRESS_LINE_INTERVAL_S) {
+    return;
+  }
+  p->new_stage = 0;
   flush_line(p);
 }
 

@@ -61,6 +61,7 @@ static void show_progress(void *user, const tt_model_progress *p) {
   critical_progress *c = user;
   if (p->responses < c->last) c->before += c->last; /* the next case's search */
   c->last = p->responses;
+  cli_progress_stage(&c->line, p->stage);
   cli_progress_show(&c->line, "critical: %s, arrested up to %.4g m/s (limit %.4g), %zu responses, "
                               "%.1f s",
                     p->stage, p->velocity_mps, p->limit_mps, c->before + p->responses,

@@ -45,6 +45,7 @@ static void show_progress(const tt_optimize_progress *p, void *user) {
   if (p->counts_total > 0) {
     snprintf(counts, sizeof counts, "  counts %zu/%zu", p->counts_done, p->counts_total);
   }
+  cli_progress_stage(user, p->stage);
   cli_progress_show(user, "%-12s %9zu evaluations (%zu exact)%s  best feasible %s  %.1f s",
                     p->stage, p->evaluations, p->exact_evaluations, counts, best, p->elapsed_s);
 }
