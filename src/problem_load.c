@@ -69,10 +69,36 @@ const tt_key_table tt_material_keys = {
     "dynamic axial rigidity (`dynamic_modulus` A).",
     material_keys, TT_KEY_COUNT(material_keys), 1};
 
+/* system.airborne_name: a name for prose, Markdown and SVG (system.h). */
+static tt_status check_airborne_name(tt_schema *ctx, const yaml_node_t *node, const char *where,
+                                     const tt_key_spec *row, void *field) {
+  const char *text = tt_schema_text(node);
+  const size_t length = strlen(text);
+  int clean = length > 0 && length < row->text_size && text[0] != ' ' && text[length - 1] != ' ';
+  for (const char *p = text; clean && *p; ++p) {
+    clean = (unsigned char)*p >= 0x20 && *p != 0x7f && strchr("<>&|\"\\", *p) == NULL;
+  }
+  if (!clean) {
+    return tt_schema_fail(ctx, node, TT_ERR_RANGE,
+                          "'%s' must be 1 to %zu bytes without control characters, leading or "
+                          "trailing spaces or any of < > & | \" \\ (it is printed in messages, "
+                          "Markdown and SVG): for example kite, aircraft, drone",
+                          where, row->text_size - 1);
+  }
+  memcpy(field, text, length + 1);
+  return TT_OK;
+}
+
 #define SYSTEM_KEYS(X)                                                                        \
   X(SYS_M, "airborne_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg",    \
     "m: the airborne mass (kite, aircraft)", TT_STORED(TT_STORE_DOUBLE, tt_system,           \
                                                        airborne_mass_kg))                    \
+  X(SYS_NAME, "airborne_name", TT_KIND_STRING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
+    "what the airborne mass is (\"kite\", \"aircraft\", \"drone\"): messages and reports "      \
+    "name it so; 1 to 63 bytes, no control characters, no < > & | \" or \\",                   \
+    TT_STORED(TT_STORE_TEXT, tt_system, airborne_name), .text_size = TT_AIRBORNE_NAME_SIZE,  \
+    .write = TT_WRITE_UNLESS_DEFAULT, .default_text = TT_AIRBORNE_NAME_DEFAULT,              \
+    .check = check_airborne_name)                                                            \
   X(SYS_MSTATION, "station_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 1, 0,    \
     "kg", "M: the station mass; .inf for a fixed anchor",                                    \
     TT_STORED(TT_STORE_DOUBLE, tt_system, station_mass_kg))                                  \
@@ -605,14 +631,25 @@ static tt_status check_tailoring(tt_schema *ctx, const tt_problem *problem) {
   const double stretch = chain->primary.breaking_load_N * chain->primary.length_m /
                          chain->primary.axial_rigidity_N;
   tt_mark mark = problem->secondary_spec.length_mark;
+  /* a primary that stretches far past any fibre's breaking strain: the
+   * advice to lengthen the secondary would hide a unit slip */
+  const double strain = stretch / chain->primary.length_m;
+  char slip[256] = "";
+  if (strain > TT_PLAUSIBLE_BREAKING_STRAIN_MAX) {
+    snprintf(slip, sizeof slip,
+             "; but the primary breaks at a strain of %.3g %%, where tether fibres break at "
+             "2-6 %%: check its modulus or axial_rigidity and its strength or breaking_load "
+             "for a unit slip first",
+             100 * strain);
+  }
   return tt_diag_set(
       ctx->diag, TT_ERR_TAILORING, ctx->path, mark.line, mark.column,
       "not a tailored tether: the secondary's slack D = secondary.length - "
       "primary.length = %.6g m must exceed the primary's elongation at break "
       "Pp/kp = %.6g m, or the secondary takes load before its primary breaks "
       "(short by %.6g m); make tether.secondary.length greater than %.6g m, or "
-      "use a stiffer or weaker primary",
-      tt_chain_slack(chain), stretch, -margin, chain->primary.length_m + stretch);
+      "use a stiffer or weaker primary%s",
+      tt_chain_slack(chain), stretch, -margin, chain->primary.length_m + stretch, slip);
 }
 
 /* Every quantity the commands derive from the tether must be a finite
@@ -659,7 +696,10 @@ static tt_status check_derived(tt_schema *ctx, yaml_node_t *map, const tt_proble
   return TT_OK;
 }
 
-static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *problem) {
+/* `parts` gains TT_WARN_TETHER once the elements are read, before the
+ * tailoring and derived checks that may refuse them. */
+static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *problem,
+                             unsigned *parts) {
   yaml_node_t *found[TT_SCHEMA_MAX_KEYS];
   problem->tether_mark = tt_schema_mark(map);
   tt_chain *chain = &problem->chain;
@@ -684,6 +724,7 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
   if (found[TET_SCATTER] != NULL && load_scatter(ctx, found[TET_SCATTER], problem) != TT_OK) {
     return ctx->diag->code;
   }
+  *parts |= TT_WARN_TETHER;
   if (check_tailoring(ctx, problem) != TT_OK) return ctx->diag->code;
   tt_diag local;
   tt_diag_init(&local);
@@ -696,7 +737,10 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
 
 /* ---- the document ------------------------------------------------------- */
 
-static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *study) {
+/* `parts` (plausibility.h) gains each physical section the problem holds
+ * whole, for the warnings of a file that fails further on. */
+static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *study,
+                               unsigned *parts) {
   yaml_node_t *root = yaml_document_get_root_node(ctx->doc);
   if (root == NULL) {
     return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, 1, 1,
@@ -723,10 +767,10 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
   if (found[TOP_MATERIALS] != NULL && load_materials(ctx, found[TOP_MATERIALS], problem) != TT_OK) {
     return ctx->diag->code;
   }
-  if (load_system(ctx, found[TOP_SYSTEM], problem) != TT_OK ||
-      load_tether(ctx, found[TOP_TETHER], problem) != TT_OK) {
-    return ctx->diag->code;
-  }
+  *parts |= TT_WARN_MATERIALS;
+  if (load_system(ctx, found[TOP_SYSTEM], problem) != TT_OK) return ctx->diag->code;
+  *parts |= TT_WARN_SYSTEM;
+  if (load_tether(ctx, found[TOP_TETHER], problem, parts) != TT_OK) return ctx->diag->code;
   tt_model_settings_init(&problem->models);
   for (size_t k = TT_KEY_COUNT(top_keys); k < top.table.count; ++k) {
     if (found[k] != NULL && load_model_section(ctx, found[k], top.model[k], problem) != TT_OK) {
@@ -749,7 +793,15 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
 }
 
 tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, tt_diag *diag) {
+  return tt_problem_load_warned(path, out, study, diag, NULL, 0, NULL);
+}
+
+tt_status tt_problem_load_warned(const char *path, tt_problem **out, tt_study *study,
+                                 tt_diag *diag, tt_warning *warnings, size_t max,
+                                 size_t *count) {
   *out = NULL;
+  if (count != NULL) *count = 0;
+  unsigned parts = 0;
   tt_study loaded;
   tt_study_init(&loaded);
   unsigned char *data = NULL;
@@ -782,7 +834,7 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, t
       problem->secondary_spec.material_index = -1;
       problem->connector_spec.material_index = -1;
       problem->system.station_mass_kg = INFINITY;
-      load_document(&ctx, problem, &loaded);
+      load_document(&ctx, problem, &loaded, &parts);
       if (local.code == TT_OK) {
         /* A second document is not part of a problem. */
         yaml_document_t extra;
@@ -802,6 +854,11 @@ tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, t
   if (have_doc) yaml_document_delete(&doc);
   if (have_parser) yaml_parser_delete(&parser);
   free(data);
+  if (warnings != NULL && count != NULL && problem != NULL) {
+    /* what loaded, whole: a unit slip there may explain the error */
+    *count = tt_problem_warnings_of(problem, local.code == TT_OK ? TT_WARN_ALL : parts, warnings,
+                                    max);
+  }
   if (local.code != TT_OK) {
     tt_problem_destroy(problem);
     if (diag != NULL && diag->code == TT_OK) *diag = local;

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "numfmt.h"
 #include "review_doc.h"
 #include "review_figures.h"
 #include "review_verdict.h"
@@ -46,10 +47,11 @@ static void verdict_snap(tt_doc *d, const tt_review *r) {
   if (r->has_snap) {
     tt_doc_paragraph(
         d,
-        "At its snap velocity of %.6g m/s the tether %s (exact model): %zu of %zu primaries "
+        "At its snap velocity of %.6g m/s the tether %s the %s%s (%s): %zu of %zu primaries "
         "break, the peak force is %.6g N and the elongation reaches %.6g m. The critical "
         "velocity is %.6g m/s, %.3g times the snap velocity%s.",
-        r->u0, r->arrests ? "arrests the kite" : "does NOT arrest the kite: it fails completely",
+        r->u0, r->arrests ? "arrests" : "does NOT arrest", tt_system_airborne_name(&r->problem->system),
+        r->arrests ? "" : ": it fails completely", r->reference->title,
         r->at_exact.broken_primaries, r->problem->chain.cells, r->at_exact.peak_force_N,
         r->at_exact.max_elongation_m, uc, r->critical_over_snap,
         r->arrests ? "" : ", so the design is not safe for this snap");
@@ -91,8 +93,10 @@ static void verdict_approx(tt_doc *d, const tt_review *r) {
                         "numbers for this design.", agreement);
   }
   if (r->has_snap) {
-    tt_doc_paragraph(d, "At the snap velocity the approximate model's elongation and end time are "
-                        "within %.2g %% of the exact model's.", 100 * r->gap_response);
+    char gap[TT_NUMFMT_PERCENT_SIZE];
+    tt_numfmt_percent(gap, r->gap_response, 2, 0);
+    tt_doc_paragraph(d, "At the snap velocity the approximate model's elongation and end time "
+                        "differ from the exact model's by at most %s.", gap);
   }
   /* every quantity of the comparison table beyond the model's stated accuracy */
   char list[1024] = "";
@@ -377,6 +381,7 @@ static void section_system(tt_doc *d, const tt_review *r) {
   const tt_system *s = &r->problem->system;
   tt_doc_heading(d, 2, "system", "System");
   tt_doc_table_start(d, "system-table", item_value, 2);
+  tt_doc_row2(d, "airborne body", "%s", tt_system_airborne_name(s));
   tt_doc_row2(d, "airborne mass [kg]", "%.6g", s->airborne_mass_kg);
   tt_doc_row2(d, "station mass [kg]", isinf(s->station_mass_kg) ? "fixed anchor" : "%.6g",
               s->station_mass_kg);
@@ -433,10 +438,13 @@ static void inertia_table(tt_doc *d, const tt_review *r) {
 
 static void inertia_verdict(tt_doc *d, const tt_review *r) {
   const double dv = r->lumped_gap_critical, dp = r->lumped_gap_peak;
+  char worst[TT_NUMFMT_PERCENT_SIZE], velocity[TT_NUMFMT_PERCENT_SIZE], peak[TT_NUMFMT_PERCENT_SIZE];
+  tt_numfmt_percent(peak, dp, 3, 1);
   if (r->lumped_holds) {
-    tt_doc_paragraph(d, "Verdict: the massless answer holds within %.2g %% (critical velocity "
-                        "%+.2g %%, peak force %+.2g %%).",
-                     100 * r->lumped_worst, 100 * dv, 100 * dp);
+    tt_doc_paragraph(d, "Verdict: the massless answer holds within %s (critical velocity "
+                        "%s, peak force %s).",
+                     tt_numfmt_percent(worst, r->lumped_worst, 2, 0),
+                     tt_numfmt_percent(velocity, dv, 2, 1), tt_numfmt_percent(peak, dp, 2, 1));
     return;
   }
   const char *changed = r->lumped_same_outcome ? ""
@@ -444,9 +452,10 @@ static void inertia_verdict(tt_doc *d, const tt_review *r) {
                             ? "; the snap the massless model arrests fails"
                             : "; the snap the massless model fails is arrested";
   tt_doc_paragraph(d, "Verdict: the massless answer does NOT hold: with its inertia the tether's "
-                      "critical velocity is %.4g m/s, %+.3g %% against the massless %.4g m/s%s, "
-                      "and the peak force %+.3g %%.",
-                   r->critical_lumped, 100 * dv, r->critical_exact, changed, 100 * dp);
+                      "critical velocity is %.4g m/s, %s against the massless %.4g m/s%s, "
+                      "and the peak force %s.",
+                   r->critical_lumped, tt_numfmt_percent(velocity, dv, 3, 1), r->critical_exact,
+                   changed, peak);
 }
 
 /* Every load case by the truth model: its critical velocity against the
@@ -620,7 +629,14 @@ static void profile_table(tt_doc *d, const tt_review *r, const char *label, doub
     snprintf(a, sizeof a, v->cells == cells ? "%.0f (reviewed)" : "%.0f", v->cells);
     snprintf(b, sizeof b, "%.6g", scale * v->approx);
     snprintf(e, sizeof e, isfinite(v->exact) ? "%.6g" : "not evaluated", scale * v->exact);
-    snprintf(f, sizeof f, r->profile_percent_shown[k] ? "%+.2f %%" : "", r->profile_percent[k]);
+    if (!r->profile_percent_shown[k]) {
+      f[0] = '\0';
+    } else if (fabs(r->profile_percent[k]) < 0.005) {
+      /* "+0.00 %" would hide the difference: its relative size */
+      tt_numfmt_percent(f, r->profile_percent[k] / 100, 2, 1);
+    } else {
+      snprintf(f, sizeof f, "%+.2f %%", r->profile_percent[k]);
+    }
     const char *row[4] = {a, b, e, f};
     tt_doc_table_row(d, row, 4);
   }
@@ -636,10 +652,13 @@ static void section_profile(tt_doc *d, const tt_review *r) {
                      t->counts, t->min_cells, t->max_cells);
     return;
   }
-  tt_doc_figure(d, "figure-profile", "profile.svg",
-                "The best objective the optimizer found at every whole cell count (feasible "
-                "counts only), by the approximate model and by the exact model, with the "
-                "reviewed design marked: how flat or sharp the optimum is.");
+  char caption[512];
+  snprintf(caption, sizeof caption,
+           "The best objective the optimizer found at each of the %zu cell counts it profiled, "
+           "from %.0f to %.0f (feasible counts only), by the approximate model and by the exact "
+           "model, with the reviewed design marked: how flat or sharp the optimum is.",
+           t->counts, t->min_cells, t->max_cells);
+  tt_doc_figure(d, "figure-profile", "profile.svg", caption);
   const char *label;
   const double scale = tt_review_quantity_unit(t->objective, &label);
   if (r->profile_quantile) {

@@ -103,6 +103,16 @@ for f in optimize.yaml optimum.yaml profile.csv history.csv optimize.md; do
 done
 [ "$same" = 1 ] && pass "a design for reliability: 1 and 2 threads give byte-identical files" ||
   fail "a design for reliability differs between 1 and 2 threads"
+# issue 26: optimize.md says what the profile covered (its count and range
+# of the 41 counts in the bounds), never "every whole cell count"
+profiled=$(($(wc -l <"$scratch/rq1/profile.csv") - 1))
+if grep -q "Profiled over $profiled of the 41 whole cell counts from 20 to 60 (a grid, then" "$scratch/rq1/optimize.md" &&
+  grep -q "optimized at $profiled of the 41 whole cell counts from 20 to 60" "$scratch/rq1/optimize.md" &&
+  ! grep -q "every whole cell count" "$scratch/rq1/optimize.md"; then
+  pass "optimize.md of a design for reliability: $profiled of the 41 cell counts from 20 to 60 profiled"
+else
+  fail "optimize.md's profile ($profiled rows): $(grep -o "Profiled over [^(]*" "$scratch/rq1/optimize.md")"
+fi
 # the review of the optimum judges its constraints as the job did: no NaN,
 # the first-break probability and the sampled arrest probability stated
 "$tether" review "$scratch/rq1/optimum.yaml" --out "$scratch/rq1/review" >/dev/null 2>&1
@@ -171,4 +181,24 @@ if [ "$code" -eq 0 ] && [ "$resumed" = $((saved - 4)) ] && [ "$computed" = $((40
 else
   fail "--resume: exit $code, resumed '$resumed' computed '$computed' of $saved saved: $(head -c 400 "$scratch/resume.err")"
 fi
+
+# issue 26: --progress into a file: one line per update ("\n", never "\r"),
+# at most one a second (so at most 2 + the seconds the run took), and the
+# last one, with every block done
+started=$(date +%s.%N)
+"$tether" reliability "$problem" --samples 60000 --threads 1 --progress --out "$scratch/progress" \
+  >/dev/null 2>"$scratch/progress.err"
+code=$?
+took=$(awk -v a="$started" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+lines=$(wc -l <"$scratch/progress.err")
+last=$(tail -n 1 "$scratch/progress.err")
+if [ "$code" -eq 0 ] && ! grep -q $'\r' "$scratch/progress.err" && [ "$lines" -ge 2 ] &&
+  awk -v n="$lines" -v t="$took" 'BEGIN { exit !(n <= 2 + t) }' &&
+  grep -Eq '^reliability: ([0-9]+) of \1 blocks, ' <<<"$last" &&
+  [ "$(tail -c 1 "$scratch/progress.err" | od -An -c | tr -d ' ')" = '\n' ]; then
+  pass "--progress into a file: $lines lines in $took s, no carriage return, the last '$last'"
+else
+  fail "--progress into a file: exit $code, $lines lines in $took s: $(head -c 300 "$scratch/progress.err" | od -c | head -5)"
+fi
+
 report

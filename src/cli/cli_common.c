@@ -4,6 +4,7 @@
 
 #include "atomic_file.h"
 #include "plausibility.h"
+#include "problem_load.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -195,19 +196,25 @@ int cli_is_help(const char *arg) {
 int cli_load_problem(const char *path, tt_problem **problem, tt_study *study) {
   tt_diag diag;
   tt_diag_init(&diag);
-  tt_status status = tt_problem_load(path, problem, study, &diag);
+  /* valid but implausible values: said, never fatal, and before an error
+   * they may explain (a modulus in GPa before the tailoring error) */
+  tt_warning warnings[TT_WARNINGS_MAX];
+  size_t count = 0;
+  tt_status status =
+      tt_problem_load_warned(path, problem, study, &diag, warnings, TT_WARNINGS_MAX, &count);
+  cli_print_warnings(path, warnings, count);
   if (status != TT_OK) {
     cli_print_diag(&diag);
     return cli_load_exit_code(status);
   }
-  /* valid but implausible values: said, never fatal */
-  tt_warning warnings[TT_WARNINGS_MAX];
-  const size_t count = tt_problem_warnings(*problem, warnings, TT_WARNINGS_MAX);
+  return TT_EXIT_OK;
+}
+
+void cli_print_warnings(const char *path, const tt_warning *warnings, size_t count) {
   for (size_t i = 0; i < count; ++i) {
     fprintf(stderr, "%s:%zu:%zu: warning: %s\n", path, warnings[i].mark.line,
             warnings[i].mark.column, warnings[i].message);
   }
-  return TT_EXIT_OK;
 }
 
 int cli_no_section(const char *path, const char *section, const char *keys, tt_problem *problem) {
@@ -303,15 +310,16 @@ void cli_write_units(tt_yaml_out *y, const tt_units_stats *stats) {
   tt_yaml_out_end_map(y);
 }
 
-void cli_show_units(const char *command, const char *what, const tt_units_progress *p) {
-  const double rate = p->elapsed_s > 0 ? (double)p->done / p->elapsed_s : 0;
-  fprintf(stderr, "\r%s: %zu of %zu %s, %.3g/s", command, p->done, p->total, what, rate);
-  if (rate > 0 && p->done < p->total) {
-    fprintf(stderr, ", %.0f s left ", (double)(p->total - p->done) / rate);
+void cli_show_units(cli_progress *p, const char *command, const char *what,
+                    const tt_units_progress *units) {
+  const double rate = units->elapsed_s > 0 ? (double)units->done / units->elapsed_s : 0;
+  if (rate > 0 && units->done < units->total) {
+    cli_progress_show(p, "%s: %zu of %zu %s, %.3g/s, %.0f s left", command, units->done,
+                      units->total, what, rate, (double)(units->total - units->done) / rate);
   } else {
-    fprintf(stderr, ", %.1f s    ", p->elapsed_s);
+    cli_progress_show(p, "%s: %zu of %zu %s, %.3g/s, %.1f s", command, units->done, units->total,
+                      what, rate, units->elapsed_s);
   }
-  fflush(stderr);
 }
 
 size_t cli_threads(size_t requested) {

@@ -35,7 +35,8 @@ static const char *simulate_help =
     "                    approx and exact, as approx:, exact: and difference:\n"
     "                    mappings (approx - exact, relative; broken_primaries\n"
     "                    as a count; outcome_match)\n"
-    "  --velocity V      snap velocity [m/s], overrides system.snap_velocity\n"
+    "  --velocity V      snap velocity [m/s], overrides system.snap_velocity (with\n"
+    "                    --case, the case's)\n"
     "  --case NAME       the load case NAME only (its forces, start and velocity)\n"
     "  --history PATH    CSV t_s,x_m,X_m,v_mps,V_mps,elongation_m,force_N,stage:\n"
     "                    every event instant, a uniform grid, and each stage's curve\n"
@@ -46,7 +47,10 @@ static const char *simulate_help =
     "  --events PATH     CSV t_s,kind,stage,elongation_m,velocity_mps,force_N,\n"
     "                    one row per event (taut, break, failure, arrest, and\n"
     "                    yield where the approximate model enters or leaves its\n"
-    "                    yield line); one model and one case, as --history\n"
+    "                    yield line); one model and one case, as --history;\n"
+    "                    force_N at a break or failure the breaking element's\n"
+    "                    tension (lumped: also force_airborne_N,force_station_N,\n"
+    "                    the tensions at the two ends then)\n"
     "  --samples N       uniform grid points in the history, at least 2 (default 2000)\n";
 
 /* The open files of one response: every row sample a history row, every
@@ -54,13 +58,14 @@ static const char *simulate_help =
 typedef struct {
   tt_history_writer history;
   int has_history;
-  FILE *events;
+  tt_events_writer events;
+  int has_events;
 } response_files;
 
 static int write_sample(void *user, const tt_model_sample *sample) {
   response_files *f = user;
   if (f->has_history) tt_history_sample(&f->history, sample);
-  if (f->events != NULL) tt_events_sample(f->events, sample);
+  if (f->has_events) tt_events_sample(&f->events, sample);
   return 1;
 }
 
@@ -81,9 +86,9 @@ static int write_files(const tt_snap_setup *setup, const tt_model *model, double
   double step = end_time_s / (double)(samples - 1);
   if (!(step > 0)) step = 1.0;
   int code = TT_EXIT_OK;
-  response_files files = {{0}, history != NULL, events != NULL ? efile.stream : NULL};
+  response_files files = {{0}, history != NULL, {0}, events != NULL};
   if (files.has_history) tt_history_begin(&files.history, hfile.stream, model->type);
-  if (files.events != NULL) tt_events_begin(files.events);
+  if (files.has_events) tt_events_begin(&files.events, efile.stream, model->type);
   tt_snap_summary ignored;
   const tt_status status =
       tt_model_response(model, setup, step, write_sample, &files, &ignored, NULL);
@@ -243,11 +248,9 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
         chosen = &problem->load_cases[k];
       }
     }
-    if (chosen == NULL || velocity_text != NULL) {
+    if (chosen == NULL) {
       cli_case_release(&c);
-      return cli_usage_error("simulate", velocity_text != NULL
-                                             ? "--case and --velocity: give one"
-                                             : "--case '%s': the file has no such load case",
+      return cli_usage_error("simulate", "--case '%s': the file has no such load case",
                              settings->load_case);
     }
   }
@@ -269,6 +272,8 @@ int cli_simulate(const char *file, const cli_simulate_settings *settings) {
     tt_load_case_system(problem, chosen, &system);
     start = chosen->tensioned ? TT_START_TENSIONED : TT_START_SLACK;
     velocity = chosen->snap_velocity_mps;
+    /* --velocity with --case: the case's forces and start at that velocity */
+    if (velocity_text != NULL) code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
   } else {
     code = cli_snap_velocity("simulate", &c, velocity_text, &velocity);
   }

@@ -13,6 +13,7 @@ function(tether_unit_test module)
 endfunction()
 
 tether_unit_test(numfmt)
+tether_unit_test(numfmt_percent)
 tether_unit_test(utf8)
 tether_unit_test(yaml_out)
 tether_unit_test(atomic_file)

@@ -81,12 +81,13 @@ static void test_history(const char *model_name, int two_end_forces) {
 
 static void test_events(void) {
   FILE *stream = tmpfile();
-  tt_events_begin(stream);
+  tt_events_writer writer;
+  tt_events_begin(&writer, stream, tt_model_find("exact"));
   const int kinds[] = {TT_EVENT_TAUT, -1, TT_EVENT_BREAK, TT_EVENT_FAILURE, TT_EVENT_ARREST,
                        TT_EVENT_YIELD};
   for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; ++k) {
     const tt_model_sample s = sample((double)k * 0.125, 1e5 + (double)k, k, 1, kinds[k]);
-    tt_events_sample(stream, &s);
+    tt_events_sample(&writer, &s);
   }
   char *text = text_of(stream);
   const char *expected =
