@@ -114,7 +114,11 @@ typedef struct {
   int answered;         /* the truth model answered: critical velocity and response */
   int no_equilibrium;   /* a tensioned case whose steady forces alone break it */
   double critical_mps;  /* its lowest failing snap (0 without equilibrium; NaN unanswered) */
-  tt_snap_summary at;   /* its response at the case's snap velocity (answered) */
+  /* its response at the case's snap velocity, run when the critical
+   * velocity does not already say the snap fails (a response to complete
+   * failure of a long chain is the costliest run of the review) */
+  int responded;
+  tt_snap_summary at;
 } tt_review_truth_case;
 
 /* One damping setting of the truth check and every case at it. */

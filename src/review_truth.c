@@ -104,10 +104,16 @@ static tt_status truth_case(const tt_review *r, const tt_model *truth, const tt_
   } else {
     s = tt_model_critical_velocity_for(truth, &setup, &out->critical_mps);
   }
+  const int fails = s == TT_OK && snap > 0 &&
+                    out->critical_mps < snap * (1.0 - r->truth->critical_tolerance);
   if (s == TT_OK && is_file && j == 0) {
     out->at = r->at_lumped;
+    out->responded = 1;
+  } else if (s == TT_OK && fails) {
+    out->at.outcome = TT_OUTCOME_FAILED; /* no response: its critical velocity says it */
   } else if (s == TT_OK) {
     s = tt_model_response(truth, &setup, 0.0, NULL, NULL, &out->at, NULL);
+    out->responded = s == TT_OK;
   }
   if (s == TT_ERR_NOMEM) return s;
   out->answered = s == TT_OK && isfinite(out->critical_mps);

@@ -120,7 +120,7 @@ typedef struct {
   const char *requirement, *model;
   double snap_mps, critical_mps;
   int no_equilibrium, answered;
-  const tt_snap_summary *at;
+  const tt_snap_summary *at;     /* NULL: no response run (the critical velocity says it fails) */
   const tt_load_case *load_case; /* NULL: the system's snap */
   double resolution;
   const char *reason;            /* why it was not answered */
@@ -148,10 +148,13 @@ static void judge_case(const tt_review *r, tt_review_verdict *v, const case_judg
   }
   snprintf(c->value, sizeof c->value, "%.6g", j->critical_mps);
   if (j->snap_mps > 0) margin_text(c->margin, sizeof c->margin, j->critical_mps, j->snap_mps, 0);
-  snprintf(c->broken, sizeof c->broken, "%zu of %zu", j->at->broken_primaries, cells);
-  snprintf(c->peak, sizeof c->peak, "%.6g", j->at->peak_force_N);
   const double u = j->snap_mps, uc = j->critical_mps;
-  if (j->at->outcome == TT_OUTCOME_FAILED || (u > 0 ? uc < u * (1 - j->resolution) : !(uc > 0))) {
+  const int fails = j->at == NULL || (u > 0 ? uc < u * (1 - j->resolution) : !(uc > 0));
+  if (j->at != NULL) {
+    snprintf(c->broken, sizeof c->broken, "%zu of %zu", j->at->broken_primaries, cells);
+    snprintf(c->peak, sizeof c->peak, "%.6g", j->at->peak_force_N);
+  }
+  if (fails || j->at->outcome == TT_OUTCOME_FAILED) {
     c->status = TT_CHECK_FAIL;
     if (u > 0) {
       text(c->finding, sizeof c->finding, "the snap at %.6g m/s breaks the tether: its critical "
@@ -245,7 +248,8 @@ static void judge_cases(const tt_review *r, tt_review_verdict *v) {
       char model[112];
       snprintf(model, sizeof model, "%s, %s", r->truth->title, d->label);
       case_judgement l = {name, model, e.snap_mps, t->critical_mps, t->no_equilibrium,
-                          t->answered, &t->at, lc, r->truth->critical_tolerance, d->reason,
+                          t->answered, t->responded ? &t->at : NULL, lc,
+                          r->truth->critical_tolerance, d->reason,
                           truth_fix};
       judge_case(r, v, &l);
     }

@@ -167,9 +167,10 @@ endif()
 # allocation-failure sweeps; mpi, the MPI build's test.  Every test has
 # exactly one tier (tier_check below).  The fast tier runs the long
 # searches in their light form as <name>_light (the sanitizer build runs
-# the full forms light already and adds no copies).
+# the full forms light already and adds no copies); the review's fast
+# checks are review_verdict's and review_browser's, cli_review is slow.
 set(tether_slow_tests test_profile test_design_reliability test_reliability_lumped cli_optimize
-    results_regenerate cli_review cli_lumped truth_steer)
+    results_regenerate cli_review cli_lumped truth_steer cli_reliability)
 if(NOT TETHER_SANITIZE)
   add_test(NAME test_profile_light COMMAND test_profile)
   set_tests_properties(test_profile_light PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -186,14 +187,21 @@ if(NOT TETHER_SANITIZE)
   add_test(NAME truth_steer_light COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
   set_tests_properties(truth_steer_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                        ENVIRONMENT TETHER_TEST_LIGHT=1)
-  add_test(NAME cli_review_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_review.sh $<TARGET_FILE:tether>)
-  set_tests_properties(cli_review_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 77
+  add_test(NAME cli_reliability_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_reliability.sh $<TARGET_FILE:tether>)
+  set_tests_properties(cli_reliability_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                        ENVIRONMENT TETHER_TEST_LIGHT=1)
   add_test(NAME cli_lumped_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
   set_tests_properties(cli_lumped_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                        ENVIRONMENT TETHER_TEST_LIGHT=1)
 endif()
 add_test(NAME tier_check COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tier_check.py ${CMAKE_BINARY_DIR})
+# the longest first when -j runs them (ctest's own timings do not exist
+# on a fresh build): about their seconds on a quiet 2-core machine
+if(NOT TETHER_SANITIZE)
+  set_tests_properties(cli_optimize_light cli_reliability_light cli_lumped_light PROPERTIES COST 20)
+endif()
+set_tests_properties(review_verdict model_added_as_one_file test_lumped_damping review_browser
+                     cli_errors PROPERTIES COST 15)
 get_property(tether_all_tests DIRECTORY PROPERTY TESTS)
 foreach(test ${tether_all_tests})
   get_test_property(${test} LABELS labels)

@@ -86,7 +86,11 @@ ka=$(used_k "$scratch/plain.out")
 [ "$ka" = 1 ] || [ "$ka" = 2 ] || [ "$ka" = 4 ] || [ "$ka" = 8 ] &&
   pass "simulate --model lumped names the k it used ($ka)" || fail "segments_per_element: '$ka'"
 unconverged=0
-for v in 5.5 9 13 30; do
+# (TETHER_TEST_LIGHT, the fast tier: two of the four velocities, one of
+# them unconverged; the budget error by critical only)
+velocities="5.5 9 13 30"
+[ -n "${TETHER_TEST_LIGHT:-}" ] && velocities="9 30"
+for v in $velocities; do
   "$tether" simulate "$n15" --model lumped --velocity "$v" >"$scratch/a.out"
   k=$(used_k "$scratch/a.out")
   conv=$(awk '$1 == "segments_converged:" { print $2 }' "$scratch/a.out")
@@ -122,7 +126,7 @@ for v in 5.5 9 13 30; do
 done
 # at 5.5 and 9 m/s the bundled n15's doubling reaches 8 without two agreeing
 [ "$unconverged" -gt 0 ] && pass "segments_converged: false where the doubling stopped ($unconverged of 4)" ||
-  fail "no velocity of 5.5, 9, 13, 30 m/s stopped unconverged"
+  fail "no velocity of $velocities m/s stopped unconverged"
 # every load case names its own k: auto's is the one --case NAME names,
 # a fixed k is that k in every case; the massless models name none
 small=tests/data/alloc/small.yaml
@@ -196,8 +200,9 @@ sed -e '/^tether:/i lumped: {tolerance: 1e-12}' -e 's/^  cells: 15/  cells: 1/' 
   "$n15" >"$scratch/budget.yaml"
 expect 1 "budget.yaml: error: the lumped-mass model did not finish: the lumped model's step budget \(2e\+08 steps, 4e\+09 node and segment updates\) or its energy tolerance cannot be met for this design \(raise lumped.tolerance" \
   "$tether" critical "$scratch/budget.yaml" --model lumped
-expect 1 "budget.yaml: error: the lumped-mass model did not finish: the lumped model's step budget" \
-  "$tether" compare "$scratch/budget.yaml" --model lumped
+[ -z "${TETHER_TEST_LIGHT:-}" ] &&
+  expect 1 "budget.yaml: error: the lumped-mass model did not finish: the lumped model's step budget" \
+    "$tether" compare "$scratch/budget.yaml" --model lumped
 # a truth model that cannot judge the optimum: the budget named, no relaxation offered
 sed -e 's/^  constraints:/  truth_model: lumped\n  constraints:\n    critical_velocity_min: 5/' \
   -e '/^tether:/i lumped: {tolerance: 1e-12}' tests/data/alloc/small.yaml >"$scratch/truth-budget.yaml"

@@ -151,7 +151,8 @@ if [ "$code" -eq 1 ] && [ "$(get "$tight/optimize.yaml" - status)" = infeasible 
   grep -q "the lightest feasible tether weighs" "$tight/optimize.md" &&
   grep -q "the lightest feasible tether weighs" "$scratch/tight/stderr" &&
   grep -q "INFEASIBLE" "$tight/review/review.md" &&
-  grep -q "^| the optimization job | status | infeasible | optimized | - | FAIL |" "$tight/review/review.md" &&
+  grep -q "^| the optimization job | optimizer.s own checks | status | infeasible | optimized | - | FAIL |" "$tight/review/review.md" &&
+  head -1 "$tight/review/review.md" | grep -q ": FAIL$" &&
   grep -q "^What would make it feasible: .*the lightest feasible tether weighs" "$tight/review/review.md" &&
   grep -q "^| cells | 100 | " "$tight/review/review.md"; then
   pass "infeasible: exit 1, the lightest feasible mass in optimize.md and on stderr, the review marks it (job status, what would make it feasible, the starting design)"

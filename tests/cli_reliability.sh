@@ -87,7 +87,9 @@ sed -e 's/objective: energy_to_failure/objective: energy_quantile/' -e 's/cells:
   -e 's/    safety_factor: 1.5/    safety_factor: 1.5\n    arrest_probability_min: 0.9/' "$problem" >"$scratch/rq.yaml"
 "$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq1" --threads 1 >"$scratch/rq1.out" 2>&1
 code=$?
-"$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq2" --threads 2 >/dev/null 2>&1
+# (TETHER_TEST_LIGHT, the fast tier: one run; the slow tier compares the
+# two thread counts' files)
+[ -z "${TETHER_TEST_LIGHT:-}" ] && "$tether" optimize "$scratch/rq.yaml" --out "$scratch/rq2" --threads 2 >/dev/null 2>&1
 recheck=$(awk '/^reliability_recheck:/ { r = 1 } r && $1 == "recheck:" { print $2; exit }' "$scratch/rq1/optimize.yaml")
 "$tether" reliability "$scratch/rq1/optimum.yaml" --out "$scratch/rqr" >"$scratch/rqr.out"
 direct=$(awk '/^energy_to_failure:/ { m = 1 } m && $1 == "quantile:" { print $2; exit }' "$scratch/rqr.out")
@@ -97,12 +99,14 @@ if [ "$code" -eq 0 ] && [ -n "$recheck" ] && [ "$recheck" = "$direct" ] &&
 else
   fail "optimize energy_quantile: exit $code, re-check '$recheck', tether reliability '$direct'"
 fi
-same=1
-for f in optimize.yaml optimum.yaml profile.csv history.csv optimize.md; do
-  cmp -s "$scratch/rq1/$f" "$scratch/rq2/$f" || same=0
-done
-[ "$same" = 1 ] && pass "a design for reliability: 1 and 2 threads give byte-identical files" ||
-  fail "a design for reliability differs between 1 and 2 threads"
+if [ -z "${TETHER_TEST_LIGHT:-}" ]; then
+  same=1
+  for f in optimize.yaml optimum.yaml profile.csv history.csv optimize.md; do
+    cmp -s "$scratch/rq1/$f" "$scratch/rq2/$f" || same=0
+  done
+  [ "$same" = 1 ] && pass "a design for reliability: 1 and 2 threads give byte-identical files" ||
+    fail "a design for reliability differs between 1 and 2 threads"
+fi
 # issue 26: optimize.md says what the profile covered (its count and range
 # of the 41 counts in the bounds), never "every whole cell count"
 profiled=$(($(wc -l <"$scratch/rq1/profile.csv") - 1))

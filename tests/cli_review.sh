@@ -114,13 +114,15 @@ else
   fail "the verdict does not match simulate ($broken broken)"
 fi
 
-"$tether" review "$problem" --out "$scratch/again" --pareto "$scratch/front/pareto.csv" >/dev/null
-if cmp -s "$html" "$scratch/again/review.html" && cmp -s "$md" "$scratch/again/review.md"; then
-  pass "a second run gives byte-identical reports"
+# a second run, with a date: byte-identical reports but for the revision line
+"$tether" review "$problem" --out "$scratch/dated" --date 2026-12-13 --pareto "$scratch/front/pareto.csv" >/dev/null
+if cmp -s <(grep -v 'Revision: ' "$html") <(grep -v 'Revision: ' "$scratch/dated/review.html") &&
+  cmp -s <(grep -v '^Revision: ' "$md") <(grep -v '^Revision: ' "$scratch/dated/review.md") &&
+  [ "$(grep -c 'Revision: ' "$html")" = 1 ]; then
+  pass "a second run gives byte-identical reports (but for its date line)"
 else
   fail "the report is not deterministic"
 fi
-"$tether" review "$problem" --out "$scratch/dated" --date 2026-12-13 >/dev/null
 grep -q "^Revision: problems/kite-100kw.yaml, SHA-256 [0-9a-f]\{16\}, reviewed with tether [0-9.]* on 2026-12-13\.$" "$scratch/dated/review.md" && pass "--date goes into the revision line" || fail "no date in the revision line"
 
 # issue 16, item 11: the user's text, escaped for each format and never
@@ -151,7 +153,7 @@ fi
 
 expect 2 "^tests/data/bad/tailoring.yaml:8:55: error:" "$tether" review tests/data/bad/tailoring.yaml --out "$scratch/bad"
 [ -e "$scratch/bad" ] && fail "a folder was made for a bad input" || pass "nothing written for a bad input"
-expect 1 "cannot" "$tether" review "$problem" --out /proc/forbidden/review
+expect 1 "cannot" "$tether" review problems/ha2021-n15.yaml --out /proc/forbidden/review
 expect 2 "unknown option" "$tether" review "$problem" --colour
 
 # the page in a real browser

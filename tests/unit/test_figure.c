@@ -1,7 +1,9 @@
 /* test_figure.c: SVG line figures (figure.h).
  *
  * - one and three panels: the file is well-formed XML (xmllint, when the
- *   machine has it), its root <svg> is 800 wide and 320 high per panel
+ *   machine has it), its root <svg> is 800 wide and, per panel, 300 high
+ *   with 21 per legend row, 2 x 8 of padding and 12 below (figure.h; here
+ *   every legend is one row: 349)
  *   (in points, as PLplot writes them) with the matching viewBox, it holds the titles, axis labels and
  *   legend texts, and the Okabe-Ito colours of the styles used;
  * - a series of equal values (a degenerate range) still draws;
@@ -90,12 +92,13 @@ static void check_svg(const char *path, size_t panels, const char *const *words,
   root_attribute(svg, "width", width, sizeof width);
   root_attribute(svg, "height", height, sizeof height);
   root_attribute(svg, "viewBox", view, sizeof view);
-  snprintf(expected_height, sizeof expected_height, "%zu", 320 * panels);
-  snprintf(expected_view, sizeof expected_view, "0 0 800 %zu", 320 * panels);
+  const size_t panel_px = 300 + 21 + 2 * 8 + 12; /* one legend row */
+  snprintf(expected_height, sizeof expected_height, "%zu", panel_px * panels);
+  snprintf(expected_view, sizeof expected_view, "0 0 800 %zu", panel_px * panels);
   /* (PLplot's svg driver gives the size in points: "800pt") */
   check_true(strtod(width, NULL) == 800 && strcmp(height + strspn(height, "0123456789"),
                                                   width + strspn(width, "0123456789")) == 0 &&
-                 strtod(height, NULL) == (double)(320 * panels),
+                 strtod(height, NULL) == (double)(panel_px * panels),
              "%zu panel(s): <svg width=\"%s\" height=\"%s\">", panels, width, height);
   check_true(strcmp(view, expected_view) == 0, "%zu panel(s): viewBox \"%s\"", panels, view);
   char *shown = shown_text(svg);
