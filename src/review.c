@@ -486,6 +486,40 @@ static void inertia_cases(tt_doc *d, const tt_review *r) {
                        : ": the review cannot rest on the massless figures for the others");
 }
 
+/* The damping band: every case's critical velocity by the truth model at
+ * each damping setting the verdict checks. */
+static void damping_table(tt_doc *d, const tt_review *r) {
+  if (r->damping_count < 2) return;
+  const tt_problem *p = r->problem;
+  tt_doc_paragraph(d, "Across the damping band (MODEL.md section 13: the literature's band of "
+                      "each material's retardation time): every case's critical velocity [m/s] "
+                      "by the %s at each setting the verdict checks.", r->truth->title);
+  enum { COLUMNS_MAX = 1 + TT_REVIEW_DAMPING_MAX };
+  const char *h[COLUMNS_MAX] = {"case"};
+  char heads[TT_REVIEW_DAMPING_MAX][200];
+  for (size_t k = 0; k < r->damping_count; ++k) {
+    snprintf(heads[k], sizeof heads[k], "%s (%s)", r->damping[k].label, r->damping[k].taus);
+    h[1 + k] = heads[k];
+  }
+  tt_doc_table_start(d, "damping-table", h, 1 + r->damping_count);
+  for (size_t j = 0; j <= p->load_case_count; ++j) {
+    if (!r->damping[0].cases[j].present) continue;
+    char name[112], values[TT_REVIEW_DAMPING_MAX][32];
+    if (j == 0) snprintf(name, sizeof name, "system snap");
+    else snprintf(name, sizeof name, "%s", p->load_cases[j - 1].name);
+    const char *cells[COLUMNS_MAX] = {name};
+    for (size_t k = 0; k < r->damping_count; ++k) {
+      const tt_review_truth_case *t = &r->damping[k].cases[j];
+      if (t->no_equilibrium) snprintf(values[k], sizeof values[k], "no equilibrium");
+      else if (!t->answered) snprintf(values[k], sizeof values[k], "no answer");
+      else snprintf(values[k], sizeof values[k], "%.4g", t->critical_mps);
+      cells[1 + k] = values[k];
+    }
+    tt_doc_table_row(d, cells, 1 + r->damping_count);
+  }
+  tt_doc_table_end(d);
+}
+
 static void section_inertia(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "inertia", "Tether inertia");
   if (!r->truth->needs_system) {
@@ -510,6 +544,7 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
   inertia_table(d, r);
   inertia_verdict(d, r);
   inertia_cases(d, r);
+  damping_table(d, r);
   if (!r->lumped_stats.integrated) return;
   const tt_chain *c = &r->problem->chain;
   char damping[160];
