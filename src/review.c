@@ -496,7 +496,7 @@ static void damping_table(tt_doc *d, const tt_review *r) {
                       "by the %s at each setting the verdict checks.", r->truth->title);
   enum { COLUMNS_MAX = 1 + TT_REVIEW_DAMPING_MAX };
   const char *h[COLUMNS_MAX] = {"case"};
-  char heads[TT_REVIEW_DAMPING_MAX][200];
+  char heads[TT_REVIEW_DAMPING_MAX][sizeof r->damping[0].label + sizeof r->damping[0].taus + 8];
   for (size_t k = 0; k < r->damping_count; ++k) {
     snprintf(heads[k], sizeof heads[k], "%s (%s)", r->damping[k].label, r->damping[k].taus);
     h[1 + k] = heads[k];
