@@ -319,6 +319,21 @@ static void judge_reliability(const tt_review *r, tt_review_verdict *v) {
     strncat(name, ", under scatter", sizeof name - strlen(name) - 1);
     judge_probability(r, v, name, &m->case_arrest[k]);
   }
+  if (r->damping_count > 0 && m->model != r->truth) {
+    /* the arrests under scatter judged by a massless model while the
+     * truth model disagrees with it: say so, with how to run it */
+    tt_review_check *c = add(v, "arrests under scatter", r->truth->title,
+                             "arrest probability");
+    snprintf(c->value, sizeof c->value, "not run");
+    snprintf(c->limit, sizeof c->limit, "-");
+    c->status = TT_CHECK_WARNING;
+    text(c->finding, sizeof c->finding, "not run: the Monte Carlo judged each realisation's "
+         "arrests by the %s; under strength scatter the %s can arrest far fewer (a "
+         "realisation's weakest cell breaks first and the chain may unzip)",
+         m->model != NULL ? m->model->title : r->reference->title, r->truth->title);
+    text(c->fix, sizeof c->fix, "reliability.model: lumped, or tether reliability FILE --model "
+         "lumped (slow: a critical-velocity search per realisation and case)");
+  }
   if (m->untailored.value > 0) {
     tt_review_check *c = add(v, "the model holds under scatter", "Monte Carlo",
                              "untailored fraction");
@@ -337,7 +352,8 @@ tt_status tt_review_judge(tt_review *r) {
   tt_review_verdict *v = &r->verdict;
   memset(v, 0, sizeof *v);
   const size_t cases = 1 + r->problem->load_case_count;
-  const size_t reserve = 1 + TT_CON_COUNT + cases * (1 + TT_REVIEW_DAMPING_MAX) + 2 + cases;
+  /* the job, the constraints, every case by every model, the scatter's rows */
+  const size_t reserve = 1 + TT_CON_COUNT + cases * (1 + TT_REVIEW_DAMPING_MAX) + 4 + cases;
   v->checks = calloc(reserve, sizeof *v->checks);
   if (v->checks == NULL) return TT_ERR_NOMEM;
   judge_job(r, v);
