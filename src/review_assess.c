@@ -581,9 +581,24 @@ static void choose_profile_rows(tt_review *r) {
   }
 }
 
-/* The Pareto front's marks and the profile's rows; a profile of other
- * cell counts than the design's is an error. */
-static tt_status assess_tables(tt_review *r, tt_diag *diag) {
+/* A profile of other cell counts than the design's is an error, found
+ * before any model runs. */
+static tt_status check_profile(const tt_review *r, tt_diag *diag) {
+  const tt_review_inputs *in = r->inputs;
+  if (in->profile == NULL) return TT_OK;
+  const tt_profile_table *t = in->profile;
+  const double cells = (double)r->problem->chain.cells;
+  if (t->counts == 0 || cells < t->min_cells || cells > t->max_cells) {
+    return tt_diag_set(diag, TT_ERR_INVALID, in->profile_name != NULL ? in->profile_name : "", 0, 0,
+                       "this profile spans %.0f to %.0f cells, not the reviewed design's %zu: "
+                       "give the profile.csv of the job whose optimum this is",
+                       t->min_cells, t->max_cells, r->problem->chain.cells);
+  }
+  return TT_OK;
+}
+
+/* The Pareto front's marks and the profile's rows. */
+static tt_status assess_tables(tt_review *r) {
   const tt_review_inputs *in = r->inputs;
   if (in->pareto != NULL) {
     r->pareto = in->pareto;
@@ -596,13 +611,6 @@ static tt_status assess_tables(tt_review *r, tt_diag *diag) {
   }
   if (in->profile == NULL) return TT_OK;
   const tt_profile_table *t = in->profile;
-  const double cells = (double)r->problem->chain.cells;
-  if (t->counts == 0 || cells < t->min_cells || cells > t->max_cells) {
-    return tt_diag_set(diag, TT_ERR_INVALID, in->profile_name != NULL ? in->profile_name : "", 0, 0,
-                       "this profile spans %.0f to %.0f cells, not the reviewed design's %zu: "
-                       "give the profile.csv of the job whose optimum this is",
-                       t->min_cells, t->max_cells, r->problem->chain.cells);
-  }
   r->profile = t;
   r->profile_reviewed = reviewed_value(r, t->objective);
   r->profile_quantile = strstr(t->objective, "quantile") != NULL;
@@ -666,8 +674,9 @@ tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *in
   r->reference = tt_design_model(inputs->design, TT_ROLE_REFERENCE);
   r->search = tt_design_model(inputs->design, TT_ROLE_SEARCH);
   r->truth = tt_design_model(inputs->design, TT_ROLE_TRUTH);
-  tt_status s = tt_problem_strengths(problem, &r->strengths, diag);
+  tt_status s = check_profile(r, diag);
   if (s != TT_OK) return s;
+  if ((s = tt_problem_strengths(problem, &r->strengths, diag)) != TT_OK) return s;
   if ((s = assess_models(r)) != TT_OK) return s;
   assess_approx(r);
   if ((s = assess_lumped(r)) != TT_OK) return s;
@@ -687,7 +696,7 @@ tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *in
     r->reliability = inputs->reliability;
     if ((s = assess_reliability(r, diag)) != TT_OK) return s;
   }
-  if ((s = assess_tables(r, diag)) != TT_OK) return s;
+  if ((s = assess_tables(r)) != TT_OK) return s;
   if ((s = tt_review_judge(r)) != TT_OK) {
     return tt_diag_set(diag, s, problem->path, 0, 0, "out of memory judging the review");
   }

@@ -168,9 +168,10 @@ endif()
 # exactly one tier (tier_check below).  The fast tier runs the long
 # searches in their light form as <name>_light (the sanitizer build runs
 # the full forms light already and adds no copies); the review's fast
-# checks are review_verdict's and review_browser's, cli_review is slow.
+# checks are review_verdict's and review_browser's, cli_review is slow;
+# model_added_as_one_file (a structural check that compiles a model) too.
 set(tether_slow_tests test_profile test_design_reliability test_reliability_lumped cli_optimize
-    results_regenerate cli_review cli_lumped truth_steer cli_reliability)
+    results_regenerate cli_review cli_lumped truth_steer cli_reliability model_added_as_one_file)
 if(NOT TETHER_SANITIZE)
   add_test(NAME test_profile_light COMMAND test_profile)
   set_tests_properties(test_profile_light PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -200,8 +201,8 @@ add_test(NAME tier_check COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tier_check.
 if(NOT TETHER_SANITIZE)
   set_tests_properties(cli_optimize_light cli_reliability_light cli_lumped_light PROPERTIES COST 20)
 endif()
-set_tests_properties(review_verdict model_added_as_one_file test_lumped_damping review_browser
-                     cli_errors PROPERTIES COST 15)
+set_tests_properties(review_verdict test_lumped_damping review_browser cli_errors
+                     PROPERTIES COST 15)
 get_property(tether_all_tests DIRECTORY PROPERTY TESTS)
 foreach(test ${tether_all_tests})
   get_test_property(${test} LABELS labels)
