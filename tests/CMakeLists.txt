@@ -139,6 +139,9 @@ if(TETHER_SANITIZE)
 endif()
 add_test(NAME cli_lumped COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_lumped PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+if(TETHER_SANITIZE)
+  set_tests_properties(cli_lumped cli_reliability PROPERTIES ENVIRONMENT TETHER_TEST_LIGHT=1)
+endif()
 # the truth-steered optimization on generated problems, confirmed by the
 # lumped model from the written optimum.yaml and by brute-force grids
 add_test(NAME truth_steer COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
