@@ -524,6 +524,20 @@ const tt_model_type *tt_design_model(const tt_design_spec *spec, tt_model_role r
   return tt_model_for_role(role);
 }
 
+const char *tt_design_constraint_judge(const tt_design_spec *spec, tt_constraint_kind kind,
+                                       int truth_answered) {
+  const int velocity = kind == TT_CON_CRITICAL_VELOCITY_MIN || kind == TT_CON_LOAD_CASES;
+  if (velocity && tt_design_steered(spec)) {
+    return truth_answered ? tt_design_model(spec, TT_ROLE_TRUTH)->title : "inertia rule";
+  }
+  if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) return "closed form (Weibull)";
+  if (kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
+      kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN) {
+    return "Monte Carlo (the re-check)";
+  }
+  return tt_design_model(spec, TT_ROLE_REFERENCE)->title;
+}
+
 int tt_design_steered(const tt_design_spec *spec) {
   return spec != NULL && spec->truth_model != NULL && spec->truth_model->needs_system;
 }

@@ -222,6 +222,14 @@ typedef struct {
  * truth model (optimize.h, step 3c). */
 int tt_design_steered(const tt_design_spec *spec);
 
+/* Who judges constraint `kind` of a design, for reports: a steered job's
+ * velocity constraints the truth model's title where it answered
+ * (`truth_answered`; else "inertia rule", MODEL.md section 14), the
+ * first-break probability its closed form, a sampled quantity the Monte
+ * Carlo re-check, every other the reference model's title. */
+const char *tt_design_constraint_judge(const tt_design_spec *spec, tt_constraint_kind kind,
+                                       int truth_answered);
+
 /* The correction of case `index` (0: the system's case, k + 1: load case
  * k), at least 1. */
 double tt_design_truth_correction(const tt_design_spec *spec, size_t index);

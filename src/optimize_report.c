@@ -589,24 +589,6 @@ static tt_status write_profile(FILE *f, const tt_problem *p, const tt_optimize_r
 
 /* ---- optimize.md -------------------------------------------------------------- */
 
-/* Who judged constraint `kind` at the optimum: a steered job's velocity
- * constraints the truth model where it answered (else the inertia rule,
- * MODEL.md section 14), the first-break probability its closed form, a
- * sampled quantity the Monte Carlo, every other the reference model. */
-static const char *constraint_judge(const tt_design_spec *spec, tt_constraint_kind kind,
-                                    int truth_judged) {
-  const int velocity = kind == TT_CON_CRITICAL_VELOCITY_MIN || kind == TT_CON_LOAD_CASES;
-  if (velocity && tt_design_steered(spec)) {
-    return truth_judged ? tt_design_model(spec, TT_ROLE_TRUTH)->title : "inertia rule";
-  }
-  if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) return "closed form (Weibull)";
-  if (kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
-      kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN) {
-    return "Monte Carlo (the re-check)";
-  }
-  return tt_design_model(spec, TT_ROLE_REFERENCE)->title;
-}
-
 /* What the profile scan covered, for prose: "every one of the 381 whole
  * cell counts from 20 to 400", or "23 of the 381 whole cell counts from
  * 20 to 400 (a grid, then ...)"; without a profile, "the file's cell
@@ -677,7 +659,7 @@ static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_
     const char *state = tt_design_constraint_state(spec, kind, &o->exact, &margin);
     const char *unit = tt_constraint_unit(kind);
     fprintf(f, "| %s | %s | %s%s%s%s | %.6g | %.6g | %+.3e | %s |\n", tt_constraint_name(kind),
-            constraint_judge(spec, kind, truth_judged), tt_constraint_quantity(kind),
+            tt_design_constraint_judge(spec, kind, truth_judged), tt_constraint_quantity(kind),
             unit[0] ? " [" : "", unit, unit[0] ? "]" : "",
             tt_design_constraint_value(kind, &o->exact), tt_design_constraint_limit(spec, kind), margin,
             state);

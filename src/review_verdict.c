@@ -76,18 +76,6 @@ static void judge_job(const tt_review *r, tt_review_verdict *v) {
   else text(c->fix, sizeof c->fix, "see optimize.md: what would make the problem feasible");
 }
 
-/* Who judged constraint `kind` of the design. */
-static const char *constraint_judge(const tt_review *r, tt_constraint_kind kind) {
-  const int velocity = kind == TT_CON_CRITICAL_VELOCITY_MIN || kind == TT_CON_LOAD_CASES;
-  if (velocity && tt_design_steered(r->design) && r->has_lumped) return r->truth->title;
-  if (kind == TT_CON_FIRST_BREAK_PROBABILITY_MAX) return "closed form (Weibull)";
-  if (kind == TT_CON_ARREST_PROBABILITY_MIN || kind == TT_CON_ENERGY_QUANTILE_MIN ||
-      kind == TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN) {
-    return "Monte Carlo (the re-check)";
-  }
-  return r->reference->title;
-}
-
 static void judge_constraints(const tt_review *r, tt_review_verdict *v) {
   for (size_t k = 0; k < r->constraint_count; ++k) {
     const tt_review_constraint *rc = &r->constraints[k];
@@ -95,7 +83,9 @@ static void judge_constraints(const tt_review *r, tt_review_verdict *v) {
     char quantity[80];
     snprintf(quantity, sizeof quantity, "%s%s%s%s", tt_constraint_quantity(rc->kind),
              unit[0] ? " [" : "", unit, unit[0] ? "]" : "");
-    tt_review_check *c = add(v, tt_constraint_name(rc->kind), constraint_judge(r, rc->kind), quantity);
+    tt_review_check *c = add(v, tt_constraint_name(rc->kind),
+                             tt_design_constraint_judge(r->design, rc->kind, r->has_lumped),
+                             quantity);
     snprintf(c->value, sizeof c->value, "%.6g", rc->value);
     snprintf(c->limit, sizeof c->limit, "%.6g", rc->limit);
     if (rc->kind != TT_CON_TAILORING) {

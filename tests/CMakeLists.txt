@@ -175,28 +175,23 @@ endif()
 # model_added_as_one_file (a structural check that compiles a model) too.
 set(tether_slow_tests test_profile test_design_reliability test_reliability_lumped cli_optimize
     results_regenerate cli_review cli_lumped truth_steer cli_reliability model_added_as_one_file)
+# tether_light_test(NAME DIR ENV COMMAND...): the light form NAME_light of
+# test NAME, run from DIR with ENV (a ;-list).
+function(tether_light_test name dir env)
+  add_test(NAME ${name}_light COMMAND ${ARGN})
+  set_tests_properties(${name}_light PROPERTIES WORKING_DIRECTORY ${dir} ENVIRONMENT "${env}")
+endfunction()
 if(NOT TETHER_SANITIZE)
-  add_test(NAME test_profile_light COMMAND test_profile)
-  set_tests_properties(test_profile_light PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                       ENVIRONMENT "TETHER_TEST_PROBLEMS=4;TETHER_TEST_NO_BRACKET=1")
-  add_test(NAME test_design_reliability_light COMMAND test_design_reliability)
-  set_tests_properties(test_design_reliability_light PROPERTIES
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} ENVIRONMENT TETHER_TEST_RANDOM_DESIGNS=60)
-  add_test(NAME test_reliability_lumped_light COMMAND test_reliability_lumped)
-  set_tests_properties(test_reliability_lumped_light PROPERTIES
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} ENVIRONMENT TETHER_TEST_SAMPLES=10)
-  add_test(NAME cli_optimize_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.sh $<TARGET_FILE:tether>)
-  set_tests_properties(cli_optimize_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                       ENVIRONMENT TETHER_TEST_LIGHT=1)
-  add_test(NAME truth_steer_light COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
-  set_tests_properties(truth_steer_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                       ENVIRONMENT TETHER_TEST_LIGHT=1)
-  add_test(NAME cli_reliability_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_reliability.sh $<TARGET_FILE:tether>)
-  set_tests_properties(cli_reliability_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                       ENVIRONMENT TETHER_TEST_LIGHT=1)
-  add_test(NAME cli_lumped_light COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_lumped.sh $<TARGET_FILE:tether>)
-  set_tests_properties(cli_lumped_light PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                       ENVIRONMENT TETHER_TEST_LIGHT=1)
+  set(tests_dir ${CMAKE_CURRENT_SOURCE_DIR})
+  tether_light_test(test_profile ${tests_dir} "TETHER_TEST_PROBLEMS=4;TETHER_TEST_NO_BRACKET=1" test_profile)
+  tether_light_test(test_design_reliability ${tests_dir} TETHER_TEST_RANDOM_DESIGNS=60 test_design_reliability)
+  tether_light_test(test_reliability_lumped ${tests_dir} TETHER_TEST_SAMPLES=10 test_reliability_lumped)
+  foreach(script cli_optimize cli_reliability cli_lumped)
+    tether_light_test(${script} ${CMAKE_SOURCE_DIR} TETHER_TEST_LIGHT=1
+                      bash ${tests_dir}/${script}.sh $<TARGET_FILE:tether>)
+  endforeach()
+  tether_light_test(truth_steer ${CMAKE_SOURCE_DIR} TETHER_TEST_LIGHT=1
+                    python3 ${tests_dir}/truth_steer.py $<TARGET_FILE:tether>)
 endif()
 add_test(NAME tier_check COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tier_check.py ${CMAKE_BINARY_DIR})
 # the longest first when -j runs them (ctest's own timings do not exist
