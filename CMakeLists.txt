@@ -102,6 +102,7 @@ add_library(tethercore STATIC
   src/key_rows.c
   src/problem_load.c
   src/plausibility.c
+  src/system_cost.c
   src/study.c
   src/study_load.c
   ${tether_model_sources}

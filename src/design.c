@@ -697,3 +697,16 @@ tt_status tt_design_evaluate_for(const tt_problem *problem, const tt_design_spec
                                     m);
   return status;
 }
+
+void tt_design_working_load(const tt_design_spec *spec, const tt_problem *problem,
+                            double *load_N, double *safety_factor, const char **source) {
+  if (spec != NULL && spec->present && spec->enabled[TT_CON_WORKING_LOAD]) {
+    *load_N = spec->working_load_N;
+    *safety_factor = spec->safety_factor;
+    *source = "design.constraints.working_load";
+    return;
+  }
+  *load_N = problem->system.airborne_force_N;
+  *safety_factor = 1.0;
+  *source = "system.airborne_force";
+}

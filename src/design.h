@@ -230,6 +230,15 @@ int tt_design_steered(const tt_design_spec *spec);
 const char *tt_design_constraint_judge(const tt_design_spec *spec, tt_constraint_kind kind,
                                        int truth_answered);
 
+/* The working load the conventional tether at equal working load is
+ * sized for (system_cost.h): design.constraints.working_load with its
+ * safety factor where the design section sets it, else the system's
+ * steady traction (airborne_force) with a safety factor of 1; `source`
+ * names which ("design.constraints.working_load",
+ * "system.airborne_force").  *load_N is 0 when neither is set. */
+void tt_design_working_load(const tt_design_spec *spec, const tt_problem *problem,
+                            double *load_N, double *safety_factor, const char **source);
+
 /* The correction of case `index` (0: the system's case, k + 1: load case
  * k), at least 1. */
 double tt_design_truth_correction(const tt_design_spec *spec, size_t index);

@@ -75,6 +75,17 @@ typedef struct {
   tt_mark mark;
 } tt_load_case;
 
+/* The system.kite section: the kite's aerodynamics, for what the tether's
+ * drag costs it (system_cost.h, MODEL.md section 15). */
+typedef struct {
+  int present;                    /* the file gives system.kite */
+  double area_m2;                 /* S, the kite's projected area */
+  double lift_coefficient;        /* C_L */
+  double drag_coefficient;        /* C_D,k, the kite's own (without the tether) */
+  double tether_drag_coefficient; /* Cd_cyl of the tether in cross flow */
+  tt_mark mark;
+} tt_kite;
+
 typedef struct tt_problem_s {
   char *path;            /* the file it was read from */
   char sha256[TT_SHA256_HEX_SIZE]; /* of the file's bytes */
@@ -83,6 +94,8 @@ typedef struct tt_problem_s {
   tt_material *materials;
   size_t material_count;
   tt_system system;
+  tt_kite kite;          /* system.kite (present 0 without it) */
+  double packing_factor; /* tether.packing_factor: fibre area over the rope's circle, (0, 1] */
   tt_chain chain;        /* the derived chain, ready for every model */
   tt_element_spec primary_spec, secondary_spec, connector_spec;
   tt_scatter scatter;    /* tether.scatter */

@@ -13,6 +13,7 @@
 
 #include <assert.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +26,7 @@
 #include "schema.h"
 #include "study.h"
 #include "study_load.h"
+#include "system_cost.h"
 
 /* ---- key tables ------------------------------------------------------- */
 
@@ -89,6 +91,33 @@ static tt_status check_airborne_name(tt_schema *ctx, const yaml_node_t *node, co
   return TT_OK;
 }
 
+#define KITE_KEYS(X)                                                                          \
+  X(KITE_AREA, "area", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "m^2",          \
+    "S: the kite's projected area, the reference area of its coefficients",                  \
+    TT_STORED(TT_STORE_DOUBLE, tt_kite, area_m2))                                            \
+  X(KITE_CL, "lift_coefficient", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 10, 0, 0, "",         \
+    "C_L: the kite's lift coefficient in crosswind flight", TT_STORED(TT_STORE_DOUBLE, tt_kite, \
+                                                                   lift_coefficient))        \
+  X(KITE_CD, "drag_coefficient", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, 10, 0, 0, "",         \
+    "C_D,k: the kite's own drag coefficient (with its bridle and control unit, without the "  \
+    "tether)",                                                                               \
+    TT_STORED(TT_STORE_DOUBLE, tt_kite, drag_coefficient))                                   \
+  X(KITE_CD_TETHER, "tether_drag_coefficient", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 10, 0,  \
+    TT_TETHER_DRAG_COEFFICIENT_DEFAULT, "",                                                  \
+    "Cd_cyl: the drag coefficient of the tether in cross flow, on its diameter (1.0-1.2 for " \
+    "a rope; the default is AWE-Power's value for pumping systems)",                         \
+    TT_STORED(TT_STORE_DOUBLE, tt_kite, tether_drag_coefficient),                            \
+    .write = TT_WRITE_UNLESS_DEFAULT)
+enum { KITE_KEYS(TT_KEY_ID) };
+static const tt_key_spec kite_keys[] = {KITE_KEYS(TT_KEY_ROW)};
+const tt_key_table tt_kite_keys = {
+    "system.kite",
+    "Optional: the kite's aerodynamics, for what the tether's drag costs it in crosswind "
+    "flight (the Loyd model, src/MODEL.md section 15): the tether adds 1/4 Cd_cyl d L / S to "
+    "the kite's drag coefficient; `tether capacity` and every review then give its "
+    "`power_loss`, and a design section may limit it (power_loss_max) or minimize it.",
+    kite_keys, TT_KEY_COUNT(kite_keys), 0};
+
 #define SYSTEM_KEYS(X)                                                                        \
   X(SYS_M, "airborne_mass", TT_KIND_NUMBER, 1, TT_LOWER_POSITIVE, 0, INFINITY, 0, 0, "kg",    \
     "m: the airborne mass (kite, aircraft)", TT_STORED(TT_STORE_DOUBLE, tt_system,           \
@@ -121,7 +150,9 @@ static tt_status check_airborne_name(tt_schema *ctx, const yaml_node_t *node, co
     "lumped model ramps the forces: the massless models (exact, approx) take the step.  "    \
     "Load cases take the system's",                                                          \
     TT_STORED(TT_STORE_DOUBLE, tt_system, force_rise_time_s),                                \
-    .write = TT_WRITE_UNLESS_DEFAULT)
+    .write = TT_WRITE_UNLESS_DEFAULT)                                                        \
+  X(SYS_KITE, "kite", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                      \
+    "the kite's aerodynamics, for the tether's drag and power loss", .table = &tt_kite_keys)
 enum { SYSTEM_KEYS(TT_KEY_ID) };
 static const tt_key_spec system_keys[] = {SYSTEM_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_system_keys = {
@@ -202,7 +233,13 @@ const tt_key_table tt_scatter_keys = {
     "length",                                                                                \
     .table = &tt_element_keys)                                                                 \
   X(TET_SCATTER, "scatter", TT_KIND_MAPPING, 0, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
-    "strength scatter of this tether", .table = &tt_scatter_keys)
+    "strength scatter of this tether", .table = &tt_scatter_keys)                              \
+  X(TET_PACKING, "packing_factor", TT_KIND_NUMBER, 0, TT_LOWER_POSITIVE, 0, 1, 0,              \
+    TT_PACKING_FACTOR_DEFAULT, "",                                                           \
+    "the rope's fibre area over the area of its circle: the diameter of the tailored "       \
+    "cross-section is sqrt(4 (primary.area + secondary.area) / (pi packing_factor)); the "   \
+    "default is a braided UHMWPE rope's, 724/975 (src/MODEL.md section 15)",                  \
+    TT_NOT_STORED)
 enum { TETHER_KEYS(TT_KEY_ID) };
 static const tt_key_spec tether_keys[] = {TETHER_KEYS(TT_KEY_ROW)};
 const tt_key_table tt_tether_keys = {
@@ -408,8 +445,16 @@ static tt_status load_system(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
   const char *prefix = "system";
   problem->system_mark = tt_schema_mark(map);
   /* has_snap_velocity: whether the file gives snap_velocity (its row's TT_GIVEN) */
-  return tt_schema_read_rows(ctx, map, prefix, system_keys, TT_KEY_COUNT(system_keys), s, found,
-                             NULL);
+  if (tt_schema_read_rows(ctx, map, prefix, system_keys, TT_KEY_COUNT(system_keys), s, found,
+                          NULL) != TT_OK) {
+    return ctx->diag->code;
+  }
+  if (found[SYS_KITE] == NULL) return TT_OK;
+  yaml_node_t *kite[TT_SCHEMA_MAX_KEYS];
+  problem->kite.present = 1;
+  problem->kite.mark = tt_schema_mark(found[SYS_KITE]);
+  return tt_schema_read_rows(ctx, found[SYS_KITE], "system.kite", kite_keys,
+                             TT_KEY_COUNT(kite_keys), &problem->kite, kite, NULL);
 }
 
 
@@ -708,6 +753,12 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
     return ctx->diag->code;
   }
   problem->cells_mark = tt_schema_mark(found[TET_CELLS]);
+  tt_key_spec packing = tether_keys[TET_PACKING];
+  packing.store = TT_STORE_DOUBLE;
+  packing.offset = offsetof(tt_problem, packing_factor);
+  if (tt_schema_read_row(ctx, found[TET_PACKING], "tether", &packing, problem) != TT_OK) {
+    return ctx->diag->code;
+  }
   if (load_element(ctx, found[TET_PRIMARY], "tether.primary", 0, problem, &chain->primary,
                    &problem->primary_spec) != TT_OK ||
       load_element(ctx, found[TET_SECONDARY], "tether.secondary", 0, problem,

@@ -39,7 +39,7 @@ void tt_problem_keys(tt_problem_key_table *out);
  * tt_element_spec, the rest over a tt_element), tether.scatter (a
  * tt_scatter) and a load case (a tt_load_case). */
 extern const tt_key_table tt_material_keys, tt_system_keys, tt_tether_keys, tt_element_keys;
-extern const tt_key_table tt_scatter_keys, tt_load_case_keys;
+extern const tt_key_table tt_scatter_keys, tt_load_case_keys, tt_kite_keys;
 
 /* The element rows: material and area (the material form), then
  * axial_rigidity, breaking_load, linear_density, retardation_time,

@@ -12,8 +12,10 @@
 #include "problem_write.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "key_rows.h"
+#include "system_cost.h"
 #include "model.h"
 #include "problem_load.h"
 #include "study_load.h"
@@ -137,6 +139,11 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
   }
   tt_yaml_out_begin_map(&y, tt_system_keys.path);
   tt_key_rows_write(&y, tt_system_keys.rows, tt_system_keys.count, &problem->system);
+  if (problem->kite.present) {
+    tt_yaml_out_begin_map(&y, tt_kite_keys.path + strlen("system."));
+    tt_key_rows_write(&y, tt_kite_keys.rows, tt_kite_keys.count, &problem->kite);
+    tt_yaml_out_end_map(&y);
+  }
   tt_yaml_out_end_map(&y);
   if (problem->load_case_count > 0) {
     /* a case's name is a row without storage: its char array is written here */
@@ -153,6 +160,9 @@ tt_status tt_problem_write(FILE *stream, const tt_problem *problem, const tt_des
   const tt_chain *c = &tether->chain;
   tt_yaml_out_begin_map(&y, tt_tether_keys.path);
   tt_key_rows_write(&y, tt_tether_keys.rows, tt_tether_keys.count, c);
+  if (problem->packing_factor != TT_PACKING_FACTOR_DEFAULT) {
+    tt_yaml_out_double(&y, "packing_factor", problem->packing_factor);
+  }
   write_element(&y, "primary", problem, &problem->primary_spec, &c->primary, tether->area_m2[0]);
   write_element(&y, "secondary", problem, &problem->secondary_spec, &c->secondary,
                 tether->area_m2[1]);

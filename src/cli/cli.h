@@ -270,8 +270,10 @@ const char *cli_model_name(cli_model model);
 /* The default choice: the reference model (exact). */
 cli_model cli_model_reference(void);
 
-/* `tether capacity FILE [--curve PATH]` (curve may be NULL). */
-int cli_capacity(const char *file, const char *curve);
+/* `tether capacity FILE [--curve PATH] [--model NAME]` (curve may be
+ * NULL; only: the one model whose critical velocities are given, NULL:
+ * every model). */
+int cli_capacity(const char *file, const char *curve, const tt_model_type *only);
 
 /* `tether critical FILE` with one model, or both. */
 /* `progress`: show the scan's progress on stderr even when it is not a

@@ -1,4 +1,5 @@
-/* cmd_capacity.c: `tether capacity FILE [--curve PATH]`. */
+/* cmd_capacity.c: `tether capacity FILE [--curve PATH] [--model NAME]`. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -7,20 +8,33 @@
 #include "cli.h"
 #include "numfmt.h"
 #include "path.h"
+#include "study.h"
+#include "system_cost.h"
 #include "yaml_out.h"
 
 static const char *capacity_help =
-    "usage: tether capacity FILE [--curve PATH]\n"
+    "usage: tether capacity FILE [--curve PATH] [--model NAME]\n"
     "\n"
-    "Quasi-static energy capacity of the tether (src/MODEL.md section 3), printed as\n"
-    "YAML: energy_to_failure [J], elongation_at_failure [m], first_break_force [N],\n"
-    "ultimate_force [N] (largest force before complete failure), stages, mass [kg],\n"
-    "length [m], and when the primary is given by a material, conventional_energy\n"
-    "[J] (uniform rod of the primary's material, same mass) and energy_gain.\n"
+    "Quasi-static energy capacity of the tether (src/MODEL.md section 3) and what\n"
+    "it costs the system (section 15), printed as YAML: energy_to_failure [J],\n"
+    "elongation_at_failure [m], first_break_force [N], ultimate_force [N] (largest\n"
+    "force before complete failure), stages, mass [kg], length [m]; when the\n"
+    "primary is given by a material, conventional_energy [J] (uniform rod of the\n"
+    "primary's material, same mass) and energy_gain; when the primary and\n"
+    "secondary are given by material and area, diameter [m] (tether.packing_factor),\n"
+    "and with system.kite drag_coefficient_tether and power_loss (the fraction of\n"
+    "the zero-drag Loyd power its drag takes); mass_per_length [kg/m];\n"
+    "critical_velocity [m/s] and arrested_snap_energy [J] of the system's snap by\n"
+    "every model (or --model's); and conventional_equal_load: the uniform tether\n"
+    "of the primary's material that carries the working load with the file's\n"
+    "safety factor, with the same quantities, and tailoring: what the tailored\n"
+    "design buys and costs against it (ratios, and the power loss added).\n"
     "\n"
     "  --curve PATH   write the force-elongation zig-zag as CSV\n"
     "                 elongation_m,force_N,stage with every corner point,\n"
-    "                 ending with the drop to zero at complete failure\n";
+    "                 ending with the drop to zero at complete failure\n"
+    "  --model NAME   the critical velocities by this model only (default: every\n"
+    "                 model; the lumped model takes seconds to minutes)\n";
 
 static void write_curve(FILE *stream, const tt_chain *chain, const tt_strengths *strengths) {
   tt_path path;
@@ -47,23 +61,98 @@ static void write_curve(FILE *stream, const tt_chain *chain, const tt_strengths 
 
 int tt_cmd_capacity(int argc, char **argv) {
   const char *file = NULL, *curve = NULL;
+  cli_model model = {NULL, 1};
   const cli_option_spec flags[] = {
       {"--curve", CLI_OPTION_TEXT, &curve, 0, 0},
+      {"--model", CLI_OPTION_MODEL, &model, 0, 0},
   };
   int code = TT_EXIT_OK;
   if (cli_parse("capacity", capacity_help, argc, argv, flags, sizeof flags / sizeof *flags, &file,
                 &code) != 0) {
     return code;
   }
-  return cli_capacity(file, curve);
+  return cli_capacity(file, curve, model.both ? NULL : model.model);
 }
 
-int cli_capacity(const char *file, const char *curve) {
+/* One value per model: {exact: v, approx: v, lumped: v} (a model that gave
+ * none is left out). */
+static void write_per_model(tt_yaml_out *y, const char *key, const tt_cost_comparison *c,
+                            const tt_cost_critical *critical, int energy) {
+  tt_yaml_out_begin_map(y, key);
+  for (size_t k = 0; k < c->model_count; ++k) {
+    if (critical[k].status != TT_OK) continue;
+    tt_yaml_out_double(y, c->model[k]->name, energy ? critical[k].arrested_snap_energy_J
+                                                     : critical[k].critical.critical_mps);
+  }
+  tt_yaml_out_end_map(y);
+}
+
+/* The per-model difference design - conventional. */
+static void write_added_per_model(tt_yaml_out *y, const char *key, const tt_cost_comparison *c,
+                                  int energy) {
+  tt_yaml_out_begin_map(y, key);
+  for (size_t k = 0; k < c->model_count; ++k) {
+    const tt_cost_critical *a = &c->design_critical[k], *b = &c->conventional_critical[k];
+    if (a->status != TT_OK || b->status != TT_OK) continue;
+    const double num = energy ? a->arrested_snap_energy_J : a->critical.critical_mps;
+    const double den = energy ? b->arrested_snap_energy_J : b->critical.critical_mps;
+    tt_yaml_out_double(y, c->model[k]->name, num - den);
+  }
+  tt_yaml_out_end_map(y);
+}
+
+/* diameter, mass_per_length, drag_coefficient_tether, power_loss (those known). */
+static void write_cost(tt_yaml_out *y, const tt_tether_cost *cost) {
+  if (cost->has_diameter) tt_yaml_out_double(y, "diameter", cost->diameter_m);
+  tt_yaml_out_double(y, "mass_per_length", cost->mass_per_length_kgpm);
+  if (isfinite(cost->power_loss)) {
+    tt_yaml_out_double(y, "drag_coefficient_tether", cost->drag_coefficient_tether);
+    tt_yaml_out_double(y, "power_loss", cost->power_loss);
+  }
+}
+
+static void write_comparison(tt_yaml_out *y, const tt_cost_comparison *c, const char *source,
+                             double design_energy) {
+  write_cost(y, &c->design);
+  write_per_model(y, "critical_velocity", c, c->design_critical, 0);
+  write_per_model(y, "arrested_snap_energy", c, c->design_critical, 1);
+  const tt_conventional *v = &c->conventional;
+  if (!v->present) return;
+  tt_yaml_out_begin_map(y, "conventional_equal_load");
+  tt_yaml_out_double(y, "working_load", v->working_load_N);
+  tt_yaml_out_double(y, "safety_factor", v->safety_factor);
+  tt_yaml_out_string(y, "working_load_from", source);
+  tt_yaml_out_double(y, "area", v->area_m2);
+  tt_yaml_out_double(y, "breaking_load", v->breaking_load_N);
+  tt_yaml_out_double(y, "energy_to_failure", v->energy_to_failure_J);
+  tt_yaml_out_double(y, "elongation_at_failure", v->elongation_at_failure_m);
+  tt_yaml_out_double(y, "mass", v->cost.mass_kg);
+  tt_yaml_out_double(y, "length", v->cost.length_m);
+  write_cost(y, &v->cost);
+  write_per_model(y, "critical_velocity", c, c->conventional_critical, 0);
+  write_per_model(y, "arrested_snap_energy", c, c->conventional_critical, 1);
+  tt_yaml_out_end_map(y);
+  tt_yaml_out_begin_map(y, "tailoring");
+  tt_yaml_out_double(y, "energy_ratio", design_energy / v->energy_to_failure_J);
+  write_added_per_model(y, "critical_velocity_added", c, 0);
+  write_added_per_model(y, "arrested_snap_energy_added", c, 1);
+  tt_yaml_out_double(y, "mass_ratio", c->design.mass_kg / v->cost.mass_kg);
+  if (c->design.has_diameter) {
+    tt_yaml_out_double(y, "diameter_ratio", c->design.diameter_m / v->cost.diameter_m);
+  }
+  if (isfinite(c->design.power_loss)) {
+    tt_yaml_out_double(y, "power_loss_added", c->design.power_loss - v->cost.power_loss);
+  }
+  tt_yaml_out_end_map(y);
+}
+
+int cli_capacity(const char *file, const char *curve, const tt_model_type *only) {
   int code = TT_EXIT_OK;
   tt_problem *problem = NULL;
   code = cli_refuse_input_as_output("capacity", file, "--curve", curve);
   if (code != TT_EXIT_OK) return code;
-  code = cli_load_problem(file, &problem, NULL);
+  tt_study study;
+  code = cli_load_problem(file, &problem, &study);
   if (code != TT_EXIT_OK) return code;
 
   tt_diag diag;
@@ -108,6 +197,13 @@ int cli_capacity(const char *file, const char *curve) {
       tt_yaml_out_double(&y, "conventional_energy", conventional);
       tt_yaml_out_double(&y, "energy_gain", cap.energy_to_failure_J / conventional);
     }
+    double load, safety;
+    const char *source;
+    tt_design_working_load(&study.design, problem, &load, &safety, &source);
+    tt_cost_comparison comparison;
+    tt_cost_compare(problem, chain, strengths, (double)chain->cells, load, safety, only,
+                    &comparison);
+    write_comparison(&y, &comparison, source, cap.energy_to_failure_J);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
   }

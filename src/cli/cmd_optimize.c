@@ -250,7 +250,7 @@ int tt_cmd_run(int argc, char **argv) {
       return code;
     }
     case TT_JOB_REVIEW: return cli_run_review(file, NULL, NULL, NULL, NULL, NULL);
-    case TT_JOB_CAPACITY: return cli_capacity(file, NULL);
+    case TT_JOB_CAPACITY: return cli_capacity(file, NULL, NULL);
     case TT_JOB_SIMULATE: {
       const cli_simulate_settings defaults = CLI_SIMULATE_DEFAULTS;
       return cli_simulate(file, &defaults);

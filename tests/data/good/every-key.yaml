@@ -19,8 +19,10 @@ system:
   snap_velocity: 20
   station_velocity: 0.5
   force_rise_time: 0.01
+  kite: {area: 50, lift_coefficient: 1.0, drag_coefficient: 0.2, tether_drag_coefficient: 1.1}
 tether:
   cells: 20
+  packing_factor: 0.7
   primary: {material: uhmwpe, area: 1.5e-5, length: 4.9}
   secondary:
     axial_rigidity: 2.2e6
