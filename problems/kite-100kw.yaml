@@ -36,6 +36,12 @@ system:
   station_force: 0           # winch brake [N]
   snap_velocity: 25          # relative velocity when the tether snaps taut [m/s]
   station_velocity: 0
+  # The kite's aerodynamics, for what the tether's drag costs in crosswind
+  # flight (src/MODEL.md section 15): a 50 m^2 leading-edge-inflatable kite
+  # in traction, C_L about 1.0 at a lift-to-drag ratio of about 5 (the
+  # range measured on such kites in flight); the tether's cross-flow drag
+  # coefficient is the default 1.2.
+  kite: {area: 50, lift_coefficient: 1.0, drag_coefficient: 0.2}
 # The scenarios a review asks about (src/MODEL.md section 12): the snap of
 # a slack tether at 25 m/s (the system's own case); a gust that raises the
 # traction to 40 kN while the tether is already loaded, with a 15 m/s

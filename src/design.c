@@ -9,6 +9,7 @@
 #include "model.h"
 #include "problem.h"
 #include "strength.h"
+#include "system_cost.h"
 
 static const char *const objective_names[] = {
 #define NAME(id, key, minimised) [id] = key,
@@ -69,6 +70,7 @@ const char *tt_sweep_name(tt_sweep_quantity quantity) {
     case TT_SWEEP_MASS: return "mass";
     case TT_SWEEP_LENGTH: return "length";
     case TT_SWEEP_ELONGATION: return "elongation_at_failure";
+    case TT_SWEEP_POWER_LOSS: return "power_loss";
   }
   return "";
 }
@@ -78,6 +80,7 @@ tt_constraint_kind tt_sweep_constraint(tt_sweep_quantity quantity) {
     case TT_SWEEP_MASS: return TT_CON_MASS_MAX;
     case TT_SWEEP_LENGTH: return TT_CON_LENGTH_MAX;
     case TT_SWEEP_ELONGATION: return TT_CON_ELONGATION_MAX;
+    case TT_SWEEP_POWER_LOSS: return TT_CON_POWER_LOSS_MAX;
   }
   return TT_CON_MASS_MAX;
 }
@@ -123,6 +126,8 @@ double tt_design_constraint_value(tt_constraint_kind kind, const tt_design_metri
     case TT_CON_ARREST_PROBABILITY_MIN: return m->arrest_probability;
     case TT_CON_ENERGY_QUANTILE_MIN: return m->energy_quantile_J;
     case TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN: return m->critical_velocity_quantile_mps;
+    case TT_CON_POWER_LOSS_MAX: return m->power_loss;
+    case TT_CON_DIAMETER_MAX: return m->diameter_m;
     case TT_CON_LOAD_CASES: return m->load_case_margin;
     case TT_CON_TAILORING: return m->tailoring_margin_m;
     case TT_CON_COUNT: break;
@@ -185,6 +190,7 @@ double tt_design_objective_value(const tt_design_spec *spec, const tt_design_met
       return isnan(m->inertia_critical_mps) ? m->critical_velocity_mps : m->inertia_critical_mps;
     case TT_OBJECTIVE_ARRESTED_SNAP_ENERGY: return m->arrested_snap_energy_J;
     case TT_OBJECTIVE_MASS: return m->mass_kg;
+    case TT_OBJECTIVE_POWER_LOSS: return m->power_loss;
     case TT_OBJECTIVE_ENERGY_QUANTILE: return m->energy_quantile_J;
     case TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE: return m->critical_velocity_quantile_mps;
     case TT_OBJECTIVE_COUNT: break;
@@ -297,7 +303,7 @@ static double variable_value(const tt_problem *problem, tt_var_kind kind) {
 
 int tt_design_objective_bounded(const tt_design_spec *spec) {
   const int *on = spec->enabled;
-  if (spec->objective == TT_OBJECTIVE_MASS) {
+  if (spec->objective == TT_OBJECTIVE_MASS || spec->objective == TT_OBJECTIVE_POWER_LOSS) {
     return on[TT_CON_ENERGY_MIN] || on[TT_CON_CRITICAL_VELOCITY_MIN] || on[TT_CON_WORKING_LOAD] ||
            on[TT_CON_LENGTH_MIN] || on[TT_CON_FIRST_BREAK_PROBABILITY_MAX] ||
            on[TT_CON_ARREST_PROBABILITY_MIN] || on[TT_CON_ENERGY_QUANTILE_MIN] ||
@@ -323,8 +329,13 @@ void tt_design_start(const tt_problem *problem, const tt_design_spec *spec, doub
   }
 }
 
-static void common_metrics(const tt_chain *chain, double cells, tt_design_metrics *m) {
+static void common_metrics(const tt_problem *problem, const tt_chain *chain, double cells,
+                           tt_design_metrics *m) {
   const double n = cells;
+  tt_tether_cost cost;
+  tt_cost_of_chain(problem, chain, cells, &cost);
+  m->diameter_m = cost.diameter_m;
+  m->power_loss = cost.power_loss;
   m->cells = n;
   m->mass_kg = n * (chain->primary.linear_density_kgpm * chain->primary.length_m +
                     chain->secondary.linear_density_kgpm * chain->secondary.length_m);
@@ -472,7 +483,7 @@ tt_status tt_design_evaluate(const tt_problem *problem, const tt_model_type *typ
    * whole cells and the problem's strength realisation */
   const int nominal = type->real_cells;
   if (!nominal) cells = (double)chain->cells;
-  common_metrics(chain, cells, m);
+  common_metrics(problem, chain, cells, m);
   tt_strengths *strengths = NULL;
   int untailored = 0;
   if (!nominal && problem->scatter.enabled) {
@@ -599,7 +610,7 @@ tt_status tt_design_inertia_cases(const tt_problem *problem, const tt_design_spe
   const tt_status view = model_view(problem, type, chain, &cells, &strengths);
   if (view != TT_OK) return view;
   tt_design_metrics common;
-  common_metrics(chain, cells, &common);
+  common_metrics(problem, chain, cells, &common);
   tt_stage first;
   tt_chain_stage(chain, strengths, 0, &first);
   tt_strengths_destroy(strengths);

@@ -31,7 +31,8 @@
   X(TT_OBJECTIVE_MASS, "mass", 1)                      \
   X(TT_OBJECTIVE_ENERGY_QUANTILE, "energy_quantile", 0) \
   X(TT_OBJECTIVE_CRITICAL_VELOCITY_QUANTILE, "critical_velocity_quantile", 0) \
-  X(TT_OBJECTIVE_ARRESTED_SNAP_ENERGY, "arrested_snap_energy", 0)
+  X(TT_OBJECTIVE_ARRESTED_SNAP_ENERGY, "arrested_snap_energy", 0) \
+  X(TT_OBJECTIVE_POWER_LOSS, "power_loss", 1)
 
 typedef enum {
 #define TT_OBJECTIVE_ID(id, ...) id,
@@ -50,7 +51,9 @@ typedef enum {
  * Feff d_c (d_c the elongation at which that snap fails the tether):
  * the energy to failure by a massless model, what the tether takes
  * before the first break cascades under the inertia rule (MODEL.md
- * section 14). */
+ * section 14).  power_loss (minimised) is the fraction of the kite's
+ * zero-drag crosswind power the tether's drag takes (system_cost.h,
+ * MODEL.md section 15; needs system.kite). */
 const char *tt_objective_name(tt_objective objective);
 int tt_objective_minimised(tt_objective objective);
 
@@ -123,7 +126,9 @@ typedef struct {
   X(TT_CON_ENERGY_QUANTILE_MIN, "energy_quantile_min", "energy_quantile", "J", TT_LOWER, 0, 0, \
     INFINITY, NAN)                                                                             \
   X(TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN, "critical_velocity_quantile_min",                  \
-    "critical_velocity_quantile", "m/s", TT_LOWER, 0, 0, INFINITY, NAN)
+    "critical_velocity_quantile", "m/s", TT_LOWER, 0, 0, INFINITY, NAN)                        \
+  X(TT_CON_POWER_LOSS_MAX, "power_loss_max", "power_loss", "", TT_UPPER, 0, 0, 1, NAN)         \
+  X(TT_CON_DIAMETER_MAX, "diameter_max", "diameter", "m", TT_UPPER, 0, 0, INFINITY, NAN)
 
 enum { TT_LOWER = 0, TT_UPPER = 1 };
 
@@ -270,7 +275,8 @@ int tt_design_needs_reliability(const tt_design_spec *spec);
 typedef enum {
   TT_SWEEP_MASS = 0,               /* replaces mass_max */
   TT_SWEEP_LENGTH = 1,             /* replaces length_max */
-  TT_SWEEP_ELONGATION = 2          /* replaces elongation_max */
+  TT_SWEEP_ELONGATION = 2,         /* replaces elongation_max */
+  TT_SWEEP_POWER_LOSS = 3          /* replaces power_loss_max */
 } tt_sweep_quantity;
 
 typedef struct {
@@ -281,7 +287,7 @@ typedef struct {
   double range_min, range_max;     /* 0 < min < max */
 } tt_pareto_spec;
 
-/* "mass", "length", "elongation_at_failure". */
+/* "mass", "length", "elongation_at_failure", "power_loss". */
 const char *tt_sweep_name(tt_sweep_quantity quantity);
 
 /* The constraint a swept quantity's limit replaces. */
@@ -339,6 +345,11 @@ typedef struct {
   /* 1/2 mu v_c^2 + Feff d_c of the system's case by the judging rule
    * (tt_objective_name) [J] */
   double arrested_snap_energy_J;
+  /* what the tether costs the system (system_cost.h): the tailored
+   * cross-section's diameter (NaN when an element is given directly) and
+   * the power loss of its drag (NaN also without system.kite) */
+  double diameter_m;
+  double power_loss;
 } tt_design_metrics;
 
 /* The mean breaking loads of the chain's primary, secondary and connector

@@ -449,6 +449,9 @@ static tt_status write_summary(FILE *f, const tt_problem *p, const tt_optimize_r
     tt_yaml_out_double(&y, "conventional_energy", conventional);
     tt_yaml_out_double(&y, "energy_gain", o->exact.energy_to_failure_J / conventional);
   }
+  /* what it costs the system (system_cost.h), where it is known */
+  if (isfinite(o->exact.diameter_m)) tt_yaml_out_double(&y, "diameter", o->exact.diameter_m);
+  if (isfinite(o->exact.power_loss)) tt_yaml_out_double(&y, "power_loss", o->exact.power_loss);
   /* under strength scatter, where the file has a reliability section */
   if (isfinite(o->exact.first_break_probability)) {
     tt_yaml_out_double(&y, "first_break_probability", o->exact.first_break_probability);

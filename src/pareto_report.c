@@ -167,12 +167,24 @@ static tt_status write_markdown(FILE *f, const report *r) {
            "every whole cell count within the bounds profiled (up to %d of them; beyond, a grid "
            "and the intervals that could hold a better count)",
            TT_PROFILE_FULL);
+  /* a truth-steered sweep: its velocities are the truth model's */
+  const tt_model_type *truth = tt_design_model(d, TT_ROLE_TRUTH);
+  char steered_text[160] = "", truth_text[160] = "";
+  const int truth_judged = tt_design_steered(d) &&
+                           (s->maximize == TT_OBJECTIVE_CRITICAL_VELOCITY ||
+                            s->maximize == TT_OBJECTIVE_ARRESTED_SNAP_ENERGY);
+  if (tt_design_steered(d)) {
+    snprintf(steered_text, sizeof steered_text,
+             ", the velocity limits and objectives steered by and checked with the %s",
+             truth->title);
+  }
+  snprintf(truth_text, sizeof truth_text, ", except %s: the %s's", max_name(r), truth->title);
   fprintf(f,
           "Epsilon-constraint sweep: %zu limits on %s from %.6g to %.6g; at each, %s is "
           "maximized over the design variables (the optimization job: %s, %s and %s "
           "refinement at the best counts on the approximate model, the optimum re-checked "
-          "with the exact model%s), every other "
-          "constraint of the design kept.  Values are the exact model's%s; `gap` is the "
+          "with the exact model%s%s), every other "
+          "constraint of the design kept.  Values are the exact model's%s%s; `gap` is the "
           "approximate model's relative difference in %s%s.  %zu of %zu points are on the "
           "front; the others are in pareto-rejected.csv.\n\n",
           s->points, min_name(r), s->range_min, s->range_max, max_name(r),
@@ -183,7 +195,8 @@ static tt_status write_markdown(FILE *f, const report *r) {
           sampled ? " and polished on a larger sample, then re-checked on the reliability "
                     "section's own samples"
                   : "",
-          sampled ? " (quantities under strength scatter: the re-check's)" : "", max_name(r),
+          steered_text, sampled ? " (quantities under strength scatter: the re-check's)" : "",
+          truth_judged ? truth_text : "", max_name(r),
           sampled ? " (for a quantity under scatter: the polish sample's estimate against the "
                     "re-check's)"
                   : "",

@@ -786,6 +786,43 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
 }
 
 
+/* What the study asks of the system cost (MODEL.md section 15): the
+ * power loss (objective, power_loss_max, a sweep of it) needs a
+ * system.kite section, it and diameter_max need the primary's and the
+ * secondary's fibre areas (both given by material + area). */
+static tt_status check_cost_needs(tt_schema *ctx, const tt_problem *problem,
+                                  const tt_study *study) {
+  if (study == NULL) return TT_OK;
+  const tt_design_spec *d = &study->design;
+  const char *what = NULL;
+  tt_mark at = {0, 0};
+  int power = 0;
+  if (d->present && d->objective == TT_OBJECTIVE_POWER_LOSS) {
+    what = "design.objective: power_loss", at = d->objective_mark, power = 1;
+  } else if (d->present && d->enabled[TT_CON_POWER_LOSS_MAX]) {
+    what = "design.constraints.power_loss_max", at = d->constraint_mark[TT_CON_POWER_LOSS_MAX];
+    power = 1;
+  } else if (study->pareto.present && study->pareto.minimize == TT_SWEEP_POWER_LOSS) {
+    what = "pareto.minimize: power_loss", at = study->pareto_mark, power = 1;
+  } else if (d->present && d->enabled[TT_CON_DIAMETER_MAX]) {
+    what = "design.constraints.diameter_max", at = d->constraint_mark[TT_CON_DIAMETER_MAX];
+  }
+  if (what == NULL) return TT_OK;
+  if (power && !problem->kite.present) {
+    return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, at.line, at.column,
+                       "'%s' needs the kite's aerodynamics: add system.kite {area, "
+                       "lift_coefficient, drag_coefficient} (src/MODEL.md section 15)",
+                       what);
+  }
+  if (problem->primary_spec.material_index < 0 || problem->secondary_spec.material_index < 0) {
+    return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, at.line, at.column,
+                       "'%s' needs the tether's diameter, which needs the fibre areas: give "
+                       "tether.primary and tether.secondary as material + area",
+                       what);
+  }
+  return TT_OK;
+}
+
 /* ---- the document ------------------------------------------------------- */
 
 /* `parts` (plausibility.h) gains each physical section the problem holds
@@ -836,7 +873,7 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
       (found[TOP_PARETO] != NULL && tt_study_load_pareto(ctx, found[TOP_PARETO], study) != TT_OK) ||
       (found[TOP_RELIABILITY] != NULL &&
        tt_study_load_reliability(ctx, found[TOP_RELIABILITY], study) != TT_OK) ||
-      tt_study_check(ctx, study) != TT_OK ||
+      tt_study_check(ctx, study) != TT_OK || check_cost_needs(ctx, problem, study) != TT_OK ||
       (found[TOP_JOB] != NULL && tt_study_load_job(ctx, found[TOP_JOB], study) != TT_OK)) {
     return ctx->diag->code;
   }

@@ -104,6 +104,8 @@ double tt_review_quantity_unit(const char *quantity, const char **label) {
       {"energy_quantile", "lower quantile of the energy to failure [MJ]", 1e-6},
       {"critical_velocity_quantile", "lower quantile of the critical velocity [m/s]", 1.0},
       {"arrested_snap_energy", "arrested snap energy [MJ]", 1e-6},
+      {"power_loss", "power loss [%]", 100.0},
+      {"diameter", "diameter [mm]", 1e3},
   };
   for (size_t k = 0; k < sizeof units / sizeof *units; ++k) {
     if (strcmp(quantity, units[k].name) == 0) {

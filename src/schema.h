@@ -144,7 +144,7 @@ typedef struct tt_key_table {
 #define TT_KEY_COUNT(table) (sizeof(table) / sizeof((table)[0]))
 
 /* The most keys one mapping's table may have. */
-#define TT_SCHEMA_MAX_KEYS 16
+#define TT_SCHEMA_MAX_KEYS 24
 
 /* One document being walked. */
 typedef struct tt_schema_s {

@@ -15,6 +15,7 @@ static const tt_key_choice sweep_choices[] = {
     {"mass", TT_SWEEP_MASS, NULL},
     {"length", TT_SWEEP_LENGTH, NULL},
     {"elongation_at_failure", TT_SWEEP_ELONGATION, NULL},
+    {"power_loss", TT_SWEEP_POWER_LOSS, "needs system.kite"},
 };
 static const tt_key_choice maximizable_choices[] = {
     {"energy_to_failure", TT_OBJECTIVE_ENERGY, NULL},
@@ -30,8 +31,8 @@ _Static_assert(sizeof(tt_objective) == sizeof(int) && sizeof(tt_sweep_quantity) 
 
 #define PARETO_KEYS(X)                                                                         \
   X(PAR_MINIMIZE, "minimize", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
-    "the swept quantity, minimised across the front (its limit replaces mass_max, length_max " \
-    "or elongation_max)",                                                                     \
+    "the swept quantity, minimised across the front (its limit replaces mass_max, length_max, " \
+    "elongation_max or power_loss_max)",                                                                  \
     TT_STORED(TT_STORE_CHOICE, tt_pareto_spec, minimize), TT_CHOICES(sweep_choices))          \
   X(PAR_MAXIMIZE, "maximize", TT_KIND_STRING, 1, TT_LOWER_NONE, 0, 0, 0, 0, "",                \
     "the objective maximised at every point",                                                 \

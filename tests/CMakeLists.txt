@@ -144,6 +144,8 @@ if(TETHER_SANITIZE)
 endif()
 # the truth-steered optimization on generated problems, confirmed by the
 # lumped model from the written optimum.yaml and by brute-force grids
+# the system cost's objective and constraints against their closed forms (issue 27)
+add_test(NAME power_loss COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/power_loss.py $<TARGET_FILE:tether>)
 add_test(NAME truth_steer COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/truth_steer.py $<TARGET_FILE:tether>)
 set_tests_properties(truth_steer PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 if(TETHER_SANITIZE)

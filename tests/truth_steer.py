@@ -25,34 +25,22 @@ exit status 1 when a check fails."""
 import math
 import os
 import random
-import subprocess
 import sys
 import tempfile
 import time
 
 import yaml
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
+
 TETHER = os.path.abspath(sys.argv[1])
 # TETHER_TEST_LIGHT=1 (the sanitizer build, where every run is ten times
 # slower): 3 of the steered problems, 2 starts, 1 brute-force grid of 11 x 11
 LIGHT = os.environ.get("TETHER_TEST_LIGHT") == "1"
-FAILED = 0
-PASSED = 0
-
-
-def check(ok, what):
-    global FAILED, PASSED
-    if ok:
-        PASSED += 1
-        print("ok   " + what, flush=True)
-    else:
-        FAILED += 1
-        print("FAIL " + what, flush=True)
-
-
-def run(*args):
-    p = subprocess.run([TETHER] + list(args), capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+CHECKS = Checks(TETHER)
+check = CHECKS.check
+run = CHECKS.run
 
 
 MATERIALS = {
@@ -353,8 +341,7 @@ def main():
         steered_problems(work)
         start_independence(work)
         brute_force(work)
-    print(f"{PASSED} passed, {FAILED} failed")
-    return 1 if FAILED else 0
+    return CHECKS.summary()
 
 
 if __name__ == "__main__":

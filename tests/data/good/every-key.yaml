@@ -24,14 +24,14 @@ tether:
   cells: 20
   packing_factor: 0.7
   primary: {material: uhmwpe, area: 1.5e-5, length: 4.9}
-  secondary:
-    axial_rigidity: 2.2e6
-    breaking_load: 6.0e4
-    linear_density: 0.0195
+  secondary: {material: uhmwpe, area: 2.0e-5, length: 5.3}
+  connector:
+    axial_rigidity: 3.85e6
+    breaking_load: 1.05e5
+    linear_density: 0.034
     retardation_time: 3.0e-6
-    dynamic_axial_rigidity: 2.6e6
-    length: 5.3
-  connector: {material: uhmwpe, area: 3.5e-5, length: 0.1}
+    dynamic_axial_rigidity: 4.5e6
+    length: 0.1
   scatter: {weibull_modulus: 12, seed: 7}
 load_cases:
   - {name: gust, snap_velocity: 15, airborne_force: 400, station_force: 50, initial_state: tensioned,
@@ -58,6 +58,8 @@ design:
     arrest_probability_min: 0.9
     energy_quantile_min: 1.0e3
     critical_velocity_quantile_min: 4
+    power_loss_max: 0.5
+    diameter_max: 0.02
     arrest_all_load_cases: true
   optimizer:
     algorithm: GN_ORIG_DIRECT
