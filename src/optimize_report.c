@@ -617,6 +617,41 @@ static void profile_coverage(char *out, size_t size, const tt_optimize_result *r
   }
 }
 
+/* The optimum against the starting design and the conventional tether of
+ * the same mass, with what each costs the system where it is known. */
+static void write_against_start(FILE *f, const tt_problem *p, const tt_design_point *s,
+                                const tt_design_point *o) {
+  const double conv_start = conventional_energy(p, s->exact.mass_kg);
+  const double conv_opt = conventional_energy(p, o->exact.mass_kg);
+  fprintf(f, "\n## Against the starting design and the conventional tether (exact model)\n\n"
+             "| quantity | start | optimum |\n|---|---:|---:|\n");
+  fprintf(f, "| energy to failure [J] | %.6g | %.6g |\n", s->exact.energy_to_failure_J,
+          o->exact.energy_to_failure_J);
+  fprintf(f, "| critical velocity [m/s] | %.6g | %.6g |\n", s->exact.critical_velocity_mps,
+          o->exact.critical_velocity_mps);
+  fprintf(f, "| mass [kg] | %.6g | %.6g |\n", s->exact.mass_kg, o->exact.mass_kg);
+  fprintf(f, "| length [m] | %.6g | %.6g |\n", s->exact.length_m, o->exact.length_m);
+  fprintf(f, "| elongation at failure [m] | %.6g | %.6g |\n", s->exact.elongation_at_failure_m,
+          o->exact.elongation_at_failure_m);
+  fprintf(f, "| first break force [N] | %.6g | %.6g |\n", s->exact.first_break_force_N,
+          o->exact.first_break_force_N);
+  if (isfinite(conv_opt)) {
+    fprintf(f, "| conventional equal-mass tether energy [J] | %.6g | %.6g |\n", conv_start, conv_opt);
+    fprintf(f, "| energy gain of tailoring | %.4g | %.4g |\n",
+            s->exact.energy_to_failure_J / conv_start, o->exact.energy_to_failure_J / conv_opt);
+  }
+  if (isfinite(o->exact.diameter_m)) {
+    fprintf(f, "| diameter [mm] (packing factor %.3g) | %.4g | %.4g |\n", p->packing_factor,
+            1e3 * s->exact.diameter_m, 1e3 * o->exact.diameter_m);
+  }
+  if (isfinite(o->exact.power_loss)) {
+    fprintf(f, "| power loss to the tether's drag [%%] | %.4g | %.4g |\n",
+            100 * s->exact.power_loss, 100 * o->exact.power_loss);
+  }
+  fprintf(f, "| feasible | %s | %s |\n", tt_design_point_feasible(s) ? "yes" : "no",
+          tt_design_point_feasible(o) ? "yes" : "no");
+}
+
 static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_result *r) {
   const tt_design_spec *spec = r->spec;
   const tt_design_point *o = &r->optimum, *s = &r->start;
@@ -738,27 +773,7 @@ static tt_status write_markdown(FILE *f, const tt_problem *p, const tt_optimize_
   fprintf(f, "The continuous variables were optimized at %s (%zu sweeps, "
              "%zu evaluations; `profile.csv` lists them); the best counts were refined.\n",
           coverage, r->profile_sweeps, r->profile_evaluations);
-  const double conv_start = conventional_energy(p, s->exact.mass_kg);
-  const double conv_opt = conventional_energy(p, o->exact.mass_kg);
-  fprintf(f, "\n## Against the starting design and the conventional tether (exact model)\n\n"
-             "| quantity | start | optimum |\n|---|---:|---:|\n");
-  fprintf(f, "| energy to failure [J] | %.6g | %.6g |\n", s->exact.energy_to_failure_J,
-          o->exact.energy_to_failure_J);
-  fprintf(f, "| critical velocity [m/s] | %.6g | %.6g |\n", s->exact.critical_velocity_mps,
-          o->exact.critical_velocity_mps);
-  fprintf(f, "| mass [kg] | %.6g | %.6g |\n", s->exact.mass_kg, o->exact.mass_kg);
-  fprintf(f, "| length [m] | %.6g | %.6g |\n", s->exact.length_m, o->exact.length_m);
-  fprintf(f, "| elongation at failure [m] | %.6g | %.6g |\n", s->exact.elongation_at_failure_m,
-          o->exact.elongation_at_failure_m);
-  fprintf(f, "| first break force [N] | %.6g | %.6g |\n", s->exact.first_break_force_N,
-          o->exact.first_break_force_N);
-  if (isfinite(conv_opt)) {
-    fprintf(f, "| conventional equal-mass tether energy [J] | %.6g | %.6g |\n", conv_start, conv_opt);
-    fprintf(f, "| energy gain of tailoring | %.4g | %.4g |\n",
-            s->exact.energy_to_failure_J / conv_start, o->exact.energy_to_failure_J / conv_opt);
-  }
-  fprintf(f, "| feasible | %s | %s |\n", tt_design_point_feasible(s) ? "yes" : "no",
-          tt_design_point_feasible(o) ? "yes" : "no");
+  write_against_start(f, p, s, o);
   fprintf(f,
           "\nEvaluations: %zu (approximate %zu, exact %zu, failed %zu; %zu of them in the profile "
           "scan); feasibility tolerance %.3g; seed %llu; tether %s; input SHA-256 `%s`.\n",
