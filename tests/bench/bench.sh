@@ -256,3 +256,32 @@ awk '$1 == "run_time:" { t = $2 } $1 == "samples:" && s == "" { s = $2 }
   END { printf "%-24s %8s %12.4g %22.3g  %s;%s\n", "kite optimum", s, t, t / s, p, cases }' \
   "$out/summary.yaml"
 rm -rf "$file" "$out"
+
+# The system cost (src/MODEL.md section 15): `tether capacity` on the
+# bundled kite's optimum, the design beside the conventional tether at
+# equal working load, by each model (the critical velocities of both and
+# their arrested snap energies) and by all; and the bundled 11-point power
+# sweep (critical velocity by the truth model against the power loss):
+# best of three runs each.
+echo
+printf '%-28s %12s\n' "system cost" seconds
+for model in exact approx lumped all; do
+  option="--model $model"
+  [ "$model" = all ] && option=
+  best=
+  for run in 1 2 3; do
+    start=$(date +%s.%N)
+    "$tether" capacity results/kite-100kw/optimum.yaml $option >/dev/null
+    s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+    best=$(awk -v a="$s" -v b="${best:-1e300}" 'BEGIN { print (a < b) ? a : b }')
+  done
+  printf '%-28s %12.4f\n' "capacity --model $model" "$best"
+done
+best=
+for run in 1 2 3; do
+  out=$(mktemp -d)
+  s=$("$tether" pareto problems/kite-100kw-power.yaml --out "$out" | awk '$1 == "run_time:" { print $2 }')
+  rm -rf "$out"
+  best=$(awk -v a="$s" -v b="${best:-1e300}" 'BEGIN { print (a < b) ? a : b }')
+done
+printf '%-28s %12.4f\n' "pareto kite-100kw-power" "$best"
