@@ -721,3 +721,48 @@ void tt_design_working_load(const tt_design_spec *spec, const tt_problem *proble
   *safety_factor = 1.0;
   *source = "system.airborne_force";
 }
+
+double tt_design_conventional_margin(const tt_design_spec *spec, const tt_problem *problem,
+                                     const tt_chain *chain, double cells) {
+  if (spec == NULL || !spec->present || !spec->enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX] ||
+      !spec->reliability.present || !spec->enabled[TT_CON_WORKING_LOAD]) {
+    return 1.0;
+  }
+  const double load = spec->limit[TT_CON_WORKING_LOAD];
+  const double limit = spec->limit[TT_CON_FIRST_BREAK_PROBABILITY_MAX];
+  /* the probability falls as the rod's nominal load rises: bisect the
+   * factor on [1, 1e6] (in the logarithm) for the least that meets it */
+  double low = 1.0, high = 1e6;
+  tt_conventional rod;
+  for (int k = 0; k < 200; ++k) {
+    const double factor = k == 0 ? low : sqrt(low * high);
+    tt_conventional_sized(problem, chain, cells, spec->working_load_N, spec->safety_factor,
+                          factor, &rod);
+    if (!rod.present) return 1.0;
+    double means[3];
+    tt_reliability_means(&rod.chain, &spec->reliability, means);
+    const double p = tt_weakest_below(load, means[0], spec->reliability.modulus[0],
+                                      (double)rod.chain.cells);
+    if (k == 0) {
+      if (p <= limit) return 1.0;
+      continue;
+    }
+    if (p <= limit) {
+      high = factor;
+    } else {
+      low = factor;
+    }
+    if (high / low - 1.0 < 1e-13) break;
+  }
+  return high;
+}
+
+void tt_design_cost_compare(const tt_design_spec *spec, const tt_problem *problem,
+                            const tt_chain *chain, const tt_strengths *strengths, double cells,
+                            const tt_model_type *only, tt_cost_comparison *out,
+                            const char **source) {
+  double load, safety;
+  tt_design_working_load(spec, problem, &load, &safety, source);
+  const double margin = tt_design_conventional_margin(spec, problem, chain, cells);
+  tt_cost_compare_sized(problem, chain, strengths, cells, load, safety, margin, only, out);
+}

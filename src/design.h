@@ -22,6 +22,7 @@
 #include "model.h"
 #include "problem.h"
 #include "status.h"
+#include "system_cost.h"
 
 
 /* The objectives, written once: X(id, key, minimised). */
@@ -243,6 +244,26 @@ const char *tt_design_constraint_judge(const tt_design_spec *spec, tt_constraint
  * "system.airborne_force").  *load_N is 0 when neither is set. */
 void tt_design_working_load(const tt_design_spec *spec, const tt_problem *problem,
                             double *load_N, double *safety_factor, const char **source);
+
+/* The margin >= 1 by which the conventional tether at equal working load
+ * (system_cost.h) exceeds working_load x safety_factor so that it meets
+ * the design's first-break probability too: where the design section
+ * sets first_break_probability_max (with its reliability section), the
+ * least factor at which the weakest of the chain's cell count of rod
+ * pieces (the same Weibull modulus and size effect as the primaries,
+ * tt_reliability_means) breaks below working_load x safety_factor with at
+ * most that probability (MODEL.md section 15); 1 otherwise. */
+double tt_design_conventional_margin(const tt_design_spec *spec, const tt_problem *problem,
+                                     const tt_chain *chain, double cells);
+
+/* tt_cost_compare_sized() for `chain` of `problem` at `cells` against the
+ * conventional tether the design section sizes: its working load and
+ * safety factor (tt_design_working_load) and margin
+ * (tt_design_conventional_margin); *source as tt_design_working_load's. */
+void tt_design_cost_compare(const tt_design_spec *spec, const tt_problem *problem,
+                            const tt_chain *chain, const tt_strengths *strengths, double cells,
+                            const tt_model_type *only, tt_cost_comparison *out,
+                            const char **source);
 
 /* The correction of case `index` (0: the system's case, k + 1: load case
  * k), at least 1. */

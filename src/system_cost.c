@@ -77,15 +77,22 @@ void tt_cost_of_chain(const tt_problem *problem, const tt_chain *chain, double c
 void tt_conventional_equal_load(const tt_problem *problem, const tt_chain *chain, double cells,
                                 double working_load_N, double safety_factor,
                                 tt_conventional *out) {
+  tt_conventional_sized(problem, chain, cells, working_load_N, safety_factor, 1.0, out);
+}
+
+void tt_conventional_sized(const tt_problem *problem, const tt_chain *chain, double cells,
+                           double working_load_N, double safety_factor, double margin,
+                           tt_conventional *out) {
   memset(out, 0, sizeof *out);
   out->working_load_N = working_load_N;
   out->safety_factor = safety_factor;
+  out->margin = margin;
   const tt_material *m = tt_problem_element_material(problem, &problem->primary_spec);
-  if (m == NULL || !(working_load_N > 0) || !(safety_factor > 0)) return;
+  if (m == NULL || !(working_load_N > 0) || !(safety_factor > 0) || !(margin >= 1)) return;
   double length, mass;
   length_and_mass(chain, cells, &length, &mass);
   out->present = 1;
-  out->breaking_load_N = working_load_N * safety_factor;
+  out->breaking_load_N = working_load_N * safety_factor * margin;
   out->area_m2 = out->breaking_load_N / m->strength_Pa;
   const double rigidity = m->modulus_Pa * out->area_m2;
   out->elongation_at_failure_m = out->breaking_load_N / rigidity * length;
@@ -143,10 +150,18 @@ tt_status tt_cost_critical_of(const tt_model_type *type, const tt_chain *chain,
 void tt_cost_compare(const tt_problem *problem, const tt_chain *chain,
                      const tt_strengths *strengths, double cells, double working_load_N,
                      double safety_factor, const tt_model_type *only, tt_cost_comparison *out) {
+  tt_cost_compare_sized(problem, chain, strengths, cells, working_load_N, safety_factor, 1.0,
+                        only, out);
+}
+
+void tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
+                           const tt_strengths *strengths, double cells, double working_load_N,
+                           double safety_factor, double margin, const tt_model_type *only,
+                           tt_cost_comparison *out) {
   memset(out, 0, sizeof *out);
   tt_cost_of_chain(problem, chain, cells, &out->design);
-  tt_conventional_equal_load(problem, chain, cells, working_load_N, safety_factor,
-                             &out->conventional);
+  tt_conventional_sized(problem, chain, cells, working_load_N, safety_factor, margin,
+                        &out->conventional);
   for (size_t i = 0; tt_model_types[i] != NULL && out->model_count < TT_COST_MODELS_MAX; ++i) {
     const tt_model_type *type = tt_model_types[i];
     if (only != NULL && type != only) continue;

@@ -83,6 +83,10 @@ void tt_cost_of_chain(const tt_problem *problem, const tt_chain *chain, double c
 typedef struct {
   int present;                 /* a working load and a primary material */
   double working_load_N, safety_factor;
+  /* the factor >= 1 by which the nominal breaking load exceeds
+   * working_load x safety_factor so that the rod meets the design's
+   * first-break probability too (1: no such requirement; tt_design.h) */
+  double margin;
   double area_m2;              /* A_c */
   double breaking_load_N;      /* F_b = strength A_c = working_load x safety_factor */
   double energy_to_failure_J;  /* 1/2 F_b^2 L / (E A_c), closed form */
@@ -98,6 +102,13 @@ typedef struct {
 void tt_conventional_equal_load(const tt_problem *problem, const tt_chain *chain, double cells,
                                 double working_load_N, double safety_factor,
                                 tt_conventional *out);
+
+/* The same with the nominal breaking load `margin` (>= 1) x
+ * working_load x safety_factor: the rod a reliability requirement sizes
+ * (A_c = margin W SF / sigma). */
+void tt_conventional_sized(const tt_problem *problem, const tt_chain *chain, double cells,
+                           double working_load_N, double safety_factor, double margin,
+                           tt_conventional *out);
 
 /* A tether's critical velocity by one model with what it buys: the
  * critical velocity and the first break's (tt_model_critical) and the
@@ -143,5 +154,11 @@ typedef struct {
 void tt_cost_compare(const tt_problem *problem, const tt_chain *chain,
                      const tt_strengths *strengths, double cells, double working_load_N,
                      double safety_factor, const tt_model_type *only, tt_cost_comparison *out);
+
+/* The same against the conventional tether of tt_conventional_sized(). */
+void tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
+                           const tt_strengths *strengths, double cells, double working_load_N,
+                           double safety_factor, double margin, const tt_model_type *only,
+                           tt_cost_comparison *out);
 
 #endif

@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "chain.h"
+#include "design.h"
 #include "cli.h"
 #include "numfmt.h"
 #include "path.h"
@@ -27,7 +28,9 @@ static const char *capacity_help =
     "critical_velocity [m/s] and arrested_snap_energy [J] of the system's snap by\n"
     "every model (or --model's); and conventional_equal_load: the uniform tether\n"
     "of the primary's material that carries the working load with the file's\n"
-    "safety factor, with the same quantities, and tailoring: what the tailored\n"
+    "safety factor (and meets its first_break_probability_max: reliability_margin\n"
+    "over working_load x safety_factor), with the same quantities, and tailoring:\n"
+    "what the tailored\n"
     "design buys and costs against it (ratios, and the power loss added).\n"
     "\n"
     "  --curve PATH   write the force-elongation zig-zag as CSV\n"
@@ -122,6 +125,8 @@ static void write_comparison(tt_yaml_out *y, const tt_cost_comparison *c, const 
   tt_yaml_out_double(y, "working_load", v->working_load_N);
   tt_yaml_out_double(y, "safety_factor", v->safety_factor);
   tt_yaml_out_string(y, "working_load_from", source);
+  /* > 1: sized to the design's first-break probability too */
+  tt_yaml_out_double(y, "reliability_margin", v->margin);
   tt_yaml_out_double(y, "area", v->area_m2);
   tt_yaml_out_double(y, "breaking_load", v->breaking_load_N);
   tt_yaml_out_double(y, "energy_to_failure", v->energy_to_failure_J);
@@ -197,12 +202,10 @@ int cli_capacity(const char *file, const char *curve, const tt_model_type *only)
       tt_yaml_out_double(&y, "conventional_energy", conventional);
       tt_yaml_out_double(&y, "energy_gain", cap.energy_to_failure_J / conventional);
     }
-    double load, safety;
     const char *source;
-    tt_design_working_load(&study.design, problem, &load, &safety, &source);
     tt_cost_comparison comparison;
-    tt_cost_compare(problem, chain, strengths, (double)chain->cells, load, safety, only,
-                    &comparison);
+    tt_design_cost_compare(&study.design, problem, chain, strengths, (double)chain->cells, only,
+                           &comparison, &source);
     write_comparison(&y, &comparison, source, cap.energy_to_failure_J);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
