@@ -31,6 +31,7 @@ tether_test(test_design_reliability)
 tether_test(test_reliability_lumped)
 tether_test(test_lumped)
 tether_test(test_lumped_damping)
+tether_test(test_system_cost)
 # Under the sanitizers every run is about ten times slower: the two
 # property tests with the largest searches run smaller ones there (8 of
 # the 24 generated problems, a 150-design random search), and cli_optimize

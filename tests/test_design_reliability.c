@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "splitmix.h"
 #include "problem_text.h"
 #include "design.h"
 #include "optimize.h"
@@ -40,13 +41,7 @@
 
 static uint64_t state = 0x1234567ULL;
 
-static double uniform01(void) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return ((double)(z >> 11) + 0.5) * 0x1.0p-53;
-}
+static double uniform01(void) { return splitmix_uniform01(&state); }
 
 /* ---- problems -------------------------------------------------------------------------- */
 

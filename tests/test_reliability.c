@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "splitmix.h"
 #include "problem_text.h"
 #include "model.h"
 #include "path.h"
@@ -36,13 +37,7 @@
 
 static uint64_t state;
 
-static double uniform01(void) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return ((double)(z >> 11) + 0.5) * 0x1.0p-53;
-}
+static double uniform01(void) { return splitmix_uniform01(&state); }
 
 /* A Weibull draw of mean `mean` and shape m by its inverse CDF. */
 static double weibull(double mean, double m) {
