@@ -100,6 +100,11 @@ add_test(NAME docs_guide COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_errors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
+# `tether capacity`'s system cost against hand values, and its bad input
+add_test(NAME cli_capacity_cost COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_capacity_cost.sh
+         $<TARGET_FILE:tether>)
+set_tests_properties(cli_capacity_cost PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 add_test(NAME cli_consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_consistency.sh $<TARGET_FILE:tether>)
 set_tests_properties(cli_consistency PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 

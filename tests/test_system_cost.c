@@ -60,8 +60,8 @@ typedef struct {
 static generated generate(int index) {
   generated g;
   memset(&g, 0, sizeof g);
-  g.modulus = uniform(5e10, 2.2e11);
-  g.strength = uniform(1.0e9, 4.0e9);
+  g.modulus = uniform(5e10, 1.5e11);
+  g.strength = g.modulus * uniform(0.012, 0.04); /* fibres break at 1.2-4 % */
   g.density = uniform(900, 2600);
   g.cells = 3 + (int)(uniform01() * 300);
   g.primary_area = uniform(2e-6, 6e-5);
