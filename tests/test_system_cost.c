@@ -14,7 +14,8 @@
  * - its critical velocity by the exact model against the closed form of a
  *   massless rod with the steady force stepped on at the snap, and against
  *   an independent GSL integration of mu d'' = Feff - k d bisected on the
- *   velocity, on systems with small and large steady forces;
+ *   velocity, on systems with small and large steady forces (and the
+ *   approximate model's, exact for a rod whose first break is failure);
  * - where the working load comes from (tt_design_working_load). */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -434,6 +435,12 @@ static void check_critical_of(int index, const generated *g, const tt_convention
   snprintf(label, sizeof label, "%s: arrested snap energy F_b^2 / (2k) (0 without a snap)", what);
   check_close(label, out.arrested_snap_energy_J, closed > 0 ? 0.5 * fb * fb / k : 0.0, 1e-9,
               1e-9 * 0.5 * fb * fb / k);
+  /* the approximate model is exact for a rod whose first break is its failure */
+  tt_cost_critical approx;
+  tt_cost_critical_of(tt_model_find("approx"), &c->chain, NULL, &system, NULL, &approx);
+  snprintf(label, sizeof label, "%s: approx critical velocity against the closed form", what);
+  check_true(approx.status == TT_OK, "%s: the approximate model answers", what);
+  check_close(label, approx.critical.critical_mps, closed, 1e-9, 1e-9 * sqrt(fb * fb / k / mu));
 }
 
 static void check_conventional(int i, const generated *g, const tt_problem *p) {
