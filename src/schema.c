@@ -224,6 +224,22 @@ static tt_status check_bounds(tt_schema *ctx, const yaml_node_t *node, const cha
   return TT_OK;
 }
 
+/* 1 when `text` is all of a plain decimal number,
+ * [+-]digits[.digits][e[+-]digits]. */
+static int is_decimal_text(const char *text) {
+  int digits = 0;
+  for (const char *p = text; *p; ++p) {
+    if (*p >= '0' && *p <= '9') {
+      digits = 1;
+    } else if (strchr("+-.eE", *p) == NULL) {
+      return 0;
+    }
+  }
+  char *end = NULL;
+  if (digits) (void)strtod(text, &end);
+  return digits && end != text && *end == '\0';
+}
+
 /* A plain decimal number: [+-]digits[.digits][e[+-]digits], or .inf when
  * the spec allows it. */
 tt_status tt_schema_number(tt_schema *ctx, const yaml_node_t *node, const char *where,
@@ -232,9 +248,10 @@ tt_status tt_schema_number(tt_schema *ctx, const yaml_node_t *node, const char *
   char allowed[160];
   tt_schema_describe_bounds(allowed, sizeof allowed, spec);
   if (!tt_schema_is_plain(node)) {
+    /* the quotes are the fix only when what they hold is a number */
     return tt_schema_fail(ctx, node, TT_ERR_RANGE,
-                   "'%s' must be a number (%s), found the quoted string \"%s\"; remove the quotes",
-                   where, allowed, text);
+                          "'%s' must be a number (%s), found the quoted string \"%s\"%s", where,
+                          allowed, text, is_decimal_text(text) ? "; remove the quotes" : "");
   }
   int sign;
   if (is_yaml_infinity(text, &sign) || is_yaml_nan(text)) {
@@ -244,22 +261,12 @@ tt_status tt_schema_number(tt_schema *ctx, const yaml_node_t *node, const char *
     }
     return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' is %s: must be %s", where, text, allowed);
   }
-  int digits = 0;
-  for (const char *p = text; *p; ++p) {
-    if (*p >= '0' && *p <= '9') {
-      digits = 1;
-    } else if (strchr("+-.eE", *p) == NULL) {
-      digits = -1;
-      break;
-    }
-  }
-  char *end = NULL;
-  errno = 0;
-  double value = digits > 0 ? strtod(text, &end) : 0.0;
-  if (digits <= 0 || end == text || *end != '\0') {
+  if (!is_decimal_text(text)) {
     return tt_schema_fail(ctx, node, TT_ERR_RANGE, "'%s' must be a number (%s), found '%s'",
                    where, allowed, text);
   }
+  errno = 0;
+  const double value = strtod(text, NULL);
   if (errno == ERANGE || !isfinite(value)) {
     return tt_schema_fail(ctx, node, TT_ERR_RANGE,
                    "'%s' is %s, which a double cannot hold: must be %s", where, text,

@@ -241,9 +241,14 @@ for value in 0 1.5 -1 .nan; do
   problem "" "  packing_factor: $value" >"$scratch/packing-$k.yaml"
   bad "$scratch/packing-$k.yaml" 13 19 "'tether.packing_factor' is ${value//./\\.}: must be > 0 and <= 1$"
 done
-problem "" '  packing_factor: "abc"' >"$scratch/packing-quoted.yaml"
+# a quoted word is not a number (removing its quotes would not help); a
+# quoted number is, without its quotes
+problem "" '  packing_factor: "abc"' >"$scratch/packing-word.yaml"
+bad "$scratch/packing-word.yaml" 13 19 \
+  "'tether.packing_factor' must be a number \(> 0 and <= 1\), found the quoted string \"abc\"$"
+problem "" '  packing_factor: "0.7"' >"$scratch/packing-quoted.yaml"
 bad "$scratch/packing-quoted.yaml" 13 19 \
-  "'tether.packing_factor' must be a number \(> 0 and <= 1\), found the quoted string \"abc\"; remove the quotes$"
+  "'tether.packing_factor' must be a number \(> 0 and <= 1\), found the quoted string \"0.7\"; remove the quotes$"
 
 kite() { problem "  kite: $1" "" >"$scratch/kite-$2.yaml"; }
 kite "{area: 0, lift_coefficient: 1.0, drag_coefficient: 0.2}" area
