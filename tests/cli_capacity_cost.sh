@@ -6,7 +6,7 @@
 # conventional tether at equal working load (closed form: area, energy,
 # elongation, mass, drag, power, and its exact critical velocity as a
 # massless rod) and tailoring's ratios; without system.kite no power loss,
-# with the primary given directly no diameter, --model exact only exact
+# with an element given directly no diameter, --model exact only exact
 # entries.  Then bad tether.packing_factor and system.kite values: exit 2,
 # file:line:column at the offending node, the key and the fix, nothing on
 # stdout.  Run from the source folder.
@@ -62,12 +62,12 @@ def write(g, path):
         cd = "" if g["cd_cyl"] is None else ", tether_drag_coefficient: %r" % g["cd_cyl"]
         s.append("  kite: {area: %r, lift_coefficient: %r, drag_coefficient: %r%s}" % (S, CL, CD, cd))
     s += ["tether:", "  cells: %d" % g["n"]]
-    if g["direct"]:
-        s.append("  primary: {axial_rigidity: %r, breaking_load: %r, linear_density: %r, length: %r}"
-                 % (g["E"] * g["Ap"], g["sigma"] * g["Ap"], g["rho"] * g["Ap"], g["lp"]))
-    else:
-        s.append("  primary: {material: fibre, area: %r, length: %r}" % (g["Ap"], g["lp"]))
-    s.append("  secondary: {material: fibre, area: %r, length: %r}" % (g["As"], g["ls"]))
+    for name, area, length in (("primary", g["Ap"], g["lp"]), ("secondary", g["As"], g["ls"])):
+        if g["direct"] == name:  # the same element by its own numbers, without a material
+            s.append("  %s: {axial_rigidity: %r, breaking_load: %r, linear_density: %r, length: %r}"
+                     % (name, g["E"] * area, g["sigma"] * area, g["rho"] * area, length))
+        else:
+            s.append("  %s: {material: fibre, area: %r, length: %r}" % (name, area, length))
     if g["Ac"]:
         s.append("  connector: {material: fibre, area: %r, length: %r}" % (g["Ac"], g["lc"]))
     if g["phi"] is not None:
@@ -126,7 +126,7 @@ def check_file(label, g, models=("exact",)):
                {"diameter", "drag_coefficient_tether", "power_loss"} - set(cost.keys()))
     for key in ("critical_velocity", "arrested_snap_energy"):
         say(sorted(out.get(key, {})) == sorted(models), "%s: %s by %s" % (label, key, ", ".join(models)))
-    if g["direct"]:
+    if g["direct"] == "primary":
         check_keys(label + " (no primary material)", out, [], ["conventional_equal_load", "tailoring"])
         return
     # the conventional tether at equal working load
@@ -161,12 +161,14 @@ def check_file(label, g, models=("exact",)):
     close(label + " tailoring: energy_ratio", t.get("energy_ratio"),
           out.get("energy_to_failure", math.nan) / hand["energy_to_failure"])
     close(label + " tailoring: mass_ratio", t.get("mass_ratio"), mass / hand["mass"])
-    if not g["direct"]:
+    if g["direct"]:
+        check_keys(label + " tailoring", t, [], ["diameter_ratio"])
+    else:
         close(label + " tailoring: diameter_ratio", t.get("diameter_ratio"),
               cost["diameter"] / hand["diameter"])
-    if g["kite"]:
+    if g["kite"] and not g["direct"]:
         close(label + " tailoring: power_loss_added", t.get("power_loss_added"),
-              cost["power_loss"] - hand["power_loss"], 1e-12, 1e-12)
+              cost["power_loss"] - hand["power_loss"], 1e-12, cost["power_loss"])  # of a difference
     else:
         check_keys(label + " tailoring", t, [], ["power_loss_added"])
     close(label + " tailoring: critical_velocity_added.exact",
@@ -179,7 +181,9 @@ def check_file(label, g, models=("exact",)):
 check_file("connectors-design-load", generate(True, True, False, True, rng.uniform(0.5, 0.95), rng.uniform(0.9, 1.3)))
 check_file("defaults-airborne-force", generate(False, True, False, False, None, None))
 check_file("no-kite", generate(True, False, False, True, rng.uniform(0.5, 0.95), None))
-check_file("direct-primary", generate(True, True, True, False, 0.8, 1.1))
+check_file("direct-primary", generate(True, True, "primary", False, 0.8, 1.1))
+# a secondary given directly: the design has no diameter, the conventional tether has
+check_file("direct-secondary", generate(False, True, "secondary", True, 0.7, None))
 # every model (a short tether: the lumped model's entries come at once)
 g = generate(False, True, False, True, 0.74, None)
 g["n"] = 4
