@@ -117,6 +117,27 @@ void tt_conventional_sized(const tt_problem *problem, const tt_chain *chain, dou
   rod->has_connector = 0;
 }
 
+void tt_conventional_scaled(const tt_problem *problem, const tt_conventional *base, double factor,
+                            tt_conventional *out) {
+  *out = *base;
+  if (!base->present) return;
+  const tt_material *m = tt_problem_element_material(problem, &problem->primary_spec);
+  out->margin = base->margin * factor;
+  out->area_m2 = base->area_m2 * factor;
+  out->breaking_load_N = base->breaking_load_N * factor;
+  out->energy_to_failure_J = base->energy_to_failure_J * factor;
+  tt_tether_cost *cost = &out->cost;
+  cost->mass_kg = base->cost.mass_kg * factor;
+  cost->mass_per_length_kgpm = base->cost.mass_per_length_kgpm * factor;
+  cost->drag_coefficient_tether = cost->power_loss = NAN;
+  cost_from_area(problem, out->area_m2, cost);
+  const double piece = base->chain.primary.length_m, slack = base->chain.secondary.length_m;
+  tt_material_element(m, out->area_m2, &out->chain.primary);
+  out->chain.primary.length_m = piece;
+  tt_material_element(m, TT_CONVENTIONAL_TOKEN * out->area_m2, &out->chain.secondary);
+  out->chain.secondary.length_m = slack;
+}
+
 tt_status tt_cost_critical_of(const tt_model_type *type, const tt_chain *chain,
                               const tt_strengths *strengths, const tt_system *system,
                               const tt_model_settings *settings, tt_cost_critical *out) {
@@ -162,6 +183,11 @@ void tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
   tt_cost_of_chain(problem, chain, cells, &out->design);
   tt_conventional_sized(problem, chain, cells, working_load_N, safety_factor, margin,
                         &out->conventional);
+  if (out->conventional.present && out->design.has_diameter) {
+    tt_conventional_scaled(problem, &out->conventional,
+                           out->design.fibre_area_m2 / out->conventional.area_m2,
+                           &out->equal_diameter);
+  }
   for (size_t i = 0; tt_model_types[i] != NULL && out->model_count < TT_COST_MODELS_MAX; ++i) {
     const tt_model_type *type = tt_model_types[i];
     if (only != NULL && type != only) continue;
@@ -172,6 +198,10 @@ void tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
     if (out->conventional.present) {
       tt_cost_critical_of(type, &out->conventional.chain, NULL, &problem->system,
                           &problem->models, &out->conventional_critical[k]);
+    }
+    if (out->equal_diameter.present) {
+      tt_cost_critical_of(type, &out->equal_diameter.chain, NULL, &problem->system,
+                          &problem->models, &out->equal_diameter_critical[k]);
     }
   }
 }

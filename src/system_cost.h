@@ -110,6 +110,14 @@ void tt_conventional_sized(const tt_problem *problem, const tt_chain *chain, dou
                            double working_load_N, double safety_factor, double margin,
                            tt_conventional *out);
 
+/* The conventional tether `base` with `factor` (> 0) x its area, the same
+ * material, length and cell count: breaking load, energy, mass and
+ * diameter scale with it, the drag and power loss follow from the new
+ * diameter (the rod of equal diameter to a design, and the line of rods a
+ * review draws against its power loss). */
+void tt_conventional_scaled(const tt_problem *problem, const tt_conventional *base, double factor,
+                            tt_conventional *out);
+
 /* A tether's critical velocity by one model with what it buys: the
  * critical velocity and the first break's (tt_model_critical) and the
  * arrested snap energy 1/2 mu v_c^2 + Feff d_c, d_c the largest
@@ -135,7 +143,9 @@ tt_status tt_cost_critical_of(const tt_model_type *type, const tt_chain *chain,
 /* The tailored design beside the conventional tether at equal working
  * load (MODEL.md section 15): each one's cost, and each one's critical
  * velocity and arrested snap energy by every registered model
- * (critical[k] by tt_model_types[k]), the system's snap just taut. */
+ * (critical[k] by tt_model_types[k]), the system's snap just taut; and the
+ * conventional tether of the design's own diameter, the rod an engineer
+ * could fly at the same power loss. */
 typedef struct {
   tt_tether_cost design;
   tt_conventional conventional;
@@ -143,6 +153,11 @@ typedef struct {
   const tt_model_type *model[TT_COST_MODELS_MAX];
   tt_cost_critical design_critical[TT_COST_MODELS_MAX];
   tt_cost_critical conventional_critical[TT_COST_MODELS_MAX]; /* with conventional.present */
+  /* the conventional tether of the design's own diameter (its fibre area
+   * in one rod: the same drag and power loss), with conventional.present
+   * and design.has_diameter (present 0 otherwise) */
+  tt_conventional equal_diameter;
+  tt_cost_critical equal_diameter_critical[TT_COST_MODELS_MAX];
 } tt_cost_comparison;
 
 /* Fills `out` for `chain` (with `strengths`, may be NULL: the models

@@ -443,10 +443,70 @@ static void check_critical_of(int index, const generated *g, const tt_convention
   check_close(label, approx.critical.critical_mps, closed, 1e-9, 1e-9 * sqrt(fb * fb / k / mu));
 }
 
+/* The rod sized with a margin, the rod of the design's own diameter
+ * (tt_conventional_scaled) and the margin a first-break probability asks
+ * (tt_design_conventional_margin), against their closed forms. */
+static void check_sized_and_scaled(int i, const generated *g, const tt_problem *p,
+                                   const tt_conventional *base) {
+  char label[200];
+  tt_conventional sized, scaled;
+  const double margin = uniform(1.0, 2.0);
+  tt_conventional_sized(p, &p->chain, (double)g->cells, base->working_load_N,
+                        base->safety_factor, margin, &sized);
+  snprintf(label, sizeof label, "design %d: the rod sized with margin %.4g: area", i, margin);
+  check_close(label, sized.area_m2, margin * base->area_m2, 1e-12, 0);
+  const double fibre = g->primary_area + g->secondary_area;
+  tt_conventional_scaled(p, base, fibre / base->area_m2, &scaled);
+  tt_tether_cost design;
+  tt_cost_of_chain(p, &p->chain, (double)g->cells, &design);
+  snprintf(label, sizeof label, "design %d: the rod of the design's diameter: diameter", i);
+  check_close(label, scaled.cost.diameter_m, design.diameter_m, 1e-12, 0);
+  snprintf(label, sizeof label, "design %d: the rod of the design's diameter: power loss", i);
+  check_close(label, scaled.cost.power_loss, design.power_loss, 1e-12, 0);
+  const double load = fibre * g->strength, length = hand_length(g, (double)g->cells);
+  snprintf(label, sizeof label, "design %d: the rod of the design's diameter: 1/2 F^2 L / EA", i);
+  check_close(label, scaled.energy_to_failure_J, 0.5 * load * load * length / (g->modulus * fibre),
+              1e-12, 0);
+  snprintf(label, sizeof label, "design %d: the rod of the design's diameter: mass rho A L", i);
+  check_close(label, scaled.cost.mass_kg, g->density * fibre * length, 1e-12, 0);
+  tt_capacity cap;
+  if (check_true(tt_chain_capacity(&scaled.chain, NULL, &cap) == TT_OK,
+                 "design %d: the scaled rod's chain has a capacity", i)) {
+    snprintf(label, sizeof label, "design %d: the scaled rod's chain: energy", i);
+    check_close(label, cap.energy_to_failure_J, scaled.energy_to_failure_J, 1e-8, 0);
+  }
+  /* the margin of a first-break probability p, Weibull modulus m, no size
+   * effect, over n pieces: the mean at which 1 - exp(-n (x / lambda)^m) = p,
+   * lambda = x (n / -ln(1 - p))^(1/m), mean = lambda Gamma(1 + 1/m) */
+  tt_design_spec spec;
+  tt_design_spec_defaults(&spec);
+  spec.present = 1;
+  spec.enabled[TT_CON_WORKING_LOAD] = spec.enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX] = 1;
+  spec.working_load_N = base->working_load_N;
+  spec.safety_factor = base->safety_factor;
+  const double x = base->working_load_N * base->safety_factor;
+  spec.limit[TT_CON_WORKING_LOAD] = x;
+  const double probability = uniform(1e-4, 0.1), m = uniform(5, 40);
+  spec.limit[TT_CON_FIRST_BREAK_PROBABILITY_MAX] = probability;
+  spec.reliability.present = 1;
+  spec.reliability.modulus[0] = spec.reliability.modulus[1] = spec.reliability.modulus[2] = m;
+  const double n = (double)g->cells;
+  const double mean = x * pow(n / -log1p(-probability), 1.0 / m) * tgamma(1.0 + 1.0 / m);
+  const double want = fmax(1.0, mean / x);
+  snprintf(label, sizeof label,
+           "design %d: the reliability margin of p %.3g, m %.3g over %d pieces (closed form)", i,
+           probability, m, g->cells);
+  check_close(label, tt_design_conventional_margin(&spec, p, &p->chain, n), want, 1e-10, 0);
+  spec.enabled[TT_CON_FIRST_BREAK_PROBABILITY_MAX] = 0;
+  check_true(tt_design_conventional_margin(&spec, p, &p->chain, n) == 1.0,
+             "design %d: no first-break probability, margin 1", i);
+}
+
 static void check_conventional(int i, const generated *g, const tt_problem *p) {
   tt_conventional conventional;
   check_conventional_of(i, g, p, &conventional);
   if (conventional.present) {
+    check_sized_and_scaled(i, g, p, &conventional);
     /* small and large steady forces: F_b / 2 is where no snap is needed */
     static const double ratios[5][2] = {
         {0.0, 0.45}, {0.02, 0.6}, {0.15, 0.499}, {0.3, 0.501}, {0.05, 0.9}};

@@ -29,8 +29,9 @@ static const char *capacity_help =
     "every model (or --model's); and conventional_equal_load: the uniform tether\n"
     "of the primary's material that carries the working load with the file's\n"
     "safety factor (and meets its first_break_probability_max: reliability_margin\n"
-    "over working_load x safety_factor), with the same quantities, and tailoring:\n"
-    "what the tailored\n"
+    "over working_load x safety_factor), with the same quantities;\n"
+    "conventional_equal_diameter: the rod of the design's own diameter (the same\n"
+    "drag and power loss); and tailoring: what the tailored\n"
     "design buys and costs against it (ratios, and the power loss added).\n"
     "\n"
     "  --curve PATH   write the force-elongation zig-zag as CSV\n"
@@ -137,6 +138,18 @@ static void write_comparison(tt_yaml_out *y, const tt_cost_comparison *c, const 
   write_per_model(y, "critical_velocity", c, c->conventional_critical, 0);
   write_per_model(y, "arrested_snap_energy", c, c->conventional_critical, 1);
   tt_yaml_out_end_map(y);
+  const tt_conventional *e = &c->equal_diameter;
+  if (e->present) {
+    tt_yaml_out_begin_map(y, "conventional_equal_diameter");
+    tt_yaml_out_double(y, "area", e->area_m2);
+    tt_yaml_out_double(y, "breaking_load", e->breaking_load_N);
+    tt_yaml_out_double(y, "energy_to_failure", e->energy_to_failure_J);
+    tt_yaml_out_double(y, "mass", e->cost.mass_kg);
+    write_cost(y, &e->cost);
+    write_per_model(y, "critical_velocity", c, c->equal_diameter_critical, 0);
+    write_per_model(y, "arrested_snap_energy", c, c->equal_diameter_critical, 1);
+    tt_yaml_out_end_map(y);
+  }
   tt_yaml_out_begin_map(y, "tailoring");
   tt_yaml_out_double(y, "energy_ratio", design_energy / v->energy_to_failure_J);
   write_added_per_model(y, "critical_velocity_added", c, 0);
