@@ -130,6 +130,7 @@ add_library(tethercore STATIC
   src/review.c
   src/review_assess.c
   src/review_truth.c
+  src/review_cost.c
   src/review_verdict.c
   src/review_doc.c
   src/review_figures.c

@@ -593,6 +593,225 @@ static void section_inertia(tt_doc *d, const tt_review *r) {
   }
 }
 
+/* ---- the system cost ------------------------------------------------------------------ */
+
+/* A number of the system-cost tables ("-": unknown). */
+static const char *cost_number(char *out, size_t size, double value, double scale) {
+  if (isfinite(value)) snprintf(out, size, "%.6g", scale * value);
+  else snprintf(out, size, "-");
+  return out;
+}
+
+static void cost_row(tt_doc *d, const char *label, double design, double conventional, double scale) {
+  char a[64], b[64];
+  const char *cells[3] = {label, cost_number(a, sizeof a, design, scale),
+                          cost_number(b, sizeof b, conventional, scale)};
+  tt_doc_table_row(d, cells, 3);
+}
+
+/* A model's critical velocity or arrested snap energy (NaN: no answer). */
+static double cost_critical(const tt_cost_critical *c, int energy) {
+  if (c->status != TT_OK) return NAN;
+  return energy ? c->arrested_snap_energy_J : c->critical.critical_mps;
+}
+
+/* The design beside the conventional tether, quantity by quantity. */
+static void cost_table(tt_doc *d, const tt_review *r) {
+  const tt_cost_comparison *k = &r->cost.comparison;
+  const tt_conventional *v = &k->conventional;
+  const double no = NAN;
+  const char *h[3] = {"quantity", "tailored design", "conventional, equal working load"};
+  tt_doc_table_start(d, "cost-table", h, 3);
+  cost_row(d, "diameter [mm]", k->design.diameter_m, v->present ? v->cost.diameter_m : no, 1e3);
+  cost_row(d, "mass [kg]", k->design.mass_kg, v->present ? v->cost.mass_kg : no, 1.0);
+  cost_row(d, "mass per length [kg/m]", k->design.mass_per_length_kgpm,
+           v->present ? v->cost.mass_per_length_kgpm : no, 1.0);
+  cost_row(d, "energy to failure [J]", r->capacity.energy_to_failure_J,
+           v->present ? v->energy_to_failure_J : no, 1.0);
+  for (int energy = 0; energy <= 1; ++energy) {
+    for (size_t m = 0; m < k->model_count; ++m) {
+      char label[160];
+      snprintf(label, sizeof label, "%s, %s", energy ? "arrested snap energy [J]"
+                                                     : "critical velocity [m/s]", k->model[m]->title);
+      cost_row(d, label, cost_critical(&k->design_critical[m], energy),
+               v->present ? cost_critical(&k->conventional_critical[m], energy) : no, 1.0);
+    }
+  }
+  if (isfinite(k->design.power_loss)) {
+    cost_row(d, "tether drag coefficient C_D,t", k->design.drag_coefficient_tether,
+             v->present ? v->cost.drag_coefficient_tether : no, 1.0);
+    cost_row(d, "power loss [% of the zero-drag power]", k->design.power_loss,
+             v->present ? v->cost.power_loss : no, 100.0);
+  }
+  tt_doc_table_end(d);
+}
+
+/* A row "label | 19.7647 x" (unit NULL: a ratio) or "label | +27.7558 m/s". */
+static void tailoring_row(tt_doc *d, const char *label, double value, double scale,
+                          const char *unit) {
+  if (!isfinite(value)) return;
+  char text[96];
+  if (unit == NULL) snprintf(text, sizeof text, "%.6g x", scale * value);
+  else snprintf(text, sizeof text, "%+.6g %s", scale * value, unit);
+  const char *cells[2] = {label, text};
+  tt_doc_table_row(d, cells, 2);
+}
+
+/* What tailoring buys (energy, critical velocity, arrested snap energy)
+ * and costs (mass, diameter, power), as `tether capacity`'s tailoring:. */
+static void tailoring_table(tt_doc *d, const tt_review *r) {
+  const tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  const char *h[2] = {"tailoring", "against the conventional tether"};
+  tt_doc_table_start(d, "tailoring-table", h, 2);
+  tailoring_row(d, "buys: energy to failure", c->energy_ratio, 1.0, NULL);
+  for (int energy = 0; energy <= 1; ++energy) {
+    for (size_t m = 0; m < k->model_count; ++m) {
+      char label[160];
+      snprintf(label, sizeof label, "buys: %s, %s", energy ? "arrested snap energy" : "critical velocity",
+               k->model[m]->title);
+      tailoring_row(d, label, energy ? c->arrested_added[m] : c->critical_added[m], 1.0,
+                    energy ? "J" : "m/s");
+    }
+  }
+  tailoring_row(d, "costs: mass", c->mass_ratio, 1.0, NULL);
+  tailoring_row(d, "costs: diameter", c->diameter_ratio, 1.0, NULL);
+  tailoring_row(d, "costs: power", c->power_loss_added, 100.0, "points of the zero-drag power");
+  tt_doc_table_end(d);
+}
+
+/* Joins `n` items as "a, b and c" into out. */
+static void join_and(char *out, size_t size, char items[][160], size_t n) {
+  size_t used = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < n && used < size; ++i) {
+    const char *sep = i == 0 ? "" : i + 1 == n ? " and " : ", ";
+    const int w = snprintf(out + used, size - used, "%s%s", sep, items[i]);
+    if (w < 0 || (size_t)w >= size - used) break;
+    used += (size_t)w;
+  }
+}
+
+/* The verdict sentence: what tailoring buys for what it costs, in words
+ * the numbers choose. */
+static void cost_verdict(tt_doc *d, const tt_review *r) {
+  const tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  const tt_conventional *v = &k->conventional;
+  char buys[4][160], costs[4][160];
+  size_t nb = 0, nc = 0;
+  snprintf(c->energy_ratio >= 1 ? buys[nb++] : costs[nc++], 160, "%.3gx the energy",
+           c->energy_ratio);
+  char failing[256] = "";
+  size_t clause = 0;
+  if (c->quoted < k->model_count) {
+    const size_t m = c->quoted;
+    const double vd = k->design_critical[m].critical.critical_mps;
+    const double vc = k->conventional_critical[m].critical.critical_mps;
+    const char *title = k->model[m]->title;
+    if (!(vc > 0) && vd > 0) {
+      snprintf(buys[nb++], 160, "a critical velocity of %.3g m/s (%s) where the conventional "
+               "tether fails the snap at any velocity", vd, title);
+      clause = nb; /* a clause of its own: a comma before what follows */
+      if (2.0 * r->feff >= v->breaking_load_N) {
+        snprintf(failing, sizeof failing, ". The conventional tether cannot take even the step "
+                 "of the steady force: on a massless rod a step of %.0f N doubles to %.0f N, at "
+                 "or above its breaking load of %.0f N (safety factor %.3g%s)",
+                 r->feff, 2.0 * r->feff, v->breaking_load_N, v->safety_factor,
+                 v->safety_factor < 2 ? ", below 2" : "");
+      }
+    } else if (!(vc > 0) && !(vd > 0)) {
+      snprintf(failing, sizeof failing, "; by the %s neither tether survives the snap at any "
+               "velocity", title);
+    } else {
+      snprintf(c->critical_added[m] >= 0 ? buys[nb++] : costs[nc++], 160,
+               "%+.3g m/s of critical velocity (%s)", c->critical_added[m], title);
+    }
+  }
+  snprintf(c->mass_ratio > 1 ? costs[nc++] : buys[nb++], 160, "%.3gx the mass", c->mass_ratio);
+  if (isfinite(c->diameter_ratio)) {
+    snprintf(c->diameter_ratio > 1 ? costs[nc++] : buys[nb++], 160, "%.3gx the diameter",
+             c->diameter_ratio);
+  }
+  if (c->has_power) {
+    snprintf(c->power_loss_added > 0 ? costs[nc++] : buys[nb++], 160,
+             "%.3g points %sof the zero-drag power (%.1f %% against %.1f %%)",
+             100 * fabs(c->power_loss_added), c->power_loss_added > 0 ? "" : "less ",
+             100 * k->design.power_loss, 100 * v->cost.power_loss);
+  }
+  char bought[700], paid[700];
+  join_and(bought, sizeof bought, buys, nb);
+  join_and(paid, sizeof paid, costs, nc);
+  tt_doc_paragraph(d, "Against the conventional tether at equal working load, tailoring %s%s%s%s%s.",
+                   nb ? "buys " : "buys nothing", bought,
+                   nc ? (nb ? (clause == nb ? ", for " : " for ") : " and costs ") : "",
+                   nc ? paid : " at no cost", failing);
+}
+
+static void section_cost(tt_doc *d, const tt_review *r) {
+  const tt_problem *p = r->problem;
+  const tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  const tt_conventional *v = &k->conventional;
+  tt_doc_heading(d, 2, "cost", "System cost");
+  const int from_design = strcmp(c->working_load_from, "system.airborne_force") != 0;
+  if (v->present) {
+    tt_doc_paragraph(d, "The tailored design beside the conventional tether at equal working load "
+                        "(src/MODEL.md section 15): a uniform rod of the primary's material and the "
+                        "design's length %.6g m, of area %.6g m² so that it breaks at %.6g N, the "
+                        "working load of %.6g N times the safety factor %.6g (%s%s). Critical "
+                        "velocities and arrested snap energies are the system's snap, just taut, "
+                        "by every model%s.",
+                     v->cost.length_m, v->area_m2, v->breaking_load_N, c->working_load_N,
+                     c->safety_factor, c->working_load_from,
+                     from_design ? ", as the design section sets them"
+                                 : ": the system's steady traction, the file's design section "
+                                   "setting no working_load",
+                     c->truth_reused ? "; the design's by the truth model is the truth check's "
+                                       "(Tether inertia)" : "");
+  } else {
+    tt_doc_paragraph(d, "There is no conventional tether at equal working load to compare: it "
+                        "needs a primary given by a material and a working load above 0 "
+                        "(design.constraints.working_load or system.airborne_force; here %.6g N "
+                        "from %s). The design's own cost:", c->working_load_N,
+                     c->working_load_from);
+  }
+  if (k->design.has_diameter) {
+    tt_doc_paragraph(d, "Diameters from the fibre area at a packing factor of %.6g "
+                        "(tether.packing_factor; the default %.2g is a braided UHMWPE rope's), "
+                        "connectors not counted.", p->packing_factor, TT_PACKING_FACTOR_DEFAULT);
+  } else {
+    tt_doc_paragraph(d, "The design's elements are given directly, not by a material and an "
+                     "area: its fibre area, diameter, drag and power loss are not known.");
+  }
+  if (p->kite.present) {
+    tt_doc_paragraph(d, "Drag and power (system.kite, the Loyd crosswind model): kite area %.6g "
+                        "m², lift coefficient %.6g, drag coefficient %.6g, tether drag coefficient "
+                        "Cd_cyl %.6g; the power loss is the fraction of the power with a tether "
+                        "of zero drag.", p->kite.area_m2, p->kite.lift_coefficient,
+                     p->kite.drag_coefficient, p->kite.tether_drag_coefficient);
+  }
+  cost_table(d, r);
+  if (v->present) {
+    tailoring_table(d, r);
+    cost_verdict(d, r);
+  }
+  if (c->has_power) {
+    tt_doc_figure(d, "figure-system-cost", "system-cost.svg",
+                  r->pareto != NULL && strcmp(r->pareto->minimized, "power_loss") == 0
+                      ? "What the tether absorbs against the power its drag takes: the tailored "
+                        "design, the conventional tether at equal working load and the Pareto "
+                        "points of the sweep against the power loss."
+                      : "What the tether absorbs against the power its drag takes: the tailored "
+                        "design and the conventional tether at equal working load.");
+  } else {
+    tt_doc_paragraph(d, "The power cost needs a system.kite section (area, lift_coefficient, "
+                        "drag_coefficient%s), so there is no figure of energy against power "
+                        "loss.", k->design.has_diameter ? "" : ", and elements given by "
+                        "material and area");
+  }
+}
+
 static void section_figures(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "figures", "Figures");
   tt_doc_figure(d, "figure-quasi-static", "quasi-static.svg",
@@ -870,6 +1089,7 @@ static void write_documents(tt_doc *d, const tt_review *r, const char *date) {
   section_system(d, r);
   section_comparison(d, r);
   section_inertia(d, r);
+  section_cost(d, r);
   section_figures(d, r);
   if (r->pareto != NULL && r->pareto->row_count > 0) section_pareto(d, r);
   if (r->profile != NULL && r->profile->counts > 0) section_profile(d, r);

@@ -10,7 +10,11 @@
  * time, exact and approximate together); the table of critical velocity,
  * energy to failure, energy gain, peak force and elongation at failure by
  * both models with their differences; with a design: section the
- * constraint table with margins and active constraints; beside a Pareto
+ * constraint table with margins and active constraints; the system cost
+ * (the tailored design beside the conventional tether at equal working
+ * load: diameter, mass, energy, critical velocity and arrested snap
+ * energy by every model, drag and power loss with a system.kite section,
+ * what tailoring buys and costs, and one sentence of it); beside a Pareto
  * result the front as a figure and its table; and a plain-language
  * verdict.
  *
@@ -36,7 +40,10 @@
  * reliability: section reliability.svg and fragility.svg, and with the
  * lumped-mass truth check at the snap velocity lumped-response.svg (the
  * tension at both ends against time beside the massless model's, and the
- * tension envelope along the tether with the breaking loads).  Deterministic apart from the optional
+ * tension envelope along the tether with the breaking loads), and with a
+ * system.kite section system-cost.svg (energy to failure, or beside a
+ * Pareto sweep of critical velocity against power loss the critical
+ * velocity, against the power loss).  Deterministic apart from the optional
  * date line.  Numbers in tables have 6 significant digits. */
 #ifndef TT_REVIEW_H
 #define TT_REVIEW_H

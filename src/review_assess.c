@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "review_cost.h"
 #include "review_truth.h"
 #include "review_verdict.h"
 #include "strength.h"
@@ -104,6 +105,8 @@ double tt_review_quantity_unit(const char *quantity, const char **label) {
       {"energy_quantile", "lower quantile of the energy to failure [MJ]", 1e-6},
       {"critical_velocity_quantile", "lower quantile of the critical velocity [m/s]", 1.0},
       {"arrested_snap_energy", "arrested snap energy [MJ]", 1e-6},
+      {"power_loss", "power loss [% of the zero-drag power]", 100.0},
+      {"diameter", "diameter [mm]", 1e3},
   };
   for (size_t k = 0; k < sizeof units / sizeof *units; ++k) {
     if (strcmp(quantity, units[k].name) == 0) {
@@ -507,6 +510,8 @@ static double reviewed_value(const tt_review *r, const char *quantity) {
   if (strcmp(quantity, "elongation_at_failure") == 0) return r->capacity.elongation_at_failure_m;
   if (strcmp(quantity, "energy_to_failure") == 0) return r->capacity.energy_to_failure_J;
   if (strcmp(quantity, "critical_velocity") == 0) return r->critical_exact;
+  if (strcmp(quantity, "power_loss") == 0) return r->cost.comparison.design.power_loss;
+  if (strcmp(quantity, "diameter") == 0) return r->cost.comparison.design.diameter_m;
   if (r->mc.samples > 0 && strcmp(quantity, "energy_quantile") == 0) {
     return r->mc.energy_to_failure.quantile;
   }
@@ -681,6 +686,9 @@ tt_status tt_review_assess(const tt_problem *problem, const tt_review_inputs *in
   assess_approx(r);
   if ((s = assess_lumped(r)) != TT_OK) return s;
   if ((s = tt_review_assess_truth(r)) != TT_OK) return s;
+  if ((s = tt_review_assess_cost(r)) != TT_OK) {
+    return tt_diag_set(diag, s, problem->path, 0, 0, "out of memory assessing the system cost");
+  }
   if ((s = assess_cases(r)) != TT_OK) return s;
   assess_case_verdict(r);
   if (inputs->design != NULL && inputs->design->present) {

@@ -32,6 +32,7 @@
 #include "review_lumped.h"
 #include "status.h"
 #include "study.h"
+#include "system_cost.h"
 
 /* The velocities just below and above the critical one the review shows,
  * as factors of it. */
@@ -165,6 +166,26 @@ typedef struct {
   tt_check_status overall; /* FAIL, NOT_ESTABLISHED or PASS (warnings pass) */
 } tt_review_verdict;
 
+/* The system cost (review_cost.h): the tailored design beside the
+ * conventional tether at equal working load (system_cost.h, MODEL.md
+ * section 15), with what tailoring buys and costs. */
+typedef struct {
+  tt_cost_comparison comparison;   /* every registered model, in tt_model_types' order */
+  double working_load_N, safety_factor; /* tt_design_working_load() */
+  const char *working_load_from;   /* "design.constraints.working_load", "system.airborne_force" */
+  /* the comparison's entry of the review's truth model (model_count: none),
+   * and of the model the verdict sentence quotes (the truth model where it
+   * answered for both tethers, else the reference model) */
+  size_t truth, quoted;
+  int truth_reused;                /* the design's truth critical velocity is the truth check's */
+  int has_power;                   /* system.kite and both diameters: the power losses are known */
+  double energy_ratio;             /* design / conventional energy to failure (NaN: no conventional) */
+  double mass_ratio, diameter_ratio; /* NaN where unknown */
+  double power_loss_added;         /* design - conventional, a fraction (NaN without has_power) */
+  double critical_added[TT_COST_MODELS_MAX]; /* design - conventional, per model (NaN: either unanswered) */
+  double arrested_added[TT_COST_MODELS_MAX];
+} tt_review_cost;
+
 /* A row of a table comparing two models: its label, the values, the
  * relative difference (tt_review_relative: may be infinite). */
 typedef struct {
@@ -271,6 +292,9 @@ typedef struct {
    * [m/s] at TT_REVIEW_CURVE_POINTS evenly spaced probabilities */
   double energy_curve[TT_REVIEW_CURVE_POINTS], critical_curve[TT_REVIEW_CURVE_POINTS];
   double curve_probability[TT_REVIEW_CURVE_POINTS];
+
+  /* the system cost (review_cost.h) */
+  tt_review_cost cost;
 
   /* a Pareto front beside it */
   const tt_pareto_table *pareto; /* NULL: none */

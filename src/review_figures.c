@@ -327,6 +327,65 @@ static tt_status figure_lumped(const tt_review *r, const char *folder, tt_diag *
   return status;
 }
 
+/* The system cost: what the tether absorbs (its energy to failure, or
+ * with a Pareto sweep of critical velocity against power loss its
+ * critical velocity by the truth model) against the power loss, for the
+ * design, the conventional tether at equal working load and the sweep's
+ * points. */
+static tt_status figure_cost(const tt_review *r, const char *folder, tt_diag *diag) {
+  const tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  const tt_pareto_table *t = r->pareto;
+  int sweep = t != NULL && t->row_count > 0 && strcmp(t->minimized, "power_loss") == 0;
+  int by_velocity = sweep && strcmp(t->maximized, "critical_velocity") == 0;
+  /* the truth model's velocities, or the reference's where it did not
+   * answer (neither: the energies, without the sweep's velocities) */
+  size_t m = c->truth;
+  if (m >= k->model_count || k->design_critical[m].status != TT_OK) m = c->quoted;
+  if (by_velocity && m >= k->model_count) sweep = by_velocity = 0;
+  double design_x = 100 * k->design.power_loss, conventional_x = 100 * k->conventional.cost.power_loss;
+  double design_y = 1e-6 * r->capacity.energy_to_failure_J;
+  double conventional_y = 1e-6 * k->conventional.energy_to_failure_J;
+  char y_label[160];
+  snprintf(y_label, sizeof y_label, "energy to failure [MJ]");
+  if (by_velocity) {
+    design_y = k->design_critical[m].critical.critical_mps;
+    conventional_y = k->conventional_critical[m].critical.critical_mps;
+    snprintf(y_label, sizeof y_label, "critical velocity [m/s], %s", k->model[m]->title);
+  }
+  const size_t n = sweep ? t->row_count : 0;
+  double *x = malloc((n + 1) * sizeof *x), *y = malloc((n + 1) * sizeof *y);
+  if (x == NULL || y == NULL) {
+    free(x);
+    free(y);
+    return tt_diag_set(diag, TT_ERR_NOMEM, folder, 0, 0, "out of memory");
+  }
+  const char *unused;
+  const double sy = sweep ? tt_review_quantity_unit(t->maximized, &unused) : 1.0;
+  for (size_t i = 0; i < n; ++i) {
+    x[i] = 100 * t->rows[i].minimized;
+    y[i] = sy * t->rows[i].maximized;
+  }
+  double join_x[2] = {conventional_x, design_x}, join_y[2] = {conventional_y, design_y};
+  tt_series series[4];
+  size_t count = 0;
+  if (n > 0) series[count++] = (tt_series){x, y, n, "Pareto front (pareto.csv)", TT_LINE_SECOND};
+  if (isfinite(conventional_x) && isfinite(conventional_y)) {
+    series[count++] = (tt_series){join_x, join_y, 2, "from the conventional tether to the design",
+                                  TT_LINE_THIRD};
+    series[count++] = (tt_series){join_x, join_y, 1, "conventional tether, equal working load",
+                                  TT_MARKER_DOT};
+  }
+  series[count++] = (tt_series){join_x + 1, join_y + 1, 1, "the reviewed design", TT_MARKER_CIRCLE};
+  tt_panel panel = {by_velocity ? "Critical velocity against the power the tether's drag takes"
+                                : "Energy absorbed against the power the tether's drag takes",
+                    "power loss [% of the zero-drag power]", y_label, series, count};
+  const tt_status status = write_svg(folder, "system-cost.svg", &panel, 1, diag);
+  free(x);
+  free(y);
+  return status;
+}
+
 tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_diag *diag) {
   tt_status status = figure_quasi_static(r, folder, diag);
   if (status == TT_OK && r->snap_count > 0) {
@@ -345,5 +404,6 @@ tt_status tt_review_figures_write(const tt_review *r, const char *folder, tt_dia
   if (status == TT_OK && r->lumped_response.present && r->snap_count > 0) {
     status = figure_lumped(r, folder, diag);
   }
+  if (status == TT_OK && r->cost.has_power) status = figure_cost(r, folder, diag);
   return status;
 }

@@ -3,7 +3,8 @@
  * a snap velocity), snap-critical.svg, pareto-front.svg (with a Pareto
  * table), profile.svg (with feasible profile rows), reliability.svg and
  * fragility.svg (with a reliability section), lumped-response.svg (with
- * the truth model's response at the snap velocity).  Nothing here runs a model:
+ * the truth model's response at the snap velocity), system-cost.svg (with
+ * the power losses of a system.kite section).  Nothing here runs a model:
  * the curves are the record's. */
 #ifndef TT_REVIEW_FIGURES_H
 #define TT_REVIEW_FIGURES_H

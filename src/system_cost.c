@@ -110,6 +110,25 @@ void tt_conventional_equal_load(const tt_problem *problem, const tt_chain *chain
   rod->has_connector = 0;
 }
 
+tt_status tt_cost_arrested_snap_energy(const tt_model *model, const tt_chain *chain,
+                                       const tt_strengths *strengths, const tt_system *system,
+                                       double critical_mps, double *energy_J) {
+  const double v = critical_mps;
+  if (!(v > 0)) {
+    *energy_J = 0.0; /* the steady force alone fails it */
+    return TT_OK;
+  }
+  tt_snap_setup at;
+  tt_snap_summary summary;
+  tt_status status = tt_snap_setup_init(&at, chain, strengths, system, v, NULL);
+  if (status == TT_OK) status = tt_model_summary(model, &at, &summary);
+  if (status == TT_OK) {
+    *energy_J = 0.5 * tt_system_reduced_mass(system) * v * v +
+                tt_system_effective_force(system) * summary.max_elongation_m;
+  }
+  return status;
+}
+
 tt_status tt_cost_critical_of(const tt_model_type *type, const tt_chain *chain,
                               const tt_strengths *strengths, const tt_system *system,
                               const tt_model_settings *settings, tt_cost_critical *out) {
@@ -122,18 +141,9 @@ tt_status tt_cost_critical_of(const tt_model_type *type, const tt_chain *chain,
   tt_snap_setup setup;
   if (status == TT_OK) status = tt_snap_setup_init(&setup, chain, strengths, system, 1.0, NULL);
   if (status == TT_OK) status = tt_model_critical_of(&model, &setup, &out->critical);
-  const double v = out->critical.critical_mps;
-  if (status == TT_OK && !(v > 0)) {
-    out->arrested_snap_energy_J = 0.0; /* the steady force alone fails it */
-  } else if (status == TT_OK) {
-    tt_snap_setup at;
-    tt_snap_summary summary;
-    status = tt_snap_setup_init(&at, chain, strengths, system, v, NULL);
-    if (status == TT_OK) status = tt_model_summary(&model, &at, &summary);
-    if (status == TT_OK) {
-      out->arrested_snap_energy_J = 0.5 * tt_system_reduced_mass(system) * v * v +
-                                    tt_system_effective_force(system) * summary.max_elongation_m;
-    }
+  if (status == TT_OK) {
+    status = tt_cost_arrested_snap_energy(&model, chain, strengths, system,
+                                          out->critical.critical_mps, &out->arrested_snap_energy_J);
   }
   tt_model_release(&model);
   out->status = status;

@@ -109,6 +109,17 @@ typedef struct {
   double arrested_snap_energy_J;
 } tt_cost_critical;
 
+/* The arrested snap energy 1/2 mu v^2 + Feff d_c of `chain` (with
+ * `strengths`, may be NULL) under `system` at its critical velocity
+ * `critical_mps` by `model` (prepared for that chain), d_c the largest
+ * elongation of its response there, the snap just taut; 0 when
+ * critical_mps is not > 0 (the steady force alone fails it).  A caller
+ * that already knows the critical velocity (the review's truth check)
+ * asks for this alone.  Returns TT_OK or the model's status. */
+tt_status tt_cost_arrested_snap_energy(const tt_model *model, const tt_chain *chain,
+                                       const tt_strengths *strengths, const tt_system *system,
+                                       double critical_mps, double *energy_J);
+
 /* The critical velocity of `chain` (with `strengths`, may be NULL) under
  * `system`, the snap just taut, by model `type` at its settings in
  * `settings` (may be NULL), into `out` (out->status says how it went;

@@ -52,7 +52,8 @@ def check(ok, text):
 # the files of one module split by concern (their headers are internal to it)
 PARTS = {"optimize_job": "optimize", "optimize_profile": "optimize", "optimize_recheck": "optimize",
          "optimize_truth": "optimize", "reliability_truth": "reliability",
-         "review_truth": "review_assess", "review_verdict": "review_assess"}
+         "review_truth": "review_assess", "review_verdict": "review_assess",
+         "review_cost": "review_assess"}
 
 
 def module_of(path):
