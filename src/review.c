@@ -776,6 +776,12 @@ static void section_cost(tt_doc *d, const tt_review *r) {
                         "from %s). The design's own cost:", c->working_load_N,
                      c->working_load_from);
   }
+  const tt_cost_critical *truth = c->truth < k->model_count ? &k->design_critical[c->truth] : NULL;
+  if (truth != NULL && truth->status != TT_OK) {
+    tt_doc_paragraph(d, "The design's critical velocity or arrested snap energy by the %s is not "
+                        "known: %s.", r->truth->title,
+                     r->has_lumped ? tt_status_str(truth->status) : r->lumped_reason);
+  }
   if (k->design.has_diameter) {
     tt_doc_paragraph(d, "Diameters from the fibre area at a packing factor of %.6g "
                         "(tether.packing_factor; the default %.2g is a braided UHMWPE rope's), "
