@@ -346,12 +346,13 @@ static tt_status figure_cost(const tt_review *r, const char *folder, tt_diag *di
   double design_x = 100 * k->design.power_loss, conventional_x = 100 * k->conventional.cost.power_loss;
   double design_y = 1e-6 * r->capacity.energy_to_failure_J;
   double conventional_y = 1e-6 * k->conventional.energy_to_failure_J;
-  char y_label[160];
-  snprintf(y_label, sizeof y_label, "energy to failure [MJ]");
+  char title[200];
+  snprintf(title, sizeof title, "Energy absorbed against the power the tether's drag takes");
   if (by_velocity) {
     design_y = k->design_critical[m].critical.critical_mps;
     conventional_y = k->conventional_critical[m].critical.critical_mps;
-    snprintf(y_label, sizeof y_label, "critical velocity [m/s], %s", k->model[m]->title);
+    snprintf(title, sizeof title, "Critical velocity (%s) against the power the tether's drag takes",
+             k->model[m]->title);
   }
   const size_t n = sweep ? t->row_count : 0;
   double *x = malloc((n + 1) * sizeof *x), *y = malloc((n + 1) * sizeof *y);
@@ -377,9 +378,8 @@ static tt_status figure_cost(const tt_review *r, const char *folder, tt_diag *di
                                   TT_MARKER_DOT};
   }
   series[count++] = (tt_series){join_x + 1, join_y + 1, 1, "the reviewed design", TT_MARKER_CIRCLE};
-  tt_panel panel = {by_velocity ? "Critical velocity against the power the tether's drag takes"
-                                : "Energy absorbed against the power the tether's drag takes",
-                    "power loss [% of the zero-drag power]", y_label, series, count};
+  tt_panel panel = {title, "power loss [% of the zero-drag power]",
+                    by_velocity ? "critical velocity [m/s]" : "energy to failure [MJ]", series, count};
   const tt_status status = write_svg(folder, "system-cost.svg", &panel, 1, diag);
   free(x);
   free(y);

@@ -151,7 +151,8 @@ for maximized in energy_to_failure critical_velocity; do
   grep -q "Pareto front" <<<"$text" && pass "$maximized: the Pareto points are drawn" ||
     fail "$maximized: no Pareto points in the figure"
 done
-grep -q "critical velocity \[m/s\], lumped-mass model" <<<"$(legend "$scratch/critical_velocity/system-cost.svg")" &&
+text=$(legend "$scratch/critical_velocity/system-cost.svg")
+grep -q "^critical velocity \[m/s\]$" <<<"$text" && grep -q "^Critical velocity (lumped-mass model)" <<<"$text" &&
   pass "a critical_velocity front: the y axis is the lumped-mass critical velocity" ||
   fail "a critical_velocity front: the y axis is not the critical velocity"
 grep -q "energy to failure \[MJ\]" <<<"$(legend "$scratch/energy_to_failure/system-cost.svg")" &&
