@@ -123,6 +123,7 @@ add_library(tethercore STATIC
   src/reliability_report.c
   src/optimize_report.c
   src/problem_write.c
+  src/awesio.c
   src/pareto.c
   src/pareto_report.c
   src/figure.c
@@ -166,7 +167,8 @@ add_library(tethercli OBJECT
   src/cli/cmd_simulate.c
   src/cli/cmd_critical.c
   src/cli/cmd_bench.c
-  src/cli/cmd_keys.c)
+  src/cli/cmd_keys.c
+  src/cli/cmd_awesio.c)
 target_link_libraries(tethercli PRIVATE tethercore tether_warnings tether_sanitizers)
 
 if(TETHER_MPI)

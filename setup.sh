@@ -4,7 +4,7 @@
 # quick start and .ci/run both call it.
 set -eu
 packages="build-essential cmake pkg-config libnlopt-dev libyaml-dev libgsl-dev libplplot-dev
-libxml2-utils chromium python3 python3-yaml"
+libxml2-utils chromium python3 python3-yaml python3-jsonschema"
 if [ "$(id -u)" -eq 0 ]; then
   as_root=""
 else

@@ -790,9 +790,8 @@ static tt_status load_tether(tt_schema *ctx, yaml_node_t *map, tt_problem *probl
 
 /* `parts` (plausibility.h) gains each physical section the problem holds
  * whole, for the warnings of a file that fails further on. */
-static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *study,
-                               unsigned *parts) {
-  yaml_node_t *root = yaml_document_get_root_node(ctx->doc);
+static tt_status load_document(tt_schema *ctx, yaml_node_t *root, tt_problem *problem,
+                               tt_study *study, unsigned *parts) {
   if (root == NULL) {
     return tt_diag_set(ctx->diag, TT_ERR_SCHEMA, ctx->path, 1, 1,
                        "the file is empty: a problem needs at least name, system and tether");
@@ -843,6 +842,33 @@ static tt_status load_document(tt_schema *ctx, tt_problem *problem, tt_study *st
   return TT_OK;
 }
 
+/* What a problem holds before its file is read. */
+static void problem_defaults(tt_problem *problem) {
+  problem->primary_spec.material_index = -1;
+  problem->secondary_spec.material_index = -1;
+  problem->connector_spec.material_index = -1;
+  problem->system.station_mass_kg = INFINITY;
+}
+
+tt_status tt_problem_load_node(tt_schema *ctx, yaml_node_t *root, tt_problem **out) {
+  *out = NULL;
+  tt_problem *problem = calloc(1, sizeof *problem);
+  if (problem == NULL || (problem->path = strdup(ctx->path)) == NULL) {
+    free(problem);
+    return tt_diag_set(ctx->diag, TT_ERR_NOMEM, ctx->path, 0, 0, "out of memory");
+  }
+  problem_defaults(problem);
+  tt_study study;
+  tt_study_init(&study);
+  unsigned parts = 0;
+  if (load_document(ctx, root, problem, &study, &parts) != TT_OK) {
+    tt_problem_destroy(problem);
+    return ctx->diag->code;
+  }
+  *out = problem;
+  return TT_OK;
+}
+
 tt_status tt_problem_load(const char *path, tt_problem **out, tt_study *study, tt_diag *diag) {
   return tt_problem_load_warned(path, out, study, diag, NULL, 0, NULL);
 }
@@ -881,11 +907,8 @@ tt_status tt_problem_load_warned(const char *path, tt_problem **out, tt_study *s
     } else {
       have_doc = 1;
       ctx.doc = &doc;
-      problem->primary_spec.material_index = -1;
-      problem->secondary_spec.material_index = -1;
-      problem->connector_spec.material_index = -1;
-      problem->system.station_mass_kg = INFINITY;
-      load_document(&ctx, problem, &loaded, &parts);
+      problem_defaults(problem);
+      load_document(&ctx, yaml_document_get_root_node(&doc), problem, &loaded, &parts);
       if (local.code == TT_OK) {
         /* A second document is not part of a problem. */
         yaml_document_t extra;

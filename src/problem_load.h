@@ -24,6 +24,14 @@ tt_status tt_problem_load_warned(const char *path, tt_problem **out, struct tt_s
                                  tt_diag *diag, tt_warning *warnings, size_t max,
                                  size_t *count);
 
+/* A problem embedded in another YAML file (awesio.h): reads mapping
+ * `root` of the document ctx->doc (ctx->path names the file) as a whole
+ * problem file would be read, all or nothing, its study sections checked
+ * and dropped.  On success TT_OK and a new problem in *out (owned by the
+ * caller; its sha256 empty); otherwise *out is NULL and ctx->diag holds
+ * the first error, at its place in that file. */
+tt_status tt_problem_load_node(tt_schema *ctx, yaml_node_t *root, tt_problem **out);
+
 /* The top level of a problem file: its own rows, then one mapping row for
  * every model's own section (model.h), built into `out` (which must not
  * move while out->table is used: it points into out->rows). */

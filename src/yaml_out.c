@@ -126,6 +126,44 @@ void tt_yaml_out_begin_map(tt_yaml_out *out, const char *key) {
   emit(out, &event);
 }
 
+/* One node of `doc` and all below it, each scalar in the style it was
+ * read in. */
+static void replay(tt_yaml_out *out, yaml_document_t *doc, const yaml_node_t *node) {
+  yaml_event_t event;
+  if (out->failed || node == NULL) return;
+  int made = 0;
+  if (node->type == YAML_SCALAR_NODE) {
+    made = yaml_scalar_event_initialize(&event, NULL, NULL, node->data.scalar.value,
+                                        (int)node->data.scalar.length, 1, 1,
+                                        node->data.scalar.style);
+    if (made) emit(out, &event);
+  } else if (node->type == YAML_SEQUENCE_NODE) {
+    made = yaml_sequence_start_event_initialize(&event, NULL, NULL, 1, node->data.sequence.style);
+    if (made) emit(out, &event);
+    for (yaml_node_item_t *item = node->data.sequence.items.start;
+         made && item < node->data.sequence.items.top; ++item) {
+      replay(out, doc, yaml_document_get_node(doc, *item));
+    }
+    if (made && (made = yaml_sequence_end_event_initialize(&event))) emit(out, &event);
+  } else if (node->type == YAML_MAPPING_NODE) {
+    made = yaml_mapping_start_event_initialize(&event, NULL, NULL, 1, node->data.mapping.style);
+    if (made) emit(out, &event);
+    for (yaml_node_pair_t *pair = node->data.mapping.pairs.start;
+         made && pair < node->data.mapping.pairs.top; ++pair) {
+      replay(out, doc, yaml_document_get_node(doc, pair->key));
+      replay(out, doc, yaml_document_get_node(doc, pair->value));
+    }
+    if (made && (made = yaml_mapping_end_event_initialize(&event))) emit(out, &event);
+  }
+  if (!made) out->failed = 1;
+}
+
+void tt_yaml_out_node(tt_yaml_out *out, const char *key, yaml_document_t *doc,
+                      const yaml_node_t *node) {
+  scalar(out, key, 1);
+  replay(out, doc, node);
+}
+
 void tt_yaml_out_end_map(tt_yaml_out *out) {
   yaml_event_t event;
   yaml_mapping_end_event_initialize(&event);
@@ -162,6 +200,12 @@ void tt_yaml_out_begin_block_list(tt_yaml_out *out, const char *key) {
 void tt_yaml_out_begin_item(tt_yaml_out *out) {
   yaml_event_t event;
   yaml_mapping_start_event_initialize(&event, NULL, NULL, 1, YAML_FLOW_MAPPING_STYLE);
+  emit(out, &event);
+}
+
+void tt_yaml_out_begin_block_item(tt_yaml_out *out) {
+  yaml_event_t event;
+  yaml_mapping_start_event_initialize(&event, NULL, NULL, 1, YAML_BLOCK_MAPPING_STYLE);
   emit(out, &event);
 }
 

@@ -39,6 +39,12 @@ void tt_yaml_out_raw(tt_yaml_out *out, const char *key, const char *plain_text);
 void tt_yaml_out_begin_map(tt_yaml_out *out, const char *key);
 void tt_yaml_out_end_map(tt_yaml_out *out);
 
+/* `node` of the parsed document `doc` and everything below it under
+ * `key`, each scalar, mapping and sequence in the style it was read in
+ * (a document embedded in another: awesio.h). */
+void tt_yaml_out_node(tt_yaml_out *out, const char *key, yaml_document_t *doc,
+                      const yaml_node_t *node);
+
 /* Opens a flow sequence of numbers under `key`. */
 void tt_yaml_out_begin_list(tt_yaml_out *out, const char *key);
 void tt_yaml_out_list_double(tt_yaml_out *out, double value);
@@ -49,6 +55,8 @@ void tt_yaml_out_end_list(tt_yaml_out *out);
  * tt_yaml_out_end_list(). */
 void tt_yaml_out_begin_block_list(tt_yaml_out *out, const char *key);
 void tt_yaml_out_begin_item(tt_yaml_out *out);
+/* The same item as a block mapping, for items of many keys. */
+void tt_yaml_out_begin_block_item(tt_yaml_out *out);
 
 /* A block sequence of strings under `key` (an empty one as []). */
 void tt_yaml_out_string_list(tt_yaml_out *out, const char *key, const char *const *values,

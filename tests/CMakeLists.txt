@@ -193,6 +193,15 @@ if(NOT TETHER_SANITIZE)
   tether_light_test(truth_steer ${CMAKE_SOURCE_DIR} TETHER_TEST_LIGHT=1
                     python3 ${tests_dir}/truth_steer.py $<TARGET_FILE:tether>)
 endif()
+# awesIO export and import (src/awesio.h, src/MODEL.md section 16): the round
+# trip, the schema's own rules (skipped, 77, only without python3-jsonschema)
+# and the located errors of malformed files.
+foreach(mode roundtrip schema errors)
+  add_test(NAME awesio_${mode} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/awesio_check.py
+           $<TARGET_FILE:tether> ${mode})
+  set_tests_properties(awesio_${mode} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       SKIP_RETURN_CODE 77)
+endforeach()
 add_test(NAME tier_check COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tier_check.py ${CMAKE_BINARY_DIR})
 # the longest first when -j runs them (ctest's own timings do not exist
 # on a fresh build): about their seconds on a quiet 2-core machine

@@ -33,6 +33,7 @@ int tt_cmd_pareto(int argc, char **argv);
 int tt_cmd_review(int argc, char **argv);
 int tt_cmd_reliability(int argc, char **argv);
 int tt_cmd_keys(int argc, char **argv);
+int tt_cmd_awesio(int argc, char **argv);
 
 /* `tether reliability FILE` with its options (samples 0: the section's;
  * threads 0: OpenMP's default; model NULL: the section's reliability.model,

@@ -23,6 +23,7 @@ static const command_entry commands[] = {
     {"critical", tt_cmd_critical, "critical snap velocity: the smallest that breaks the tether"},
     {"compare", tt_cmd_compare, "approximate against exact model over cells and velocities"},
     {"bench", tt_cmd_bench, "time repeated summary evaluations of a model"},
+    {"awesio", tt_cmd_awesio, "awesIO system file of the tether: export, import"},
     {"keys", tt_cmd_keys, "the problem-file reference, problems/README.md (Markdown)"},
 };
 
