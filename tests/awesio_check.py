@@ -246,6 +246,29 @@ def roundtrip(tmp):
         ok = import_(c3, pc3)[0] and export(pc3, a3)[0]
         ok, why = fields_close(v2, conventional(load(a3)), v2.keys()) if ok else (False, "(failed)")
         check(ok, "%s: a second conventional pass is a fixed point %s" % (label, why))
+    upstream(tmp)
+
+
+def upstream(tmp):
+    """The upstream example with the breaking load it lacks: a loadable
+    problem of its masses, and its rope's properties back on export."""
+    doc = load(EXAMPLE)
+    doc["components"]["tethers"][0]["structure"]["material"]["min_breaking_strength"] = 14000.0
+    src, prob, out = (os.path.join(tmp, "upstream" + s) for s in (".yml", "-p.yaml", "-a.yaml"))
+    dump(doc, src)
+    ok = import_(src, prob)[0] and run("check", prob).returncode == 0 and export(prob, out)[0]
+    check(ok, "the upstream example with a min_breaking_strength imports, checks and exports")
+    if not ok:
+        return
+    p, again = load(prob), conventional(load(out))
+    check(p["system"]["airborne_mass"] == 22.8 and math.isinf(p["system"]["station_mass"]) and
+          p["system"]["airborne_force"] == 8200.0 and p["tether"]["cells"] == 1,
+          "its system: kite 22.8 kg, a fixed anchor (station mass 0), 8200 N")
+    s = doc["components"]["tethers"][0]["structure"]
+    want = {"length": s["length"], "diameter": s["diameter"], "density": s["density"],
+            "youngs_modulus": s["material"]["youngs_modulus"], "min_breaking_strength": 14000.0}
+    ok, why = fields_close(again, want, want.keys())
+    check(ok, "its rope comes back to 1e-12 %s" % why)
 
 
 def schema(tmp):
