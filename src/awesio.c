@@ -12,6 +12,7 @@
  * which a reader ignores (the awesIO conventions). */
 #include "awesio.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -558,6 +559,13 @@ static tt_status read_document(tt_schema *ctx, tt_problem **out, int *exact) {
 tt_status tt_awesio_read(const char *path, tt_problem **out, int *exact, tt_diag *diag) {
   *out = NULL;
   *exact = 0;
+  /* said as the awesIO file it is, not as the problem file the reader names */
+  FILE *probe = fopen(path, "rb");
+  if (probe == NULL) {
+    return tt_diag_set(diag, TT_ERR_IO, path, 0, 0, "cannot open the awesIO file: %s",
+                       strerror(errno));
+  }
+  fclose(probe);
   unsigned char *data = NULL;
   size_t length = 0;
   tt_status status = tt_schema_read_file(path, &data, &length, diag);
