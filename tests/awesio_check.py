@@ -111,6 +111,12 @@ def problems():
                         "secondary": {"material": "fibre%d" % i, "area": as_, "length": ls}}}
         if conn is not None:
             p["tether"]["connector"] = {"material": "fibre%d" % i, "area": conn[0], "length": conn[1]}
+        if i == 3:  # what only the extension carries: scatter, damping, a model section, a case
+            p["tether"]["scatter"] = {"weibull_modulus": 25, "seed": 11}
+            p["materials"]["fibre3"]["retardation_time"] = 2e-6
+            p["lumped"] = {"segments_per_element": 2, "initial_velocity": "rest"}
+            p["load_cases"] = [{"name": "gust", "snap_velocity": 12, "airborne_force": 3e4,
+                                "initial_state": "tensioned"}]
         if i % 2 == 0:
             p["system"]["kite"] = {"area": 20.0 + 10 * i, "lift_coefficient": 0.9,
                                    "drag_coefficient": 0.1 + 0.02 * i,
