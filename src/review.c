@@ -602,11 +602,15 @@ static const char *cost_number(char *out, size_t size, double value, double scal
   return out;
 }
 
-static void cost_row(tt_doc *d, const char *label, double design, double conventional, double scale) {
-  char a[64], b[64];
-  const char *cells[3] = {label, cost_number(a, sizeof a, design, scale),
-                          cost_number(b, sizeof b, conventional, scale)};
-  tt_doc_table_row(d, cells, 3);
+/* A row of the design, the conventional tether at equal working load and
+ * (columns 4) the one of the design's diameter. */
+static void cost_row(tt_doc *d, size_t columns, const char *label, double design,
+                     double conventional, double equal_diameter, double scale) {
+  char a[64], b[64], e[64];
+  const char *cells[4] = {label, cost_number(a, sizeof a, design, scale),
+                          cost_number(b, sizeof b, conventional, scale),
+                          cost_number(e, sizeof e, equal_diameter, scale)};
+  tt_doc_table_row(d, cells, columns);
 }
 
 /* A model's critical velocity or arrested snap energy (NaN: no answer). */
@@ -615,45 +619,59 @@ static double cost_critical(const tt_cost_critical *c, int energy) {
   return energy ? c->arrested_snap_energy_J : c->critical.critical_mps;
 }
 
-/* The design beside the conventional tether, quantity by quantity. */
+/* The design beside the conventional tether, quantity by quantity (and
+ * beside the rod of its own diameter, where it has one). */
 static void cost_table(tt_doc *d, const tt_review *r) {
   const tt_cost_comparison *k = &r->cost.comparison;
-  const tt_conventional *v = &k->conventional;
+  const tt_conventional *v = &k->conventional, *e = &k->equal_diameter;
   const double no = NAN;
-  const char *h[3] = {"quantity", "tailored design", "conventional, equal working load"};
-  tt_doc_table_start(d, "cost-table", h, 3);
-  cost_row(d, "diameter [mm]", k->design.diameter_m, v->present ? v->cost.diameter_m : no, 1e3);
-  cost_row(d, "mass [kg]", k->design.mass_kg, v->present ? v->cost.mass_kg : no, 1.0);
-  cost_row(d, "mass per length [kg/m]", k->design.mass_per_length_kgpm,
-           v->present ? v->cost.mass_per_length_kgpm : no, 1.0);
-  cost_row(d, "energy to failure [J]", r->capacity.energy_to_failure_J,
-           v->present ? v->energy_to_failure_J : no, 1.0);
+  const size_t n = e->present ? 4 : 3;
+  const char *h[4] = {"quantity", "tailored design", "conventional, equal working load",
+                      "conventional, equal diameter"};
+  tt_doc_table_start(d, "cost-table", h, n);
+#define COST_ROW(label, design, of, scale)                                                     \
+  cost_row(d, n, label, design, v->present ? v->of : no, e->present ? e->of : no, scale)
+  COST_ROW("diameter [mm]", k->design.diameter_m, cost.diameter_m, 1e3);
+  COST_ROW("breaking load [N] (design: first break)", r->capacity.first_break_force_N,
+           breaking_load_N, 1.0);
+  COST_ROW("mass [kg]", k->design.mass_kg, cost.mass_kg, 1.0);
+  COST_ROW("mass per length [kg/m]", k->design.mass_per_length_kgpm, cost.mass_per_length_kgpm,
+           1.0);
+  COST_ROW("energy to failure [J]", r->capacity.energy_to_failure_J, energy_to_failure_J, 1.0);
   for (int energy = 0; energy <= 1; ++energy) {
     for (size_t m = 0; m < k->model_count; ++m) {
       char label[160];
       snprintf(label, sizeof label, "%s, %s", energy ? "arrested snap energy [J]"
                                                      : "critical velocity [m/s]", k->model[m]->title);
-      cost_row(d, label, cost_critical(&k->design_critical[m], energy),
-               v->present ? cost_critical(&k->conventional_critical[m], energy) : no, 1.0);
+      cost_row(d, n, label, cost_critical(&k->design_critical[m], energy),
+               v->present ? cost_critical(&k->conventional_critical[m], energy) : no,
+               e->present ? cost_critical(&k->equal_diameter_critical[m], energy) : no, 1.0);
     }
   }
   if (isfinite(k->design.power_loss)) {
-    cost_row(d, "tether drag coefficient C_D,t", k->design.drag_coefficient_tether,
-             v->present ? v->cost.drag_coefficient_tether : no, 1.0);
-    cost_row(d, "power loss [% of the zero-drag power]", k->design.power_loss,
-             v->present ? v->cost.power_loss : no, 100.0);
+    COST_ROW("tether drag coefficient C_D,t", k->design.drag_coefficient_tether,
+             cost.drag_coefficient_tether, 1.0);
+    COST_ROW("power loss [% of the zero-drag power]", k->design.power_loss, cost.power_loss,
+             100.0);
   }
+#undef COST_ROW
   tt_doc_table_end(d);
 }
 
-/* A row "label | 19.7647 x" (unit NULL: a ratio) or "label | +27.7558 m/s". */
+/* A row "label | 19.7647 x" (unit NULL: a ratio) or "label | 27.7558 m/s"
+ * (a difference, its magnitude: a "buys: ..." label whose difference is
+ * negative reads "costs: ..."). */
 static void tailoring_row(tt_doc *d, const char *label, double value, double scale,
                           const char *unit) {
   if (!isfinite(value)) return;
-  char text[96];
+  char text[96], named[200];
   if (unit == NULL) snprintf(text, sizeof text, "%.6g x", scale * value);
-  else snprintf(text, sizeof text, "%+.6g %s", scale * value, unit);
-  const char *cells[2] = {label, text};
+  else snprintf(text, sizeof text, "%.6g %s", scale * fabs(value), unit);
+  snprintf(named, sizeof named, "%s", label);
+  if (unit != NULL && value < 0 && strncmp(label, "buys: ", 6) == 0) {
+    snprintf(named, sizeof named, "costs: %s", label + 6);
+  }
+  const char *cells[2] = {named, text};
   tt_doc_table_row(d, cells, 2);
 }
 
@@ -723,9 +741,12 @@ static void cost_verdict(tt_doc *d, const tt_review *r) {
     } else if (!(vc > 0) && !(vd > 0)) {
       snprintf(failing, sizeof failing, "; by the %s neither tether survives the snap at any "
                "velocity", title);
+    } else if (c->critical_added[m] >= 0) {
+      snprintf(buys[nb++], 160, "%.3g m/s more critical velocity (%s)", c->critical_added[m],
+               title);
     } else {
-      snprintf(c->critical_added[m] >= 0 ? buys[nb++] : costs[nc++], 160,
-               "%+.3g m/s of critical velocity (%s)", c->critical_added[m], title);
+      snprintf(costs[nc++], 160, "%.3g m/s of critical velocity (%s)", -c->critical_added[m],
+               title);
     }
   }
   snprintf(c->mass_ratio > 1 ? costs[nc++] : buys[nb++], 160, "%.3gx the mass", c->mass_ratio);
@@ -748,6 +769,40 @@ static void cost_verdict(tt_doc *d, const tt_review *r) {
                    nc ? paid : " at no cost", failing);
 }
 
+/* The sentence on the rod of the design's own diameter: whether the same
+ * cross-section flown as one rod arrests faster snaps (by the model the
+ * verdict sentence quotes). */
+static void equal_diameter_verdict(tt_doc *d, const tt_review *r) {
+  const tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  const tt_conventional *e = &k->equal_diameter;
+  if (!e->present || c->quoted >= k->model_count) return;
+  const size_t m = c->quoted;
+  if (k->equal_diameter_critical[m].status != TT_OK || k->design_critical[m].status != TT_OK) {
+    return;
+  }
+  const double vd = k->design_critical[m].critical.critical_mps;
+  const double ve = k->equal_diameter_critical[m].critical.critical_mps;
+  const char *title = k->model[m]->title;
+  char against[200];
+  snprintf(against, sizeof against, "arrests snaps up to %.4g m/s by the %s, against the "
+           "design's %.4g m/s", ve, title, vd);
+  if (ve > vd) {
+    tt_doc_paragraph(d, "At the design's own diameter (the same drag and power loss), one "
+                        "conventional rod breaking at %.4g N (%.4g kg against %.4g kg) %s: by "
+                        "the %s the tailoring does not pay for itself in the snap here, the "
+                        "same cross-section flown as one rod arrests faster snaps; what it buys "
+                        "is the energy to failure (%.4g MJ against %.4g MJ).",
+                     e->breaking_load_N, e->cost.mass_kg, k->design.mass_kg, against, title,
+                     1e-6 * r->capacity.energy_to_failure_J, 1e-6 * e->energy_to_failure_J);
+  } else {
+    tt_doc_paragraph(d, "At the design's own diameter (the same drag and power loss), one "
+                        "conventional rod breaking at %.4g N (%.4g kg against %.4g kg) %s: by "
+                        "the %s the tailoring pays for its cross-section in the snap too.",
+                     e->breaking_load_N, e->cost.mass_kg, k->design.mass_kg, against, title);
+  }
+}
+
 static void section_cost(tt_doc *d, const tt_review *r) {
   const tt_problem *p = r->problem;
   const tt_review_cost *c = &r->cost;
@@ -756,10 +811,17 @@ static void section_cost(tt_doc *d, const tt_review *r) {
   tt_doc_heading(d, 2, "cost", "System cost");
   const int from_design = strcmp(c->working_load_from, "system.airborne_force") != 0;
   if (v->present) {
+    char margin[240] = "";
+    if (v->margin > 1) {
+      snprintf(margin, sizeof margin, ", times %.4g so that its %zu pieces meet the design's "
+               "first-break probability as the primaries must", v->margin, v->chain.cells);
+    }
     tt_doc_paragraph(d, "The tailored design beside the conventional tether at equal working load "
                         "(src/MODEL.md section 15): a uniform rod of the primary's material and the "
                         "design's length %.6g m, of area %.6g m² so that it breaks at %.6g N, the "
-                        "working load of %.6g N times the safety factor %.6g (%s%s). Critical "
+                        "working load of %.6g N times the safety factor %.6g (%s%s)%s; and beside "
+                        "the rod of the design's own diameter, which flies at the same drag and "
+                        "power loss. Critical "
                         "velocities and arrested snap energies are the system's snap, just taut, "
                         "by every model%s.",
                      v->cost.length_m, v->area_m2, v->breaking_load_N, c->working_load_N,
@@ -767,6 +829,7 @@ static void section_cost(tt_doc *d, const tt_review *r) {
                      from_design ? ", as the design section sets them"
                                  : ": the system's steady traction, the file's design section "
                                    "setting no working_load",
+                     margin,
                      c->truth_reused ? "; the design's by the truth model is the truth check's "
                                        "(Tether inertia)" : "");
   } else {
@@ -801,15 +864,18 @@ static void section_cost(tt_doc *d, const tt_review *r) {
   if (v->present) {
     tailoring_table(d, r);
     cost_verdict(d, r);
+    equal_diameter_verdict(d, r);
   }
   if (c->has_power) {
     tt_doc_figure(d, "figure-system-cost", "system-cost.svg",
                   r->pareto != NULL && strcmp(r->pareto->minimized, "power_loss") == 0
                       ? "What the tether absorbs against the power its drag takes: the tailored "
-                        "design, the conventional tether at equal working load and the Pareto "
-                        "points of the sweep against the power loss."
+                        "design, the conventional tether at equal working load, conventional "
+                        "tethers of larger area, and the Pareto points of the sweep against the "
+                        "power loss."
                       : "What the tether absorbs against the power its drag takes: the tailored "
-                        "design and the conventional tether at equal working load.");
+                        "design, the conventional tether at equal working load and conventional "
+                        "tethers of larger area.");
   } else {
     tt_doc_paragraph(d, "The power cost needs a system.kite section (area, lift_coefficient, "
                         "drag_coefficient%s), so there is no figure of energy against power "

@@ -166,6 +166,9 @@ typedef struct {
   tt_check_status overall; /* FAIL, NOT_ESTABLISHED or PASS (warnings pass) */
 } tt_review_verdict;
 
+/* The conventional tethers of other areas the system-cost figure draws. */
+#define TT_REVIEW_COST_RODS 8
+
 /* The system cost (review_cost.h): the tailored design beside the
  * conventional tether at equal working load (system_cost.h, MODEL.md
  * section 15), with what tailoring buys and costs. */
@@ -184,6 +187,16 @@ typedef struct {
   double power_loss_added;         /* design - conventional, a fraction (NaN without has_power) */
   double critical_added[TT_COST_MODELS_MAX]; /* design - conventional, per model (NaN: either unanswered) */
   double arrested_added[TT_COST_MODELS_MAX];
+  /* the line of conventional tethers the figure draws (with has_power):
+   * rods of the conventional's material and length from its area up to
+   * the area whose power loss reaches the figure's largest, each with its
+   * power loss, energy to failure and (with `rod_velocities`) critical
+   * velocity by the comparison's model `rod_model` */
+  size_t rod_count;
+  double rod_power_loss[TT_REVIEW_COST_RODS], rod_energy_J[TT_REVIEW_COST_RODS];
+  double rod_critical_mps[TT_REVIEW_COST_RODS];
+  int rod_velocities;
+  size_t rod_model;
 } tt_review_cost;
 
 /* A row of a table comparing two models: its label, the values, the

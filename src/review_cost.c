@@ -4,6 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "design.h"
+
 /* The design's critical velocity and arrested snap energy by `type`: the
  * truth model's velocity from the truth check (unanswered there:
  * unanswered here, with TT_ERR_INVALID), every other model's run as
@@ -59,6 +61,61 @@ static void derive(tt_review *r) {
   if (c->truth < k->model_count && isfinite(c->critical_added[c->truth])) c->quoted = c->truth;
 }
 
+/* The largest power loss the system-cost figure shows: the design's, the
+ * conventional tether's and a power-loss sweep's points. */
+static double figure_power_loss_max(const tt_review *r) {
+  const tt_cost_comparison *k = &r->cost.comparison;
+  double top = fmax(k->design.power_loss, k->conventional.cost.power_loss);
+  const tt_pareto_table *t = r->pareto;
+  if (t != NULL && strcmp(t->minimized, "power_loss") == 0) {
+    for (size_t i = 0; i < t->row_count; ++i) top = fmax(top, t->rows[i].minimized);
+  }
+  return top;
+}
+
+/* The rods of the figure's line (review_assess.h): from the conventional
+ * tether's area to the one whose power loss is 5 % above the figure's
+ * largest (MODEL.md section 15: C_D,t = C_D,k (1 / sqrt(1 - loss) - 1),
+ * d = 4 S C_D,t / (Cd_cyl L), A = pi d^2 phi / 4), on a geometric grid; their
+ * critical velocities by the truth model (else the quoted one) only with a
+ * sweep of the critical velocity against the power loss. */
+static tt_status rod_line(tt_review *r) {
+  const tt_problem *p = r->problem;
+  tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  const tt_conventional *v = &k->conventional;
+  if (!c->has_power) return TT_OK;
+  const double top = fmin(0.99, 1.05 * figure_power_loss_max(r));
+  const double cdt = p->kite.drag_coefficient * (1.0 / sqrt(1.0 - top) - 1.0);
+  const double d = 4.0 * p->kite.area_m2 * cdt / (p->kite.tether_drag_coefficient * v->cost.length_m);
+  const double area = 0.25 * 3.14159265358979323846 * d * d * p->packing_factor;
+  const double span = area / v->area_m2;
+  if (!(span > 1.0)) return TT_OK;
+  const tt_pareto_table *t = r->pareto;
+  c->rod_velocities = t != NULL && t->row_count > 0 && strcmp(t->minimized, "power_loss") == 0 &&
+                      strcmp(t->maximized, "critical_velocity") == 0;
+  c->rod_model = c->truth < k->model_count && k->design_critical[c->truth].status == TT_OK
+                     ? c->truth
+                     : c->quoted;
+  if (c->rod_model >= k->model_count) c->rod_velocities = 0;
+  for (size_t i = 0; i < TT_REVIEW_COST_RODS; ++i) {
+    tt_conventional rod;
+    tt_conventional_scaled(p, v, pow(span, (double)i / (TT_REVIEW_COST_RODS - 1)), &rod);
+    c->rod_power_loss[i] = rod.cost.power_loss;
+    c->rod_energy_J[i] = rod.energy_to_failure_J;
+    c->rod_critical_mps[i] = NAN;
+    if (c->rod_velocities) {
+      tt_cost_critical critical;
+      tt_cost_critical_of(k->model[c->rod_model], &rod.chain, NULL, &p->system, &p->models,
+                          &critical);
+      if (critical.status == TT_ERR_NOMEM) return TT_ERR_NOMEM;
+      if (critical.status == TT_OK) c->rod_critical_mps[i] = critical.critical.critical_mps;
+    }
+  }
+  c->rod_count = TT_REVIEW_COST_RODS;
+  return TT_OK;
+}
+
 tt_status tt_review_assess_cost(tt_review *r) {
   const tt_problem *p = r->problem;
   tt_review_cost *c = &r->cost;
@@ -68,8 +125,13 @@ tt_status tt_review_assess_cost(tt_review *r) {
                          &c->working_load_from);
   const double cells = (double)p->chain.cells;
   tt_cost_of_chain(p, &p->chain, cells, &k->design);
-  tt_conventional_equal_load(p, &p->chain, cells, c->working_load_N, c->safety_factor,
-                             &k->conventional);
+  const double margin = tt_design_conventional_margin(r->inputs->design, p, &p->chain, cells);
+  tt_conventional_sized(p, &p->chain, cells, c->working_load_N, c->safety_factor, margin,
+                        &k->conventional);
+  if (k->conventional.present && k->design.has_diameter) {
+    tt_conventional_scaled(p, &k->conventional, k->design.fibre_area_m2 / k->conventional.area_m2,
+                           &k->equal_diameter);
+  }
   c->truth = TT_COST_MODELS_MAX;
   for (size_t i = 0; tt_model_types[i] != NULL && k->model_count < TT_COST_MODELS_MAX; ++i) {
     const tt_model_type *type = tt_model_types[i];
@@ -82,8 +144,13 @@ tt_status tt_review_assess_cost(tt_review *r) {
                             &k->conventional_critical[m]) == TT_ERR_NOMEM) {
       return TT_ERR_NOMEM;
     }
+    if (k->equal_diameter.present &&
+        tt_cost_critical_of(type, &k->equal_diameter.chain, NULL, &p->system, &p->models,
+                            &k->equal_diameter_critical[m]) == TT_ERR_NOMEM) {
+      return TT_ERR_NOMEM;
+    }
   }
   if (c->truth == TT_COST_MODELS_MAX) c->truth = k->model_count;
   derive(r);
-  return TT_OK;
+  return rod_line(r);
 }

@@ -368,9 +368,23 @@ static tt_status figure_cost(const tt_review *r, const char *folder, tt_diag *di
     y[i] = sy * t->rows[i].maximized;
   }
   double join_x[2] = {conventional_x, design_x}, join_y[2] = {conventional_y, design_y};
-  tt_series series[4];
+  /* the line of conventional tethers of other areas (review_assess.h) */
+  double rod_x[TT_REVIEW_COST_RODS], rod_y[TT_REVIEW_COST_RODS];
+  size_t rods = 0;
+  for (size_t i = 0; i < c->rod_count && (!by_velocity || c->rod_velocities); ++i) {
+    const double ry = by_velocity ? c->rod_critical_mps[i] : 1e-6 * c->rod_energy_J[i];
+    if (!isfinite(ry) || !isfinite(c->rod_power_loss[i])) continue;
+    rod_x[rods] = 100 * c->rod_power_loss[i];
+    rod_y[rods++] = ry;
+  }
+  tt_series series[5];
   size_t count = 0;
   if (n > 0) series[count++] = (tt_series){x, y, n, "Pareto front (pareto.csv)", TT_LINE_SECOND};
+  if (rods >= 2) {
+    series[count++] = (tt_series){rod_x, rod_y, rods,
+                                  "conventional tethers of larger area (uniform rods)",
+                                  TT_LINE_FOURTH};
+  }
   if (isfinite(conventional_x) && isfinite(conventional_y)) {
     series[count++] = (tt_series){join_x, join_y, 2, "from the conventional tether to the design",
                                   TT_LINE_THIRD};
