@@ -91,7 +91,9 @@ design:
 # and the first-break probability in 480 m; above about 22.9 % the mass
 # limit, not the power, limits it; the conventional tether at equal
 # working load takes 13 %), every point optimized as above with its
-# power-loss limit swept.
+# power-loss limit swept.  The file's job is the sweep: `tether run` writes
+# the front, then reviews its best point within the design's own 22 %
+# with the front beside it (results/kite-100kw-power/).
 pareto:
   minimize: power_loss
   maximize: critical_velocity
@@ -105,4 +107,4 @@ reliability:
   samples: 10000
   seed: 7
   quantile: 0.05
-job: optimize
+job: pareto

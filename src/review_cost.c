@@ -66,7 +66,7 @@ static void derive(tt_review *r) {
 static double figure_power_loss_max(const tt_review *r) {
   const tt_cost_comparison *k = &r->cost.comparison;
   double top = fmax(k->design.power_loss, k->conventional.cost.power_loss);
-  const tt_pareto_table *t = r->pareto;
+  const tt_pareto_table *t = r->inputs->pareto; /* (r->pareto is set after the cost) */
   if (t != NULL && strcmp(t->minimized, "power_loss") == 0) {
     for (size_t i = 0; i < t->row_count; ++i) top = fmax(top, t->rows[i].minimized);
   }
@@ -91,7 +91,7 @@ static tt_status rod_line(tt_review *r) {
   const double area = 0.25 * 3.14159265358979323846 * d * d * p->packing_factor;
   const double span = area / v->area_m2;
   if (!(span > 1.0)) return TT_OK;
-  const tt_pareto_table *t = r->pareto;
+  const tt_pareto_table *t = r->inputs->pareto; /* (r->pareto is set after the cost) */
   c->rod_velocities = t != NULL && t->row_count > 0 && strcmp(t->minimized, "power_loss") == 0 &&
                       strcmp(t->maximized, "critical_velocity") == 0;
   c->rod_model = c->truth < k->model_count && k->design_critical[c->truth].status == TT_OK

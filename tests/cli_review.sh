@@ -51,21 +51,21 @@ fi
 html=$out/review.html
 md=$out/review.md
 for f in review.html review.md quasi-static.svg snap-velocity.svg snap-critical.svg pareto-front.svg \
-  reliability.svg fragility.svg lumped-response.svg; do
+  reliability.svg fragility.svg lumped-response.svg system-cost.svg; do
   [ -s "$out/$f" ] && pass "$f written" || fail "$f missing"
 done
 if xmllint --noout "$html" 2>"$scratch/xmllint"; then pass "review.html is well-formed"; else fail "review.html: $(head -3 "$scratch/xmllint")"; fi
 for id in verdict design system comparison figures figure-quasi-static figure-snap-velocity \
   figure-snap-critical requirements requirements-table assumptions pareto figure-pareto pareto-table reliability \
   reliability-table reliability-probabilities figure-reliability figure-fragility \
-  figure-lumped-response provenance; do
+  figure-lumped-response cost cost-table tailoring-table figure-system-cost provenance; do
   n=$(xmllint --xpath "count(//*[@id='$id'])" "$html" 2>/dev/null)
   [ "$n" = 1 ] && pass "section or figure '$id' present" || fail "'$id' found $n times"
 done
 dups=$(grep -o ' id="[^"]*"' "$html" | sort | uniq -d | head -3)
 [ -z "$dups" ] && pass "every id in the page is unique (inline figures do not share clip paths)" || fail "duplicate ids: $dups"
 svgs=$(xmllint --xpath "count(//*[local-name()='figure']/*[local-name()='svg'])" "$html" 2>/dev/null)
-[ "$svgs" = 7 ] && pass "seven figures embedded as inline SVG" || fail "$svgs inline SVG figures"
+[ "$svgs" = 8 ] && pass "eight figures embedded as inline SVG" || fail "$svgs inline SVG figures"
 if grep -q 'W = ' "$out/quasi-static.svg" || grep -q '&#x57;&#x20;&#x3d;' "$out/quasi-static.svg"; then
   pass "the quasi-static figure's legend carries the energies"
 else

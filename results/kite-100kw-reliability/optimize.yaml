@@ -99,6 +99,7 @@ design:
   ultimate_force: 102213.68261797994
   conventional_energy: 1258741.2587412524
   energy_gain: 3.0379605815061486
+  diameter: 0.010124836773186279
   first_break_probability: 9.999999999999994e-05
   energy_quantile: 2999503.5111696906
   critical_velocity_quantile: 181.47890110933764

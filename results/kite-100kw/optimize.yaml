@@ -107,6 +107,8 @@ design:
   ultimate_force: 79945.7210158982
   conventional_energy: 1048951.048951526
   energy_gain: 5.549935578080983
+  diameter: 0.009168470697699114
+  power_loss: 0.21965399120775897
   first_break_probability: 0.009999999999943002
 lumped_recheck:
   settings:
@@ -175,4 +177,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw.yaml
-input_sha256: 5aa5c948f109de08dfabff8ee818b2576b99455aec754557451e139d803e69dd
+input_sha256: df7fc0018bab01e2745f82d9713a35c8865346e21bbd221dc289b8c45afca8e9

@@ -945,4 +945,4 @@ tool_version: 0.1.0
 nlopt_version: 2.7.1
 libyaml_version: 0.2.5
 input: problems/kite-100kw.yaml
-input_sha256: 5aa5c948f109de08dfabff8ee818b2576b99455aec754557451e139d803e69dd
+input_sha256: df7fc0018bab01e2745f82d9713a35c8865346e21bbd221dc289b8c45afca8e9

@@ -1,5 +1,5 @@
 # point 17 of the mass sweep of problems/kite-100kw.yaml: mass <= 26 (status optimized)
-# input sha256 5aa5c948f109de08dfabff8ee818b2576b99455aec754557451e139d803e69dd
+# input sha256 df7fc0018bab01e2745f82d9713a35c8865346e21bbd221dc289b8c45afca8e9
 name: kite-100kw
 description: 100 kW-class pumping kite on a 500 m tailored UHMWPE tether
 materials:
@@ -17,6 +17,10 @@ system:
   station_force: 0
   snap_velocity: 25
   station_velocity: 0
+  kite:
+    area: 50
+    lift_coefficient: 1
+    drag_coefficient: 0.2
 load_cases:
 - {name: snap-25, snap_velocity: 25, initial_state: slack}
 - {name: gust, snap_velocity: 15, airborne_force: 40000, initial_state: tensioned}

@@ -1,4 +1,4 @@
-input_sha256: 5aa5c948f109de08dfabff8ee818b2576b99455aec754557451e139d803e69dd
+input_sha256: df7fc0018bab01e2745f82d9713a35c8865346e21bbd221dc289b8c45afca8e9
 point: 18
 limit: 26.25
 status: optimized
