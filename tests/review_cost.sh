@@ -30,14 +30,16 @@ kite=$scratch/kite.yaml
 # (its reliability section's Monte Carlo on 200 realisations: light, and
 # the system cost does not depend on it)
 python3 - results/kite-100kw/optimum.yaml "$plain" "$kite" <<'PY'
+import re
 import sys
 text = open(sys.argv[1]).read()
 assert "  samples: 10000\n" in text
 text = text.replace("  samples: 10000\n", "  samples: 200\n")
-open(sys.argv[2], "w").write(text)
-anchor = "  station_velocity: 0\n"
-assert anchor in text
-text = text.replace(anchor, anchor + "  kite: {area: 50, lift_coefficient: 1.0, drag_coefficient: 0.2}\n", 1)
+# the optimum carries the bundled kite's section: the plain file without it
+kite = re.compile(r"  kite:\n(    [^\n]*\n)+")
+assert kite.search(text)
+open(sys.argv[2], "w").write(kite.sub("", text, 1))
+text = kite.sub("  kite: {area: 50, lift_coefficient: 1.0, drag_coefficient: 0.2}\n", text, 1)
 open(sys.argv[3], "w").write(text)
 PY
 
@@ -72,37 +74,47 @@ def check(ok, text):
     passed += bool(ok); failed += not ok
 def six(v):
     return "%.6g" % v
-def row(label, design, conventional, scale=1.0):
-    got = rows.get(label)
-    want = [six(scale * design), six(scale * conventional)]
-    check(got == want, "%s: %s (capacity: %s)" % (label, got, want))
 conv = cap["conventional_equal_load"]
+same = cap["conventional_equal_diameter"]
 tail = cap["tailoring"]
-row("diameter [mm]", cap["diameter"], conv["diameter"], 1e3)
-row("mass [kg]", cap["mass"], conv["mass"])
-row("mass per length [kg/m]", cap["mass_per_length"], conv["mass_per_length"])
-row("energy to failure [J]", cap["energy_to_failure"], conv["energy_to_failure"])
+def row(label, key, scale=1.0, sub=None):
+    got = rows.get(label)
+    pick = (lambda d: d[key][sub]) if sub else (lambda d: d[key])
+    want = [six(scale * pick(cap)), six(scale * pick(conv)), six(scale * pick(same))]
+    check(got == want, "%s: %s (capacity: %s)" % (label, got, want))
+row("diameter [mm]", "diameter", 1e3)
+row("mass [kg]", "mass")
+row("mass per length [kg/m]", "mass_per_length")
+row("energy to failure [J]", "energy_to_failure")
 titles = {"exact": "exact model", "approx": "approximate model", "lumped": "lumped-mass model"}
 for name, title in titles.items():
-    row("critical velocity [m/s], " + title, cap["critical_velocity"][name],
-        conv["critical_velocity"][name])
-    row("arrested snap energy [J], " + title, cap["arrested_snap_energy"][name],
-        conv["arrested_snap_energy"][name])
-row("tether drag coefficient C_D,t", cap["drag_coefficient_tether"], conv["drag_coefficient_tether"])
-row("power loss [% of the zero-drag power]", cap["power_loss"], conv["power_loss"], 100)
+    row("critical velocity [m/s], " + title, "critical_velocity", sub=name)
+    row("arrested snap energy [J], " + title, "arrested_snap_energy", sub=name)
+row("tether drag coefficient C_D,t", "drag_coefficient_tether")
+row("power loss [% of the zero-drag power]", "power_loss", 100)
 def tail_row(label, text):
     got = rows.get(label)
     check(got == [text], "%s: %s (capacity: %s)" % (label, got, text))
 tail_row("buys: energy to failure", six(tail["energy_ratio"]) + " x")
+# a difference: "buys" when positive, else "costs", its magnitude
+def signed_row(what, value, unit):
+    tail_row(("buys: " if value >= 0 else "costs: ") + what, "%s %s" % (six(abs(value)), unit))
 for name, title in titles.items():
-    tail_row("buys: critical velocity, " + title, "%+.6g m/s" % tail["critical_velocity_added"][name])
-    tail_row("buys: arrested snap energy, " + title, "%+.6g J" % tail["arrested_snap_energy_added"][name])
+    signed_row("critical velocity, " + title, tail["critical_velocity_added"][name], "m/s")
+    signed_row("arrested snap energy, " + title, tail["arrested_snap_energy_added"][name], "J")
 tail_row("costs: mass", six(tail["mass_ratio"]) + " x")
 tail_row("costs: diameter", six(tail["diameter_ratio"]) + " x")
-tail_row("costs: power", "%+.6g points of the zero-drag power" % (100 * tail["power_loss_added"]))
-# the conventional tether by the closed form: A = F S / strength,
-# d = sqrt(4 A / (pi phi)), C_D,t = Cd_cyl d L / (4 S), loss = 1 - (C_D / (C_D + C_D,t))^2
-area = 30000 * 1.5 / 3e9
+tail_row("costs: power", "%s points of the zero-drag power" % six(100 * tail["power_loss_added"]))
+# the conventional tether by the closed form: A = F S k / strength (k the
+# reliability margin: its 44 pieces, Weibull modulus 20, break below
+# F S = 45 kN with probability 0.01: mean = F S (n / -ln(1 - p))^(1/m)
+# Gamma(1 + 1/m)), d = sqrt(4 A / (pi phi)), C_D,t = Cd_cyl d L / (4 S),
+# loss = 1 - (C_D / (C_D + C_D,t))^2
+n, m, p = 44, 20.0, 0.01
+margin = (n / -math.log1p(-p)) ** (1 / m) * math.gamma(1 + 1 / m)
+check(abs(conv["reliability_margin"] / margin - 1) < 1e-9,
+      "reliability margin %.9g against the closed form %.9g" % (conv["reliability_margin"], margin))
+area = 30000 * 1.5 * margin / 3e9
 d = math.sqrt(4 * area / (math.pi * 0.74))
 cdt = 1.2 * d * 480 / (4 * 50)
 loss = 1 - (0.2 / (0.2 + cdt)) ** 2
@@ -117,12 +129,19 @@ want = ["tailoring buys %.3gx the energy" % tail["energy_ratio"],
         "%.3gx the mass" % tail["mass_ratio"], "%.3gx the diameter" % tail["diameter_ratio"],
         "%.3g points of the zero-drag power (%.1f %% against %.1f %%)" % (
             100 * tail["power_loss_added"], 100 * cap["power_loss"], 100 * conv["power_loss"]),
-        "a critical velocity of %.3g m/s (lumped-mass model) where the conventional tether fails "
-        "the snap at any velocity" % cap["critical_velocity"]["lumped"]]
+        "%.3g m/s of critical velocity (lumped-mass model)" % -tail["critical_velocity_added"]["lumped"]]
 for w in want:
     check(w in sentence, "the sentence says: %s" % w)
-check(conv["critical_velocity"]["lumped"] == 0 and conv["safety_factor"] < 2
-      and "below 2" in sentence, "it says why: safety factor %s below 2" % conv["safety_factor"])
+check(tail["critical_velocity_added"]["lumped"] < 0 and " for %.3g m/s" % -tail["critical_velocity_added"]["lumped"] in sentence,
+      "the lost critical velocity is a cost (%s m/s)" % tail["critical_velocity_added"]["lumped"])
+# the rod of the design's own diameter: its sentence
+same_sentence = next((l for l in section.splitlines() if l.startswith("At the design's own diameter")), "")
+check("arrests snaps up to %.4g m/s by the lumped-mass model, against the design's %.4g m/s" % (
+      same["critical_velocity"]["lumped"], cap["critical_velocity"]["lumped"]) in same_sentence and
+      "does not pay for itself in the snap" in same_sentence,
+      "the rod of the design's diameter: %s" % same_sentence[:160])
+check(abs(same["diameter"] / cap["diameter"] - 1) < 1e-12 and abs(same["power_loss"] / cap["power_loss"] - 1) < 1e-12,
+      "the rod of the design's diameter has its diameter and power loss")
 check("working load of %s N times the safety factor %s (design.constraints.working_load" % (
       six(conv["working_load"]), six(conv["safety_factor"])) in section,
       "it states the working load, safety factor and where they came from")
@@ -150,6 +169,9 @@ for maximized in energy_to_failure critical_velocity; do
   text=$(legend "$scratch/$maximized/system-cost.svg")
   grep -q "Pareto front" <<<"$text" && pass "$maximized: the Pareto points are drawn" ||
     fail "$maximized: no Pareto points in the figure"
+  grep -q "conventional tethers of larger area" <<<"$text" &&
+    pass "$maximized: the line of conventional rods is drawn" ||
+    fail "$maximized: no line of conventional rods in the figure"
 done
 text=$(legend "$scratch/critical_velocity/system-cost.svg")
 grep -q "^critical velocity \[m/s\]$" <<<"$text" && grep -q "^Critical velocity (lumped-mass model)" <<<"$text" &&
