@@ -196,8 +196,10 @@ if(NOT TETHER_SANITIZE)
   set(tests_dir ${CMAKE_CURRENT_SOURCE_DIR})
   tether_light_test(test_profile ${tests_dir} "TETHER_TEST_PROBLEMS=4;TETHER_TEST_NO_BRACKET=1" test_profile)
   tether_light_test(test_design_reliability ${tests_dir} TETHER_TEST_RANDOM_DESIGNS=60 test_design_reliability)
-  tether_light_test(test_reliability_lumped ${tests_dir} TETHER_TEST_SAMPLES=10 test_reliability_lumped)
-  foreach(script cli_optimize cli_reliability cli_lumped)
+  # (test_reliability_lumped and cli_reliability have no light form: the
+  # fast tier covers the lumped Monte Carlo by cli_reliability_lumped and
+  # the reliability module by test_reliability; their full forms are slow)
+  foreach(script cli_optimize cli_lumped)
     tether_light_test(${script} ${CMAKE_SOURCE_DIR} TETHER_TEST_LIGHT=1
                       bash ${tests_dir}/${script}.sh $<TARGET_FILE:tether>)
   endforeach()
@@ -217,7 +219,7 @@ add_test(NAME tier_check COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tier_check.
 # the longest first when -j runs them (ctest's own timings do not exist
 # on a fresh build): about their seconds on a quiet 2-core machine
 if(NOT TETHER_SANITIZE)
-  set_tests_properties(cli_optimize_light cli_reliability_light cli_lumped_light PROPERTIES COST 20)
+  set_tests_properties(cli_optimize_light cli_lumped_light PROPERTIES COST 20)
 endif()
 set_tests_properties(review_verdict test_lumped_damping review_browser cli_errors
                      PROPERTIES COST 15)

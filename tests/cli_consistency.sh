@@ -31,7 +31,7 @@ bracket problems/ha2021-n1000.yaml 113 114
 
 for file in problems/*.yaml; do
   u=$("$tether" critical "$file" | value critical_velocity)
-  w=$("$tether" capacity "$file" | value energy_to_failure)
+  w=$("$tether" capacity "$file" --model exact | value energy_to_failure)
   above=$(awk -v u="$u" 'BEGIN { printf "%.17g", u * 1.0001 }')
   below=$(awk -v u="$u" 'BEGIN { printf "%.17g", u * 0.9999 }')
   "$tether" simulate "$file" --velocity "$above" >"$scratch/above.yaml"

@@ -45,7 +45,7 @@ status=$(get "$out/optimize.yaml" - status)
 
 opt=$out/optimum.yaml
 if "$tether" check "$opt" >/dev/null; then pass "optimum.yaml loads"; else fail "optimum.yaml does not load"; fi
-"$tether" capacity "$opt" >"$scratch/capacity"
+"$tether" capacity "$opt" --model exact >"$scratch/capacity"
 for key in energy_to_failure mass length elongation_at_failure first_break_force ultimate_force; do
   reported=$(get "$out/optimize.yaml" design "$key")
   recomputed=$(get "$scratch/capacity" - "$key")

@@ -80,7 +80,7 @@ else
   fail "legend energies: $(grep 'W = ' <<<"$legend_text" | head -3)"
 fi
 
-"$tether" capacity "$problem" >"$scratch/capacity"
+"$tether" capacity "$problem" --model exact >"$scratch/capacity"
 "$tether" critical "$problem" >"$scratch/critical"
 "$tether" critical "$problem" --model approx >"$scratch/critical-approx"
 "$tether" simulate "$problem" >"$scratch/simulate"

@@ -58,7 +58,7 @@ EOF
 
 value() { awk -v k="$1:" '$1 == k { print $2; exit }'; }
 K=$("$tether" check "$problem" | value stiffness_first_stage)
-F1=$("$tether" capacity "$problem" | value first_break_force)
+F1=$("$tether" capacity "$problem" --model exact | value first_break_force)
 closed() {
   python3 - "$K" "$F1" "$@" <<'EOF'
 import math, sys

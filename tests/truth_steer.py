@@ -281,7 +281,7 @@ def brute_force(work):
                         and a_s >= 1.2 * ap * (1 - 1e-12)):
                     return
                 p, tether = grid_file(values)
-                code, out, err = run("capacity", p)
+                code, out, err = run("capacity", p, "--model", "exact")
                 if code != 0:
                     return  # untailored: no design
                 cap = yaml.safe_load(out)
