@@ -29,6 +29,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
+
 try:
     import yaml
 except ImportError:
@@ -41,17 +44,8 @@ SCHEMA = os.path.join(DATA, "system_schema.yml")
 EXAMPLE = os.path.join(DATA, "soft_kite_pumping_ground_gen_system.yml")
 EXT = "tether_tailored_design"
 PACKING = 0.74
-passed = failed = 0
-
-
-def check(ok, text):
-    global passed, failed
-    if ok:
-        passed += 1
-        print("ok   " + text)
-    else:
-        failed += 1
-        print("FAIL " + text)
+CHECKS = Checks(TETHER)
+check = CHECKS.check
 
 
 class Loader(yaml.SafeLoader):
@@ -387,5 +381,4 @@ def find(path, text):
 
 with tempfile.TemporaryDirectory() as tmp:
     {"roundtrip": roundtrip, "schema": schema, "errors": errors_mode}[MODE](tmp)
-print("%d passed, %d failed" % (passed, failed))
-sys.exit(1 if failed else 0)
+sys.exit(CHECKS.summary())
