@@ -907,10 +907,18 @@ static void section_figures(tt_doc *d, const tt_review *r) {
 static void section_pareto(tt_doc *d, const tt_review *r) {
   const tt_pareto_table *t = r->pareto;
   tt_doc_heading(d, 2, "pareto", "Pareto front");
-  tt_doc_figure(d, "figure-pareto", "pareto-front.svg",
-                "The Pareto front: each point optimized at its limit, by the exact and the "
-                "approximate model, with the file's own limit and the reviewed design marked; "
-                "left of the lightest point no design meets the other constraints.");
+  /* a truth-steered sweep's velocities are the truth model's */
+  const int truth = r->inputs->design != NULL && tt_design_steered(r->inputs->design) &&
+                    (strcmp(t->maximized, "critical_velocity") == 0 ||
+                     strcmp(t->maximized, "arrested_snap_energy") == 0);
+  char caption[400];
+  snprintf(caption, sizeof caption,
+           "The Pareto front: each point optimized at its limit, by the %s and the "
+           "approximate model%s, with the file's own limit and the reviewed design marked; "
+           "left of the lightest point no design meets the other constraints.",
+           truth ? r->truth->title : "exact model",
+           truth ? " (the search's inertia rule, section 14 of src/MODEL.md)" : "");
+  tt_doc_figure(d, "figure-pareto", "pareto-front.svg", caption);
   const char *xl, *yl;
   const double sx = tt_review_quantity_unit(t->minimized, &xl);
   const double sy = tt_review_quantity_unit(t->maximized, &yl);

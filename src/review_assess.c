@@ -503,13 +503,19 @@ static tt_status assess_reliability(tt_review *r, tt_diag *diag) {
 /* ---- the tables beside it ---------------------------------------------------------- */
 
 /* The reviewed design's value of a Pareto or profile quantity (NaN when
- * unknown; a quantile: the reliability section's Monte Carlo). */
-static double reviewed_value(const tt_review *r, const char *quantity) {
+ * unknown; a quantile: the reliability section's Monte Carlo); with
+ * `sweep` the critical velocity of a truth-steered design is the truth
+ * model's, as its sweep's points are. */
+static double reviewed_value(const tt_review *r, const char *quantity, int sweep) {
   if (strcmp(quantity, "mass") == 0) return r->capacity.mass_kg;
   if (strcmp(quantity, "length") == 0) return r->capacity.length_m;
   if (strcmp(quantity, "elongation_at_failure") == 0) return r->capacity.elongation_at_failure_m;
   if (strcmp(quantity, "energy_to_failure") == 0) return r->capacity.energy_to_failure_J;
-  if (strcmp(quantity, "critical_velocity") == 0) return r->critical_exact;
+  if (strcmp(quantity, "critical_velocity") == 0) {
+    /* a truth-steered sweep's velocities are the truth model's */
+    const int steered = sweep && r->inputs->design != NULL && tt_design_steered(r->inputs->design);
+    return steered && r->has_lumped ? r->critical_lumped : r->critical_exact;
+  }
   if (strcmp(quantity, "power_loss") == 0) return r->cost.comparison.design.power_loss;
   if (strcmp(quantity, "diameter") == 0) return r->cost.comparison.design.diameter_m;
   if (r->mc.samples > 0 && strcmp(quantity, "energy_quantile") == 0) {
@@ -611,13 +617,13 @@ static tt_status assess_tables(tt_review *r) {
      * its own sweep limit instead) */
     r->pareto_limit = isfinite(r->pareto->file_limit) ? r->pareto->file_limit
                                                       : own_limit(r, r->pareto->minimized);
-    r->pareto_reviewed_x = reviewed_value(r, r->pareto->minimized);
-    r->pareto_reviewed_y = reviewed_value(r, r->pareto->maximized);
+    r->pareto_reviewed_x = reviewed_value(r, r->pareto->minimized, 1);
+    r->pareto_reviewed_y = reviewed_value(r, r->pareto->maximized, 1);
   }
   if (in->profile == NULL) return TT_OK;
   const tt_profile_table *t = in->profile;
   r->profile = t;
-  r->profile_reviewed = reviewed_value(r, t->objective);
+  r->profile_reviewed = reviewed_value(r, t->objective, 0);
   r->profile_quantile = strstr(t->objective, "quantile") != NULL;
   if (t->row_count > 0) choose_profile_rows(r);
   return TT_OK;

@@ -98,7 +98,14 @@ static tt_status figure_pareto(const tt_review *r, const char *folder, tt_diag *
     }
     tt_series series[6];
     size_t count = 0;
-    series[count++] = (tt_series){x, ye, n, "front, exact model", TT_LINE_FIRST};
+    /* a truth-steered sweep's velocities are the truth model's, its
+     * approximate ones the search's inertia rule (pareto.md) */
+    const int truth = r->inputs->design != NULL && tt_design_steered(r->inputs->design) &&
+                      (strcmp(t->maximized, "critical_velocity") == 0 ||
+                       strcmp(t->maximized, "arrested_snap_energy") == 0);
+    char front[96];
+    snprintf(front, sizeof front, "front, %s", truth ? r->truth->title : r->reference->title);
+    series[count++] = (tt_series){x, ye, n, front, TT_LINE_FIRST};
     series[count++] = (tt_series){x, ya, n, "front, approximate model", TT_LINE_SECOND};
     series[count++] = (tt_series){x, ye, n, "optimized points", TT_MARKER_DOT};
     /* below the lightest point: what the sweep established there */
