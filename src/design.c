@@ -757,12 +757,19 @@ double tt_design_conventional_margin(const tt_design_spec *spec, const tt_proble
   return high;
 }
 
-void tt_design_cost_compare(const tt_design_spec *spec, const tt_problem *problem,
-                            const tt_chain *chain, const tt_strengths *strengths, double cells,
-                            const tt_model_type *only, tt_cost_comparison *out,
-                            const char **source) {
+double tt_design_rod_cap(const tt_design_spec *spec) {
+  return spec != NULL && spec->present && spec->enabled[TT_CON_PEAK_FORCE_MAX]
+             ? spec->limit[TT_CON_PEAK_FORCE_MAX]
+             : (double)INFINITY;
+}
+
+tt_status tt_design_cost_compare(const tt_design_spec *spec, const tt_problem *problem,
+                                 const tt_chain *chain, const tt_strengths *strengths,
+                                 double cells, const tt_model_type *only,
+                                 tt_cost_comparison *out, const char **source) {
   double load, safety;
   tt_design_working_load(spec, problem, &load, &safety, source);
   const double margin = tt_design_conventional_margin(spec, problem, chain, cells);
-  tt_cost_compare_sized(problem, chain, strengths, cells, load, safety, margin, only, out);
+  return tt_cost_compare_sized(problem, chain, strengths, cells, load, safety, margin,
+                               tt_design_rod_cap(spec), only, out);
 }

@@ -256,14 +256,20 @@ void tt_design_working_load(const tt_design_spec *spec, const tt_problem *proble
 double tt_design_conventional_margin(const tt_design_spec *spec, const tt_problem *problem,
                                      const tt_chain *chain, double cells);
 
+/* The strongest a rival rod may be (tt_cost_compare_sized): the design
+ * section's peak_force_max where it sets one (a rod arrests a snap only up
+ * to its breaking load), else INFINITY. */
+double tt_design_rod_cap(const tt_design_spec *spec);
+
 /* tt_cost_compare_sized() for `chain` of `problem` at `cells` against the
  * conventional tether the design section sizes: its working load and
- * safety factor (tt_design_working_load) and margin
- * (tt_design_conventional_margin); *source as tt_design_working_load's. */
-void tt_design_cost_compare(const tt_design_spec *spec, const tt_problem *problem,
-                            const tt_chain *chain, const tt_strengths *strengths, double cells,
-                            const tt_model_type *only, tt_cost_comparison *out,
-                            const char **source);
+ * safety factor (tt_design_working_load), margin
+ * (tt_design_conventional_margin) and cap (tt_design_rod_cap); *source as
+ * tt_design_working_load's.  Returns as tt_cost_compare_sized(). */
+tt_status tt_design_cost_compare(const tt_design_spec *spec, const tt_problem *problem,
+                                 const tt_chain *chain, const tt_strengths *strengths,
+                                 double cells, const tt_model_type *only,
+                                 tt_cost_comparison *out, const char **source);
 
 /* The correction of case `index` (0: the system's case, k + 1: load case
  * k), at least 1. */

@@ -627,7 +627,8 @@ static void cost_table(tt_doc *d, const tt_review *r) {
   const double no = NAN;
   const size_t n = e->present ? 4 : 3;
   const char *h[4] = {"quantity", "tailored design", "conventional, equal working load",
-                      "conventional, equal diameter"};
+                      k->equal_diameter_capped ? "conventional, at the peak-force limit"
+                                               : "conventional, equal diameter"};
   tt_doc_table_start(d, "cost-table", h, n);
 #define COST_ROW(label, design, of, scale)                                                     \
   cost_row(d, n, label, design, v->present ? v->of : no, e->present ? e->of : no, scale)
@@ -718,8 +719,8 @@ static void cost_verdict(tt_doc *d, const tt_review *r) {
   const tt_conventional *v = &k->conventional;
   char buys[4][160], costs[4][160];
   size_t nb = 0, nc = 0;
-  snprintf(c->energy_ratio >= 1 ? buys[nb++] : costs[nc++], 160, "%.3gx the energy",
-           c->energy_ratio);
+  snprintf(c->energy_ratio >= 1 ? buys[nb++] : costs[nc++], 160,
+           "%.3gx the energy to failure (quasi-static)", c->energy_ratio);
   char failing[256] = "";
   size_t clause = 0;
   if (c->quoted < k->model_count) {
@@ -784,22 +785,31 @@ static void equal_diameter_verdict(tt_doc *d, const tt_review *r) {
   const double vd = k->design_critical[m].critical.critical_mps;
   const double ve = k->equal_diameter_critical[m].critical.critical_mps;
   const char *title = k->model[m]->title;
-  char against[200];
+  char against[200], which[400];
   snprintf(against, sizeof against, "arrests snaps up to %.4g m/s by the %s, against the "
            "design's %.4g m/s", ve, title, vd);
-  if (ve > vd) {
-    tt_doc_paragraph(d, "At the design's own diameter (the same drag and power loss), one "
-                        "conventional rod breaking at %.4g N (%.4g kg against %.4g kg) %s: by "
-                        "the %s the tailoring does not pay for itself in the snap here, the "
-                        "same cross-section flown as one rod arrests faster snaps; what it buys "
-                        "is the energy to failure (%.4g MJ against %.4g MJ).",
-                     e->breaking_load_N, e->cost.mass_kg, k->design.mass_kg, against, title,
-                     1e-6 * r->capacity.energy_to_failure_J, 1e-6 * e->energy_to_failure_J);
+  if (k->equal_diameter_capped) {
+    snprintf(which, sizeof which, "The strongest conventional rod the design's own limits "
+             "allow (its diameter, and its peak_force_max of %.6g N: a rod arrests a snap only "
+             "up to its breaking load), %.4g mm and %.4g kg against %.4g mm and %.4g kg, "
+             "%.3g %% power loss against %.3g %%,",
+             k->equal_diameter_cap_N, 1e3 * e->cost.diameter_m, e->cost.mass_kg,
+             1e3 * k->design.diameter_m, k->design.mass_kg, 100 * e->cost.power_loss,
+             100 * k->design.power_loss);
   } else {
-    tt_doc_paragraph(d, "At the design's own diameter (the same drag and power loss), one "
-                        "conventional rod breaking at %.4g N (%.4g kg against %.4g kg) %s: by "
-                        "the %s the tailoring pays for its cross-section in the snap too.",
-                     e->breaking_load_N, e->cost.mass_kg, k->design.mass_kg, against, title);
+    snprintf(which, sizeof which, "At the design's own diameter (the same drag and power loss), "
+             "one conventional rod breaking at %.4g N (%.4g kg against %.4g kg)",
+             e->breaking_load_N, e->cost.mass_kg, k->design.mass_kg);
+  }
+  if (ve > vd) {
+    tt_doc_paragraph(d, "%s %s: by the %s the tailoring does not pay for itself in the snap "
+                        "here, one rod within the same limits arrests faster snaps; what it buys "
+                        "is the energy to failure (%.4g MJ against %.4g MJ, quasi-static).",
+                     which, against, title, 1e-6 * r->capacity.energy_to_failure_J,
+                     1e-6 * e->energy_to_failure_J);
+  } else {
+    tt_doc_paragraph(d, "%s %s: by the %s the tailoring pays for its cross-section in the snap "
+                        "too.", which, against, title);
   }
 }
 

@@ -356,4 +356,10 @@ double tt_review_relative(double a, double e);
  * it has an equilibrium, critical > 0; NaN: not arrested). */
 int tt_review_case_arrested(double snap_mps, double critical_mps);
 
+/* The system cost's entry (r->cost.comparison) whose critical velocities
+ * the system-cost figure draws beside a sweep (review_cost.c): a
+ * truth-steered design's truth model, any other's reference model (as the
+ * sweep's own points are), else the quoted one (model_count: none). */
+size_t tt_review_cost_velocity_model(const tt_review *r);
+
 #endif

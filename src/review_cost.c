@@ -61,6 +61,21 @@ static void derive(tt_review *r) {
   if (c->truth < k->model_count && isfinite(c->critical_added[c->truth])) c->quoted = c->truth;
 }
 
+size_t tt_review_cost_velocity_model(const tt_review *r) {
+  const tt_review_cost *c = &r->cost;
+  const tt_cost_comparison *k = &c->comparison;
+  /* a truth-steered sweep's velocities are the truth model's, any other's
+   * the reference model's (pareto.md) */
+  const int steered = r->inputs->design != NULL && tt_design_steered(r->inputs->design);
+  for (size_t m = 0; m < k->model_count; ++m) {
+    if (k->model[m] == (steered ? r->truth : r->reference) &&
+        k->design_critical[m].status == TT_OK) {
+      return m;
+    }
+  }
+  return c->quoted;
+}
+
 /* The largest power loss the system-cost figure shows: the design's, the
  * conventional tether's and a power-loss sweep's points. */
 static double figure_power_loss_max(const tt_review *r) {
@@ -89,14 +104,14 @@ static tt_status rod_line(tt_review *r) {
   const double cdt = p->kite.drag_coefficient * (1.0 / sqrt(1.0 - top) - 1.0);
   const double d = 4.0 * p->kite.area_m2 * cdt / (p->kite.tether_drag_coefficient * v->cost.length_m);
   const double area = 0.25 * 3.14159265358979323846 * d * d * p->packing_factor;
-  const double span = area / v->area_m2;
+  /* no stronger than the design's peak-force limit: a rod arrests a snap
+   * only up to its breaking load */
+  const double span = fmin(area / v->area_m2, k->equal_diameter_cap_N / v->breaking_load_N);
   if (!(span > 1.0)) return TT_OK;
   const tt_pareto_table *t = r->inputs->pareto; /* (r->pareto is set after the cost) */
   c->rod_velocities = t != NULL && t->row_count > 0 && strcmp(t->minimized, "power_loss") == 0 &&
                       strcmp(t->maximized, "critical_velocity") == 0;
-  c->rod_model = c->truth < k->model_count && k->design_critical[c->truth].status == TT_OK
-                     ? c->truth
-                     : c->quoted;
+  c->rod_model = tt_review_cost_velocity_model(r);
   if (c->rod_model >= k->model_count) c->rod_velocities = 0;
   for (size_t i = 0; i < TT_REVIEW_COST_RODS; ++i) {
     tt_conventional rod;
@@ -128,9 +143,12 @@ tt_status tt_review_assess_cost(tt_review *r) {
   const double margin = tt_design_conventional_margin(r->inputs->design, p, &p->chain, cells);
   tt_conventional_sized(p, &p->chain, cells, c->working_load_N, c->safety_factor, margin,
                         &k->conventional);
+  k->equal_diameter_cap_N = tt_design_rod_cap(r->inputs->design);
   if (k->conventional.present && k->design.has_diameter) {
-    tt_conventional_scaled(p, &k->conventional, k->design.fibre_area_m2 / k->conventional.area_m2,
-                           &k->equal_diameter);
+    const double factor =
+        tt_cost_equal_diameter_factor(&k->conventional, k->design.fibre_area_m2,
+                                      k->equal_diameter_cap_N, &k->equal_diameter_capped);
+    tt_conventional_scaled(p, &k->conventional, factor, &k->equal_diameter);
   }
   c->truth = TT_COST_MODELS_MAX;
   for (size_t i = 0; tt_model_types[i] != NULL && k->model_count < TT_COST_MODELS_MAX; ++i) {

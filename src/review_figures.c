@@ -347,8 +347,7 @@ static tt_status figure_cost(const tt_review *r, const char *folder, tt_diag *di
   int by_velocity = sweep && strcmp(t->maximized, "critical_velocity") == 0;
   /* the truth model's velocities, or the reference's where it did not
    * answer (neither: the energies, without the sweep's velocities) */
-  size_t m = c->truth;
-  if (m >= k->model_count || k->design_critical[m].status != TT_OK) m = c->quoted;
+  size_t m = tt_review_cost_velocity_model(r);
   if (by_velocity && m >= k->model_count) sweep = by_velocity = 0;
   double design_x = 100 * k->design.power_loss, conventional_x = 100 * k->conventional.cost.power_loss;
   double design_y = 1e-6 * r->capacity.energy_to_failure_J;
@@ -389,7 +388,10 @@ static tt_status figure_cost(const tt_review *r, const char *folder, tt_diag *di
   if (n > 0) series[count++] = (tt_series){x, y, n, "Pareto front (pareto.csv)", TT_LINE_SECOND};
   if (rods >= 2) {
     series[count++] = (tt_series){rod_x, rod_y, rods,
-                                  "conventional tethers of larger area (uniform rods)",
+                                  isfinite(k->equal_diameter_cap_N)
+                                      ? "conventional tethers of larger area, up to the "
+                                        "peak-force limit (uniform rods)"
+                                      : "conventional tethers of larger area (uniform rods)",
                                   TT_LINE_FOURTH};
   }
   if (isfinite(conventional_x) && isfinite(conventional_y)) {

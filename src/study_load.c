@@ -510,8 +510,11 @@ tt_status tt_study_load_pareto(tt_schema *ctx, yaml_node_t *map, tt_study *study
                    "'pareto.range' has %zu items: give two, [low, high], in the unit of %s",
                    items, minimize);
   }
+  /* the swept limit's own bounds: a power loss is a fraction, at most 1
+   * (power_loss_max's row) */
+  const double most = pareto->minimize == TT_SWEEP_POWER_LOSS ? 1.0 : (double)INFINITY;
   const tt_key_spec bound = {.key = "range", .kind = TT_KIND_NUMBER, .required = 1,
-                             .lower = TT_LOWER_POSITIVE, .min = 0, .max = INFINITY, .unit = ""};
+                             .lower = TT_LOWER_POSITIVE, .min = 0, .max = most, .unit = ""};
   double limits[2];
   for (size_t i = 0; i < 2; ++i) {
     yaml_node_t *item = yaml_document_get_node(ctx->doc, range->data.sequence.items.start[i]);

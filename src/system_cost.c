@@ -178,40 +178,60 @@ tt_status tt_cost_critical_of(const tt_model_type *type, const tt_chain *chain,
   return status;
 }
 
-void tt_cost_compare(const tt_problem *problem, const tt_chain *chain,
-                     const tt_strengths *strengths, double cells, double working_load_N,
-                     double safety_factor, const tt_model_type *only, tt_cost_comparison *out) {
-  tt_cost_compare_sized(problem, chain, strengths, cells, working_load_N, safety_factor, 1.0,
-                        only, out);
+double tt_cost_equal_diameter_factor(const tt_conventional *c, double area_m2,
+                                     double max_breaking_load_N, int *capped) {
+  double factor = area_m2 / c->area_m2;
+  *capped = 0;
+  if (c->breaking_load_N * factor > max_breaking_load_N) {
+    factor = max_breaking_load_N / c->breaking_load_N;
+    *capped = 1;
+  }
+  return fmax(factor, 1.0);
 }
 
-void tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
-                           const tt_strengths *strengths, double cells, double working_load_N,
-                           double safety_factor, double margin, const tt_model_type *only,
-                           tt_cost_comparison *out) {
+tt_status tt_cost_compare(const tt_problem *problem, const tt_chain *chain,
+                          const tt_strengths *strengths, double cells, double working_load_N,
+                          double safety_factor, const tt_model_type *only,
+                          tt_cost_comparison *out) {
+  return tt_cost_compare_sized(problem, chain, strengths, cells, working_load_N, safety_factor,
+                               1.0, INFINITY, only, out);
+}
+
+tt_status tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
+                                const tt_strengths *strengths, double cells,
+                                double working_load_N, double safety_factor, double margin,
+                                double max_breaking_load_N, const tt_model_type *only,
+                                tt_cost_comparison *out) {
   memset(out, 0, sizeof *out);
   tt_cost_of_chain(problem, chain, cells, &out->design);
   tt_conventional_sized(problem, chain, cells, working_load_N, safety_factor, margin,
                         &out->conventional);
+  out->equal_diameter_cap_N = max_breaking_load_N;
   if (out->conventional.present && out->design.has_diameter) {
-    tt_conventional_scaled(problem, &out->conventional,
-                           out->design.fibre_area_m2 / out->conventional.area_m2,
-                           &out->equal_diameter);
+    const double factor =
+        tt_cost_equal_diameter_factor(&out->conventional, out->design.fibre_area_m2,
+                                      max_breaking_load_N, &out->equal_diameter_capped);
+    tt_conventional_scaled(problem, &out->conventional, factor, &out->equal_diameter);
   }
+  int nomem = 0;
   for (size_t i = 0; tt_model_types[i] != NULL && out->model_count < TT_COST_MODELS_MAX; ++i) {
     const tt_model_type *type = tt_model_types[i];
     if (only != NULL && type != only) continue;
     const size_t k = out->model_count++;
     out->model[k] = type;
-    tt_cost_critical_of(type, chain, type->real_cells ? NULL : strengths, &problem->system,
-                        &problem->models, &out->design_critical[k]);
+    nomem |= tt_cost_critical_of(type, chain, type->real_cells ? NULL : strengths,
+                                 &problem->system, &problem->models,
+                                 &out->design_critical[k]) == TT_ERR_NOMEM;
     if (out->conventional.present) {
-      tt_cost_critical_of(type, &out->conventional.chain, NULL, &problem->system,
-                          &problem->models, &out->conventional_critical[k]);
+      nomem |= tt_cost_critical_of(type, &out->conventional.chain, NULL, &problem->system,
+                                   &problem->models,
+                                   &out->conventional_critical[k]) == TT_ERR_NOMEM;
     }
     if (out->equal_diameter.present) {
-      tt_cost_critical_of(type, &out->equal_diameter.chain, NULL, &problem->system,
-                          &problem->models, &out->equal_diameter_critical[k]);
+      nomem |= tt_cost_critical_of(type, &out->equal_diameter.chain, NULL, &problem->system,
+                                   &problem->models,
+                                   &out->equal_diameter_critical[k]) == TT_ERR_NOMEM;
     }
   }
+  return nomem ? TT_ERR_NOMEM : TT_OK;
 }

@@ -168,6 +168,8 @@ typedef struct {
    * in one rod: the same drag and power loss), with conventional.present
    * and design.has_diameter (present 0 otherwise) */
   tt_conventional equal_diameter;
+  int equal_diameter_capped;       /* thinner than the design: the breaking-load cap decided */
+  double equal_diameter_cap_N;     /* that cap (INFINITY: none) */
   tt_cost_critical equal_diameter_critical[TT_COST_MODELS_MAX];
 } tt_cost_comparison;
 
@@ -175,16 +177,29 @@ typedef struct {
  * with whole cells take it, the real-cell one identical cells) of
  * `problem` at `cells`, against the conventional tether at
  * working_load_N x safety_factor, by every registered model (or only
- * `only`, when not NULL).  A model's failure is kept in its entry's
- * status; nothing fails the whole. */
-void tt_cost_compare(const tt_problem *problem, const tt_chain *chain,
-                     const tt_strengths *strengths, double cells, double working_load_N,
-                     double safety_factor, const tt_model_type *only, tt_cost_comparison *out);
+ * `only`, when not NULL).  A model that cannot answer keeps its status in
+ * its entry; the return is TT_ERR_NOMEM when any ran out of memory (the
+ * comparison is then incomplete), else TT_OK. */
+tt_status tt_cost_compare(const tt_problem *problem, const tt_chain *chain,
+                          const tt_strengths *strengths, double cells, double working_load_N,
+                          double safety_factor, const tt_model_type *only,
+                          tt_cost_comparison *out);
 
-/* The same against the conventional tether of tt_conventional_sized(). */
-void tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
-                           const tt_strengths *strengths, double cells, double working_load_N,
-                           double safety_factor, double margin, const tt_model_type *only,
-                           tt_cost_comparison *out);
+/* The same against the conventional tether of tt_conventional_sized(),
+ * and with the rod of the design's diameter no stronger than
+ * `max_breaking_load_N` (INFINITY: no cap; a design's peak_force_max: a
+ * rod arrests a snap only up to its breaking load, which the airborne
+ * mass and the station then take). */
+tt_status tt_cost_compare_sized(const tt_problem *problem, const tt_chain *chain,
+                                const tt_strengths *strengths, double cells,
+                                double working_load_N, double safety_factor, double margin,
+                                double max_breaking_load_N, const tt_model_type *only,
+                                tt_cost_comparison *out);
+
+/* The factor (>= 1) of the conventional tether `c`'s area that the rod of
+ * fibre area `area_m2` is, no stronger than `max_breaking_load_N` (and
+ * no weaker than `c` itself); *capped is 1 where the cap decided. */
+double tt_cost_equal_diameter_factor(const tt_conventional *c, double area_m2,
+                                     double max_breaking_load_N, int *capped);
 
 #endif

@@ -208,6 +208,11 @@ def main():
          + "pareto: {minimize: power_loss, maximize: energy_to_failure, points: 3, range: [0.1, 0.2]}\n",
          r"bad\.yaml:\d+:\d+: error: 'pareto\.minimize: power_loss' needs .*system\.kite"),
     ]
+    cases.append(("sweep range above 1",
+                  bad.replace("objective: power_loss", "objective: energy_to_failure").replace(
+                      "  constraints:\n", "  constraints:\n    mass_max: 40\n")
+                  + "pareto: {minimize: power_loss, maximize: energy_to_failure, points: 3, range: [0.5, 2]}\n",
+                  r"bad\.yaml:\d+:\d+: error: 'pareto\.range' is 2: must be > 0 and <= 1"))
     for what, text, pattern in cases:
         if what == "direct secondary":
             # the secondary given directly (its area unknown)

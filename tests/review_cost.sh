@@ -134,14 +134,19 @@ for w in want:
     check(w in sentence, "the sentence says: %s" % w)
 check(tail["critical_velocity_added"]["lumped"] < 0 and " for %.3g m/s" % -tail["critical_velocity_added"]["lumped"] in sentence,
       "the lost critical velocity is a cost (%s m/s)" % tail["critical_velocity_added"]["lumped"])
-# the rod of the design's own diameter: its sentence
-same_sentence = next((l for l in section.splitlines() if l.startswith("At the design's own diameter")), "")
+# the rod of the design's own diameter, here capped by the design's
+# peak_force_max of 90 kN: its sentence
+check(same["capped_at_peak_force"] is True and abs(same["breaking_load"] - 90000) < 1e-6,
+      "the rod of the design's diameter is capped at peak_force_max: %s N" % same["breaking_load"])
+same_sentence = next((l for l in section.splitlines()
+                      if l.startswith("The strongest conventional rod the design's own limits allow")), "")
 check("arrests snaps up to %.4g m/s by the lumped-mass model, against the design's %.4g m/s" % (
       same["critical_velocity"]["lumped"], cap["critical_velocity"]["lumped"]) in same_sentence and
+      "peak_force_max of 90000 N" in same_sentence and
       "does not pay for itself in the snap" in same_sentence,
-      "the rod of the design's diameter: %s" % same_sentence[:160])
-check(abs(same["diameter"] / cap["diameter"] - 1) < 1e-12 and abs(same["power_loss"] / cap["power_loss"] - 1) < 1e-12,
-      "the rod of the design's diameter has its diameter and power loss")
+      "the capped rod's sentence: %s" % same_sentence[:200])
+check(rows.get("quantity", [None, None, ""])[2] == "conventional, at the peak-force limit",
+      "the table's fourth column names the peak-force limit (%s)" % rows.get("quantity"))
 check("working load of %s N times the safety factor %s (design.constraints.working_load" % (
       six(conv["working_load"]), six(conv["safety_factor"])) in section,
       "it states the working load, safety factor and where they came from")

@@ -475,6 +475,20 @@ static void check_sized_and_scaled(int i, const generated *g, const tt_problem *
     snprintf(label, sizeof label, "design %d: the scaled rod's chain: energy", i);
     check_close(label, cap.energy_to_failure_J, scaled.energy_to_failure_J, 1e-8, 0);
   }
+  /* the rod of the design's diameter no stronger than a cap: the cap
+   * decides where it is below the design's fibre area's load */
+  int capped = 0;
+  const double uncapped = tt_cost_equal_diameter_factor(base, fibre, INFINITY, &capped);
+  snprintf(label, sizeof label, "design %d: equal-diameter factor without a cap", i);
+  check_close(label, uncapped, fmax(1.0, fibre / base->area_m2), 1e-12, 0);
+  check_true(!capped, "design %d: no cap, not capped", i);
+  const double limit = 1.05 * base->breaking_load_N;
+  const double factor = tt_cost_equal_diameter_factor(base, fibre, limit, &capped);
+  snprintf(label, sizeof label, "design %d: equal-diameter factor under a cap of 1.05 F_b", i);
+  check_close(label, factor, fibre / base->area_m2 > 1.05 ? 1.05 : fmax(1.0, fibre / base->area_m2),
+              1e-12, 0);
+  check_true(capped == (fibre / base->area_m2 > 1.05), "design %d: capped exactly when the cap decides",
+             i);
   /* the margin of a first-break probability p, Weibull modulus m, no size
    * effect, over n pieces: the mean at which 1 - exp(-n (x / lambda)^m) = p,
    * lambda = x (n / -ln(1 - p))^(1/m), mean = lambda Gamma(1 + 1/m) */

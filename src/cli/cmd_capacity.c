@@ -31,7 +31,8 @@ static const char *capacity_help =
     "safety factor (and meets its first_break_probability_max: reliability_margin\n"
     "over working_load x safety_factor), with the same quantities;\n"
     "conventional_equal_diameter: the rod of the design's own diameter (the same\n"
-    "drag and power loss); and tailoring: what the tailored\n"
+    "drag and power loss), no stronger than the design's peak_force_max\n"
+    "(capped_at_peak_force); and tailoring: what the tailored\n"
     "design buys and costs against it (ratios, and the power loss added).\n"
     "\n"
     "  --curve PATH   write the force-elongation zig-zag as CSV\n"
@@ -141,6 +142,8 @@ static void write_comparison(tt_yaml_out *y, const tt_cost_comparison *c, const 
   const tt_conventional *e = &c->equal_diameter;
   if (e->present) {
     tt_yaml_out_begin_map(y, "conventional_equal_diameter");
+    /* true: thinner than the design, the design's peak_force_max decided */
+    tt_yaml_out_bool(y, "capped_at_peak_force", c->equal_diameter_capped);
     tt_yaml_out_double(y, "area", e->area_m2);
     tt_yaml_out_double(y, "breaking_load", e->breaking_load_N);
     tt_yaml_out_double(y, "energy_to_failure", e->energy_to_failure_J);
@@ -198,6 +201,16 @@ int cli_capacity(const char *file, const char *curve, const tt_model_type *only)
       code = TT_EXIT_FAILED;
     }
   }
+  /* the comparison first: nothing is printed unless it is whole */
+  const char *source = "";
+  tt_cost_comparison comparison;
+  if (code == TT_EXIT_OK &&
+      tt_design_cost_compare(&study.design, problem, chain, strengths, (double)chain->cells,
+                             only, &comparison, &source) != TT_OK) {
+    fprintf(stderr, "%s: error: out of memory comparing the tether with the conventional one\n",
+            file);
+    code = TT_EXIT_FAILED;
+  }
   if (code == TT_EXIT_OK) {
     tt_yaml_out y;
     tt_yaml_out_start(&y, stdout);
@@ -215,10 +228,6 @@ int cli_capacity(const char *file, const char *curve, const tt_model_type *only)
       tt_yaml_out_double(&y, "conventional_energy", conventional);
       tt_yaml_out_double(&y, "energy_gain", cap.energy_to_failure_J / conventional);
     }
-    const char *source;
-    tt_cost_comparison comparison;
-    tt_design_cost_compare(&study.design, problem, chain, strengths, (double)chain->cells, only,
-                           &comparison, &source);
     write_comparison(&y, &comparison, source, cap.energy_to_failure_J);
     const int finished = cli_finish_summary(&y);
     if (code == TT_EXIT_OK) code = finished;
