@@ -337,13 +337,8 @@ static void common_metrics(const tt_problem *problem, const tt_chain *chain, dou
   m->diameter_m = cost.diameter_m;
   m->power_loss = cost.power_loss;
   m->cells = n;
-  m->mass_kg = n * (chain->primary.linear_density_kgpm * chain->primary.length_m +
-                    chain->secondary.linear_density_kgpm * chain->secondary.length_m);
-  m->length_m = n * chain->primary.length_m;
-  if (chain->has_connector) {
-    m->mass_kg += (n + 1.0) * chain->connector.linear_density_kgpm * chain->connector.length_m;
-    m->length_m += (n + 1.0) * chain->connector.length_m;
-  }
+  m->mass_kg = cost.mass_kg;   /* n l_p + (n + 1) l_c and the elements' masses at n */
+  m->length_m = cost.length_m;
   m->strength_ratio = chain->secondary.breaking_load_N / chain->primary.breaking_load_N;
   m->slack_m = tt_chain_slack(chain);
   m->tailoring_margin_m = tt_chain_tailoring_margin(chain, chain->primary.breaking_load_N);

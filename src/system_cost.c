@@ -49,6 +49,17 @@ static void length_and_mass(const tt_chain *chain, double n, double *length, dou
   }
 }
 
+/* The rod's elements at area `area_m2`: the primary a piece of the rod,
+ * the secondary the token (TT_CONVENTIONAL_TOKEN of its area) of length
+ * `secondary_length_m`. */
+static void rod_elements(const tt_material *m, double area_m2, double piece_m,
+                         double secondary_length_m, tt_chain *rod) {
+  tt_material_element(m, area_m2, &rod->primary);
+  rod->primary.length_m = piece_m;
+  tt_material_element(m, TT_CONVENTIONAL_TOKEN * area_m2, &rod->secondary);
+  rod->secondary.length_m = secondary_length_m;
+}
+
 /* The diameter and what follows from it, given the fibre area. */
 static void cost_from_area(const tt_problem *problem, double fibre_area, tt_tether_cost *out) {
   out->has_diameter = 1;
@@ -110,10 +121,7 @@ void tt_conventional_sized(const tt_problem *problem, const tt_chain *chain, dou
   memset(rod, 0, sizeof *rod);
   rod->cells = chain->cells >= 1 ? chain->cells : 1;
   const double piece = length / (double)rod->cells;
-  tt_material_element(m, out->area_m2, &rod->primary);
-  rod->primary.length_m = piece;
-  tt_material_element(m, TT_CONVENTIONAL_TOKEN * out->area_m2, &rod->secondary);
-  rod->secondary.length_m = piece * (1.0 + 2.0 * m->strength_Pa / m->modulus_Pa);
+  rod_elements(m, out->area_m2, piece, piece * (1.0 + 2.0 * m->strength_Pa / m->modulus_Pa), rod);
   rod->has_connector = 0;
 }
 
@@ -131,11 +139,8 @@ void tt_conventional_scaled(const tt_problem *problem, const tt_conventional *ba
   cost->mass_per_length_kgpm = base->cost.mass_per_length_kgpm * factor;
   cost->drag_coefficient_tether = cost->power_loss = NAN;
   cost_from_area(problem, out->area_m2, cost);
-  const double piece = base->chain.primary.length_m, slack = base->chain.secondary.length_m;
-  tt_material_element(m, out->area_m2, &out->chain.primary);
-  out->chain.primary.length_m = piece;
-  tt_material_element(m, TT_CONVENTIONAL_TOKEN * out->area_m2, &out->chain.secondary);
-  out->chain.secondary.length_m = slack;
+  rod_elements(m, out->area_m2, base->chain.primary.length_m, base->chain.secondary.length_m,
+               &out->chain);
 }
 
 tt_status tt_cost_arrested_snap_energy(const tt_model *model, const tt_chain *chain,
