@@ -309,8 +309,10 @@ int tt_design_objective_bounded(const tt_design_spec *spec) {
            on[TT_CON_ARREST_PROBABILITY_MIN] || on[TT_CON_ENERGY_QUANTILE_MIN] ||
            on[TT_CON_CRITICAL_VELOCITY_QUANTILE_MIN];
   }
+  /* power_loss_max bounds the diameter times the length (MODEL.md
+   * section 15), so every quantity a maximised objective grows with */
   return on[TT_CON_MASS_MAX] || on[TT_CON_ELONGATION_MAX] || on[TT_CON_ELONGATION_RATIO_MAX] ||
-         on[TT_CON_LENGTH_MAX] || on[TT_CON_PEAK_FORCE_MAX];
+         on[TT_CON_LENGTH_MAX] || on[TT_CON_PEAK_FORCE_MAX] || on[TT_CON_POWER_LOSS_MAX];
 }
 
 void tt_design_values(const tt_problem *problem, const tt_design_spec *spec, double *x) {

@@ -321,7 +321,8 @@ const char *tt_sweep_name(tt_sweep_quantity quantity);
 tt_constraint_kind tt_sweep_constraint(tt_sweep_quantity quantity);
 
 /* 1 when at least one enabled constraint bounds the objective (for a
- * maximised one: mass_max, elongation_max, length_max or peak_force_max;
+ * maximised one: mass_max, elongation_max, length_max, peak_force_max or
+ * power_loss_max;
  * for mass: energy_min, critical_velocity_min, working_load, length_min
  * or one of the four reliability constraints). */
 int tt_design_objective_bounded(const tt_design_spec *spec);

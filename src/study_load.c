@@ -709,7 +709,7 @@ tt_status tt_study_check(tt_schema *ctx, tt_study *study) {
                            ? "no constraint bounds the objective 'mass' from below: give "
                              "energy_min, critical_velocity_min, working_load or length_min"
                            : "no constraint bounds the objective '%s': give mass_max, "
-                             "elongation_max, length_max or peak_force_max",
+                             "elongation_max, length_max, peak_force_max or power_loss_max",
                        tt_objective_name(design->objective));
   }
   return TT_OK;

@@ -170,6 +170,23 @@ def main():
         check(report["constraints"][key]["state"] == "active",
               f"{key}: optimize.yaml names it active")
 
+    # power_loss_max alone bounds a maximised objective (the diameter times
+    # the length): the file loads, and its optimum sits on the limit
+    kite = (50.0, 1.0, 0.2, 1.2, 0.74)
+    text = problem("bound", "uhmwpe", kite, 480.0, 30000.0, 1.5, 1.2, "energy_to_failure",
+                   "    power_loss_max: 0.24\n")
+    # no other bound: length_max goes (the template's only upper limit)
+    text = re.sub(r"    length_max: [^\n]*\n", "", text)
+    assert "length_max" not in text and "mass_max" not in text
+    path = os.path.join(scratch, "bound.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    code, out, err = run("optimize", path, "--out", os.path.join(scratch, "bound"))
+    check(code == 0 and abs(yaml.safe_load(out)["exact"] > 0) and
+          abs(cost(yaml.safe_load(open(os.path.join(scratch, "bound", "optimum.yaml"))), "uhmwpe")[1]
+              - 0.24) <= 1e-4 * 0.24,
+          f"power_loss_max alone bounds energy_to_failure: exit {code} ({err.strip()[:160]})")
+
     # a sweep of the power loss
     kite = (50.0, 1.0, 0.2, 1.2, 0.74)
     text = problem("sweep", "uhmwpe", kite, 480.0, 30000.0, 1.5, 1.2, "energy_to_failure",
